@@ -1,0 +1,132 @@
+# fxrt - a Whitted ray tracer in portable C99 with fixed-point arithmetic only.
+#
+#   make            the library in its three number types: build/libfxrt.a (fixed),
+#                   build/libfxrt-float.a, build/libfxrt-double.a
+#   make test       installs what is missing (apt-get, as root), builds everything,
+#                   runs every test; ends with "N passed, N failed"
+#   make cross      the library for Cortex-M0, M3, M4F and RV32, warnings as errors
+#   make accuracy-table   re-measures the accuracy table and writes it into README.md
+#   make clean
+#
+# CC and CXX choose the host compilers (gcc/g++ by default; the tests also build
+# with clang).  Options of the library: include/fxrt_options.h.
+
+CC ?= gcc
+CXX ?= g++
+ifeq ($(origin CC),default)
+CC := gcc
+endif
+ifeq ($(origin CXX),default)
+CXX := g++
+endif
+
+include mk/sources.mk
+include mk/warnings.mk
+include mk/cross.mk
+
+B := build
+HOST_OPT := -O2
+DEPFLAGS = -MMD -MP
+
+.PHONY: all libs cross cross-objects test test-binaries accuracy-table run clean help
+.DEFAULT_GOAL := all
+
+all: libs
+
+help:
+	@sed -n '3,12p' Makefile | sed 's/^# \{0,1\}//'
+
+# ---- the host libraries, one per number type --------------------------------
+
+NUMBER_fixed := -DFXRT_NUMBER=0
+NUMBER_float := -DFXRT_NUMBER=1
+NUMBER_double := -DFXRT_NUMBER=2
+
+LIB_fixed := $(B)/libfxrt.a
+LIB_float := $(B)/libfxrt-float.a
+LIB_double := $(B)/libfxrt-double.a
+
+define HOST_LIB
+$(B)/lib-$(1)/%.o: src/%.c
+	@mkdir -p $$(@D)
+	$(CC) $(WARNINGS) $(HOST_OPT) $(NUMBER_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
+$(LIB_$(1)): $(LIB_SRCS:src/%.c=$(B)/lib-$(1)/%.o)
+	@rm -f $$@
+	$(AR) rcs $$@ $$^
+endef
+$(foreach t,fixed float double,$(eval $(call HOST_LIB,$(t))))
+
+libs: $(LIB_fixed) $(LIB_float) $(LIB_double)
+
+# ---- cross objects: every CPU in the fixed and the float build --------------
+
+define CROSS_BUILD
+$(B)/cross/$(1)-$(2)/%.o: src/%.c
+	@mkdir -p $$(@D)
+	$(CROSS_CC_$(1)) $(WARNINGS) $(CROSS_OPT) $(CROSS_FLAGS_$(1)) $(NUMBER_$(2)) $(DEPFLAGS) \
+		-Iinclude -Isrc -c $$< -o $$@
+CROSS_OBJS += $(LIB_SRCS:src/%.c=$(B)/cross/$(1)-$(2)/%.o)
+endef
+$(foreach c,$(CROSS_CPUS),$(foreach t,fixed float,$(eval $(call CROSS_BUILD,$(c),$(t)))))
+
+cross-objects: $(CROSS_OBJS)
+
+cross: cross-objects
+	@scripts/check_fixed_objects.sh $(B)/cross/cortex-m0-fixed/*.o
+
+# ---- host tests: one GoogleTest binary per configuration ---------------------
+# name, C compiler, C++ compiler, flags for both (number type, options, sanitizers)
+
+SANITIZE := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+NARROW := -DFXRT_CONFIG_FILE='"configs/fxrt_config_narrow.h"' -Ihost_tests
+
+TEST_CONFIGS := fixed float double fixed-narrow fixed-clang \
+	fixed-asan fixed-narrow-asan float-asan double-asan
+
+TC_fixed := $(CC) $(CXX) $(HOST_OPT) $(NUMBER_fixed)
+TC_float := $(CC) $(CXX) $(HOST_OPT) $(NUMBER_float)
+TC_double := $(CC) $(CXX) $(HOST_OPT) $(NUMBER_double)
+TC_fixed-narrow := $(CC) $(CXX) $(HOST_OPT) $(NARROW)
+TC_fixed-clang := clang clang++ $(HOST_OPT) $(NUMBER_fixed)
+TC_fixed-asan := $(CC) $(CXX) $(SANITIZE) $(NUMBER_fixed)
+TC_fixed-narrow-asan := $(CC) $(CXX) $(SANITIZE) $(NARROW)
+TC_float-asan := $(CC) $(CXX) $(SANITIZE) $(NUMBER_float)
+TC_double-asan := $(CC) $(CXX) $(SANITIZE) $(NUMBER_double)
+
+define TEST_CONFIG
+$(1)_CC := $(word 1,$(TC_$(1)))
+$(1)_CXX := $(word 2,$(TC_$(1)))
+$(1)_FLAGS := $(wordlist 3,99,$(TC_$(1)))
+$(B)/test-$(1)/lib/%.o: src/%.c
+	@mkdir -p $$(@D)
+	$$($(1)_CC) $(WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
+$(B)/test-$(1)/%.o: host_tests/%.cpp
+	@mkdir -p $$(@D)
+	$$($(1)_CXX) $(CXX_WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Isrc -Ihost_tests \
+		-DFXRT_TEST_CONFIG='"$(1)"' -c $$< -o $$@
+$(B)/test-$(1)/fxrt_tests: $(LIB_SRCS:src/%.c=$(B)/test-$(1)/lib/%.o) \
+		$(TEST_SRCS:host_tests/%.cpp=$(B)/test-$(1)/%.o)
+	$$($(1)_CXX) $$($(1)_FLAGS) $$^ -o $$@ -lgtest -pthread
+TEST_BINARIES += $(B)/test-$(1)/fxrt_tests
+endef
+$(foreach c,$(TEST_CONFIGS),$(eval $(call TEST_CONFIG,$(c))))
+
+test-binaries: $(TEST_BINARIES)
+
+# Installs missing tools first; run_tests.sh builds and runs each part as a test.
+test:
+	@scripts/install_deps.sh
+	@scripts/run_tests.sh $(TEST_CONFIGS)
+
+accuracy-table: $(B)/test-fixed/fxrt_tests
+	FXRT_ACCURACY_TABLE=$(B)/accuracy.md $(B)/test-fixed/fxrt_tests --gtest_brief=1
+	scripts/readme_table.sh write $(B)/accuracy.md
+
+run:
+	@echo "fxrt: the renderer arrives with the tracer; 'make test' builds and tests the number core." >&2
+	@exit 1
+
+clean:
+	rm -rf $(B)
+
+-include $(shell find $(B) -name '*.d' 2>/dev/null)

@@ -1,0 +1,84 @@
+/* fxrt_options.h - every compile-time option of fxrt, with its default.
+ *
+ * To change an option, either pass -DNAME=VALUE or write a header of your own and
+ * name it with -DFXRT_CONFIG_FILE='"my_fxrt_config.h"'; it is included first, so
+ * anything it defines wins over the defaults below.  Every option carries a value
+ * (0/1/N) and is tested with #if, so a build with -Wundef -Werror catches a
+ * misspelled option.  Defaults suit the small target: a board with 16 KB of RAM.
+ * Impossible values stop the build in the one validation block at the end.
+ */
+#ifndef FXRT_OPTIONS_H
+#define FXRT_OPTIONS_H
+
+#if defined(FXRT_CONFIG_FILE)
+#include FXRT_CONFIG_FILE
+#endif
+
+#include <stdint.h>
+
+/* The three number types one source builds in. */
+#define FXRT_NUMBER_FIXED 0  /* Q16.16 in int32_t, int64_t intermediates, no floating point */
+#define FXRT_NUMBER_FLOAT 1  /* what a user would write instead: soft-float on an MCU */
+#define FXRT_NUMBER_DOUBLE 2 /* the accuracy reference for the fixed build */
+
+/* The scalar type of the tracer.  Fixed point unless you have a reason. */
+#if !defined(FXRT_NUMBER)
+#define FXRT_NUMBER FXRT_NUMBER_FIXED
+#endif
+
+/* Fixed multiply through four 16x16->32 products instead of one 32x32->64 product.
+ * Cores without a long multiply (Cortex-M0/M0+/M23: no SMULL) pay ~51 instructions
+ * for libgcc's __aeabi_lmul; the split product costs ~36.  Same results either way. */
+#if !defined(FXRT_MUL_SPLIT)
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#define FXRT_MUL_SPLIT 1
+#else
+#define FXRT_MUL_SPLIT 0
+#endif
+#endif
+
+/* Fixed divide with the C compiler's 64-bit '/' (1), or by two-digit long division
+ * built on 32/32-bit divides (0).  A 64-bit host divides 64 bits in hardware; a
+ * 32-bit core would call a ~500-instruction library routine for it.  Same results
+ * either way: both are correctly rounded. */
+#if !defined(FXRT_DIV_WIDE)
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define FXRT_DIV_WIDE 1
+#else
+#define FXRT_DIV_WIDE 0
+#endif
+#endif
+
+/* ---- validation: the one place that refuses impossible configurations ---- */
+
+#if FXRT_NUMBER != FXRT_NUMBER_FIXED && FXRT_NUMBER != FXRT_NUMBER_FLOAT && \
+    FXRT_NUMBER != FXRT_NUMBER_DOUBLE
+#error "FXRT_NUMBER must be FXRT_NUMBER_FIXED, FXRT_NUMBER_FLOAT or FXRT_NUMBER_DOUBLE"
+#endif
+#if FXRT_MUL_SPLIT != 0 && FXRT_MUL_SPLIT != 1
+#error "FXRT_MUL_SPLIT must be 0 or 1"
+#endif
+#if FXRT_DIV_WIDE != 0 && FXRT_DIV_WIDE != 1
+#error "FXRT_DIV_WIDE must be 0 or 1"
+#endif
+/* Fixed-point rounding relies on >> of a negative value being an arithmetic shift.
+ * C99 leaves that implementation-defined (not undefined); gcc and clang define it
+ * as arithmetic.  Refuse a compiler that does otherwise rather than round wrongly. */
+#if (-1 >> 1) != -1
+#error "fxrt needs an arithmetic right shift of negative integers"
+#endif
+
+/* The options that change the library's results or types, as one number: a
+ * program can compare fxrt_build_options() (what the library was built with)
+ * with FXRT_BUILD_OPTIONS (what the program was built with). */
+#define FXRT_BUILD_OPTIONS_MUL_SPLIT 0x10u
+#define FXRT_BUILD_OPTIONS_DIV_WIDE 0x20u
+#define FXRT_BUILD_OPTIONS                                                                     \
+    ((uint32_t)FXRT_NUMBER | (FXRT_MUL_SPLIT ? FXRT_BUILD_OPTIONS_MUL_SPLIT : 0u) |              \
+     (FXRT_DIV_WIDE ? FXRT_BUILD_OPTIONS_DIV_WIDE : 0u))
+
+/* C99 static assertion (negative array size on failure); _Static_assert would warn
+ * under -std=c99 -pedantic. */
+#define FXRT_STATIC_ASSERT(cond, name) typedef char fxrt_static_assert_##name[(cond) ? 1 : -1]
+
+#endif /* FXRT_OPTIONS_H */

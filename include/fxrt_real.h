@@ -1,0 +1,198 @@
+/* fxrt_real.h - the number type of the tracer, chosen at compile time.
+ *
+ * All arithmetic of fxrt goes through the functions of this header, so the same
+ * sources build in three number types (FXRT_NUMBER in fxrt_options.h):
+ *
+ *   fixed  - Q16.16 in int32_t: 16 integer bits, 16 fraction bits, range about
+ *            +-32767.99998, resolution 1/65536 (one "ulp").  Products and sums use
+ *            int64_t intermediates and are rounded back to nearest; results that do
+ *            not fit saturate to +-FX_MAX.  INT32_MIN is never produced, so the range
+ *            is symmetric and fx_neg cannot overflow.  No floating point at all.
+ *   float  - IEEE single, through <math.h>: what a user would otherwise write.
+ *   double - IEEE double: the accuracy reference for the fixed build.
+ *
+ * Contracts shared by all three: fx_div(a, 0) saturates to +-FX_MAX (0 for 0/0);
+ * fx_sqrt of a negative is 0; fx_rsqrt(a <= 0) is FX_MAX; fx_pow(x, 0) is 1, and
+ * fx_pow(x <= 0, p) is 0 for p > 0 and FX_MAX for p < 0; fx_log2(x <= 0) is FX_MIN;
+ * fx_acos clamps its argument to [-1, 1].
+ * Fixed-point accuracy (measured by host_tests, table in README.md): mul, div,
+ * sqrt, rsqrt and exp(-x) are correctly rounded (<= 0.5 ulp); see the table for
+ * the others.
+ */
+#ifndef FXRT_REAL_H
+#define FXRT_REAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "fxrt_options.h"
+#include "fxrt_status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Converts text to the number type: optional sign, digits with an optional
+ * decimal point, optional exponent (1e-3, 2.5E+2).  Reads at most `length` bytes
+ * and stores the number of bytes it used in *consumed (may be NULL).  The fixed
+ * build rounds the exact decimal value to nearest, ties to even.
+ * Returns FXRT_ERR_SYNTAX when no number starts the text, FXRT_ERR_RANGE when it
+ * is too large for the type; *value is then left unchanged. */
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+
+typedef int32_t fx_real;
+
+#define FX_FRAC_BITS 16
+#define FX_ONE ((fx_real)0x10000)
+#define FX_HALF ((fx_real)0x8000)
+#define FX_MAX ((fx_real)INT32_MAX)
+#define FX_MIN ((fx_real)-INT32_MAX)
+#define FX_EPSILON ((fx_real)1) /* the smallest positive value */
+/* A constant written in decimal, rounded to nearest.  For constant expressions
+ * only (tables, initialisers): the compiler folds it, no floating point remains. */
+#define FX_CONST(c) ((fx_real)((c) >= 0 ? (c)*65536.0 + 0.5 : (c)*65536.0 - 0.5))
+
+static inline fx_real fx__saturate(int64_t v)
+{
+    return v > INT32_MAX ? FX_MAX : v < -INT32_MAX ? FX_MIN : (fx_real)v;
+}
+
+static inline fx_real fx_from_int(int32_t i)
+{
+    return fx__saturate((int64_t)i * 65536);
+}
+/* Nearest integer, ties toward +infinity. */
+static inline int32_t fx_round_int(fx_real a)
+{
+    return (int32_t)(((int64_t)a + 0x8000) >> 16);
+}
+static inline int32_t fx_floor_int(fx_real a) { return a >> 16; }
+
+static inline fx_real fx_add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
+static inline fx_real fx_sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a - b); }
+static inline fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
+static inline fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
+
+/* Multiply, rounded to nearest (ties toward +infinity), saturating. */
+static inline fx_real fx__mul_wide(fx_real a, fx_real b)
+{
+    return fx__saturate(((int64_t)a * b + 0x8000) >> 16);
+}
+fx_real fx__mul_split(fx_real a, fx_real b); /* same result, 16x16-bit products only */
+static inline fx_real fx_mul(fx_real a, fx_real b)
+{
+#if FXRT_MUL_SPLIT
+    return fx__mul_split(a, b);
+#else
+    return fx__mul_wide(a, b);
+#endif
+}
+/* Times a plain integer, saturating. */
+static inline fx_real fx_mul_int(fx_real a, int32_t n) { return fx__saturate((int64_t)a * n); }
+
+/* a / b rounded to nearest (ties toward +infinity), saturating; see the contracts. */
+fx_real fx_div(fx_real a, fx_real b);
+fx_real fx__div_wide(fx_real a, fx_real b);   /* the 64-bit '/' path */
+fx_real fx__div_narrow(fx_real a, fx_real b); /* the 32-bit long-division path */
+/* num / den of two plain integers, e.g. fx_ratio(1, 3). */
+static inline fx_real fx_ratio(int32_t num, int32_t den) { return fx_div(num, den); }
+static inline fx_real fx_recip(fx_real a) { return fx_div(FX_ONE, a); }
+
+fx_real fx_sqrt(fx_real a);
+fx_real fx_rsqrt(fx_real a);
+fx_real fx_exp(fx_real x);
+fx_real fx_log2(fx_real x); /* x <= 0 gives FX_MIN */
+fx_real fx_pow(fx_real x, fx_real p);
+fx_real fx_sin(fx_real x);
+fx_real fx_cos(fx_real x);
+fx_real fx_tan(fx_real x);
+fx_real fx_atan2(fx_real y, fx_real x);
+fx_real fx_acos(fx_real x);
+
+fxrt_status fx_parse(const char *text, size_t length, fx_real *value, size_t *consumed);
+
+/* Rounded unsigned square root of a 64-bit integer, saturating at UINT32_MAX;
+ * shared by fx_sqrt and the vector length. */
+uint32_t fx__sqrt_u64(uint64_t n);
+
+#else /* float and double */
+
+#include <float.h>
+#include <math.h>
+
+#if FXRT_NUMBER == FXRT_NUMBER_FLOAT
+typedef float fx_real;
+#define FX_MAX FLT_MAX
+#define FX_EPSILON FLT_MIN
+#define FX__M(fn) fn##f /* the float version of a <math.h> function */
+#else
+typedef double fx_real;
+#define FX_MAX DBL_MAX
+#define FX_EPSILON DBL_MIN
+#define FX__M(fn) fn
+#endif
+
+#define FX_ONE ((fx_real)1)
+#define FX_HALF ((fx_real)0.5)
+#define FX_MIN (-FX_MAX)
+#define FX_CONST(c) ((fx_real)(c))
+
+static inline fx_real fx_from_int(int32_t i) { return (fx_real)i; }
+static inline int32_t fx_round_int(fx_real a) { return (int32_t)FX__M(floor)(a + FX_HALF); }
+static inline int32_t fx_floor_int(fx_real a) { return (int32_t)FX__M(floor)(a); }
+static inline fx_real fx_add(fx_real a, fx_real b) { return a + b; }
+static inline fx_real fx_sub(fx_real a, fx_real b) { return a - b; }
+static inline fx_real fx_neg(fx_real a) { return -a; }
+static inline fx_real fx_abs(fx_real a) { return FX__M(fabs)(a); }
+static inline fx_real fx_mul(fx_real a, fx_real b) { return a * b; }
+static inline fx_real fx_mul_int(fx_real a, int32_t n) { return a * (fx_real)n; }
+static inline fx_real fx_div(fx_real a, fx_real b)
+{
+    if (b == 0)
+        return a > 0 ? FX_MAX : a < 0 ? FX_MIN : 0;
+    return a / b;
+}
+static inline fx_real fx_ratio(int32_t num, int32_t den)
+{
+    return fx_div((fx_real)num, (fx_real)den);
+}
+static inline fx_real fx_recip(fx_real a) { return fx_div(FX_ONE, a); }
+static inline fx_real fx_sqrt(fx_real a) { return a > 0 ? FX__M(sqrt)(a) : 0; }
+static inline fx_real fx_rsqrt(fx_real a) { return a > 0 ? FX_ONE / FX__M(sqrt)(a) : FX_MAX; }
+static inline fx_real fx_exp(fx_real x) { return FX__M(exp)(x); }
+static inline fx_real fx_log2(fx_real x) { return x > 0 ? FX__M(log2)(x) : FX_MIN; }
+static inline fx_real fx_pow(fx_real x, fx_real p)
+{
+    if (p == 0)
+        return FX_ONE;
+    if (x <= 0)
+        return p > 0 ? 0 : FX_MAX;
+    return FX__M(pow)(x, p);
+}
+static inline fx_real fx_sin(fx_real x) { return FX__M(sin)(x); }
+static inline fx_real fx_cos(fx_real x) { return FX__M(cos)(x); }
+static inline fx_real fx_tan(fx_real x) { return FX__M(tan)(x); }
+static inline fx_real fx_atan2(fx_real y, fx_real x) { return FX__M(atan2)(y, x); }
+static inline fx_real fx_acos(fx_real x)
+{
+    return FX__M(acos)(x > FX_ONE ? FX_ONE : x < -FX_ONE ? -FX_ONE : x);
+}
+
+fxrt_status fx_parse(const char *text, size_t length, fx_real *value, size_t *consumed);
+
+#endif /* number type */
+
+/* Helpers that read the same in every number type. */
+static inline fx_real fx_min(fx_real a, fx_real b) { return a < b ? a : b; }
+static inline fx_real fx_max(fx_real a, fx_real b) { return a > b ? a : b; }
+static inline fx_real fx_clamp(fx_real a, fx_real lo, fx_real hi)
+{
+    return a < lo ? lo : a > hi ? hi : a;
+}
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FXRT_REAL_H */

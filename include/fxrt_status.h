@@ -1,0 +1,23 @@
+/* fxrt_status.h - errors are values: every fallible call returns an fxrt_status. */
+#ifndef FXRT_STATUS_H
+#define FXRT_STATUS_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum fxrt_status {
+    FXRT_OK = 0,
+    FXRT_ERR_ARGUMENT = -1, /* a null pointer or an argument outside its contract */
+    FXRT_ERR_SYNTAX = -2,   /* text that is not what was expected, e.g. not a number */
+    FXRT_ERR_RANGE = -3     /* a value that the number type cannot represent */
+} fxrt_status;
+
+/* A short constant English name for a status, e.g. "value out of range". */
+const char *fxrt_status_text(fxrt_status status);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FXRT_STATUS_H */

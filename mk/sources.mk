@@ -1,0 +1,22 @@
+# The library's sources: the one list every build (host, cross, tests) uses.
+LIB_SRCS := \
+	src/status.c \
+	src/version.c \
+	src/fx_mul.c \
+	src/fx_div.c \
+	src/fx_sqrt.c \
+	src/fx_exp.c \
+	src/fx_trig.c \
+	src/fx_parse.c \
+	src/vec.c
+
+# Host tests (GoogleTest, C++17): one binary per configuration holds them all.
+TEST_SRCS := \
+	host_tests/main.cpp \
+	host_tests/test_arith.cpp \
+	host_tests/test_sqrt.cpp \
+	host_tests/test_exp.cpp \
+	host_tests/test_trig.cpp \
+	host_tests/test_parse.cpp \
+	host_tests/test_vec.cpp \
+	host_tests/test_options.cpp

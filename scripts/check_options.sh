@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The options header refuses impossible values and misspelled options stop a
+# strict build: each case below must fail to compile, with the expected message.
+set -u
+cd "$(dirname "$0")/.."
+cc=${CC:-gcc}
+fail=0
+refuse() { # expected message, extra flags...
+    local want=$1; shift
+    local out
+    if out=$(echo '#include "fxrt.h"' | $cc -std=c99 -Wundef -Werror -Iinclude "$@" -fsyntax-only -x c - 2>&1); then
+        echo "accepted, but should not: $*"; fail=1
+    elif ! grep -q -- "$want" <<<"$out"; then
+        echo "refused without '$want': $* -> $out"; fail=1
+    else
+        echo "refused as expected: $*"
+    fi
+}
+refuse "FXRT_NUMBER must be" -DFXRT_NUMBER=7
+refuse "FXRT_MUL_SPLIT must be 0 or 1" -DFXRT_MUL_SPLIT=2
+refuse "FXRT_DIV_WIDE must be 0 or 1" -DFXRT_DIV_WIDE=-1
+# an option defined without a value cannot be tested with #if: the build stops
+refuse "error" -DFXRT_NUMBER=
+# a user config file that misspells a value it uses in #if: -Wundef catches it
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+printf '#define FXRT_NUMBER FXRT_NUMBER_FIXD\n' > "$tmp/bad_config.h"
+refuse "FXRT_NUMBER_FIXD" -I"$tmp" -DFXRT_CONFIG_FILE='"bad_config.h"'
+# and a good one is accepted
+printf '#define FXRT_NUMBER FXRT_NUMBER_DOUBLE\n' > "$tmp/good_config.h"
+if echo '#include "fxrt.h"
+typedef char is_double[sizeof(fx_real) == sizeof(double) ? 1 : -1];' |
+    $cc -std=c99 -Wundef -Werror -Iinclude -I"$tmp" -DFXRT_CONFIG_FILE='"good_config.h"' -fsyntax-only -x c - ; then
+    echo "a valid FXRT_CONFIG_FILE selects the double build"
+else
+    echo "a valid FXRT_CONFIG_FILE was refused"; fail=1
+fi
+exit $fail

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs what `make test` needs and this machine lacks, from Debian's packages.
+# Prints what it installs; needs root (CI runs as root).  Does nothing when all
+# is present.
+set -eu
+
+missing=()
+need() { # package, test command
+    if ! eval "$2" >/dev/null 2>&1; then missing+=("$1"); fi
+}
+need make          'command -v make'
+need g++           'command -v g++'
+need clang         'command -v clang && command -v clang++'
+need pkg-config    'command -v pkg-config'
+need python3       'command -v python3'
+need libgtest-dev  'test -f /usr/include/gtest/gtest.h && ls /usr/lib/*/libgtest.a'
+need libopenimageio-dev 'pkg-config --exists OpenImageIO'
+need openimageio-tools  'command -v oiiotool'
+need gcc-arm-none-eabi  'command -v arm-none-eabi-gcc'
+need picolibc-arm-none-eabi 'test -d /usr/lib/picolibc/arm-none-eabi'
+need libnewlib-arm-none-eabi 'test -d /usr/lib/arm-none-eabi/newlib || test -d /usr/lib/arm-none-eabi/lib'
+need gcc-riscv64-unknown-elf 'command -v riscv64-unknown-elf-gcc'
+need picolibc-riscv64-unknown-elf 'test -d /usr/lib/picolibc/riscv64-unknown-elf'
+
+if [ ${#missing[@]} -eq 0 ]; then
+    exit 0
+fi
+echo "install_deps: missing: ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+    echo "install_deps: not root; install them with:" >&2
+    echo "  sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+    exit 1
+fi
+echo "install_deps: installing with apt-get (as root) ..."
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install_deps: installed ${missing[*]}"

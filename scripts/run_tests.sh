@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Builds and runs every test of fxrt and ends with one line "N passed, N failed".
+# Usage: run_tests.sh CONFIG...   (the host test configurations of the Makefile)
+# Each GoogleTest case counts as one test; so does each build and each check.
+set -u
+cd "$(dirname "$0")/.."
+B=build
+passed=0 failed=0 skipped=0
+failures=()
+jobs=$(nproc 2>/dev/null || echo 2)
+
+check() { # name, command...: one test that passes when the command does
+    local name=$1; shift
+    local log="$B/logs/${name//[^A-Za-z0-9_.-]/_}.log"
+    mkdir -p "$B/logs"
+    local t0=$SECONDS
+    if "$@" >"$log" 2>&1; then
+        passed=$((passed + 1)); printf 'ok    %-52s %3ds\n' "$name" $((SECONDS - t0))
+    else
+        failed=$((failed + 1)); failures+=("$name")
+        printf 'FAIL  %-52s %3ds  (log: %s)\n' "$name" $((SECONDS - t0)) "$log"
+        tail -n 20 "$log" | sed 's/^/      /'
+    fi
+}
+
+gtest() { # config: runs its binary, counts its cases from the XML report
+    local cfg=$1 bin="$B/test-$1/fxrt_tests" xml="$B/test-$1/results.xml"
+    local t0=$SECONDS log="$B/logs/test-$1.log"
+    rm -f "$xml"
+    if [ ! -x "$bin" ]; then
+        failed=$((failed + 1)); failures+=("test-$cfg (not built)")
+        printf 'FAIL  %-52s (not built)\n' "host tests [$cfg]"; return
+    fi
+    local env=()
+    [ "$cfg" = fixed ] && env=(FXRT_ACCURACY_TABLE="$B/accuracy.md")
+    env "${env[@]}" timeout 900 "$bin" --gtest_brief=1 --gtest_output="xml:$xml" >"$log" 2>&1
+    local rc=$?
+    if [ ! -f "$xml" ]; then
+        failed=$((failed + 1)); failures+=("test-$cfg (crashed, exit $rc)")
+        printf 'FAIL  %-52s exit %d, no report (log: %s)\n' "host tests [$cfg]" $rc "$log"
+        tail -n 30 "$log" | sed 's/^/      /'; return
+    fi
+    local head n f e s
+    head=$(grep -m1 '<testsuites' "$xml")
+    n=$(sed -n 's/.* tests="\([0-9]*\)".*/\1/p' <<<"$head")
+    f=$(sed -n 's/.* failures="\([0-9]*\)".*/\1/p' <<<"$head")
+    e=$(sed -n 's/.* errors="\([0-9]*\)".*/\1/p' <<<"$head")
+    s=$(grep -c '<skipped' "$xml")
+    f=$((f + e))
+    passed=$((passed + n - f - s)); failed=$((failed + f)); skipped=$((skipped + s))
+    if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then # exited badly after the cases passed
+        failed=$((failed + 1)); f=1
+    fi
+    local mark=ok; [ "$f" -ne 0 ] && { mark=FAIL; failures+=("test-$cfg"); }
+    printf '%-5s %-52s %3ds  %d cases, %d failed%s\n' "$mark" "host tests [$cfg]" \
+        $((SECONDS - t0)) "$n" "$f" "$([ "$s" -gt 0 ] && echo ", $s skipped")"
+    [ "$f" -ne 0 ] && grep -E '^\[  FAILED  \]|Failure|error:' "$log" | head -n 20 | sed 's/^/      /'
+    return 0
+}
+
+echo "== build"
+check "build: host libraries (fixed, float, double)" make --no-print-directory -j"$jobs" libs
+check "build: cross objects, M0/M3/M4F/RV32 (-Werror)" make --no-print-directory -j"$jobs" cross-objects
+check "check: Cortex-M0 fixed build has no float/heap" \
+    scripts/check_fixed_objects.sh $B/cross/cortex-m0-fixed/*.o
+check "check: options header refuses bad values (gcc)" env CC=gcc scripts/check_options.sh
+check "check: options header refuses bad values (clang)" env CC=clang scripts/check_options.sh
+for cfg in "$@"; do
+    check "build: host tests [$cfg]" make --no-print-directory -j"$jobs" "$B/test-$cfg/fxrt_tests"
+done
+
+echo "== host tests"
+for cfg in "$@"; do gtest "$cfg"; done
+
+echo "== documentation and promises"
+check "check: README accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
+if [ -x ../shared/tools/audit ]; then
+    check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
+else
+    echo "note  ../shared/tools/audit not found next to the project: audit not run"
+fi
+
+echo
+if [ ${#failures[@]} -gt 0 ]; then
+    echo "failed: ${failures[*]}"
+fi
+if [ "$skipped" -gt 0 ]; then
+    echo "$passed passed, $failed failed, $skipped skipped"
+else
+    echo "$passed passed, $failed failed"
+fi
+[ "$failed" -eq 0 ]

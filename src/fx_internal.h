@@ -1,0 +1,59 @@
+/* fx_internal.h - integer helpers shared by the fixed-point kernels (not public). */
+#ifndef FX_INTERNAL_H
+#define FX_INTERNAL_H
+
+#include <limits.h>
+#include <stdint.h>
+
+#include "fxrt_real.h"
+
+/* |a| as an unsigned number; exact for INT32_MIN too. */
+static inline uint32_t fx__magnitude(int32_t a)
+{
+    return a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+}
+
+/* Leading zero bits of x != 0. */
+static inline unsigned fx__clz32(uint32_t x)
+{
+#if (defined(__GNUC__) || defined(__clang__)) && UINT_MAX == 0xFFFFFFFFu
+    return (unsigned)__builtin_clz(x);
+#else
+    unsigned n = 0;
+    if (x <= 0x0000FFFFu) { n += 16; x <<= 16; }
+    if (x <= 0x00FFFFFFu) { n += 8; x <<= 8; }
+    if (x <= 0x0FFFFFFFu) { n += 4; x <<= 4; }
+    if (x <= 0x3FFFFFFFu) { n += 2; x <<= 2; }
+    if (x <= 0x7FFFFFFFu) { n += 1; }
+    return n;
+#endif
+}
+
+static inline unsigned fx__clz64(uint64_t x)
+{
+    uint32_t hi = (uint32_t)(x >> 32);
+    return hi ? fx__clz32(hi) : 32u + fx__clz32((uint32_t)x);
+}
+
+/* (h * u) / 2^32 rounded, for a signed fraction h and an unsigned fraction u:
+ * the step of every polynomial below. */
+static inline int32_t fx__mul_hi(int32_t h, uint32_t u)
+{
+    return (int32_t)(((int64_t)h * (int64_t)u + 0x80000000) >> 32);
+}
+
+/* floor(n / d) with its remainder, for d != 0 and n < d * 2^32 (the quotient fits
+ * in 32 bits).  fx__udiv64_narrow uses only 32/32-bit divides. */
+uint32_t fx__udiv64_narrow(uint64_t n, uint32_t d, uint32_t *rem);
+
+static inline uint32_t fx__udiv64(uint64_t n, uint32_t d, uint32_t *rem)
+{
+#if FXRT_DIV_WIDE
+    *rem = (uint32_t)(n % d);
+    return (uint32_t)(n / d);
+#else
+    return fx__udiv64_narrow(n, d, rem);
+#endif
+}
+
+#endif /* FX_INTERNAL_H */

@@ -1,0 +1,36 @@
+/* fx_mul.c - the fixed multiply for cores without a 32x32->64-bit multiply.
+ *
+ * Cortex-M0 has only MULS (32x32->32).  A product through int64_t calls libgcc's
+ * __aeabi_lmul (~51 instructions); four 16x16->32 products and a few carries
+ * cost less.  The result is the same as fx__mul_wide bit for bit, which the host
+ * tests check.
+ */
+#include "fx_internal.h"
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+
+fx_real fx__mul_split(fx_real a, fx_real b)
+{
+    uint32_t ua = fx__magnitude(a), ub = fx__magnitude(b);
+    int negative = (a < 0) != (b < 0);
+    uint32_t al = ua & 0xFFFFu, ah = ua >> 16; /* ah <= 0x8000 */
+    uint32_t bl = ub & 0xFFFFu, bh = ub >> 16;
+    uint32_t high = ah * bh, low = al * bl, mid1 = al * bh, mid2 = ah * bl;
+    /* |a*b| = high*2^32 + (mid1 + mid2)*2^16 + low.  fx__mul_wide rounds the signed
+     * product ties toward +infinity: on the magnitude that is +0x8000 for a positive
+     * result and +0x7FFF for a negative one, before dropping 16 bits. */
+    uint32_t bias = negative ? 0x7FFFu : 0x8000u;
+    uint32_t sum = mid1 + ((low + bias) >> 16); /* low + bias < 2^32 */
+    int carry = sum < mid1;
+    uint32_t result;
+    sum += mid2;
+    carry |= sum < mid2;
+    if (carry || high > 0x7FFFu)
+        return negative ? FX_MIN : FX_MAX;
+    result = (high << 16) + sum;
+    if (result < sum || result > (uint32_t)INT32_MAX)
+        return negative ? FX_MIN : FX_MAX;
+    return negative ? -(fx_real)result : (fx_real)result;
+}
+
+#endif

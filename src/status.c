@@ -1,0 +1,13 @@
+/* status.c - human-readable names of fxrt_status values. */
+#include "fxrt_status.h"
+
+const char *fxrt_status_text(fxrt_status status)
+{
+    switch (status) {
+    case FXRT_OK: return "ok";
+    case FXRT_ERR_ARGUMENT: return "invalid argument";
+    case FXRT_ERR_SYNTAX: return "syntax error";
+    case FXRT_ERR_RANGE: return "value out of range";
+    default: return "unknown status";
+    }
+}
