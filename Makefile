@@ -23,12 +23,13 @@ endif
 include mk/sources.mk
 include mk/warnings.mk
 include mk/cross.mk
+include mk/boards.mk
 
 B := build
 HOST_OPT := -O2
 DEPFLAGS = -MMD -MP
 
-.PHONY: all libs cross cross-objects test test-binaries accuracy-table run clean help
+.PHONY: all libs cross cross-objects board-programs print-boards bench-kernels test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs
@@ -74,6 +75,32 @@ cross-objects: $(CROSS_OBJS)
 cross: cross-objects
 	@scripts/check_fixed_objects.sh $(B)/cross/cortex-m0-fixed/*.o
 
+# ---- board programs: the kernels on each QEMU board -----------------------------
+# board_digest prints the kernel digests (the board test compares them with the
+# host's golden ones); kernel_cost prints instructions per kernel call.
+
+define BOARD_PROGRAM
+$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS)
+	@mkdir -p $$(@D)
+	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) \
+		-DNS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u -Iinclude -Isrc -Ihost_tests \
+		$(3) $(LIB_SRCS) $(call BOARD_LDFLAGS,$(1)) -o $$@
+BOARD_ELFS += $(B)/board/$(1)/$(2).elf
+endef
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),board_digest,host_tests/board_digest.c host_tests/kernel_digest.c)))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),kernel_cost,bench/kernel_cost.c)))
+
+board-programs: $(BOARD_ELFS)
+
+print-boards:
+	@echo $(BOARDS)
+board-run-%:
+	@$(call BOARD_RUN,$*) $(B)/board/$*/$(PROGRAM).elf </dev/null
+
+# Instructions per call of each kernel on each board (exact under -icount).
+bench-kernels: board-programs
+	@scripts/bench_kernels.sh $(foreach b,$(BOARDS),"$(b)=$(call BOARD_RUN,$(b)) $(B)/board/$(b)/kernel_cost.elf")
+
 # ---- host tests: one GoogleTest binary per configuration ---------------------
 # name, C compiler, C++ compiler, flags for both (number type, options, sanitizers)
 
@@ -104,8 +131,12 @@ $(B)/test-$(1)/%.o: host_tests/%.cpp
 	@mkdir -p $$(@D)
 	$$($(1)_CXX) $(CXX_WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Isrc -Ihost_tests \
 		-DFXRT_TEST_CONFIG='"$(1)"' -c $$< -o $$@
+$(B)/test-$(1)/c/%.o: host_tests/%.c
+	@mkdir -p $$(@D)
+	$$($(1)_CC) $(WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Ihost_tests -c $$< -o $$@
 $(B)/test-$(1)/fxrt_tests: $(LIB_SRCS:src/%.c=$(B)/test-$(1)/lib/%.o) \
-		$(TEST_SRCS:host_tests/%.cpp=$(B)/test-$(1)/%.o)
+		$(TEST_SRCS:host_tests/%.cpp=$(B)/test-$(1)/%.o) \
+		$(TEST_C_SRCS:host_tests/%.c=$(B)/test-$(1)/c/%.o)
 	$$($(1)_CXX) $$($(1)_FLAGS) $$^ -o $$@ -lgtest -pthread
 TEST_BINARIES += $(B)/test-$(1)/fxrt_tests
 endef

@@ -149,6 +149,20 @@ TEST(Arith, ReciprocalIsCorrectlyRounded)
                     ulps(err.worst), err.where, "<= 0.51 ulp", err.worst <= 0.51L);
 }
 
+TEST(Arith, PolynomialStepSplitMatchesWide)
+{
+    // the high-word product of the kernels' polynomials, both paths
+    const int32_t edges[] = {0, 1, -1, 0xFFFF, 0x10000, -0x10000, 0x7FFFFFFF, INT32_MIN, -0x7FFFFFFF,
+                             0x40000000, -0x40000000, 0x1FFFFFFF, 0x0000B504, 0x8000, -0x8000};
+    for (int32_t h : edges)
+        for (int32_t u : edges) ASSERT_EQ(fx__mul_hi_split(h, u), fx__mul_hi_wide(h, u)) << h << " " << u;
+    for (int i = 0; i < 4000000; i++) {
+        int32_t h = (int32_t)(uint32_t)rng()(), u = (int32_t)(uint32_t)rng()();
+        ASSERT_EQ(fx__mul_hi_split(h, u), fx__mul_hi_wide(h, u)) << h << " " << u;
+        ASSERT_EQ(fx__mul_hi_split(h >> (i % 31), u), fx__mul_hi_wide(h >> (i % 31), u));
+    }
+}
+
 TEST(Arith, LongDivisionCoreMatchesHardware)
 {
     // floor(n / d) with remainder, for n < d * 2^32: every normalisation shift

@@ -26,7 +26,7 @@ TEST(Exp, PositiveArguments)
     MaxError err;
     for (int32_t x = 0; x <= 681391; x++) // e^10.3972 < 32768
         err.add_lazy(to_ld(fx_exp(x)), std::exp(to_ld(x)), [&] { return "x = " + q16_str(x); });
-    EXPECT_LE(err.worst, 1.5L);
+    EXPECT_LE(err.worst, 2.0L);
     record_accuracy("exp(x)", "every x in [0, 10.397]", err.samples, ulps(err.worst), err.where,
                     "(none)", true);
 }

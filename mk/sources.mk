@@ -19,4 +19,9 @@ TEST_SRCS := \
 	host_tests/test_trig.cpp \
 	host_tests/test_parse.cpp \
 	host_tests/test_vec.cpp \
-	host_tests/test_options.cpp
+	host_tests/test_options.cpp \
+	host_tests/test_digest.cpp
+
+# Test helpers in plain C99 (board programs can use them too).
+TEST_C_SRCS := \
+	host_tests/kernel_digest.c

@@ -21,6 +21,8 @@ need picolibc-arm-none-eabi 'test -d /usr/lib/picolibc/arm-none-eabi'
 need libnewlib-arm-none-eabi 'test -d /usr/lib/arm-none-eabi/newlib || test -d /usr/lib/arm-none-eabi/lib'
 need gcc-riscv64-unknown-elf 'command -v riscv64-unknown-elf-gcc'
 need picolibc-riscv64-unknown-elf 'test -d /usr/lib/picolibc/riscv64-unknown-elf'
+need qemu-system-arm    'command -v qemu-system-arm'
+need qemu-system-misc   'command -v qemu-system-riscv32'
 
 if [ ${#missing[@]} -eq 0 ]; then
     exit 0

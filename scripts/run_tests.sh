@@ -72,6 +72,12 @@ done
 echo "== host tests"
 for cfg in "$@"; do gtest "$cfg"; done
 
+echo "== boards (QEMU): the kernels give the host's bits"
+check "build: board programs (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" board-programs
+for board in $(make --no-print-directory -s print-boards); do
+    check "board: $board kernel digests equal the host's" scripts/board_digest.sh "$board"
+done
+
 echo "== documentation and promises"
 check "check: README accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
 if [ -x ../shared/tools/audit ]; then

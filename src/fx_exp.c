@@ -20,53 +20,64 @@ static const uint32_t exp2_table[8] = { /* 2^(-j/8), Q31 */
 static const int32_t exp2_poly[6] = {
     -1488522236, 515882496, -119194166, 20654775, -2863360, 330788
 };
+#define LOG2E_Q30 INT32_C(1549082005)
 #define LOG2E_Q40 INT64_C(1586259972792)
 
 /* 2^(-f / 2^32) for f in [0, 2^32), in Q31: a value in (1/2, 1]. */
 static uint32_t exp2_neg_fraction(uint32_t f)
 {
-    uint32_t g = f & 0x1FFFFFFFu; /* what remains after j/8, Q32, < 2^29 */
+    int32_t g = (int32_t)(f & 0x1FFFFFFFu); /* what remains after j/8, Q32, < 2^29 */
     int32_t h = exp2_poly[5];
-    int i;
-    for (i = 4; i >= 0; i--)
-        h = exp2_poly[i] + fx__mul_hi(h, g);
-    /* p = 1 + g h in Q31, in (0.91, 1] */
-    uint64_t p = (uint64_t)((INT64_C(1) << 31) + fx__mul_hi(h, g));
-    return (uint32_t)((exp2_table[f >> 29] * p + 0x40000000u) >> 31);
+    h = exp2_poly[4] + fx__mul_hi(h, g);
+    h = exp2_poly[3] + fx__mul_hi(h, g);
+    h = exp2_poly[2] + fx__mul_hi(h, g);
+    h = exp2_poly[1] + fx__mul_hi(h, g);
+    h = exp2_poly[0] + fx__mul_hi(h, g);
+    /* p = 1 + g h in Q31, in (0.91, 1]; then times 2^(-j/8) */
+    return (uint32_t)(((uint64_t)exp2_table[f >> 29] *
+                           (uint32_t)((INT64_C(1) << 31) + fx__mul_hi(h, g)) +
+                       0x40000000u) >>
+                      31);
 }
 
 /* 2^(-w / 2^32) in Q16.16, rounded to nearest, saturating. */
 static fx_real exp2_neg(int64_t w)
 {
     int32_t k;
-    uint64_t mantissa;
+    uint32_t mantissa;
     int shift;
 
-    if (w >= INT64_C(40) << 32)
+    if (w >= INT64_C(18) << 32) /* below 2^-18: less than half an ulp */
         return 0;
     if (w < -(INT64_C(16) << 32))
         return FX_MAX;
     k = (int32_t)(w >> 32); /* floor */
     mantissa = exp2_neg_fraction((uint32_t)((uint64_t)w & 0xFFFFFFFFu));
-    /* result = mantissa * 2^(16 - 31 - k) */
-    shift = 15 + k;
+    /* result = mantissa * 2^(16 - 31 - k), mantissa in (2^30, 2^31] */
+    shift = 15 + k; /* in [-1, 32] */
+    if (shift == 32)
+        return (fx_real)(mantissa >> 31); /* 1/2 ulp or less: a tie rounds up */
     if (shift > 0)
-        mantissa = (mantissa + ((uint64_t)1 << (shift - 1))) >> shift;
-    else
-        mantissa <<= -shift;
-    return mantissa > (uint64_t)INT32_MAX ? FX_MAX : (fx_real)mantissa;
+        return (fx_real)((mantissa + (1u << (shift - 1))) >> shift);
+    if (shift == 0)
+        return mantissa > (uint32_t)INT32_MAX ? FX_MAX : (fx_real)mantissa;
+    return mantissa > (uint32_t)INT32_MAX / 2 ? FX_MAX : (fx_real)(mantissa << 1);
 }
 
 fx_real fx_exp(fx_real x)
 {
     /* e^x is 0 in Q16.16 below x = -11.78 and beyond range above x = 10.40; the
-     * clamps keep x * log2(e) within 64 bits and leave the edges to exp2_neg. */
+     * clamps leave the edges to exp2_neg. */
     if (x < -(12 << 16))
         return 0;
     if (x > (11 << 16))
         return FX_MAX;
-    /* x is Q16, LOG2E is Q40: the product is Q56; w = -x log2(e) in Q32. */
-    return exp2_neg((-(int64_t)x * LOG2E_Q40 + (INT64_C(1) << 23)) >> 24);
+    /* w = -x log2(e) in Q32.  For x <= 0 (results up to 1, what Lambert-Beer needs)
+     * log2(e) in Q30 suffices: one 32x32 multiply.  Results above 1 carry up to 31
+     * significant bits and take log2(e) in Q40. */
+    if (x <= 0)
+        return exp2_neg(((int64_t)-x * LOG2E_Q30 + (1 << 13)) >> 14);
+    return exp2_neg(-(((int64_t)x * LOG2E_Q40 + (INT64_C(1) << 23)) >> 24));
 }
 
 /* log2(1 + j/16) as -log2 of the reciprocals below, so that m * R_j * 2^L_j = m
@@ -96,18 +107,15 @@ static int64_t log2_q32(uint32_t x)
     /* m R_j lies in [1, 1 + 1/16): u = m R_j - 1, Q32 */
     uint64_t scaled = ((uint64_t)m * log2_recip[j] + 0x20000000u) >> 30;
     int32_t u = (int32_t)((int64_t)scaled - (INT64_C(1) << 32));
-    uint32_t um = fx__magnitude(u);
-    int32_t h = log2_poly[6];
     int64_t tail;
-    int i;
-    /* Horner in a signed u: multiply by |u| and flip the sign for u < 0. */
-    for (i = 5; i >= 0; i--) {
-        int32_t t = fx__mul_hi(h, um);
-        h = log2_poly[i] + (u < 0 ? -t : t);
-    }
-    tail = ((int64_t)h * (int64_t)um + (1 << 29)) >> 30; /* u h in Q32 */
-    if (u < 0)
-        tail = -tail;
+    int32_t h = log2_poly[6];
+    h = log2_poly[5] + fx__mul_hi(h, u);
+    h = log2_poly[4] + fx__mul_hi(h, u);
+    h = log2_poly[3] + fx__mul_hi(h, u);
+    h = log2_poly[2] + fx__mul_hi(h, u);
+    h = log2_poly[1] + fx__mul_hi(h, u);
+    h = log2_poly[0] + fx__mul_hi(h, u);
+    tail = ((int64_t)h * u) >> 30; /* u h in Q32 */
     return (int64_t)(15 - (int32_t)lz) * (INT64_C(1) << 32) + log2_table[j] + tail;
 }
 

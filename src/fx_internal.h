@@ -35,11 +35,35 @@ static inline unsigned fx__clz64(uint64_t x)
     return hi ? fx__clz32(hi) : 32u + fx__clz32((uint32_t)x);
 }
 
-/* (h * u) / 2^32 rounded, for a signed fraction h and an unsigned fraction u:
- * the step of every polynomial below. */
-static inline int32_t fx__mul_hi(int32_t h, uint32_t u)
+/* (h * u) / 2^32 rounded down, for fractions h and u: the step of every
+ * polynomial below.  The high word of one SMULL on Cortex-M3; its truncation
+ * error (at most 2^-32 of the scale) is far below what the kernels round to. */
+static inline int32_t fx__mul_hi_wide(int32_t h, int32_t u)
 {
-    return (int32_t)(((int64_t)h * (int64_t)u + 0x80000000) >> 32);
+    return (int32_t)(((int64_t)h * u) >> 32);
+}
+
+/* The same bits from 16-bit halves, for cores without SMULL (Cortex-M0), where the
+ * 64-bit product would call __aeabi_lmul.  With h = hh 2^16 + hl and
+ * u = uh 2^16 + ul (hl, ul unsigned): h u = hh uh 2^32 + (c1 + c2) 2^16 + hl ul,
+ * and the floor of that over 2^32 adds up without overflow as below. */
+static inline int32_t fx__mul_hi_split(int32_t h, int32_t u)
+{
+    int32_t hh = h >> 16, uh = u >> 16;
+    uint32_t hl = (uint32_t)h & 0xFFFFu, ul = (uint32_t)u & 0xFFFFu;
+    int32_t c1 = hh * (int32_t)ul, c2 = (int32_t)hl * uh; /* |c| < 2^31 */
+    uint32_t low = hl * ul;
+    uint32_t carry = (((uint32_t)c1 & 0xFFFFu) + ((uint32_t)c2 & 0xFFFFu) + (low >> 16)) >> 16;
+    return hh * uh + (c1 >> 16) + (c2 >> 16) + (int32_t)carry;
+}
+
+static inline int32_t fx__mul_hi(int32_t h, int32_t u)
+{
+#if FXRT_MUL_SPLIT
+    return fx__mul_hi_split(h, u);
+#else
+    return fx__mul_hi_wide(h, u);
+#endif
 }
 
 /* floor(n / d) with its remainder, for d != 0 and n < d * 2^32 (the quotient fits

@@ -27,22 +27,26 @@ static const int32_t cos_poly[7] = {
 /* sin and cos of t quarter turns, t in Q32 and at most 1/2; Q30 results. */
 static int32_t sin_quarter(uint32_t t)
 {
-    uint32_t t2 = (uint32_t)(((uint64_t)t * t) >> 32);
+    int32_t t2 = (int32_t)(((uint64_t)t * t) >> 32); /* at most 2^30 */
     int32_t h = sin_poly[5];
-    int i;
-    for (i = 4; i >= 0; i--)
-        h = sin_poly[i] + fx__mul_hi(h, t2);
-    return fx__mul_hi(h, t);
+    h = sin_poly[4] + fx__mul_hi(h, t2);
+    h = sin_poly[3] + fx__mul_hi(h, t2);
+    h = sin_poly[2] + fx__mul_hi(h, t2);
+    h = sin_poly[1] + fx__mul_hi(h, t2);
+    h = sin_poly[0] + fx__mul_hi(h, t2);
+    return (int32_t)(((int64_t)h * t) >> 32); /* t may be 2^31: a wider step */
 }
 
 static int32_t cos_quarter(uint32_t t)
 {
-    uint32_t t2 = (uint32_t)(((uint64_t)t * t) >> 32);
+    int32_t t2 = (int32_t)(((uint64_t)t * t) >> 32);
     int32_t h = cos_poly[6];
-    int i;
-    for (i = 5; i >= 0; i--)
-        h = cos_poly[i] + fx__mul_hi(h, t2);
-    return h;
+    h = cos_poly[5] + fx__mul_hi(h, t2);
+    h = cos_poly[4] + fx__mul_hi(h, t2);
+    h = cos_poly[3] + fx__mul_hi(h, t2);
+    h = cos_poly[2] + fx__mul_hi(h, t2);
+    h = cos_poly[1] + fx__mul_hi(h, t2);
+    return cos_poly[0] + fx__mul_hi(h, t2);
 }
 
 /* sin(x) and cos(x) of a Q16.16 angle in radians, as Q30 values. */
@@ -116,10 +120,9 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
     uint64_t bottom = 8 * (uint64_t)den + (uint64_t)j * num; /* < 2^36 */
     uint64_t top_m = top < 0 ? (uint64_t)-top : (uint64_t)top;
     unsigned lz = fx__clz64(bottom);
-    uint32_t u, u2, rem;
-    int32_t h;
+    uint32_t u, rem;
+    int32_t u2, h;
     int64_t tail;
-    int i;
 
     /* scale both to put bottom in [2^31, 2^32), then u = top / bottom in Q32 */
     if (lz > 32) {
@@ -130,11 +133,13 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
         top_m >>= 32 - lz;
     }
     u = fx__udiv64(top_m << 32, (uint32_t)bottom, &rem);
-    u2 = (uint32_t)(((uint64_t)u * u) >> 32);
+    u2 = (int32_t)(((uint64_t)u * u) >> 32);
     h = atan_poly[4];
-    for (i = 3; i >= 0; i--)
-        h = atan_poly[i] + fx__mul_hi(h, u2);
-    tail = ((int64_t)h * u + (1 << 29)) >> 30; /* u h in Q32 */
+    h = atan_poly[3] + fx__mul_hi(h, u2);
+    h = atan_poly[2] + fx__mul_hi(h, u2);
+    h = atan_poly[1] + fx__mul_hi(h, u2);
+    h = atan_poly[0] + fx__mul_hi(h, u2);
+    tail = ((int64_t)h * u) >> 30; /* u h in Q32 */
     return (uint32_t)(top < 0 ? atan_table[j] - tail : atan_table[j] + tail);
 }
 
