@@ -29,10 +29,10 @@ B := build
 HOST_OPT := -O2
 DEPFLAGS = -MMD -MP
 
-.PHONY: all libs cross cross-objects board-programs print-boards bench-kernels test test-binaries accuracy-table run clean help
+.PHONY: all libs tools cross cross-objects board-programs print-boards bench-kernels test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
-all: libs
+all: libs tools
 
 help:
 	@sed -n '3,12p' Makefile | sed 's/^# \{0,1\}//'
@@ -47,33 +47,40 @@ LIB_fixed := $(B)/libfxrt.a
 LIB_float := $(B)/libfxrt-float.a
 LIB_double := $(B)/libfxrt-double.a
 
+TOOL_fixed := $(B)/fxrt
+TOOL_float := $(B)/fxrt-float
+TOOL_double := $(B)/fxrt-double
+
 define HOST_LIB
-$(B)/lib-$(1)/%.o: src/%.c
+$(B)/lib-$(1)/%.o: %.c
 	@mkdir -p $$(@D)
 	$(CC) $(WARNINGS) $(HOST_OPT) $(NUMBER_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
-$(LIB_$(1)): $(LIB_SRCS:src/%.c=$(B)/lib-$(1)/%.o)
+$(LIB_$(1)): $(LIB_SRCS:%.c=$(B)/lib-$(1)/%.o)
 	@rm -f $$@
 	$(AR) rcs $$@ $$^
+$(TOOL_$(1)): $(TOOL_SRCS:%.c=$(B)/lib-$(1)/%.o) $(LIB_$(1))
+	$(CC) $(HOST_OPT) $$^ -o $$@ -pthread -lm
 endef
 $(foreach t,fixed float double,$(eval $(call HOST_LIB,$(t))))
 
 libs: $(LIB_fixed) $(LIB_float) $(LIB_double)
+tools: $(TOOL_fixed) $(TOOL_float) $(TOOL_double)
 
 # ---- cross objects: every CPU in the fixed and the float build --------------
 
 define CROSS_BUILD
-$(B)/cross/$(1)-$(2)/%.o: src/%.c
+$(B)/cross/$(1)-$(2)/%.o: %.c
 	@mkdir -p $$(@D)
 	$(CROSS_CC_$(1)) $(WARNINGS) $(CROSS_OPT) $(CROSS_FLAGS_$(1)) $(NUMBER_$(2)) $(DEPFLAGS) \
 		-Iinclude -Isrc -c $$< -o $$@
-CROSS_OBJS += $(LIB_SRCS:src/%.c=$(B)/cross/$(1)-$(2)/%.o)
+CROSS_OBJS += $(LIB_SRCS:%.c=$(B)/cross/$(1)-$(2)/%.o)
 endef
 $(foreach c,$(CROSS_CPUS),$(foreach t,fixed float,$(eval $(call CROSS_BUILD,$(c),$(t)))))
 
 cross-objects: $(CROSS_OBJS)
 
 cross: cross-objects
-	@scripts/check_fixed_objects.sh $(B)/cross/cortex-m0-fixed/*.o
+	@scripts/check_fixed_objects.sh $$(find $(B)/cross/cortex-m0-fixed -name "*.o")
 
 # ---- board programs: the kernels on each QEMU board -----------------------------
 # board_digest prints the kernel digests (the board test compares them with the
@@ -124,7 +131,7 @@ define TEST_CONFIG
 $(1)_CC := $(word 1,$(TC_$(1)))
 $(1)_CXX := $(word 2,$(TC_$(1)))
 $(1)_FLAGS := $(wordlist 3,99,$(TC_$(1)))
-$(B)/test-$(1)/lib/%.o: src/%.c
+$(B)/test-$(1)/lib/%.o: %.c
 	@mkdir -p $$(@D)
 	$$($(1)_CC) $(WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
 $(B)/test-$(1)/%.o: host_tests/%.cpp
@@ -134,7 +141,7 @@ $(B)/test-$(1)/%.o: host_tests/%.cpp
 $(B)/test-$(1)/c/%.o: host_tests/%.c
 	@mkdir -p $$(@D)
 	$$($(1)_CC) $(WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Ihost_tests -c $$< -o $$@
-$(B)/test-$(1)/fxrt_tests: $(LIB_SRCS:src/%.c=$(B)/test-$(1)/lib/%.o) \
+$(B)/test-$(1)/fxrt_tests: $(LIB_SRCS:%.c=$(B)/test-$(1)/lib/%.o) \
 		$(TEST_SRCS:host_tests/%.cpp=$(B)/test-$(1)/%.o) \
 		$(TEST_C_SRCS:host_tests/%.c=$(B)/test-$(1)/c/%.o)
 	$$($(1)_CXX) $$($(1)_FLAGS) $$^ -o $$@ -lgtest -pthread
@@ -153,9 +160,12 @@ accuracy-table: $(B)/test-fixed/fxrt_tests
 	FXRT_ACCURACY_TABLE=$(B)/accuracy.md $(B)/test-fixed/fxrt_tests --gtest_brief=1
 	scripts/readme_table.sh write $(B)/accuracy.md
 
-run:
-	@echo "fxrt: the renderer arrives with the tracer; 'make test' builds and tests the number core." >&2
-	@exit 1
+# Renders the default scene.
+run: $(TOOL_fixed)
+	@mkdir -p out
+	$(TOOL_fixed) --builtin whitted -o out/whitted.ppm
+	@echo "fxrt: rendered out/whitted.ppm (320x240, fixed point)"
+
 
 clean:
 	rm -rf $(B)

@@ -49,6 +49,19 @@
 #endif
 #endif
 
+/* The deepest ray tree a render may ask for (the eye ray is depth 1).  The
+ * explicit trace stack holds FXRT_MAX_DEPTH + 1 pending rays of ~44 bytes each,
+ * on the C stack of fxrt_trace: 5 gives the SPD's depth and 264 bytes. */
+#if !defined(FXRT_MAX_DEPTH)
+#define FXRT_MAX_DEPTH 5
+#endif
+
+/* Count rays by kind and intersection tests (struct fxrt_stats).  0 removes the
+ * counting code entirely. */
+#if !defined(FXRT_STATS)
+#define FXRT_STATS 1
+#endif
+
 /* ---- validation: the one place that refuses impossible configurations ---- */
 
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED && FXRT_NUMBER != FXRT_NUMBER_FLOAT && \
@@ -60,6 +73,12 @@
 #endif
 #if FXRT_DIV_WIDE != 0 && FXRT_DIV_WIDE != 1
 #error "FXRT_DIV_WIDE must be 0 or 1"
+#endif
+#if FXRT_MAX_DEPTH < 1 || FXRT_MAX_DEPTH > 64
+#error "FXRT_MAX_DEPTH must be between 1 and 64"
+#endif
+#if FXRT_STATS != 0 && FXRT_STATS != 1
+#error "FXRT_STATS must be 0 or 1"
 #endif
 /* Fixed-point rounding relies on >> of a negative value being an arithmetic shift.
  * C99 leaves that implementation-defined (not undefined); gcc and clang define it

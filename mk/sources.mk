@@ -8,7 +8,21 @@ LIB_SRCS := \
 	src/fx_exp.c \
 	src/fx_trig.c \
 	src/fx_parse.c \
-	src/vec.c
+	src/vec.c \
+	src/intersect.c \
+	src/scene.c \
+	src/shade.c \
+	src/trace.c \
+	src/camera.c \
+	src/render.c \
+	src/ppm.c \
+	scenes/builtin.c \
+	scenes/whitted.c \
+	scenes/card.c \
+	scenes/gallery.c
+
+# The desktop programs (pthreads and stdio are fine here, not in the library).
+TOOL_SRCS := tools/fxrt.c
 
 # Host tests (GoogleTest, C++17): one binary per configuration holds them all.
 TEST_SRCS := \

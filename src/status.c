@@ -8,6 +8,7 @@ const char *fxrt_status_text(fxrt_status status)
     case FXRT_ERR_ARGUMENT: return "invalid argument";
     case FXRT_ERR_SYNTAX: return "syntax error";
     case FXRT_ERR_RANGE: return "value out of range";
+    case FXRT_ERR_OUTPUT: return "output failed";
     default: return "unknown status";
     }
 }

@@ -1,0 +1,45 @@
+/* fxrt_builtin.h - the built-in scenes: const tables (in flash on a board), each
+ * with the render settings it is meant to be seen with. */
+#ifndef FXRT_BUILTIN_H
+#define FXRT_BUILTIN_H
+
+#include "fxrt_render.h"
+#include "fxrt_scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Room for the derived data of any built-in scene (polygons, patches, cones). */
+#define FXRT_BUILTIN_MAX_FITS 16
+
+typedef struct fxrt_builtin {
+    const char *name;
+    const char *description;
+    const fxrt_scene *scene; /* fits not yet prepared: copy it, then fxrt_scene_prepare */
+    uint32_t width, height;  /* the size it is meant to be seen at */
+    uint8_t depth;
+    uint8_t sampling;        /* enum fxrt_sampling */
+    fx_real sample_offset;
+    fx_real min_weight;
+} fxrt_builtin;
+
+/* The built-in scene of that name, or NULL. */
+const fxrt_builtin *fxrt_builtin_find(const char *name);
+/* The i-th built-in scene (0 is the default, `whitted`), or NULL past the last. */
+const fxrt_builtin *fxrt_builtin_at(uint32_t i);
+
+/* Copies the scene, prepares it into `fits` (each array FXRT_BUILTIN_MAX_FITS
+ * long) and sets *options to the scene's own render settings. */
+fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
+                              const fxrt_scene_fits *fits, fxrt_render_options *options);
+
+extern const fxrt_builtin fxrt_builtin_whitted;
+extern const fxrt_builtin fxrt_builtin_card;
+extern const fxrt_builtin fxrt_builtin_gallery;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FXRT_BUILTIN_H */

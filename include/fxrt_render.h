@@ -1,0 +1,105 @@
+/* fxrt_render.h - cameras, the ray tree, and rendering an image a row at a time.
+ *
+ * fxrt_render traces every pixel of the rows asked for and hands each finished
+ * row of RGB888 bytes to a callback with a context pointer: the library never
+ * holds a frame buffer.  It needs a small workspace of the caller's (a row of
+ * bytes, and two rows of corner colours for corner sampling), sized by
+ * fxrt_render_workspace_size.
+ */
+#ifndef FXRT_RENDER_H
+#define FXRT_RENDER_H
+
+#include "fxrt_intersect.h"
+#include "fxrt_scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The distance a secondary ray starts off its surface, along the normal.  The
+ * geometry tests bound the distance of a fixed-point hit point from the true
+ * surface (a few ulps, in every direction of approach); this is a safe multiple
+ * of that bound, and the same in every number type so their images compare. */
+#define FXRT_SURFACE_OFFSET FX_CONST(16.0 / 65536.0)
+
+typedef struct fxrt_stats {
+    uint64_t primary_rays, primary_hits;
+    uint64_t shadow_rays, shadow_hits; /* hits: feelers stopped by an occluder */
+    uint64_t reflected_rays, refracted_rays, secondary_hits;
+    uint64_t tests[5]; /* intersection tests, per enum fxrt_kind */
+} fxrt_stats;
+
+typedef struct fxrt_trace_options {
+    uint32_t depth;     /* the deepest level of the tree, the eye ray being 1 */
+    fx_real min_weight; /* rays that would carry less are not traced; 0: all */
+} fxrt_trace_options;
+
+/* The colour seen along an eye ray: the whole Whitted ray tree, traced as a loop
+ * over an explicit stack of pending rays.  stats may be NULL. */
+fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trace_options *options,
+                   fxrt_stats *stats);
+
+/* ---- cameras ---- */
+
+typedef struct fxrt_view {
+    fx_vec3 from, forward, right, up; /* an orthonormal frame */
+    fx_real scale;   /* per kind: image-plane units or radians per pixel */
+    fx_real center_x, center_y; /* the image centre, in pixels */
+    fx_real hither;
+    uint8_t kind;
+} fxrt_view;
+
+/* The camera's frame for an image of width x height pixels.  FXRT_ERR_ARGUMENT
+ * when from == at, the up vector is parallel to the view, or the size is 0. */
+fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t height,
+                            fxrt_view *view);
+/* The eye ray through the image point (x, y), in pixels from the top-left corner.
+ * Returns 0 for points outside the image circle of the fish-eye and dome. */
+int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray);
+
+/* ---- rendering ---- */
+
+enum fxrt_sampling {
+    FXRT_SAMPLING_CENTER = 0,  /* one ray through each pixel (at sample_offset) */
+    FXRT_SAMPLING_CORNERS = 1, /* the four corners averaged; (W+1) x (H+1) rays, shared */
+    FXRT_SAMPLING_GRID = 2,    /* grid x grid stratified rays per pixel */
+    FXRT_SAMPLING_ADAPTIVE = 3 /* Whitted: corners, then subdivide where they differ */
+};
+
+typedef struct fxrt_render_options {
+    uint32_t width, height;
+    uint32_t row_begin, row_end; /* render rows [row_begin, row_end); row_end 0: all */
+    fxrt_trace_options trace;
+    uint8_t sampling;        /* enum fxrt_sampling */
+    uint8_t grid;            /* rays per side for FXRT_SAMPLING_GRID, 1..16 */
+    uint8_t adaptive_levels; /* deepest subdivision for FXRT_SAMPLING_ADAPTIVE, 1..4 */
+    uint8_t srgb;            /* 1: encode output with the sRGB curve; 0: linear */
+    fx_real adaptive_threshold; /* corner difference that triggers subdivision */
+    fx_real sample_offset;   /* where the centre ray crosses its pixel; 0.5: centre */
+} fxrt_render_options;
+
+/* Defaults: 160x120, all rows, depth 5, cut-off below what 8-bit output shows,
+ * centre sampling, linear output. */
+void fxrt_render_defaults(fxrt_render_options *options);
+
+/* Receives row `row` of the image: width RGB triples.  Returns 0 to go on,
+ * anything else to stop the render (fxrt_render then returns FXRT_ERR_OUTPUT). */
+typedef int (*fxrt_row_sink)(void *context, uint32_t row, const uint8_t *rgb, uint32_t width);
+
+/* Bytes of workspace fxrt_render needs for these options. */
+size_t fxrt_render_workspace_size(const fxrt_render_options *options);
+
+/* Renders the rows asked for, top to bottom.  FXRT_ERR_ARGUMENT for bad options
+ * or too small a workspace; FXRT_ERR_OUTPUT when the sink asked to stop. */
+fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *options,
+                        void *workspace, size_t workspace_size, fxrt_row_sink sink, void *context,
+                        fxrt_stats *stats);
+
+/* A linear colour to RGB888: clamped to [0, 1], sRGB-encoded if asked, rounded. */
+void fxrt_encode_rgb(fx_vec3 color, int srgb, uint8_t rgb[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FXRT_RENDER_H */

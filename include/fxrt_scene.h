@@ -1,0 +1,185 @@
+/* fxrt_scene.h - what a scene is made of: materials, primitives, lights, camera.
+ *
+ * A scene is a set of arrays the caller owns (static, on the stack, or const in
+ * flash) and an fxrt_scene that points at them.  Primitives that need derived
+ * data for fast intersection (polygons, patches, cones) have it in their own
+ * arrays, filled by fxrt_scene_prepare from the raw geometry, so raw tables can
+ * stay const.  Colours are linear RGB in [0, 1] (above 1 for bright lights).
+ */
+#ifndef FXRT_SCENE_H
+#define FXRT_SCENE_H
+
+#include "fxrt_real.h"
+#include "fxrt_vec.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum fxrt_fresnel {
+    FXRT_FRESNEL_OFF = 0,     /* reflected and transmitted weights as given */
+    FXRT_FRESNEL_SCHLICK = 1, /* rho0 + (1 - rho0)(1 - cos)^5 */
+    FXRT_FRESNEL_EXACT = 2    /* (rho_par^2 + rho_perp^2) / 2 */
+};
+
+enum fxrt_pattern {
+    FXRT_PATTERN_NONE = 0,
+    FXRT_PATTERN_CHECKER = 1 /* colour and color2 in squares of pattern_scale (x and z) */
+};
+
+typedef struct fxrt_material {
+    fx_vec3 color;        /* surface colour: ambient and diffuse light are filtered by it */
+    fx_vec3 color2;       /* the second colour of a pattern */
+    fx_real pattern_scale;
+    fx_real ambient;      /* weight of the scene's ambient light */
+    fx_real diffuse;      /* kd: Lambert term */
+    fx_real specular;     /* ks of the Phong highlight (cos^shine) */
+    fx_real shine;        /* Phong exponent, real */
+    fx_real reflect;      /* weight of the mirror ray */
+    fx_real transmit;     /* weight of the refracted ray */
+    fx_real ior;          /* index of refraction of the inside, relative to the outside */
+    fx_vec3 absorption;   /* Lambert-Beer coefficient per unit length, per channel */
+    fx_vec3 emission;     /* light the surface gives off by itself */
+    uint8_t two_sided;    /* seen from both sides; otherwise only from the front */
+    uint8_t fresnel;      /* enum fxrt_fresnel */
+    uint8_t pattern;      /* enum fxrt_pattern */
+} fxrt_material;
+
+typedef struct fxrt_sphere {
+    fx_vec3 center;
+    fx_real radius;
+    uint16_t material;
+} fxrt_sphere;
+
+/* The infinite plane normal . p = offset; normal of unit length, the front side
+ * is the one it points to.  Planes stay outside any acceleration structure. */
+typedef struct fxrt_plane {
+    fx_vec3 normal;
+    fx_real offset;
+    uint16_t material;
+} fxrt_plane;
+
+/* A planar polygon of `count` vertices from the scene's vertex array, starting at
+ * `first`, counter-clockwise seen from the front; may be concave. */
+typedef struct fxrt_polygon {
+    uint32_t first;
+    uint16_t count;
+    uint16_t material;
+} fxrt_polygon;
+
+/* A triangle with a normal at each vertex (NFF "pp"): smooth shading. */
+typedef struct fxrt_patch {
+    fx_vec3 vertex[3];
+    fx_vec3 normal[3];
+    uint16_t material;
+} fxrt_patch;
+
+/* A truncated cone (a cylinder when both radii are equal) without end caps. */
+typedef struct fxrt_cone {
+    fx_vec3 base, apex;
+    fx_real base_radius, apex_radius;
+    uint16_t material;
+} fxrt_cone;
+
+/* Derived data, filled by fxrt_scene_prepare. */
+typedef struct fxrt_plane_fit { /* the supporting plane of a polygon or patch */
+    fx_vec3 normal;   /* unit, front side */
+    fx_real offset;   /* normal . p for p on the plane */
+    uint8_t axis;     /* the dominant axis of the normal, dropped for the 2D test */
+    uint8_t valid;    /* 0 for a degenerate polygon, which is never hit */
+} fxrt_plane_fit;
+
+typedef struct fxrt_cone_fit {
+    fx_vec3 axis;     /* unit, base to apex */
+    fx_real length;   /* base to apex */
+    fx_real slope;    /* (apex_radius - base_radius) / length */
+    uint8_t valid;
+} fxrt_cone_fit;
+
+/* A point light; or, with sphere >= 0, the luminous sphere of that index: the
+ * light comes from its centre, and only when that sphere is the first thing hit
+ * on the way there (the 1987 business-card rule). */
+typedef struct fxrt_light {
+    fx_vec3 position;
+    fx_vec3 color;
+    int32_t sphere;
+} fxrt_light;
+
+enum fxrt_camera_kind {
+    FXRT_CAMERA_PINHOLE = 0,  /* perspective, fov is the full horizontal angle */
+    FXRT_CAMERA_ORTHO = 1,    /* parallel rays, fov is the width of the view in scene units */
+    FXRT_CAMERA_FISHEYE = 2,  /* equidistant, fov up to 360 degrees across the image width */
+    FXRT_CAMERA_DOME = 3,     /* the 180-degree hemisphere in a circle inscribed in the image */
+    FXRT_CAMERA_PANORAMA = 4, /* equirectangular, 360 x 180 degrees */
+    FXRT_CAMERA_CYLINDER = 5  /* 360 degrees around, perspective vertically (fov) */
+};
+
+typedef struct fxrt_camera {
+    fx_vec3 from, at, up;
+    fx_real fov;    /* degrees (ortho: width in scene units) */
+    fx_real hither; /* the smallest distance along an eye ray that counts as a hit */
+    uint8_t kind;   /* enum fxrt_camera_kind */
+} fxrt_camera;
+
+typedef struct fxrt_scene {
+    const fxrt_material *materials;
+    const fxrt_sphere *spheres;
+    const fxrt_plane *planes;
+    const fxrt_polygon *polygons;
+    const fx_vec3 *vertices; /* of the polygons */
+    const fxrt_patch *patches;
+    const fxrt_cone *cones;
+    const fxrt_light *lights;
+    const fxrt_plane_fit *polygon_fits; /* one per polygon, from fxrt_scene_prepare */
+    const fxrt_plane_fit *patch_fits;   /* one per patch */
+    const fxrt_cone_fit *cone_fits;     /* one per cone */
+    uint32_t material_count, sphere_count, plane_count, polygon_count, vertex_count;
+    uint32_t patch_count, cone_count, light_count;
+    fx_vec3 background; /* the colour of a ray that hits nothing */
+    fx_vec3 ambient;    /* the ambient light */
+    fxrt_camera camera;
+} fxrt_scene;
+
+/* Room for the derived data of a scene, owned by the caller. */
+typedef struct fxrt_scene_fits {
+    fxrt_plane_fit *polygon_fits; /* polygon_count entries */
+    fxrt_plane_fit *patch_fits;   /* patch_count entries */
+    fxrt_cone_fit *cone_fits;     /* cone_count entries */
+} fxrt_scene_fits;
+
+/* Computes the derived data of every polygon, patch and cone into `fits` and
+ * points the scene at it.  Degenerate primitives are marked invalid (never hit)
+ * and counted in *degenerate (may be NULL).  FXRT_ERR_ARGUMENT for a missing
+ * array or a material index out of range. */
+fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
+                               uint32_t *degenerate);
+
+/* ---- questions asked of a prepared scene ---- */
+
+enum fxrt_kind { FXRT_KIND_SPHERE, FXRT_KIND_PLANE, FXRT_KIND_POLYGON, FXRT_KIND_PATCH, FXRT_KIND_CONE };
+
+typedef struct fxrt_hit {
+    fx_real t;
+    fx_vec3 point;
+    fx_vec3 normal; /* unit, on the front (outward) side of the surface */
+    uint32_t index; /* of the primitive in the array of its kind */
+    uint16_t material;
+    uint8_t kind;   /* enum fxrt_kind */
+} fxrt_hit;
+
+struct fxrt_ray;
+
+/* The nearest hit along the ray with t_min < t < t_max; 0 when there is none.
+ * `tests`, when not NULL, counts the intersection tests made, per kind. */
+int fxrt_scene_hit(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_min,
+                   fx_real t_max, fxrt_hit *hit, uint32_t tests[5]);
+/* Whether anything lies along the ray with t_min < t < t_max: stops at the first
+ * occluder.  The sphere of index `skip_sphere` (or none, when negative) is ignored. */
+int fxrt_scene_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_min,
+                       fx_real t_max, int32_t skip_sphere, uint32_t tests[5]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FXRT_SCENE_H */

@@ -1,0 +1,130 @@
+/* camera.c - eye rays for the pin-hole, orthographic, fish-eye, dome, panorama
+ * and cylindrical cameras. */
+#include "fxrt_render.h"
+
+#define PI_Q FX_CONST(3.14159265358979)
+
+/* degrees to radians without losing the small angles: deg * pi / 180 */
+static fx_real radians(fx_real degrees)
+{
+    return fx_div(fx_mul(degrees, PI_Q), fx_from_int(180));
+}
+
+fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t height,
+                            fxrt_view *view)
+{
+    fx_vec3 forward = fx_vec3_sub(camera->at, camera->from), right;
+    fx_real w, h, half;
+    if (width == 0 || height == 0 || width > 32767 || height > 32767)
+        return FXRT_ERR_ARGUMENT;
+    if (forward.x == 0 && forward.y == 0 && forward.z == 0)
+        return FXRT_ERR_ARGUMENT;
+    forward = fx_vec3_normalize(forward);
+    right = fx_vec3_cross(forward, camera->up); /* NFF: screen right = (at - from) x up */
+    if (right.x == 0 && right.y == 0 && right.z == 0)
+        return FXRT_ERR_ARGUMENT;
+    view->from = camera->from;
+    view->forward = forward;
+    view->right = fx_vec3_normalize(right);
+    view->up = fx_vec3_normalize(fx_vec3_cross(view->right, forward));
+    view->kind = camera->kind;
+    view->hither = camera->hither;
+    w = fx_from_int((int32_t)width);
+    h = fx_from_int((int32_t)height);
+    view->center_x = fx_mul(w, FX_HALF);
+    view->center_y = fx_mul(h, FX_HALF);
+    half = fx_mul(camera->fov, FX_HALF);
+    /* Each kind keeps what turns pixels into its angle or offset with a multiply
+     * and one divide per pixel: a per-pixel step stored in Q16.16 would carry a
+     * relative error of up to 1/2000 into the whole field of view. */
+    switch (camera->kind) {
+    case FXRT_CAMERA_PINHOLE: /* the distance of the image plane, in pixels */
+    case FXRT_CAMERA_CYLINDER:
+        if (camera->fov <= 0 || camera->fov >= fx_from_int(180))
+            return FXRT_ERR_ARGUMENT;
+        view->scale = fx_div(camera->kind == FXRT_CAMERA_PINHOLE ? view->center_x : view->center_y,
+                             fx_tan(radians(half)));
+        break;
+    case FXRT_CAMERA_ORTHO: /* half the width of the view, in scene units */
+        if (camera->fov <= 0)
+            return FXRT_ERR_ARGUMENT;
+        view->scale = half;
+        break;
+    case FXRT_CAMERA_FISHEYE: /* half the field of view, in radians */
+        if (camera->fov <= 0 || camera->fov > fx_from_int(360))
+            return FXRT_ERR_ARGUMENT;
+        view->scale = radians(half);
+        break;
+    case FXRT_CAMERA_DOME: /* 90 degrees from the zenith to the inscribed circle */
+        view->scale = radians(fx_from_int(90));
+        break;
+    case FXRT_CAMERA_PANORAMA:
+        view->scale = PI_Q;
+        break;
+    default:
+        return FXRT_ERR_ARGUMENT;
+    }
+    return FXRT_OK;
+}
+
+/* forward cos(a) + (right cos(b) + up sin(b)) sin(a): a from the axis, b around it */
+static fx_vec3 around_forward(const fxrt_view *v, fx_real a, fx_real b)
+{
+    fx_vec3 side = fx_vec3_add(fx_vec3_scale(v->right, fx_cos(b)), fx_vec3_scale(v->up, fx_sin(b)));
+    return fx_vec3_normalize(fx_vec3_add(fx_vec3_scale(v->forward, fx_cos(a)), fx_vec3_scale(side, fx_sin(a))));
+}
+
+/* v * scale / range, rounded once */
+static fx_real ratio_of(fx_real v, fx_real scale, fx_real range)
+{
+    return fx_div(fx_mul(v, scale), range);
+}
+
+int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
+{
+    fx_real dx = fx_sub(x, view->center_x), dy = fx_sub(view->center_y, y); /* y up */
+    ray->origin = view->from;
+    switch (view->kind) {
+    case FXRT_CAMERA_PINHOLE:
+        /* exact in pixel units until the one normalisation */
+        ray->direction = fx_vec3_normalize(fx_vec3_add(
+            fx_vec3_scale(view->forward, view->scale),
+            fx_vec3_add(fx_vec3_scale(view->right, dx), fx_vec3_scale(view->up, dy))));
+        return 1;
+    case FXRT_CAMERA_ORTHO:
+        ray->origin = fx_vec3_add(
+            view->from, fx_vec3_add(fx_vec3_scale(view->right, ratio_of(dx, view->scale, view->center_x)),
+                                    fx_vec3_scale(view->up, ratio_of(dy, view->scale, view->center_x))));
+        ray->direction = view->forward;
+        return 1;
+    case FXRT_CAMERA_FISHEYE:
+    case FXRT_CAMERA_DOME: {
+        /* equidistant: the angle from the axis grows linearly with the radius */
+        fx_real r = fx_vec3_length(fx_vec3_make(dx, dy, 0));
+        fx_real limit = view->kind == FXRT_CAMERA_DOME ? fx_min(view->center_x, view->center_y)
+                                                       : view->center_x;
+        if (r > limit)
+            return 0;
+        ray->direction = around_forward(view, ratio_of(r, view->scale, limit), fx_atan2(dy, dx));
+        return 1;
+    }
+    case FXRT_CAMERA_PANORAMA: {
+        /* longitude around up, latitude from the horizon */
+        fx_real lon = ratio_of(dx, view->scale, view->center_x);
+        fx_real lat = ratio_of(dy, view->scale, fx_add(view->center_x, view->center_x));
+        fx_vec3 level = fx_vec3_add(fx_vec3_scale(view->forward, fx_cos(lon)),
+                                    fx_vec3_scale(view->right, fx_sin(lon)));
+        ray->direction = fx_vec3_normalize(
+            fx_vec3_add(fx_vec3_scale(level, fx_cos(lat)), fx_vec3_scale(view->up, fx_sin(lat))));
+        return 1;
+    }
+    default: { /* cylinder: around like the panorama, up like the pin-hole */
+        fx_real lon = ratio_of(dx, PI_Q, view->center_x);
+        fx_vec3 level = fx_vec3_add(fx_vec3_scale(view->forward, fx_cos(lon)),
+                                    fx_vec3_scale(view->right, fx_sin(lon)));
+        ray->direction = fx_vec3_normalize(
+            fx_vec3_add(fx_vec3_scale(level, view->scale), fx_vec3_scale(view->up, dy)));
+        return 1;
+    }
+    }
+}

@@ -1,0 +1,362 @@
+/* intersect.c - where a ray meets a sphere, plane, polygon, patch or cone.
+ *
+ * Fixed point has absolute, not relative, precision: a product of two Q16.16
+ * values is exact to half an ulp however large they are, but squares of
+ * distances overflow beyond 181 units.  So squared lengths are summed exactly in
+ * 64 bits, 2D edge tests use exact 64-bit cross products, and the cone, whose
+ * quadratic has no such form, is solved from a start close to it, in units
+ * scaled by a power of two when it is larger than 64.
+ */
+#include "fxrt_intersect.h"
+
+#include "fx_internal.h"
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+typedef int64_t wide; /* exact products of two coordinates */
+#define WIDE_MUL(a, b) ((int64_t)(a) * (int64_t)(b))
+#else
+typedef fx_real wide;
+#define WIDE_MUL(a, b) ((a) * (b))
+#endif
+
+static fx_real axis_of(fx_vec3 v, unsigned axis)
+{
+    return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
+}
+
+/* ---- sphere ------------------------------------------------------------- */
+
+int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real t_min,
+                    fx_real t_max, fx_real *t)
+{
+    /* The stable form (Ray Tracing Gems, ch. 7): with L = C - O and b = L.D, the
+     * squared distance of the centre from the ray is |L - bD|^2, which stays exact
+     * where r^2 - |L|^2 + b^2 would cancel. */
+    fx_vec3 l = fx_vec3_sub(sphere->center, ray->origin);
+    fx_real b = fx_vec3_dot(l, ray->direction);
+    fx_vec3 v = fx_vec3_sub(l, fx_vec3_scale(ray->direction, b));
+    fx_real h, near, far;
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    uint64_t d2 = (uint64_t)WIDE_MUL(v.x, v.x) + (uint64_t)WIDE_MUL(v.y, v.y) +
+                  (uint64_t)WIDE_MUL(v.z, v.z);
+    uint64_t r2 = (uint64_t)WIDE_MUL(sphere->radius, sphere->radius);
+    if (d2 > r2)
+        return 0;
+    h = (fx_real)fx__sqrt_u64(r2 - d2);
+#else
+    fx_real disc = sphere->radius * sphere->radius - fx_vec3_dot(v, v);
+    if (disc < 0)
+        return 0;
+    h = fx_sqrt(disc);
+#endif
+    near = fx_sub(b, h);
+    far = fx_add(b, h);
+    if (near > t_min && near < t_max) { /* entering: the outside faces the ray */
+        *t = near;
+        return 1;
+    }
+    if (two_sided && far > t_min && far < t_max) { /* leaving, seen from inside */
+        *t = far;
+        return 1;
+    }
+    return 0;
+}
+
+fx_vec3 fxrt_sphere_normal(const fxrt_sphere *sphere, fx_vec3 point)
+{
+    return fx_vec3_normalize(fx_vec3_sub(point, sphere->center));
+}
+
+/* ---- plane ------------------------------------------------------------- */
+
+/* Distance along the ray to the plane normal . p = offset, in (t_min, t_max). */
+static int plane_distance(fx_vec3 normal, fx_real offset, int two_sided, const fxrt_ray *ray,
+                          fx_real t_min, fx_real t_max, fx_real *t)
+{
+    fx_real facing = fx_vec3_dot(normal, ray->direction), d;
+    if (facing == 0 || (facing > 0 && !two_sided))
+        return 0; /* parallel, or seen from behind */
+    d = fx_div(fx_sub(offset, fx_vec3_dot(normal, ray->origin)), facing);
+    if (d <= t_min || d >= t_max)
+        return 0;
+    *t = d;
+    return 1;
+}
+
+int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, fx_real t_min,
+                   fx_real t_max, fx_real *t)
+{
+    return plane_distance(plane->normal, plane->offset, two_sided, ray, t_min, t_max, t);
+}
+
+/* ---- polygons and patches ------------------------------------------------ */
+
+/* (b - a) x (p - a) in the plane of the two kept axes: which side of the edge a->b
+ * the point p lies on.  Exact in the fixed build. */
+static wide edge_side(fx_vec3 a, fx_vec3 b, fx_vec3 p, unsigned u, unsigned v)
+{
+    wide bu = (wide)axis_of(b, u) - (wide)axis_of(a, u), bv = (wide)axis_of(b, v) - (wide)axis_of(a, v);
+    wide pu = (wide)axis_of(p, u) - (wide)axis_of(a, u), pv = (wide)axis_of(p, v) - (wide)axis_of(a, v);
+    return bu * pv - bv * pu;
+}
+
+/* The crossing test: a ray from p along +u crosses the edges an odd number of
+ * times exactly when p is inside; works for concave polygons. */
+static int inside_polygon(const fx_vec3 *vertices, uint32_t count, unsigned axis, fx_vec3 p)
+{
+    unsigned u = (axis + 1) % 3, v = (axis + 2) % 3;
+    fx_real pv = axis_of(p, v);
+    int inside = 0;
+    uint32_t i, j;
+    for (i = 0, j = count - 1; i < count; j = i++) {
+        fx_vec3 a = vertices[j], b = vertices[i];
+        if ((axis_of(a, v) > pv) != (axis_of(b, v) > pv)) {
+            /* the edge straddles the line; p is left of the crossing point when
+             * the edge side test agrees with the edge's direction in v */
+            wide side = edge_side(a, b, p, u, v);
+            if ((axis_of(b, v) > axis_of(a, v)) ? side > 0 : side < 0)
+                inside = !inside;
+        }
+    }
+    return inside;
+}
+
+int fxrt_hit_polygon(const fx_vec3 *vertices, uint32_t count, const fxrt_plane_fit *fit,
+                     int two_sided, const fxrt_ray *ray, fx_real t_min, fx_real t_max, fx_real *t)
+{
+    fx_real d;
+    if (!fit->valid || !plane_distance(fit->normal, fit->offset, two_sided, ray, t_min, t_max, &d))
+        return 0;
+    if (!inside_polygon(vertices, count, fit->axis, fxrt_ray_at(ray, d)))
+        return 0;
+    *t = d;
+    return 1;
+}
+
+/* num / den for two wide values, as a fraction of the number type. */
+static fx_real wide_ratio(wide num, wide den)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    while (den > INT32_MAX || den < -INT32_MAX || num > INT32_MAX || num < -INT32_MAX) {
+        num /= 2; /* both shrink together: the ratio keeps ~30 bits */
+        den /= 2;
+    }
+    return fx_div((fx_real)num, (fx_real)den);
+#else
+    return den != 0 ? num / den : 0;
+#endif
+}
+
+int fxrt_hit_patch(const fxrt_patch *patch, const fxrt_plane_fit *fit, int two_sided,
+                   const fxrt_ray *ray, fx_real t_min, fx_real t_max, fx_real *t, fx_vec3 *normal)
+{
+    unsigned u, v;
+    fx_vec3 p;
+    fx_real d;
+    wide e0, e1, e2, area;
+    if (!fit->valid || !plane_distance(fit->normal, fit->offset, two_sided, ray, t_min, t_max, &d))
+        return 0;
+    p = fxrt_ray_at(ray, d);
+    u = (fit->axis + 1u) % 3u;
+    v = (fit->axis + 2u) % 3u;
+    /* edge functions: all of one sign inside; they are also the barycentric
+     * weights of the opposite vertices, times the area */
+    e0 = edge_side(patch->vertex[1], patch->vertex[2], p, u, v);
+    e1 = edge_side(patch->vertex[2], patch->vertex[0], p, u, v);
+    e2 = edge_side(patch->vertex[0], patch->vertex[1], p, u, v);
+    if (!((e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0)))
+        return 0;
+    area = e0 + e1 + e2;
+    if (area == 0)
+        return 0;
+    *normal = fx_vec3_normalize(fx_vec3_add(
+        fx_vec3_add(fx_vec3_scale(patch->normal[0], wide_ratio(e0, area)),
+                    fx_vec3_scale(patch->normal[1], wide_ratio(e1, area))),
+        fx_vec3_scale(patch->normal[2], wide_ratio(e2, area))));
+    if (fx_vec3_dot(*normal, fit->normal) < 0) /* vertex normals against the winding */
+        *normal = fx_vec3_neg(*normal);
+    *t = d;
+    return 1;
+}
+
+int fxrt_fit_polygon(const fx_vec3 *vertices, uint32_t count, fxrt_plane_fit *fit)
+{
+    /* Newell's normal, robust for concave polygons: n = sum (v_i - v_j) x (v_i + v_j)
+     * componentwise, taken relative to the first vertex for precision. */
+    wide n[3] = {0, 0, 0};
+    fx_vec3 unit;
+    uint32_t i, j;
+    fit->valid = 0;
+    if (count < 3)
+        return 0;
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    {
+        /* relative coordinates, shifted so that the sums of products fit 64 bits */
+        int64_t extent = 0;
+        unsigned shift = 0;
+        for (i = 0; i < count; i++) {
+            int64_t dx = (int64_t)vertices[i].x - vertices[0].x, dy = (int64_t)vertices[i].y - vertices[0].y,
+                    dz = (int64_t)vertices[i].z - vertices[0].z;
+            extent |= (dx < 0 ? -dx : dx) | (dy < 0 ? -dy : dy) | (dz < 0 ? -dz : dz);
+        }
+        while ((extent >> shift) >= ((int64_t)1 << 22))
+            shift++;
+        for (i = 0, j = count - 1; i < count; j = i++) {
+            int64_t xi = ((int64_t)vertices[i].x - vertices[0].x) >> shift;
+            int64_t yi = ((int64_t)vertices[i].y - vertices[0].y) >> shift;
+            int64_t zi = ((int64_t)vertices[i].z - vertices[0].z) >> shift;
+            int64_t xj = ((int64_t)vertices[j].x - vertices[0].x) >> shift;
+            int64_t yj = ((int64_t)vertices[j].y - vertices[0].y) >> shift;
+            int64_t zj = ((int64_t)vertices[j].z - vertices[0].z) >> shift;
+            n[0] += (yj - yi) * (zj + zi);
+            n[1] += (zj - zi) * (xj + xi);
+            n[2] += (xj - xi) * (yj + yi);
+        }
+        /* bring the components into 32 bits, keeping their ratios */
+        while (n[0] > INT32_MAX / 2 || n[0] < -INT32_MAX / 2 || n[1] > INT32_MAX / 2 ||
+               n[1] < -INT32_MAX / 2 || n[2] > INT32_MAX / 2 || n[2] < -INT32_MAX / 2) {
+            n[0] /= 2;
+            n[1] /= 2;
+            n[2] /= 2;
+        }
+        unit = fx_vec3_make((fx_real)n[0], (fx_real)n[1], (fx_real)n[2]);
+    }
+#else
+    for (i = 0, j = count - 1; i < count; j = i++) {
+        fx_vec3 a = fx_vec3_sub(vertices[j], vertices[0]), b = fx_vec3_sub(vertices[i], vertices[0]);
+        n[0] += (a.y - b.y) * (a.z + b.z);
+        n[1] += (a.z - b.z) * (a.x + b.x);
+        n[2] += (a.x - b.x) * (a.y + b.y);
+    }
+    unit = fx_vec3_make(n[0], n[1], n[2]);
+#endif
+    if (unit.x == 0 && unit.y == 0 && unit.z == 0)
+        return 0; /* collinear or coincident vertices */
+    unit = fx_vec3_normalize(unit);
+    fit->normal = unit;
+    fit->offset = fx_vec3_dot(unit, vertices[0]);
+    {
+        fx_real ax = fx_abs(unit.x), ay = fx_abs(unit.y), az = fx_abs(unit.z);
+        fit->axis = (uint8_t)(ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2);
+    }
+    fit->valid = 1;
+    return 1;
+}
+
+/* ---- cone --------------------------------------------------------------- */
+
+int fxrt_fit_cone(const fxrt_cone *cone, fxrt_cone_fit *fit)
+{
+    fx_vec3 axis = fx_vec3_sub(cone->apex, cone->base);
+    fit->length = fx_vec3_length(axis);
+    fit->valid = 0;
+    if (fit->length == 0 || cone->base_radius < 0 || cone->apex_radius < 0 ||
+        (cone->base_radius == 0 && cone->apex_radius == 0))
+        return 0;
+    fit->axis = fx_vec3_normalize(axis);
+    fit->slope = fx_div(fx_sub(cone->apex_radius, cone->base_radius), fit->length);
+    fit->valid = 1;
+    return 1;
+}
+
+/* v / 2^shift, rounded; the fixed build solves the cone in units of its size */
+static fx_real scale_down(fx_real v, unsigned shift)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return shift ? (fx_real)(((int64_t)v + ((int64_t)1 << (shift - 1))) >> shift) : v;
+#else
+    (void)shift;
+    return v;
+#endif
+}
+
+static fx_real scale_up(fx_real v, unsigned shift)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return fx_mul_int(v, (int32_t)1 << shift);
+#else
+    (void)shift;
+    return v;
+#endif
+}
+
+int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
+                  const fxrt_ray *ray, fx_real t_min, fx_real t_max, fx_real *t)
+{
+    fx_real bound, start, hq, dw, rq, a, b, c, h, roots[2], k = fit->slope;
+    fx_vec3 q, qp, dp;
+    unsigned shift = 0;
+    int i;
+    if (!fit->valid)
+        return 0;
+    /* Start the ray at the sphere around the base that holds the cone: no hit
+     * lies before it, and what follows is small numbers only. */
+    bound = fx_add(fit->length, fx_max(cone->base_radius, cone->apex_radius));
+    q = fx_vec3_sub(cone->base, ray->origin);
+    start = fx_max(0, fx_sub(fx_vec3_dot(q, ray->direction), bound));
+    q = fx_vec3_sub(fxrt_ray_at(ray, start), cone->base); /* origin relative to the base */
+    if (fx_vec3_length(q) > fx_add(bound, bound))
+        return 0; /* the ray passes the bounding sphere by */
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    while ((bound >> shift) >= (64 << 16))
+        shift++; /* now |q| < 128: the squares below stay within range */
+#endif
+    q = fx_vec3_make(scale_down(q.x, shift), scale_down(q.y, shift), scale_down(q.z, shift));
+    /* |q_perp + t d_perp| = r(h), r(h) = base_radius + k h, h = q.w + t d.w */
+    hq = fx_vec3_dot(q, fit->axis);
+    dw = fx_vec3_dot(ray->direction, fit->axis);
+    qp = fx_vec3_sub(q, fx_vec3_scale(fit->axis, hq));
+    dp = fx_vec3_sub(ray->direction, fx_vec3_scale(fit->axis, dw));
+    rq = fx_add(scale_down(cone->base_radius, shift), fx_mul(k, hq));
+    a = fx_sub(fx_vec3_dot(dp, dp), fx_mul(fx_mul(k, k), fx_mul(dw, dw)));
+    b = fx_sub(fx_vec3_dot(qp, dp), fx_mul(fx_mul(k, rq), dw)); /* half of the linear term */
+    c = fx_sub(fx_vec3_dot(qp, qp), fx_mul(rq, rq));
+    if (a == 0) { /* a ray along the cone's side: one root */
+        if (b == 0)
+            return 0;
+        roots[0] = roots[1] = fx_div(fx_neg(c), fx_add(b, b));
+    } else {
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+        int64_t disc = WIDE_MUL(b, b) - WIDE_MUL(a, c); /* Q32, exact */
+        if (disc < 0)
+            return 0;
+        h = (fx_real)fx__sqrt_u64((uint64_t)disc);
+#else
+        fx_real disc = b * b - a * c;
+        if (disc < 0)
+            return 0;
+        h = fx_sqrt(disc);
+#endif
+        roots[0] = fx_div(fx_sub(fx_neg(b), h), a);
+        roots[1] = fx_div(fx_add(fx_neg(b), h), a);
+        if (roots[0] > roots[1]) {
+            fx_real swap = roots[0];
+            roots[0] = roots[1];
+            roots[1] = swap;
+        }
+    }
+    for (i = 0; i < 2; i++) {
+        fx_real height = fx_add(hq, fx_mul(roots[i], dw)), along;
+        if (height < 0 || height > scale_down(fit->length, shift))
+            continue; /* beyond the ends: the cone has no caps */
+        along = fx_add(start, scale_up(roots[i], shift));
+        if (along <= t_min || along >= t_max)
+            continue;
+        if (!two_sided) {
+            fx_vec3 n = fxrt_cone_normal(cone, fit, fxrt_ray_at(ray, along));
+            if (fx_vec3_dot(n, ray->direction) > 0)
+                continue; /* the inside, seen through the open end */
+        }
+        *t = along;
+        return 1;
+    }
+    return 0;
+}
+
+fx_vec3 fxrt_cone_normal(const fxrt_cone *cone, const fxrt_cone_fit *fit, fx_vec3 point)
+{
+    /* outward: the radial direction, tilted back along the axis by the slope */
+    fx_vec3 q = fx_vec3_sub(point, cone->base);
+    fx_vec3 radial = fx_vec3_normalize(fx_vec3_sub(q, fx_vec3_scale(fit->axis, fx_vec3_dot(q, fit->axis))));
+    return fx_vec3_normalize(fx_vec3_sub(radial, fx_vec3_scale(fit->axis, fit->slope)));
+}

@@ -1,0 +1,66 @@
+/* ppm.c - PPM through a byte sink, with no stdio. */
+#include "fxrt_ppm.h"
+
+/* decimal digits of v at out; returns how many */
+static size_t put_decimal(uint8_t *out, uint32_t v)
+{
+    uint8_t digits[10];
+    size_t n = 0, i;
+    do {
+        digits[n++] = (uint8_t)('0' + v % 10u);
+        v /= 10u;
+    } while (v);
+    for (i = 0; i < n; i++)
+        out[i] = digits[n - 1 - i];
+    return n;
+}
+
+fxrt_status fxrt_ppm_begin(fxrt_ppm *ppm, fxrt_byte_sink sink, void *context, uint32_t width,
+                           uint32_t height, int text)
+{
+    uint8_t header[32];
+    size_t n = 0;
+    if (!ppm || !sink || width == 0 || height == 0)
+        return FXRT_ERR_ARGUMENT;
+    ppm->sink = sink;
+    ppm->context = context;
+    ppm->width = width;
+    ppm->height = height;
+    ppm->text = (uint8_t)(text != 0);
+    header[n++] = 'P';
+    header[n++] = text ? '3' : '6';
+    header[n++] = '\n';
+    n += put_decimal(header + n, width);
+    header[n++] = ' ';
+    n += put_decimal(header + n, height);
+    header[n++] = '\n';
+    header[n++] = '2';
+    header[n++] = '5';
+    header[n++] = '5';
+    header[n++] = '\n';
+    return sink(context, header, n) == 0 ? FXRT_OK : FXRT_ERR_OUTPUT;
+}
+
+int fxrt_ppm_row(void *writer, uint32_t row, const uint8_t *rgb, uint32_t width)
+{
+    const fxrt_ppm *ppm = (const fxrt_ppm *)writer;
+    uint8_t line[72]; /* P3 lines stay within the format's 70 characters */
+    size_t n = 0, i;
+    (void)row;
+    if (width != ppm->width)
+        return 1;
+    if (!ppm->text)
+        return ppm->sink(ppm->context, rgb, 3u * (size_t)width);
+    for (i = 0; i < 3u * (size_t)width; i++) {
+        if (n + 4 > 70) {
+            line[n - 1] = '\n'; /* the last separator ends the line */
+            if (ppm->sink(ppm->context, line, n) != 0)
+                return 1;
+            n = 0;
+        }
+        n += put_decimal(line + n, rgb[i]);
+        line[n++] = ' ';
+    }
+    line[n - 1] = '\n';
+    return ppm->sink(ppm->context, line, n);
+}

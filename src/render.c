@@ -1,0 +1,220 @@
+/* render.c - the pixel loop: sampling, a row at a time, to RGB888. */
+#include "fxrt_render.h"
+
+void fxrt_render_defaults(fxrt_render_options *o)
+{
+    o->width = 160;
+    o->height = 120;
+    o->row_begin = 0;
+    o->row_end = 0;
+    o->trace.depth = FXRT_MAX_DEPTH;
+    o->trace.min_weight = FX_CONST(0.5 / 255.0); /* below half an 8-bit step */
+    o->sampling = FXRT_SAMPLING_CENTER;
+    o->grid = 2;
+    o->adaptive_levels = 2;
+    o->srgb = 0;
+    o->adaptive_threshold = FX_CONST(0.1);
+    o->sample_offset = FX_HALF;
+}
+
+static fx_real encode_channel(fx_real v, int srgb)
+{
+    v = fx_clamp(v, 0, FX_ONE);
+    if (srgb) /* IEC 61966-2-1 */
+        v = v <= FX_CONST(0.0031308) ? fx_mul(v, FX_CONST(12.92))
+                                     : fx_sub(fx_mul(FX_CONST(1.055), fx_pow(v, FX_CONST(1.0 / 2.4))),
+                                              FX_CONST(0.055));
+    return fx_mul(v, fx_from_int(255));
+}
+
+void fxrt_encode_rgb(fx_vec3 color, int srgb, uint8_t rgb[3])
+{
+    rgb[0] = (uint8_t)fx_round_int(encode_channel(color.x, srgb));
+    rgb[1] = (uint8_t)fx_round_int(encode_channel(color.y, srgb));
+    rgb[2] = (uint8_t)fx_round_int(encode_channel(color.z, srgb));
+}
+
+size_t fxrt_render_workspace_size(const fxrt_render_options *o)
+{
+    size_t row = 3u * (size_t)o->width;
+    if (o->sampling == FXRT_SAMPLING_CORNERS || o->sampling == FXRT_SAMPLING_ADAPTIVE)
+        row += 2u * ((size_t)o->width + 1u) * sizeof(fx_vec3) + sizeof(fx_vec3);
+    return row;
+}
+
+typedef struct render_state {
+    const fxrt_scene *scene;
+    const fxrt_render_options *options;
+    fxrt_view view;
+    fxrt_stats *stats;
+} render_state;
+
+/* The colour seen through the image point (x, y), in pixels. */
+static fx_vec3 sample(const render_state *s, fx_real x, fx_real y)
+{
+    fxrt_ray ray;
+    if (!fxrt_view_ray(&s->view, x, y, &ray))
+        return fx_vec3_make(0, 0, 0); /* outside the fish-eye's circle */
+    return fxrt_trace(s->scene, &ray, &s->options->trace, s->stats);
+}
+
+static fx_vec3 average4(fx_vec3 a, fx_vec3 b, fx_vec3 c, fx_vec3 d)
+{
+    fx_vec3 sum = fx_vec3_add(fx_vec3_add(a, b), fx_vec3_add(c, d));
+    return fx_vec3_scale(sum, FX_CONST(0.25));
+}
+
+static fx_real difference(fx_vec3 a, fx_vec3 b)
+{
+    return fx_max(fx_abs(fx_sub(a.x, b.x)), fx_max(fx_abs(fx_sub(a.y, b.y)), fx_abs(fx_sub(a.z, b.z))));
+}
+
+/* Whitted's adaptive supersampling of the square (x, y, size) with its corner
+ * colours: where the corners differ by more than the threshold, split it in four
+ * and do the same to each, down to `levels` splits; the pixel is the area-weighted
+ * mean.  An explicit stack instead of recursion: at most 3 * levels + 1 squares. */
+#define ADAPTIVE_MAX_LEVELS 4
+static fx_vec3 adaptive_pixel(const render_state *s, fx_real x, fx_real y, const fx_vec3 corner[4])
+{
+    struct square {
+        fx_real x, y, size;
+        fx_vec3 c[4]; /* top-left, top-right, bottom-left, bottom-right */
+        uint8_t level;
+    } stack[3 * ADAPTIVE_MAX_LEVELS + 1];
+    unsigned n = 1, levels = s->options->adaptive_levels;
+    fx_vec3 total = fx_vec3_make(0, 0, 0);
+    if (levels > ADAPTIVE_MAX_LEVELS)
+        levels = ADAPTIVE_MAX_LEVELS;
+    stack[0].x = x;
+    stack[0].y = y;
+    stack[0].size = FX_ONE;
+    stack[0].level = 0;
+    stack[0].c[0] = corner[0];
+    stack[0].c[1] = corner[1];
+    stack[0].c[2] = corner[2];
+    stack[0].c[3] = corner[3];
+    while (n > 0) {
+        struct square q = stack[--n];
+        fx_vec3 mean = average4(q.c[0], q.c[1], q.c[2], q.c[3]);
+        fx_real spread = fx_max(fx_max(difference(q.c[0], mean), difference(q.c[1], mean)),
+                                fx_max(difference(q.c[2], mean), difference(q.c[3], mean)));
+        if (q.level >= levels || spread <= s->options->adaptive_threshold) {
+            fx_real area = fx_mul(q.size, q.size);
+            total = fx_vec3_add(total, fx_vec3_scale(mean, area));
+            continue;
+        }
+        {
+            fx_real h = fx_mul(q.size, FX_HALF);
+            fx_vec3 top = sample(s, fx_add(q.x, h), q.y);
+            fx_vec3 left = sample(s, q.x, fx_add(q.y, h));
+            fx_vec3 mid = sample(s, fx_add(q.x, h), fx_add(q.y, h));
+            fx_vec3 right = sample(s, fx_add(q.x, q.size), fx_add(q.y, h));
+            fx_vec3 bottom = sample(s, fx_add(q.x, h), fx_add(q.y, q.size));
+            const fx_vec3 quads[4][4] = {{q.c[0], top, left, mid},
+                                         {top, q.c[1], mid, right},
+                                         {left, mid, q.c[2], bottom},
+                                         {mid, right, bottom, q.c[3]}};
+            int i, k;
+            for (i = 0; i < 4; i++) {
+                struct square *c = &stack[n++];
+                c->x = (i & 1) ? fx_add(q.x, h) : q.x;
+                c->y = (i & 2) ? fx_add(q.y, h) : q.y;
+                c->size = h;
+                c->level = (uint8_t)(q.level + 1);
+                for (k = 0; k < 4; k++)
+                    c->c[k] = quads[i][k];
+            }
+        }
+    }
+    return total;
+}
+
+/* One row of corner colours: the image points (x, y) for x = 0..width. */
+static void corner_row(const render_state *s, uint32_t y, fx_vec3 *corners)
+{
+    uint32_t x;
+    for (x = 0; x <= s->options->width; x++)
+        corners[x] = sample(s, fx_from_int((int32_t)x), fx_from_int((int32_t)y));
+}
+
+fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *options,
+                        void *workspace, size_t workspace_size, fxrt_row_sink sink, void *context,
+                        fxrt_stats *stats)
+{
+    render_state s;
+    uint8_t *rgb = (uint8_t *)workspace;
+    fx_vec3 *above = 0, *below = 0;
+    uint32_t x, y, end;
+    fxrt_status status;
+
+    if (!scene || !options || !sink || !workspace ||
+        workspace_size < fxrt_render_workspace_size(options) || options->width == 0 ||
+        options->height == 0 || options->trace.depth < 1 || options->trace.depth > FXRT_MAX_DEPTH ||
+        options->sampling > FXRT_SAMPLING_ADAPTIVE ||
+        (options->sampling == FXRT_SAMPLING_GRID && (options->grid < 1 || options->grid > 16)))
+        return FXRT_ERR_ARGUMENT;
+    end = options->row_end ? options->row_end : options->height;
+    if (options->row_begin >= end || end > options->height)
+        return FXRT_ERR_ARGUMENT;
+    status = fxrt_view_setup(&scene->camera, options->width, options->height, &s.view);
+    if (status != FXRT_OK)
+        return status;
+    s.scene = scene;
+    s.options = options;
+    s.stats = stats;
+    if (options->sampling == FXRT_SAMPLING_CORNERS || options->sampling == FXRT_SAMPLING_ADAPTIVE) {
+        /* two rows of corners after the bytes, aligned for fx_vec3 */
+        size_t offset = 3u * (size_t)options->width;
+        offset = (offset + sizeof(fx_vec3) - 1) / sizeof(fx_vec3) * sizeof(fx_vec3);
+        above = (fx_vec3 *)(void *)(rgb + offset);
+        below = above + options->width + 1;
+        corner_row(&s, options->row_begin, above);
+    }
+
+    for (y = options->row_begin; y < end; y++) {
+        if (above) {
+            fx_vec3 *swap;
+            corner_row(&s, y + 1, below);
+            for (x = 0; x < options->width; x++) {
+                fx_vec3 c;
+                if (options->sampling == FXRT_SAMPLING_CORNERS) {
+                    c = average4(above[x], above[x + 1], below[x], below[x + 1]);
+                } else {
+                    fx_vec3 corners[4];
+                    corners[0] = above[x];
+                    corners[1] = above[x + 1];
+                    corners[2] = below[x];
+                    corners[3] = below[x + 1];
+                    c = adaptive_pixel(&s, fx_from_int((int32_t)x), fx_from_int((int32_t)y), corners);
+                }
+                fxrt_encode_rgb(c, options->srgb, rgb + 3 * x);
+            }
+            swap = above;
+            above = below;
+            below = swap;
+        } else {
+            for (x = 0; x < options->width; x++) {
+                fx_vec3 c;
+                if (options->sampling == FXRT_SAMPLING_GRID && options->grid > 1) {
+                    /* grid x grid rays at the centres of equal sub-squares */
+                    uint32_t i, j, g = options->grid;
+                    fx_real step = fx_ratio(1, (int32_t)g), weight = fx_mul(step, step);
+                    c = fx_vec3_make(0, 0, 0);
+                    for (j = 0; j < g; j++)
+                        for (i = 0; i < g; i++) {
+                            fx_real sx = fx_add(fx_from_int((int32_t)x), fx_mul(step, fx_add(fx_from_int((int32_t)i), FX_HALF)));
+                            fx_real sy = fx_add(fx_from_int((int32_t)y), fx_mul(step, fx_add(fx_from_int((int32_t)j), FX_HALF)));
+                            c = fx_vec3_add(c, fx_vec3_scale(sample(&s, sx, sy), weight));
+                        }
+                } else {
+                    c = sample(&s, fx_add(fx_from_int((int32_t)x), options->sample_offset),
+                               fx_add(fx_from_int((int32_t)y), options->sample_offset));
+                }
+                fxrt_encode_rgb(c, options->srgb, rgb + 3 * x);
+            }
+        }
+        if (sink(context, y, rgb, options->width) != 0)
+            return FXRT_ERR_OUTPUT;
+    }
+    return FXRT_OK;
+}

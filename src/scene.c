@@ -1,0 +1,198 @@
+/* scene.c - preparing a scene, and the two questions the tracer asks of it: the
+ * nearest hit along a ray, and whether a shadow feeler is blocked.  Every
+ * primitive is tested in turn (the acceleration structure comes later). */
+#include "fxrt_intersect.h"
+
+fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
+                               uint32_t *degenerate)
+{
+    uint32_t i, bad = 0;
+    if (degenerate)
+        *degenerate = 0;
+    if (!scene || !fits || (scene->polygon_count && (!fits->polygon_fits || !scene->polygons)) ||
+        (scene->patch_count && (!fits->patch_fits || !scene->patches)) ||
+        (scene->cone_count && (!fits->cone_fits || !scene->cones)) ||
+        (scene->material_count == 0 || !scene->materials))
+        return FXRT_ERR_ARGUMENT;
+#define CHECK_MATERIALS(array, count)                                                              \
+    for (i = 0; i < (count); i++)                                                                  \
+        if ((array)[i].material >= scene->material_count)                                          \
+            return FXRT_ERR_ARGUMENT;
+    CHECK_MATERIALS(scene->spheres, scene->sphere_count)
+    CHECK_MATERIALS(scene->planes, scene->plane_count)
+    CHECK_MATERIALS(scene->polygons, scene->polygon_count)
+    CHECK_MATERIALS(scene->patches, scene->patch_count)
+    CHECK_MATERIALS(scene->cones, scene->cone_count)
+#undef CHECK_MATERIALS
+    for (i = 0; i < scene->light_count; i++)
+        if (scene->lights[i].sphere >= (int32_t)scene->sphere_count)
+            return FXRT_ERR_ARGUMENT;
+    for (i = 0; i < scene->polygon_count; i++) {
+        const fxrt_polygon *p = &scene->polygons[i];
+        if (p->first > scene->vertex_count || p->count > scene->vertex_count - p->first)
+            return FXRT_ERR_ARGUMENT;
+        bad += !fxrt_fit_polygon(scene->vertices + p->first, p->count, &fits->polygon_fits[i]);
+    }
+    for (i = 0; i < scene->patch_count; i++) {
+        const fxrt_patch *p = &scene->patches[i];
+        fxrt_plane_fit *fit = &fits->patch_fits[i];
+        bad += !fxrt_fit_polygon(p->vertex, 3, fit);
+        /* a patch's front is where its vertex normals point, whatever its winding */
+        if (fit->valid && fx_vec3_dot(fit->normal, fx_vec3_add(fx_vec3_add(p->normal[0], p->normal[1]),
+                                                               p->normal[2])) < 0) {
+            fit->normal = fx_vec3_neg(fit->normal);
+            fit->offset = fx_neg(fit->offset);
+        }
+    }
+    for (i = 0; i < scene->cone_count; i++)
+        bad += !fxrt_fit_cone(&scene->cones[i], &fits->cone_fits[i]);
+    scene->polygon_fits = fits->polygon_fits;
+    scene->patch_fits = fits->patch_fits;
+    scene->cone_fits = fits->cone_fits;
+    if (degenerate)
+        *degenerate = bad;
+    return FXRT_OK;
+}
+
+static int two_sided(const fxrt_scene *scene, uint16_t material)
+{
+    const fxrt_material *m = &scene->materials[material];
+    return m->two_sided || m->transmit > 0;
+}
+
+int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_min, fx_real t_max,
+                   fxrt_hit *hit, uint32_t tests[5])
+{
+    fx_real t, nearest = t_max;
+    fx_vec3 patch_normal = fx_vec3_make(0, 0, 0), normal;
+    uint32_t i;
+    int found = 0;
+    for (i = 0; i < scene->sphere_count; i++) {
+        const fxrt_sphere *s = &scene->spheres[i];
+        if (fxrt_hit_sphere(s, two_sided(scene, s->material), ray, t_min, nearest, &t)) {
+            nearest = t;
+            hit->kind = FXRT_KIND_SPHERE;
+            hit->index = i;
+            found = 1;
+        }
+    }
+    for (i = 0; i < scene->plane_count; i++) {
+        const fxrt_plane *p = &scene->planes[i];
+        if (fxrt_hit_plane(p, two_sided(scene, p->material), ray, t_min, nearest, &t)) {
+            nearest = t;
+            hit->kind = FXRT_KIND_PLANE;
+            hit->index = i;
+            found = 1;
+        }
+    }
+    for (i = 0; i < scene->polygon_count; i++) {
+        const fxrt_polygon *p = &scene->polygons[i];
+        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
+                             two_sided(scene, p->material), ray, t_min, nearest, &t)) {
+            nearest = t;
+            hit->kind = FXRT_KIND_POLYGON;
+            hit->index = i;
+            found = 1;
+        }
+    }
+    for (i = 0; i < scene->patch_count; i++) {
+        const fxrt_patch *p = &scene->patches[i];
+        if (fxrt_hit_patch(p, &scene->patch_fits[i], two_sided(scene, p->material), ray, t_min,
+                           nearest, &t, &normal)) {
+            nearest = t;
+            patch_normal = normal;
+            hit->kind = FXRT_KIND_PATCH;
+            hit->index = i;
+            found = 1;
+        }
+    }
+    for (i = 0; i < scene->cone_count; i++) {
+        const fxrt_cone *c = &scene->cones[i];
+        if (fxrt_hit_cone(c, &scene->cone_fits[i], two_sided(scene, c->material), ray, t_min,
+                          nearest, &t)) {
+            nearest = t;
+            hit->kind = FXRT_KIND_CONE;
+            hit->index = i;
+            found = 1;
+        }
+    }
+    if (tests) {
+        tests[FXRT_KIND_SPHERE] += scene->sphere_count;
+        tests[FXRT_KIND_PLANE] += scene->plane_count;
+        tests[FXRT_KIND_POLYGON] += scene->polygon_count;
+        tests[FXRT_KIND_PATCH] += scene->patch_count;
+        tests[FXRT_KIND_CONE] += scene->cone_count;
+    }
+    if (!found)
+        return 0;
+    hit->t = nearest;
+    hit->point = fxrt_ray_at(ray, nearest);
+    switch (hit->kind) {
+    case FXRT_KIND_SPHERE:
+        hit->normal = fxrt_sphere_normal(&scene->spheres[hit->index], hit->point);
+        hit->material = scene->spheres[hit->index].material;
+        break;
+    case FXRT_KIND_PLANE:
+        hit->normal = scene->planes[hit->index].normal;
+        hit->material = scene->planes[hit->index].material;
+        break;
+    case FXRT_KIND_POLYGON:
+        hit->normal = scene->polygon_fits[hit->index].normal;
+        hit->material = scene->polygons[hit->index].material;
+        break;
+    case FXRT_KIND_PATCH:
+        hit->normal = patch_normal;
+        hit->material = scene->patches[hit->index].material;
+        break;
+    default:
+        hit->normal = fxrt_cone_normal(&scene->cones[hit->index], &scene->cone_fits[hit->index],
+                                       hit->point);
+        hit->material = scene->cones[hit->index].material;
+        break;
+    }
+    return 1;
+}
+
+int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_min,
+                       fx_real t_max, int32_t skip_sphere, uint32_t tests[5])
+{
+    fx_real t;
+    fx_vec3 normal;
+    uint32_t i;
+    /* Shadows fall from both sides of every surface: a one-sided surface seen from
+     * behind is invisible, but it still stops light. */
+    for (i = 0; i < scene->sphere_count; i++) {
+        if (tests)
+            tests[FXRT_KIND_SPHERE]++;
+        if ((int32_t)i != skip_sphere && fxrt_hit_sphere(&scene->spheres[i], 1, ray, t_min, t_max, &t))
+            return 1;
+    }
+    for (i = 0; i < scene->plane_count; i++) {
+        if (tests)
+            tests[FXRT_KIND_PLANE]++;
+        if (fxrt_hit_plane(&scene->planes[i], 1, ray, t_min, t_max, &t))
+            return 1;
+    }
+    for (i = 0; i < scene->polygon_count; i++) {
+        const fxrt_polygon *p = &scene->polygons[i];
+        if (tests)
+            tests[FXRT_KIND_POLYGON]++;
+        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i], 1, ray,
+                             t_min, t_max, &t))
+            return 1;
+    }
+    for (i = 0; i < scene->patch_count; i++) {
+        if (tests)
+            tests[FXRT_KIND_PATCH]++;
+        if (fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i], 1, ray, t_min, t_max, &t,
+                           &normal))
+            return 1;
+    }
+    for (i = 0; i < scene->cone_count; i++) {
+        if (tests)
+            tests[FXRT_KIND_CONE]++;
+        if (fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i], 1, ray, t_min, t_max, &t))
+            return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,126 @@
+/* shade.c - the local lighting model, shadow feelers, reflection, refraction and
+ * the Fresnel terms. */
+#include "shade.h"
+
+fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point)
+{
+    if (m->pattern == FXRT_PATTERN_CHECKER && m->pattern_scale > 0) {
+        /* squares of pattern_scale on the x-z plane, as on Whitted's floor */
+        int32_t i = fx_floor_int(fx_div(point.x, m->pattern_scale));
+        int32_t k = fx_floor_int(fx_div(point.z, m->pattern_scale));
+        if ((i + k) & 1)
+            return m->color2;
+    }
+    return m->color;
+}
+
+fx_vec3 fxrt_reflect(fx_vec3 d, fx_vec3 n)
+{
+    fx_real dn = fx_vec3_dot(d, n);
+    return fx_vec3_sub(d, fx_vec3_scale(n, fx_add(dn, dn)));
+}
+
+int fxrt_refract(fx_vec3 d, fx_vec3 n, fx_real eta, fx_vec3 *t, fx_real *cos_t)
+{
+    /* t = eta (d + n cos1) - n cos2, cos2^2 = 1 - eta^2 (1 - cos1^2) */
+    fx_real cos1 = fx_neg(fx_vec3_dot(d, n));
+    fx_real k = fx_sub(FX_ONE, fx_mul(fx_mul(eta, eta), fx_sub(FX_ONE, fx_mul(cos1, cos1))));
+    fx_real cos2;
+    if (k <= 0)
+        return 0;
+    cos2 = fx_sqrt(k);
+    *t = fx_vec3_normalize(fx_vec3_sub(fx_vec3_scale(fx_vec3_add(d, fx_vec3_scale(n, cos1)), eta),
+                                       fx_vec3_scale(n, cos2)));
+    *cos_t = cos2;
+    return 1;
+}
+
+fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta)
+{
+    if (mode == FXRT_FRESNEL_SCHLICK) {
+        /* rho0 + (1 - rho0)(1 - cos)^5, cos on the side of the thinner medium */
+        fx_real r = fx_div(fx_sub(eta, FX_ONE), fx_add(eta, FX_ONE));
+        fx_real rho0 = fx_mul(r, r), c = fx_sub(FX_ONE, eta > FX_ONE ? cos_t : cos_i);
+        fx_real c2 = fx_mul(c, c);
+        return fx_add(rho0, fx_mul(fx_sub(FX_ONE, rho0), fx_mul(fx_mul(c2, c2), c)));
+    }
+    if (mode == FXRT_FRESNEL_EXACT) {
+        /* rho_par = (cos_i - eta cos_t)/(cos_i + eta cos_t),
+         * rho_perp = (eta cos_i - cos_t)/(eta cos_i + cos_t) */
+        fx_real ect = fx_mul(eta, cos_t), eci = fx_mul(eta, cos_i);
+        fx_real par = fx_div(fx_sub(cos_i, ect), fx_add(cos_i, ect));
+        fx_real perp = fx_div(fx_sub(eci, cos_t), fx_add(eci, cos_t));
+        return fx_mul(fx_add(fx_mul(par, par), fx_mul(perp, perp)), FX_HALF);
+    }
+    return 0;
+}
+
+/* Whether the light reaches the point: a feeler along `dir` up to the light (or,
+ * for a luminous sphere, up to where it enters that sphere). */
+static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const fxrt_ray *feeler,
+                         fx_real distance, fxrt_stats *stats)
+{
+    uint32_t *tests = 0;
+    fx_real limit = distance;
+    int blocked;
+#if FXRT_STATS
+    uint32_t counts[5] = {0, 0, 0, 0, 0};
+    if (stats) {
+        stats->shadow_rays++;
+        tests = counts;
+    }
+#endif
+    if (light->sphere >= 0 &&
+        !fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, 0, FX_MAX, &limit))
+        return 0; /* cannot happen for a feeler aimed at the centre from outside */
+    blocked = fxrt_scene_blocked(scene, feeler, 0, limit, light->sphere, tests);
+#if FXRT_STATS
+    if (stats) {
+        int k;
+        for (k = 0; k < 5; k++)
+            stats->tests[k] += counts[k];
+        stats->shadow_hits += (uint64_t)blocked;
+    }
+#else
+    (void)stats;
+#endif
+    return !blocked;
+}
+
+fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, fx_vec3 n, fx_vec3 d,
+                         fxrt_stats *stats)
+{
+    const fxrt_material *m = &scene->materials[hit->material];
+    fx_vec3 color = fxrt_surface_color(m, hit->point);
+    fx_vec3 result = fx_vec3_add(m->emission,
+                                 fx_vec3_scale(fx_vec3_mul(scene->ambient, color), m->ambient));
+    fxrt_ray feeler;
+    uint32_t i;
+    feeler.origin = fx_vec3_add(hit->point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
+    for (i = 0; i < scene->light_count; i++) {
+        const fxrt_light *light = &scene->lights[i];
+        fx_vec3 to_light = fx_vec3_sub(light->position, feeler.origin);
+        fx_real distance = fx_vec3_length(to_light), cos_phi;
+        fx_vec3 term;
+        if (distance == 0)
+            continue;
+        feeler.direction = fx_vec3_normalize(to_light);
+        cos_phi = fx_vec3_dot(n, feeler.direction);
+        if (cos_phi <= 0)
+            continue; /* the surface faces away: no feeler at all */
+        if (!light_visible(scene, light, &feeler, distance, stats))
+            continue;
+        term = fx_vec3_scale(color, fx_mul(m->diffuse, cos_phi));
+        if (m->specular > 0) {
+            /* Phong: the light's mirror direction against the way to the viewer,
+             * (2 (L.n) n - L) . (-d) = reflect(L, n) . d */
+            fx_real cos_theta = fx_vec3_dot(fxrt_reflect(feeler.direction, n), d);
+            if (cos_theta > 0) {
+                fx_real highlight = fx_mul(m->specular, fx_pow(cos_theta, m->shine));
+                term = fx_vec3_add(term, fx_vec3_make(highlight, highlight, highlight));
+            }
+        }
+        result = fx_vec3_add(result, fx_vec3_mul(term, light->color));
+    }
+    return result;
+}

@@ -1,0 +1,156 @@
+/* trace.c - the Whitted ray tree as a loop over an explicit stack.
+ *
+ * The lecture's traceRay, without recursion:
+ *
+ *     push the eye ray
+ *     while a ray is pending:
+ *         pop it; find the nearest hit          (none: add its weight x background)
+ *         attenuate by the medium it crossed    (Lambert-Beer)
+ *         add its weight x the local colour     (ambient, shadow feelers, Phong)
+ *         push the reflected ray                (weight x kr)
+ *         push the refracted ray, unless total internal reflection (weight x kt)
+ *
+ * A ray's weight is the product of the coefficients on its path, so the pixel is
+ * the sum of weight x local colour over the tree, which is what the recursion
+ * computes.  Depth-first, the stack holds at most one pending sibling per level
+ * plus the two children of the deepest: FXRT_MAX_DEPTH + 1 entries.
+ */
+#include "shade.h"
+
+#define NO_MEDIUM 0xFFFFu
+
+enum ray_kind { RAY_EYE, RAY_REFLECTED, RAY_REFRACTED };
+
+typedef struct pending_ray {
+    fxrt_ray ray;
+    fx_vec3 weight;
+    uint16_t medium; /* material of the object the ray travels inside, or NO_MEDIUM */
+    uint8_t depth;   /* the eye ray is 1 */
+    uint8_t kind;    /* enum ray_kind */
+} pending_ray;
+
+#define TRACE_STACK_SIZE (FXRT_MAX_DEPTH + 1)
+FXRT_STATIC_ASSERT(TRACE_STACK_SIZE >= FXRT_MAX_DEPTH + 1, trace_stack_holds_the_deepest_tree);
+
+static int worth_tracing(fx_vec3 w, fx_real min_weight)
+{
+    return fx_max(w.x, fx_max(w.y, w.z)) >= min_weight && fx_max(w.x, fx_max(w.y, w.z)) > 0;
+}
+
+/* e^(-alpha t) per channel: what a medium lets through over a distance t */
+static fx_vec3 beer_lambert(fx_vec3 absorption, fx_real t)
+{
+    return fx_vec3_make(fx_exp(fx_neg(fx_mul(absorption.x, t))),
+                        fx_exp(fx_neg(fx_mul(absorption.y, t))),
+                        fx_exp(fx_neg(fx_mul(absorption.z, t))));
+}
+
+#if FXRT_STATS
+static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit, const uint32_t tests[5])
+{
+    int k;
+    if (!stats)
+        return;
+    if (r->kind == RAY_EYE) {
+        stats->primary_rays++;
+        stats->primary_hits += (uint64_t)hit;
+    } else {
+        if (r->kind == RAY_REFLECTED)
+            stats->reflected_rays++;
+        else
+            stats->refracted_rays++;
+        stats->secondary_hits += (uint64_t)hit;
+    }
+    for (k = 0; k < 5; k++)
+        stats->tests[k] += tests[k];
+}
+#endif
+
+fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trace_options *options,
+                   fxrt_stats *stats)
+{
+    pending_ray stack[TRACE_STACK_SIZE];
+    unsigned pending = 0;
+    uint32_t depth = options->depth < FXRT_MAX_DEPTH ? options->depth : FXRT_MAX_DEPTH;
+    fx_vec3 pixel = fx_vec3_make(0, 0, 0);
+
+    stack[0].ray = *eye;
+    stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
+    stack[0].medium = NO_MEDIUM;
+    stack[0].depth = 1;
+    stack[0].kind = RAY_EYE;
+    pending = 1;
+
+    while (pending > 0) {
+        pending_ray r = stack[--pending];
+        const fxrt_material *m;
+        fxrt_hit hit;
+        fx_vec3 n, d = r.ray.direction;
+        fx_real kr, kt, cos_i, eta, cos_t = 0;
+        fx_vec3 refracted = d;
+        int leaving, refracts, found;
+        uint32_t tests[5] = {0, 0, 0, 0, 0};
+
+        found = fxrt_scene_hit(scene, &r.ray, r.kind == RAY_EYE ? scene->camera.hither : 0, FX_MAX,
+                               &hit, stats ? tests : 0);
+#if FXRT_STATS
+        count_ray(stats, &r, found, tests);
+#endif
+        if (!found) {
+            pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, scene->background));
+            continue;
+        }
+        if (r.medium != NO_MEDIUM)
+            r.weight = fx_vec3_mul(r.weight, beer_lambert(scene->materials[r.medium].absorption, hit.t));
+
+        /* the normal facing the ray: flipped when the ray leaves the object */
+        n = hit.normal;
+        leaving = fx_vec3_dot(n, d) > 0;
+        if (leaving)
+            n = fx_vec3_neg(n);
+        m = &scene->materials[hit.material];
+        pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, n, d, stats)));
+        if (r.depth >= depth)
+            continue;
+
+        /* split the light between the mirror and the refracted ray */
+        kr = m->reflect;
+        kt = m->transmit;
+        refracts = 0;
+        if (kt > 0) {
+            eta = leaving ? m->ior : fx_div(FX_ONE, m->ior); /* n1 / n2 */
+            cos_i = fx_neg(fx_vec3_dot(d, n));
+            refracts = fxrt_refract(d, n, eta, &refracted, &cos_t);
+            if (m->fresnel != FXRT_FRESNEL_OFF) {
+                fx_real f = refracts ? fxrt_fresnel(m->fresnel, cos_i, cos_t, eta) : FX_ONE;
+                kr = fx_add(kr, fx_mul(kt, f));
+                kt = fx_mul(kt, fx_sub(FX_ONE, f));
+            }
+        }
+        if (refracts && kt > 0) {
+            pending_ray *c = &stack[pending];
+            c->weight = fx_vec3_scale(r.weight, kt);
+            if (worth_tracing(c->weight, options->min_weight)) {
+                c->ray.origin = fx_vec3_sub(hit.point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
+                c->ray.direction = refracted;
+                c->medium = leaving ? NO_MEDIUM : hit.material;
+                c->depth = (uint8_t)(r.depth + 1);
+                c->kind = RAY_REFRACTED;
+                pending++;
+            }
+        }
+        if (kr > 0) {
+            pending_ray *c = &stack[pending];
+            c->weight = fx_vec3_scale(r.weight, kr);
+            if (worth_tracing(c->weight, options->min_weight)) {
+                c->ray.origin = fx_vec3_add(hit.point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
+                c->ray.direction = fxrt_reflect(d, n);
+                c->medium = r.medium;
+                c->depth = (uint8_t)(r.depth + 1);
+                c->kind = RAY_REFLECTED;
+                pending++;
+            }
+        }
+    }
+    return pixel;
+}

@@ -1,0 +1,449 @@
+/* fxrt.c - the desktop program: renders a built-in scene to a PPM file.
+ *
+ * Bands of rows go to worker threads; every pixel depends only on the scene and
+ * its position, so the bytes are the same for any number of threads.  The image
+ * is written to a temporary file next to the requested one and renamed into
+ * place only when every byte was written, so a failed run leaves nothing that
+ * looks valid.  Exit status: 0 done, 1 runtime error, 2 usage error.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <pthread.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "fxrt.h"
+#include "fxrt_builtin.h"
+#include "fxrt_ppm.h"
+#include "fxrt_render.h"
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+#define NUMBER_NAME "fixed Q16.16"
+#elif FXRT_NUMBER == FXRT_NUMBER_FLOAT
+#define NUMBER_NAME "float"
+#else
+#define NUMBER_NAME "double"
+#endif
+
+static const char *program = "fxrt";
+
+static void usage_error(const char *format, ...)
+{
+    va_list args;
+    fprintf(stderr, "%s: ", program);
+    va_start(args, format);
+    vfprintf(stderr, format, args);
+    va_end(args);
+    fprintf(stderr, "\n(try '%s --help')\n", program);
+    exit(2);
+}
+
+static void help(void)
+{
+    uint32_t i;
+    printf("usage: %s [options]\n"
+           "Renders a built-in scene with the Whitted ray tracer fxrt (%s build) to a PPM image.\n"
+           "\n"
+           "  --builtin NAME      the scene (default: whitted); one of:\n",
+           program, NUMBER_NAME);
+    for (i = 0; fxrt_builtin_at(i); i++)
+        printf("                        %-8s %s\n", fxrt_builtin_at(i)->name,
+               fxrt_builtin_at(i)->description);
+    printf("  -o FILE             output file, '-' for standard output (default: NAME.ppm)\n"
+           "  --size WxH          image size (default: the scene's own, e.g. 320x240)\n"
+           "  --depth N           deepest level of the ray tree, the eye ray being 1 (1..%d)\n"
+           "  --sampling MODE     center | corners | grid:N | adaptive (default: center)\n"
+           "  --camera KIND       pinhole | ortho | fisheye | dome | panorama | cylinder\n"
+           "  --fov DEG           field of view in degrees (ortho: view width in scene units)\n"
+           "  --format p6|p3      binary or text PPM (default: p6)\n"
+           "  --gamma             encode the output with the sRGB curve (default: linear)\n"
+           "  --stats             ray counts and seconds on standard error\n"
+           "  --threads N         render bands of rows on N threads (default: 1)\n"
+           "  --rows A:B          render only rows A to B-1 (an image B-A rows high)\n"
+           "  --help, --version\n"
+           "\n"
+           "Exit status: 0 done, 1 runtime error (e.g. the file cannot be written), 2 usage error.\n",
+           FXRT_MAX_DEPTH);
+    exit(0);
+}
+
+/* A whole number in [lo, hi] from text, or a usage error naming the option. */
+static long parse_whole(const char *text, const char *option, long lo, long hi)
+{
+    char *end;
+    long v;
+    errno = 0;
+    v = strtol(text, &end, 10);
+    if (errno || end == text || *end || v < lo || v > hi)
+        usage_error("%s needs a whole number from %ld to %ld, not '%s'", option, lo, hi, text);
+    return v;
+}
+
+static fx_real parse_real(const char *text, const char *option)
+{
+    fx_real v;
+    size_t used;
+    if (fx_parse(text, strlen(text), &v, &used) != FXRT_OK || used != strlen(text))
+        usage_error("%s needs a number, not '%s'", option, text);
+    return v;
+}
+
+/* ---- the image, rendered in bands ---- */
+
+typedef struct job {
+    const fxrt_scene *scene;
+    fxrt_render_options options; /* rows of this band */
+    uint8_t *pixels;             /* the band's rows of the whole output */
+    uint32_t first_row;          /* the output's first row */
+    fxrt_stats stats;
+    fxrt_status status;
+    struct progress *progress;
+} job;
+
+typedef struct progress {
+    pthread_mutex_t lock;
+    uint32_t done, total;
+    int show;
+    double start;
+} progress;
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
+static void progress_step(progress *p)
+{
+    pthread_mutex_lock(&p->lock);
+    p->done++;
+    if (p->show && (p->done == p->total || p->done % 4 == 0)) {
+        double elapsed = now() - p->start, eta = p->done ? elapsed * (p->total - p->done) / p->done : 0;
+        int filled = (int)(30.0 * p->done / p->total);
+        fprintf(stderr, "\r[%-30.*s] %3u%%  ETA %5.1fs ", filled, "##############################",
+                (unsigned)(100.0 * p->done / p->total), eta);
+        if (p->done == p->total)
+            fputc('\n', stderr);
+    }
+    pthread_mutex_unlock(&p->lock);
+}
+
+static int keep_row(void *context, uint32_t row, const uint8_t *rgb, uint32_t width)
+{
+    job *j = (job *)context;
+    memcpy(j->pixels + (size_t)(row - j->first_row) * 3u * width, rgb, 3u * (size_t)width);
+    progress_step(j->progress);
+    return 0;
+}
+
+static void *render_band(void *arg)
+{
+    job *j = (job *)arg;
+    size_t size = fxrt_render_workspace_size(&j->options);
+    void *workspace = malloc(size);
+    if (!workspace) {
+        j->status = FXRT_ERR_OUTPUT;
+        return NULL;
+    }
+    j->status = fxrt_render(j->scene, &j->options, workspace, size, keep_row, j, &j->stats);
+    free(workspace);
+    return NULL;
+}
+
+/* ---- writing ---- */
+
+static int file_sink(void *context, const uint8_t *bytes, size_t count)
+{
+    return fwrite(bytes, 1, count, (FILE *)context) == count ? 0 : 1;
+}
+
+static int write_image(FILE *f, const uint8_t *pixels, uint32_t width, uint32_t height, int text)
+{
+    fxrt_ppm ppm;
+    uint32_t y;
+    if (fxrt_ppm_begin(&ppm, file_sink, f, width, height, text) != FXRT_OK)
+        return 1;
+    for (y = 0; y < height; y++)
+        if (fxrt_ppm_row(&ppm, y, pixels + (size_t)y * 3u * width, width) != 0)
+            return 1;
+    return fflush(f) != 0 || ferror(f);
+}
+
+/* Writes through a temporary file renamed into place; nothing is left on failure. */
+static int save(const char *path, const uint8_t *pixels, uint32_t width, uint32_t height, int text)
+{
+    char *temp;
+    FILE *f;
+    int fd, failed;
+    if (strcmp(path, "-") == 0) {
+        if (write_image(stdout, pixels, width, height, text)) {
+            fprintf(stderr, "%s: cannot write the image to standard output: %s\n", program,
+                    strerror(errno ? errno : EIO));
+            return 1;
+        }
+        return 0;
+    }
+    temp = malloc(strlen(path) + 16);
+    if (!temp)
+        return 1;
+    sprintf(temp, "%s.tmp.XXXXXX", path);
+    fd = mkstemp(temp);
+    if (fd < 0 || !(f = fdopen(fd, "wb"))) {
+        fprintf(stderr, "%s: cannot create %s: %s\n", program, path, strerror(errno));
+        if (fd >= 0)
+            close(fd), unlink(temp);
+        free(temp);
+        return 1;
+    }
+    failed = write_image(f, pixels, width, height, text);
+    failed |= fclose(f) != 0;
+    if (!failed && rename(temp, path) != 0)
+        failed = 1;
+    if (failed) {
+        fprintf(stderr, "%s: cannot write %s: %s\n", program, path, strerror(errno ? errno : EIO));
+        unlink(temp);
+    }
+    free(temp);
+    return failed;
+}
+
+int main(int argc, char **argv)
+{
+    const fxrt_builtin *builtin = fxrt_builtin_at(0);
+    const char *output = NULL, *sampling = NULL, *camera = NULL;
+    long width = 0, height = 0, depth = 0, threads = 1, row_a = -1, row_b = -1;
+    int text = 0, srgb = 0, stats = 0, i;
+    fx_real fov = 0;
+    int have_fov = 0;
+    fxrt_scene scene;
+    fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_scene_fits fits;
+    fxrt_render_options options;
+    fxrt_status status;
+    char default_output[64];
+    uint8_t *pixels;
+    uint32_t rows, t;
+    job *jobs;
+    pthread_t *workers;
+    progress prog;
+    fxrt_stats total;
+    double start;
+
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *value = i + 1 < argc ? argv[i + 1] : NULL;
+#define NEEDS_VALUE                                                                                \
+    do {                                                                                           \
+        if (!value)                                                                                \
+            usage_error("%s needs a value", a);                                                    \
+        i++;                                                                                       \
+    } while (0)
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            help();
+        } else if (strcmp(a, "--version") == 0) {
+            printf("fxrt %s (%s)\n", fxrt_version(), NUMBER_NAME);
+            return 0;
+        } else if (strcmp(a, "--builtin") == 0) {
+            NEEDS_VALUE;
+            builtin = fxrt_builtin_find(value);
+            if (!builtin)
+                usage_error("no built-in scene '%s' (see --help)", value);
+        } else if (strcmp(a, "-o") == 0) {
+            NEEDS_VALUE;
+            output = value;
+        } else if (strcmp(a, "--size") == 0) {
+            char *x;
+            NEEDS_VALUE;
+            x = strchr(value, 'x');
+            if (!x)
+                usage_error("--size needs WxH, e.g. 320x240, not '%s'", value);
+            *x = 0;
+            width = parse_whole(value, "--size width", 1, 16384);
+            height = parse_whole(x + 1, "--size height", 1, 16384);
+        } else if (strcmp(a, "--depth") == 0) {
+            NEEDS_VALUE;
+            depth = parse_whole(value, a, 1, FXRT_MAX_DEPTH);
+        } else if (strcmp(a, "--sampling") == 0) {
+            NEEDS_VALUE;
+            sampling = value;
+        } else if (strcmp(a, "--camera") == 0) {
+            NEEDS_VALUE;
+            camera = value;
+        } else if (strcmp(a, "--fov") == 0) {
+            NEEDS_VALUE;
+            fov = parse_real(value, a);
+            have_fov = 1;
+        } else if (strcmp(a, "--format") == 0) {
+            NEEDS_VALUE;
+            if (strcmp(value, "p6") == 0 || strcmp(value, "P6") == 0)
+                text = 0;
+            else if (strcmp(value, "p3") == 0 || strcmp(value, "P3") == 0)
+                text = 1;
+            else
+                usage_error("--format is p6 or p3, not '%s'", value);
+        } else if (strcmp(a, "--gamma") == 0) {
+            srgb = 1;
+        } else if (strcmp(a, "--stats") == 0) {
+            stats = 1;
+        } else if (strcmp(a, "--threads") == 0) {
+            NEEDS_VALUE;
+            threads = parse_whole(value, a, 1, 256);
+        } else if (strcmp(a, "--rows") == 0) {
+            char *colon;
+            NEEDS_VALUE;
+            colon = strchr(value, ':');
+            if (!colon)
+                usage_error("--rows needs A:B, e.g. 0:120, not '%s'", value);
+            *colon = 0;
+            row_a = parse_whole(value, "--rows start", 0, 16383);
+            row_b = parse_whole(colon + 1, "--rows end", 1, 16384);
+        } else if (a[0] == '-') {
+            usage_error("unknown option '%s'", a);
+        } else {
+            usage_error("scene files are not read yet ('%s'): use --builtin NAME", a);
+        }
+#undef NEEDS_VALUE
+    }
+
+    fits.polygon_fits = polygon_fits;
+    fits.patch_fits = patch_fits;
+    fits.cone_fits = cone_fits;
+    status = fxrt_builtin_load(builtin, &scene, &fits, &options);
+    if (status != FXRT_OK) {
+        fprintf(stderr, "%s: cannot load scene %s: %s\n", program, builtin->name, fxrt_status_text(status));
+        return 1;
+    }
+    if (width) {
+        options.width = (uint32_t)width;
+        options.height = (uint32_t)height;
+    }
+    if (depth)
+        options.trace.depth = (uint32_t)depth;
+    options.srgb = (uint8_t)srgb;
+    if (sampling) {
+        if (strcmp(sampling, "center") == 0)
+            options.sampling = FXRT_SAMPLING_CENTER;
+        else if (strcmp(sampling, "corners") == 0)
+            options.sampling = FXRT_SAMPLING_CORNERS;
+        else if (strcmp(sampling, "adaptive") == 0)
+            options.sampling = FXRT_SAMPLING_ADAPTIVE;
+        else if (strncmp(sampling, "grid:", 5) == 0) {
+            options.sampling = FXRT_SAMPLING_GRID;
+            options.grid = (uint8_t)parse_whole(sampling + 5, "--sampling grid:N", 1, 16);
+        } else
+            usage_error("--sampling is center, corners, grid:N or adaptive, not '%s'", sampling);
+    }
+    if (camera) {
+        static const char *const kinds[] = {"pinhole", "ortho", "fisheye", "dome", "panorama", "cylinder"};
+        uint8_t k;
+        for (k = 0; k < 6 && strcmp(camera, kinds[k]) != 0; k++)
+            ;
+        if (k == 6)
+            usage_error("--camera is pinhole, ortho, fisheye, dome, panorama or cylinder, not '%s'", camera);
+        if (k == FXRT_CAMERA_ORTHO && !have_fov) /* as wide as the pin-hole's view at the target */
+            scene.camera.fov = fx_mul(fx_mul(fx_from_int(2), fx_vec3_length(fx_vec3_sub(scene.camera.at, scene.camera.from))),
+                                      fx_tan(fx_div(fx_mul(scene.camera.fov, FX_CONST(3.14159265358979)), fx_from_int(360))));
+        if (k == FXRT_CAMERA_FISHEYE && !have_fov)
+            scene.camera.fov = fx_from_int(180);
+        scene.camera.kind = k;
+    }
+    if (have_fov)
+        scene.camera.fov = fov;
+    if (row_a >= 0) {
+        if (row_b <= row_a || row_b > (long)options.height)
+            usage_error("--rows %ld:%ld is not within the image's %u rows", row_a, row_b, options.height);
+        options.row_begin = (uint32_t)row_a;
+        options.row_end = (uint32_t)row_b;
+    } else {
+        options.row_begin = 0;
+        options.row_end = options.height;
+    }
+    {
+        fxrt_view probe;
+        if (fxrt_view_setup(&scene.camera, options.width, options.height, &probe) != FXRT_OK)
+            usage_error("the camera cannot be set up with these options (field of view?)");
+    }
+    if (!output) {
+        snprintf(default_output, sizeof default_output, "%s.ppm", builtin->name);
+        output = default_output;
+    }
+
+    rows = options.row_end - options.row_begin;
+    if ((uint32_t)threads > rows)
+        threads = (long)rows;
+    pixels = malloc((size_t)rows * 3u * options.width);
+    jobs = calloc((size_t)threads, sizeof *jobs);
+    workers = calloc((size_t)threads, sizeof *workers);
+    if (!pixels || !jobs || !workers) {
+        fprintf(stderr, "%s: out of memory for a %ux%u image\n", program, options.width, rows);
+        return 1;
+    }
+    pthread_mutex_init(&prog.lock, NULL);
+    prog.done = 0;
+    prog.total = rows;
+    prog.show = isatty(2);
+    prog.start = start = now();
+    for (t = 0; t < (uint32_t)threads; t++) {
+        job *j = &jobs[t];
+        uint32_t a = options.row_begin + rows * t / (uint32_t)threads;
+        uint32_t b = options.row_begin + rows * (t + 1) / (uint32_t)threads;
+        j->scene = &scene;
+        j->options = options;
+        j->options.row_begin = a;
+        j->options.row_end = b;
+        j->first_row = a;
+        j->pixels = pixels + (size_t)(a - options.row_begin) * 3u * options.width;
+        j->progress = &prog;
+        if (pthread_create(&workers[t], NULL, render_band, j) != 0) {
+            fprintf(stderr, "%s: cannot start thread %u\n", program, t);
+            return 1;
+        }
+    }
+    memset(&total, 0, sizeof total);
+    status = FXRT_OK;
+    for (t = 0; t < (uint32_t)threads; t++) {
+        int k;
+        pthread_join(workers[t], NULL);
+        if (jobs[t].status != FXRT_OK)
+            status = jobs[t].status;
+        total.primary_rays += jobs[t].stats.primary_rays;
+        total.primary_hits += jobs[t].stats.primary_hits;
+        total.shadow_rays += jobs[t].stats.shadow_rays;
+        total.shadow_hits += jobs[t].stats.shadow_hits;
+        total.reflected_rays += jobs[t].stats.reflected_rays;
+        total.refracted_rays += jobs[t].stats.refracted_rays;
+        total.secondary_hits += jobs[t].stats.secondary_hits;
+        for (k = 0; k < 5; k++)
+            total.tests[k] += jobs[t].stats.tests[k];
+    }
+    if (status != FXRT_OK) {
+        fprintf(stderr, "%s: render failed: %s\n", program, fxrt_status_text(status));
+        return 1;
+    }
+    if (stats) {
+        double seconds = now() - start;
+        fprintf(stderr,
+                "primary_rays: %llu\nprimary_hits: %llu\nshadow_rays: %llu\nshadow_hits: %llu\n"
+                "reflected_rays: %llu\nrefracted_rays: %llu\nsecondary_hits: %llu\n"
+                "sphere_tests: %llu\nplane_tests: %llu\npolygon_tests: %llu\npatch_tests: %llu\n"
+                "cone_tests: %llu\nseconds: %.3f\n",
+                (unsigned long long)total.primary_rays, (unsigned long long)total.primary_hits,
+                (unsigned long long)total.shadow_rays, (unsigned long long)total.shadow_hits,
+                (unsigned long long)total.reflected_rays, (unsigned long long)total.refracted_rays,
+                (unsigned long long)total.secondary_hits, (unsigned long long)total.tests[0],
+                (unsigned long long)total.tests[1], (unsigned long long)total.tests[2],
+                (unsigned long long)total.tests[3], (unsigned long long)total.tests[4], seconds);
+    }
+    if (save(output, pixels, options.width, rows, text))
+        return 1;
+    free(pixels);
+    free(jobs);
+    free(workers);
+    return 0;
+}
