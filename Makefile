@@ -29,7 +29,7 @@ B := build
 HOST_OPT := -O2
 DEPFLAGS = -MMD -MP
 
-.PHONY: all libs tools cross cross-objects board-programs print-boards bench-kernels test test-binaries accuracy-table run clean help
+.PHONY: all libs tools image-tests cross cross-objects board-programs print-boards bench-kernels test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -150,6 +150,13 @@ endef
 $(foreach c,$(TEST_CONFIGS),$(eval $(call TEST_CONFIG,$(c))))
 
 test-binaries: $(TEST_BINARIES)
+
+# Image tests: the programs as a user runs them, images read with OpenImageIO.
+OIIO_FLAGS = $(shell pkg-config --cflags --libs OpenImageIO 2>/dev/null)
+$(B)/image-tests/fxrt_image_tests: host_tests/image_tests.cpp host_tests/golden_images.inc
+	@mkdir -p $(@D)
+	$(CXX) $(CXX_WARNINGS) -O1 -Ihost_tests $< -o $@ $(OIIO_FLAGS) -lgtest -lgtest_main -pthread
+image-tests: $(B)/image-tests/fxrt_image_tests tools
 
 # Installs missing tools first; run_tests.sh builds and runs each part as a test.
 test:

@@ -34,7 +34,8 @@ TEST_SRCS := \
 	host_tests/test_parse.cpp \
 	host_tests/test_vec.cpp \
 	host_tests/test_options.cpp \
-	host_tests/test_digest.cpp
+	host_tests/test_digest.cpp \
+	host_tests/test_intersect.cpp
 
 # Test helpers in plain C99 (board programs can use them too).
 TEST_C_SRCS := \

@@ -23,21 +23,21 @@ check() { # name, command...: one test that passes when the command does
     fi
 }
 
-gtest() { # config: runs its binary, counts its cases from the XML report
-    local cfg=$1 bin="$B/test-$1/fxrt_tests" xml="$B/test-$1/results.xml"
-    local t0=$SECONDS log="$B/logs/test-$1.log"
+gtest_binary() { # name, binary, xml report: runs it, counts its cases from the report
+    local name=$1 bin=$2 xml=$3 cfg=${4:-}
+    local t0=$SECONDS log="$B/logs/${name//[^A-Za-z0-9_.-]/_}.log"
     rm -f "$xml"
     if [ ! -x "$bin" ]; then
-        failed=$((failed + 1)); failures+=("test-$cfg (not built)")
-        printf 'FAIL  %-52s (not built)\n' "host tests [$cfg]"; return
+        failed=$((failed + 1)); failures+=("$name (not built)")
+        printf 'FAIL  %-52s (not built)\n' "$name"; return
     fi
     local env=()
     [ "$cfg" = fixed ] && env=(FXRT_ACCURACY_TABLE="$B/accuracy.md")
     env "${env[@]}" timeout 900 "$bin" --gtest_brief=1 --gtest_output="xml:$xml" >"$log" 2>&1
     local rc=$?
     if [ ! -f "$xml" ]; then
-        failed=$((failed + 1)); failures+=("test-$cfg (crashed, exit $rc)")
-        printf 'FAIL  %-52s exit %d, no report (log: %s)\n' "host tests [$cfg]" $rc "$log"
+        failed=$((failed + 1)); failures+=("$name (crashed, exit $rc)")
+        printf 'FAIL  %-52s exit %d, no report (log: %s)\n' "$name" $rc "$log"
         tail -n 30 "$log" | sed 's/^/      /'; return
     fi
     local head n f e s
@@ -51,11 +51,15 @@ gtest() { # config: runs its binary, counts its cases from the XML report
     if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then # exited badly after the cases passed
         failed=$((failed + 1)); f=1
     fi
-    local mark=ok; [ "$f" -ne 0 ] && { mark=FAIL; failures+=("test-$cfg"); }
-    printf '%-5s %-52s %3ds  %d cases, %d failed%s\n' "$mark" "host tests [$cfg]" \
+    local mark=ok; [ "$f" -ne 0 ] && { mark=FAIL; failures+=("$name"); }
+    printf '%-5s %-52s %3ds  %d cases, %d failed%s\n' "$mark" "$name" \
         $((SECONDS - t0)) "$n" "$f" "$([ "$s" -gt 0 ] && echo ", $s skipped")"
     [ "$f" -ne 0 ] && grep -E '^\[  FAILED  \]|Failure|error:' "$log" | head -n 20 | sed 's/^/      /'
     return 0
+}
+
+gtest() { # config of the library tests
+    gtest_binary "host tests [$1]" "$B/test-$1/fxrt_tests" "$B/test-$1/results.xml" "$1"
 }
 
 echo "== build"
@@ -71,6 +75,11 @@ done
 
 echo "== host tests"
 for cfg in "$@"; do gtest "$cfg"; done
+
+echo "== the programs, as a user runs them (images read with OpenImageIO)"
+check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
+gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
+check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
 
 echo "== boards (QEMU): the kernels give the host's bits"
 check "build: board programs (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" board-programs

@@ -32,18 +32,26 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     /* The stable form (Ray Tracing Gems, ch. 7): with L = C - O and b = L.D, the
      * squared distance of the centre from the ray is |L - bD|^2, which stays exact
      * where r^2 - |L|^2 + b^2 would cancel. */
-    fx_vec3 l = fx_vec3_sub(sphere->center, ray->origin);
-    fx_real b = fx_vec3_dot(l, ray->direction);
-    fx_vec3 v = fx_vec3_sub(l, fx_vec3_scale(ray->direction, b));
-    fx_real h, near, far;
+    fx_vec3 l = fx_vec3_sub(sphere->center, ray->origin), d = ray->direction;
+    fx_real b = fx_vec3_dot(l, d), h, near, far;
+    fx_vec3 v;
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
-    uint64_t d2 = (uint64_t)WIDE_MUL(v.x, v.x) + (uint64_t)WIDE_MUL(v.y, v.y) +
-                  (uint64_t)WIDE_MUL(v.z, v.z);
-    uint64_t r2 = (uint64_t)WIDE_MUL(sphere->radius, sphere->radius);
+    /* A Q16.16 unit vector is unit only to ~1e-5, which 100 units away moves the
+     * hit by ~60 ulps: divide by |d|^2 = 1 + e to first order, b/(1 + e) ~ b - b e
+     * and sqrt(disc / (1 + e)) ~ h - h e / 2, with e exact in Q32. */
+    int32_t e = (int32_t)(WIDE_MUL(d.x, d.x) + WIDE_MUL(d.y, d.y) + WIDE_MUL(d.z, d.z) -
+                          (INT64_C(1) << 32));
+    uint64_t d2, r2;
+    b = fx_sub(b, fx__mul_hi(b, e));
+    v = fx_vec3_sub(l, fx_vec3_scale(d, b));
+    d2 = (uint64_t)WIDE_MUL(v.x, v.x) + (uint64_t)WIDE_MUL(v.y, v.y) + (uint64_t)WIDE_MUL(v.z, v.z);
+    r2 = (uint64_t)WIDE_MUL(sphere->radius, sphere->radius);
     if (d2 > r2)
         return 0;
     h = (fx_real)fx__sqrt_u64(r2 - d2);
+    h = fx_sub(h, fx__mul_hi(h, e / 2));
 #else
+    v = fx_vec3_sub(l, fx_vec3_scale(d, b));
     fx_real disc = sphere->radius * sphere->radius - fx_vec3_dot(v, v);
     if (disc < 0)
         return 0;
@@ -73,10 +81,33 @@ fx_vec3 fxrt_sphere_normal(const fxrt_sphere *sphere, fx_vec3 point)
 static int plane_distance(fx_vec3 normal, fx_real offset, int two_sided, const fxrt_ray *ray,
                           fx_real t_min, fx_real t_max, fx_real *t)
 {
-    fx_real facing = fx_vec3_dot(normal, ray->direction), d;
+    fx_real d;
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    /* Numerator and cosine exact in Q32: a cosine rounded to Q16.16 would move a
+     * hit 50 units away by 25 ulps off the plane. */
+    fx_vec3 n = normal, o = ray->origin, dir = ray->direction;
+    int64_t facing = WIDE_MUL(n.x, dir.x) + WIDE_MUL(n.y, dir.y) + WIDE_MUL(n.z, dir.z);
+    int64_t num = (int64_t)offset * 65536 - (WIDE_MUL(n.x, o.x) + WIDE_MUL(n.y, o.y) + WIDE_MUL(n.z, o.z));
+    uint64_t nm = num < 0 ? (uint64_t)-num : (uint64_t)num;
+    uint64_t fm = facing < 0 ? (uint64_t)-facing : (uint64_t)facing;
+    uint32_t q, rem;
+    if (facing == 0 || (facing > 0 && !two_sided))
+        return 0; /* parallel, or seen from behind */
+    while (fm > 0xFFFFFFFFu) { /* at most 2 halvings: |facing| < 3 * 2^32 */
+        fm >>= 1;
+        nm >>= 1;
+    }
+    if ((nm >> 15) >= fm)
+        return 0; /* |t| beyond the range */
+    q = fx__udiv64(nm << 16, (uint32_t)fm, &rem);
+    q += (uint32_t)(2 * (uint64_t)rem >= fm);
+    d = (num < 0) != (facing < 0) ? -(fx_real)q : (fx_real)q;
+#else
+    fx_real facing = fx_vec3_dot(normal, ray->direction);
     if (facing == 0 || (facing > 0 && !two_sided))
         return 0; /* parallel, or seen from behind */
     d = fx_div(fx_sub(offset, fx_vec3_dot(normal, ray->origin)), facing);
+#endif
     if (d <= t_min || d >= t_max)
         return 0;
     *t = d;
@@ -301,12 +332,21 @@ int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided
     while ((bound >> shift) >= (64 << 16))
         shift++; /* now |q| < 128: the squares below stay within range */
 #endif
+    dw = fx_vec3_dot(ray->direction, fit->axis);
+    dp = fx_vec3_sub(ray->direction, fx_vec3_scale(fit->axis, dw));
+    a = fx_vec3_dot(dp, dp);
+    if (a > FX_CONST(1.0 / 64)) { /* 7 degrees or more from the axis */
+        /* Then move to where the ray passes the axis closest: there the terms of
+         * the quadratic are small and b^2 - ac does not cancel (a thin cone seen
+         * from afar would otherwise be missed). */
+        qp = fx_vec3_sub(q, fx_vec3_scale(fit->axis, fx_vec3_dot(q, fit->axis)));
+        start = fx_sub(start, fx_div(fx_vec3_dot(qp, dp), a));
+        q = fx_vec3_sub(fxrt_ray_at(ray, start), cone->base);
+    }
     q = fx_vec3_make(scale_down(q.x, shift), scale_down(q.y, shift), scale_down(q.z, shift));
     /* |q_perp + t d_perp| = r(h), r(h) = base_radius + k h, h = q.w + t d.w */
     hq = fx_vec3_dot(q, fit->axis);
-    dw = fx_vec3_dot(ray->direction, fit->axis);
     qp = fx_vec3_sub(q, fx_vec3_scale(fit->axis, hq));
-    dp = fx_vec3_sub(ray->direction, fx_vec3_scale(fit->axis, dw));
     rq = fx_add(scale_down(cone->base_radius, shift), fx_mul(k, hq));
     a = fx_sub(fx_vec3_dot(dp, dp), fx_mul(fx_mul(k, k), fx_mul(dw, dw)));
     b = fx_sub(fx_vec3_dot(qp, dp), fx_mul(fx_mul(k, rq), dw)); /* half of the linear term */
@@ -327,8 +367,15 @@ int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided
             return 0;
         h = fx_sqrt(disc);
 #endif
-        roots[0] = fx_div(fx_sub(fx_neg(b), h), a);
-        roots[1] = fx_div(fx_add(fx_neg(b), h), a);
+        /* the stable pair: q = -(b + sign(b) h), roots q / a and c / q; the other
+         * form loses the near root when a is small (a ray almost along the side) */
+        {
+            fx_real q2 = fx_neg(b >= 0 ? fx_add(b, h) : fx_sub(b, h));
+            if (q2 == 0)
+                return 0;
+            roots[0] = fx_div(q2, a);
+            roots[1] = fx_div(c, q2);
+        }
         if (roots[0] > roots[1]) {
             fx_real swap = roots[0];
             roots[0] = roots[1];

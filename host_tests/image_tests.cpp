@@ -1,0 +1,348 @@
+// image_tests.cpp - the fxrt programs (fixed, float, double builds) as a user runs
+// them, their images read back with OpenImageIO: the fixed build against the
+// double build, the 1987 card scene against its own rules, golden pixel hashes,
+// P3 against P6, threads and row bands, and the command line's errors.
+//
+// FXRT_BIN_DIR names the folder of the programs (default: build).
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace OIIO_NS = OIIO;
+
+namespace {
+
+std::string bin_dir()
+{
+    const char *d = std::getenv("FXRT_BIN_DIR");
+    return d ? d : "build";
+}
+
+std::string temp_dir()
+{
+    static std::string dir = [] {
+        char pattern[] = "/tmp/fxrt-image-tests-XXXXXX";
+        const char *d = mkdtemp(pattern);
+        return std::string(d ? d : "/tmp");
+    }();
+    return dir;
+}
+
+struct Outcome {
+    int status;
+    std::string err;
+};
+
+// Runs a program with arguments (through the shell), capturing standard error.
+Outcome run(const std::string &program, const std::string &args)
+{
+    std::string errfile = temp_dir() + "/stderr.txt";
+    std::string cmd = bin_dir() + "/" + program + " " + args + " 2>" + errfile;
+    int rc = std::system(cmd.c_str());
+    Outcome r{WIFEXITED(rc) ? WEXITSTATUS(rc) : 128, ""};
+    std::ifstream f(errfile);
+    std::stringstream s;
+    s << f.rdbuf();
+    r.err = s.str();
+    return r;
+}
+
+// Renders to a file and returns its path; fails the test if the program fails.
+// Every render gets a file name of its own: OpenImageIO caches images by name,
+// and a file rewritten with another size under the same name reads past its end.
+std::string render(const std::string &program, const std::string &args, const std::string &name)
+{
+    static int serial = 0;
+    std::string path = temp_dir() + "/" + std::to_string(serial++) + "-" + name;
+    Outcome r = run(program, args + " -o " + path);
+    EXPECT_EQ(r.status, 0) << program << " " << args << ": " << r.err;
+    return path;
+}
+
+// Reads an image eagerly: a truncated file must fail here, not read as black.
+OIIO_NS::ImageBuf load(const std::string &path)
+{
+    OIIO_NS::ImageBuf buf(path);
+    bool ok = buf.read(0, 0, true, OIIO_NS::TypeDesc::UINT8);
+    EXPECT_TRUE(ok) << path << ": " << buf.geterror();
+    return buf;
+}
+
+std::vector<uint8_t> pixels(const OIIO_NS::ImageBuf &b)
+{
+    const OIIO_NS::ImageSpec &s = b.spec();
+    std::vector<uint8_t> p((size_t)s.width * s.height * s.nchannels);
+    b.get_pixels(b.roi(), OIIO_NS::TypeDesc::UINT8, p.data());
+    return p;
+}
+
+int max_level_difference(const std::vector<uint8_t> &a, const std::vector<uint8_t> &b)
+{
+    int worst = a.size() == b.size() ? 0 : 256;
+    for (size_t i = 0; i < a.size() && i < b.size(); i++) worst = std::max(worst, std::abs(a[i] - b[i]));
+    return worst;
+}
+
+double psnr(const std::string &a, const std::string &b)
+{
+    OIIO_NS::ImageBuf A = load(a), B = load(b);
+    auto result = OIIO_NS::ImageBufAlgo::compare(A, B, 1.0f, 1.0f);
+    return result.PSNR;
+}
+
+uint64_t fnv1a(const std::vector<uint8_t> &bytes)
+{
+    uint64_t h = 0xCBF29CE484222325ull;
+    for (uint8_t b : bytes) h = (h ^ b) * 0x100000001B3ull;
+    return h;
+}
+
+bool exists(const std::string &path)
+{
+    struct stat st;
+    return stat(path.c_str(), &st) == 0;
+}
+
+// ---- a straightforward double-precision implementation of the 1987 card rules ----
+
+struct V {
+    double x, y, z;
+};
+V operator+(V a, V b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V operator-(V a, V b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V operator*(double s, V a) { return {s * a.x, s * a.y, s * a.z}; }
+double dot(V a, V b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V unit(V a) { return (1 / std::sqrt(dot(a, a))) * a; }
+V mul(V a, V b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+
+struct CardSphere {
+    V center, color;
+    double radius, kd, ks, kt, kl, ir;
+};
+const CardSphere card_spheres[] = {
+    {{0, 6, 0.5}, {1, 1, 1}, 0.9, 0.05, 0.2, 0.85, 0, 1.7},
+    {{-1, 8, -0.5}, {1, 0.5, 0.2}, 1, 0.7, 0.3, 0, 0.05, 1.2},
+    {{1, 8, -0.5}, {0.1, 0.8, 0.8}, 1, 0.3, 0.7, 0, 0, 1.2},
+    {{3, -6, 15}, {1, 0.8, 1}, 7, 0, 0, 0, 0.6, 1.5},
+    {{-3, -3, 12}, {0.8, 1, 1}, 5, 0, 0, 0, 0.5, 1.5},
+};
+
+// the nearest sphere with t > 1e-7, or -1
+int card_hit(V p, V d, double *t)
+{
+    int best = -1;
+    *t = 1e30;
+    for (int i = 0; i < 5; i++) {
+        V l = card_spheres[i].center - p;
+        double b = dot(l, d), disc = b * b - dot(l, l) + card_spheres[i].radius * card_spheres[i].radius;
+        if (disc < 0) continue;
+        double s = std::sqrt(disc), u = b - s > 1e-7 ? b - s : b + s;
+        if (u > 1e-7 && u < *t) {
+            *t = u;
+            best = i;
+        }
+    }
+    return best;
+}
+
+V card_trace(int level, V p, V d)
+{
+    const V ambient = {0.02, 0.02, 0.02};
+    double t;
+    int i = card_hit(p, d, &t);
+    if (level == 0) return {0, 0, 0};
+    if (i < 0) return ambient;
+    const CardSphere &s = card_spheres[i];
+    p = p + t * d;
+    V n = unit(p - s.center);
+    double e = -dot(d, n), eta = s.ir;
+    if (e < 0) {
+        n = -1 * n;
+        eta = 1 / eta;
+        e = -e;
+    }
+    V c = ambient;
+    for (int l = 0; l < 5; l++) {
+        const CardSphere &ls = card_spheres[l];
+        V u = unit(ls.center - p);
+        double k = ls.kl * dot(n, u), tt;
+        if (k > 0 && card_hit(p, u, &tt) == l) c = c + k * ls.color;
+    }
+    c = mul(c, s.color);
+    double k = 1 - eta * eta * (1 - e * e);
+    V transmitted = {0, 0, 0};
+    if (k > 0) transmitted = card_trace(level - 1, p, eta * d + (eta * e - std::sqrt(k)) * n);
+    V reflected = card_trace(level - 1, p, d + 2 * e * n);
+    return s.kd * c + s.kl * s.color + s.ks * reflected + s.kt * transmitted;
+}
+
+std::vector<uint8_t> card_reference()
+{
+    std::vector<uint8_t> out;
+    double focal = 16 / std::tan(12.5 * M_PI / 180);
+    for (int y = 0; y < 32; y++)
+        for (int x = 0; x < 32; x++) {
+            V c = card_trace(3, {0, 0, 0}, unit({x - 16.0, focal, 16.0 - y}));
+            for (double v : {c.x, c.y, c.z})
+                out.push_back((uint8_t)std::lround(255 * std::min(1.0, std::max(0.0, v))));
+        }
+    return out;
+}
+
+} // namespace
+
+TEST(Card, MatchesThe1987RulesAndTheDoubleBuild)
+{
+    std::vector<uint8_t> fixed = pixels(load(render("fxrt", "--builtin card", "card-fixed.ppm")));
+    std::vector<uint8_t> dbl = pixels(load(render("fxrt-double", "--builtin card", "card-double.ppm")));
+    std::vector<uint8_t> reference = card_reference();
+    ASSERT_EQ(fixed.size(), 32u * 32u * 3u);
+    int vs_reference = max_level_difference(fixed, reference);
+    int vs_double = max_level_difference(fixed, dbl);
+    std::printf("card: fixed vs 1987 rules in double: %d levels; fixed vs double build: %d levels;"
+                " double build vs rules: %d levels\n",
+                vs_reference, vs_double, max_level_difference(dbl, reference));
+    EXPECT_LE(vs_reference, 10);
+    EXPECT_LE(vs_double, 2);
+}
+
+TEST(FixedAgainstDouble, BuiltinScenesAt320x240)
+{
+    for (const char *scene : {"whitted", "gallery"}) {
+        std::string args = std::string("--builtin ") + scene + " --size 320x240";
+        double p = psnr(render("fxrt", args, std::string(scene) + "-fixed.ppm"),
+                        render("fxrt-double", args, std::string(scene) + "-double.ppm"));
+        std::printf("%s 320x240: fixed vs double PSNR %.2f dB\n", scene, p);
+        EXPECT_GE(p, 45.0) << scene;
+    }
+}
+
+TEST(FixedAgainstDouble, EveryCameraAndSampling)
+{
+    // lower limits: what was measured, rounded down by a dB or so
+    struct Case {
+        const char *args;
+        double min_psnr;
+    } cases[] = {
+        {"--camera pinhole", 46},   {"--camera ortho", 44},      {"--camera fisheye", 53},
+        {"--camera dome", 58},      {"--camera panorama", 70},   {"--camera cylinder", 49},
+        {"--sampling corners", 51}, {"--sampling grid:3", 54},   {"--sampling adaptive", 54},
+        {"--gamma", 46},
+    };
+    for (const Case &c : cases) {
+        std::string args = std::string("--builtin whitted --size 200x150 ") + c.args;
+        std::string name = std::to_string(&c - cases);
+        double p = psnr(render("fxrt", args, "cam-fixed-" + name + ".ppm"),
+                        render("fxrt-double", args, "cam-double-" + name + ".ppm"));
+        std::printf("whitted 200x150 %-22s fixed vs double PSNR %.2f dB\n", c.args, p);
+        EXPECT_GE(p, c.min_psnr) << c.args;
+    }
+}
+
+TEST(Golden, PixelHashesOfTheFixedBuild)
+{
+    // scene/camera/sampling -> FNV-1a of the pixels; a change of output shows in
+    // git diff and is confirmed on purpose (the failure prints the new file)
+    const std::map<std::string, uint64_t> golden = {
+#include "golden_images.inc"
+    };
+    const char *cases[] = {
+        "--builtin card",
+        "--builtin whitted --size 160x120",
+        "--builtin gallery --size 160x120",
+        "--builtin whitted --size 96x72 --sampling corners",
+        "--builtin whitted --size 96x72 --sampling grid:2",
+        "--builtin whitted --size 96x72 --sampling adaptive",
+        "--builtin gallery --size 96x72 --camera ortho",
+        "--builtin gallery --size 96x72 --camera fisheye",
+        "--builtin gallery --size 96x96 --camera dome",
+        "--builtin gallery --size 128x64 --camera panorama",
+        "--builtin gallery --size 128x64 --camera cylinder",
+        "--builtin whitted --size 96x72 --gamma",
+    };
+    std::string now;
+    std::map<std::string, uint64_t> measured;
+    for (const char *args : cases) {
+        uint64_t h = fnv1a(pixels(load(render("fxrt", args, "golden.ppm"))));
+        measured[args] = h;
+        char line[160];
+        std::snprintf(line, sizeof line, "    {\"%s\", UINT64_C(0x%016" PRIX64 ")},\n", args, h);
+        now += line;
+    }
+    for (auto &m : measured) {
+        auto it = golden.find(m.first);
+        EXPECT_TRUE(it != golden.end() && it->second == m.second)
+            << m.first << ": the image changed; if that is intended, "
+            << "host_tests/golden_images.inc becomes:\n" << now;
+    }
+}
+
+TEST(Output, P3AndP6ReadTheSame)
+{
+    std::string args = "--builtin gallery --size 64x48";
+    std::vector<uint8_t> p6 = pixels(load(render("fxrt", args + " --format p6", "f6.ppm")));
+    std::vector<uint8_t> p3 = pixels(load(render("fxrt", args + " --format p3", "f3.ppm")));
+    EXPECT_EQ(p6.size(), 64u * 48u * 3u);
+    EXPECT_EQ(p6, p3);
+    // P3 lines stay within 70 characters
+    std::ifstream f(render("fxrt", args + " --format p3", "f3-lines.ppm"));
+    std::string line;
+    while (std::getline(f, line)) ASSERT_LE(line.size(), 70u);
+}
+
+TEST(Output, ThreadsAndRowBandsGiveTheSameBytes)
+{
+    std::string args = "--builtin whitted --size 120x90 --sampling corners";
+    std::vector<uint8_t> one = pixels(load(render("fxrt", args, "t1.ppm")));
+    std::vector<uint8_t> three = pixels(load(render("fxrt", args + " --threads 3", "t3.ppm")));
+    EXPECT_EQ(one, three);
+    std::vector<uint8_t> band = pixels(load(render("fxrt", args + " --rows 30:61", "band.ppm")));
+    ASSERT_EQ(band.size(), 31u * 120u * 3u);
+    EXPECT_TRUE(std::equal(band.begin(), band.end(), one.begin() + 30 * 120 * 3));
+}
+
+TEST(CommandLine, ErrorsAndExitStatus)
+{
+    Outcome help = run("fxrt", "--help > /dev/null");
+    EXPECT_EQ(help.status, 0);
+    EXPECT_EQ(run("fxrt", "--version > /dev/null").status, 0);
+    for (const char *bad : {"--bogus", "--size 0x5", "--size 12", "--depth 99", "--builtin nothing",
+                            "--sampling sideways", "--camera eye", "--format p4", "--rows 5:2",
+                            "--threads 0", "--fov", "scene.nff"}) {
+        Outcome r = run("fxrt", std::string(bad) + " -o " + temp_dir() + "/never.ppm");
+        EXPECT_EQ(r.status, 2) << bad;
+        EXPECT_NE(r.err.find("fxrt: "), std::string::npos) << bad << ": " << r.err;
+        EXPECT_FALSE(exists(temp_dir() + "/never.ppm")) << bad;
+    }
+    // a file that cannot be written: status 1, a message, and nothing left behind
+    Outcome r = run("fxrt", "--size 16x12 -o /nonexistent-dir/out.ppm");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("cannot"), std::string::npos) << r.err;
+    if (exists("/dev/full")) {
+        Outcome full = run("fxrt", "--size 64x48 -o - > /dev/full");
+        EXPECT_EQ(full.status, 1) << full.err;
+    }
+}
+
+TEST(CommandLine, StatsCountRaysByKind)
+{
+    Outcome r = run("fxrt", "--builtin whitted --size 40x30 --stats -o " + temp_dir() + "/s.ppm");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char *name : {"primary_rays: 1200", "primary_hits: ", "shadow_rays: ", "shadow_hits: ",
+                             "reflected_rays: ", "refracted_rays: ", "secondary_hits: ", "seconds: "})
+        EXPECT_NE(r.err.find(name), std::string::npos) << name << " in\n" << r.err;
+}

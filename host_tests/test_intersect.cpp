@@ -1,0 +1,393 @@
+// test_intersect.cpp - every ray-primitive routine against a long double oracle on
+// random and hand-picked rays: hit and miss agree except inside a grazing band,
+// and the errors of t, of the hit point's distance from the surface, and of the
+// normal stay within measured, asserted limits.  The surface distance bound is
+// what FXRT_SURFACE_OFFSET must exceed.
+#include "test_support.h"
+
+#include "fxrt_intersect.h"
+#include "fxrt_render.h"
+
+namespace {
+
+typedef long double ld;
+struct D {
+    ld x, y, z;
+};
+D operator-(D a, D b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+D operator+(D a, D b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+D operator*(ld s, D a) { return {s * a.x, s * a.y, s * a.z}; }
+ld dot(D a, D b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+D cross(D a, D b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+ld len(D a) { return std::sqrt(dot(a, a)); }
+D unit(D a) { return (1 / len(a)) * a; }
+D d_of(fx_vec3 v) { return {to_ld(v.x), to_ld(v.y), to_ld(v.z)}; }
+fx_vec3 v_of(D d) { return fx_vec3_make(from_ld(d.x), from_ld(d.y), from_ld(d.z)); }
+
+ld uniform(ld lo, ld hi) { return lo + (hi - lo) * (ld)(rng()() >> 11) / (ld)(1ull << 53); }
+D random_point(ld extent) { return {uniform(-extent, extent), uniform(-extent, extent), uniform(-extent, extent)}; }
+D random_unit()
+{
+    for (;;) {
+        D d = random_point(1);
+        if (dot(d, d) > 0.01 && dot(d, d) <= 1) return unit(d);
+    }
+}
+
+fxrt_ray make_ray(D origin, D direction)
+{
+    fxrt_ray r;
+    r.origin = v_of(origin);
+    r.direction = fx_vec3_normalize(v_of(direction));
+    return r;
+}
+
+// Worst errors over one routine's cases.
+struct Errors {
+    ld t = 0, surface = 0, normal = 0; // t and surface distance in ulps; normal in radians
+    long hits = 0, misses = 0, grazing_disagreements = 0;
+};
+
+void report(const char *name, const Errors &e, ld t_limit, ld surface_limit, ld normal_limit)
+{
+    std::printf("%-8s hits %ld misses %ld grazing disagreements %ld | max error: t %.2Lf ulp, "
+                "surface %.2Lf ulp, normal %.2Le rad\n",
+                name, e.hits, e.misses, e.grazing_disagreements, e.t, e.surface, e.normal);
+    EXPECT_LE(e.t, t_limit) << name;
+    EXPECT_LE(e.surface, surface_limit) << name;
+    EXPECT_LE(e.normal, normal_limit) << name;
+    EXPECT_GT(e.hits, 1000) << name;
+    EXPECT_GT(e.misses, 1000) << name;
+    if (kFixed) {
+        record_accuracy(std::string(name) + ": hit t", "random and grazing rays", e.hits, ulps(e.t), "-",
+                        "<= " + ulps(t_limit), e.t <= t_limit);
+        record_accuracy(std::string(name) + ": hit point off the surface", "same", e.hits,
+                        ulps(e.surface), "-", "< FXRT_SURFACE_OFFSET (16 ulp)", e.surface < 16);
+    }
+}
+
+// A nearest positive root of |o + t d - c|^2 = r^2 in long double, entering side.
+bool oracle_sphere(D o, D d, D c, ld r, ld *t, ld *grazing)
+{
+    D l = c - o;
+    ld a = dot(d, d), b = dot(l, d) / a, perp2 = dot(l, l) - b * b * a;
+    *grazing = std::fabs(std::sqrt(std::max((ld)0, perp2)) - r);
+    ld disc = r * r - perp2;
+    if (disc < 0) return false;
+    *t = b - std::sqrt(disc / a);
+    return *t > 0;
+}
+
+} // namespace
+
+TEST(Intersect, SphereAgainstOracle)
+{
+    Errors e;
+    const ld band = 0.002; // rays passing within this distance of tangency may disagree
+    for (int i = 0; i < 300000; i++) {
+        D c = random_point(40);
+        ld r = std::pow((ld)10, uniform(-1.5, 1.4));
+        D o = random_point(60), d;
+        switch (i % 4) {
+        case 0: d = random_unit(); break;
+        case 1: d = unit((c - o) + (r * uniform(0, 1.5)) * random_unit()); break; // near the centre
+        case 2: { // tangent within a hair
+            D to = unit(c - o), side = unit(cross(to, random_unit()));
+            D aim = c + (r * (1 + uniform(-0.002, 0.002))) * side;
+            d = unit(aim - o);
+            break;
+        }
+        default: o = c + (r * (1 + uniform(-1e-4, 1e-4))) * random_unit(); d = random_unit(); break; // on the surface
+        }
+        fxrt_sphere s;
+        s.center = v_of(c);
+        s.radius = from_ld(r);
+        s.material = 0;
+        fxrt_ray ray = make_ray(o, d);
+        D oo = d_of(ray.origin), dd = d_of(ray.direction), cc = d_of(s.center);
+        ld rr = to_ld(s.radius), t_exact, grazing;
+        bool want = oracle_sphere(oo, dd, cc, rr, &t_exact, &grazing);
+        fx_real t;
+        bool got = fxrt_hit_sphere(&s, 0, &ray, 0, FX_MAX, &t);
+        bool near_origin = want && t_exact < 0.001;
+        if (got != want) {
+            ASSERT_TRUE(grazing < band || near_origin || std::fabs(len(oo - cc) - rr) < 0.001)
+                << "hit " << got << " vs " << want << " at grazing " << (double)grazing << " case " << i;
+            e.grazing_disagreements++;
+            continue;
+        }
+        if (!got) {
+            e.misses++;
+            continue;
+        }
+        e.hits++;
+        if (grazing < band || near_origin) continue; // t is ill-conditioned there; the point is not
+        D p = d_of(fxrt_ray_at(&ray, t));
+        ld cosine = std::fabs(dot(unit(p - cc), unit(dd)));
+        if (cosine > 0.1) // t is conditioned by the angle of incidence, as for a plane
+            e.t = std::max(e.t, std::fabs(to_ld(t) - t_exact) / kUlp * cosine);
+        e.surface = std::max(e.surface, std::fabs(len(p - cc) - rr) / kUlp);
+        D n = d_of(fxrt_sphere_normal(&s, v_of(p)));
+        e.normal = std::max(e.normal, len(n - unit(p - cc)));
+    }
+    report("sphere", e, kFixed ? 3 : 4, kFixed ? 3 : 4, kFixed ? 2e-5L : 1e-5L);
+}
+
+TEST(Intersect, PlaneAndPolygonAgainstOracle)
+{
+    Errors e;
+    for (int i = 0; i < 300000; i++) {
+        // a random triangle or quad (possibly concave: a dart), and a ray at it
+        D n = random_unit(), u = unit(cross(n, random_unit())), w = cross(n, u);
+        D base = random_point(30);
+        ld size = std::pow((ld)10, uniform(-1.5, 1.2));
+        std::vector<D> pts;
+        pts.push_back(base);
+        pts.push_back(base + size * u);
+        if (i % 2) // the notch of a dart
+            pts.push_back(base + (size * (ld)0.2) * u + (size * (ld)0.3) * w);
+        pts.push_back(base + size * w);
+        std::vector<fx_vec3> verts;
+        for (D p : pts) verts.push_back(v_of(p));
+        fxrt_plane_fit fit;
+        if (!fxrt_fit_polygon(verts.data(), (uint32_t)verts.size(), &fit)) continue;
+        D target = base + (size * uniform(-0.2, 1.0)) * u + (size * uniform(-0.2, 1.0)) * w;
+        D o = target + uniform(0.5, 50) * random_unit();
+        fxrt_ray ray = make_ray(o, target - o);
+        // the oracle: the stored plane (its Q16 normal is checked against the
+        // vertices' below), the crossing test in 2D against the stored vertices
+        std::vector<D> vd;
+        for (fx_vec3 v : verts) vd.push_back(d_of(v));
+        D newell = {0, 0, 0}; // the normal of the stored (not quite planar) vertices
+        for (size_t a = 0, b = vd.size() - 1; a < vd.size(); b = a++)
+            newell = newell + D{(vd[b].y - vd[a].y) * (vd[b].z + vd[a].z), (vd[b].z - vd[a].z) * (vd[b].x + vd[a].x),
+                                (vd[b].x - vd[a].x) * (vd[b].y + vd[a].y)};
+        D exact_normal = unit(newell);
+        D nn = d_of(fit.normal);
+        D oo = d_of(ray.origin), dd = d_of(ray.direction);
+        ld denom = dot(nn, dd);
+        if (std::fabs(denom) < 1e-3) continue; // parallel within a hair: no oracle answer
+        ld t_exact = (to_ld(fit.offset) - dot(nn, oo)) / denom;
+        D p = oo + t_exact * dd;
+        // inside by the 2D crossing rule, and the distance of p from the nearest edge
+        int axis = std::fabs(nn.x) >= std::fabs(nn.y) && std::fabs(nn.x) >= std::fabs(nn.z) ? 0
+                   : std::fabs(nn.y) >= std::fabs(nn.z)                                    ? 1
+                                                                                           : 2;
+        auto pu = [&](D q) { return axis == 0 ? q.y : q.x; };
+        auto pv = [&](D q) { return axis == 2 ? q.y : q.z; };
+        bool inside = false;
+        ld edge_distance = 1e9;
+        for (size_t a = 0, b = vd.size() - 1; a < vd.size(); b = a++) {
+            D A = vd[b], B = vd[a];
+            if ((pv(A) > pv(p)) != (pv(B) > pv(p)) &&
+                pu(p) < pu(A) + (pv(p) - pv(A)) * (pu(B) - pu(A)) / (pv(B) - pv(A)))
+                inside = !inside;
+            D ab = B - A;
+            ld s = std::max((ld)0, std::min((ld)1, dot(p - A, ab) / dot(ab, ab)));
+            edge_distance = std::min(edge_distance, len(p - (A + s * ab)));
+        }
+        bool want = inside && t_exact > 0;
+        fx_real t;
+        bool got = fxrt_hit_polygon(verts.data(), (uint32_t)verts.size(), &fit, 1, &ray, 0, FX_MAX, &t);
+        if (got != want) {
+            // near an edge, by the point's error along the plane: t's error (the
+            // rounding of the numerator and of cos times t) over |cos|
+            ASSERT_LT(edge_distance, 0.0005 + (4 + 2 * std::fabs(t_exact)) * kUlp / std::fabs(denom))
+                << "case " << i << " got " << got;
+            e.grazing_disagreements++;
+            continue;
+        }
+        if (!got) {
+            e.misses++;
+            continue;
+        }
+        e.hits++;
+        // t is conditioned by the angle: measure the point's distance from the plane
+        e.t = std::max(e.t, std::fabs(to_ld(t) - t_exact) / kUlp * std::fabs(denom));
+        D q = d_of(fxrt_ray_at(&ray, t));
+        e.surface = std::max(e.surface, std::fabs(dot(nn, q) - to_ld(fit.offset)) / kUlp);
+        D fn = unit(nn);
+        e.normal = std::max(e.normal, std::min(len(fn - exact_normal), len(fn + exact_normal)));
+    }
+    report("polygon", e, kFixed ? 1 : 1, kFixed ? 2 : 1, kFixed ? 2e-5L : 1e-5L);
+}
+
+TEST(Intersect, ConeAgainstOracle)
+{
+    Errors e;
+    for (int i = 0; i < 200000; i++) {
+        D base = random_point(20), axis = random_unit();
+        ld length = std::pow((ld)10, uniform(-1, 1.3));
+        ld rb = std::pow((ld)10, uniform(-1.3, 0.7)), ra = i % 3 ? rb * uniform(0, 1.5) : rb;
+        fxrt_cone c;
+        c.base = v_of(base);
+        c.apex = v_of(base + length * axis);
+        c.base_radius = from_ld(rb);
+        c.apex_radius = from_ld(ra);
+        c.material = 0;
+        fxrt_cone_fit fit;
+        if (!fxrt_fit_cone(&c, &fit)) continue;
+        D target = base + (length * uniform(-0.1, 1.1)) * axis + (std::max(rb, ra) * uniform(0, 1.3)) *
+                                                                    unit(cross(axis, random_unit()));
+        D o = target + uniform(1, 60) * random_unit();
+        fxrt_ray ray = make_ray(o, target - o);
+        // oracle: the same quadratic in long double from the stored values
+        D B = d_of(c.base), A = d_of(c.apex), w = unit(A - B), oo = d_of(ray.origin), dd = d_of(ray.direction);
+        ld L = len(A - B), r0 = to_ld(c.base_radius), k = (to_ld(c.apex_radius) - r0) / L;
+        D q = oo - B;
+        ld hq = dot(q, w), dw = dot(dd, w);
+        D qp = q - hq * w, dp = dd - dw * w;
+        ld rq = r0 + k * hq;
+        ld qa = dot(dp, dp) - k * k * dw * dw, qb = dot(qp, dp) - k * rq * dw, qc = dot(qp, qp) - rq * rq;
+        ld disc = qb * qb - qa * qc;
+        bool want = false;
+        ld t_exact = 0, grazing = std::sqrt(std::fabs(disc)); // small: the ray touches the cone
+        if (disc >= 0 && std::fabs(qa) > 1e-12) {
+            ld s = std::sqrt(disc), roots[2] = {(-qb - s) / qa, (-qb + s) / qa};
+            if (roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+            for (ld root : roots) {
+                ld h = hq + root * dw;
+                if (root > 0 && h >= 0 && h <= L) {
+                    D p = oo + root * dd, radial = unit((p - B) - dot(p - B, w) * w);
+                    D n = unit(radial - k * w);
+                    if (dot(n, dd) > 0) continue; // the inside, one-sided
+                    want = true;
+                    t_exact = root;
+                    ld h_edge = std::min(h, L - h);
+                    grazing = std::min(grazing, h_edge);
+                    break;
+                }
+            }
+            for (ld root : roots) grazing = std::min(grazing, std::min(std::fabs(hq + root * dw), std::fabs(hq + root * dw - L)));
+        }
+        fx_real t;
+        bool got = fxrt_hit_cone(&c, &fit, 0, &ray, 0, FX_MAX, &t);
+        if (got != want) {
+            // the band widens with the slope: a steep cone is nearly a flat ring
+            ASSERT_LT(grazing, 0.03 * (1 + std::fabs(k))) << "case " << i << " got " << got << " t " << (double)t_exact
+                << " L " << (double)L << " rb " << (double)r0 << " ra " << (double)to_ld(c.apex_radius)
+                << " hq " << (double)hq << " dw " << (double)dw << " |q| " << (double)len(q);
+            e.grazing_disagreements++;
+            continue;
+        }
+        if (!got) {
+            e.misses++;
+            continue;
+        }
+        e.hits++;
+        if (grazing < 0.03 * (1 + std::fabs(k))) continue;
+        D p = d_of(fxrt_ray_at(&ray, t));
+        D qq = p - B;
+        ld h = dot(qq, w);
+        // within 10 degrees of the wall the quadratic's a = |d_perp|^2 - k^2 (d.w)^2
+        // is small and, rounded to Q16.16, limits the hit to ~1e-3 units: a known
+        // limit of the fixed build (see README), left out of the bound
+        if (std::fabs(dot(unit(unit(qq - h * w) - k * w), dd)) < 0.17) continue;
+        ld surf = std::fabs(len(qq - h * w) - (r0 + k * h)) / std::sqrt(1 + k * k) / kUlp;
+        if (surf > e.surface && std::getenv("FXRT_DEBUG_CONE"))
+            std::printf("worst so far %.1Lf ulp: L %.4Lf rb %.4Lf k %.3Lf t %.3Lf dw %.4Lf h %.4Lf\n", surf, L, r0, k,
+                        t_exact, dw, h);
+        e.surface = std::max(e.surface, surf);
+        e.t = std::max(e.t, std::fabs(to_ld(t) - t_exact) / kUlp * std::fabs(dot(unit(unit(qq - h * w) - k * w), dd)));
+        D n = d_of(fxrt_cone_normal(&c, &fit, v_of(p)));
+        D exact_n = unit(unit(qq - h * w) - k * w);
+        e.normal = std::max(e.normal, len(n - exact_n));
+    }
+    report("cone", e, kFixed ? 60 : 1, kFixed ? 60 : 1, kFixed ? 8e-3L : 2e-4L);
+}
+
+TEST(Intersect, HandPickedCases)
+{
+    fxrt_sphere s;
+    s.center = fx_vec3_make(0, 0, fx_from_int(5));
+    s.radius = FX_ONE;
+    s.material = 0;
+    fx_real t;
+    fxrt_ray ray;
+    ray.origin = fx_vec3_make(0, 0, 0);
+    ray.direction = fx_vec3_make(0, 0, FX_ONE);
+    ASSERT_TRUE(fxrt_hit_sphere(&s, 0, &ray, 0, FX_MAX, &t));
+    EXPECT_EQ(t, fx_from_int(4));
+    EXPECT_FALSE(fxrt_hit_sphere(&s, 0, &ray, 0, fx_from_int(3), &t)) << "t_max excludes it";
+    ray.origin = s.center; // inside: a one-sided sphere is not seen, a two-sided one is
+    EXPECT_FALSE(fxrt_hit_sphere(&s, 0, &ray, 0, FX_MAX, &t));
+    ASSERT_TRUE(fxrt_hit_sphere(&s, 1, &ray, 0, FX_MAX, &t));
+    EXPECT_EQ(t, FX_ONE);
+    ray.origin = fx_vec3_make(FX_ONE, 0, 0); // tangent: touches at x = 1
+    ASSERT_TRUE(fxrt_hit_sphere(&s, 0, &ray, 0, FX_MAX, &t));
+    EXPECT_EQ(t, fx_from_int(5));
+
+    fxrt_plane p;
+    p.normal = fx_vec3_make(0, FX_ONE, 0);
+    p.offset = 0;
+    p.material = 0;
+    ray.origin = fx_vec3_make(0, FX_ONE, 0);
+    ray.direction = fx_vec3_make(FX_ONE, 0, 0); // parallel
+    EXPECT_FALSE(fxrt_hit_plane(&p, 1, &ray, 0, FX_MAX, &t));
+    ray.direction = fx_vec3_make(0, -FX_ONE, 0);
+    ASSERT_TRUE(fxrt_hit_plane(&p, 0, &ray, 0, FX_MAX, &t));
+    EXPECT_EQ(t, FX_ONE);
+    ray.origin = fx_vec3_make(0, -FX_ONE, 0); // from behind
+    ray.direction = fx_vec3_make(0, FX_ONE, 0);
+    EXPECT_FALSE(fxrt_hit_plane(&p, 0, &ray, 0, FX_MAX, &t));
+    EXPECT_TRUE(fxrt_hit_plane(&p, 1, &ray, 0, FX_MAX, &t));
+
+    // degenerate polygons are never hit
+    fx_vec3 collinear[3] = {fx_vec3_make(0, 0, 0), fx_vec3_make(FX_ONE, 0, 0), fx_vec3_make(2 * FX_ONE, 0, 0)};
+    fx_vec3 same[3] = {fx_vec3_make(FX_ONE, 0, 0), fx_vec3_make(FX_ONE, 0, 0), fx_vec3_make(FX_ONE, 0, 0)};
+    fxrt_plane_fit fit;
+    EXPECT_FALSE(fxrt_fit_polygon(collinear, 3, &fit));
+    EXPECT_FALSE(fit.valid);
+    EXPECT_FALSE(fxrt_fit_polygon(same, 3, &fit));
+    EXPECT_FALSE(fxrt_fit_polygon(same, 2, &fit));
+
+    // a concave polygon (a U shape): the notch is not inside
+    fx_vec3 u_shape[8] = {fx_vec3_make(0, 0, 0),           fx_vec3_make(3 * FX_ONE, 0, 0),
+                          fx_vec3_make(3 * FX_ONE, 3 * FX_ONE, 0), fx_vec3_make(2 * FX_ONE, 3 * FX_ONE, 0),
+                          fx_vec3_make(2 * FX_ONE, FX_ONE, 0), fx_vec3_make(FX_ONE, FX_ONE, 0),
+                          fx_vec3_make(FX_ONE, 3 * FX_ONE, 0), fx_vec3_make(0, 3 * FX_ONE, 0)};
+    ASSERT_TRUE(fxrt_fit_polygon(u_shape, 8, &fit));
+    ray.direction = fx_vec3_make(0, 0, -FX_ONE);
+    ray.origin = fx_vec3_make(FX_CONST(1.5), FX_CONST(2.0), fx_from_int(4)); // in the notch
+    EXPECT_FALSE(fxrt_hit_polygon(u_shape, 8, &fit, 1, &ray, 0, FX_MAX, &t));
+    ray.origin = fx_vec3_make(FX_CONST(0.5), FX_CONST(2.0), fx_from_int(4)); // in a leg
+    ASSERT_TRUE(fxrt_hit_polygon(u_shape, 8, &fit, 1, &ray, 0, FX_MAX, &t));
+    EXPECT_EQ(t, fx_from_int(4));
+
+    // a patch interpolates its vertex normals
+    fxrt_patch patch;
+    patch.vertex[0] = fx_vec3_make(0, 0, 0);
+    patch.vertex[1] = fx_vec3_make(2 * FX_ONE, 0, 0);
+    patch.vertex[2] = fx_vec3_make(0, 2 * FX_ONE, 0);
+    patch.normal[0] = fx_vec3_make(0, 0, FX_ONE);
+    patch.normal[1] = fx_vec3_normalize(fx_vec3_make(FX_ONE, 0, FX_ONE));
+    patch.normal[2] = fx_vec3_make(0, 0, FX_ONE);
+    patch.material = 0;
+    ASSERT_TRUE(fxrt_fit_polygon(patch.vertex, 3, &fit));
+    fx_vec3 n;
+    ray.direction = fx_vec3_make(0, 0, -FX_ONE);
+    ray.origin = fx_vec3_make(FX_ONE, FX_CONST(0.5), fx_from_int(3));
+    ASSERT_TRUE(fxrt_hit_patch(&patch, &fit, 1, &ray, 0, FX_MAX, &t, &n));
+    EXPECT_GT(n.x, FX_CONST(0.2)); // leaning toward vertex 1's normal
+    EXPECT_NEAR((double)to_ld(fx_vec3_length(n)), 1.0, 1e-4);
+    ray.origin = fx_vec3_make(FX_CONST(1.5), FX_CONST(1.5), fx_from_int(3)); // outside the triangle
+    EXPECT_FALSE(fxrt_hit_patch(&patch, &fit, 1, &ray, 0, FX_MAX, &t, &n));
+
+    // a cylinder along z, radius 1, seen from the side and through its open end
+    fxrt_cone cyl;
+    cyl.base = fx_vec3_make(0, 0, 0);
+    cyl.apex = fx_vec3_make(0, 0, fx_from_int(2));
+    cyl.base_radius = cyl.apex_radius = FX_ONE;
+    cyl.material = 0;
+    fxrt_cone_fit cf;
+    ASSERT_TRUE(fxrt_fit_cone(&cyl, &cf));
+    ray.origin = fx_vec3_make(fx_from_int(-5), 0, FX_ONE);
+    ray.direction = fx_vec3_make(FX_ONE, 0, 0);
+    ASSERT_TRUE(fxrt_hit_cone(&cyl, &cf, 0, &ray, 0, FX_MAX, &t));
+    EXPECT_EQ(t, fx_from_int(4));
+    ray.origin = fx_vec3_make(0, 0, fx_from_int(5)); // down the axis: misses the open tube
+    ray.direction = fx_vec3_make(0, 0, -FX_ONE);
+    EXPECT_FALSE(fxrt_hit_cone(&cyl, &cf, 0, &ray, 0, FX_MAX, &t));
+    cyl.apex = cyl.base; // coincident ends
+    EXPECT_FALSE(fxrt_fit_cone(&cyl, &cf));
+}
