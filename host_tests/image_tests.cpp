@@ -233,24 +233,28 @@ TEST(FixedAgainstDouble, BuiltinScenesAt320x240)
 
 TEST(FixedAgainstDouble, EveryCameraAndSampling)
 {
-    // lower limits: what was measured, rounded down by a dB or so
+    // every built-in scene through every camera and sampling mode at 320x240;
+    // the lower limits are what was measured, rounded down by a dB or so
     struct Case {
         const char *args;
-        double min_psnr;
+        double min_psnr[2]; // whitted, gallery
     } cases[] = {
-        {"--camera pinhole", 46},   {"--camera ortho", 44},      {"--camera fisheye", 53},
-        {"--camera dome", 58},      {"--camera panorama", 70},   {"--camera cylinder", 49},
-        {"--sampling corners", 51}, {"--sampling grid:3", 54},   {"--sampling adaptive", 54},
-        {"--gamma", 46},
+        {"--camera ortho", {47, 47}},      {"--camera fisheye", {49, 46}},
+        {"--camera dome", {51, 49}},       {"--camera panorama", {49, 47}},
+        {"--camera cylinder", {57, 44}},   {"--sampling corners", {52, 51}},
+        {"--sampling grid:3", {53, 56}},   {"--sampling adaptive", {56, 53}},
+        {"--gamma", {45, 46}},
     };
-    for (const Case &c : cases) {
-        std::string args = std::string("--builtin whitted --size 200x150 ") + c.args;
-        std::string name = std::to_string(&c - cases);
-        double p = psnr(render("fxrt", args, "cam-fixed-" + name + ".ppm"),
-                        render("fxrt-double", args, "cam-double-" + name + ".ppm"));
-        std::printf("whitted 200x150 %-22s fixed vs double PSNR %.2f dB\n", c.args, p);
-        EXPECT_GE(p, c.min_psnr) << c.args;
-    }
+    const char *scenes[2] = {"whitted", "gallery"};
+    for (const Case &c : cases)
+        for (int k = 0; k < 2; k++) {
+            std::string args = std::string("--builtin ") + scenes[k] + " --size 320x240 " + c.args;
+            std::string name = std::to_string(&c - cases) + scenes[k];
+            double p = psnr(render("fxrt", args, "cam-fixed-" + name + ".ppm"),
+                            render("fxrt-double", args, "cam-double-" + name + ".ppm"));
+            std::printf("%-8s 320x240 %-22s fixed vs double PSNR %.2f dB\n", scenes[k], c.args, p);
+            EXPECT_GE(p, c.min_psnr[k]) << scenes[k] << " " << c.args;
+        }
 }
 
 TEST(Golden, PixelHashesOfTheFixedBuild)

@@ -39,6 +39,7 @@ fxrt_ray make_ray(D origin, D direction)
     fxrt_ray r;
     r.origin = v_of(origin);
     r.direction = fx_vec3_normalize(v_of(direction));
+    r.t_min = 0;
     return r;
 }
 
@@ -108,7 +109,7 @@ TEST(Intersect, SphereAgainstOracle)
         ld rr = to_ld(s.radius), t_exact, grazing;
         bool want = oracle_sphere(oo, dd, cc, rr, &t_exact, &grazing);
         fx_real t;
-        bool got = fxrt_hit_sphere(&s, 0, &ray, 0, FX_MAX, &t);
+        bool got = (t = FX_MAX, fxrt_hit_sphere(&s, 0, &ray, &t));
         bool near_origin = want && t_exact < 0.001;
         if (got != want) {
             ASSERT_TRUE(grazing < band || near_origin || std::fabs(len(oo - cc) - rr) < 0.001)
@@ -188,7 +189,7 @@ TEST(Intersect, PlaneAndPolygonAgainstOracle)
         }
         bool want = inside && t_exact > 0;
         fx_real t;
-        bool got = fxrt_hit_polygon(verts.data(), (uint32_t)verts.size(), &fit, 1, &ray, 0, FX_MAX, &t);
+        bool got = (t = FX_MAX, fxrt_hit_polygon(verts.data(), (uint32_t)verts.size(), &fit, 1, &ray, &t));
         if (got != want) {
             // near an edge, by the point's error along the plane: t's error (the
             // rounding of the numerator and of cos times t) over |cos|
@@ -261,7 +262,7 @@ TEST(Intersect, ConeAgainstOracle)
             for (ld root : roots) grazing = std::min(grazing, std::min(std::fabs(hq + root * dw), std::fabs(hq + root * dw - L)));
         }
         fx_real t;
-        bool got = fxrt_hit_cone(&c, &fit, 0, &ray, 0, FX_MAX, &t);
+        bool got = (t = FX_MAX, fxrt_hit_cone(&c, &fit, 0, &ray, &t));
         if (got != want) {
             // the band widens with the slope: a steep cone is nearly a flat ring
             ASSERT_LT(grazing, 0.03 * (1 + std::fabs(k))) << "case " << i << " got " << got << " t " << (double)t_exact
@@ -304,17 +305,18 @@ TEST(Intersect, HandPickedCases)
     s.material = 0;
     fx_real t;
     fxrt_ray ray;
+    ray.t_min = 0;
     ray.origin = fx_vec3_make(0, 0, 0);
     ray.direction = fx_vec3_make(0, 0, FX_ONE);
-    ASSERT_TRUE(fxrt_hit_sphere(&s, 0, &ray, 0, FX_MAX, &t));
+    ASSERT_TRUE((t = FX_MAX, fxrt_hit_sphere(&s, 0, &ray, &t)));
     EXPECT_EQ(t, fx_from_int(4));
-    EXPECT_FALSE(fxrt_hit_sphere(&s, 0, &ray, 0, fx_from_int(3), &t)) << "t_max excludes it";
+    EXPECT_FALSE((t = fx_from_int(3), fxrt_hit_sphere(&s, 0, &ray, &t))) << "t_max excludes it";
     ray.origin = s.center; // inside: a one-sided sphere is not seen, a two-sided one is
-    EXPECT_FALSE(fxrt_hit_sphere(&s, 0, &ray, 0, FX_MAX, &t));
-    ASSERT_TRUE(fxrt_hit_sphere(&s, 1, &ray, 0, FX_MAX, &t));
+    EXPECT_FALSE((t = FX_MAX, fxrt_hit_sphere(&s, 0, &ray, &t)));
+    ASSERT_TRUE((t = FX_MAX, fxrt_hit_sphere(&s, 1, &ray, &t)));
     EXPECT_EQ(t, FX_ONE);
     ray.origin = fx_vec3_make(FX_ONE, 0, 0); // tangent: touches at x = 1
-    ASSERT_TRUE(fxrt_hit_sphere(&s, 0, &ray, 0, FX_MAX, &t));
+    ASSERT_TRUE((t = FX_MAX, fxrt_hit_sphere(&s, 0, &ray, &t)));
     EXPECT_EQ(t, fx_from_int(5));
 
     fxrt_plane p;
@@ -323,14 +325,14 @@ TEST(Intersect, HandPickedCases)
     p.material = 0;
     ray.origin = fx_vec3_make(0, FX_ONE, 0);
     ray.direction = fx_vec3_make(FX_ONE, 0, 0); // parallel
-    EXPECT_FALSE(fxrt_hit_plane(&p, 1, &ray, 0, FX_MAX, &t));
+    EXPECT_FALSE((t = FX_MAX, fxrt_hit_plane(&p, 1, &ray, &t)));
     ray.direction = fx_vec3_make(0, -FX_ONE, 0);
-    ASSERT_TRUE(fxrt_hit_plane(&p, 0, &ray, 0, FX_MAX, &t));
+    ASSERT_TRUE((t = FX_MAX, fxrt_hit_plane(&p, 0, &ray, &t)));
     EXPECT_EQ(t, FX_ONE);
     ray.origin = fx_vec3_make(0, -FX_ONE, 0); // from behind
     ray.direction = fx_vec3_make(0, FX_ONE, 0);
-    EXPECT_FALSE(fxrt_hit_plane(&p, 0, &ray, 0, FX_MAX, &t));
-    EXPECT_TRUE(fxrt_hit_plane(&p, 1, &ray, 0, FX_MAX, &t));
+    EXPECT_FALSE((t = FX_MAX, fxrt_hit_plane(&p, 0, &ray, &t)));
+    EXPECT_TRUE((t = FX_MAX, fxrt_hit_plane(&p, 1, &ray, &t)));
 
     // degenerate polygons are never hit
     fx_vec3 collinear[3] = {fx_vec3_make(0, 0, 0), fx_vec3_make(FX_ONE, 0, 0), fx_vec3_make(2 * FX_ONE, 0, 0)};
@@ -349,9 +351,9 @@ TEST(Intersect, HandPickedCases)
     ASSERT_TRUE(fxrt_fit_polygon(u_shape, 8, &fit));
     ray.direction = fx_vec3_make(0, 0, -FX_ONE);
     ray.origin = fx_vec3_make(FX_CONST(1.5), FX_CONST(2.0), fx_from_int(4)); // in the notch
-    EXPECT_FALSE(fxrt_hit_polygon(u_shape, 8, &fit, 1, &ray, 0, FX_MAX, &t));
+    EXPECT_FALSE((t = FX_MAX, fxrt_hit_polygon(u_shape, 8, &fit, 1, &ray, &t)));
     ray.origin = fx_vec3_make(FX_CONST(0.5), FX_CONST(2.0), fx_from_int(4)); // in a leg
-    ASSERT_TRUE(fxrt_hit_polygon(u_shape, 8, &fit, 1, &ray, 0, FX_MAX, &t));
+    ASSERT_TRUE((t = FX_MAX, fxrt_hit_polygon(u_shape, 8, &fit, 1, &ray, &t)));
     EXPECT_EQ(t, fx_from_int(4));
 
     // a patch interpolates its vertex normals
@@ -367,11 +369,11 @@ TEST(Intersect, HandPickedCases)
     fx_vec3 n;
     ray.direction = fx_vec3_make(0, 0, -FX_ONE);
     ray.origin = fx_vec3_make(FX_ONE, FX_CONST(0.5), fx_from_int(3));
-    ASSERT_TRUE(fxrt_hit_patch(&patch, &fit, 1, &ray, 0, FX_MAX, &t, &n));
+    ASSERT_TRUE((t = FX_MAX, fxrt_hit_patch(&patch, &fit, 1, &ray, &t, &n)));
     EXPECT_GT(n.x, FX_CONST(0.2)); // leaning toward vertex 1's normal
     EXPECT_NEAR((double)to_ld(fx_vec3_length(n)), 1.0, 1e-4);
     ray.origin = fx_vec3_make(FX_CONST(1.5), FX_CONST(1.5), fx_from_int(3)); // outside the triangle
-    EXPECT_FALSE(fxrt_hit_patch(&patch, &fit, 1, &ray, 0, FX_MAX, &t, &n));
+    EXPECT_FALSE((t = FX_MAX, fxrt_hit_patch(&patch, &fit, 1, &ray, &t, &n)));
 
     // a cylinder along z, radius 1, seen from the side and through its open end
     fxrt_cone cyl;
@@ -383,11 +385,11 @@ TEST(Intersect, HandPickedCases)
     ASSERT_TRUE(fxrt_fit_cone(&cyl, &cf));
     ray.origin = fx_vec3_make(fx_from_int(-5), 0, FX_ONE);
     ray.direction = fx_vec3_make(FX_ONE, 0, 0);
-    ASSERT_TRUE(fxrt_hit_cone(&cyl, &cf, 0, &ray, 0, FX_MAX, &t));
+    ASSERT_TRUE((t = FX_MAX, fxrt_hit_cone(&cyl, &cf, 0, &ray, &t)));
     EXPECT_EQ(t, fx_from_int(4));
     ray.origin = fx_vec3_make(0, 0, fx_from_int(5)); // down the axis: misses the open tube
     ray.direction = fx_vec3_make(0, 0, -FX_ONE);
-    EXPECT_FALSE(fxrt_hit_cone(&cyl, &cf, 0, &ray, 0, FX_MAX, &t));
+    EXPECT_FALSE((t = FX_MAX, fxrt_hit_cone(&cyl, &cf, 0, &ray, &t)));
     cyl.apex = cyl.base; // coincident ends
     EXPECT_FALSE(fxrt_fit_cone(&cyl, &cf));
 }

@@ -86,13 +86,19 @@ void fxrt_render_defaults(fxrt_render_options *options);
  * anything else to stop the render (fxrt_render then returns FXRT_ERR_OUTPUT). */
 typedef int (*fxrt_row_sink)(void *context, uint32_t row, const uint8_t *rgb, uint32_t width);
 
+/* Where finished rows go. */
+typedef struct fxrt_row_output {
+    fxrt_row_sink sink;
+    void *context;
+} fxrt_row_output;
+
 /* Bytes of workspace fxrt_render needs for these options. */
 size_t fxrt_render_workspace_size(const fxrt_render_options *options);
 
 /* Renders the rows asked for, top to bottom.  FXRT_ERR_ARGUMENT for bad options
  * or too small a workspace; FXRT_ERR_OUTPUT when the sink asked to stop. */
 fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *options,
-                        void *workspace, size_t workspace_size, fxrt_row_sink sink, void *context,
+                        void *workspace, size_t workspace_size, const fxrt_row_output *output,
                         fxrt_stats *stats);
 
 /* A linear colour to RGB888: clamped to [0, 1], sRGB-encoded if asked, rounded. */

@@ -169,14 +169,15 @@ typedef struct fxrt_hit {
 
 struct fxrt_ray;
 
-/* The nearest hit along the ray with t_min < t < t_max; 0 when there is none.
- * `tests`, when not NULL, counts the intersection tests made, per kind. */
-int fxrt_scene_hit(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_min,
-                   fx_real t_max, fxrt_hit *hit, uint32_t tests[5]);
-/* Whether anything lies along the ray with t_min < t < t_max: stops at the first
- * occluder.  The sphere of index `skip_sphere` (or none, when negative) is ignored. */
-int fxrt_scene_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_min,
-                       fx_real t_max, int32_t skip_sphere, uint32_t tests[5]);
+/* The nearest hit along the ray with ray->t_min < t < t_max; 0 when there is
+ * none.  `tests`, when not NULL, counts the intersection tests made, per kind. */
+int fxrt_scene_hit(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
+                   fxrt_hit *hit, uint32_t tests[5]);
+/* Whether anything lies along the ray with ray->t_min < t < t_max: stops at the
+ * first occluder.  The sphere of index `skip_sphere` (or none, when negative) is
+ * ignored. */
+int fxrt_scene_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
+                       int32_t skip_sphere, uint32_t tests[5]);
 
 #ifdef __cplusplus
 }

@@ -89,6 +89,7 @@ done
 
 echo "== documentation and promises"
 check "check: README accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
+check "check: README example is examples/minimal.c, builds, runs" scripts/check_readme_example.sh
 if [ -x ../shared/tools/audit ]; then
     check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
 else

@@ -84,6 +84,7 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
 {
     fx_real dx = fx_sub(x, view->center_x), dy = fx_sub(view->center_y, y); /* y up */
     ray->origin = view->from;
+    ray->t_min = view->hither;
     switch (view->kind) {
     case FXRT_CAMERA_PINHOLE:
         /* exact in pixel units until the one normalisation */

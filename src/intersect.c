@@ -26,9 +26,9 @@ static fx_real axis_of(fx_vec3 v, unsigned axis)
 
 /* ---- sphere ------------------------------------------------------------- */
 
-int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real t_min,
-                    fx_real t_max, fx_real *t)
+int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real *t)
 {
+    fx_real t_min = ray->t_min, t_max = *t;
     /* The stable form (Ray Tracing Gems, ch. 7): with L = C - O and b = L.D, the
      * squared distance of the centre from the ray is |L - bD|^2, which stays exact
      * where r^2 - |L|^2 + b^2 would cancel. */
@@ -77,17 +77,15 @@ fx_vec3 fxrt_sphere_normal(const fxrt_sphere *sphere, fx_vec3 point)
 
 /* ---- plane ------------------------------------------------------------- */
 
-/* Distance along the ray to the plane normal . p = offset, in (t_min, t_max). */
-static int plane_distance(fx_vec3 normal, fx_real offset, int two_sided, const fxrt_ray *ray,
-                          fx_real t_min, fx_real t_max, fx_real *t)
+int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, fx_real *t)
 {
-    fx_real d;
+    fx_real d, t_min = ray->t_min, t_max = *t;
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
     /* Numerator and cosine exact in Q32: a cosine rounded to Q16.16 would move a
      * hit 50 units away by 25 ulps off the plane. */
-    fx_vec3 n = normal, o = ray->origin, dir = ray->direction;
+    fx_vec3 n = plane->normal, o = ray->origin, dir = ray->direction;
     int64_t facing = WIDE_MUL(n.x, dir.x) + WIDE_MUL(n.y, dir.y) + WIDE_MUL(n.z, dir.z);
-    int64_t num = (int64_t)offset * 65536 - (WIDE_MUL(n.x, o.x) + WIDE_MUL(n.y, o.y) + WIDE_MUL(n.z, o.z));
+    int64_t num = (int64_t)plane->offset * 65536 - (WIDE_MUL(n.x, o.x) + WIDE_MUL(n.y, o.y) + WIDE_MUL(n.z, o.z));
     uint64_t nm = num < 0 ? (uint64_t)-num : (uint64_t)num;
     uint64_t fm = facing < 0 ? (uint64_t)-facing : (uint64_t)facing;
     uint32_t q, rem;
@@ -103,10 +101,10 @@ static int plane_distance(fx_vec3 normal, fx_real offset, int two_sided, const f
     q += (uint32_t)(2 * (uint64_t)rem >= fm);
     d = (num < 0) != (facing < 0) ? -(fx_real)q : (fx_real)q;
 #else
-    fx_real facing = fx_vec3_dot(normal, ray->direction);
+    fx_real facing = fx_vec3_dot(plane->normal, ray->direction);
     if (facing == 0 || (facing > 0 && !two_sided))
         return 0; /* parallel, or seen from behind */
-    d = fx_div(fx_sub(offset, fx_vec3_dot(normal, ray->origin)), facing);
+    d = fx_div(fx_sub(plane->offset, fx_vec3_dot(plane->normal, ray->origin)), facing);
 #endif
     if (d <= t_min || d >= t_max)
         return 0;
@@ -114,27 +112,36 @@ static int plane_distance(fx_vec3 normal, fx_real offset, int two_sided, const f
     return 1;
 }
 
-int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, fx_real t_min,
-                   fx_real t_max, fx_real *t)
+/* The supporting plane of a polygon or patch, as a plane.  (Through the public
+ * routine: a static helper gets split into scalars by the compiler, and its
+ * callers' frames become dynamic.) */
+static int fit_distance(const fxrt_plane_fit *fit, int two_sided, const fxrt_ray *ray, fx_real *t)
 {
-    return plane_distance(plane->normal, plane->offset, two_sided, ray, t_min, t_max, t);
+    fxrt_plane plane;
+    plane.normal = fit->normal;
+    plane.offset = fit->offset;
+    plane.material = 0;
+    return fxrt_hit_plane(&plane, two_sided, ray, t);
 }
 
 /* ---- polygons and patches ------------------------------------------------ */
 
-/* (b - a) x (p - a) in the plane of the two kept axes: which side of the edge a->b
- * the point p lies on.  Exact in the fixed build. */
-static wide edge_side(fx_vec3 a, fx_vec3 b, fx_vec3 p, unsigned u, unsigned v)
+/* (b - a) x (p - a) in 2D, for the two kept axes of the points a, b and p: which
+ * side of the edge a->b the point p lies on.  Exact in the fixed build. */
+static wide edge_side(fx_real au, fx_real av, fx_real bu, fx_real bv, fx_real pu, fx_real pv)
 {
-    wide bu = (wide)axis_of(b, u) - (wide)axis_of(a, u), bv = (wide)axis_of(b, v) - (wide)axis_of(a, v);
-    wide pu = (wide)axis_of(p, u) - (wide)axis_of(a, u), pv = (wide)axis_of(p, v) - (wide)axis_of(a, v);
-    return bu * pv - bv * pu;
+    return ((wide)bu - (wide)au) * ((wide)pv - (wide)av) - ((wide)bv - (wide)av) * ((wide)pu - (wide)au);
 }
+
+/* edge_side of three points, given as vectors and the two kept axes */
+#define EDGE_SIDE(a, b, p, u, v)                                                                   \
+    edge_side(axis_of(a, u), axis_of(a, v), axis_of(b, u), axis_of(b, v), axis_of(p, u), axis_of(p, v))
 
 /* The crossing test: a ray from p along +u crosses the edges an odd number of
  * times exactly when p is inside; works for concave polygons. */
-static int inside_polygon(const fx_vec3 *vertices, uint32_t count, unsigned axis, fx_vec3 p)
+static int inside_polygon(const fx_vec3 *vertices, uint32_t count, unsigned axis, const fx_vec3 *point)
 {
+    fx_vec3 p = *point;
     unsigned u = (axis + 1) % 3, v = (axis + 2) % 3;
     fx_real pv = axis_of(p, v);
     int inside = 0;
@@ -144,7 +151,7 @@ static int inside_polygon(const fx_vec3 *vertices, uint32_t count, unsigned axis
         if ((axis_of(a, v) > pv) != (axis_of(b, v) > pv)) {
             /* the edge straddles the line; p is left of the crossing point when
              * the edge side test agrees with the edge's direction in v */
-            wide side = edge_side(a, b, p, u, v);
+            wide side = EDGE_SIDE(a, b, p, u, v);
             if ((axis_of(b, v) > axis_of(a, v)) ? side > 0 : side < 0)
                 inside = !inside;
         }
@@ -153,13 +160,16 @@ static int inside_polygon(const fx_vec3 *vertices, uint32_t count, unsigned axis
 }
 
 int fxrt_hit_polygon(const fx_vec3 *vertices, uint32_t count, const fxrt_plane_fit *fit,
-                     int two_sided, const fxrt_ray *ray, fx_real t_min, fx_real t_max, fx_real *t)
+                     int two_sided, const fxrt_ray *ray, fx_real *t)
 {
-    fx_real d;
-    if (!fit->valid || !plane_distance(fit->normal, fit->offset, two_sided, ray, t_min, t_max, &d))
+    fx_real d = *t;
+    if (!fit->valid || !fit_distance(fit, two_sided, ray, &d))
         return 0;
-    if (!inside_polygon(vertices, count, fit->axis, fxrt_ray_at(ray, d)))
-        return 0;
+    {
+        fx_vec3 p = fxrt_ray_at(ray, d);
+        if (!inside_polygon(vertices, count, fit->axis, &p))
+            return 0;
+    }
     *t = d;
     return 1;
 }
@@ -179,22 +189,22 @@ static fx_real wide_ratio(wide num, wide den)
 }
 
 int fxrt_hit_patch(const fxrt_patch *patch, const fxrt_plane_fit *fit, int two_sided,
-                   const fxrt_ray *ray, fx_real t_min, fx_real t_max, fx_real *t, fx_vec3 *normal)
+                   const fxrt_ray *ray, fx_real *t, fx_vec3 *normal)
 {
     unsigned u, v;
     fx_vec3 p;
-    fx_real d;
+    fx_real d = *t;
     wide e0, e1, e2, area;
-    if (!fit->valid || !plane_distance(fit->normal, fit->offset, two_sided, ray, t_min, t_max, &d))
+    if (!fit->valid || !fit_distance(fit, two_sided, ray, &d))
         return 0;
     p = fxrt_ray_at(ray, d);
     u = (fit->axis + 1u) % 3u;
     v = (fit->axis + 2u) % 3u;
     /* edge functions: all of one sign inside; they are also the barycentric
      * weights of the opposite vertices, times the area */
-    e0 = edge_side(patch->vertex[1], patch->vertex[2], p, u, v);
-    e1 = edge_side(patch->vertex[2], patch->vertex[0], p, u, v);
-    e2 = edge_side(patch->vertex[0], patch->vertex[1], p, u, v);
+    e0 = EDGE_SIDE(patch->vertex[1], patch->vertex[2], p, u, v);
+    e1 = EDGE_SIDE(patch->vertex[2], patch->vertex[0], p, u, v);
+    e2 = EDGE_SIDE(patch->vertex[0], patch->vertex[1], p, u, v);
     if (!((e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0)))
         return 0;
     area = e0 + e1 + e2;
@@ -312,9 +322,9 @@ static fx_real scale_up(fx_real v, unsigned shift)
 }
 
 int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
-                  const fxrt_ray *ray, fx_real t_min, fx_real t_max, fx_real *t)
+                  const fxrt_ray *ray, fx_real *t)
 {
-    fx_real bound, start, hq, dw, rq, a, b, c, h, roots[2], k = fit->slope;
+    fx_real t_min = ray->t_min, t_max = *t, bound, start, hq, dw, rq, a, b, c, h, roots[2], k = fit->slope;
     fx_vec3 q, qp, dp;
     unsigned shift = 0;
     int i;

@@ -138,7 +138,7 @@ static void corner_row(const render_state *s, uint32_t y, fx_vec3 *corners)
 }
 
 fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *options,
-                        void *workspace, size_t workspace_size, fxrt_row_sink sink, void *context,
+                        void *workspace, size_t workspace_size, const fxrt_row_output *output,
                         fxrt_stats *stats)
 {
     render_state s;
@@ -147,7 +147,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     uint32_t x, y, end;
     fxrt_status status;
 
-    if (!scene || !options || !sink || !workspace ||
+    if (!scene || !options || !output || !output->sink || !workspace ||
         workspace_size < fxrt_render_workspace_size(options) || options->width == 0 ||
         options->height == 0 || options->trace.depth < 1 || options->trace.depth > FXRT_MAX_DEPTH ||
         options->sampling > FXRT_SAMPLING_ADAPTIVE ||
@@ -213,7 +213,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
                 fxrt_encode_rgb(c, options->srgb, rgb + 3 * x);
             }
         }
-        if (sink(context, y, rgb, options->width) != 0)
+        if (output->sink(output->context, y, rgb, options->width) != 0)
             return FXRT_ERR_OUTPUT;
     }
     return FXRT_OK;

@@ -60,16 +60,16 @@ static int two_sided(const fxrt_scene *scene, uint16_t material)
     return m->two_sided || m->transmit > 0;
 }
 
-int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_min, fx_real t_max,
-                   fxrt_hit *hit, uint32_t tests[5])
+int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, fxrt_hit *hit,
+                   uint32_t tests[5])
 {
-    fx_real t, nearest = t_max;
+    fx_real t = t_max, nearest = t_max;
     fx_vec3 patch_normal = fx_vec3_make(0, 0, 0), normal;
     uint32_t i;
     int found = 0;
     for (i = 0; i < scene->sphere_count; i++) {
         const fxrt_sphere *s = &scene->spheres[i];
-        if (fxrt_hit_sphere(s, two_sided(scene, s->material), ray, t_min, nearest, &t)) {
+        if (fxrt_hit_sphere(s, two_sided(scene, s->material), ray, &t)) {
             nearest = t;
             hit->kind = FXRT_KIND_SPHERE;
             hit->index = i;
@@ -78,7 +78,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_min, 
     }
     for (i = 0; i < scene->plane_count; i++) {
         const fxrt_plane *p = &scene->planes[i];
-        if (fxrt_hit_plane(p, two_sided(scene, p->material), ray, t_min, nearest, &t)) {
+        if (fxrt_hit_plane(p, two_sided(scene, p->material), ray, &t)) {
             nearest = t;
             hit->kind = FXRT_KIND_PLANE;
             hit->index = i;
@@ -88,7 +88,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_min, 
     for (i = 0; i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
         if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
-                             two_sided(scene, p->material), ray, t_min, nearest, &t)) {
+                             two_sided(scene, p->material), ray, &t)) {
             nearest = t;
             hit->kind = FXRT_KIND_POLYGON;
             hit->index = i;
@@ -97,8 +97,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_min, 
     }
     for (i = 0; i < scene->patch_count; i++) {
         const fxrt_patch *p = &scene->patches[i];
-        if (fxrt_hit_patch(p, &scene->patch_fits[i], two_sided(scene, p->material), ray, t_min,
-                           nearest, &t, &normal)) {
+        if (fxrt_hit_patch(p, &scene->patch_fits[i], two_sided(scene, p->material), ray, &t, &normal)) {
             nearest = t;
             patch_normal = normal;
             hit->kind = FXRT_KIND_PATCH;
@@ -108,8 +107,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_min, 
     }
     for (i = 0; i < scene->cone_count; i++) {
         const fxrt_cone *c = &scene->cones[i];
-        if (fxrt_hit_cone(c, &scene->cone_fits[i], two_sided(scene, c->material), ray, t_min,
-                          nearest, &t)) {
+        if (fxrt_hit_cone(c, &scene->cone_fits[i], two_sided(scene, c->material), ray, &t)) {
             nearest = t;
             hit->kind = FXRT_KIND_CONE;
             hit->index = i;
@@ -153,10 +151,10 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_min, 
     return 1;
 }
 
-int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_min,
-                       fx_real t_max, int32_t skip_sphere, uint32_t tests[5])
+int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
+                       int32_t skip_sphere, uint32_t tests[5])
 {
-    fx_real t;
+    fx_real t = t_max; /* a miss leaves it, and the first hit ends the search */
     fx_vec3 normal;
     uint32_t i;
     /* Shadows fall from both sides of every surface: a one-sided surface seen from
@@ -164,34 +162,32 @@ int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_m
     for (i = 0; i < scene->sphere_count; i++) {
         if (tests)
             tests[FXRT_KIND_SPHERE]++;
-        if ((int32_t)i != skip_sphere && fxrt_hit_sphere(&scene->spheres[i], 1, ray, t_min, t_max, &t))
+        if ((int32_t)i != skip_sphere && fxrt_hit_sphere(&scene->spheres[i], 1, ray, &t))
             return 1;
     }
     for (i = 0; i < scene->plane_count; i++) {
         if (tests)
             tests[FXRT_KIND_PLANE]++;
-        if (fxrt_hit_plane(&scene->planes[i], 1, ray, t_min, t_max, &t))
+        if (fxrt_hit_plane(&scene->planes[i], 1, ray, &t))
             return 1;
     }
     for (i = 0; i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
         if (tests)
             tests[FXRT_KIND_POLYGON]++;
-        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i], 1, ray,
-                             t_min, t_max, &t))
+        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i], 1, ray, &t))
             return 1;
     }
     for (i = 0; i < scene->patch_count; i++) {
         if (tests)
             tests[FXRT_KIND_PATCH]++;
-        if (fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i], 1, ray, t_min, t_max, &t,
-                           &normal))
+        if (fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i], 1, ray, &t, &normal))
             return 1;
     }
     for (i = 0; i < scene->cone_count; i++) {
         if (tests)
             tests[FXRT_KIND_CONE]++;
-        if (fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i], 1, ray, t_min, t_max, &t))
+        if (fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i], 1, ray, &t))
             return 1;
     }
     return 0;

@@ -20,8 +20,9 @@ fx_vec3 fxrt_reflect(fx_vec3 d, fx_vec3 n)
     return fx_vec3_sub(d, fx_vec3_scale(n, fx_add(dn, dn)));
 }
 
-int fxrt_refract(fx_vec3 d, fx_vec3 n, fx_real eta, fx_vec3 *t, fx_real *cos_t)
+int fxrt_refract(const fx_vec3 *incoming, const fx_vec3 *normal, fx_real eta, fx_vec3 *t, fx_real *cos_t)
 {
+    fx_vec3 d = *incoming, n = *normal;
     /* t = eta (d + n cos1) - n cos2, cos2^2 = 1 - eta^2 (1 - cos1^2) */
     fx_real cos1 = fx_neg(fx_vec3_dot(d, n));
     fx_real k = fx_sub(FX_ONE, fx_mul(fx_mul(eta, eta), fx_sub(FX_ONE, fx_mul(cos1, cos1))));
@@ -70,10 +71,12 @@ static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const
         tests = counts;
     }
 #endif
-    if (light->sphere >= 0 &&
-        !fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, 0, FX_MAX, &limit))
-        return 0; /* cannot happen for a feeler aimed at the centre from outside */
-    blocked = fxrt_scene_blocked(scene, feeler, 0, limit, light->sphere, tests);
+    if (light->sphere >= 0) {
+        limit = FX_MAX;
+        if (!fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, &limit))
+            return 0; /* cannot happen for a feeler aimed at the centre from outside */
+    }
+    blocked = fxrt_scene_blocked(scene, feeler, limit, light->sphere, tests);
 #if FXRT_STATS
     if (stats) {
         int k;
@@ -87,9 +90,10 @@ static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const
     return !blocked;
 }
 
-fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, fx_vec3 n, fx_vec3 d,
-                         fxrt_stats *stats)
+fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *normal,
+                         const fx_vec3 *incoming, fxrt_stats *stats)
 {
+    fx_vec3 n = *normal, d = *incoming;
     const fxrt_material *m = &scene->materials[hit->material];
     fx_vec3 color = fxrt_surface_color(m, hit->point);
     fx_vec3 result = fx_vec3_add(m->emission,
@@ -97,6 +101,7 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, fx_vec3 n
     fxrt_ray feeler;
     uint32_t i;
     feeler.origin = fx_vec3_add(hit->point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
+    feeler.t_min = 0;
     for (i = 0; i < scene->light_count; i++) {
         const fxrt_light *light = &scene->lights[i];
         fx_vec3 to_light = fx_vec3_sub(light->position, feeler.origin);

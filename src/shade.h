@@ -8,16 +8,16 @@
 fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point);
 
 /* Emission + ambient + the sum over lights that the point sees of
- * (kd cos phi color + ks cos^shine theta) * light.  n faces the viewer, d is the
- * viewing ray's direction.  Shadow feelers go only where cos phi > 0. */
-fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, fx_vec3 n, fx_vec3 d,
-                         fxrt_stats *stats);
+ * (kd cos phi color + ks cos^shine theta) * light.  *n faces the viewer, *d is
+ * the viewing ray's direction.  Shadow feelers go only where cos phi > 0. */
+fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *n,
+                         const fx_vec3 *d, fxrt_stats *stats);
 
 /* r = d - 2 (d.n) n */
 fx_vec3 fxrt_reflect(fx_vec3 d, fx_vec3 n);
 /* Snell: eta = n1 / n2, n faces the incoming ray.  Returns 0 on total internal
  * reflection; else stores the refracted direction and cos of the refracted angle. */
-int fxrt_refract(fx_vec3 d, fx_vec3 n, fx_real eta, fx_vec3 *t, fx_real *cos_t);
+int fxrt_refract(const fx_vec3 *d, const fx_vec3 *n, fx_real eta, fx_vec3 *t, fx_real *cos_t);
 /* The reflected fraction of light at an interface, by enum fxrt_fresnel. */
 fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta);
 

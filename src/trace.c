@@ -91,8 +91,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         int leaving, refracts, found;
         uint32_t tests[5] = {0, 0, 0, 0, 0};
 
-        found = fxrt_scene_hit(scene, &r.ray, r.kind == RAY_EYE ? scene->camera.hither : 0, FX_MAX,
-                               &hit, stats ? tests : 0);
+        found = fxrt_scene_hit(scene, &r.ray, FX_MAX, &hit, stats ? tests : 0);
 #if FXRT_STATS
         count_ray(stats, &r, found, tests);
 #endif
@@ -109,7 +108,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         if (leaving)
             n = fx_vec3_neg(n);
         m = &scene->materials[hit.material];
-        pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, n, d, stats)));
+        pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &n, &d, stats)));
         if (r.depth >= depth)
             continue;
 
@@ -120,7 +119,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         if (kt > 0) {
             eta = leaving ? m->ior : fx_div(FX_ONE, m->ior); /* n1 / n2 */
             cos_i = fx_neg(fx_vec3_dot(d, n));
-            refracts = fxrt_refract(d, n, eta, &refracted, &cos_t);
+            refracts = fxrt_refract(&d, &n, eta, &refracted, &cos_t);
             if (m->fresnel != FXRT_FRESNEL_OFF) {
                 fx_real f = refracts ? fxrt_fresnel(m->fresnel, cos_i, cos_t, eta) : FX_ONE;
                 kr = fx_add(kr, fx_mul(kt, f));
@@ -133,6 +132,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             if (worth_tracing(c->weight, options->min_weight)) {
                 c->ray.origin = fx_vec3_sub(hit.point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
                 c->ray.direction = refracted;
+                c->ray.t_min = 0;
                 c->medium = leaving ? NO_MEDIUM : hit.material;
                 c->depth = (uint8_t)(r.depth + 1);
                 c->kind = RAY_REFRACTED;
@@ -145,6 +145,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             if (worth_tracing(c->weight, options->min_weight)) {
                 c->ray.origin = fx_vec3_add(hit.point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
                 c->ray.direction = fxrt_reflect(d, n);
+                c->ray.t_min = 0;
                 c->medium = r.medium;
                 c->depth = (uint8_t)(r.depth + 1);
                 c->kind = RAY_REFLECTED;

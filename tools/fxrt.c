@@ -150,7 +150,10 @@ static void *render_band(void *arg)
         j->status = FXRT_ERR_OUTPUT;
         return NULL;
     }
-    j->status = fxrt_render(j->scene, &j->options, workspace, size, keep_row, j, &j->stats);
+    fxrt_row_output output;
+    output.sink = keep_row;
+    output.context = j;
+    j->status = fxrt_render(j->scene, &j->options, workspace, size, &output, &j->stats);
     free(workspace);
     return NULL;
 }
