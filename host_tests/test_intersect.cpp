@@ -294,7 +294,7 @@ TEST(Intersect, ConeAgainstOracle)
         D exact_n = unit(unit(qq - h * w) - k * w);
         e.normal = std::max(e.normal, len(n - exact_n));
     }
-    report("cone", e, kFixed ? 60 : 1, kFixed ? 60 : 1, kFixed ? 8e-3L : 2e-4L);
+    report("cone", e, kFixed ? 25 : 1, kFixed ? 25 : 1, kFixed ? 8e-3L : 2e-4L);
 }
 
 TEST(Intersect, HandPickedCases)

@@ -321,6 +321,27 @@ static fx_real scale_up(fx_real v, unsigned shift)
 #endif
 }
 
+/* One Newton step on f(p) = |p_perp| - r(h) along the ray, f evaluated at the
+ * root with exact 64-bit lengths: the quadratic's coefficients are rounded, and
+ * for a ray close to the axis they would leave the hit tens of ulps off the
+ * surface; the step takes it to a few, except where the ray grazes the wall
+ * (the derivative below vanishes there and the step is skipped). */
+static fx_real refine_cone_root(const fxrt_cone *cone, const fxrt_cone_fit *fit, const fxrt_ray *ray,
+                                fx_real t)
+{
+    fx_vec3 q = fx_vec3_sub(fxrt_ray_at(ray, t), cone->base);
+    fx_real h = fx_vec3_dot(q, fit->axis);
+    fx_vec3 radial = fx_vec3_sub(q, fx_vec3_scale(fit->axis, h));
+    fx_real length = fx_vec3_length(radial), slope_of_f;
+    if (length == 0)
+        return t;
+    slope_of_f = fx_sub(fx_div(fx_vec3_dot(radial, ray->direction), length),
+                        fx_mul(fit->slope, fx_vec3_dot(ray->direction, fit->axis)));
+    if (fx_abs(slope_of_f) < FX_CONST(0.05))
+        return t;
+    return fx_sub(t, fx_div(fx_sub(length, fx_add(cone->base_radius, fx_mul(fit->slope, h))), slope_of_f));
+}
+
 int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
                   const fxrt_ray *ray, fx_real *t)
 {
@@ -396,7 +417,7 @@ int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided
         fx_real height = fx_add(hq, fx_mul(roots[i], dw)), along;
         if (height < 0 || height > scale_down(fit->length, shift))
             continue; /* beyond the ends: the cone has no caps */
-        along = fx_add(start, scale_up(roots[i], shift));
+        along = refine_cone_root(cone, fit, ray, fx_add(start, scale_up(roots[i], shift)));
         if (along <= t_min || along >= t_max)
             continue;
         if (!two_sided) {
