@@ -23,13 +23,13 @@ endif
 include mk/sources.mk
 include mk/warnings.mk
 include mk/cross.mk
-include mk/boards.mk
+include ports/ports.mk
 
 B := build
 HOST_OPT := -O2
 DEPFLAGS = -MMD -MP
 
-.PHONY: all libs tools image-tests cross cross-objects board-programs print-boards bench-kernels test test-binaries accuracy-table run clean help
+.PHONY: all libs tools image-tests cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -82,31 +82,46 @@ cross-objects: $(CROSS_OBJS)
 cross: cross-objects
 	@scripts/check_fixed_objects.sh $$(find $(B)/cross/cortex-m0-fixed -name "*.o")
 
-# ---- board programs: the kernels on each QEMU board -----------------------------
-# board_digest prints the kernel digests (the board test compares them with the
-# host's golden ones); kernel_cost prints instructions per kernel call.
+# ---- board programs ------------------------------------------------------------
+# demo renders a built-in scene to a host file over semihosting (fixed and float
+# builds); board_digest prints the kernel digests; kernel_cost instructions per
+# kernel call.  Adding a board: ports/NAME/board.mk (see ports/ports.mk).
 
+BOARD_INCLUDES = -Iinclude -Isrc -Ihost_tests -Iports
+# board, program, its sources, number type
 define BOARD_PROGRAM
-$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS)
+$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h
 	@mkdir -p $$(@D)
-	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) \
-		-DNS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u -Iinclude -Isrc -Ihost_tests \
-		$(3) $(LIB_SRCS) $(call BOARD_LDFLAGS,$(1)) -o $$@
+	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) $(4) \
+		-DBOARD_NS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u \
+		-DNS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u $(BOARD_INCLUDES) \
+		$(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c $(call BOARD_LDFLAGS,$(1)) -o $$@
 BOARD_ELFS += $(B)/board/$(1)/$(2).elf
 endef
-$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),board_digest,host_tests/board_digest.c host_tests/kernel_digest.c)))
-$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),kernel_cost,bench/kernel_cost.c)))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-fixed,ports/demo.c,$(NUMBER_fixed))))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-float,ports/demo.c,$(NUMBER_float))))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),board_digest,host_tests/board_digest.c host_tests/kernel_digest.c,)))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),kernel_cost,bench/kernel_cost.c,)))
 
-board-programs: $(BOARD_ELFS)
+boards board-programs: $(BOARD_ELFS)
 
 print-boards:
 	@echo $(BOARDS)
+# make board-run-BOARD PROGRAM=demo-fixed ARGS="--builtin card"
 board-run-%:
-	@$(call BOARD_RUN,$*) $(B)/board/$*/$(PROGRAM).elf </dev/null
+	@$(call BOARD_RUN,$*) $(B)/board/$*/$(PROGRAM).elf -append "$(ARGS)" </dev/null
+
+# Every board renders the test scenes; the files must equal the desktop's.
+board-test: boards $(TOOL_fixed)
+	@scripts/board_test.sh $(BOARDS)
 
 # Instructions per call of each kernel on each board (exact under -icount).
 bench-kernels: board-programs
 	@scripts/bench_kernels.sh $(foreach b,$(BOARDS),"$(b)=$(call BOARD_RUN,$(b)) $(B)/board/$(b)/kernel_cost.elf")
+
+# Instructions per pixel, fixed against float, size, stack, RAM: the README table.
+bench-boards: boards
+	@scripts/bench_boards.sh $(BOARDS)
 
 # ---- host tests: one GoogleTest binary per configuration ---------------------
 # name, C compiler, C++ compiler, flags for both (number type, options, sanitizers)

@@ -81,10 +81,14 @@ check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print
 gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
 check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
 
-echo "== boards (QEMU): the kernels give the host's bits"
-check "build: board programs (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" board-programs
+echo "== boards (QEMU): the same bits as the desktop"
+check "build: board programs, fixed and float (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" boards
 for board in $(make --no-print-directory -s print-boards); do
     check "board: $board kernel digests equal the host's" scripts/board_digest.sh "$board"
+    for c in "card 32x32 center" "card 32x32 corners" "whitted 160x120 center" \
+             "whitted 160x120 corners" "gallery 96x72 center" "gallery 96x72 corners"; do
+        check "board: $board renders $c as the desktop does" scripts/board_test.sh --one "$board" "$c"
+    done
 done
 
 echo "== documentation and promises"

@@ -1,0 +1,216 @@
+/* demo.c - the board demo: renders a built-in scene and streams the PPM a row at
+ * a time through semihosting to a file on the host, with no frame buffer.
+ *
+ * Arguments come from qemu's -append:
+ *     [--builtin whitted|card|gallery] [--size WxH] [--sampling center|corners]
+ *     [--depth N] [-o FILE]                  (defaults: whitted, its own size,
+ *                                             centre sampling, fxrt-board.ppm)
+ * It prints, on the semihosting console, `name: value` lines: the scene and
+ * options, the instructions the render executed (writing the file excluded),
+ * per pixel, and the most stack the program used.  Exit status 0, or 1 with a
+ * message.  The file is written under a temporary name and renamed when done.
+ */
+#include <semihost.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "board.h"
+#include "fxrt.h"
+#include "fxrt_builtin.h"
+#include "fxrt_ppm.h"
+#include "fxrt_render.h"
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+#define NUMBER_NAME "fixed"
+#else
+#define NUMBER_NAME "float"
+#endif
+
+/* Room for the widest row the demo renders, corner sampling included. */
+#define DEMO_MAX_WIDTH 320
+static uint8_t workspace[3 * DEMO_MAX_WIDTH + 2 * (DEMO_MAX_WIDTH + 1) * sizeof(fx_vec3) + 64];
+
+typedef struct output {
+    int fd;
+    fxrt_ppm ppm;
+    uint32_t mark;   /* counter reading when the render last resumed */
+    uint64_t ticks;  /* counter ticks spent rendering, not writing */
+} output;
+
+static int semihost_sink(void *context, const uint8_t *bytes, size_t count)
+{
+    return sys_semihost_write(*(const int *)context, bytes, count) == 0 ? 0 : 1;
+}
+
+/* Counts what the render spent since it last resumed, writes the row, resumes. */
+static int row_sink(void *context, uint32_t row, const uint8_t *rgb, uint32_t width)
+{
+    output *o = (output *)context;
+    int failed;
+    o->ticks += board_counter_elapsed(o->mark, board_counter());
+    failed = fxrt_ppm_row(&o->ppm, row, rgb, width);
+    o->mark = board_counter();
+    return failed;
+}
+
+/* ---- stack high-water mark: paint what lies below, see how much got used ---- */
+
+extern char __heap_start[], __stack[];
+#define PAINT 0xA5u
+
+/* Not inlined, so its own frame lies below every frame of its caller's. */
+__attribute__((noinline)) static void paint_stack(void)
+{
+    char here;
+    char *p = __heap_start, *limit = (char *)__builtin_frame_address(0) - 64;
+    if (limit > &here - 64)
+        limit = &here - 64;
+    while (p < limit)
+        *p++ = (char)PAINT;
+}
+
+static uint32_t stack_used(void)
+{
+    const char *p = __heap_start;
+    while (p < __stack && (unsigned char)*p == PAINT)
+        p++;
+    return (uint32_t)(__stack - p);
+}
+
+/* v in decimal: printf's %llu may be left out of a small picolibc */
+static const char *decimal(uint64_t v, char buf[24])
+{
+    char *p = buf + 23;
+    *p = 0;
+    do {
+        *--p = (char)('0' + v % 10u);
+        v /= 10u;
+    } while (v);
+    return p;
+}
+
+static int fail(const char *message)
+{
+    printf("fxrt-board: %s\n", message);
+    return 1;
+}
+
+static int parse_size(const char *s, uint32_t *w, uint32_t *h)
+{
+    unsigned long a = 0, b = 0;
+    while (*s >= '0' && *s <= '9')
+        a = a * 10 + (unsigned long)(*s++ - '0');
+    if (*s++ != 'x')
+        return 0;
+    while (*s >= '0' && *s <= '9')
+        b = b * 10 + (unsigned long)(*s++ - '0');
+    if (*s || a == 0 || b == 0 || a > DEMO_MAX_WIDTH || b > 16384)
+        return 0;
+    *w = (uint32_t)a;
+    *h = (uint32_t)b;
+    return 1;
+}
+
+int main(int argc, char **argv)
+{
+    const fxrt_builtin *builtin = fxrt_builtin_find("whitted");
+    const char *path = "fxrt-board.ppm";
+    char temp[96];
+    uint32_t width = 0, height = 0, depth = 0;
+    int sampling = -1, i;
+    fxrt_scene scene;
+    fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_scene_fits fits;
+    fxrt_render_options options;
+    fxrt_row_output rows;
+    fxrt_status status;
+    output out;
+    uint64_t instructions, pixels;
+    char b1[24], b2[24], b3[24];
+
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (strcmp(a, "--builtin") == 0 && v) {
+            builtin = fxrt_builtin_find(v);
+            if (!builtin)
+                return fail("no such built-in scene");
+            i++;
+        } else if (strcmp(a, "--size") == 0 && v) {
+            if (!parse_size(v, &width, &height))
+                return fail("--size needs WxH, at most 320 wide");
+            i++;
+        } else if (strcmp(a, "--sampling") == 0 && v) {
+            if (strcmp(v, "center") == 0)
+                sampling = FXRT_SAMPLING_CENTER;
+            else if (strcmp(v, "corners") == 0)
+                sampling = FXRT_SAMPLING_CORNERS;
+            else
+                return fail("--sampling is center or corners");
+            i++;
+        } else if (strcmp(a, "--depth") == 0 && v) {
+            depth = (uint32_t)(v[0] - '0');
+            if (v[0] < '1' || v[0] > '0' + FXRT_MAX_DEPTH || v[1])
+                return fail("--depth needs 1 to FXRT_MAX_DEPTH");
+            i++;
+        } else if (strcmp(a, "-o") == 0 && v) {
+            path = v;
+            i++;
+        } else if (i > 1 || a[0] == '-') { /* argv[1] may be the kernel's own name */
+            printf("fxrt-board: unknown argument '%s'\n", a);
+            return 1;
+        }
+    }
+
+    fits.polygon_fits = polygon_fits;
+    fits.patch_fits = patch_fits;
+    fits.cone_fits = cone_fits;
+    if (fxrt_builtin_load(builtin, &scene, &fits, &options) != FXRT_OK)
+        return fail("cannot load the scene");
+    if (width) {
+        options.width = width;
+        options.height = height;
+    }
+    if (options.width > DEMO_MAX_WIDTH)
+        return fail("the scene is wider than the demo's row buffer");
+    if (sampling >= 0)
+        options.sampling = (uint8_t)sampling;
+    if (depth)
+        options.trace.depth = depth;
+    if (strlen(path) + 5 > sizeof temp)
+        return fail("output path too long");
+    strcpy(temp, path);
+    strcat(temp, ".tmp");
+
+    out.fd = sys_semihost_open(temp, SH_OPEN_W_B);
+    if (out.fd < 0)
+        return fail("cannot create the output file");
+    if (fxrt_ppm_begin(&out.ppm, semihost_sink, &out.fd, options.width, options.height, 0) != FXRT_OK)
+        return fail("cannot write the output file");
+    rows.sink = row_sink;
+    rows.context = &out;
+
+    paint_stack();
+    board_counter_start();
+    out.ticks = 0;
+    out.mark = board_counter();
+    status = fxrt_render(&scene, &options, workspace, sizeof workspace, &rows, NULL);
+    out.ticks += board_counter_elapsed(out.mark, board_counter());
+
+    if (sys_semihost_close(out.fd) != 0 || status != FXRT_OK) {
+        sys_semihost_remove(temp);
+        return fail(status != FXRT_OK ? fxrt_status_text(status) : "cannot close the output file");
+    }
+    sys_semihost_remove(path);
+    if (sys_semihost_rename(temp, path) != 0)
+        return fail("cannot rename the output file");
+
+    instructions = out.ticks * BOARD_NS_PER_TICK_X1000 / 1000u;
+    pixels = (uint64_t)options.width * options.height;
+    printf("scene: %s\nnumber: %s\nsize: %lux%lu\nsampling: %s\n", builtin->name, NUMBER_NAME,
+           (unsigned long)options.width, (unsigned long)options.height,
+           options.sampling == FXRT_SAMPLING_CORNERS ? "corners" : "center");
+    printf("instructions: %s\ninstructions_per_pixel: %s\nstack_bytes: %s\n", decimal(instructions, b1),
+           decimal((instructions + pixels / 2) / pixels, b2), decimal(stack_used(), b3));
+    return 0;
+}

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Renders the test scenes on each QEMU board (fixed build) and compares the files
+# byte for byte with the desktop fixed build of the same scene, size and options.
+# One line per board and case; a difference names the board and the first pixel
+# that differs.  Usage: board_test.sh [--one BOARD CASE] BOARD...
+set -u
+cd "$(dirname "$0")/.."
+out=build/board-test
+mkdir -p "$out"
+cases=("card 32x32 center" "card 32x32 corners" "whitted 160x120 center" "whitted 160x120 corners"
+       "gallery 96x72 center" "gallery 96x72 corners")
+
+first_difference() { # a b: "pixel (x, y)" of the first differing byte of two PPMs
+    python3 - "$1" "$2" <<'PY'
+import sys
+a, b = (open(p, 'rb').read() for p in sys.argv[1:3])
+def header(d):  # P6, width, height, maxval, one whitespace
+    fields, i = [], 0
+    while len(fields) < 4:
+        while d[i:i+1].isspace(): i += 1
+        j = i
+        while not d[j:j+1].isspace(): j += 1
+        fields.append(d[i:j]); i = j
+    return int(fields[1]), i + 1
+w, start = header(a)
+n = next((k for k in range(min(len(a), len(b))) if a[k] != b[k]), min(len(a), len(b)))
+if n < start: print("the headers differ"); sys.exit()
+p = (n - start) // 3
+print("pixel (%d, %d), channel %d: %d here, %d on the desktop" % (p % w, p // w, (n - start) % 3,
+      b[n] if n < len(b) else -1, a[n] if n < len(a) else -1))
+PY
+}
+
+run_case() { # board scene size sampling: 0 when the board's file equals the desktop's
+    local board=$1 scene=$2 size=$3 sampling=$4
+    local name="$scene-$size-$sampling" desk="$out/desktop-$2-$3-$4.ppm" mine="$out/$board-$2-$3-$4.ppm"
+    [ -s "$desk" ] || build/fxrt --builtin "$scene" --size "$size" --sampling "$sampling" -o "$desk" || return 1
+    rm -f "$mine"
+    if ! make --no-print-directory -s board-run-"$board" PROGRAM=demo-fixed \
+            ARGS="--builtin $scene --size $size --sampling $sampling -o $mine" >"$out/$board-$name.log" 2>&1; then
+        echo "$board: $name: the demo failed:"; cat "$out/$board-$name.log"; return 1
+    fi
+    if ! cmp -s "$desk" "$mine"; then
+        echo "$board: $name differs from the desktop's at $(first_difference "$desk" "$mine")"; return 1
+    fi
+    echo "$board: $name equals the desktop's, byte for byte ($(grep instructions_per_pixel "$out/$board-$name.log"))"
+}
+
+if [ "${1:-}" = --one ]; then
+    read -r scene size sampling <<<"$3"
+    run_case "$2" "$scene" "$size" "$sampling"
+    exit
+fi
+status=0
+for board in "$@"; do
+    for c in "${cases[@]}"; do
+        read -r scene size sampling <<<"$c"
+        run_case "$board" "$scene" "$size" "$sampling" || status=1
+    done
+done
+exit $status
