@@ -90,7 +90,8 @@ cross: cross-objects
 BOARD_INCLUDES = -Iinclude -Isrc -Ihost_tests -Iports
 # board, program, its sources, number type
 define BOARD_PROGRAM
-$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h
+$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h \
+		$(wildcard include/*.h src/*.h host_tests/*.h)
 	@mkdir -p $$(@D)
 	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) $(4) \
 		-DBOARD_NS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u \

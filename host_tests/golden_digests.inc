@@ -13,5 +13,5 @@
     {"vec3_dot", UINT64_C(0x120C9CCBF7DB803A)},
     {"vec3_cross", UINT64_C(0x05EFD4F7D2747947)},
     {"vec3_length", UINT64_C(0x6E7B4B4EAC77B244)},
-    {"vec3_normalize", UINT64_C(0xF6F9BC6231145F23)},
+    {"vec3_normalize", UINT64_C(0x69C7593797B35BD6)},
     {"parse", UINT64_C(0x1EBFDA1909506600)},

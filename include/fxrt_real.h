@@ -69,8 +69,28 @@ static inline int32_t fx_round_int(fx_real a)
 }
 static inline int32_t fx_floor_int(fx_real a) { return a >> 16; }
 
+#if defined(__GNUC__) || defined(__clang__)
+/* The same saturation, from the overflow flag: two instructions where the
+ * 64-bit sum takes six (the only overflow-free result that differs, INT32_MIN,
+ * is mapped to FX_MIN as fx__saturate does). */
+static inline fx_real fx_add(fx_real a, fx_real b)
+{
+    fx_real s;
+    if (__builtin_add_overflow(a, b, &s))
+        return a < 0 ? FX_MIN : FX_MAX;
+    return s == INT32_MIN ? FX_MIN : s;
+}
+static inline fx_real fx_sub(fx_real a, fx_real b)
+{
+    fx_real s;
+    if (__builtin_sub_overflow(a, b, &s))
+        return a < 0 ? FX_MIN : FX_MAX;
+    return s == INT32_MIN ? FX_MIN : s;
+}
+#else
 static inline fx_real fx_add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
 static inline fx_real fx_sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a - b); }
+#endif
 static inline fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
 static inline fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
 
