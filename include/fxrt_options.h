@@ -62,6 +62,14 @@
 #define FXRT_STATS 1
 #endif
 
+/* Always inline the small arithmetic helpers of fxrt_real.h and fxrt_vec.h
+ * (where the compiler allows it): at -Os gcc would otherwise call an
+ * out-of-line copy of fx_mul for every product, 20% of a render on Cortex-M3 and
+ * 44% on RV32.  Off by default on the cores of FXRT_MUL_SPLIT (Cortex-M0), whose
+ * products are calls anyway and whose flash is small: there it gains 4% for 12 KB. */
+#if !defined(FXRT_FORCE_INLINE)
+#define FXRT_FORCE_INLINE (!FXRT_MUL_SPLIT)
+#endif
 /* ---- validation: the one place that refuses impossible configurations ---- */
 
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED && FXRT_NUMBER != FXRT_NUMBER_FLOAT && \
@@ -73,6 +81,9 @@
 #endif
 #if FXRT_DIV_WIDE != 0 && FXRT_DIV_WIDE != 1
 #error "FXRT_DIV_WIDE must be 0 or 1"
+#endif
+#if FXRT_FORCE_INLINE != 0 && FXRT_FORCE_INLINE != 1
+#error "FXRT_FORCE_INLINE must be 0 or 1"
 #endif
 #if FXRT_MAX_DEPTH < 1 || FXRT_MAX_DEPTH > 64
 #error "FXRT_MAX_DEPTH must be between 1 and 64"
@@ -95,6 +106,13 @@
 #define FXRT_BUILD_OPTIONS                                                                     \
     ((uint32_t)FXRT_NUMBER | (FXRT_MUL_SPLIT ? FXRT_BUILD_OPTIONS_MUL_SPLIT : 0u) |              \
      (FXRT_DIV_WIDE ? FXRT_BUILD_OPTIONS_DIV_WIDE : 0u))
+
+/* FX_INLINE: how the helpers are declared, from FXRT_FORCE_INLINE */
+#if FXRT_FORCE_INLINE && (defined(__GNUC__) || defined(__clang__))
+#define FX_INLINE static inline __attribute__((always_inline))
+#else
+#define FX_INLINE static inline
+#endif
 
 /* C99 static assertion (negative array size on failure); _Static_assert would warn
  * under -std=c99 -pedantic. */

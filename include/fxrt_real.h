@@ -53,34 +53,34 @@ typedef int32_t fx_real;
  * only (tables, initialisers): the compiler folds it, no floating point remains. */
 #define FX_CONST(c) ((fx_real)((c) >= 0 ? (c)*65536.0 + 0.5 : (c)*65536.0 - 0.5))
 
-static inline fx_real fx__saturate(int64_t v)
+FX_INLINE fx_real fx__saturate(int64_t v)
 {
     return v > INT32_MAX ? FX_MAX : v < -INT32_MAX ? FX_MIN : (fx_real)v;
 }
 
-static inline fx_real fx_from_int(int32_t i)
+FX_INLINE fx_real fx_from_int(int32_t i)
 {
     return fx__saturate((int64_t)i * 65536);
 }
 /* Nearest integer, ties toward +infinity. */
-static inline int32_t fx_round_int(fx_real a)
+FX_INLINE int32_t fx_round_int(fx_real a)
 {
     return (int32_t)(((int64_t)a + 0x8000) >> 16);
 }
-static inline int32_t fx_floor_int(fx_real a) { return a >> 16; }
+FX_INLINE int32_t fx_floor_int(fx_real a) { return a >> 16; }
 
 #if defined(__GNUC__) || defined(__clang__)
 /* The same saturation, from the overflow flag: two instructions where the
  * 64-bit sum takes six (the only overflow-free result that differs, INT32_MIN,
  * is mapped to FX_MIN as fx__saturate does). */
-static inline fx_real fx_add(fx_real a, fx_real b)
+FX_INLINE fx_real fx_add(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_add_overflow(a, b, &s))
         return a < 0 ? FX_MIN : FX_MAX;
     return s == INT32_MIN ? FX_MIN : s;
 }
-static inline fx_real fx_sub(fx_real a, fx_real b)
+FX_INLINE fx_real fx_sub(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_sub_overflow(a, b, &s))
@@ -88,19 +88,19 @@ static inline fx_real fx_sub(fx_real a, fx_real b)
     return s == INT32_MIN ? FX_MIN : s;
 }
 #else
-static inline fx_real fx_add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
-static inline fx_real fx_sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a - b); }
+FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
+FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a - b); }
 #endif
-static inline fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
-static inline fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
+FX_INLINE fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
+FX_INLINE fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
 
 /* Multiply, rounded to nearest (ties toward +infinity), saturating. */
-static inline fx_real fx__mul_wide(fx_real a, fx_real b)
+FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
 {
     return fx__saturate(((int64_t)a * b + 0x8000) >> 16);
 }
 fx_real fx__mul_split(fx_real a, fx_real b); /* same result, 16x16-bit products only */
-static inline fx_real fx_mul(fx_real a, fx_real b)
+FX_INLINE fx_real fx_mul(fx_real a, fx_real b)
 {
 #if FXRT_MUL_SPLIT
     return fx__mul_split(a, b);
@@ -109,15 +109,15 @@ static inline fx_real fx_mul(fx_real a, fx_real b)
 #endif
 }
 /* Times a plain integer, saturating. */
-static inline fx_real fx_mul_int(fx_real a, int32_t n) { return fx__saturate((int64_t)a * n); }
+FX_INLINE fx_real fx_mul_int(fx_real a, int32_t n) { return fx__saturate((int64_t)a * n); }
 
 /* a / b rounded to nearest (ties toward +infinity), saturating; see the contracts. */
 fx_real fx_div(fx_real a, fx_real b);
 fx_real fx__div_wide(fx_real a, fx_real b);   /* the 64-bit '/' path */
 fx_real fx__div_narrow(fx_real a, fx_real b); /* the 32-bit long-division path */
 /* num / den of two plain integers, e.g. fx_ratio(1, 3). */
-static inline fx_real fx_ratio(int32_t num, int32_t den) { return fx_div(num, den); }
-static inline fx_real fx_recip(fx_real a) { return fx_div(FX_ONE, a); }
+FX_INLINE fx_real fx_ratio(int32_t num, int32_t den) { return fx_div(num, den); }
+FX_INLINE fx_real fx_recip(fx_real a) { return fx_div(FX_ONE, a); }
 
 fx_real fx_sqrt(fx_real a);
 fx_real fx_rsqrt(fx_real a);
@@ -158,31 +158,31 @@ typedef double fx_real;
 #define FX_MIN (-FX_MAX)
 #define FX_CONST(c) ((fx_real)(c))
 
-static inline fx_real fx_from_int(int32_t i) { return (fx_real)i; }
-static inline int32_t fx_round_int(fx_real a) { return (int32_t)FX__M(floor)(a + FX_HALF); }
-static inline int32_t fx_floor_int(fx_real a) { return (int32_t)FX__M(floor)(a); }
-static inline fx_real fx_add(fx_real a, fx_real b) { return a + b; }
-static inline fx_real fx_sub(fx_real a, fx_real b) { return a - b; }
-static inline fx_real fx_neg(fx_real a) { return -a; }
-static inline fx_real fx_abs(fx_real a) { return FX__M(fabs)(a); }
-static inline fx_real fx_mul(fx_real a, fx_real b) { return a * b; }
-static inline fx_real fx_mul_int(fx_real a, int32_t n) { return a * (fx_real)n; }
-static inline fx_real fx_div(fx_real a, fx_real b)
+FX_INLINE fx_real fx_from_int(int32_t i) { return (fx_real)i; }
+FX_INLINE int32_t fx_round_int(fx_real a) { return (int32_t)FX__M(floor)(a + FX_HALF); }
+FX_INLINE int32_t fx_floor_int(fx_real a) { return (int32_t)FX__M(floor)(a); }
+FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return a + b; }
+FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return a - b; }
+FX_INLINE fx_real fx_neg(fx_real a) { return -a; }
+FX_INLINE fx_real fx_abs(fx_real a) { return FX__M(fabs)(a); }
+FX_INLINE fx_real fx_mul(fx_real a, fx_real b) { return a * b; }
+FX_INLINE fx_real fx_mul_int(fx_real a, int32_t n) { return a * (fx_real)n; }
+FX_INLINE fx_real fx_div(fx_real a, fx_real b)
 {
     if (b == 0)
         return a > 0 ? FX_MAX : a < 0 ? FX_MIN : 0;
     return a / b;
 }
-static inline fx_real fx_ratio(int32_t num, int32_t den)
+FX_INLINE fx_real fx_ratio(int32_t num, int32_t den)
 {
     return fx_div((fx_real)num, (fx_real)den);
 }
-static inline fx_real fx_recip(fx_real a) { return fx_div(FX_ONE, a); }
-static inline fx_real fx_sqrt(fx_real a) { return a > 0 ? FX__M(sqrt)(a) : 0; }
-static inline fx_real fx_rsqrt(fx_real a) { return a > 0 ? FX_ONE / FX__M(sqrt)(a) : FX_MAX; }
-static inline fx_real fx_exp(fx_real x) { return FX__M(exp)(x); }
-static inline fx_real fx_log2(fx_real x) { return x > 0 ? FX__M(log2)(x) : FX_MIN; }
-static inline fx_real fx_pow(fx_real x, fx_real p)
+FX_INLINE fx_real fx_recip(fx_real a) { return fx_div(FX_ONE, a); }
+FX_INLINE fx_real fx_sqrt(fx_real a) { return a > 0 ? FX__M(sqrt)(a) : 0; }
+FX_INLINE fx_real fx_rsqrt(fx_real a) { return a > 0 ? FX_ONE / FX__M(sqrt)(a) : FX_MAX; }
+FX_INLINE fx_real fx_exp(fx_real x) { return FX__M(exp)(x); }
+FX_INLINE fx_real fx_log2(fx_real x) { return x > 0 ? FX__M(log2)(x) : FX_MIN; }
+FX_INLINE fx_real fx_pow(fx_real x, fx_real p)
 {
     if (p == 0)
         return FX_ONE;
@@ -190,11 +190,11 @@ static inline fx_real fx_pow(fx_real x, fx_real p)
         return p > 0 ? 0 : FX_MAX;
     return FX__M(pow)(x, p);
 }
-static inline fx_real fx_sin(fx_real x) { return FX__M(sin)(x); }
-static inline fx_real fx_cos(fx_real x) { return FX__M(cos)(x); }
-static inline fx_real fx_tan(fx_real x) { return FX__M(tan)(x); }
-static inline fx_real fx_atan2(fx_real y, fx_real x) { return FX__M(atan2)(y, x); }
-static inline fx_real fx_acos(fx_real x)
+FX_INLINE fx_real fx_sin(fx_real x) { return FX__M(sin)(x); }
+FX_INLINE fx_real fx_cos(fx_real x) { return FX__M(cos)(x); }
+FX_INLINE fx_real fx_tan(fx_real x) { return FX__M(tan)(x); }
+FX_INLINE fx_real fx_atan2(fx_real y, fx_real x) { return FX__M(atan2)(y, x); }
+FX_INLINE fx_real fx_acos(fx_real x)
 {
     return FX__M(acos)(x > FX_ONE ? FX_ONE : x < -FX_ONE ? -FX_ONE : x);
 }
@@ -204,9 +204,9 @@ fxrt_status fx_parse(const char *text, size_t length, fx_real *value, size_t *co
 #endif /* number type */
 
 /* Helpers that read the same in every number type. */
-static inline fx_real fx_min(fx_real a, fx_real b) { return a < b ? a : b; }
-static inline fx_real fx_max(fx_real a, fx_real b) { return a > b ? a : b; }
-static inline fx_real fx_clamp(fx_real a, fx_real lo, fx_real hi)
+FX_INLINE fx_real fx_min(fx_real a, fx_real b) { return a < b ? a : b; }
+FX_INLINE fx_real fx_max(fx_real a, fx_real b) { return a > b ? a : b; }
+FX_INLINE fx_real fx_clamp(fx_real a, fx_real lo, fx_real hi)
 {
     return a < lo ? lo : a > hi ? hi : a;
 }

@@ -18,7 +18,7 @@ typedef struct fx_vec3 {
     fx_real x, y, z;
 } fx_vec3;
 
-static inline fx_vec3 fx_vec3_make(fx_real x, fx_real y, fx_real z)
+FX_INLINE fx_vec3 fx_vec3_make(fx_real x, fx_real y, fx_real z)
 {
     fx_vec3 v;
     v.x = x;
@@ -26,31 +26,31 @@ static inline fx_vec3 fx_vec3_make(fx_real x, fx_real y, fx_real z)
     v.z = z;
     return v;
 }
-static inline fx_vec3 fx_vec3_add(fx_vec3 a, fx_vec3 b)
+FX_INLINE fx_vec3 fx_vec3_add(fx_vec3 a, fx_vec3 b)
 {
     return fx_vec3_make(fx_add(a.x, b.x), fx_add(a.y, b.y), fx_add(a.z, b.z));
 }
-static inline fx_vec3 fx_vec3_sub(fx_vec3 a, fx_vec3 b)
+FX_INLINE fx_vec3 fx_vec3_sub(fx_vec3 a, fx_vec3 b)
 {
     return fx_vec3_make(fx_sub(a.x, b.x), fx_sub(a.y, b.y), fx_sub(a.z, b.z));
 }
-static inline fx_vec3 fx_vec3_neg(fx_vec3 a)
+FX_INLINE fx_vec3 fx_vec3_neg(fx_vec3 a)
 {
     return fx_vec3_make(fx_neg(a.x), fx_neg(a.y), fx_neg(a.z));
 }
-static inline fx_vec3 fx_vec3_scale(fx_vec3 a, fx_real s)
+FX_INLINE fx_vec3 fx_vec3_scale(fx_vec3 a, fx_real s)
 {
     return fx_vec3_make(fx_mul(a.x, s), fx_mul(a.y, s), fx_mul(a.z, s));
 }
 /* Component by component, e.g. a colour times a filter. */
-static inline fx_vec3 fx_vec3_mul(fx_vec3 a, fx_vec3 b)
+FX_INLINE fx_vec3 fx_vec3_mul(fx_vec3 a, fx_vec3 b)
 {
     return fx_vec3_make(fx_mul(a.x, b.x), fx_mul(a.y, b.y), fx_mul(a.z, b.z));
 }
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
-static inline fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
+FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
 {
     /* Each product fits 63 bits, their sum may not: add the halves (floor) and
      * keep the dropped low bits, so the single rounding stays exact. */
@@ -63,12 +63,12 @@ static inline fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
 
 /* a*d - b*c rounded once; never overflows 64 bits since |INT32_MIN| = 2^31 is
  * the only factor of that size and it cannot occur on both sides. */
-static inline fx_real fx__cross_term(fx_real a, fx_real d, fx_real b, fx_real c)
+FX_INLINE fx_real fx__cross_term(fx_real a, fx_real d, fx_real b, fx_real c)
 {
     return fx__saturate(((int64_t)a * d - (int64_t)b * c + 0x8000) >> 16);
 }
 
-static inline fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)
+FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)
 {
     return fx_vec3_make(fx__cross_term(a.y, b.z, a.z, b.y), fx__cross_term(a.z, b.x, a.x, b.z),
                         fx__cross_term(a.x, b.y, a.y, b.x));
@@ -79,16 +79,16 @@ fx_vec3 fx_vec3_normalize(fx_vec3 v);
 
 #else
 
-static inline fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
+FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
 {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
-static inline fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)
+FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)
 {
     return fx_vec3_make(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
-static inline fx_real fx_vec3_length(fx_vec3 v) { return fx_sqrt(fx_vec3_dot(v, v)); }
-static inline fx_vec3 fx_vec3_normalize(fx_vec3 v)
+FX_INLINE fx_real fx_vec3_length(fx_vec3 v) { return fx_sqrt(fx_vec3_dot(v, v)); }
+FX_INLINE fx_vec3 fx_vec3_normalize(fx_vec3 v)
 {
     fx_real length = fx_vec3_length(v);
     return length > 0 ? fx_vec3_scale(v, FX_ONE / length) : v;

@@ -65,13 +65,16 @@ __attribute__((noinline)) static void paint_stack(void)
     char *p = __heap_start, *limit = (char *)__builtin_frame_address(0) - 64;
     if (limit > &here - 64)
         limit = &here - 64;
+    if (limit - p > 65536) /* the stack never gets that deep: keep big boards quick */
+        p = limit - 65536;
     while (p < limit)
         *p++ = (char)PAINT;
 }
 
 static uint32_t stack_used(void)
 {
-    const char *p = __heap_start;
+    uintptr_t deepest = (uintptr_t)__stack - 65536u - 512u; /* where the painting began, or lower */
+    const char *p = deepest > (uintptr_t)__heap_start ? (const char *)deepest : __heap_start;
     while (p < __stack && (unsigned char)*p == PAINT)
         p++;
     return (uint32_t)(__stack - p);

@@ -8,13 +8,13 @@
 #include "fxrt_real.h"
 
 /* |a| as an unsigned number; exact for INT32_MIN too. */
-static inline uint32_t fx__magnitude(int32_t a)
+FX_INLINE uint32_t fx__magnitude(int32_t a)
 {
     return a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
 }
 
 /* Leading zero bits of x != 0. */
-static inline unsigned fx__clz32(uint32_t x)
+FX_INLINE unsigned fx__clz32(uint32_t x)
 {
 #if (defined(__GNUC__) || defined(__clang__)) && UINT_MAX == 0xFFFFFFFFu
     return (unsigned)__builtin_clz(x);
@@ -29,7 +29,7 @@ static inline unsigned fx__clz32(uint32_t x)
 #endif
 }
 
-static inline unsigned fx__clz64(uint64_t x)
+FX_INLINE unsigned fx__clz64(uint64_t x)
 {
     uint32_t hi = (uint32_t)(x >> 32);
     return hi ? fx__clz32(hi) : 32u + fx__clz32((uint32_t)x);
@@ -38,7 +38,7 @@ static inline unsigned fx__clz64(uint64_t x)
 /* (h * u) / 2^32 rounded down, for fractions h and u: the step of every
  * polynomial below.  The high word of one SMULL on Cortex-M3; its truncation
  * error (at most 2^-32 of the scale) is far below what the kernels round to. */
-static inline int32_t fx__mul_hi_wide(int32_t h, int32_t u)
+FX_INLINE int32_t fx__mul_hi_wide(int32_t h, int32_t u)
 {
     return (int32_t)(((int64_t)h * u) >> 32);
 }
@@ -47,7 +47,7 @@ static inline int32_t fx__mul_hi_wide(int32_t h, int32_t u)
  * 64-bit product would call __aeabi_lmul.  With h = hh 2^16 + hl and
  * u = uh 2^16 + ul (hl, ul unsigned): h u = hh uh 2^32 + (c1 + c2) 2^16 + hl ul,
  * and the floor of that over 2^32 adds up without overflow as below. */
-static inline int32_t fx__mul_hi_split(int32_t h, int32_t u)
+FX_INLINE int32_t fx__mul_hi_split(int32_t h, int32_t u)
 {
     int32_t hh = h >> 16, uh = u >> 16;
     uint32_t hl = (uint32_t)h & 0xFFFFu, ul = (uint32_t)u & 0xFFFFu;
@@ -57,7 +57,7 @@ static inline int32_t fx__mul_hi_split(int32_t h, int32_t u)
     return hh * uh + (c1 >> 16) + (c2 >> 16) + (int32_t)carry;
 }
 
-static inline int32_t fx__mul_hi(int32_t h, int32_t u)
+FX_INLINE int32_t fx__mul_hi(int32_t h, int32_t u)
 {
 #if FXRT_MUL_SPLIT
     return fx__mul_hi_split(h, u);
@@ -70,7 +70,7 @@ static inline int32_t fx__mul_hi(int32_t h, int32_t u)
  * in 32 bits).  fx__udiv64_narrow uses only 32/32-bit divides. */
 uint32_t fx__udiv64_narrow(uint64_t n, uint32_t d, uint32_t *rem);
 
-static inline uint32_t fx__udiv64(uint64_t n, uint32_t d, uint32_t *rem)
+FX_INLINE uint32_t fx__udiv64(uint64_t n, uint32_t d, uint32_t *rem)
 {
 #if FXRT_DIV_WIDE
     *rem = (uint32_t)(n % d);

@@ -26,6 +26,18 @@ static fx_real axis_of(fx_vec3 v, unsigned axis)
 
 /* ---- sphere ------------------------------------------------------------- */
 
+/* v . d for a direction d (|d_i| <= 1 + a few ulps): the same bits as
+ * fx_vec3_dot, but the three products are below 2^48, so they add in 64 bits
+ * without the halving that general vectors need. */
+static fx_real dot_direction(fx_vec3 v, fx_vec3 d)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return fx__saturate((WIDE_MUL(v.x, d.x) + WIDE_MUL(v.y, d.y) + WIDE_MUL(v.z, d.z) + 0x8000) >> 16);
+#else
+    return fx_vec3_dot(v, d);
+#endif
+}
+
 int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real *t)
 {
     fx_real t_min = ray->t_min, t_max = *t;
@@ -33,8 +45,13 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
      * squared distance of the centre from the ray is |L - bD|^2, which stays exact
      * where r^2 - |L|^2 + b^2 would cancel. */
     fx_vec3 l = fx_vec3_sub(sphere->center, ray->origin), d = ray->direction;
-    fx_real b = fx_vec3_dot(l, d), h, near, far;
+    fx_real b = dot_direction(l, d), h, near, far, reach;
     fx_vec3 v;
+    /* Both roots lie within r of b: a sphere wholly behind t_min or beyond t_max
+     * is missed without the rest (the margin covers the |d| correction below). */
+    reach = fx_add(sphere->radius, fx_add(fx_abs(b) / 16384, 2 * FX_EPSILON));
+    if (fx_add(b, reach) <= t_min || fx_sub(b, reach) >= t_max)
+        return 0;
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
     /* A Q16.16 unit vector is unit only to ~1e-5, which 100 units away moves the
      * hit by ~60 ulps: divide by |d|^2 = 1 + e to first order, b/(1 + e) ~ b - b e
