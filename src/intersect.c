@@ -108,12 +108,16 @@ int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, 
     uint32_t q, rem;
     if (facing == 0 || (facing > 0 && !two_sided))
         return 0; /* parallel, or seen from behind */
+    if ((num < 0) != (facing < 0) && num != 0 && t_min >= 0)
+        return 0; /* behind the origin: no divide needed */
     while (fm > 0xFFFFFFFFu) { /* at most 2 halvings: |facing| < 3 * 2^32 */
         fm >>= 1;
         nm >>= 1;
     }
     if ((nm >> 15) >= fm)
         return 0; /* |t| beyond the range */
+    if ((num < 0) == (facing < 0) && t_max >= 0 && (nm << 16) >= (uint64_t)t_max * fm + fm)
+        return 0; /* beyond t_max by at least an ulp, whatever the rounding */
     q = fx__udiv64(nm << 16, (uint32_t)fm, &rem);
     q += (uint32_t)(2 * (uint64_t)rem >= fm);
     d = (num < 0) != (facing < 0) ? -(fx_real)q : (fx_real)q;

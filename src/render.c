@@ -58,11 +58,10 @@ static fx_vec3 sample(const render_state *s, fx_real x, fx_real y)
     return fxrt_trace(s->scene, &ray, &s->options->trace, s->stats);
 }
 
-static fx_vec3 average4(fx_vec3 a, fx_vec3 b, fx_vec3 c, fx_vec3 d)
-{
-    fx_vec3 sum = fx_vec3_add(fx_vec3_add(a, b), fx_vec3_add(c, d));
-    return fx_vec3_scale(sum, FX_CONST(0.25));
-}
+/* The mean of four colours.  A macro: as a function it takes twelve numbers,
+ * more than fit in argument registers, and its callers' frames become dynamic. */
+#define AVERAGE4(a, b, c, d) \
+    fx_vec3_scale(fx_vec3_add(fx_vec3_add(a, b), fx_vec3_add(c, d)), FX_CONST(0.25))
 
 static fx_real difference(fx_vec3 a, fx_vec3 b)
 {
@@ -95,7 +94,7 @@ static fx_vec3 adaptive_pixel(const render_state *s, fx_real x, fx_real y, const
     stack[0].c[3] = corner[3];
     while (n > 0) {
         struct square q = stack[--n];
-        fx_vec3 mean = average4(q.c[0], q.c[1], q.c[2], q.c[3]);
+        fx_vec3 mean = AVERAGE4(q.c[0], q.c[1], q.c[2], q.c[3]);
         fx_real spread = fx_max(fx_max(difference(q.c[0], mean), difference(q.c[1], mean)),
                                 fx_max(difference(q.c[2], mean), difference(q.c[3], mean)));
         if (q.level >= levels || spread <= s->options->adaptive_threshold) {
@@ -178,7 +177,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
             for (x = 0; x < options->width; x++) {
                 fx_vec3 c;
                 if (options->sampling == FXRT_SAMPLING_CORNERS) {
-                    c = average4(above[x], above[x + 1], below[x], below[x + 1]);
+                    c = AVERAGE4(above[x], above[x + 1], below[x], below[x + 1]);
                 } else {
                     fx_vec3 corners[4];
                     corners[0] = above[x];
