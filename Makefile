@@ -1,11 +1,17 @@
 # fxrt - a Whitted ray tracer in portable C99 with fixed-point arithmetic only.
 #
-#   make            the library in its three number types: build/libfxrt.a (fixed),
-#                   build/libfxrt-float.a, build/libfxrt-double.a
-#   make test       installs what is missing (apt-get, as root), builds everything,
-#                   runs every test; ends with "N passed, N failed"
-#   make cross      the library for Cortex-M0, M3, M4F and RV32, warnings as errors
-#   make accuracy-table   re-measures the accuracy table and writes it into README.md
+#   make                 the library in three number types (build/libfxrt.a fixed,
+#                        build/libfxrt-float.a, build/libfxrt-double.a) and the
+#                        programs build/fxrt, build/fxrt-float, build/fxrt-double
+#   make run             renders the default scene to out/whitted.ppm
+#   make test            installs what is missing (apt-get, as root), builds
+#                        everything, runs every test; ends with "N passed, N failed"
+#   make cross           the library for Cortex-M0, M3, M4F and RV32, -Werror
+#   make boards          the board demo for every QEMU board (ports/), fixed and float
+#   make board-test      every board renders the test scenes as the desktop does
+#   make bench-boards    instructions per pixel, size, stack and RAM on every board
+#   make bench-kernels   instructions per kernel call on every board
+#   make accuracy-table  re-measures the accuracy table and writes it into README.md
 #   make clean
 #
 # CC and CXX choose the host compilers (gcc/g++ by default; the tests also build
@@ -35,7 +41,7 @@ DEPFLAGS = -MMD -MP
 all: libs tools
 
 help:
-	@sed -n '3,12p' Makefile | sed 's/^# \{0,1\}//'
+	@sed -n '3,16p' Makefile | sed 's/^# \{0,1\}//'
 
 # ---- the host libraries, one per number type --------------------------------
 
