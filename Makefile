@@ -114,6 +114,8 @@ boards board-programs: $(BOARD_ELFS)
 
 print-boards:
 	@echo $(BOARDS)
+print-qemu-%:
+	@echo $(BOARD_QEMU_$*)
 # make board-run-BOARD PROGRAM=demo-fixed ARGS="--builtin card"
 board-run-%:
 	@$(call BOARD_RUN,$*) $(B)/board/$*/$(PROGRAM).elf -append "$(ARGS)" </dev/null
