@@ -109,6 +109,20 @@ TEST(Vec, NormalizeOverAllMagnitudes)
         err.add_lazy(to_ld(n.z), z / len, [&] { return vec_str(v); });
     }
     EXPECT_LE(err.worst, 0.51L);
+    // the length that comes with the unit vector: one rsqrt for both
+    MaxError lerr;
+    for (fx_vec3 v : vs) {
+        long double x = to_ld(v.x), y = to_ld(v.y), z = to_ld(v.z);
+        long double len = std::sqrt(x * x + y * y + z * z);
+        if (len >= to_ld(FX_MAX)) continue;
+        fx_real length;
+        fx_vec3 n = fx_vec3_normalize_length(v, &length), m = fx_vec3_normalize(v);
+        ASSERT_TRUE(n.x == m.x && n.y == m.y && n.z == m.z) << vec_str(v);
+        lerr.add_lazy(to_ld(length), len, [&] { return vec_str(v); });
+    }
+    EXPECT_LE(lerr.worst, 2.5L); // 30 bits of a length near 32768 are 2 ulps
+    record_accuracy("vec3 normalize_length: length", "1M random vectors, all magnitudes", lerr.samples,
+                    ulps(lerr.worst), lerr.where, "(none)", true);
     record_accuracy("vec3 normalize", "components of 1M random vectors", err.samples,
                     ulps(err.worst), err.where, "(none)", true);
 }

@@ -104,12 +104,11 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
     feeler.t_min = 0;
     for (i = 0; i < scene->light_count; i++) {
         const fxrt_light *light = &scene->lights[i];
-        fx_vec3 to_light = fx_vec3_sub(light->position, feeler.origin);
-        fx_real distance = fx_vec3_length(to_light), cos_phi;
+        fx_real distance, cos_phi;
         fx_vec3 term;
+        feeler.direction = fx_vec3_normalize_length(fx_vec3_sub(light->position, feeler.origin), &distance);
         if (distance == 0)
             continue;
-        feeler.direction = fx_vec3_normalize(to_light);
         cos_phi = fx_vec3_dot(n, feeler.direction);
         if (cos_phi <= 0)
             continue; /* the surface faces away: no feeler at all */

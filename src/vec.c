@@ -60,12 +60,15 @@ static fx_real scale_component(fx_real c, uint32_t y, unsigned shift)
     return c < 0 ? -(fx_real)m : (fx_real)m;
 }
 
-fx_vec3 fx_vec3_normalize(fx_vec3 v)
+/* The unit vector of v, and its length when `length` is not NULL. */
+static fx_vec3 unit_and_length(fx_vec3 v, fx_real *length)
 {
-    uint64_t s = squared_length(v);
+    uint64_t s = squared_length(v), root;
     unsigned z, shift;
-    uint32_t y;
+    uint32_t y, m;
 
+    if (length)
+        *length = 0;
     if (s == 0)
         return v;
     /* |v| = sqrt(s) in Q16, and n = v 2^16 / sqrt(s).  With an even z that puts
@@ -73,10 +76,19 @@ fx_vec3 fx_vec3_normalize(fx_vec3 v)
      * sqrt(m) 2^(16 - z/2) to 30 bits, and 1/sqrt(m) = y 2^-46, so
      * n = v y 2^(z/2 - 46). */
     z = fx__clz64(s) & ~1u;
-    y = rsqrt_q30((uint32_t)((s << z) >> 32));
+    m = (uint32_t)((s << z) >> 32);
+    y = rsqrt_q30(m);
     shift = 46 - z / 2;
+    if (length) { /* sqrt(s) = m y 2^-(30 + z/2), to about 30 bits */
+        root = ((uint64_t)m * y + ((uint64_t)1 << (29 + z / 2))) >> (30 + z / 2);
+        *length = root > (uint64_t)INT32_MAX ? FX_MAX : (fx_real)root;
+    }
     return fx_vec3_make(scale_component(v.x, y, shift), scale_component(v.y, y, shift),
                         scale_component(v.z, y, shift));
 }
+
+fx_vec3 fx_vec3_normalize(fx_vec3 v) { return unit_and_length(v, NULL); }
+
+fx_vec3 fx_vec3_normalize_length(fx_vec3 v, fx_real *length) { return unit_and_length(v, length); }
 
 #endif
