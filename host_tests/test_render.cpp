@@ -1,0 +1,110 @@
+// test_render.cpp - every built-in scene through every camera and sampling mode,
+// rendered through the library API into memory.  In the sanitizer
+// configurations this runs the whole tracer under ASan and UBSan; in every
+// configuration it checks that renders are repeatable, that row bands equal the
+// rows of the whole image, and that a sink's failure stops the render.
+#include "test_support.h"
+
+#include <vector>
+
+#include "fxrt_builtin.h"
+#include "fxrt_render.h"
+
+namespace {
+
+struct Image {
+    uint32_t width = 0;
+    std::vector<uint8_t> rgb;
+    uint32_t rows = 0, fail_at = UINT32_MAX;
+};
+
+int keep_row(void *context, uint32_t row, const uint8_t *rgb, uint32_t width)
+{
+    Image *image = static_cast<Image *>(context);
+    if (row == image->fail_at) return 1;
+    image->rgb.insert(image->rgb.end(), rgb, rgb + 3 * width);
+    image->rows++;
+    return 0;
+}
+
+struct Loaded {
+    fxrt_scene scene;
+    fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_render_options options;
+    explicit Loaded(const fxrt_builtin *b)
+    {
+        fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
+        EXPECT_EQ(fxrt_builtin_load(b, &scene, &fits, &options), FXRT_OK) << b->name;
+    }
+};
+
+fxrt_status render(const fxrt_scene &scene, const fxrt_render_options &options, Image *image,
+                   fxrt_stats *stats = nullptr)
+{
+    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&options));
+    fxrt_row_output out = {keep_row, image};
+    image->width = options.width;
+    return fxrt_render(&scene, &options, workspace.data(), workspace.size(), &out, stats);
+}
+
+} // namespace
+
+TEST(Render, EveryBuiltinCameraAndSampling)
+{
+    for (uint32_t i = 0; fxrt_builtin_at(i); i++) {
+        const fxrt_builtin *b = fxrt_builtin_at(i);
+        for (uint8_t camera = FXRT_CAMERA_PINHOLE; camera <= FXRT_CAMERA_CYLINDER; camera++)
+            for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
+                Loaded l(b);
+                l.scene.camera.kind = camera;
+                if (camera == FXRT_CAMERA_FISHEYE) l.scene.camera.fov = fx_from_int(180);
+                if (camera == FXRT_CAMERA_ORTHO) l.scene.camera.fov = fx_from_int(8);
+                l.options.width = 24;
+                l.options.height = 18;
+                l.options.sampling = sampling;
+                Image a, again;
+                fxrt_stats stats = {};
+                ASSERT_EQ(render(l.scene, l.options, &a, &stats), FXRT_OK)
+                    << b->name << " camera " << int(camera) << " sampling " << int(sampling);
+                ASSERT_EQ(a.rows, 18u);
+                ASSERT_EQ(render(l.scene, l.options, &again), FXRT_OK);
+                EXPECT_EQ(a.rgb, again.rgb) << "a render is repeatable";
+                EXPECT_GT(stats.primary_rays, 0u);
+                EXPECT_LE(stats.primary_hits, stats.primary_rays);
+                EXPECT_LE(stats.shadow_hits, stats.shadow_rays);
+                EXPECT_LE(stats.secondary_hits, stats.reflected_rays + stats.refracted_rays);
+            }
+    }
+}
+
+TEST(Render, RowBandsAndSinkFailure)
+{
+    Loaded l(&fxrt_builtin_gallery);
+    l.options.width = 40;
+    l.options.height = 30;
+    l.options.sampling = FXRT_SAMPLING_CORNERS;
+    Image whole, band, stopped;
+    ASSERT_EQ(render(l.scene, l.options, &whole), FXRT_OK);
+    fxrt_render_options o = l.options;
+    o.row_begin = 7;
+    o.row_end = 19;
+    ASSERT_EQ(render(l.scene, o, &band), FXRT_OK);
+    ASSERT_EQ(band.rows, 12u);
+    EXPECT_TRUE(std::equal(band.rgb.begin(), band.rgb.end(), whole.rgb.begin() + 7 * 40 * 3));
+    stopped.fail_at = 3;
+    EXPECT_EQ(render(l.scene, l.options, &stopped), FXRT_ERR_OUTPUT);
+    EXPECT_EQ(stopped.rows, 3u) << "nothing is rendered after the sink says stop";
+    // bad options are refused, not rendered
+    o = l.options;
+    o.trace.depth = 0;
+    Image none;
+    EXPECT_EQ(render(l.scene, o, &none), FXRT_ERR_ARGUMENT);
+    o = l.options;
+    o.row_begin = 30;
+    EXPECT_EQ(render(l.scene, o, &none), FXRT_ERR_ARGUMENT);
+    std::vector<uint8_t> tiny(4);
+    fxrt_row_output out = {keep_row, &none};
+    EXPECT_EQ(fxrt_render(&l.scene, &l.options, tiny.data(), tiny.size(), &out, nullptr), FXRT_ERR_ARGUMENT);
+    EXPECT_EQ(none.rows, 0u);
+}
