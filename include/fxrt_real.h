@@ -159,8 +159,13 @@ typedef double fx_real;
 #define FX_CONST(c) ((fx_real)(c))
 
 FX_INLINE fx_real fx_from_int(int32_t i) { return (fx_real)i; }
-FX_INLINE int32_t fx_round_int(fx_real a) { return (int32_t)FX__M(floor)(a + FX_HALF); }
-FX_INLINE int32_t fx_floor_int(fx_real a) { return (int32_t)FX__M(floor)(a); }
+/* Clamped to the int32_t range first: converting a float beyond it is undefined. */
+FX_INLINE int32_t fx__to_int32(fx_real a)
+{
+    return a >= (fx_real)2147483520.0 ? INT32_MAX : a <= (fx_real)-2147483520.0 ? -INT32_MAX : (int32_t)a;
+}
+FX_INLINE int32_t fx_round_int(fx_real a) { return fx__to_int32(FX__M(floor)(a + FX_HALF)); }
+FX_INLINE int32_t fx_floor_int(fx_real a) { return fx__to_int32(FX__M(floor)(a)); }
 FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return a + b; }
 FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return a - b; }
 FX_INLINE fx_real fx_neg(fx_real a) { return -a; }

@@ -8,7 +8,7 @@ fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point)
         /* squares of pattern_scale on the x-z plane, as on Whitted's floor */
         int32_t i = fx_floor_int(fx_div(point.x, m->pattern_scale));
         int32_t k = fx_floor_int(fx_div(point.z, m->pattern_scale));
-        if ((i + k) & 1)
+        if ((i ^ k) & 1) /* the parity of i + k, without the sum's overflow */
             return m->color2;
     }
     return m->color;
