@@ -100,8 +100,7 @@ $(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c po
 		$(wildcard include/*.h src/*.h host_tests/*.h)
 	@mkdir -p $$(@D)
 	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) $(4) \
-		-DBOARD_NS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u \
-		-DNS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u $(BOARD_INCLUDES) \
+		-DBOARD_NS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u $(BOARD_INCLUDES) \
 		$(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c $(call BOARD_LDFLAGS,$(1)) -o $$@
 BOARD_ELFS += $(B)/board/$(1)/$(2).elf
 endef

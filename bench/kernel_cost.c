@@ -1,40 +1,19 @@
 /* kernel_cost.c - executed instructions per call of each fixed-point kernel, on a
  * board under QEMU with -icount shift=0 (one instruction per nanosecond).
  *
- * Arm: SysTick counts CPU clock ticks, which under -icount are a fixed number of
- * instructions each (40 on mps2 at 25 MHz, 62.5 on microbit at 16 MHz); RISC-V:
- * minstret counts instructions exactly.  Each kernel runs over the same 256
+ * The port's counter (ports/arm/counter.c: SysTick, a fixed number of
+ * instructions a tick; ports/riscv/counter.c: minstret, exact).  Each kernel runs over the same 256
  * inputs 40 times; the same loop with the call replaced by a plain add is
  * subtracted.  Prints one line per kernel: name, instructions per call.
  */
 #include <stdint.h>
 #include <stdio.h>
 
+#include "board.h"
 #include "fxrt.h"
 
 #define ROUNDS 40
 #define INPUTS 256
-
-#if defined(__riscv)
-static uint32_t counter(void)
-{
-    uint32_t n;
-    __asm__ volatile(".option push\n.option arch, +zicsr\ncsrr %0, minstret\n.option pop" : "=r"(n));
-    return n;
-}
-#define COUNTER_TO_INSTRUCTIONS(t) ((uint64_t)(t) * 1000u)
-#define COUNTER_DOWN 0
-#else
-#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
-#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
-#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
-static uint32_t counter(void) { return SYST_CVR; }
-#define COUNTER_DOWN 1
-#endif
-
-#ifndef NS_PER_TICK_X1000 /* board clock period in ns, times 1000 */
-#define NS_PER_TICK_X1000 40000u
-#endif
 
 static fx_real in_a[INPUTS], in_b[INPUTS];
 static volatile fx_real sink;
@@ -50,14 +29,6 @@ static uint32_t next_random(void)
 
 typedef fx_real (*kernel2)(fx_real, fx_real);
 
-static uint32_t elapsed(uint32_t t0, uint32_t t1)
-{
-#if COUNTER_DOWN
-    return (t0 - t1) & 0x00FFFFFFu;
-#else
-    return t1 - t0;
-#endif
-}
 
 static fx_real k_add(fx_real a, fx_real b) { return a + b; }
 static fx_real k_mul(fx_real a, fx_real b) { return fx_mul(a, b); }
@@ -75,16 +46,13 @@ static uint32_t run(kernel2 k)
     uint32_t t0, t1;
     int r, i;
     fx_real acc = 0;
-#if !defined(__riscv)
-    SYST_CVR = 0;
-#endif
-    t0 = counter();
+    t0 = board_counter();
     for (r = 0; r < ROUNDS; r++)
         for (i = 0; i < INPUTS; i++)
             acc += k(in_a[i], in_b[i]);
-    t1 = counter();
+    t1 = board_counter();
     sink = acc;
-    return elapsed(t0, t1);
+    return board_counter_elapsed(t0, t1);
 }
 
 struct kernel_case {
@@ -110,25 +78,19 @@ int main(void)
     int i;
     uint32_t base;
 
-#if !defined(__riscv)
-    SYST_RVR = 0x00FFFFFFu;
-    SYST_CVR = 0;
-    SYST_CSR = 5u; /* enable, processor clock */
-#endif
+    board_counter_start();
     {
         /* calibration: a loop of exactly 2 instructions per turn, 100000 turns */
         uint32_t t0, t1, n = 100000u;
+        t0 = board_counter();
 #if !defined(__riscv)
-        SYST_CVR = 0;
-        t0 = counter();
         __asm__ volatile(".syntax unified\n1: subs %0, #1\n bne 1b" : "+l"(n) : : "cc");
 #else
-        t0 = counter();
         __asm__ volatile("1: addi %0, %0, -1\n bnez %0, 1b" : "+r"(n));
 #endif
-        t1 = counter();
+        t1 = board_counter();
         printf("%-8s %6lu (expect 200000)\n", "calib",
-               (unsigned long)((uint64_t)elapsed(t0, t1) * NS_PER_TICK_X1000 / 1000u));
+               (unsigned long)((uint64_t)board_counter_elapsed(t0, t1) * BOARD_NS_PER_TICK_X1000 / 1000u));
     }
     for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         const struct kernel_case *k = &cases[c];
@@ -142,7 +104,7 @@ int main(void)
         base = run(k_add);
         ticks = run(k->fn);
         printf("%-8s %6lu\n", k->name,
-               (unsigned long)(((uint64_t)(ticks - base) * NS_PER_TICK_X1000 / 1000u +
+               (unsigned long)(((uint64_t)(ticks - base) * BOARD_NS_PER_TICK_X1000 / 1000u +
                                 ROUNDS * INPUTS / 2) /
                                (ROUNDS * INPUTS)));
     }

@@ -63,14 +63,13 @@ static int two_sided(const fxrt_scene *scene, uint16_t material)
 int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, fxrt_hit *hit,
                    uint32_t tests[5])
 {
-    fx_real t = t_max, nearest = t_max;
+    fx_real t = t_max; /* each hit lowers it: a later hit must be nearer */
     fx_vec3 patch_normal = fx_vec3_make(0, 0, 0), normal;
     uint32_t i;
     int found = 0;
     for (i = 0; i < scene->sphere_count; i++) {
         const fxrt_sphere *s = &scene->spheres[i];
         if (fxrt_hit_sphere(s, two_sided(scene, s->material), ray, &t)) {
-            nearest = t;
             hit->kind = FXRT_KIND_SPHERE;
             hit->index = i;
             found = 1;
@@ -79,7 +78,6 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     for (i = 0; i < scene->plane_count; i++) {
         const fxrt_plane *p = &scene->planes[i];
         if (fxrt_hit_plane(p, two_sided(scene, p->material), ray, &t)) {
-            nearest = t;
             hit->kind = FXRT_KIND_PLANE;
             hit->index = i;
             found = 1;
@@ -89,7 +87,6 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
         const fxrt_polygon *p = &scene->polygons[i];
         if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
                              two_sided(scene, p->material), ray, &t)) {
-            nearest = t;
             hit->kind = FXRT_KIND_POLYGON;
             hit->index = i;
             found = 1;
@@ -98,7 +95,6 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     for (i = 0; i < scene->patch_count; i++) {
         const fxrt_patch *p = &scene->patches[i];
         if (fxrt_hit_patch(p, &scene->patch_fits[i], two_sided(scene, p->material), ray, &t, &normal)) {
-            nearest = t;
             patch_normal = normal;
             hit->kind = FXRT_KIND_PATCH;
             hit->index = i;
@@ -108,7 +104,6 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     for (i = 0; i < scene->cone_count; i++) {
         const fxrt_cone *c = &scene->cones[i];
         if (fxrt_hit_cone(c, &scene->cone_fits[i], two_sided(scene, c->material), ray, &t)) {
-            nearest = t;
             hit->kind = FXRT_KIND_CONE;
             hit->index = i;
             found = 1;
@@ -123,8 +118,8 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     }
     if (!found)
         return 0;
-    hit->t = nearest;
-    hit->point = fxrt_ray_at(ray, nearest);
+    hit->t = t;
+    hit->point = fxrt_ray_at(ray, t);
     switch (hit->kind) {
     case FXRT_KIND_SPHERE:
         hit->normal = fxrt_sphere_normal(&scene->spheres[hit->index], hit->point);

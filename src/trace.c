@@ -34,7 +34,8 @@ FXRT_STATIC_ASSERT(TRACE_STACK_SIZE >= FXRT_MAX_DEPTH + 1, trace_stack_holds_the
 
 static int worth_tracing(fx_vec3 w, fx_real min_weight)
 {
-    return fx_max(w.x, fx_max(w.y, w.z)) >= min_weight && fx_max(w.x, fx_max(w.y, w.z)) > 0;
+    fx_real largest = fx_max(w.x, fx_max(w.y, w.z));
+    return largest >= min_weight && largest > 0;
 }
 
 /* e^(-alpha t) per channel: what a medium lets through over a distance t */
