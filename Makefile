@@ -77,7 +77,7 @@ tools: $(TOOL_fixed) $(TOOL_float) $(TOOL_double)
 define CROSS_BUILD
 $(B)/cross/$(1)-$(2)/%.o: %.c
 	@mkdir -p $$(@D)
-	$(CROSS_CC_$(1)) $(WARNINGS) $(CROSS_OPT) $(CROSS_FLAGS_$(1)) $(NUMBER_$(2)) $(DEPFLAGS) \
+	$(CROSS_CC_$(1)) $(WARNINGS) $(CROSS_OPT_$(1)) $(CROSS_FLAGS_$(1)) $(NUMBER_$(2)) $(DEPFLAGS) \
 		-Iinclude -Isrc -c $$< -o $$@
 CROSS_OBJS += $(LIB_SRCS:%.c=$(B)/cross/$(1)-$(2)/%.o)
 endef
@@ -96,10 +96,10 @@ cross: cross-objects
 BOARD_INCLUDES = -Iinclude -Isrc -Ihost_tests -Iports
 # board, program, its sources, number type
 define BOARD_PROGRAM
-$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h \
+$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h mk/cross.mk \
 		$(wildcard include/*.h src/*.h host_tests/*.h)
 	@mkdir -p $$(@D)
-	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) $(4) \
+	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT_$(BOARD_CPU_$(1))) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) $(4) \
 		-DBOARD_NS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u $(BOARD_INCLUDES) \
 		$(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c $(call BOARD_LDFLAGS,$(1)) -o $$@
 BOARD_ELFS += $(B)/board/$(1)/$(2).elf

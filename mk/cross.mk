@@ -11,4 +11,11 @@ CROSS_FLAGS_cortex-m4f := -mthumb -mcpu=cortex-m4 -mfloat-abi=hard -mfpu=fpv4-sp
 CROSS_CC_rv32imac := riscv64-unknown-elf-gcc
 CROSS_FLAGS_rv32imac := -march=rv32imac -mabi=ilp32 -mcmodel=medany --specs=picolibc.specs
 
-CROSS_OPT := -Os -ffunction-sections -fdata-sections
+# Optimisation per CPU: -Os, but -O2 on RV32, where gcc's -Os turns every copy
+# of a 12-byte vector into a call of picolibc's byte-by-byte memcpy (29% of a
+# render's instructions at -Os).
+CROSS_OPT_SECTIONS := -ffunction-sections -fdata-sections
+CROSS_OPT_cortex-m0 := -Os $(CROSS_OPT_SECTIONS)
+CROSS_OPT_cortex-m3 := -Os $(CROSS_OPT_SECTIONS)
+CROSS_OPT_cortex-m4f := -Os $(CROSS_OPT_SECTIONS)
+CROSS_OPT_rv32imac := -O2 $(CROSS_OPT_SECTIONS)
