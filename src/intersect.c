@@ -26,17 +26,23 @@ static fx_real axis_of(fx_vec3 v, unsigned axis)
 
 /* ---- sphere ------------------------------------------------------------- */
 
-/* v . d for a direction d (|d_i| <= 1 + a few ulps): the same bits as
- * fx_vec3_dot, but the three products are below 2^48, so they add in 64 bits
- * without the halving that general vectors need. */
-static fx_real dot_direction(fx_vec3 v, fx_vec3 d)
-{
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
-    return fx__saturate((WIDE_MUL(v.x, d.x) + WIDE_MUL(v.y, d.y) + WIDE_MUL(v.z, d.z) + 0x8000) >> 16);
+/* a - b into *out; 0 when it does not fit, which needs a coordinate beyond
+ * FXRT_COORD_LIMIT (the caller then reports no hit rather than use a clamped
+ * difference). */
+static int difference(fx_real a, fx_real b, fx_real *out)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    return !__builtin_sub_overflow(a, b, out);
 #else
-    return fx_vec3_dot(v, d);
+    int64_t s = (int64_t)a - b;
+    if (s > INT32_MAX || s < INT32_MIN)
+        return 0;
+    *out = (fx_real)s;
+    return 1;
 #endif
 }
+#endif
 
 int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real *t)
 {
@@ -44,9 +50,33 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     /* The stable form (Ray Tracing Gems, ch. 7): with L = C - O and b = L.D, the
      * squared distance of the centre from the ray is |L - bD|^2, which stays exact
      * where r^2 - |L|^2 + b^2 would cancel. */
-    fx_vec3 l = fx_vec3_sub(sphere->center, ray->origin), d = ray->direction;
-    fx_real b = dot_direction(l, d), h, near, far, reach;
-    fx_vec3 v;
+    fx_vec3 l, v, d = ray->direction;
+    fx_real b, h, near, far, reach;
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    int32_t e;
+    int64_t exact_b;
+    uint64_t l2, bb, d2, r2 = (uint64_t)WIDE_MUL(sphere->radius, sphere->radius);
+    if (!difference(sphere->center.x, ray->origin.x, &l.x) ||
+        !difference(sphere->center.y, ray->origin.y, &l.y) ||
+        !difference(sphere->center.z, ray->origin.z, &l.z))
+        return 0;
+    /* L.D in Q32, rounded once; beyond the range of t, the sphere is out of reach */
+    exact_b = (WIDE_MUL(l.x, d.x) + WIDE_MUL(l.y, d.y) + WIDE_MUL(l.z, d.z) + 0x8000) >> 16;
+    if (exact_b > INT32_MAX || exact_b < -INT32_MAX)
+        return 0;
+    b = (fx_real)exact_b;
+    /* Most tests miss: reject them first, cheaply, with |L|^2 - b^2, the squared
+     * distance of the centre from the ray up to the rounding of b (2 |b| 2^-17
+     * units^2) and the error of |d|^2 (b^2 2^-15): only where that is clearly
+     * beyond r^2, so the exact test below would reject them too. */
+    l2 = (uint64_t)WIDE_MUL(l.x, l.x) + (uint64_t)WIDE_MUL(l.y, l.y) + (uint64_t)WIDE_MUL(l.z, l.z);
+    bb = (uint64_t)WIDE_MUL(b, b);
+    if (l2 > bb + r2 + (bb >> 13) + 4 * (uint64_t)fx__magnitude(b) + 0x10000u)
+        return 0;
+#else
+    l = fx_vec3_sub(sphere->center, ray->origin);
+    b = fx_vec3_dot(l, d);
+#endif
     /* Both roots lie within r of b: a sphere wholly behind t_min or beyond t_max
      * is missed without the rest (the margin covers the |d| correction below). */
     reach = fx_add(sphere->radius, fx_add(fx_abs(b) / 16384, 2 * FX_EPSILON));
@@ -56,13 +86,10 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     /* A Q16.16 unit vector is unit only to ~1e-5, which 100 units away moves the
      * hit by ~60 ulps: divide by |d|^2 = 1 + e to first order, b/(1 + e) ~ b - b e
      * and sqrt(disc / (1 + e)) ~ h - h e / 2, with e exact in Q32. */
-    int32_t e = (int32_t)(WIDE_MUL(d.x, d.x) + WIDE_MUL(d.y, d.y) + WIDE_MUL(d.z, d.z) -
-                          (INT64_C(1) << 32));
-    uint64_t d2, r2;
+    e = (int32_t)(WIDE_MUL(d.x, d.x) + WIDE_MUL(d.y, d.y) + WIDE_MUL(d.z, d.z) - (INT64_C(1) << 32));
     b = fx_sub(b, fx__mul_hi(b, e));
     v = fx_vec3_sub(l, fx_vec3_scale(d, b));
     d2 = (uint64_t)WIDE_MUL(v.x, v.x) + (uint64_t)WIDE_MUL(v.y, v.y) + (uint64_t)WIDE_MUL(v.z, v.z);
-    r2 = (uint64_t)WIDE_MUL(sphere->radius, sphere->radius);
     if (d2 > r2)
         return 0;
     h = (fx_real)fx__sqrt_u64(r2 - d2);

@@ -2,12 +2,26 @@
  * the Fresnel terms. */
 #include "shade.h"
 
+/* floor(coord / size) for size > 0: the index of the checker square.  In the
+ * fixed build both are Q16.16, so their ratio is that of the raw integers: one
+ * exact 32-bit divide, not a rounded fx_div (and no rounding up at the edge of a
+ * square). */
+static int32_t checker_cell(fx_real coord, fx_real size)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    int32_t q = coord / size;
+    return q * size > coord ? q - 1 : q; /* C rounds toward zero; floor */
+#else
+    return fx_floor_int(coord / size);
+#endif
+}
+
 fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point)
 {
     if (m->pattern == FXRT_PATTERN_CHECKER && m->pattern_scale > 0) {
         /* squares of pattern_scale on the x-z plane, as on Whitted's floor */
-        int32_t i = fx_floor_int(fx_div(point.x, m->pattern_scale));
-        int32_t k = fx_floor_int(fx_div(point.z, m->pattern_scale));
+        int32_t i = checker_cell(point.x, m->pattern_scale);
+        int32_t k = checker_cell(point.z, m->pattern_scale);
         if ((i ^ k) & 1) /* the parity of i + k, without the sum's overflow */
             return m->color2;
     }
@@ -59,18 +73,10 @@ fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta)
 /* Whether the light reaches the point: a feeler along `dir` up to the light (or,
  * for a luminous sphere, up to where it enters that sphere). */
 static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const fxrt_ray *feeler,
-                         fx_real distance, fxrt_stats *stats)
+                         fx_real distance, fxrt_stats *stats, uint32_t *tests)
 {
-    uint32_t *tests = 0;
     fx_real limit = distance;
     int blocked;
-#if FXRT_STATS
-    uint32_t counts[5] = {0, 0, 0, 0, 0};
-    if (stats) {
-        stats->shadow_rays++;
-        tests = counts;
-    }
-#endif
     if (light->sphere >= 0) {
         limit = FX_MAX;
         if (!fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, &limit))
@@ -79,9 +85,7 @@ static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const
     blocked = fxrt_scene_blocked(scene, feeler, limit, light->sphere, tests);
 #if FXRT_STATS
     if (stats) {
-        int k;
-        for (k = 0; k < 5; k++)
-            stats->tests[k] += counts[k];
+        stats->shadow_rays++;
         stats->shadow_hits += (uint64_t)blocked;
     }
 #else
@@ -91,7 +95,7 @@ static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const
 }
 
 fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *normal,
-                         const fx_vec3 *incoming, fxrt_stats *stats)
+                         const fx_vec3 *incoming, fxrt_stats *stats, uint32_t *tests)
 {
     fx_vec3 n = *normal, d = *incoming;
     const fxrt_material *m = &scene->materials[hit->material];
@@ -112,7 +116,7 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
         cos_phi = fx_vec3_dot(n, feeler.direction);
         if (cos_phi <= 0)
             continue; /* the surface faces away: no feeler at all */
-        if (!light_visible(scene, light, &feeler, distance, stats))
+        if (!light_visible(scene, light, &feeler, distance, stats, tests))
             continue;
         term = fx_vec3_scale(color, fx_mul(m->diffuse, cos_phi));
         if (m->specular > 0) {

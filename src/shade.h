@@ -9,9 +9,10 @@ fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point);
 
 /* Emission + ambient + the sum over lights that the point sees of
  * (kd cos phi color + ks cos^shine theta) * light.  *n faces the viewer, *d is
- * the viewing ray's direction.  Shadow feelers go only where cos phi > 0. */
+ * the viewing ray's direction.  Shadow feelers go only where cos phi > 0.  stats
+ * (may be NULL) counts the feelers; tests (may be NULL) their intersection tests. */
 fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *n,
-                         const fx_vec3 *d, fxrt_stats *stats);
+                         const fx_vec3 *d, fxrt_stats *stats, uint32_t *tests);
 
 /* r = d - 2 (d.n) n */
 fx_vec3 fxrt_reflect(fx_vec3 d, fx_vec3 n);

@@ -47,11 +47,8 @@ static fx_vec3 beer_lambert(fx_vec3 absorption, fx_real t)
 }
 
 #if FXRT_STATS
-static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit, const uint32_t tests[5])
+static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit)
 {
-    int k;
-    if (!stats)
-        return;
     if (r->kind == RAY_EYE) {
         stats->primary_rays++;
         stats->primary_hits += (uint64_t)hit;
@@ -62,8 +59,6 @@ static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit, const ui
             stats->refracted_rays++;
         stats->secondary_hits += (uint64_t)hit;
     }
-    for (k = 0; k < 5; k++)
-        stats->tests[k] += tests[k];
 }
 #endif
 
@@ -74,7 +69,18 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
     unsigned pending = 0;
     uint32_t depth = options->depth < FXRT_MAX_DEPTH ? options->depth : FXRT_MAX_DEPTH;
     fx_vec3 pixel = fx_vec3_make(0, 0, 0);
+    /* intersection tests of the whole tree, counted only for stats: zeroing a
+     * counter array per ray would cost more than the tests of a small scene */
+    uint32_t tests[5], *counting = 0;
+    int k;
 
+#if FXRT_STATS
+    if (stats) {
+        for (k = 0; k < 5; k++)
+            tests[k] = 0;
+        counting = tests;
+    }
+#endif
     stack[0].ray = *eye;
     stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
     stack[0].medium = NO_MEDIUM;
@@ -90,11 +96,11 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         fx_real kr, kt, cos_i, eta, cos_t = 0;
         fx_vec3 refracted = d;
         int leaving, refracts, found;
-        uint32_t tests[5] = {0, 0, 0, 0, 0};
 
-        found = fxrt_scene_hit(scene, &r.ray, FX_MAX, &hit, stats ? tests : 0);
+        found = fxrt_scene_hit(scene, &r.ray, FX_MAX, &hit, counting);
 #if FXRT_STATS
-        count_ray(stats, &r, found, tests);
+        if (stats)
+            count_ray(stats, &r, found);
 #endif
         if (!found) {
             pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, scene->background));
@@ -109,7 +115,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         if (leaving)
             n = fx_vec3_neg(n);
         m = &scene->materials[hit.material];
-        pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &n, &d, stats)));
+        pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &n, &d, stats, counting)));
         if (r.depth >= depth)
             continue;
 
@@ -154,5 +160,11 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             }
         }
     }
+#if FXRT_STATS
+    if (stats)
+        for (k = 0; k < 5; k++)
+            stats->tests[k] += tests[k];
+#endif
+    (void)k;
     return pixel;
 }
