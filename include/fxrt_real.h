@@ -97,7 +97,15 @@ FX_INLINE fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
 /* Multiply, rounded to nearest (ties toward +infinity), saturating. */
 FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
 {
-    return fx__saturate(((int64_t)a * b + 0x8000) >> 16);
+    /* p = a b + 2^15 fits after >> 16 exactly when its high word is in
+     * [-2^15, 2^15): one add and one shift test that, where comparing the
+     * shifted 64-bit value with both bounds takes eight instructions. */
+    int64_t p = (int64_t)a * b + 0x8000;
+    int32_t r;
+    if (((uint32_t)((uint64_t)p >> 32) + 0x8000u) >> 16)
+        return p < 0 ? FX_MIN : FX_MAX;
+    r = (int32_t)(p >> 16); /* in range now */
+    return r == INT32_MIN ? FX_MIN : r;
 }
 fx_real fx__mul_split(fx_real a, fx_real b); /* same result, 16x16-bit products only */
 FX_INLINE fx_real fx_mul(fx_real a, fx_real b)

@@ -104,7 +104,7 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
                                  fx_vec3_scale(fx_vec3_mul(scene->ambient, color), m->ambient));
     fxrt_ray feeler;
     uint32_t i;
-    feeler.origin = fx_vec3_add(hit->point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
+    feeler.origin = fx_vec3_add(hit->point, fxrt_surface_offset(n));
     feeler.t_min = 0;
     for (i = 0; i < scene->light_count; i++) {
         const fxrt_light *light = &scene->lights[i];

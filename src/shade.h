@@ -14,6 +14,20 @@ fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point);
 fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *n,
                          const fx_vec3 *d, fxrt_stats *stats, uint32_t *tests);
 
+/* n FXRT_SURFACE_OFFSET for a unit normal n: how far a secondary ray starts off
+ * the surface.  In the fixed build the product of a unit component and 16 ulps
+ * cannot overflow, so it is fx_mul's rounding without its saturation (a shift). */
+static inline fx_vec3 fxrt_surface_offset(fx_vec3 n)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return fx_vec3_make((n.x * FXRT_SURFACE_OFFSET + 0x8000) >> 16,
+                        (n.y * FXRT_SURFACE_OFFSET + 0x8000) >> 16,
+                        (n.z * FXRT_SURFACE_OFFSET + 0x8000) >> 16);
+#else
+    return fx_vec3_scale(n, FXRT_SURFACE_OFFSET);
+#endif
+}
+
 /* r = d - 2 (d.n) n */
 fx_vec3 fxrt_reflect(fx_vec3 d, fx_vec3 n);
 /* Snell: eta = n1 / n2, n faces the incoming ray.  Returns 0 on total internal

@@ -137,7 +137,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             pending_ray *c = &stack[pending];
             c->weight = fx_vec3_scale(r.weight, kt);
             if (worth_tracing(c->weight, options->min_weight)) {
-                c->ray.origin = fx_vec3_sub(hit.point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
+                c->ray.origin = fx_vec3_sub(hit.point, fxrt_surface_offset(n));
                 c->ray.direction = refracted;
                 c->ray.t_min = 0;
                 c->medium = leaving ? NO_MEDIUM : hit.material;
@@ -150,7 +150,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             pending_ray *c = &stack[pending];
             c->weight = fx_vec3_scale(r.weight, kr);
             if (worth_tracing(c->weight, options->min_weight)) {
-                c->ray.origin = fx_vec3_add(hit.point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
+                c->ray.origin = fx_vec3_add(hit.point, fxrt_surface_offset(n));
                 c->ray.direction = fxrt_reflect(d, n);
                 c->ray.t_min = 0;
                 c->medium = r.medium;
