@@ -62,6 +62,12 @@
 #define FXRT_STATS 1
 #endif
 
+/* Bytes the NFF reader asks its byte source for at a time; they live in the
+ * reader's frame on the C stack.  Larger chunks mean fewer calls of the source. */
+#if !defined(FXRT_NFF_CHUNK)
+#define FXRT_NFF_CHUNK 64
+#endif
+
 /* Always inline the small arithmetic helpers of fxrt_real.h and fxrt_vec.h
  * (where the compiler allows it): at -Os gcc would otherwise call an
  * out-of-line copy of fx_mul for every product, 20% of a render on Cortex-M3 and
@@ -90,6 +96,9 @@
 #endif
 #if FXRT_STATS != 0 && FXRT_STATS != 1
 #error "FXRT_STATS must be 0 or 1"
+#endif
+#if FXRT_NFF_CHUNK < 1 || FXRT_NFF_CHUNK > 65536
+#error "FXRT_NFF_CHUNK must be between 1 and 65536"
 #endif
 /* Fixed-point rounding relies on >> of a negative value being an arithmetic shift.
  * C99 leaves that implementation-defined (not undefined); gcc and clang define it

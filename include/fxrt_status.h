@@ -11,7 +11,10 @@ typedef enum fxrt_status {
     FXRT_ERR_ARGUMENT = -1, /* a null pointer or an argument outside its contract */
     FXRT_ERR_SYNTAX = -2,   /* text that is not what was expected, e.g. not a number */
     FXRT_ERR_RANGE = -3,    /* a value that the number type cannot represent */
-    FXRT_ERR_OUTPUT = -4    /* the output could not be written (a sink said stop) */
+    FXRT_ERR_OUTPUT = -4,   /* the output could not be written (a sink said stop) */
+    FXRT_ERR_CAPACITY = -5, /* an array of the caller's is too small */
+    FXRT_ERR_SCENE = -6,    /* a scene with a degenerate primitive, view or normal */
+    FXRT_ERR_INPUT = -7     /* the input could not be read (a source failed) */
 } fxrt_status;
 
 /* A short constant English name for a status, e.g. "value out of range". */

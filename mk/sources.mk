@@ -16,6 +16,7 @@ LIB_SRCS := \
 	src/camera.c \
 	src/render.c \
 	src/ppm.c \
+	src/nff.c \
 	scenes/builtin.c \
 	scenes/whitted.c \
 	scenes/card.c \

@@ -9,6 +9,9 @@ const char *fxrt_status_text(fxrt_status status)
     case FXRT_ERR_SYNTAX: return "syntax error";
     case FXRT_ERR_RANGE: return "value out of range";
     case FXRT_ERR_OUTPUT: return "output failed";
+    case FXRT_ERR_CAPACITY: return "capacity exceeded";
+    case FXRT_ERR_SCENE: return "degenerate scene";
+    case FXRT_ERR_INPUT: return "input failed";
     default: return "unknown status";
     }
 }

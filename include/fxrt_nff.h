@@ -1,0 +1,152 @@
+/* fxrt_nff.h - reading NFF scenes (Eric Haines' Neutral File Format, the format
+ * of the Standard Procedural Databases) into a scene of the caller's arrays.
+ *
+ * The reader allocates nothing, keeps no state between calls and needs no
+ * floating point in the fixed build.  It reads from a memory buffer or from a
+ * byte source that hands it FXRT_NFF_CHUNK bytes at a time (flash, a serial
+ * line, a file), and understands every NFF keyword: v (from, at, up, angle,
+ * hither, resolution), b, l (with an optional colour), f, c (on one line or
+ * three: it reads tokens), s, p, pp and # comments.
+ *
+ * Scale.  Q16.16 has a range of about +-32767 and a resolution of 2^-16, so the
+ * reader scales every coordinate of the file by one power of two, 2^scale_log2,
+ * chosen so that the largest lands within +-8192 (half of FXRT_COORD_LIMIT, the
+ * range the intersection routines need): small scenes gain up to 16 bits of
+ * precision, large ones become representable.  Lighting is unchanged by the
+ * scale (directions and weights do not scale; there is no distance falloff).
+ * Choosing the scale takes a first pass over the text, so a byte source then
+ * needs `rewind`; without it, give the scale in the options (one pass).  The
+ * same scale is chosen in every number type, so their images compare.
+ *
+ * Errors.  On any error the scene is empty (no primitives, lights or
+ * materials; a default camera) and info->error says what, where (line and
+ * column of the token at fault, from 1) and why, in one line.  Errors of syntax
+ * and of counts (p n) are found in the first pass; when an array is too small,
+ * info->needed holds what the whole file needs, for every array.
+ */
+#ifndef FXRT_NFF_H
+#define FXRT_NFF_H
+
+#include "fxrt_scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* What went wrong (fxrt_nff_error.code). */
+enum fxrt_nff_error_code {
+    FXRT_NFF_OK = 0,
+    FXRT_NFF_UNKNOWN_KEYWORD = 1,  /* a word that is no NFF keyword */
+    FXRT_NFF_MISSING_NUMBERS = 2,  /* a keyword where a number belongs; a v without from/at/up/angle */
+    FXRT_NFF_EXTRA_NUMBERS = 3,    /* a number where a keyword belongs */
+    FXRT_NFF_MALFORMED_NUMBER = 4, /* a token that starts like a number but is none, e.g. 1.2.3 */
+    FXRT_NFF_OUT_OF_RANGE = 5,     /* a value outside what it may be, or the scene too large */
+    FXRT_NFF_CAPACITY = 6,         /* an array of the caller's is too small */
+    FXRT_NFF_DEGENERATE = 7,       /* a primitive or view that has no shape or direction */
+    FXRT_NFF_ZERO_NORMAL = 8,      /* a vertex normal of zero length */
+    FXRT_NFF_END_OF_FILE = 9,      /* the text ends inside an entity */
+    FXRT_NFF_READ_FAILED = 10,     /* the byte source reported an error */
+    FXRT_NFF_BAD_ARGUMENT = 11     /* a missing pointer, an array without room, a bad option */
+};
+
+#define FXRT_NFF_MESSAGE_SIZE 96
+
+typedef struct fxrt_nff_error {
+    uint32_t code;         /* enum fxrt_nff_error_code */
+    uint32_t line, column; /* of the token at fault, from 1; 0 when there is none */
+    char message[FXRT_NFF_MESSAGE_SIZE]; /* one line, without the position */
+} fxrt_nff_error;
+
+/* A count per array the reader fills. */
+typedef struct fxrt_nff_counts {
+    uint32_t materials, spheres, polygons, vertices, patches, cones, lights;
+} fxrt_nff_counts;
+
+/* The caller's arrays and how many entries each can take.  The fit arrays hold
+ * the derived data of fxrt_scene_prepare: one per polygon, patch and cone. */
+typedef struct fxrt_nff_arrays {
+    fxrt_material *materials;
+    fxrt_sphere *spheres;
+    fxrt_polygon *polygons;
+    fx_vec3 *vertices; /* of the polygons */
+    fxrt_patch *patches;
+    fxrt_cone *cones;
+    fxrt_light *lights;
+    fxrt_plane_fit *polygon_fits; /* capacity.polygons entries */
+    fxrt_plane_fit *patch_fits;   /* capacity.patches entries */
+    fxrt_cone_fit *cone_fits;     /* capacity.cones entries */
+    fxrt_nff_counts capacity;
+} fxrt_nff_arrays;
+
+/* How bright NFF's lights are: the format leaves it to the renderer. */
+enum fxrt_nff_lighting {
+    /* the SPD's exporters: each light 1/sqrt(n) of its colour, ambient 0.1 of the
+     * surface colour; looks like the SPD's reference renders (the default) */
+    FXRT_NFF_LIGHTING_EXPORT = 0,
+    /* the SPD's notes: lights and ambient sqrt(n)/(2n) each */
+    FXRT_NFF_LIGHTING_NOTES = 1,
+    /* lights as the file gives them, no ambient light */
+    FXRT_NFF_LIGHTING_RAW = 2
+};
+
+/* The range of scale_log2. */
+#define FXRT_NFF_SCALE_MIN (-24)
+#define FXRT_NFF_SCALE_MAX 16
+
+typedef struct fxrt_nff_options {
+    uint8_t auto_scale;  /* 1: the best power of two (two passes); 0: scale_log2 as given */
+    int8_t scale_log2;   /* with auto_scale 0: coordinates times 2^scale_log2 */
+    uint8_t two_sided;   /* 1: opaque surfaces are seen from both sides; 0: from the
+                          * front only (the SPD rule).  Transmitting ones always are. */
+    uint8_t lighting;    /* enum fxrt_nff_lighting */
+    uint8_t drop_degenerate; /* 1: polygons (p) and triangles of patches (pp) without
+                              * area are left out and counted in info->dropped
+                              * (tessellated data has them: the SPD's teapot_1);
+                              * 0: they are errors.  Other degenerate entities
+                              * (spheres, cones, the view) are always errors. */
+} fxrt_nff_options;
+
+/* Defaults: auto scale, two-sided, FXRT_NFF_LIGHTING_EXPORT, degenerate
+ * polygons are errors. */
+void fxrt_nff_defaults(fxrt_nff_options *options);
+
+typedef struct fxrt_nff_info {
+    int32_t scale_log2;    /* scene coordinates = file coordinates x 2^scale_log2 */
+    uint32_t width, height; /* the file's resolution; 0 when it gives none */
+    uint8_t has_view;      /* the file has a v; otherwise the camera is a default one */
+    fxrt_nff_counts needed; /* what the file needs (all of it, also when an array is too small) */
+    uint32_t dropped;      /* polygons and patch triangles left out (drop_degenerate) */
+    uint32_t lines;        /* lines read */
+    fxrt_nff_error error;
+} fxrt_nff_info;
+
+/* A byte source: stores up to `capacity` bytes in `buffer` and returns how many
+ * (0 at the end, negative on an error).  `rewind`, when not NULL, starts the
+ * source again from its first byte and returns 0 (the auto scale needs it). */
+typedef struct fxrt_nff_source {
+    long (*read)(void *context, char *buffer, size_t capacity);
+    int (*rewind)(void *context);
+    void *context;
+} fxrt_nff_source;
+
+/* Reads NFF text from a byte source into the arrays and sets up *scene (its
+ * fits prepared, ready to render).  info may be NULL.  Returns FXRT_OK;
+ * FXRT_ERR_SYNTAX, FXRT_ERR_RANGE, FXRT_ERR_CAPACITY, FXRT_ERR_SCENE or
+ * FXRT_ERR_INPUT with the details in info->error; FXRT_ERR_ARGUMENT for bad
+ * arguments. */
+fxrt_status fxrt_nff_load(const fxrt_nff_source *source, const fxrt_nff_options *options,
+                          const fxrt_nff_arrays *arrays, fxrt_scene *scene, fxrt_nff_info *info);
+
+/* The same, from `length` bytes of text in memory (no NUL needed). */
+fxrt_status fxrt_nff_load_buffer(const char *text, size_t length, const fxrt_nff_options *options,
+                                 const fxrt_nff_arrays *arrays, fxrt_scene *scene,
+                                 fxrt_nff_info *info);
+
+/* A short constant name of an error code, e.g. "unknown keyword". */
+const char *fxrt_nff_error_name(uint32_t code);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FXRT_NFF_H */
