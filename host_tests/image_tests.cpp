@@ -326,7 +326,8 @@ TEST(CommandLine, ErrorsAndExitStatus)
     EXPECT_EQ(run("fxrt", "--version > /dev/null").status, 0);
     for (const char *bad : {"--bogus", "--size 0x5", "--size 12", "--depth 99", "--builtin nothing",
                             "--sampling sideways", "--camera eye", "--format p4", "--rows 5:2",
-                            "--threads 0", "--fov", "scene.nff"}) {
+                            "--threads 0", "--fov", "a.nff b.nff", "--spd", "--builtin card x.nff",
+                            "--lighting dim x.nff"}) {
         Outcome r = run("fxrt", std::string(bad) + " -o " + temp_dir() + "/never.ppm");
         EXPECT_EQ(r.status, 2) << bad;
         EXPECT_NE(r.err.find("fxrt: "), std::string::npos) << bad << ": " << r.err;

@@ -80,10 +80,12 @@ typedef struct fxrt_nff_arrays {
 
 /* How bright NFF's lights are: the format leaves it to the renderer. */
 enum fxrt_nff_lighting {
-    /* the SPD's exporters: each light 1/sqrt(n) of its colour, ambient 0.1 of the
-     * surface colour; looks like the SPD's reference renders (the default) */
-    FXRT_NFF_LIGHTING_EXPORT = 0,
-    /* the SPD's notes: lights and ambient sqrt(n)/(2n) each */
+    /* what the SPD's reference renders show (the default): each of the n lights
+     * 1/sqrt(n) of its colour, and an ambient term of the surface colour times
+     * max(0, 1 - Kd - Ks - T), the part of the light the file does not give to
+     * the diffuse, mirror and transmitted terms */
+    FXRT_NFF_LIGHTING_SPD = 0,
+    /* the SPD's notes: lights and ambient (of the surface colour) sqrt(n)/(2n) */
     FXRT_NFF_LIGHTING_NOTES = 1,
     /* lights as the file gives them, no ambient light */
     FXRT_NFF_LIGHTING_RAW = 2
@@ -106,7 +108,7 @@ typedef struct fxrt_nff_options {
                               * (spheres, cones, the view) are always errors. */
 } fxrt_nff_options;
 
-/* Defaults: auto scale, two-sided, FXRT_NFF_LIGHTING_EXPORT, degenerate
+/* Defaults: auto scale, two-sided, FXRT_NFF_LIGHTING_SPD, degenerate
  * polygons are errors. */
 void fxrt_nff_defaults(fxrt_nff_options *options);
 

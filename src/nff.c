@@ -644,7 +644,7 @@ static void default_material(fxrt_material *m, const fxrt_nff_options *options)
     m->color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
     m->color2 = fx_vec3_make(0, 0, 0);
     m->pattern_scale = 0;
-    m->ambient = FX_ONE; /* the scene's ambient light carries the convention */
+    m->ambient = options->lighting == FXRT_NFF_LIGHTING_SPD ? 0 : FX_ONE; /* 1 - Kd */
     m->diffuse = FX_ONE;
     m->specular = 0;
     m->shine = 0;
@@ -816,6 +816,8 @@ static void fill_done(reader *r)
         m->shine = r->values[5].value;
         m->transmit = r->values[6].value;
         m->ior = r->values[6].q > 0 ? r->values[7].value : FX_ONE;
+        if (r->options->lighting == FXRT_NFF_LIGHTING_SPD) /* 1 - Kd - Ks - T, from 0 */
+            m->ambient = fx_max(0, fx_sub(fx_sub(fx_sub(FX_ONE, m->diffuse), m->specular), m->transmit));
     }
 }
 
@@ -1408,7 +1410,7 @@ static void build_scene(reader *r, fxrt_scene *scene)
         light = fx_rsqrt(fx_from_int((int32_t)(n == 0 ? 1 : n > 65536 ? 65536 : n)));
         if (r->options->lighting == FXRT_NFF_LIGHTING_NOTES)
             light = fx_mul(light, FX_HALF); /* sqrt(n) / 2n */
-        ambient = r->options->lighting == FXRT_NFF_LIGHTING_NOTES ? light : FX_CONST(0.1);
+        ambient = r->options->lighting == FXRT_NFF_LIGHTING_NOTES ? light : FX_ONE;
     }
     for (i = 0; i < n; i++)
         a->lights[i].color = fx_vec3_scale(a->lights[i].color, light);
@@ -1536,7 +1538,7 @@ void fxrt_nff_defaults(fxrt_nff_options *options)
     options->scale_log2 = 0;
     options->two_sided = 1;
     options->drop_degenerate = 0;
-    options->lighting = FXRT_NFF_LIGHTING_EXPORT;
+    options->lighting = FXRT_NFF_LIGHTING_SPD;
 }
 
 fxrt_status fxrt_nff_load(const fxrt_nff_source *source, const fxrt_nff_options *options,

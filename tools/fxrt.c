@@ -1,4 +1,5 @@
-/* fxrt.c - the desktop program: renders a built-in scene to a PPM file.
+/* fxrt.c - the desktop program: renders a built-in scene or an NFF file to a
+ * PPM file.
  *
  * Bands of rows go to worker threads; every pixel depends only on the scene and
  * its position, so the bytes are the same for any number of threads.  The image
@@ -18,6 +19,7 @@
 
 #include "fxrt.h"
 #include "fxrt_builtin.h"
+#include "fxrt_nff.h"
 #include "fxrt_ppm.h"
 #include "fxrt_render.h"
 
@@ -45,10 +47,13 @@ static void usage_error(const char *format, ...)
 static void help(void)
 {
     uint32_t i;
-    printf("usage: %s [options]\n"
-           "Renders a built-in scene with the Whitted ray tracer fxrt (%s build) to a PPM image.\n"
+    printf("usage: %s [options] [SCENE.nff]\n"
+           "Renders an NFF scene file or a built-in scene with the Whitted ray tracer fxrt\n"
+           "(%s build) to a PPM image.  An NFF file brings its view, background and\n"
+           "resolution; the options below override them.\n"
            "\n"
-           "  --builtin NAME      the scene (default: whitted); one of:\n",
+           "  SCENE.nff           an NFF file (Eric Haines' Standard Procedural Databases)\n"
+           "  --builtin NAME      a built-in scene (default: whitted); one of:\n",
            program, NUMBER_NAME);
     for (i = 0; fxrt_builtin_at(i); i++)
         printf("                        %-8s %s\n", fxrt_builtin_at(i)->name,
@@ -61,12 +66,23 @@ static void help(void)
            "  --fov DEG           field of view in degrees (ortho: view width in scene units)\n"
            "  --format p6|p3      binary or text PPM (default: p6)\n"
            "  --gamma             encode the output with the sRGB curve (default: linear)\n"
-           "  --stats             ray counts and seconds on standard error\n"
+           "  --stats             ray counts, intersection tests per kind, setup and trace\n"
+           "                      seconds on standard error\n"
+           "NFF files:\n"
+           "  --spd               the SPD test procedure: 512x512 (unless --size), rays through\n"
+           "                      pixel corners, depth 5, no adaptive cut-off, opaque surfaces\n"
+           "                      seen from the front only\n"
+           "  --two-sided         opaque surfaces seen from both sides also with --spd (teapot)\n"
+           "  --lighting KIND     spd (default: as the SPD's reference renders: each light\n"
+           "                      1/sqrt(n), ambient max(0, 1-Kd-Ks-T)) | notes (lights and\n"
+           "                      ambient sqrt(n)/2n) | raw (as given, no ambient)\n"
+           "  --strict            polygons without area are errors (default: left out, with a note)\n"
            "  --threads N         render bands of rows on N threads (default: 1)\n"
            "  --rows A:B          render only rows A to B-1 (an image B-A rows high)\n"
            "  --help, --version\n"
            "\n"
-           "Exit status: 0 done, 1 runtime error (e.g. the file cannot be written), 2 usage error.\n",
+           "Exit status: 0 done, 1 runtime error (e.g. the scene file has an error, the image\n"
+           "cannot be written), 2 usage error.\n",
            FXRT_MAX_DEPTH);
     exit(0);
 }
@@ -90,6 +106,84 @@ static fx_real parse_real(const char *text, const char *option)
     if (fx_parse(text, strlen(text), &v, &used) != FXRT_OK || used != strlen(text))
         usage_error("%s needs a number, not '%s'", option, text);
     return v;
+}
+
+/* ---- NFF files ---- */
+
+static double now(void);
+
+/* Reads an NFF file into heap arrays sized by a first load with no room, which
+ * reports what the file needs.  Prints the error as FILE:LINE:COLUMN. */
+static int load_nff(const char *path, const fxrt_nff_options *options, fxrt_scene *scene,
+                    fxrt_nff_info *info, double *seconds, size_t *bytes)
+{
+    FILE *f = fopen(path, "rb");
+    char *text = NULL;
+    size_t size = 0, cap = 0, got;
+    fxrt_nff_arrays arrays;
+    fxrt_nff_counts c;
+    fxrt_status status;
+    double start;
+    if (!f) {
+        fprintf(stderr, "%s: cannot open %s: %s\n", program, path, strerror(errno));
+        return 1;
+    }
+    do {
+        if (size == cap) {
+            char *bigger = realloc(text, cap = cap ? 2 * cap : 65536);
+            if (!bigger) {
+                fprintf(stderr, "%s: out of memory reading %s\n", program, path);
+                return 1;
+            }
+            text = bigger;
+        }
+        got = fread(text + size, 1, cap - size, f);
+        size += got;
+    } while (got > 0);
+    if (ferror(f)) {
+        fprintf(stderr, "%s: cannot read %s: %s\n", program, path, strerror(errno));
+        return 1;
+    }
+    fclose(f);
+    *bytes = size;
+    start = now();
+    memset(&arrays, 0, sizeof arrays);
+    status = fxrt_nff_load_buffer(text, size, options, &arrays, scene, info);
+    if (status == FXRT_ERR_CAPACITY || status == FXRT_OK) {
+        c = info->needed;
+        arrays.materials = malloc((c.materials + 1) * sizeof *arrays.materials);
+        arrays.spheres = malloc((c.spheres + 1) * sizeof *arrays.spheres);
+        arrays.polygons = malloc((c.polygons + 1) * sizeof *arrays.polygons);
+        arrays.vertices = malloc((c.vertices + 1) * sizeof *arrays.vertices);
+        arrays.patches = malloc((c.patches + 1) * sizeof *arrays.patches);
+        arrays.cones = malloc((c.cones + 1) * sizeof *arrays.cones);
+        arrays.lights = malloc((c.lights + 1) * sizeof *arrays.lights);
+        arrays.polygon_fits = malloc((c.polygons + 1) * sizeof *arrays.polygon_fits);
+        arrays.patch_fits = malloc((c.patches + 1) * sizeof *arrays.patch_fits);
+        arrays.cone_fits = malloc((c.cones + 1) * sizeof *arrays.cone_fits);
+        if (!arrays.materials || !arrays.spheres || !arrays.polygons || !arrays.vertices ||
+            !arrays.patches || !arrays.cones || !arrays.lights || !arrays.polygon_fits ||
+            !arrays.patch_fits || !arrays.cone_fits) {
+            fprintf(stderr, "%s: out of memory for the scene of %s\n", program, path);
+            return 1;
+        }
+        arrays.capacity = c;
+        status = fxrt_nff_load_buffer(text, size, options, &arrays, scene, info);
+    }
+    *seconds = now() - start;
+    free(text);
+    if (status != FXRT_OK) {
+        if (info->error.line)
+            fprintf(stderr, "%s:%u:%u: %s: %s\n", path, info->error.line, info->error.column,
+                    fxrt_nff_error_name(info->error.code), info->error.message);
+        else
+            fprintf(stderr, "%s: %s: %s\n", path, fxrt_nff_error_name(info->error.code), info->error.message);
+        return 1;
+    }
+    if (info->dropped)
+        fprintf(stderr, "%s: %s: left out %u polygon%s without area (--strict makes this an error)\n",
+                program, path, info->dropped, info->dropped == 1 ? "" : "s");
+    return 0;
 }
 
 /* ---- the image, rendered in bands ---- */
@@ -218,7 +312,11 @@ static int save(const char *path, const uint8_t *pixels, uint32_t width, uint32_
 int main(int argc, char **argv)
 {
     const fxrt_builtin *builtin = fxrt_builtin_at(0);
-    const char *output = NULL, *sampling = NULL, *camera = NULL;
+    const char *output = NULL, *sampling = NULL, *camera = NULL, *scene_path = NULL;
+    int spd = 0, two_sided = 0, strict = 0, lighting = FXRT_NFF_LIGHTING_SPD, have_builtin = 0;
+    fxrt_nff_info nff_info;
+    double setup_seconds = 0;
+    size_t nff_bytes = 0;
     long width = 0, height = 0, depth = 0, threads = 1, row_a = -1, row_b = -1;
     int text = 0, srgb = 0, stats = 0, i;
     fx_real fov = 0;
@@ -257,6 +355,23 @@ int main(int argc, char **argv)
             builtin = fxrt_builtin_find(value);
             if (!builtin)
                 usage_error("no built-in scene '%s' (see --help)", value);
+            have_builtin = 1;
+        } else if (strcmp(a, "--spd") == 0) {
+            spd = 1;
+        } else if (strcmp(a, "--two-sided") == 0) {
+            two_sided = 1;
+        } else if (strcmp(a, "--strict") == 0) {
+            strict = 1;
+        } else if (strcmp(a, "--lighting") == 0) {
+            NEEDS_VALUE;
+            if (strcmp(value, "spd") == 0)
+                lighting = FXRT_NFF_LIGHTING_SPD;
+            else if (strcmp(value, "notes") == 0)
+                lighting = FXRT_NFF_LIGHTING_NOTES;
+            else if (strcmp(value, "raw") == 0)
+                lighting = FXRT_NFF_LIGHTING_RAW;
+            else
+                usage_error("--lighting is spd, notes or raw, not '%s'", value);
         } else if (strcmp(a, "-o") == 0) {
             NEEDS_VALUE;
             output = value;
@@ -308,19 +423,46 @@ int main(int argc, char **argv)
             row_b = parse_whole(colon + 1, "--rows end", 1, 16384);
         } else if (a[0] == '-') {
             usage_error("unknown option '%s'", a);
+        } else if (scene_path) {
+            usage_error("one scene file at a time ('%s' and '%s')", scene_path, a);
         } else {
-            usage_error("scene files are not read yet ('%s'): use --builtin NAME", a);
+            scene_path = a;
         }
 #undef NEEDS_VALUE
     }
 
-    fits.polygon_fits = polygon_fits;
-    fits.patch_fits = patch_fits;
-    fits.cone_fits = cone_fits;
-    status = fxrt_builtin_load(builtin, &scene, &fits, &options);
-    if (status != FXRT_OK) {
-        fprintf(stderr, "%s: cannot load scene %s: %s\n", program, builtin->name, fxrt_status_text(status));
-        return 1;
+    if (scene_path && have_builtin)
+        usage_error("a scene file or --builtin, not both");
+    if (!scene_path && (spd || two_sided || strict || lighting != FXRT_NFF_LIGHTING_SPD))
+        usage_error("--spd, --two-sided, --strict and --lighting are for NFF scene files");
+    start = now();
+    if (scene_path) {
+        fxrt_nff_options nff;
+        fxrt_nff_defaults(&nff);
+        nff.two_sided = (uint8_t)(!spd || two_sided);
+        nff.lighting = (uint8_t)lighting;
+        nff.drop_degenerate = (uint8_t)!strict;
+        if (load_nff(scene_path, &nff, &scene, &nff_info, &setup_seconds, &nff_bytes))
+            return 1;
+        fxrt_render_defaults(&options);
+        options.width = nff_info.width ? nff_info.width : 512;
+        options.height = nff_info.height ? nff_info.height : 512;
+        if (spd) { /* NFF.md: the SPD test procedure */
+            options.width = options.height = 512;
+            options.sampling = FXRT_SAMPLING_CORNERS;
+            options.trace.depth = 5;
+            options.trace.min_weight = 0;
+        }
+    } else {
+        fits.polygon_fits = polygon_fits;
+        fits.patch_fits = patch_fits;
+        fits.cone_fits = cone_fits;
+        status = fxrt_builtin_load(builtin, &scene, &fits, &options);
+        if (status != FXRT_OK) {
+            fprintf(stderr, "%s: cannot load scene %s: %s\n", program, builtin->name, fxrt_status_text(status));
+            return 1;
+        }
+        setup_seconds = now() - start;
     }
     if (width) {
         options.width = (uint32_t)width;
@@ -372,7 +514,14 @@ int main(int argc, char **argv)
         if (fxrt_view_setup(&scene.camera, options.width, options.height, &probe) != FXRT_OK)
             usage_error("the camera cannot be set up with these options (field of view?)");
     }
-    if (!output) {
+    if (!output && scene_path) { /* the file's name without its folder and .nff */
+        const char *base = strrchr(scene_path, '/') ? strrchr(scene_path, '/') + 1 : scene_path;
+        size_t n = strlen(base);
+        if (n > 4 && strcmp(base + n - 4, ".nff") == 0)
+            n -= 4;
+        snprintf(default_output, sizeof default_output, "%.*s.ppm", (int)(n < 50 ? n : 50), base);
+        output = default_output;
+    } else if (!output) {
         snprintf(default_output, sizeof default_output, "%s.ppm", builtin->name);
         output = default_output;
     }
@@ -391,7 +540,7 @@ int main(int argc, char **argv)
     prog.done = 0;
     prog.total = rows;
     prog.show = isatty(2);
-    prog.start = start = now();
+    prog.start = now();
     for (t = 0; t < (uint32_t)threads; t++) {
         job *j = &jobs[t];
         uint32_t a = options.row_begin + rows * t / (uint32_t)threads;
@@ -430,18 +579,23 @@ int main(int argc, char **argv)
         return 1;
     }
     if (stats) {
-        double seconds = now() - start;
+        double trace_seconds = now() - prog.start;
+        if (scene_path)
+            fprintf(stderr, "nff_bytes: %zu\nnff_scale_log2: %d\nnff_read_mb_per_s: %.1f\n", nff_bytes,
+                    (int)nff_info.scale_log2,
+                    setup_seconds > 0 ? (double)nff_bytes / 1e6 / setup_seconds : 0.0);
         fprintf(stderr,
                 "primary_rays: %llu\nprimary_hits: %llu\nshadow_rays: %llu\nshadow_hits: %llu\n"
                 "reflected_rays: %llu\nrefracted_rays: %llu\nsecondary_hits: %llu\n"
                 "sphere_tests: %llu\nplane_tests: %llu\npolygon_tests: %llu\npatch_tests: %llu\n"
-                "cone_tests: %llu\nseconds: %.3f\n",
+                "cone_tests: %llu\nsetup_seconds: %.3f\ntrace_seconds: %.3f\nseconds: %.3f\n",
                 (unsigned long long)total.primary_rays, (unsigned long long)total.primary_hits,
                 (unsigned long long)total.shadow_rays, (unsigned long long)total.shadow_hits,
                 (unsigned long long)total.reflected_rays, (unsigned long long)total.refracted_rays,
                 (unsigned long long)total.secondary_hits, (unsigned long long)total.tests[0],
                 (unsigned long long)total.tests[1], (unsigned long long)total.tests[2],
-                (unsigned long long)total.tests[3], (unsigned long long)total.tests[4], seconds);
+                (unsigned long long)total.tests[3], (unsigned long long)total.tests[4], setup_seconds,
+                trace_seconds, setup_seconds + trace_seconds);
     }
     if (save(output, pixels, options.width, rows, text))
         return 1;
