@@ -1,0 +1,738 @@
+// test_nff.cpp - the NFF reader: every keyword, exact conversion at every scale,
+// chunked sources against the buffer, capacities, the corpus of bad files in
+// host_tests/nff_bad (each names its expected error, line and column on its
+// first line), the SPD files (from FXRT_SPD_DIR, default ../shared/spd), and
+// renders of the project's own NFF scenes.
+#include "test_support.h"
+
+#include <dirent.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fxrt_builtin.h"
+#include "fxrt_nff.h"
+#include "fxrt_render.h"
+
+namespace {
+
+// The caller's arrays, each of the given capacity.
+struct Storage {
+    std::vector<fxrt_material> materials;
+    std::vector<fxrt_sphere> spheres;
+    std::vector<fxrt_polygon> polygons;
+    std::vector<fx_vec3> vertices;
+    std::vector<fxrt_patch> patches;
+    std::vector<fxrt_cone> cones;
+    std::vector<fxrt_light> lights;
+    std::vector<fxrt_plane_fit> polygon_fits, patch_fits;
+    std::vector<fxrt_cone_fit> cone_fits;
+    fxrt_nff_arrays arrays{};
+    explicit Storage(const fxrt_nff_counts &c)
+        : materials(c.materials + 1), spheres(c.spheres + 1), polygons(c.polygons + 1),
+          vertices(c.vertices + 1), patches(c.patches + 1), cones(c.cones + 1), lights(c.lights + 1),
+          polygon_fits(c.polygons + 1), patch_fits(c.patches + 1), cone_fits(c.cones + 1)
+    {
+        arrays = {materials.data(), spheres.data(), polygons.data(), vertices.data(), patches.data(),
+                  cones.data(), lights.data(), polygon_fits.data(), patch_fits.data(), cone_fits.data(), c};
+    }
+    explicit Storage(uint32_t n) : Storage(fxrt_nff_counts{n, n, n, n, n, n, n}) {}
+};
+
+struct Loaded {
+    Storage storage;
+    fxrt_scene scene{};
+    fxrt_nff_info info{};
+    fxrt_status status = FXRT_OK;
+    explicit Loaded(const fxrt_nff_counts &c) : storage(c) {}
+    explicit Loaded(uint32_t n) : storage(n) {}
+    Loaded(const Loaded &) = delete;
+};
+
+fxrt_nff_options defaults(int drop = 0)
+{
+    fxrt_nff_options o;
+    fxrt_nff_defaults(&o);
+    o.drop_degenerate = (uint8_t)drop;
+    return o;
+}
+
+void load_text(Loaded &l, const std::string &text, const fxrt_nff_options &o)
+{
+    l.status = fxrt_nff_load_buffer(text.data(), text.size(), &o, &l.storage.arrays, &l.scene, &l.info);
+}
+
+// A byte source that hands out at most `chunk` bytes per call.
+struct Chunked {
+    std::string text;
+    size_t at = 0, chunk = 1;
+    int calls = 0, rewinds = 0;
+    long fail_after = -1; // calls before it reports an error; -1: never
+    static long read(void *context, char *buffer, size_t capacity)
+    {
+        Chunked *c = static_cast<Chunked *>(context);
+        if (c->fail_after >= 0 && c->calls >= c->fail_after) return -1;
+        c->calls++;
+        size_t n = std::min({c->chunk, capacity, c->text.size() - c->at});
+        std::memcpy(buffer, c->text.data() + c->at, n);
+        c->at += n;
+        return (long)n;
+    }
+    static int rewind(void *context)
+    {
+        Chunked *c = static_cast<Chunked *>(context);
+        c->at = 0;
+        c->rewinds++;
+        return 0;
+    }
+};
+
+void load_chunked(Loaded &l, Chunked &c, const fxrt_nff_options &o, bool can_rewind = true)
+{
+    fxrt_nff_source source = {Chunked::read, can_rewind ? Chunked::rewind : nullptr, &c};
+    l.status = fxrt_nff_load(&source, &o, &l.storage.arrays, &l.scene, &l.info);
+}
+
+std::string read_file(const std::string &path, bool *ok = nullptr)
+{
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    if (ok) *ok = bool(f);
+    return s.str();
+}
+
+bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+// Two loaded scenes are the same, primitive by primitive.
+void expect_same_scene(const Loaded &a, const Loaded &b, const std::string &what)
+{
+    const fxrt_scene &s = a.scene, &t = b.scene;
+    ASSERT_EQ(a.status, b.status) << what;
+    EXPECT_EQ(a.info.scale_log2, b.info.scale_log2) << what;
+    EXPECT_EQ(a.info.error.code, b.info.error.code) << what;
+    EXPECT_EQ(a.info.error.line, b.info.error.line) << what;
+    EXPECT_EQ(a.info.error.column, b.info.error.column) << what;
+    EXPECT_STREQ(a.info.error.message, b.info.error.message) << what;
+    ASSERT_EQ(s.material_count, t.material_count) << what;
+    ASSERT_EQ(s.sphere_count, t.sphere_count) << what;
+    ASSERT_EQ(s.polygon_count, t.polygon_count) << what;
+    ASSERT_EQ(s.vertex_count, t.vertex_count) << what;
+    ASSERT_EQ(s.patch_count, t.patch_count) << what;
+    ASSERT_EQ(s.cone_count, t.cone_count) << what;
+    ASSERT_EQ(s.light_count, t.light_count) << what;
+    for (uint32_t i = 0; i < s.material_count; i++) {
+        const fxrt_material &m = s.materials[i], &n = t.materials[i];
+        EXPECT_TRUE(same(m.color, n.color) && m.diffuse == n.diffuse && m.specular == n.specular &&
+                    m.shine == n.shine && m.reflect == n.reflect && m.transmit == n.transmit &&
+                    m.ior == n.ior && m.ambient == n.ambient && m.two_sided == n.two_sided)
+            << what << " material " << i;
+    }
+    for (uint32_t i = 0; i < s.sphere_count; i++)
+        EXPECT_TRUE(same(s.spheres[i].center, t.spheres[i].center) && s.spheres[i].radius == t.spheres[i].radius &&
+                    s.spheres[i].material == t.spheres[i].material)
+            << what << " sphere " << i;
+    for (uint32_t i = 0; i < s.polygon_count; i++)
+        EXPECT_TRUE(s.polygons[i].first == t.polygons[i].first && s.polygons[i].count == t.polygons[i].count &&
+                    s.polygons[i].material == t.polygons[i].material)
+            << what << " polygon " << i;
+    for (uint32_t i = 0; i < s.vertex_count; i++)
+        EXPECT_TRUE(same(s.vertices[i], t.vertices[i])) << what << " vertex " << i;
+    for (uint32_t i = 0; i < s.patch_count; i++)
+        for (int k = 0; k < 3; k++)
+            EXPECT_TRUE(same(s.patches[i].vertex[k], t.patches[i].vertex[k]) &&
+                        same(s.patches[i].normal[k], t.patches[i].normal[k]))
+                << what << " patch " << i;
+    for (uint32_t i = 0; i < s.cone_count; i++)
+        EXPECT_TRUE(same(s.cones[i].base, t.cones[i].base) && same(s.cones[i].apex, t.cones[i].apex) &&
+                    s.cones[i].base_radius == t.cones[i].base_radius &&
+                    s.cones[i].apex_radius == t.cones[i].apex_radius)
+            << what << " cone " << i;
+    for (uint32_t i = 0; i < s.light_count; i++)
+        EXPECT_TRUE(same(s.lights[i].position, t.lights[i].position) && same(s.lights[i].color, t.lights[i].color))
+            << what << " light " << i;
+    EXPECT_TRUE(same(s.camera.from, t.camera.from) && same(s.camera.at, t.camera.at) &&
+                same(s.camera.up, t.camera.up) && s.camera.fov == t.camera.fov &&
+                s.camera.hither == t.camera.hither)
+        << what;
+    EXPECT_TRUE(same(s.background, t.background) && same(s.ambient, t.ambient)) << what;
+}
+
+long double ld(fx_real v) { return to_ld(v); }
+// The file's value of a scene coordinate: scene / 2^scale.
+long double unscaled(fx_real v, int scale) { return std::ldexp(to_ld(v), -scale); }
+
+// A tolerance for values of the number type: a fixed ulp, or relative.
+long double tol(long double magnitude)
+{
+    return kFixed ? kUlp : std::max(1e-30L, std::fabs(magnitude) * (sizeof(fx_real) == 4 ? 2e-7L : 1e-15L));
+}
+
+const char *const every_keyword = R"(# every keyword of NFF, with comments between and inside
+v
+from 1 -10 2   # the eye
+at 0 0 1
+up 0 0 1
+angle 40
+hither 0.5
+resolution 64 48
+b 0.1 0.2 0.3
+l 4 -3 6
+l -4 -3 6 0.5 0.25 1
+s 0 0 -1 0.5        # a sphere before any f: the default material
+f 1 0.75 0.5 0.6 0.3 12.5 0 1
+s 1 0 1 0.75
+c 0 0 0 0.5 0 0 2 0.25
+f 0.2 0.3 0.4 0.1 0.1 100000 0.8 1.5
+c -1 0 0 0.3
+  -1 0 2 0.3
+p 4
+-3 -3 0
+3 -3 0
+3 3 0
+-3 3 0
+pp 3
+0 1 0 0 0 1
+1 1 0 0 0 2
+0 2 0 0 0 0.5
+pp 4
+0 0 3 0 0 1
+1 0 3 0 0 1
+1 1 3 0 0 1
+0 1 3 0 0 1
+)";
+
+} // namespace
+
+TEST(Nff, EveryKeyword)
+{
+    Loaded l(16);
+    load_text(l, every_keyword, defaults());
+    ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+    const fxrt_scene &s = l.scene;
+    int k = l.info.scale_log2;
+    EXPECT_EQ(k, 9) << "the largest coordinate is 10: 10 x 2^9 = 5120 <= 8192 < 10 x 2^10";
+    EXPECT_EQ(l.info.width, 64u);
+    EXPECT_EQ(l.info.height, 48u);
+    EXPECT_EQ(l.info.has_view, 1);
+    EXPECT_EQ(l.info.lines, 32u);
+    EXPECT_EQ(s.material_count, 3u) << "a default material, then two f";
+    EXPECT_EQ(s.sphere_count, 2u);
+    EXPECT_EQ(s.cone_count, 2u);
+    EXPECT_EQ(s.polygon_count, 1u);
+    EXPECT_EQ(s.vertex_count, 4u);
+    EXPECT_EQ(s.patch_count, 3u) << "a triangle, and a quadrilateral as a fan of two";
+    EXPECT_EQ(s.light_count, 2u);
+    EXPECT_EQ(s.plane_count, 0u);
+    // the view
+    EXPECT_NEAR((double)unscaled(s.camera.from.y, k), -10, 1e-9);
+    EXPECT_NEAR((double)unscaled(s.camera.at.z, k), 1, 1e-9);
+    EXPECT_NEAR((double)ld(s.camera.up.z), 1, 1e-9) << "up is a unit vector";
+    EXPECT_NEAR((double)ld(s.camera.fov), 40, 1e-9) << "angles do not scale";
+    EXPECT_NEAR((double)unscaled(s.camera.hither, k), 0.5, 1e-9);
+    EXPECT_NEAR((double)ld(s.background.z), 0.3, 1e-4);
+    // lights: 1/sqrt(2) of their colours; the first is white
+    EXPECT_NEAR((double)ld(s.lights[0].color.x), 1 / std::sqrt(2.0), 2e-5);
+    EXPECT_NEAR((double)ld(s.lights[1].color.y), 0.25 / std::sqrt(2.0), 2e-5);
+    EXPECT_NEAR((double)unscaled(s.lights[1].position.x, k), -4, 1e-9);
+    EXPECT_EQ(s.lights[0].sphere, -1);
+    // materials: the default one (white, Kd 1) first
+    EXPECT_EQ(s.spheres[0].material, 0);
+    EXPECT_EQ(s.materials[0].diffuse, FX_ONE);
+    EXPECT_EQ(s.materials[0].ambient, 0) << "1 - Kd";
+    const fxrt_material &m = s.materials[1];
+    EXPECT_NEAR((double)ld(m.color.y), 0.75, 1e-9);
+    EXPECT_NEAR((double)ld(m.diffuse), 0.6, 2e-5);
+    EXPECT_EQ(m.specular, m.reflect) << "Ks is both the highlight and the mirror";
+    EXPECT_NEAR((double)ld(m.reflect), 0.3, 2e-5);
+    EXPECT_NEAR((double)ld(m.shine), 12.5, 1e-9);
+    EXPECT_NEAR((double)ld(m.ambient), 0.1, 2e-5) << "1 - Kd - Ks - T";
+    EXPECT_EQ(m.transmit, 0);
+    EXPECT_EQ(m.ior, FX_ONE) << "the ior of an opaque surface does not matter";
+    EXPECT_EQ(m.two_sided, 1);
+    EXPECT_EQ(m.fresnel, FXRT_FRESNEL_OFF);
+    const fxrt_material &glass = s.materials[2];
+    EXPECT_NEAR((double)ld(glass.shine), 32767, 1e-9) << "Shine 100000 is read as the largest that fits";
+    EXPECT_NEAR((double)ld(glass.transmit), 0.8, 2e-5);
+    EXPECT_NEAR((double)ld(glass.ior), 1.5, 1e-9);
+    EXPECT_EQ(glass.ambient, 0);
+    // primitives
+    EXPECT_EQ(s.spheres[1].material, 1);
+    EXPECT_NEAR((double)unscaled(s.spheres[1].radius, k), 0.75, 1e-9);
+    EXPECT_NEAR((double)unscaled(s.cones[0].apex_radius, k), 0.25, 1e-9);
+    EXPECT_NEAR((double)unscaled(s.cones[1].base.x, k), -1, 1e-9) << "c on two lines";
+    EXPECT_EQ(s.cones[1].material, 2);
+    EXPECT_EQ(s.polygons[0].count, 4);
+    EXPECT_EQ(s.polygons[0].material, 2);
+    EXPECT_NEAR((double)unscaled(s.vertices[2].x, k), 3, 1e-9);
+    EXPECT_NEAR((double)ld(s.patches[0].normal[1].z), 1, 2e-5) << "vertex normals are normalised";
+    EXPECT_TRUE(same(s.patches[2].vertex[0], s.patches[1].vertex[0])) << "the fan shares the first vertex";
+    EXPECT_TRUE(same(s.patches[2].vertex[1], s.patches[1].vertex[2]));
+    // the fits are prepared: the scene renders as it is
+    EXPECT_EQ(s.polygon_fits, l.storage.polygon_fits.data());
+    EXPECT_EQ(s.polygon_fits[0].valid, 1);
+    EXPECT_NEAR((double)ld(s.polygon_fits[0].normal.z), 1, 2e-5) << "counter-clockwise: the front faces +z";
+}
+
+TEST(Nff, LightingConventionsAndSides)
+{
+    const std::string text = "l 0 0 5\nl 1 0 5\nl 2 0 5\nl 3 0 5 0.5 0.5 0.5\nf 1 1 1 0.25 0.25 3 0.25 1.5\ns 0 0 0 1\n";
+    struct Case {
+        uint8_t lighting, two_sided;
+        double light, ambient_light, ambient_weight;
+    } cases[] = {{FXRT_NFF_LIGHTING_SPD, 1, 0.5, 1, 0.25},
+                 {FXRT_NFF_LIGHTING_NOTES, 0, 0.25, 0.25, 1},
+                 {FXRT_NFF_LIGHTING_RAW, 0, 1, 0, 1}};
+    for (const Case &c : cases) {
+        Loaded l(8);
+        fxrt_nff_options o = defaults();
+        o.lighting = c.lighting;
+        o.two_sided = c.two_sided;
+        load_text(l, text, o);
+        ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+        EXPECT_NEAR((double)ld(l.scene.lights[0].color.x), c.light, 2e-5) << int(c.lighting);
+        EXPECT_NEAR((double)ld(l.scene.lights[3].color.x), c.light / 2, 2e-5) << int(c.lighting);
+        EXPECT_NEAR((double)ld(l.scene.ambient.y), c.ambient_light, 2e-5) << int(c.lighting);
+        EXPECT_NEAR((double)ld(l.scene.materials[0].ambient), c.ambient_weight, 2e-5) << int(c.lighting);
+        EXPECT_EQ(l.scene.materials[0].two_sided, c.two_sided);
+    }
+}
+
+TEST(Nff, TextDetails)
+{
+    // CRLF, tabs, comments glued to numbers, signs and exponents, no newline at the end
+    Loaded l(4);
+    load_text(l, "#first\r\n\tf 1 1 1 1 0 0 0 0#c\r\ns\t+1.5e0 -0.25 .5E+1 2.#x\r\n s 1e-2 0 0 1", defaults());
+    ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+    int k = l.info.scale_log2;
+    EXPECT_EQ(l.scene.sphere_count, 2u);
+    EXPECT_NEAR((double)unscaled(l.scene.spheres[0].center.x, k), 1.5, 1e-9);
+    EXPECT_NEAR((double)unscaled(l.scene.spheres[0].center.y, k), -0.25, 1e-9);
+    EXPECT_NEAR((double)unscaled(l.scene.spheres[0].center.z, k), 5, 1e-9);
+    EXPECT_NEAR((double)unscaled(l.scene.spheres[0].radius, k), 2, 1e-9);
+    EXPECT_NEAR((double)unscaled(l.scene.spheres[1].center.x, k), 0.01, 1e-6);
+    EXPECT_EQ(l.info.lines, 4u);
+    EXPECT_EQ(l.info.has_view, 0) << "no v: the default camera";
+    // negative cone radii (NFF: only the inside shows) are drawn as positive
+    Loaded c(4);
+    load_text(c, "c 0 0 0 -1 0 0 1 -0.5\n", defaults());
+    ASSERT_EQ(c.status, FXRT_OK) << c.info.error.message;
+    EXPECT_GT(c.scene.cones[0].base_radius, 0);
+    EXPECT_GT(c.scene.cones[0].apex_radius, 0);
+    // an empty file is an empty scene
+    Loaded e(1);
+    load_text(e, "", defaults());
+    EXPECT_EQ(e.status, FXRT_OK);
+    EXPECT_EQ(e.scene.material_count + e.scene.sphere_count + e.scene.light_count, 0u);
+    EXPECT_EQ(e.info.scale_log2, FXRT_NFF_SCALE_MAX);
+}
+
+// Every coordinate is the decimal value times 2^k rounded once to nearest, ties
+// to even (in the fixed build bit for bit; fx_parse is the oracle, fed the
+// exact decimal of value x 2^k).
+TEST(Nff, ExactConversionAtEveryScale)
+{
+    std::mt19937_64 g(5);
+    struct Case {
+        const char *anchor; // fixes the scale
+        int scale;
+    } cases[] = {{"5000", 0}, {"3", 11}, {"0.01", 16}, {"200000", -5}, {"100", 6}, {"9000", -1}};
+    for (const Case &c : cases) {
+        std::string text = std::string("l ") + c.anchor + " 0 0\n";
+        std::vector<std::string> exact;
+        for (int i = 0; i < 300; i++) {
+            // up to 9 significant digits, 0 to 8 decimals, within the anchor
+            uint64_t m = g() % 1000000000ull;
+            int e = (int)(g() % 9);
+            long double v = (long double)m / std::pow(10.0L, e);
+            if (v * 2 >= std::atof(c.anchor)) continue;
+            bool negative = g() & 1;
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%s%llu.%0*llu", negative ? "-" : "", (unsigned long long)(m / (uint64_t)std::pow(10, e)),
+                          e, (unsigned long long)(m % (uint64_t)std::pow(10, e)));
+            if (e == 0) std::snprintf(buf, sizeof buf, "%s%llu", negative ? "-" : "", (unsigned long long)m);
+            char radius[32];
+            std::snprintf(radius, sizeof radius, "%g", std::atof(c.anchor) / 4);
+            text += std::string("s ") + buf + " 0 0 " + radius + "\n";
+            // the exact decimal of value x 2^k: m x 2^k / 10^e, or m x 5^-k / 10^(e - k)
+            uint64_t digits = m;
+            int point = e;
+            if (c.scale >= 0)
+                digits <<= c.scale;
+            else
+                for (int j = 0; j < -c.scale; j++) digits *= 5, point++;
+            std::string d = std::to_string(digits);
+            if ((int)d.size() <= point) d = std::string(point - d.size() + 1, '0') + d;
+            d.insert(d.size() - point, ".");
+            exact.push_back((negative ? "-" : "") + d);
+        }
+        Loaded l(400);
+        load_text(l, text, defaults());
+        ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+        ASSERT_EQ(l.info.scale_log2, c.scale) << c.anchor;
+        ASSERT_EQ(l.scene.sphere_count, exact.size());
+        for (size_t i = 0; i < exact.size(); i++) {
+            fx_real want;
+            ASSERT_EQ(fx_parse(exact[i].data(), exact[i].size(), &want, nullptr), FXRT_OK) << exact[i];
+            if (kFixed)
+                ASSERT_EQ(l.scene.spheres[i].center.x, want) << exact[i] << " at scale " << c.scale;
+            else
+                ASSERT_NEAR((double)ld(l.scene.spheres[i].center.x), (double)ld(want), (double)tol(ld(want)))
+                    << exact[i];
+        }
+    }
+    // ties go to even: 2^-17 and 3 x 2^-17 at scale 0
+    Loaded t(4);
+    fxrt_nff_options o = defaults();
+    o.auto_scale = 0;
+    o.scale_log2 = 0;
+    load_text(t, "s 0.00000762939453125 0.00002288818359375 0 1\n", o);
+    ASSERT_EQ(t.status, FXRT_OK) << t.info.error.message;
+    if (kFixed) {
+        EXPECT_EQ(t.scene.spheres[0].center.x, 0) << "half an ulp rounds to 0 (even)";
+        EXPECT_EQ(t.scene.spheres[0].center.y, 2) << "1.5 ulps round to 2 (even)";
+    }
+}
+
+// Scaling a file by a power of two gives the same scene: only the scale differs.
+TEST(Nff, ScaleInvariance)
+{
+    Loaded a(8), b(8);
+    load_text(a, "v from 0 -6 1 at 0 0 0.5 up 0 0 1 angle 30 hither 0.125\nl 2 -3 4\ns 0 0 0.5 0.5\n"
+                 "c 1 0 0 0.25 1 0 1.5 0.125\np 3 -1 -1 0 1 -1 0 0 2 0\n", defaults());
+    load_text(b, "v from 0 -6144 1024 at 0 0 512 up 0 0 1 angle 30 hither 128\nl 2048 -3072 4096\n"
+                 "s 0 0 512 512\nc 1024 0 0 256 1024 0 1536 128\np 3 -1024 -1024 0 1024 -1024 0 0 2048 0\n",
+              defaults());
+    ASSERT_EQ(a.status, FXRT_OK) << a.info.error.message;
+    ASSERT_EQ(b.status, FXRT_OK) << b.info.error.message;
+    EXPECT_EQ(a.info.scale_log2, b.info.scale_log2 + 10);
+    Loaded &bb = b;
+    bb.info.scale_log2 = a.info.scale_log2;
+    expect_same_scene(a, bb, "scaled by 1024");
+}
+
+TEST(Nff, ChunkedSourceGivesTheBufferResult)
+{
+    std::vector<std::string> texts = {every_keyword};
+    // and a few bad files
+    for (const char *bad : {"capacity_spheres.nff", "malformed_exponent.nff", "zero_normal.nff", "end_of_file.nff"})
+        texts.push_back(read_file(std::string("host_tests/nff_bad/") + bad));
+    for (const std::string &text : texts) {
+        Loaded buffer(16);
+        load_text(buffer, text, defaults());
+        for (size_t chunk : {1, 2, 3, 5, 7, 13, 64, 1000}) {
+            Chunked c;
+            c.text = text;
+            c.chunk = chunk;
+            Loaded l(16);
+            load_chunked(l, c, defaults());
+            expect_same_scene(buffer, l, "chunk " + std::to_string(chunk));
+            if (buffer.status == FXRT_OK) {
+                EXPECT_EQ(c.rewinds, 1) << "the auto scale reads twice";
+            }
+        }
+    }
+    // a fixed scale reads once and needs no rewind
+    fxrt_nff_options o = defaults();
+    o.auto_scale = 0;
+    o.scale_log2 = 9;
+    Loaded buffer(16), once(16), twice(16);
+    load_text(buffer, every_keyword, o);
+    ASSERT_EQ(buffer.status, FXRT_OK);
+    Chunked c;
+    c.text = every_keyword;
+    c.chunk = 10;
+    load_chunked(once, c, o, false);
+    expect_same_scene(buffer, once, "fixed scale, one pass");
+    load_text(twice, every_keyword, defaults());
+    expect_same_scene(buffer, twice, "the auto scale picks 9 too");
+    // the auto scale needs rewind
+    Chunked n;
+    n.text = every_keyword;
+    Loaded norewind(16);
+    load_chunked(norewind, n, defaults(), false);
+    EXPECT_EQ(norewind.status, FXRT_ERR_ARGUMENT);
+    EXPECT_EQ(norewind.info.error.code, (uint32_t)FXRT_NFF_BAD_ARGUMENT);
+    // a source that fails
+    Chunked f;
+    f.text = every_keyword;
+    f.chunk = 16;
+    f.fail_after = 3;
+    Loaded failed(16);
+    load_chunked(failed, f, defaults());
+    EXPECT_EQ(failed.status, FXRT_ERR_INPUT);
+    EXPECT_EQ(failed.info.error.code, (uint32_t)FXRT_NFF_READ_FAILED);
+    EXPECT_EQ(failed.info.error.line, 1u) << "where it stopped: after 48 bytes";
+    EXPECT_EQ(failed.info.error.column, 49u);
+    EXPECT_EQ(failed.scene.sphere_count + failed.scene.material_count, 0u);
+}
+
+TEST(Nff, Capacities)
+{
+    Loaded probe(0);
+    load_text(probe, every_keyword, defaults());
+    EXPECT_EQ(probe.status, FXRT_ERR_CAPACITY);
+    EXPECT_EQ(probe.info.error.code, (uint32_t)FXRT_NFF_CAPACITY);
+    EXPECT_STREQ(probe.info.error.message, "too many lights: room for 0, the file needs 2 (and 6 more arrays are too small)");
+    EXPECT_EQ(probe.info.error.line, 10u) << "the first entity that did not fit";
+    const fxrt_nff_counts n = probe.info.needed;
+    EXPECT_EQ(n.materials, 3u);
+    EXPECT_EQ(n.spheres, 2u);
+    EXPECT_EQ(n.polygons, 1u);
+    EXPECT_EQ(n.vertices, 4u);
+    EXPECT_EQ(n.patches, 3u);
+    EXPECT_EQ(n.cones, 2u);
+    EXPECT_EQ(n.lights, 2u);
+    EXPECT_EQ(probe.scene.sphere_count, 0u) << "the scene stays empty";
+    // exactly enough room
+    Loaded exact(n);
+    load_text(exact, every_keyword, defaults());
+    EXPECT_EQ(exact.status, FXRT_OK) << exact.info.error.message;
+    // one too few in each array in turn: that array is named
+    const char *names[] = {"materials", "spheres", "polygons", "polygon vertices", "patches", "cones", "lights"};
+    for (int which = 0; which < 7; which++) {
+        fxrt_nff_counts c = n;
+        uint32_t *field[] = {&c.materials, &c.spheres, &c.polygons, &c.vertices, &c.patches, &c.cones, &c.lights};
+        (*field[which])--;
+        Loaded l(c);
+        load_text(l, every_keyword, defaults());
+        EXPECT_EQ(l.status, FXRT_ERR_CAPACITY) << names[which];
+        EXPECT_NE(std::string(l.info.error.message).find(std::string("too many ") + names[which]), std::string::npos)
+            << l.info.error.message;
+        EXPECT_EQ(l.info.needed.spheres, 2u);
+        EXPECT_EQ(l.scene.material_count + l.scene.patch_count, 0u);
+    }
+    // bad arguments
+    Loaded bad(1);
+    fxrt_nff_arrays none = bad.storage.arrays;
+    none.spheres = nullptr;
+    EXPECT_EQ(fxrt_nff_load_buffer("s 0 0 0 1", 9, nullptr, &none, &bad.scene, &bad.info), FXRT_ERR_ARGUMENT);
+    EXPECT_EQ(fxrt_nff_load_buffer("s 0 0 0 1", 9, nullptr, nullptr, &bad.scene, nullptr), FXRT_ERR_ARGUMENT);
+    EXPECT_EQ(fxrt_nff_load_buffer("s 0 0 0 1", 9, nullptr, &bad.storage.arrays, nullptr, nullptr), FXRT_ERR_ARGUMENT);
+    EXPECT_EQ(fxrt_nff_load(nullptr, nullptr, &bad.storage.arrays, &bad.scene, nullptr), FXRT_ERR_ARGUMENT);
+    fxrt_nff_options o = defaults();
+    o.auto_scale = 0;
+    o.scale_log2 = 17;
+    EXPECT_EQ(fxrt_nff_load_buffer("", 0, &o, &bad.storage.arrays, &bad.scene, &bad.info), FXRT_ERR_ARGUMENT);
+    EXPECT_STREQ(fxrt_nff_error_name(FXRT_NFF_ZERO_NORMAL), "zero-length normal");
+    EXPECT_STREQ(fxrt_nff_error_name(99), "unknown error");
+}
+
+namespace {
+struct Expectation {
+    std::string file, code, says;
+    uint32_t line = 0, column = 0;
+};
+
+std::vector<Expectation> corpus()
+{
+    std::vector<Expectation> all;
+    const std::string dir = "host_tests/nff_bad";
+    DIR *d = opendir(dir.c_str());
+    if (!d) return all;
+    while (dirent *e = readdir(d)) {
+        std::string name = e->d_name;
+        if (name.size() < 5 || name.substr(name.size() - 4) != ".nff") continue;
+        Expectation x;
+        x.file = dir + "/" + name;
+        std::istringstream text(read_file(x.file));
+        std::string first, second;
+        std::getline(text, first);
+        std::getline(text, second);
+        std::istringstream f(first);
+        std::string hash, expect;
+        f >> hash >> expect >> x.code >> x.line >> x.column;
+        if (second.rfind("# says: ", 0) == 0) x.says = second.substr(8);
+        all.push_back(x);
+    }
+    closedir(d);
+    std::sort(all.begin(), all.end(), [](const Expectation &a, const Expectation &b) { return a.file < b.file; });
+    return all;
+}
+} // namespace
+
+TEST(Nff, CorpusOfBadFiles)
+{
+    const std::map<std::string, uint32_t> codes = {
+        {"unknown_keyword", FXRT_NFF_UNKNOWN_KEYWORD}, {"missing_numbers", FXRT_NFF_MISSING_NUMBERS},
+        {"extra_numbers", FXRT_NFF_EXTRA_NUMBERS},     {"malformed_number", FXRT_NFF_MALFORMED_NUMBER},
+        {"out_of_range", FXRT_NFF_OUT_OF_RANGE},       {"capacity", FXRT_NFF_CAPACITY},
+        {"degenerate", FXRT_NFF_DEGENERATE},           {"zero_normal", FXRT_NFF_ZERO_NORMAL},
+        {"end_of_file", FXRT_NFF_END_OF_FILE}};
+    const std::map<uint32_t, fxrt_status> statuses = {
+        {FXRT_NFF_UNKNOWN_KEYWORD, FXRT_ERR_SYNTAX}, {FXRT_NFF_MISSING_NUMBERS, FXRT_ERR_SYNTAX},
+        {FXRT_NFF_EXTRA_NUMBERS, FXRT_ERR_SYNTAX},   {FXRT_NFF_MALFORMED_NUMBER, FXRT_ERR_SYNTAX},
+        {FXRT_NFF_OUT_OF_RANGE, FXRT_ERR_RANGE},     {FXRT_NFF_CAPACITY, FXRT_ERR_CAPACITY},
+        {FXRT_NFF_DEGENERATE, FXRT_ERR_SCENE},       {FXRT_NFF_ZERO_NORMAL, FXRT_ERR_SCENE},
+        {FXRT_NFF_END_OF_FILE, FXRT_ERR_SYNTAX}};
+    std::vector<Expectation> all = corpus();
+    ASSERT_GE(all.size(), 30u) << "run the tests from the project's root (host_tests/nff_bad)";
+    std::map<uint32_t, int> per_class;
+    for (const Expectation &x : all) {
+        ASSERT_TRUE(codes.count(x.code)) << x.file << ": unknown class '" << x.code << "' on its first line";
+        uint32_t code = codes.at(x.code);
+        per_class[code]++;
+        Loaded l(16);
+        std::string text = read_file(x.file);
+        load_text(l, text, defaults());
+        EXPECT_EQ(l.status, statuses.at(code)) << x.file;
+        EXPECT_EQ(fxrt_nff_error_name(l.info.error.code), fxrt_nff_error_name(code))
+            << x.file << ": " << l.info.error.message;
+        EXPECT_EQ(l.info.error.line, x.line) << x.file << ": " << l.info.error.message;
+        EXPECT_EQ(l.info.error.column, x.column) << x.file << ": " << l.info.error.message;
+        EXPECT_NE(std::string(l.info.error.message).find(x.says), std::string::npos)
+            << x.file << ": '" << l.info.error.message << "' does not say '" << x.says << "'";
+        EXPECT_EQ(std::string(l.info.error.message).find('\n'), std::string::npos) << "one line";
+        EXPECT_LT(std::strlen(l.info.error.message), (size_t)FXRT_NFF_MESSAGE_SIZE);
+        // empty and consistent afterwards
+        const fxrt_scene &s = l.scene;
+        EXPECT_EQ(s.material_count + s.sphere_count + s.plane_count + s.polygon_count + s.vertex_count +
+                      s.patch_count + s.cone_count + s.light_count,
+                  0u)
+            << x.file;
+        EXPECT_EQ(l.info.scale_log2, 0);
+        // and it renders (the background)
+        fxrt_render_options o;
+        fxrt_render_defaults(&o);
+        o.width = 4;
+        o.height = 3;
+        std::vector<uint8_t> ws(fxrt_render_workspace_size(&o));
+        fxrt_row_output out = {[](void *, uint32_t, const uint8_t *, uint32_t) { return 0; }, nullptr};
+        EXPECT_EQ(fxrt_render(&s, &o, ws.data(), ws.size(), &out, nullptr), FXRT_OK) << x.file;
+    }
+    for (const auto &c : codes)
+        EXPECT_GE(per_class[c.second], 1) << "no bad file of class " << c.first;
+}
+
+namespace {
+std::string spd_dir()
+{
+    const char *d = std::getenv("FXRT_SPD_DIR");
+    return d ? d : "../shared/spd";
+}
+} // namespace
+
+// Every SPD file loads, with the primitives NFF.md lists.
+TEST(NffSpd, EveryFileLoads)
+{
+    struct Count {
+        const char *name;
+        uint32_t spheres, polygons, patches, cones, lights;
+    } counts[] = {
+        {"balls_1", 10, 1, 0, 0, 3},      {"balls_2", 91, 1, 0, 0, 3},        {"balls_3", 820, 1, 0, 0, 3},
+        {"balls_4", 7381, 1, 0, 0, 3},    {"gears_1", 0, 147, 0, 0, 5},       {"gears_4", 0, 9345, 0, 0, 5},
+        {"mount_1", 4, 8, 0, 0, 1},       {"mount_6", 4, 8192, 0, 0, 1},      {"rings_1", 30, 1, 0, 30, 3},
+        {"rings_7", 4200, 1, 0, 4200, 3}, {"teapot_1", 0, 1, 52, 0, 2},       {"teapot_6", 0, 36, 2256, 0, 2},
+        {"tetra_1", 0, 4, 0, 0, 1},       {"tetra_6", 0, 4096, 0, 0, 1},      {"tree_1", 3, 1, 0, 3, 7},
+        {"tree_11", 4095, 1, 0, 4095, 7},
+    };
+    bool ok = false;
+    read_file(spd_dir() + "/balls_1.nff", &ok);
+    if (!ok) GTEST_SKIP() << "the SPD files are not in " << spd_dir() << " (set FXRT_SPD_DIR)";
+    for (const Count &c : counts) {
+        std::string text = read_file(spd_dir() + "/" + c.name + ".nff", &ok);
+        ASSERT_TRUE(ok) << spd_dir() << "/" << c.name << ".nff is missing";
+        Loaded probe(0);
+        load_text(probe, text, defaults(1));
+        ASSERT_EQ(probe.status, FXRT_ERR_CAPACITY) << c.name << ": " << probe.info.error.message;
+        Loaded l(probe.info.needed);
+        load_text(l, text, defaults(1));
+        ASSERT_EQ(l.status, FXRT_OK) << c.name << ": " << l.info.error.message;
+        EXPECT_EQ(l.scene.sphere_count, c.spheres) << c.name;
+        EXPECT_EQ(l.scene.polygon_count, c.polygons) << c.name;
+        EXPECT_EQ(l.scene.patch_count, c.patches) << c.name;
+        EXPECT_EQ(l.scene.cone_count, c.cones) << c.name;
+        EXPECT_EQ(l.scene.light_count, c.lights) << c.name;
+        EXPECT_EQ(l.info.width, 512u);
+        EXPECT_EQ(l.info.has_view, 1);
+        EXPECT_GE(l.info.scale_log2, 6) << c.name << ": SPD scenes are small, so they scale up";
+        EXPECT_EQ(l.info.dropped, std::string(c.name) == "teapot_1" ? 4u : 0u) << c.name;
+        if (text.size() < 40000) { // and through a byte source, 7 bytes at a time
+            Chunked src;
+            src.text = text;
+            src.chunk = 7;
+            Loaded chunked(probe.info.needed);
+            load_chunked(chunked, src, defaults(1));
+            expect_same_scene(l, chunked, std::string(c.name) + " chunked");
+        }
+    }
+    // teapot_1 has degenerate triangles: without drop_degenerate they are errors
+    Loaded strict(64);
+    load_text(strict, read_file(spd_dir() + "/teapot_1.nff"), defaults(0));
+    EXPECT_EQ(strict.status, FXRT_ERR_SCENE);
+    EXPECT_EQ(strict.info.error.line, 163u);
+    EXPECT_EQ(strict.info.error.column, 1u);
+}
+
+namespace {
+struct Image {
+    std::vector<uint8_t> rgb;
+};
+int keep(void *context, uint32_t, const uint8_t *rgb, uint32_t width)
+{
+    Image *i = static_cast<Image *>(context);
+    i->rgb.insert(i->rgb.end(), rgb, rgb + 3 * width);
+    return 0;
+}
+Image render(const fxrt_scene &scene, uint32_t w, uint32_t h, fxrt_stats *stats = nullptr)
+{
+    fxrt_render_options o;
+    fxrt_render_defaults(&o);
+    o.width = w;
+    o.height = h;
+    std::vector<uint8_t> ws(fxrt_render_workspace_size(&o));
+    Image image;
+    fxrt_row_output out = {keep, &image};
+    EXPECT_EQ(fxrt_render(&scene, &o, ws.data(), ws.size(), &out, stats), FXRT_OK);
+    return image;
+}
+} // namespace
+
+// The project's own NFF scenes load and render: something is hit and lit.
+TEST(NffScenes, OwnScenesRender)
+{
+    for (const char *name : {"scenes/whitted.nff", "scenes/gallery.nff"}) {
+        bool ok = false;
+        std::string text = read_file(name, &ok);
+        ASSERT_TRUE(ok) << name;
+        Loaded probe(0);
+        load_text(probe, text, defaults());
+        Loaded l(probe.info.needed);
+        load_text(l, text, defaults());
+        ASSERT_EQ(l.status, FXRT_OK) << name << ":" << l.info.error.line << ": " << l.info.error.message;
+        fxrt_stats stats{};
+        Image image = render(l.scene, 32, 24, &stats);
+        ASSERT_EQ(image.rgb.size(), 32u * 24u * 3u);
+        EXPECT_GT(stats.primary_hits, stats.primary_rays / 2) << name;
+        EXPECT_GT(stats.shadow_rays, 0u) << name;
+        EXPECT_GT(stats.reflected_rays + stats.refracted_rays, 0u) << name;
+        std::set<uint32_t> colours;
+        for (size_t i = 0; i < image.rgb.size(); i += 3)
+            colours.insert(image.rgb[i] << 16 | image.rgb[i + 1] << 8 | image.rgb[i + 2]);
+        EXPECT_GT(colours.size(), 50u) << name << ": a picture, not a flat colour";
+    }
+}
+
+// Memory per primitive kind, for the README (the fixed build on any target).
+TEST(Nff, MemoryPerPrimitive)
+{
+    std::printf("bytes per entry [%s]: material %zu, sphere %zu, polygon %zu + %zu per vertex + fit %zu, "
+                "patch %zu + fit %zu, cone %zu + fit %zu, light %zu\n",
+                FXRT_TEST_CONFIG, sizeof(fxrt_material), sizeof(fxrt_sphere), sizeof(fxrt_polygon),
+                sizeof(fx_vec3), sizeof(fxrt_plane_fit), sizeof(fxrt_patch), sizeof(fxrt_plane_fit),
+                sizeof(fxrt_cone), sizeof(fxrt_cone_fit), sizeof(fxrt_light));
+    if (kFixed) {
+        EXPECT_EQ(sizeof(fxrt_sphere), 20u);
+        EXPECT_EQ(sizeof(fxrt_polygon), 8u);
+        EXPECT_EQ(sizeof(fxrt_patch), 76u);
+        EXPECT_EQ(sizeof(fxrt_cone), 36u);
+    }
+}
