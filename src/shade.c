@@ -99,8 +99,17 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
     fx_vec3 result = fx_vec3_add(m->emission,
                                  fx_vec3_scale(fx_vec3_mul(scene->ambient, color), m->ambient));
     fxrt_ray feeler;
+    fx_vec3 side = n; /* the side of the surface the ray is on */
     uint32_t i;
-    feeler.origin = fx_vec3_add(hit->point, fx_vec3_scale(n, FXRT_SURFACE_OFFSET));
+    if (hit->kind == FXRT_KIND_PATCH) {
+        /* A smooth patch's shading normal can face a light its plane faces
+         * away from: the patch itself is then in the way.  Feelers start off
+         * the plane, on the ray's side. */
+        side = scene->patch_fits[hit->index].normal;
+        if (fx_vec3_dot(side, d) > 0)
+            side = fx_vec3_neg(side);
+    }
+    feeler.origin = fx_vec3_add(hit->point, fx_vec3_scale(side, FXRT_SURFACE_OFFSET));
     feeler.t_min = 0;
     for (i = 0; i < scene->light_count; i++) {
         const fxrt_light *light = &scene->lights[i];
@@ -110,7 +119,7 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
         if (distance == 0)
             continue;
         cos_phi = fx_vec3_dot(n, feeler.direction);
-        if (cos_phi <= 0)
+        if (cos_phi <= 0 || fx_vec3_dot(side, feeler.direction) <= 0)
             continue; /* the surface faces away: no feeler at all */
         if (!light_visible(scene, light, &feeler, distance, stats))
             continue;
