@@ -351,3 +351,94 @@ TEST(CommandLine, StatsCountRaysByKind)
                              "reflected_rays: ", "refracted_rays: ", "secondary_hits: ", "seconds: "})
         EXPECT_NE(r.err.find(name), std::string::npos) << name << " in\n" << r.err;
 }
+
+// ---- NFF files: the SPD scenes (FXRT_SPD_DIR, default ../shared/spd) and the
+// project's own ----
+
+namespace {
+std::string spd_dir()
+{
+    const char *d = std::getenv("FXRT_SPD_DIR");
+    return d ? d : "../shared/spd";
+}
+bool have_spd() { return exists(spd_dir() + "/balls_1.nff"); }
+} // namespace
+
+TEST(Spd, SizeOneFilesFixedAgainstDouble)
+{
+    if (!have_spd()) GTEST_SKIP() << "the SPD files are not in " << spd_dir() << " (set FXRT_SPD_DIR)";
+    // the lower limits are what was measured at 256x256 (README), rounded down
+    // by about a dB; the goal is 40 dB, which teapot_1's coarse patches just meet
+    const std::map<std::string, double> min_psnr = {
+        {"balls", 55}, {"gears", 51.5}, {"mount", 50.5}, {"rings", 48},
+        {"teapot", 40}, {"tetra", 82}, {"tree", 61.5}};
+    for (const auto &m : min_psnr) {
+        std::string args = spd_dir() + "/" + m.first + "_1.nff --size 256x256 --threads 2";
+        std::string fixed = render("fxrt", args, m.first + "-spd-fixed.ppm");
+        std::string flt = render("fxrt-float", args, m.first + "-spd-float.ppm");
+        std::string dbl = render("fxrt-double", args, m.first + "-spd-double.ppm");
+        ASSERT_EQ(pixels(load(fixed)).size(), 256u * 256u * 3u) << m.first;
+        double p = psnr(fixed, dbl), pf = psnr(flt, dbl);
+        std::printf("%-7s 256x256: fixed vs double PSNR %.2f dB, float vs double %.2f dB\n", m.first.c_str(), p, pf);
+        EXPECT_GE(p, m.second) << m.first;
+        EXPECT_GE(pf, 40.5) << m.first;
+    }
+}
+
+TEST(Spd, LargeFilesLoadAndRender)
+{
+    // a full render of the large files waits for the acceleration structure:
+    // here each loads and renders 4x4 pixels in every number type
+    if (!have_spd()) GTEST_SKIP() << "the SPD files are not in " << spd_dir() << " (set FXRT_SPD_DIR)";
+    for (const char *name : {"balls_2", "balls_3", "balls_4", "gears_4", "mount_6", "rings_7", "teapot_6",
+                             "tetra_6", "tree_11"})
+        for (const char *program : {"fxrt", "fxrt-float", "fxrt-double"}) {
+            std::string out = render(program, spd_dir() + "/" + name + ".nff --size 4x4",
+                                     std::string(name) + "-" + program + ".ppm");
+            EXPECT_EQ(pixels(load(out)).size(), 4u * 4u * 3u) << name << " " << program;
+        }
+}
+
+TEST(NffScenes, OwnScenesFixedAgainstDouble)
+{
+    for (const char *name : {"whitted", "gallery"}) {
+        std::string args = std::string("scenes/") + name + ".nff --size 160x120 --threads 2";
+        double p = psnr(render("fxrt", args, std::string(name) + "-nff-fixed.ppm"),
+                        render("fxrt-double", args, std::string(name) + "-nff-double.ppm"));
+        std::printf("scenes/%s.nff 160x120: fixed vs double PSNR %.2f dB\n", name, p);
+        EXPECT_GE(p, 45.0) << name;
+    }
+}
+
+TEST(CommandLine, NffFilesAndErrors)
+{
+    // the file's resolution is the default size; the output is named after it
+    std::string nff = temp_dir() + "/small.nff";
+    {
+        std::ofstream f(nff);
+        f << "v\nfrom 0 -5 1\nat 0 0 0\nup 0 0 1\nangle 40\nresolution 24 16\nb 0.1 0.2 0.3\n"
+             "l 3 -4 5\nf 1 0.5 0.2 0.8 0.2 20 0 1\ns 0 0 0 1\n";
+    }
+    std::string out = render("fxrt", nff, "small.ppm");
+    OIIO_NS::ImageBuf image = load(out);
+    EXPECT_EQ(image.spec().width, 24);
+    EXPECT_EQ(image.spec().height, 16);
+    Outcome stats = run("fxrt", nff + " --spd --size 8x8 --stats -o " + temp_dir() + "/spd.ppm");
+    EXPECT_EQ(stats.status, 0) << stats.err;
+    for (const char *name : {"primary_rays: 81", "nff_scale_log2: ", "setup_seconds: ", "trace_seconds: ",
+                             "sphere_tests: "})
+        EXPECT_NE(stats.err.find(name), std::string::npos) << name << " in\n" << stats.err;
+    // a bad file: status 1, FILE:LINE:COLUMN: class: message, no image
+    std::string bad = temp_dir() + "/bad.nff";
+    {
+        std::ofstream f(bad);
+        f << "s 0 0 0 1\n\n  sphere 1 2 3 4\n";
+    }
+    Outcome r = run("fxrt", bad + " -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find(bad + ":3:3: unknown keyword: unknown keyword 'sphere'"), std::string::npos) << r.err;
+    EXPECT_FALSE(exists(temp_dir() + "/never.ppm"));
+    Outcome missing = run("fxrt", temp_dir() + "/no-such.nff -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_NE(missing.err.find("cannot open"), std::string::npos) << missing.err;
+}

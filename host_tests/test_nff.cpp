@@ -219,7 +219,7 @@ TEST(Nff, EveryKeyword)
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
     const fxrt_scene &s = l.scene;
     int k = l.info.scale_log2;
-    EXPECT_EQ(k, 9) << "the largest coordinate is 10: 10 x 2^9 = 5120 <= 8192 < 10 x 2^10";
+    EXPECT_EQ(k, 6) << "the largest coordinate is 10: 10 x 2^6 = 640 <= 1024 < 10 x 2^7";
     EXPECT_EQ(l.info.width, 64u);
     EXPECT_EQ(l.info.height, 48u);
     EXPECT_EQ(l.info.has_view, 1);
@@ -344,7 +344,7 @@ TEST(Nff, ExactConversionAtEveryScale)
     struct Case {
         const char *anchor; // fixes the scale
         int scale;
-    } cases[] = {{"5000", 0}, {"3", 11}, {"0.01", 16}, {"200000", -5}, {"100", 6}, {"9000", -1}};
+    } cases[] = {{"5000", -3}, {"3", 8}, {"0.01", 16}, {"200000", -8}, {"100", 3}, {"9000", -4}, {"1000", 0}};
     for (const Case &c : cases) {
         std::string text = std::string("l ") + c.anchor + " 0 0\n";
         std::vector<std::string> exact;
@@ -443,7 +443,7 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
     // a fixed scale reads once and needs no rewind
     fxrt_nff_options o = defaults();
     o.auto_scale = 0;
-    o.scale_log2 = 9;
+    o.scale_log2 = 6;
     Loaded buffer(16), once(16), twice(16);
     load_text(buffer, every_keyword, o);
     ASSERT_EQ(buffer.status, FXRT_OK);
@@ -453,7 +453,7 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
     load_chunked(once, c, o, false);
     expect_same_scene(buffer, once, "fixed scale, one pass");
     load_text(twice, every_keyword, defaults());
-    expect_same_scene(buffer, twice, "the auto scale picks 9 too");
+    expect_same_scene(buffer, twice, "the auto scale picks 6 too");
     // the auto scale needs rewind
     Chunked n;
     n.text = every_keyword;
@@ -653,7 +653,7 @@ TEST(NffSpd, EveryFileLoads)
         EXPECT_EQ(l.scene.light_count, c.lights) << c.name;
         EXPECT_EQ(l.info.width, 512u);
         EXPECT_EQ(l.info.has_view, 1);
-        EXPECT_GE(l.info.scale_log2, 6) << c.name << ": SPD scenes are small, so they scale up";
+        EXPECT_GE(l.info.scale_log2, 3) << c.name << ": SPD scenes are small, so they scale up";
         EXPECT_EQ(l.info.dropped, std::string(c.name) == "teapot_1" ? 4u : 0u) << c.name;
         if (text.size() < 40000) { // and through a byte source, 7 bytes at a time
             Chunked src;

@@ -10,9 +10,10 @@
  *
  * Scale.  Q16.16 has a range of about +-32767 and a resolution of 2^-16, so the
  * reader scales every coordinate of the file by one power of two, 2^scale_log2,
- * chosen so that the largest lands within +-8192 (half of FXRT_COORD_LIMIT, the
- * range the intersection routines need): small scenes gain up to 16 bits of
- * precision, large ones become representable.  Lighting is unchanged by the
+ * chosen so that the largest lands in (512, 1024] (well within FXRT_COORD_LIMIT,
+ * the range the intersection routines need, and where the float build still
+ * resolves FXRT_SURFACE_OFFSET): small scenes gain precision, large ones become
+ * representable.  Lighting is unchanged by the
  * scale (directions and weights do not scale; there is no distance falloff).
  * Choosing the scale takes a first pass over the text, so a byte source then
  * needs `rewind`; without it, give the scale in the options (one pass).  The

@@ -29,7 +29,13 @@
 #define MAX_VALUES 9
 
 /* magnitudes in units of 2^-16 */
-#define TARGET ((uint64_t)8192 << 16) /* where the auto scale puts the largest coordinate */
+/* Where the auto scale puts the largest coordinate: (512, 1024].  The fixed
+ * build's images against the double build's are as close (within 1.5 dB) for a
+ * largest coordinate of 128 as of 8192 on the SPD scenes, and worse below 32; the
+ * float build needs it small, since its resolution at 8192 (0.001) is coarser
+ * than FXRT_SURFACE_OFFSET (0.00024) and secondary rays then start inside their
+ * surfaces (rings_1: 7.8 dB at 8192, 76 dB at 1024, float against double). */
+#define TARGET ((uint64_t)1024 << 16)
 #define LIMIT ((uint64_t)16384 << 16) /* FXRT_COORD_LIMIT: no coordinate may reach it */
 #define HUGE ((uint64_t)1 << 62)      /* larger than anything that can be scaled */
 #define BIG_SHINE ((uint64_t)32767 << 16)

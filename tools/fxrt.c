@@ -77,6 +77,7 @@ static void help(void)
            "                      1/sqrt(n), ambient max(0, 1-Kd-Ks-T)) | notes (lights and\n"
            "                      ambient sqrt(n)/2n) | raw (as given, no ambient)\n"
            "  --strict            polygons without area are errors (default: left out, with a note)\n"
+           "  --scale K           coordinates times 2^K (-24..16) instead of the reader's choice\n"
            "  --threads N         render bands of rows on N threads (default: 1)\n"
            "  --rows A:B          render only rows A to B-1 (an image B-A rows high)\n"
            "  --help, --version\n"
@@ -313,7 +314,7 @@ int main(int argc, char **argv)
 {
     const fxrt_builtin *builtin = fxrt_builtin_at(0);
     const char *output = NULL, *sampling = NULL, *camera = NULL, *scene_path = NULL;
-    int spd = 0, two_sided = 0, strict = 0, lighting = FXRT_NFF_LIGHTING_SPD, have_builtin = 0;
+    int spd = 0, two_sided = 0, strict = 0, have_scale = 0, scale = 0, lighting = FXRT_NFF_LIGHTING_SPD, have_builtin = 0;
     fxrt_nff_info nff_info;
     double setup_seconds = 0;
     size_t nff_bytes = 0;
@@ -362,6 +363,10 @@ int main(int argc, char **argv)
             two_sided = 1;
         } else if (strcmp(a, "--strict") == 0) {
             strict = 1;
+        } else if (strcmp(a, "--scale") == 0) {
+            NEEDS_VALUE;
+            scale = (int)parse_whole(value, a, FXRT_NFF_SCALE_MIN, FXRT_NFF_SCALE_MAX);
+            have_scale = 1;
         } else if (strcmp(a, "--lighting") == 0) {
             NEEDS_VALUE;
             if (strcmp(value, "spd") == 0)
@@ -433,8 +438,8 @@ int main(int argc, char **argv)
 
     if (scene_path && have_builtin)
         usage_error("a scene file or --builtin, not both");
-    if (!scene_path && (spd || two_sided || strict || lighting != FXRT_NFF_LIGHTING_SPD))
-        usage_error("--spd, --two-sided, --strict and --lighting are for NFF scene files");
+    if (!scene_path && (spd || two_sided || strict || have_scale || lighting != FXRT_NFF_LIGHTING_SPD))
+        usage_error("--spd, --two-sided, --strict, --scale and --lighting are for NFF scene files");
     start = now();
     if (scene_path) {
         fxrt_nff_options nff;
@@ -442,6 +447,10 @@ int main(int argc, char **argv)
         nff.two_sided = (uint8_t)(!spd || two_sided);
         nff.lighting = (uint8_t)lighting;
         nff.drop_degenerate = (uint8_t)!strict;
+        if (have_scale) {
+            nff.auto_scale = 0;
+            nff.scale_log2 = (int8_t)scale;
+        }
         if (load_nff(scene_path, &nff, &scene, &nff_info, &setup_seconds, &nff_bytes))
             return 1;
         fxrt_render_defaults(&options);
