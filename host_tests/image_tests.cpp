@@ -442,3 +442,26 @@ TEST(CommandLine, NffFilesAndErrors)
     EXPECT_EQ(missing.status, 1);
     EXPECT_NE(missing.err.find("cannot open"), std::string::npos) << missing.err;
 }
+
+// NFF.md's published statistics of tetra_6 under the SPD procedure (512x512,
+// corner rays): 263,169 eye rays, about 49,800 hits, about 46,100 shadow rays,
+// no secondary rays.  One thread: bands would trace their top corner rows twice.
+// About 15 s without an acceleration structure (4096 triangles).
+TEST(Spd, TetraStatistics)
+{
+    if (!have_spd()) GTEST_SKIP() << "the SPD files are not in " << spd_dir() << " (set FXRT_SPD_DIR)";
+    Outcome r = run("fxrt", spd_dir() + "/tetra_6.nff --spd --stats --threads 1 -o " + temp_dir() + "/tetra6.ppm");
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto stat = [&](const std::string &name) {
+        size_t at = r.err.find(name + ": ");
+        EXPECT_NE(at, std::string::npos) << name << " in\n" << r.err;
+        return at == std::string::npos ? -1.0 : std::atof(r.err.c_str() + at + name.size() + 2);
+    };
+    double eye = stat("primary_rays"), hits = stat("primary_hits"), shadows = stat("shadow_rays");
+    std::printf("tetra_6 --spd: %.0f eye rays, %.0f hits (%+.2f%% of 49,800), %.0f shadow rays (%+.2f%% of 46,100)\n",
+                eye, hits, 100 * (hits / 49800 - 1), shadows, 100 * (shadows / 46100 - 1));
+    EXPECT_EQ(eye, 263169);
+    EXPECT_NEAR(hits, 49800, 498);
+    EXPECT_NEAR(shadows, 46100, 461);
+    EXPECT_EQ(stat("reflected_rays") + stat("refracted_rays"), 0);
+}
