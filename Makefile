@@ -11,6 +11,7 @@
 #   make board-test      every board renders the test scenes as the desktop does
 #   make bench-boards    instructions per pixel, size, stack and RAM on every board
 #   make bench-kernels   instructions per kernel call on every board
+#   make bench-nff       the NFF reader's speed (MB/s) on the SPD files
 #   make accuracy-table  re-measures the accuracy table and writes it into README.md
 #   make clean
 #
@@ -35,13 +36,13 @@ B := build
 HOST_OPT := -O2
 DEPFLAGS = -MMD -MP
 
-.PHONY: all libs tools image-tests cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels test test-binaries accuracy-table run clean help
+.PHONY: all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
 
 help:
-	@sed -n '3,16p' Makefile | sed 's/^# \{0,1\}//'
+	@sed -n '3,17p' Makefile | sed 's/^# \{0,1\}//'
 
 # ---- the host libraries, one per number type --------------------------------
 
@@ -130,6 +131,14 @@ bench-kernels: board-programs
 # Instructions per pixel, fixed against float, size, stack, RAM: the README table.
 bench-boards: boards
 	@scripts/bench_boards.sh $(BOARDS)
+
+# The NFF reader's speed on the desktop (fixed build): FXRT_SPD_DIR names the
+# SPD files (default ../shared/spd).
+FXRT_SPD_DIR ?= ../shared/spd
+$(B)/nff-speed: bench/nff_speed.c $(LIB_fixed)
+	$(CC) $(WARNINGS) $(HOST_OPT) -Iinclude $^ -o $@ -lm
+bench-nff: $(B)/nff-speed
+	$(B)/nff-speed $(sort $(wildcard $(FXRT_SPD_DIR)/*.nff)) scenes/*.nff
 
 # ---- host tests: one GoogleTest binary per configuration ---------------------
 # name, C compiler, C++ compiler, flags for both (number type, options, sanitizers)

@@ -389,6 +389,37 @@ TEST(Nff, ExactConversionAtEveryScale)
                     << exact[i];
         }
     }
+    // long numbers (more than 19 digits or 9 decimals, exponents) take the
+    // general path: at scale 0 each is fx_parse of its own text
+    {
+        std::string text;
+        std::vector<std::string> numbers;
+        for (int i = 0; i < 400; i++) {
+            std::string n = (g() & 1) ? "-" : "";
+            n += std::to_string(g() % 16000) + ".";
+            int decimals = 10 + (int)(g() % 25);
+            for (int j = 0; j < decimals; j++) n += char('0' + g() % 10);
+            if (i % 4 == 1) n += "e-" + std::to_string(g() % 4);
+            if (i % 8 == 3) n = "0.000" + std::to_string(g()) + std::to_string(g()); // 40 digits
+            numbers.push_back(n);
+            text += "s " + n + " 0 0 1\n";
+        }
+        fxrt_nff_options fixed_scale = defaults();
+        fixed_scale.auto_scale = 0;
+        fixed_scale.scale_log2 = 0;
+        Loaded l(400);
+        load_text(l, text, fixed_scale);
+        ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+        for (size_t i = 0; i < numbers.size(); i++) {
+            fx_real want;
+            ASSERT_EQ(fx_parse(numbers[i].data(), numbers[i].size(), &want, nullptr), FXRT_OK);
+            if (kFixed)
+                ASSERT_EQ(l.scene.spheres[i].center.x, want) << numbers[i];
+            else
+                ASSERT_NEAR((double)ld(l.scene.spheres[i].center.x), (double)ld(want), (double)tol(ld(want)))
+                    << numbers[i];
+        }
+    }
     // ties go to even: 2^-17 and 3 x 2^-17 at scale 0
     Loaded t(4);
     fxrt_nff_options o = defaults();

@@ -145,19 +145,41 @@ static unsigned digit_at(const decimal *d, int32_t index)
     return index >= 0 && index < d->count ? d->digit[index] : 0u;
 }
 
-/* round(|d| x 2^bits), to nearest with ties to even, into *magnitude; *exact
- * says whether nothing was rounded off.  Returns 0 when it is 2^62 or more.
- * bits from -60 to 60. */
-static int to_scaled(const decimal *d, int bits, uint64_t *magnitude, int *exact)
+static const uint32_t powers_of_ten[10] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u,
+                                           10000000u, 100000000u, 1000000000u};
+
+/* t = floor(|d| x 2^b) and whether anything was dropped, for the usual number:
+ * at most 19 digits, of which at most 9 after the point, and 0 <= b <= 33; then
+ * the digits as one integer M = q 10^f + r, and t = q 2^b + r 2^b / 10^f exactly
+ * in 64 bits.  Returns 0 for any other number. */
+static int scaled_short(const decimal *d, int b, uint64_t *t, int *sticky)
+{
+    int32_t f = d->count - d->point; /* digits after the point */
+    uint64_t m = 0, q, r, p;
+    int32_t i;
+    if (d->count > 19 || f < 0 || f > 9 || b < 0 || b > 33)
+        return 0;
+    for (i = 0; i < d->count; i++)
+        m = m * 10u + d->digit[i];
+    p = powers_of_ten[f];
+    q = m / p;
+    r = m % p;
+    if ((q >> (62 - b)) != 0)
+        return 0;
+    *t = (q << b) | ((r << b) / p);
+    *sticky = ((r << b) % p) != 0;
+    return 1;
+}
+
+/* The same for any number: the fraction digits, in base-10^9 limbs, times 2^b
+ * in steps of up to 30 bits; what carries out of the top limb are the next bits
+ * of the binary fraction.  Returns 0 when t would reach 2^63. */
+static int scaled_long(const decimal *d, int b, uint64_t *t, int *sticky)
 {
     uint32_t limb[FRACTION_LIMBS];
-    uint64_t whole = 0, t, r;
-    int b = bits + 1, sticky = d->sticky, j;
+    uint64_t whole = 0;
+    int j;
     int32_t i;
-    *exact = 1;
-    *magnitude = 0;
-    if (d->count == 0)
-        return 1;
     if (d->point > 19)
         return 0; /* 10^19 or more */
     for (i = 0; i < d->point; i++)
@@ -168,14 +190,13 @@ static int to_scaled(const decimal *d, int bits, uint64_t *magnitude, int *exact
         limb[j / 9] = limb[j / 9] * 10u + digit_at(d, d->point + j);
     for (i = d->point + 9 * FRACTION_LIMBS > 0 ? d->point + 9 * FRACTION_LIMBS : 0; i < d->count; i++)
         if (d->digit[i] != 0)
-            sticky = 1;
-    /* t = floor(|d| x 2^(bits + 1)): the result and one rounding bit */
+            *sticky = 1;
     if (b >= 0) {
         uint64_t fraction = 0;
         int left = b;
         if (b > 62 || (whole >> (62 - b)) != 0)
             return 0;
-        while (left > 0) { /* the fraction times 2^step: what carries out is its next bits */
+        while (left > 0) {
             int step = left < 30 ? left : 30;
             uint64_t carry = 0;
             for (j = FRACTION_LIMBS - 1; j >= 0; j--) {
@@ -186,16 +207,32 @@ static int to_scaled(const decimal *d, int bits, uint64_t *magnitude, int *exact
             fraction = (fraction << step) | carry;
             left -= step;
         }
-        t = (whole << b) | fraction;
+        *t = (whole << b) | fraction;
     } else {
         int s = -b;
-        t = s >= 64 ? 0 : whole >> s;
+        *t = s >= 64 ? 0 : whole >> s;
         if (s >= 64 ? whole != 0 : (whole & (((uint64_t)1 << s) - 1)) != 0)
-            sticky = 1;
+            *sticky = 1;
     }
     for (j = 0; j < FRACTION_LIMBS; j++)
         if (limb[j] != 0)
-            sticky = 1;
+            *sticky = 1;
+    return 1;
+}
+
+/* round(|d| x 2^bits), to nearest with ties to even, into *magnitude; *exact
+ * says whether nothing was rounded off.  Returns 0 when it is 2^62 or more.
+ * bits from -60 to 60. */
+static int to_scaled(const decimal *d, int bits, uint64_t *magnitude, int *exact)
+{
+    uint64_t t = 0, r; /* floor(|d| x 2^(bits + 1)): the result and a rounding bit */
+    int b = bits + 1, sticky = d->sticky;
+    *exact = 1;
+    *magnitude = 0;
+    if (d->count == 0)
+        return 1;
+    if (!scaled_short(d, b, &t, &sticky) && !scaled_long(d, b, &t, &sticky))
+        return 0;
     r = t >> 1;
     if ((t & 1) && (sticky || (r & 1)))
         r++;

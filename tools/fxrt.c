@@ -590,9 +590,8 @@ int main(int argc, char **argv)
     if (stats) {
         double trace_seconds = now() - prog.start;
         if (scene_path)
-            fprintf(stderr, "nff_bytes: %zu\nnff_scale_log2: %d\nnff_read_mb_per_s: %.1f\n", nff_bytes,
-                    (int)nff_info.scale_log2,
-                    setup_seconds > 0 ? (double)nff_bytes / 1e6 / setup_seconds : 0.0);
+            fprintf(stderr, "nff_bytes: %zu\nnff_scale_log2: %d\nnff_dropped: %u\n", nff_bytes,
+                    (int)nff_info.scale_log2, nff_info.dropped);
         fprintf(stderr,
                 "primary_rays: %llu\nprimary_hits: %llu\nshadow_rays: %llu\nshadow_hits: %llu\n"
                 "reflected_rays: %llu\nrefracted_rays: %llu\nsecondary_hits: %llu\n"
