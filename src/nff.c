@@ -37,7 +37,7 @@
  * surfaces (rings_1: 7.8 dB at 8192, 76 dB at 1024, float against double). */
 #define TARGET ((uint64_t)1024 << 16)
 #define LIMIT ((uint64_t)16384 << 16) /* FXRT_COORD_LIMIT: no coordinate may reach it */
-#define HUGE ((uint64_t)1 << 62)      /* larger than anything that can be scaled */
+#define MAGNITUDE_LIMIT ((uint64_t)1 << 62)      /* larger than anything that can be scaled */
 #define BIG_SHINE ((uint64_t)32767 << 16)
 
 /* ---- decimal numbers ---------------------------------------------------- */
@@ -237,7 +237,7 @@ static int to_scaled(const decimal *d, int bits, uint64_t *magnitude, int *exact
     if ((t & 1) && (sticky || (r & 1)))
         r++;
     *exact = !(t & 1) && !sticky;
-    if (r >= HUGE)
+    if (r >= MAGNITUDE_LIMIT)
         return 0;
     *magnitude = r;
     return 1;
@@ -499,7 +499,7 @@ static void convert(reader *r, slot *s, uint8_t role)
     case R_DISTANCE:
         if (r->measuring) {
             if (!to_scaled(d, 16, &m, &exact))
-                m = HUGE;
+                m = MAGNITUDE_LIMIT;
             break;
         }
         if (!to_scaled(d, 16 + r->scale, &m, &exact) || m >= LIMIT) {
@@ -600,7 +600,7 @@ static int direction(const reader *r, uint32_t first, fx_vec3 *out)
 
 static uint64_t add_magnitudes(uint64_t a, uint64_t b)
 {
-    return a + b >= HUGE ? HUGE : a + b;
+    return a + b >= MAGNITUDE_LIMIT ? MAGNITUDE_LIMIT : a + b;
 }
 
 /* a point of three coordinate slots, grown by a radius (a slot, or none) */
@@ -637,7 +637,7 @@ static int choose_scale(uint64_t extent, int32_t *scale)
 {
     uint64_t e = extent + 1; /* the magnitudes were rounded */
     int32_t k;
-    if (extent >= HUGE)
+    if (extent >= MAGNITUDE_LIMIT)
         return 0;
     for (k = FXRT_NFF_SCALE_MAX; k >= FXRT_NFF_SCALE_MIN; k--) {
         uint64_t scaled = k >= 0 ? e : (e + ((uint64_t)1 << -k) - 1) >> -k;
@@ -1537,7 +1537,7 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
             fail(&r, FXRT_NFF_OUT_OF_RANGE, r.extent_line, r.extent_column);
             say(&r, "the scene is too large for fixed point: a coordinate of ");
             say_u64(&r, r.extent >> 16);
-            say(&r, r.extent >= HUGE ? " or more" : "");
+            say(&r, r.extent >= MAGNITUDE_LIMIT ? " or more" : "");
         }
         if (!r.failed && in->source && in->source->rewind(in->source->context) != 0) {
             fail(&r, FXRT_NFF_READ_FAILED, 0, 0);
