@@ -36,5 +36,6 @@ for board in "$@"; do
     done
 done
 echo
-lib=$(find build/cross/cortex-m0-fixed -name '*.o' -path '*src/*' | sort)
-echo "The library alone on Cortex-M0 (fixed, -Os, every object of src/; no NFF parser yet): $(arm-none-eabi-size -t $lib | tail -n 1 | awk '{print $1}') bytes of .text."
+lib=$(find build/cross/cortex-m0-fixed -name '*.o' -path '*src/*' ! -name nff.o | sort)
+nff=build/cross/cortex-m0-fixed/src/nff.o
+echo "The library alone on Cortex-M0 (fixed, -Os, every object of src/ but the NFF reader): $(arm-none-eabi-size -t $lib | tail -n 1 | awk '{print $1}') bytes of .text; the NFF reader (src/nff.c) $(arm-none-eabi-size $nff | tail -n 1 | awk '{print $1}') more."
