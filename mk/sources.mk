@@ -16,6 +16,7 @@ LIB_SRCS := \
 	src/camera.c \
 	src/render.c \
 	src/ppm.c \
+	src/nff.c \
 	scenes/builtin.c \
 	scenes/whitted.c \
 	scenes/card.c \
@@ -36,7 +37,8 @@ TEST_SRCS := \
 	host_tests/test_options.cpp \
 	host_tests/test_digest.cpp \
 	host_tests/test_intersect.cpp \
-	host_tests/test_render.cpp
+	host_tests/test_render.cpp \
+	host_tests/test_nff.cpp
 
 # Test helpers in plain C99 (board programs can use them too).
 TEST_C_SRCS := \
