@@ -69,8 +69,12 @@ $(TOOL_$(1)): $(TOOL_SRCS:%.c=$(B)/lib-$(1)/%.o) $(LIB_$(1))
 endef
 $(foreach t,fixed float double,$(eval $(call HOST_LIB,$(t))))
 
+NFF2C := $(B)/nff2c
+$(NFF2C): $(NFF2C_SRCS:%.c=$(B)/lib-fixed/%.o) $(LIB_fixed)
+	$(CC) $(HOST_OPT) $^ -o $@ -lm
+
 libs: $(LIB_fixed) $(LIB_float) $(LIB_double)
-tools: $(TOOL_fixed) $(TOOL_float) $(TOOL_double)
+tools: $(TOOL_fixed) $(TOOL_float) $(TOOL_double) $(NFF2C)
 
 # ---- cross objects: every CPU in the fixed and the float build --------------
 
@@ -106,6 +110,16 @@ BOARD_ELFS += $(B)/board/$(1)/$(2).elf
 endef
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-fixed,ports/demo.c,$(NUMBER_fixed))))
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-float,ports/demo.c,$(NUMBER_float))))
+# The demo with an SPD scene from flash: nff2c's tables of BOARD_NFF_SCENE (when
+# the SPD files are there: FXRT_SPD_DIR, default ../shared/spd).
+SPD_DIR := $(or $(FXRT_SPD_DIR),../shared/spd)
+BOARD_NFF_SCENE := balls_2
+ifneq ($(wildcard $(SPD_DIR)/$(BOARD_NFF_SCENE).nff),)
+$(B)/scenes/$(BOARD_NFF_SCENE).c: $(SPD_DIR)/$(BOARD_NFF_SCENE).nff $(NFF2C)
+	@mkdir -p $(@D)
+	$(NFF2C) $< -o $@
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-nff-fixed,ports/demo.c $(B)/scenes/$(BOARD_NFF_SCENE).c,$(NUMBER_fixed) -DDEMO_NFF_SCENE=fxrt_builtin_$(BOARD_NFF_SCENE))))
+endif
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),board_digest,host_tests/board_digest.c host_tests/kernel_digest.c,)))
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),kernel_cost,bench/kernel_cost.c,)))
 
@@ -121,7 +135,7 @@ board-run-%:
 
 # Every board renders the test scenes; the files must equal the desktop's.
 board-test: boards $(TOOL_fixed)
-	@scripts/board_test.sh $(BOARDS)
+	@SPD_DIR=$(SPD_DIR) BOARD_NFF_SCENE=$(BOARD_NFF_SCENE) scripts/board_test.sh $(BOARDS)
 
 # Instructions per call of each kernel on each board (exact under -icount).
 bench-kernels: board-programs

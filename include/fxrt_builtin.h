@@ -16,7 +16,8 @@ extern "C" {
 typedef struct fxrt_builtin {
     const char *name;
     const char *description;
-    const fxrt_scene *scene; /* fits not yet prepared: copy it, then fxrt_scene_prepare */
+    const fxrt_scene *scene; /* without its fits (copy it, then fxrt_scene_prepare), or
+                              * with them (the tables of tools/nff2c) */
     uint32_t width, height;  /* the size it is meant to be seen at */
     uint8_t depth;
     uint8_t sampling;        /* enum fxrt_sampling */
@@ -30,7 +31,8 @@ const fxrt_builtin *fxrt_builtin_find(const char *name);
 const fxrt_builtin *fxrt_builtin_at(uint32_t i);
 
 /* Copies the scene, prepares it into `fits` (each array FXRT_BUILTIN_MAX_FITS
- * long) and sets *options to the scene's own render settings. */
+ * long; not used, and may be NULL, for a scene that comes with its fits) and
+ * sets *options to the scene's own render settings. */
 fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
                               const fxrt_scene_fits *fits, fxrt_render_options *options);
 

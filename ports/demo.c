@@ -2,13 +2,15 @@
  * a time through semihosting to a file on the host, with no frame buffer.
  *
  * Arguments come from qemu's -append:
- *     [--builtin whitted|card|gallery] [--size WxH] [--sampling center|corners]
+ *     [--builtin whitted|card|gallery|NFF] [--size WxH] [--sampling center|corners]
  *     [--depth N] [-o FILE]                  (defaults: whitted, its own size,
  *                                             centre sampling, fxrt-board.ppm)
  * It prints, on the semihosting console, `name: value` lines: the scene and
  * options, the instructions the render executed (writing the file excluded),
  * per pixel, and the most stack the program used.  Exit status 0, or 1 with a
  * message.  The file is written under a temporary name and renamed when done.
+ * Built with -DDEMO_NFF_SCENE=fxrt_builtin_NAME and the C tables tools/nff2c
+ * wrote of an NFF file, it also knows that scene by its name (e.g. balls_2).
  */
 #include <semihost.h>
 #include <stdio.h>
@@ -114,6 +116,20 @@ static int parse_size(const char *s, uint32_t *w, uint32_t *h)
     return 1;
 }
 
+#if defined(DEMO_NFF_SCENE)
+extern const fxrt_builtin DEMO_NFF_SCENE;
+#endif
+
+/* A built-in scene, or the NFF scene linked in from nff2c's tables. */
+static const fxrt_builtin *find_scene(const char *name)
+{
+#if defined(DEMO_NFF_SCENE)
+    if (strcmp(name, DEMO_NFF_SCENE.name) == 0)
+        return &DEMO_NFF_SCENE;
+#endif
+    return fxrt_builtin_find(name);
+}
+
 int main(int argc, char **argv)
 {
     const fxrt_builtin *builtin = fxrt_builtin_find("whitted");
@@ -135,7 +151,7 @@ int main(int argc, char **argv)
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--builtin") == 0 && v) {
-            builtin = fxrt_builtin_find(v);
+            builtin = find_scene(v);
             if (!builtin)
                 return fail("no such built-in scene");
             i++;

@@ -26,9 +26,6 @@ fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
     if (!builtin || !scene || !options)
         return FXRT_ERR_ARGUMENT;
     *scene = *builtin->scene;
-    if (scene->polygon_count > FXRT_BUILTIN_MAX_FITS || scene->patch_count > FXRT_BUILTIN_MAX_FITS ||
-        scene->cone_count > FXRT_BUILTIN_MAX_FITS)
-        return FXRT_ERR_ARGUMENT;
     fxrt_render_defaults(options);
     options->width = builtin->width;
     options->height = builtin->height;
@@ -36,5 +33,11 @@ fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
     options->trace.min_weight = builtin->min_weight;
     options->sampling = builtin->sampling;
     options->sample_offset = builtin->sample_offset;
+    if ((!scene->polygon_count || scene->polygon_fits) && (!scene->patch_count || scene->patch_fits) &&
+        (!scene->cone_count || scene->cone_fits))
+        return FXRT_OK; /* tables of nff2c come with their derived data */
+    if (!fits || scene->polygon_count > FXRT_BUILTIN_MAX_FITS ||
+        scene->patch_count > FXRT_BUILTIN_MAX_FITS || scene->cone_count > FXRT_BUILTIN_MAX_FITS)
+        return FXRT_ERR_ARGUMENT;
     return fxrt_scene_prepare(scene, fits, NULL);
 }

@@ -2,13 +2,18 @@
 # Renders the test scenes on each QEMU board (fixed build) and compares the files
 # byte for byte with the desktop fixed build of the same scene, size and options.
 # One line per board and case; a difference names the board and the first pixel
-# that differs.  Usage: board_test.sh [--one BOARD CASE] BOARD...
+# that differs.  Usage: board_test.sh [--one BOARD CASE | --cases] BOARD...
 set -u
 cd "$(dirname "$0")/.."
 out=build/board-test
 mkdir -p "$out"
 cases=("card 32x32 center" "card 32x32 corners" "whitted 160x120 center" "whitted 160x120 corners"
        "gallery 96x72 center" "gallery 96x72 corners")
+# An SPD scene from flash (the demo-nff program: nff2c's tables), when the SPD
+# files are there; the desktop renders the NFF file itself.
+spd_dir=${SPD_DIR:-${FXRT_SPD_DIR:-../shared/spd}}
+nff_scene=${BOARD_NFF_SCENE:-balls_2}
+[ -f "$spd_dir/$nff_scene.nff" ] && cases+=("$nff_scene 64x64 center" "$nff_scene 64x64 corners")
 
 first_difference() { # a b: "pixel (x, y)" of the first differing byte of two PPMs
     python3 - "$1" "$2" <<'PY'
@@ -34,9 +39,13 @@ PY
 run_case() { # board scene size sampling: 0 when the board's file equals the desktop's
     local board=$1 scene=$2 size=$3 sampling=$4
     local name="$scene-$size-$sampling" desk="$out/desktop-$2-$3-$4.ppm" mine="$out/$board-$2-$3-$4.ppm"
-    [ -s "$desk" ] || build/fxrt --builtin "$scene" --size "$size" --sampling "$sampling" -o "$desk" || return 1
+    local program=demo-fixed source=(--builtin "$scene")
+    if [ "$scene" = "$nff_scene" ]; then
+        program=demo-nff-fixed source=("$spd_dir/$scene.nff")
+    fi
+    [ -s "$desk" ] || build/fxrt "${source[@]}" --size "$size" --sampling "$sampling" -o "$desk" || return 1
     rm -f "$mine"
-    if ! make --no-print-directory -s board-run-"$board" PROGRAM=demo-fixed \
+    if ! make --no-print-directory -s board-run-"$board" PROGRAM=$program \
             ARGS="--builtin $scene --size $size --sampling $sampling -o $mine" >"$out/$board-$name.log" 2>&1; then
         echo "$board: $name: the demo failed:"; cat "$out/$board-$name.log"; return 1
     fi
@@ -46,6 +55,10 @@ run_case() { # board scene size sampling: 0 when the board's file equals the des
     echo "$board: $name equals the desktop's, byte for byte ($(grep instructions_per_pixel "$out/$board-$name.log"))"
 }
 
+if [ "${1:-}" = --cases ]; then
+    printf '%s\n' "${cases[@]}"
+    exit
+fi
 if [ "${1:-}" = --one ]; then
     read -r scene size sampling <<<"$3"
     run_case "$2" "$scene" "$size" "$sampling"

@@ -85,11 +85,12 @@ echo "== boards (QEMU): the same bits as the desktop"
 check "build: board programs, fixed and float (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" boards
 for board in $(make --no-print-directory -s print-boards); do
     check "board: $board kernel digests equal the host's" scripts/board_digest.sh "$board"
-    for c in "card 32x32 center" "card 32x32 corners" "whitted 160x120 center" \
-             "whitted 160x120 corners" "gallery 96x72 center" "gallery 96x72 corners"; do
+    while read -r c; do
         check "board: $board renders $c as the desktop does" scripts/board_test.sh --one "$board" "$c"
-    done
+    done < <(scripts/board_test.sh --cases)
 done
+[ -f "${FXRT_SPD_DIR:-../shared/spd}/balls_2.nff" ] ||
+    echo "note  the SPD files are not in ${FXRT_SPD_DIR:-../shared/spd}: no board renders an SPD scene"
 
 echo "== documentation and promises"
 check "check: README accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md

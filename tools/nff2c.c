@@ -1,0 +1,336 @@
+/* nff2c.c - turns an NFF file into C source: the scene as const tables, with its
+ * derived data (the supporting planes and cone frames) already computed, as a
+ * built-in scene (fxrt_builtin).  A board then renders the scene from flash: no
+ * parser, and no RAM for the scene.
+ *
+ *     nff2c [--name NAME] [--spd] [--two-sided] [--lighting spd|notes|raw]
+ *           [--strict] [-o FILE.c] SCENE.nff
+ *
+ * The tables hold the values the fixed build's reader produces (every number
+ * is written as the exact decimal of its Q16.16 value, so FX_CONST gives the
+ * same bits back), so a board renders exactly what `fxrt SCENE.nff` renders with
+ * the same options.  The render settings are the desktop's for an NFF file:
+ * the file's resolution (or 512x512) and the library's defaults, or with --spd
+ * the SPD procedure's.  Exit status 0, 1 on an error of the file, 2 on a usage
+ * error; the output is written under a temporary name and renamed when complete.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fxrt.h"
+#include "fxrt_builtin.h"
+#include "fxrt_nff.h"
+#include "fxrt_render.h"
+#include "nff_file.h"
+
+#if FXRT_NUMBER != FXRT_NUMBER_FIXED
+#error "nff2c writes the fixed build's values: build it with the fixed library"
+#endif
+
+static const char *program = "nff2c";
+
+static void usage_error(const char *format, ...)
+{
+    va_list args;
+    fprintf(stderr, "%s: ", program);
+    va_start(args, format);
+    vfprintf(stderr, format, args);
+    va_end(args);
+    fprintf(stderr, "\n(try '%s --help')\n", program);
+    exit(2);
+}
+
+static void help(void)
+{
+    printf("usage: %s [options] SCENE.nff\n"
+           "Writes the NFF scene as C source: const tables of the scene and its derived\n"
+           "data, and `const fxrt_builtin fxrt_builtin_NAME`, for a board to render from\n"
+           "flash with no parser (see README: NFF scenes on a board).\n"
+           "\n"
+           "  --name NAME         the scene's name, a C identifier (default: the file's\n"
+           "                      name without folder and .nff, e.g. balls_2)\n"
+           "  -o FILE             the C file to write (default: standard output)\n"
+           "  --spd               the SPD procedure: one-sided opaque surfaces, corner\n"
+           "                      sampling, depth 5, no adaptive cut-off (as fxrt --spd)\n"
+           "  --two-sided         opaque surfaces seen from both sides also with --spd\n"
+           "  --lighting KIND     spd (default), notes or raw (as fxrt --lighting)\n"
+           "  --strict            polygons without area are errors, not left out\n"
+           "  --help              this text\n",
+           program);
+}
+
+/* The exact decimal of a Q16.16 value: FX_CONST of it gives the same bits. */
+static void real(FILE *out, fx_real v)
+{
+    fprintf(out, "FX_CONST(%.17g)", (double)v / 65536.0);
+}
+
+static void vec(FILE *out, fx_vec3 v)
+{
+    fputc('{', out);
+    real(out, v.x);
+    fputs(", ", out);
+    real(out, v.y);
+    fputs(", ", out);
+    real(out, v.z);
+    fputc('}', out);
+}
+
+static void write_materials(FILE *out, const fxrt_scene *s)
+{
+    uint32_t i;
+    fprintf(out, "static const fxrt_material materials[%u] = {\n", s->material_count);
+    for (i = 0; i < s->material_count; i++) {
+        const fxrt_material *m = &s->materials[i];
+        fputs("    {.color = ", out), vec(out, m->color);
+        fputs(", .color2 = ", out), vec(out, m->color2);
+        fputs(", .pattern_scale = ", out), real(out, m->pattern_scale);
+        fputs(",\n     .ambient = ", out), real(out, m->ambient);
+        fputs(", .diffuse = ", out), real(out, m->diffuse);
+        fputs(", .specular = ", out), real(out, m->specular);
+        fputs(", .shine = ", out), real(out, m->shine);
+        fputs(",\n     .reflect = ", out), real(out, m->reflect);
+        fputs(", .transmit = ", out), real(out, m->transmit);
+        fputs(", .ior = ", out), real(out, m->ior);
+        fputs(",\n     .absorption = ", out), vec(out, m->absorption);
+        fputs(", .emission = ", out), vec(out, m->emission);
+        fprintf(out, ",\n     .two_sided = %u, .fresnel = %u, .pattern = %u},\n", m->two_sided,
+                m->fresnel, m->pattern);
+    }
+    fputs("};\n\n", out);
+}
+
+static void write_geometry(FILE *out, const fxrt_scene *s)
+{
+    uint32_t i;
+    int k;
+    if (s->sphere_count) {
+        fprintf(out, "static const fxrt_sphere spheres[%u] = {\n", s->sphere_count);
+        for (i = 0; i < s->sphere_count; i++) {
+            fputs("    {", out), vec(out, s->spheres[i].center), fputs(", ", out);
+            real(out, s->spheres[i].radius), fprintf(out, ", %u},\n", s->spheres[i].material);
+        }
+        fputs("};\n\n", out);
+    }
+    if (s->plane_count) {
+        fprintf(out, "static const fxrt_plane planes[%u] = {\n", s->plane_count);
+        for (i = 0; i < s->plane_count; i++) {
+            fputs("    {", out), vec(out, s->planes[i].normal), fputs(", ", out);
+            real(out, s->planes[i].offset), fprintf(out, ", %u},\n", s->planes[i].material);
+        }
+        fputs("};\n\n", out);
+    }
+    if (s->polygon_count) {
+        fprintf(out, "static const fxrt_polygon polygons[%u] = {\n", s->polygon_count);
+        for (i = 0; i < s->polygon_count; i++)
+            fprintf(out, "    {%u, %u, %u},\n", s->polygons[i].first, s->polygons[i].count,
+                    s->polygons[i].material);
+        fputs("};\n\n", out);
+        fprintf(out, "static const fx_vec3 vertices[%u] = {\n", s->vertex_count);
+        for (i = 0; i < s->vertex_count; i++)
+            fputs("    ", out), vec(out, s->vertices[i]), fputs(",\n", out);
+        fputs("};\n\n", out);
+    }
+    if (s->patch_count) {
+        fprintf(out, "static const fxrt_patch patches[%u] = {\n", s->patch_count);
+        for (i = 0; i < s->patch_count; i++) {
+            fputs("    {{", out);
+            for (k = 0; k < 3; k++)
+                vec(out, s->patches[i].vertex[k]), fputs(k < 2 ? ", " : "}, {", out);
+            for (k = 0; k < 3; k++)
+                vec(out, s->patches[i].normal[k]), fputs(k < 2 ? ", " : "}, ", out);
+            fprintf(out, "%u},\n", s->patches[i].material);
+        }
+        fputs("};\n\n", out);
+    }
+    if (s->cone_count) {
+        fprintf(out, "static const fxrt_cone cones[%u] = {\n", s->cone_count);
+        for (i = 0; i < s->cone_count; i++) {
+            const fxrt_cone *c = &s->cones[i];
+            fputs("    {", out), vec(out, c->base), fputs(", ", out), vec(out, c->apex);
+            fputs(", ", out), real(out, c->base_radius), fputs(", ", out), real(out, c->apex_radius);
+            fprintf(out, ", %u},\n", c->material);
+        }
+        fputs("};\n\n", out);
+    }
+    fprintf(out, "static const fxrt_light lights[%u] = {\n", s->light_count ? s->light_count : 1);
+    for (i = 0; i < s->light_count; i++) {
+        fputs("    {", out), vec(out, s->lights[i].position), fputs(", ", out);
+        vec(out, s->lights[i].color), fprintf(out, ", %d},\n", (int)s->lights[i].sphere);
+    }
+    fputs("};\n\n", out);
+}
+
+static void write_plane_fits(FILE *out, const char *name, const fxrt_plane_fit *fits, uint32_t count)
+{
+    uint32_t i;
+    fprintf(out, "static const fxrt_plane_fit %s[%u] = {\n", name, count);
+    for (i = 0; i < count; i++) {
+        fputs("    {", out), vec(out, fits[i].normal), fputs(", ", out), real(out, fits[i].offset);
+        fprintf(out, ", %u, %u},\n", fits[i].axis, fits[i].valid);
+    }
+    fputs("};\n\n", out);
+}
+
+static void write_fits(FILE *out, const fxrt_scene *s)
+{
+    uint32_t i;
+    if (s->polygon_count)
+        write_plane_fits(out, "polygon_fits", s->polygon_fits, s->polygon_count);
+    if (s->patch_count)
+        write_plane_fits(out, "patch_fits", s->patch_fits, s->patch_count);
+    if (s->cone_count) {
+        fprintf(out, "static const fxrt_cone_fit cone_fits[%u] = {\n", s->cone_count);
+        for (i = 0; i < s->cone_count; i++) {
+            const fxrt_cone_fit *f = &s->cone_fits[i];
+            fputs("    {", out), vec(out, f->axis), fputs(", ", out), real(out, f->length);
+            fputs(", ", out), real(out, f->slope), fprintf(out, ", %u},\n", f->valid);
+        }
+        fputs("};\n\n", out);
+    }
+}
+
+static void write_scene(FILE *out, const fxrt_scene *s, const char *name, const char *source,
+                        const fxrt_render_options *o)
+{
+    const fxrt_camera *c = &s->camera;
+#define ARRAY(count, array) ((count) ? (array) : "NULL")
+    fprintf(out, "static const fxrt_scene scene = {\n");
+    fprintf(out, "    materials, %s, %s, %s, %s, %s, %s, lights,\n", ARRAY(s->sphere_count, "spheres"),
+            ARRAY(s->plane_count, "planes"), ARRAY(s->polygon_count, "polygons"),
+            ARRAY(s->polygon_count, "vertices"), ARRAY(s->patch_count, "patches"),
+            ARRAY(s->cone_count, "cones"));
+    fprintf(out, "    %s, %s, %s,\n", ARRAY(s->polygon_count, "polygon_fits"),
+            ARRAY(s->patch_count, "patch_fits"), ARRAY(s->cone_count, "cone_fits"));
+#undef ARRAY
+    fprintf(out, "    %u, %u, %u, %u, %u, %u, %u, %u,\n    ", s->material_count, s->sphere_count,
+            s->plane_count, s->polygon_count, s->polygon_count ? s->vertex_count : 0, s->patch_count,
+            s->cone_count, s->light_count);
+    vec(out, s->background), fputs(",\n    ", out), vec(out, s->ambient);
+    fputs(",\n    {", out), vec(out, c->from), fputs(", ", out), vec(out, c->at), fputs(", ", out);
+    vec(out, c->up), fputs(",\n     ", out), real(out, c->fov), fputs(", ", out), real(out, c->hither);
+    fprintf(out, ", %u},\n};\n\n", c->kind);
+    fprintf(out, "const fxrt_builtin fxrt_builtin_%s = {\n", name);
+    fprintf(out, "    \"%s\", \"from %s by nff2c\", &scene, %u, %u, %u, %u,\n    ", name, source,
+            o->width, o->height, o->trace.depth, o->sampling);
+    real(out, o->sample_offset), fputs(", ", out), real(out, o->trace.min_weight);
+    fputs(",\n};\n", out);
+}
+
+static int valid_identifier(const char *s)
+{
+    const char *p;
+    if (!*s || (*s >= '0' && *s <= '9'))
+        return 0;
+    for (p = s; *p; p++)
+        if (!((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') || *p == '_'))
+            return 0;
+    return p - s < 64;
+}
+
+int main(int argc, char **argv)
+{
+    const char *path = NULL, *output = NULL, *name = NULL, *base;
+    char default_name[64], temporary[4096];
+    int spd = 0, two_sided = 0, strict = 0, lighting = FXRT_NFF_LIGHTING_SPD, i;
+    fxrt_nff_options nff;
+    fxrt_nff_info info;
+    fxrt_render_options options;
+    fxrt_scene scene;
+    nff_file_arrays arrays;
+    FILE *out = stdout;
+    size_t n;
+
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            help();
+            return 0;
+        } else if (strcmp(a, "--spd") == 0) {
+            spd = 1;
+        } else if (strcmp(a, "--two-sided") == 0) {
+            two_sided = 1;
+        } else if (strcmp(a, "--strict") == 0) {
+            strict = 1;
+        } else if (strcmp(a, "--lighting") == 0 || strcmp(a, "--name") == 0 || strcmp(a, "-o") == 0) {
+            if (i + 1 >= argc)
+                usage_error("%s needs a value", a);
+            if (strcmp(a, "-o") == 0)
+                output = argv[++i];
+            else if (strcmp(a, "--name") == 0)
+                name = argv[++i];
+            else if (strcmp(argv[++i], "spd") == 0)
+                lighting = FXRT_NFF_LIGHTING_SPD;
+            else if (strcmp(argv[i], "notes") == 0)
+                lighting = FXRT_NFF_LIGHTING_NOTES;
+            else if (strcmp(argv[i], "raw") == 0)
+                lighting = FXRT_NFF_LIGHTING_RAW;
+            else
+                usage_error("--lighting is spd, notes or raw, not '%s'", argv[i]);
+        } else if (a[0] == '-' && a[1]) {
+            usage_error("unknown option '%s'", a);
+        } else if (path) {
+            usage_error("one scene file only ('%s' and '%s')", path, a);
+        } else {
+            path = a;
+        }
+    }
+    if (!path)
+        usage_error("no scene file");
+    base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
+    if (!name) {
+        n = strlen(base);
+        if (n > 4 && strcmp(base + n - 4, ".nff") == 0)
+            n -= 4;
+        if (n >= sizeof default_name)
+            n = sizeof default_name - 1;
+        memcpy(default_name, base, n);
+        default_name[n] = '\0';
+        name = default_name;
+    }
+    if (!valid_identifier(name))
+        usage_error("the scene's name must be a C identifier, not '%s' (use --name)", name);
+
+    fxrt_nff_defaults(&nff);
+    nff.two_sided = (uint8_t)(!spd || two_sided);
+    nff.lighting = (uint8_t)lighting;
+    nff.drop_degenerate = (uint8_t)!strict;
+    if (nff_file_load(program, path, &nff, &arrays, &scene, &info))
+        return 1;
+    nff_file_render_options(&info, spd, &options);
+
+    if (output) {
+        if (snprintf(temporary, sizeof temporary, "%s.tmp", output) >= (int)sizeof temporary)
+            usage_error("output path too long");
+        out = fopen(temporary, "w");
+        if (!out) {
+            fprintf(stderr, "%s: cannot write %s: %s\n", program, temporary, strerror(errno));
+            return 1;
+        }
+    }
+    fprintf(out, "/* %s.c - the NFF scene %s as const tables, written by tools/nff2c: do not edit.\n"
+                 " * Coordinates are the file's times 2^%d; %u spheres, %u polygons, %u patches,\n"
+                 " * %u cones, %u lights. */\n#include \"fxrt_builtin.h\"\n\n",
+            name, base, (int)info.scale_log2, scene.sphere_count, scene.polygon_count, scene.patch_count,
+            scene.cone_count, scene.light_count);
+    write_materials(out, &scene);
+    write_geometry(out, &scene);
+    write_fits(out, &scene);
+    write_scene(out, &scene, name, base, &options);
+    nff_file_free(&arrays);
+    if (output) {
+        if (ferror(out) | fclose(out) || rename(temporary, output) != 0) {
+            fprintf(stderr, "%s: cannot write %s: %s\n", program, output, strerror(errno));
+            remove(temporary);
+            return 1;
+        }
+    } else if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "%s: cannot write the output: %s\n", program, strerror(errno));
+        return 1;
+    }
+    return 0;
+}
