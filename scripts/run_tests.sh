@@ -79,6 +79,7 @@ for cfg in "$@"; do gtest "$cfg"; done
 echo "== the programs, as a user runs them (images read with OpenImageIO)"
 check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
 gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
+check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
 check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
 
 echo "== boards (QEMU): the same bits as the desktop"

@@ -22,6 +22,7 @@
 #include "fxrt_nff.h"
 #include "fxrt_ppm.h"
 #include "fxrt_render.h"
+#include "nff_file.h"
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 #define NUMBER_NAME "fixed Q16.16"
@@ -107,84 +108,6 @@ static fx_real parse_real(const char *text, const char *option)
     if (fx_parse(text, strlen(text), &v, &used) != FXRT_OK || used != strlen(text))
         usage_error("%s needs a number, not '%s'", option, text);
     return v;
-}
-
-/* ---- NFF files ---- */
-
-static double now(void);
-
-/* Reads an NFF file into heap arrays sized by a first load with no room, which
- * reports what the file needs.  Prints the error as FILE:LINE:COLUMN. */
-static int load_nff(const char *path, const fxrt_nff_options *options, fxrt_scene *scene,
-                    fxrt_nff_info *info, double *seconds, size_t *bytes)
-{
-    FILE *f = fopen(path, "rb");
-    char *text = NULL;
-    size_t size = 0, cap = 0, got;
-    fxrt_nff_arrays arrays;
-    fxrt_nff_counts c;
-    fxrt_status status;
-    double start;
-    if (!f) {
-        fprintf(stderr, "%s: cannot open %s: %s\n", program, path, strerror(errno));
-        return 1;
-    }
-    do {
-        if (size == cap) {
-            char *bigger = realloc(text, cap = cap ? 2 * cap : 65536);
-            if (!bigger) {
-                fprintf(stderr, "%s: out of memory reading %s\n", program, path);
-                return 1;
-            }
-            text = bigger;
-        }
-        got = fread(text + size, 1, cap - size, f);
-        size += got;
-    } while (got > 0);
-    if (ferror(f)) {
-        fprintf(stderr, "%s: cannot read %s: %s\n", program, path, strerror(errno));
-        return 1;
-    }
-    fclose(f);
-    *bytes = size;
-    start = now();
-    memset(&arrays, 0, sizeof arrays);
-    status = fxrt_nff_load_buffer(text, size, options, &arrays, scene, info);
-    if (status == FXRT_ERR_CAPACITY || status == FXRT_OK) {
-        c = info->needed;
-        arrays.materials = malloc((c.materials + 1) * sizeof *arrays.materials);
-        arrays.spheres = malloc((c.spheres + 1) * sizeof *arrays.spheres);
-        arrays.polygons = malloc((c.polygons + 1) * sizeof *arrays.polygons);
-        arrays.vertices = malloc((c.vertices + 1) * sizeof *arrays.vertices);
-        arrays.patches = malloc((c.patches + 1) * sizeof *arrays.patches);
-        arrays.cones = malloc((c.cones + 1) * sizeof *arrays.cones);
-        arrays.lights = malloc((c.lights + 1) * sizeof *arrays.lights);
-        arrays.polygon_fits = malloc((c.polygons + 1) * sizeof *arrays.polygon_fits);
-        arrays.patch_fits = malloc((c.patches + 1) * sizeof *arrays.patch_fits);
-        arrays.cone_fits = malloc((c.cones + 1) * sizeof *arrays.cone_fits);
-        if (!arrays.materials || !arrays.spheres || !arrays.polygons || !arrays.vertices ||
-            !arrays.patches || !arrays.cones || !arrays.lights || !arrays.polygon_fits ||
-            !arrays.patch_fits || !arrays.cone_fits) {
-            fprintf(stderr, "%s: out of memory for the scene of %s\n", program, path);
-            return 1;
-        }
-        arrays.capacity = c;
-        status = fxrt_nff_load_buffer(text, size, options, &arrays, scene, info);
-    }
-    *seconds = now() - start;
-    free(text);
-    if (status != FXRT_OK) {
-        if (info->error.line)
-            fprintf(stderr, "%s:%u:%u: %s: %s\n", path, info->error.line, info->error.column,
-                    fxrt_nff_error_name(info->error.code), info->error.message);
-        else
-            fprintf(stderr, "%s: %s: %s\n", path, fxrt_nff_error_name(info->error.code), info->error.message);
-        return 1;
-    }
-    if (info->dropped)
-        fprintf(stderr, "%s: %s: left out %u polygon%s without area (--strict makes this an error)\n",
-                program, path, info->dropped, info->dropped == 1 ? "" : "s");
-    return 0;
 }
 
 /* ---- the image, rendered in bands ---- */
@@ -316,6 +239,7 @@ int main(int argc, char **argv)
     const char *output = NULL, *sampling = NULL, *camera = NULL, *scene_path = NULL;
     int spd = 0, two_sided = 0, strict = 0, have_scale = 0, scale = 0, lighting = FXRT_NFF_LIGHTING_SPD, have_builtin = 0;
     fxrt_nff_info nff_info;
+    nff_file_arrays nff_arrays;
     double setup_seconds = 0;
     size_t nff_bytes = 0;
     long width = 0, height = 0, depth = 0, threads = 1, row_a = -1, row_b = -1;
@@ -451,17 +375,11 @@ int main(int argc, char **argv)
             nff.auto_scale = 0;
             nff.scale_log2 = (int8_t)scale;
         }
-        if (load_nff(scene_path, &nff, &scene, &nff_info, &setup_seconds, &nff_bytes))
+        if (nff_file_load(program, scene_path, &nff, &nff_arrays, &scene, &nff_info))
             return 1;
-        fxrt_render_defaults(&options);
-        options.width = nff_info.width ? nff_info.width : 512;
-        options.height = nff_info.height ? nff_info.height : 512;
-        if (spd) { /* NFF.md: the SPD test procedure */
-            options.width = options.height = 512;
-            options.sampling = FXRT_SAMPLING_CORNERS;
-            options.trace.depth = 5;
-            options.trace.min_weight = 0;
-        }
+        setup_seconds = nff_arrays.seconds;
+        nff_bytes = nff_arrays.bytes;
+        nff_file_render_options(&nff_info, spd, &options);
     } else {
         fits.polygon_fits = polygon_fits;
         fits.patch_fits = patch_fits;
@@ -610,5 +528,7 @@ int main(int argc, char **argv)
     free(pixels);
     free(jobs);
     free(workers);
+    if (scene_path)
+        nff_file_free(&nff_arrays);
     return 0;
 }

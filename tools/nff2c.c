@@ -4,7 +4,7 @@
  * parser, and no RAM for the scene.
  *
  *     nff2c [--name NAME] [--spd] [--two-sided] [--lighting spd|notes|raw]
- *           [--strict] [-o FILE.c] SCENE.nff
+ *           [--scale K] [--strict] [-o FILE.c] SCENE.nff
  *
  * The tables hold the values the fixed build's reader produces (every number
  * is written as the exact decimal of its Q16.16 value, so FX_CONST gives the
@@ -58,9 +58,10 @@ static void help(void)
            "                      sampling, depth 5, no adaptive cut-off (as fxrt --spd)\n"
            "  --two-sided         opaque surfaces seen from both sides also with --spd\n"
            "  --lighting KIND     spd (default), notes or raw (as fxrt --lighting)\n"
+           "  --scale K           coordinates times 2^K (%d..%d) instead of the reader's choice\n"
            "  --strict            polygons without area are errors, not left out\n"
            "  --help              this text\n",
-           program);
+           program, FXRT_NFF_SCALE_MIN, FXRT_NFF_SCALE_MAX);
 }
 
 /* The exact decimal of a Q16.16 value: FX_CONST of it gives the same bits. */
@@ -236,7 +237,9 @@ int main(int argc, char **argv)
 {
     const char *path = NULL, *output = NULL, *name = NULL, *base;
     char default_name[64], temporary[4096];
-    int spd = 0, two_sided = 0, strict = 0, lighting = FXRT_NFF_LIGHTING_SPD, i;
+    int spd = 0, two_sided = 0, strict = 0, lighting = FXRT_NFF_LIGHTING_SPD, i, have_scale = 0;
+    long scale = 0;
+    char *end;
     fxrt_nff_options nff;
     fxrt_nff_info info;
     fxrt_render_options options;
@@ -256,6 +259,14 @@ int main(int argc, char **argv)
             two_sided = 1;
         } else if (strcmp(a, "--strict") == 0) {
             strict = 1;
+        } else if (strcmp(a, "--scale") == 0) {
+            if (i + 1 >= argc)
+                usage_error("%s needs a value", a);
+            scale = strtol(argv[++i], &end, 10);
+            if (*end || end == argv[i] || scale < FXRT_NFF_SCALE_MIN || scale > FXRT_NFF_SCALE_MAX)
+                usage_error("--scale needs a whole number from %d to %d, not '%s'", FXRT_NFF_SCALE_MIN,
+                            FXRT_NFF_SCALE_MAX, argv[i]);
+            have_scale = 1;
         } else if (strcmp(a, "--lighting") == 0 || strcmp(a, "--name") == 0 || strcmp(a, "-o") == 0) {
             if (i + 1 >= argc)
                 usage_error("%s needs a value", a);
@@ -299,6 +310,10 @@ int main(int argc, char **argv)
     nff.two_sided = (uint8_t)(!spd || two_sided);
     nff.lighting = (uint8_t)lighting;
     nff.drop_degenerate = (uint8_t)!strict;
+    if (have_scale) {
+        nff.auto_scale = 0;
+        nff.scale_log2 = (int8_t)scale;
+    }
     if (nff_file_load(program, path, &nff, &arrays, &scene, &info))
         return 1;
     nff_file_render_options(&info, spd, &options);
