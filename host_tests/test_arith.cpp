@@ -163,6 +163,29 @@ TEST(Arith, PolynomialStepSplitMatchesWide)
     }
 }
 
+TEST(Arith, WideProductsSplitAreExact)
+{
+    // the 32x32->64 products of the M0 path, against the compiler's
+    for (int32_t a : kEdges)
+        for (int32_t b : kEdges) {
+            ASSERT_EQ(fx__mul_s64_split(a, b), (int64_t)a * b) << a << " * " << b;
+            ASSERT_EQ(fx__mul_u64_split((uint32_t)a, (uint32_t)b), (uint64_t)(uint32_t)a * (uint32_t)b);
+        }
+    for (int32_t a : kEdges) ASSERT_EQ(fx__sqr_u64_split(a), (uint64_t)((int64_t)a * a)) << a;
+    const uint32_t unsigned_edges[] = {0u, 1u, 0xFFFFu, 0x10000u, 0xFFFFFFFFu, 0x80000000u, 0x7FFFFFFFu, 0xFFFF0000u};
+    for (uint32_t a : unsigned_edges) {
+        for (uint32_t b : unsigned_edges) ASSERT_EQ(fx__mul_u64_split(a, b), (uint64_t)a * b) << a << " " << b;
+    }
+    std::mt19937_64 own(20261214); // not rng(): leaves the other tests' inputs as they were
+    for (int i = 0; i < 4000000; i++) {
+        uint64_t r = own();
+        uint32_t a = (uint32_t)r >> (i % 32), b = (uint32_t)(r >> 32);
+        ASSERT_EQ(fx__mul_u64_split(a, b), (uint64_t)a * b) << a << " " << b;
+        ASSERT_EQ(fx__sqr_u64_split((int32_t)a), (uint64_t)((int64_t)(int32_t)a * (int32_t)a)) << a;
+        ASSERT_EQ(fx__mul_s64_split((int32_t)a, (int32_t)b), (int64_t)(int32_t)a * (int32_t)b) << a << " " << b;
+    }
+}
+
 TEST(Arith, LongDivisionCoreMatchesHardware)
 {
     // floor(n / d) with remainder, for n < d * 2^32: every normalisation shift

@@ -94,6 +94,53 @@ FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a 
 FX_INLINE fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
 FX_INLINE fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
 
+/* Exact 32x32->64-bit products.  Cortex-M0 (FXRT_MUL_SPLIT) has only a 32x32->32
+ * multiply, and a 64-bit product in C calls libgcc's __aeabi_lmul (~44
+ * instructions plus the widening of both factors); four 16x16->32 products and
+ * their carries are about half that.  Elsewhere they are the plain C product. */
+FX_INLINE uint64_t fx__mul_u64_split(uint32_t a, uint32_t b)
+{
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint32_t lo = al * bl, hi = ah * bh, m1 = al * bh, m2 = ah * bl;
+    uint32_t mid = m1 + m2; /* a carry out of it is worth 2^48 */
+    hi += ((uint32_t)(mid < m1) << 16) + (mid >> 16);
+    mid <<= 16;
+    lo += mid;
+    hi += (uint32_t)(lo < mid);
+    return ((uint64_t)hi << 32) | lo;
+}
+/* a^2 from three 16x16 products: the two cross terms are one. */
+FX_INLINE uint64_t fx__sqr_u64_split(int32_t a)
+{
+    uint32_t m = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+    uint32_t al = m & 0xFFFFu, ah = m >> 16;
+    uint32_t lo = al * al, hi = ah * ah, mid = al * ah; /* 2 mid 2^16 = mid 2^17 */
+    hi += mid >> 15;
+    mid <<= 17;
+    lo += mid;
+    hi += (uint32_t)(lo < mid);
+    return ((uint64_t)hi << 32) | lo;
+}
+/* The signed product from the unsigned one of the same bits: a negative factor x
+ * reads as x + 2^32, which adds the other factor times 2^32, and only the high
+ * word needs that taken back. */
+FX_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
+{
+    uint64_t p = fx__mul_u64_split((uint32_t)a, (uint32_t)b);
+    uint32_t hi = (uint32_t)(p >> 32) - ((a < 0 ? (uint32_t)b : 0u) + (b < 0 ? (uint32_t)a : 0u));
+    /* to int64_t modulo 2^64, as gcc and clang define the conversion */
+    return (int64_t)(((uint64_t)hi << 32) | (uint32_t)p);
+}
+#if FXRT_MUL_SPLIT
+FX_INLINE uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return fx__mul_u64_split(a, b); }
+FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return fx__sqr_u64_split(a); }
+FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return fx__mul_s64_split(a, b); }
+#else
+FX_INLINE uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return (uint64_t)a * b; }
+FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return (uint64_t)((int64_t)a * a); }
+FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return (int64_t)a * b; }
+#endif
+
 /* Multiply, rounded to nearest (ties toward +infinity), saturating. */
 FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
 {
@@ -109,7 +156,7 @@ FX_INLINE fx_real fx_mul(fx_real a, fx_real b)
 #endif
 }
 /* Times a plain integer, saturating. */
-FX_INLINE fx_real fx_mul_int(fx_real a, int32_t n) { return fx__saturate((int64_t)a * n); }
+FX_INLINE fx_real fx_mul_int(fx_real a, int32_t n) { return fx__saturate(fx__mul_s64(a, n)); }
 
 /* a / b rounded to nearest (ties toward +infinity), saturating; see the contracts. */
 fx_real fx_div(fx_real a, fx_real b);

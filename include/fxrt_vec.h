@@ -54,7 +54,7 @@ FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
 {
     /* Each product fits 63 bits, their sum may not: add the halves (floor) and
      * keep the dropped low bits, so the single rounding stays exact. */
-    int64_t p0 = (int64_t)a.x * b.x, p1 = (int64_t)a.y * b.y, p2 = (int64_t)a.z * b.z;
+    int64_t p0 = fx__mul_s64(a.x, b.x), p1 = fx__mul_s64(a.y, b.y), p2 = fx__mul_s64(a.z, b.z);
     int64_t halves = (p0 >> 1) + (p1 >> 1) + (p2 >> 1);
     int64_t lows = (p0 & 1) + (p1 & 1) + (p2 & 1);
     /* round((2 halves + lows) / 2^16) = floor((halves + 2^14 + lows/2) / 2^15) */
@@ -65,7 +65,7 @@ FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
  * the only factor of that size and it cannot occur on both sides. */
 FX_INLINE fx_real fx__cross_term(fx_real a, fx_real d, fx_real b, fx_real c)
 {
-    return fx__saturate(((int64_t)a * d - (int64_t)b * c + 0x8000) >> 16);
+    return fx__saturate((fx__mul_s64(a, d) - fx__mul_s64(b, c) + 0x8000) >> 16);
 }
 
 FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)

@@ -13,7 +13,7 @@
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 typedef int64_t wide; /* exact products of two coordinates */
-#define WIDE_MUL(a, b) ((int64_t)(a) * (int64_t)(b))
+#define WIDE_MUL(a, b) fx__mul_s64((a), (b))
 #else
 typedef fx_real wide;
 #define WIDE_MUL(a, b) ((a) * (b))

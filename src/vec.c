@@ -7,8 +7,7 @@
 /* x^2 + y^2 + z^2 in Q32: each square is at most 2^62, so the sum fits 64 bits. */
 static uint64_t squared_length(fx_vec3 v)
 {
-    return (uint64_t)((int64_t)v.x * v.x) + (uint64_t)((int64_t)v.y * v.y) +
-           (uint64_t)((int64_t)v.z * v.z);
+    return fx__sqr_u64(v.x) + fx__sqr_u64(v.y) + fx__sqr_u64(v.z);
 }
 
 fx_real fx_vec3_length(fx_vec3 v)
@@ -46,9 +45,9 @@ static uint32_t rsqrt_q30(uint32_t m)
     uint32_t y = (uint32_t)rsqrt_guess[(m >> 24) - 64] << 16;
     int i;
     for (i = 0; i < 2; i++) {
-        uint32_t ty = (uint32_t)(((uint64_t)y * m) >> 32);          /* t y, Q30 */
-        uint32_t ty2 = (uint32_t)(((uint64_t)ty * y) >> 30);        /* t y^2, Q30, ~1 */
-        y = (uint32_t)(((uint64_t)y * ((3u << 30) - ty2)) >> 31);  /* Q30 */
+        uint32_t ty = (uint32_t)(fx__mul_u64(y, m) >> 32);          /* t y, Q30 */
+        uint32_t ty2 = (uint32_t)(fx__mul_u64(ty, y) >> 30);        /* t y^2, Q30, ~1 */
+        y = (uint32_t)(fx__mul_u64(y, (3u << 30) - ty2) >> 31);     /* Q30 */
     }
     return y;
 }
@@ -56,7 +55,7 @@ static uint32_t rsqrt_q30(uint32_t m)
 /* c * y / 2^shift, rounded to nearest (ties away from zero). */
 static fx_real scale_component(fx_real c, uint32_t y, unsigned shift)
 {
-    uint64_t m = ((uint64_t)fx__magnitude(c) * y + ((uint64_t)1 << (shift - 1))) >> shift;
+    uint64_t m = (fx__mul_u64(fx__magnitude(c), y) + ((uint64_t)1 << (shift - 1))) >> shift;
     return c < 0 ? -(fx_real)m : (fx_real)m;
 }
 
@@ -80,7 +79,7 @@ static fx_vec3 unit_and_length(fx_vec3 v, fx_real *length)
     y = rsqrt_q30(m);
     shift = 46 - z / 2;
     if (length) { /* sqrt(s) = m y 2^-(30 + z/2), to about 30 bits */
-        root = ((uint64_t)m * y + ((uint64_t)1 << (29 + z / 2))) >> (30 + z / 2);
+        root = (fx__mul_u64(m, y) + ((uint64_t)1 << (29 + z / 2))) >> (30 + z / 2);
         *length = root > (uint64_t)INT32_MAX ? FX_MAX : (fx_real)root;
     }
     return fx_vec3_make(scale_component(v.x, y, shift), scale_component(v.y, y, shift),
