@@ -49,6 +49,18 @@
 #endif
 #endif
 
+/* Square roots from multiplies only (1), or with 32/32-bit divides (0).  Cores
+ * without a divide instruction (Cortex-M0/M0+) would call libgcc's __aeabi_uidiv
+ * (~40 instructions) for each; cores with one divide faster than the reciprocal
+ * square root takes.  Same results either way: both are settled exactly. */
+#if !defined(FXRT_DIVIDE_FREE)
+#if defined(__ARM_ARCH_6M__)
+#define FXRT_DIVIDE_FREE 1
+#else
+#define FXRT_DIVIDE_FREE 0
+#endif
+#endif
+
 /* The deepest ray tree a render may ask for (the eye ray is depth 1).  The
  * explicit trace stack holds FXRT_MAX_DEPTH + 1 pending rays of ~44 bytes each,
  * on the C stack of fxrt_trace: 5 gives the SPD's depth and 264 bytes. */
@@ -81,6 +93,9 @@
 #endif
 #if FXRT_DIV_WIDE != 0 && FXRT_DIV_WIDE != 1
 #error "FXRT_DIV_WIDE must be 0 or 1"
+#endif
+#if FXRT_DIVIDE_FREE != 0 && FXRT_DIVIDE_FREE != 1
+#error "FXRT_DIVIDE_FREE must be 0 or 1"
 #endif
 #if FXRT_FORCE_INLINE != 0 && FXRT_FORCE_INLINE != 1
 #error "FXRT_FORCE_INLINE must be 0 or 1"

@@ -19,6 +19,7 @@ refuse() { # expected message, extra flags...
 refuse "FXRT_NUMBER must be" -DFXRT_NUMBER=7
 refuse "FXRT_MUL_SPLIT must be 0 or 1" -DFXRT_MUL_SPLIT=2
 refuse "FXRT_DIV_WIDE must be 0 or 1" -DFXRT_DIV_WIDE=-1
+refuse "FXRT_DIVIDE_FREE must be 0 or 1" -DFXRT_DIVIDE_FREE=3
 # an option defined without a value cannot be tested with #if: the build stops
 refuse "error" -DFXRT_NUMBER=
 # a user config file that misspells a value it uses in #if: -Wundef catches it

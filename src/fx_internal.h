@@ -66,6 +66,11 @@ FX_INLINE int32_t fx__mul_hi(int32_t h, int32_t u)
 #endif
 }
 
+/* 1/sqrt(m / 2^32) in Q30 for m in [2^30, 2^32): a value in (1, 2], to about
+ * 30 bits; shared by the square roots and the normalisation, whose bits depend
+ * on it exactly. */
+uint32_t fx__rsqrt_q30(uint32_t m);
+
 /* floor(n / d) with its remainder, for d != 0 and n < d * 2^32 (the quotient fits
  * in 32 bits).  fx__udiv64_narrow uses only 32/32-bit divides. */
 uint32_t fx__udiv64_narrow(uint64_t n, uint32_t d, uint32_t *rem);

@@ -3,4 +3,5 @@
  * that FXRT_CONFIG_FILE reaches the library. */
 #define FXRT_MUL_SPLIT 1
 #define FXRT_DIV_WIDE 0
+#define FXRT_DIVIDE_FREE 1
 #define FXRT_TEST_CONFIG_NAME "narrow"
