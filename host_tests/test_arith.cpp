@@ -186,6 +186,19 @@ TEST(Arith, WideProductsSplitAreExact)
     }
 }
 
+TEST(Arith, WideShiftsOnHalves)
+{
+    // the 64-bit shifts by a variable of the M0 path (plain shifts elsewhere)
+    std::mt19937_64 own(1214);
+    for (int i = 0; i < 20000; i++) {
+        uint64_t v = own() >> (i % 64);
+        for (unsigned s = 0; s < 64; s++) {
+            ASSERT_EQ(fx__shr_u64(v, s), v >> s) << v << " " << s;
+            ASSERT_EQ(fx__top_shl_u64(v, s), (uint32_t)((v << s) >> 32)) << v << " " << s;
+        }
+    }
+}
+
 TEST(Arith, LongDivisionCoreMatchesHardware)
 {
     // floor(n / d) with remainder, for n < d * 2^32: every normalisation shift

@@ -66,6 +66,36 @@ FX_INLINE int32_t fx__mul_hi(int32_t h, int32_t u)
 #endif
 }
 
+/* v >> s, and the top word of v << s, for s < 64.  Cortex-M0 calls libgcc
+ * (__aeabi_llsr, __aeabi_llsl) for a 64-bit shift by a variable; on the halves
+ * it is a branch and three 32-bit shifts. */
+FX_INLINE uint64_t fx__shr_u64(uint64_t v, unsigned s)
+{
+#if FXRT_MUL_SPLIT
+    uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    if (s >= 32)
+        return hi >> (s - 32);
+    if (s == 0)
+        return v;
+    return ((uint64_t)(hi >> s) << 32) | (hi << (32 - s)) | (lo >> s);
+#else
+    return v >> s;
+#endif
+}
+FX_INLINE uint32_t fx__top_shl_u64(uint64_t v, unsigned s)
+{
+#if FXRT_MUL_SPLIT
+    uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    if (s >= 32)
+        return lo << (s - 32);
+    if (s == 0)
+        return hi;
+    return (hi << s) | (lo >> (32 - s));
+#else
+    return (uint32_t)((v << s) >> 32);
+#endif
+}
+
 /* 1/sqrt(m / 2^32) in Q30 for m in [2^30, 2^32): a value in (1, 2], to about
  * 30 bits; shared by the square roots and the normalisation, whose bits depend
  * on it exactly. */

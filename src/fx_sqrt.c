@@ -71,7 +71,7 @@ uint32_t fx__sqrt_u64(uint64_t n)
     if (n == 0)
         return 0;
     z = fx__clz64(n) & ~1u; /* an even shift, so sqrt(n << z) = sqrt(n) << z/2 */
-    m = (uint32_t)((n << z) >> 32); /* in [2^30, 2^32) */
+    m = fx__top_shl_u64(n, z); /* in [2^30, 2^32) */
     /* sqrt(m 2^32) = m / sqrt(m / 2^32) 2^-16 = m y 2^-30 with y = fx__rsqrt_q30(m),
      * to about 30 bits (a few units here), and sqrt(n) = that 2^(-z/2). */
     estimate = fx__mul_u64(m, fx__rsqrt_q30(m)) >> 30;

@@ -16,10 +16,12 @@ fx_real fx_vec3_length(fx_vec3 v)
     return length > (uint32_t)INT32_MAX ? FX_MAX : (fx_real)length;
 }
 
-/* c * y / 2^shift, rounded to nearest (ties away from zero). */
+/* c * y / 2^shift, rounded to nearest (ties away from zero), for a result
+ * below 2^31: floor((p + 2^(k-1)) / 2^k) = floor((floor(p / 2^(k-1)) + 1) / 2)
+ * keeps the rounding out of the 64-bit sum. */
 static fx_real scale_component(fx_real c, uint32_t y, unsigned shift)
 {
-    uint64_t m = (fx__mul_u64(fx__magnitude(c), y) + ((uint64_t)1 << (shift - 1))) >> shift;
+    uint32_t m = ((uint32_t)fx__shr_u64(fx__mul_u64(fx__magnitude(c), y), shift - 1) + 1) >> 1;
     return c < 0 ? -(fx_real)m : (fx_real)m;
 }
 
@@ -39,11 +41,11 @@ static fx_vec3 unit_and_length(fx_vec3 v, fx_real *length)
      * sqrt(m) 2^(16 - z/2) to 30 bits, and 1/sqrt(m) = y 2^-46, so
      * n = v y 2^(z/2 - 46). */
     z = fx__clz64(s) & ~1u;
-    m = (uint32_t)((s << z) >> 32);
+    m = fx__top_shl_u64(s, z);
     y = fx__rsqrt_q30(m);
     shift = 46 - z / 2;
     if (length) { /* sqrt(s) = m y 2^-(30 + z/2), to about 30 bits */
-        root = (fx__mul_u64(m, y) + ((uint64_t)1 << (29 + z / 2))) >> (30 + z / 2);
+        root = (fx__shr_u64(fx__mul_u64(m, y), 29 + z / 2) + 1) >> 1;
         *length = root > (uint64_t)INT32_MAX ? FX_MAX : (fx_real)root;
     }
     return fx_vec3_make(scale_component(v.x, y, shift), scale_component(v.y, y, shift),
