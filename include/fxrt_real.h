@@ -121,15 +121,23 @@ FX_INLINE uint64_t fx__sqr_u64_split(int32_t a)
     hi += (uint32_t)(lo < mid);
     return ((uint64_t)hi << 32) | lo;
 }
-/* The signed product from the unsigned one of the same bits: a negative factor x
- * reads as x + 2^32, which adds the other factor times 2^32, and only the high
- * word needs that taken back. */
+/* The signed product from signed high halves (ah = a >> 16) and unsigned low
+ * ones: a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, each cross term fits
+ * an int32_t and is added with its carry into the high word. */
 FX_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
 {
-    uint64_t p = fx__mul_u64_split((uint32_t)a, (uint32_t)b);
-    uint32_t hi = (uint32_t)(p >> 32) - ((a < 0 ? (uint32_t)b : 0u) + (b < 0 ? (uint32_t)a : 0u));
+    int32_t ah = a >> 16, bh = b >> 16;
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    int32_t m1 = ah * (int32_t)bl, m2 = (int32_t)al * bh;
+    uint32_t lo = al * bl, hi = (uint32_t)(ah * bh), t;
+    t = (uint32_t)m1 << 16;
+    lo += t;
+    hi += (uint32_t)(m1 >> 16) + (uint32_t)(lo < t);
+    t = (uint32_t)m2 << 16;
+    lo += t;
+    hi += (uint32_t)(m2 >> 16) + (uint32_t)(lo < t);
     /* to int64_t modulo 2^64, as gcc and clang define the conversion */
-    return (int64_t)(((uint64_t)hi << 32) | (uint32_t)p);
+    return (int64_t)(((uint64_t)hi << 32) | lo);
 }
 #if FXRT_MUL_SPLIT
 FX_INLINE uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return fx__mul_u64_split(a, b); }

@@ -22,6 +22,9 @@ static const int32_t exp2_poly[6] = {
 };
 #define LOG2E_Q30 INT32_C(1549082005)
 #define LOG2E_Q40 INT64_C(1586259972792)
+#define LOG2E_Q40_HI 369u         /* LOG2E_Q40 >> 32 */
+#define LOG2E_Q40_LO 0x547652B8u  /* its low 32 bits */
+FXRT_STATIC_ASSERT((((uint64_t)LOG2E_Q40_HI << 32) | LOG2E_Q40_LO) == (uint64_t)LOG2E_Q40, log2e_q40_halves);
 
 /* 2^(-f / 2^32) for f in [0, 2^32), in Q31: a value in (1/2, 1]. */
 static uint32_t exp2_neg_fraction(uint32_t f)
@@ -34,8 +37,7 @@ static uint32_t exp2_neg_fraction(uint32_t f)
     h = exp2_poly[1] + fx__mul_hi(h, g);
     h = exp2_poly[0] + fx__mul_hi(h, g);
     /* p = 1 + g h in Q31, in (0.91, 1]; then times 2^(-j/8) */
-    return (uint32_t)(((uint64_t)exp2_table[f >> 29] *
-                           (uint32_t)((INT64_C(1) << 31) + fx__mul_hi(h, g)) +
+    return (uint32_t)((fx__mul_u64(exp2_table[f >> 29], (uint32_t)((INT64_C(1) << 31) + fx__mul_hi(h, g))) +
                        0x40000000u) >>
                       31);
 }
@@ -76,8 +78,12 @@ fx_real fx_exp(fx_real x)
      * log2(e) in Q30 suffices: one 32x32 multiply.  Results above 1 carry up to 31
      * significant bits and take log2(e) in Q40. */
     if (x <= 0)
-        return exp2_neg(((int64_t)-x * LOG2E_Q30 + (1 << 13)) >> 14);
-    return exp2_neg(-(((int64_t)x * LOG2E_Q40 + (INT64_C(1) << 23)) >> 24));
+        return exp2_neg((fx__mul_s64(-x, LOG2E_Q30) + (1 << 13)) >> 14);
+    /* x < 2^20 here, so x LOG2E_Q40 = x lo + (x hi) 2^32 with hi = 369 (both
+     * 32x32 products). */
+    return exp2_neg(-(((int64_t)(fx__mul_u64((uint32_t)x, LOG2E_Q40_LO) + ((uint64_t)((uint32_t)x * LOG2E_Q40_HI) << 32)) +
+                       (INT64_C(1) << 23)) >>
+                      24));
 }
 
 /* log2(1 + j/16) as -log2 of the reciprocals below, so that m * R_j * 2^L_j = m
@@ -105,7 +111,7 @@ static int64_t log2_q32(uint32_t x)
     uint32_t m = x << lz; /* x = m 2^(lz - 31) in Q16 units: m / 2^31 in [1, 2) */
     uint32_t j = (m >> 27) & 15u;
     /* m R_j lies in [1, 1 + 1/16): u = m R_j - 1, Q32 */
-    uint64_t scaled = ((uint64_t)m * log2_recip[j] + 0x20000000u) >> 30;
+    uint64_t scaled = (fx__mul_u64(m, log2_recip[j]) + 0x20000000u) >> 30;
     int32_t u = (int32_t)((int64_t)scaled - (INT64_C(1) << 32));
     int64_t tail;
     int32_t h = log2_poly[6];
@@ -115,7 +121,7 @@ static int64_t log2_q32(uint32_t x)
     h = log2_poly[2] + fx__mul_hi(h, u);
     h = log2_poly[1] + fx__mul_hi(h, u);
     h = log2_poly[0] + fx__mul_hi(h, u);
-    tail = ((int64_t)h * u) >> 30; /* u h in Q32 */
+    tail = fx__mul_s64(h, u) >> 30; /* u h in Q32 */
     return (int64_t)(15 - (int32_t)lz) * (INT64_C(1) << 32) + log2_table[j] + tail;
 }
 

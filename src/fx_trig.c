@@ -27,7 +27,7 @@ static const int32_t cos_poly[7] = {
 /* sin and cos of t quarter turns, t in Q32 and at most 1/2; Q30 results. */
 static int32_t sin_quarter(uint32_t t)
 {
-    int32_t t2 = (int32_t)(((uint64_t)t * t) >> 32); /* at most 2^30 */
+    int32_t t2 = (int32_t)(fx__mul_u64(t, t) >> 32); /* at most 2^30 */
     int32_t h = sin_poly[5];
     h = sin_poly[4] + fx__mul_hi(h, t2);
     h = sin_poly[3] + fx__mul_hi(h, t2);
@@ -39,7 +39,7 @@ static int32_t sin_quarter(uint32_t t)
 
 static int32_t cos_quarter(uint32_t t)
 {
-    int32_t t2 = (int32_t)(((uint64_t)t * t) >> 32);
+    int32_t t2 = (int32_t)(fx__mul_u64(t, t) >> 32);
     int32_t h = cos_poly[6];
     h = cos_poly[5] + fx__mul_hi(h, t2);
     h = cos_poly[4] + fx__mul_hi(h, t2);
@@ -54,7 +54,7 @@ static void sincos_q30(fx_real x, int32_t *sine, int32_t *cosine)
 {
     uint32_t ux = fx__magnitude(x);
     /* |x| (2/pi) in quarter turns, Q48: whole quarter turns above bit 48 */
-    uint64_t turns = (uint64_t)ux * TWO_OVER_PI_HI + (((uint64_t)ux * TWO_OVER_PI_LO) >> 32);
+    uint64_t turns = fx__mul_u64(ux, TWO_OVER_PI_HI) + (fx__mul_u64(ux, TWO_OVER_PI_LO) >> 32);
     unsigned quadrant = (unsigned)(turns >> 48) & 3u;
     uint32_t f = (uint32_t)(turns >> 16);
     int32_t s, c;
@@ -116,8 +116,8 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
     unsigned cut = fx__clz32(den) < 5 ? 5 - fx__clz32(den) : 0;
     uint32_t dn = den >> cut, nm = num >> cut; /* below 2^27: 16 nm + dn fits */
     uint32_t j = (16 * nm + dn) / (2 * dn);
-    int64_t top = 8 * (int64_t)num - (int64_t)j * den;
-    uint64_t bottom = 8 * (uint64_t)den + (uint64_t)j * num; /* < 2^36 */
+    int64_t top = 8 * (int64_t)num - (int64_t)fx__mul_u64(j, den);
+    uint64_t bottom = 8 * (uint64_t)den + fx__mul_u64(j, num); /* < 2^36 */
     uint64_t top_m = top < 0 ? (uint64_t)-top : (uint64_t)top;
     unsigned lz = fx__clz64(bottom);
     uint32_t u, rem;
@@ -133,13 +133,13 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
         top_m >>= 32 - lz;
     }
     u = fx__udiv64(top_m << 32, (uint32_t)bottom, &rem);
-    u2 = (int32_t)(((uint64_t)u * u) >> 32);
+    u2 = (int32_t)(fx__mul_u64(u, u) >> 32);
     h = atan_poly[4];
     h = atan_poly[3] + fx__mul_hi(h, u2);
     h = atan_poly[2] + fx__mul_hi(h, u2);
     h = atan_poly[1] + fx__mul_hi(h, u2);
     h = atan_poly[0] + fx__mul_hi(h, u2);
-    tail = ((int64_t)h * u) >> 30; /* u h in Q32 */
+    tail = fx__mul_s64(h, (int32_t)u) >> 30; /* u h in Q32; u <= 2^28 */
     return (uint32_t)(top < 0 ? atan_table[j] - tail : atan_table[j] + tail);
 }
 
@@ -171,7 +171,7 @@ fx_real fx_acos(fx_real x)
     /* acos(x) = atan2(sqrt(1 - x^2), x), both sides in Q24: (1 - x)(1 + x) is
      * exact in Q32, and its root in Q24 keeps the steep ends accurate. */
     uint32_t ax = fx__magnitude(fx_clamp(x, -FX_ONE, FX_ONE));
-    uint64_t one_minus_x2 = (uint64_t)(0x10000u - ax) * (0x10000u + ax); /* Q32 */
+    uint64_t one_minus_x2 = fx__mul_u64(0x10000u - ax, 0x10000u + ax); /* Q32 */
     return angle_of(ax << 8, x < 0, fx__sqrt_u64(one_minus_x2 << 16), 0);
 }
 
