@@ -55,8 +55,17 @@ FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
     /* Each product fits 63 bits, their sum may not: add the halves (floor) and
      * keep the dropped low bits, so the single rounding stays exact. */
     int64_t p0 = fx__mul_s64(a.x, b.x), p1 = fx__mul_s64(a.y, b.y), p2 = fx__mul_s64(a.z, b.z);
-    int64_t halves = (p0 >> 1) + (p1 >> 1) + (p2 >> 1);
-    int64_t lows = (p0 & 1) + (p1 & 1) + (p2 & 1);
+    /* The usual case: every product below 2^61 in magnitude (high words within
+     * +-2^29), so the plain sum fits and rounds the same; saves the halving, a
+     * third of the dot product on Cortex-M0. */
+    uint32_t tops = ((uint32_t)((uint64_t)p0 >> 32) + 0x20000000u) |
+                    ((uint32_t)((uint64_t)p1 >> 32) + 0x20000000u) |
+                    ((uint32_t)((uint64_t)p2 >> 32) + 0x20000000u);
+    int64_t halves, lows;
+    if (tops < 0x40000000u)
+        return fx__saturate((p0 + p1 + p2 + 0x8000) >> 16);
+    halves = (p0 >> 1) + (p1 >> 1) + (p2 >> 1);
+    lows = (p0 & 1) + (p1 & 1) + (p2 & 1);
     /* round((2 halves + lows) / 2^16) = floor((halves + 2^14 + lows/2) / 2^15) */
     return fx__saturate((halves + 0x4000 + (lows >> 1)) >> 15);
 }
