@@ -50,7 +50,7 @@ FX_INLINE fx_vec3 fx_vec3_mul(fx_vec3 a, fx_vec3 b)
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
-FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
+FX_INLINE fx_real fx__vec3_dot(fx_vec3 a, fx_vec3 b)
 {
     /* Each product fits 63 bits, their sum may not: add the halves (floor) and
      * keep the dropped low bits, so the single rounding stays exact. */
@@ -69,6 +69,13 @@ FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
     /* round((2 halves + lows) / 2^16) = floor((halves + 2^14 + lows/2) / 2^15) */
     return fx__saturate((halves + 0x4000 + (lows >> 1)) >> 15);
 }
+
+#if FXRT_FORCE_INLINE
+FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b) { return fx__vec3_dot(a, b); }
+#else
+/* Out of line anyway without forced inlining: one copy (vec.c). */
+fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b);
+#endif
 
 /* a*d - b*c rounded once; never overflows 64 bits since |INT32_MIN| = 2^31 is
  * the only factor of that size and it cannot occur on both sides. */

@@ -9,6 +9,10 @@
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
+#if FXRT_MUL_SPLIT && !FXRT_FORCE_INLINE
+uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return fx__mul_u64_split(a, b); }
+#endif
+
 fx_real fx__mul_split(fx_real a, fx_real b)
 {
     uint32_t ua = fx__magnitude(a), ub = fx__magnitude(b);

@@ -4,6 +4,10 @@
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
+#if !FXRT_FORCE_INLINE
+fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b) { return fx__vec3_dot(a, b); }
+#endif
+
 /* x^2 + y^2 + z^2 in Q32: each square is at most 2^62, so the sum fits 64 bits. */
 static uint64_t squared_length(fx_vec3 v)
 {
