@@ -73,14 +73,14 @@ FX_INLINE int32_t fx_floor_int(fx_real a) { return a >> 16; }
 /* The same saturation, from the overflow flag: two instructions where the
  * 64-bit sum takes six (the only overflow-free result that differs, INT32_MIN,
  * is mapped to FX_MIN as fx__saturate does). */
-FX_INLINE fx_real fx_add(fx_real a, fx_real b)
+FX_INLINE fx_real fx__add(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_add_overflow(a, b, &s))
         return a < 0 ? FX_MIN : FX_MAX;
     return s == INT32_MIN ? FX_MIN : s;
 }
-FX_INLINE fx_real fx_sub(fx_real a, fx_real b)
+FX_INLINE fx_real fx__sub(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_sub_overflow(a, b, &s))
@@ -88,8 +88,17 @@ FX_INLINE fx_real fx_sub(fx_real a, fx_real b)
     return s == INT32_MIN ? FX_MIN : s;
 }
 #else
-FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
-FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a - b); }
+FX_INLINE fx_real fx__add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
+FX_INLINE fx_real fx__sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a - b); }
+#endif
+#if FXRT_FORCE_INLINE
+FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return fx__add(a, b); }
+FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__sub(a, b); }
+#else
+/* Out of line anyway without forced inlining (Cortex-M0): one copy (fx_mul.c),
+ * not one per source file. */
+fx_real fx_add(fx_real a, fx_real b);
+fx_real fx_sub(fx_real a, fx_real b);
 #endif
 FX_INLINE fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
 FX_INLINE fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }

@@ -9,6 +9,10 @@
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
+#if !FXRT_FORCE_INLINE
+fx_real fx_add(fx_real a, fx_real b) { return fx__add(a, b); }
+fx_real fx_sub(fx_real a, fx_real b) { return fx__sub(a, b); }
+#endif
 #if FXRT_MUL_SPLIT && !FXRT_FORCE_INLINE
 uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return fx__mul_u64_split(a, b); }
 #endif
