@@ -66,6 +66,17 @@ FX_INLINE int32_t fx__mul_hi(int32_t h, int32_t u)
 #endif
 }
 
+/* fx__mul_u64 inlined, for the hot steps of the roots and the normalisation
+ * (on Cortex-M0 fx__mul_u64 is one shared out-of-line copy). */
+FX_INLINE uint64_t fx__mul_u64_hot(uint32_t a, uint32_t b)
+{
+#if FXRT_MUL_SPLIT && FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return fx__mul_u64_split(a, b);
+#else
+    return (uint64_t)a * b;
+#endif
+}
+
 /* v >> s, and the top word of v << s, for s < 64.  Cortex-M0 calls libgcc
  * (__aeabi_llsr, __aeabi_llsl) for a 64-bit shift by a variable; on the halves
  * it is a branch and three 32-bit shifts. */

@@ -55,9 +55,9 @@ uint32_t fx__rsqrt_q30(uint32_t m)
     ty2 = mul_small_shr(g, ty, 14);
     y = mul_small_shr(g, (3u << 30) - ty2, 15);
     /* the same step at full width */
-    ty = (uint32_t)(fx__mul_u64(y, m) >> 32);
-    ty2 = (uint32_t)(fx__mul_u64(ty, y) >> 30);
-    return (uint32_t)(fx__mul_u64(y, (3u << 30) - ty2) >> 31);
+    ty = (uint32_t)(fx__mul_u64_hot(y, m) >> 32);
+    ty2 = (uint32_t)(fx__mul_u64_hot(ty, y) >> 30);
+    return (uint32_t)(fx__mul_u64_hot(y, (3u << 30) - ty2) >> 31);
 }
 
 #if FXRT_DIVIDE_FREE

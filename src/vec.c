@@ -25,7 +25,7 @@ fx_real fx_vec3_length(fx_vec3 v)
  * keeps the rounding out of the 64-bit sum. */
 static fx_real scale_component(fx_real c, uint32_t y, unsigned shift)
 {
-    uint32_t m = ((uint32_t)fx__shr_u64(fx__mul_u64(fx__magnitude(c), y), shift - 1) + 1) >> 1;
+    uint32_t m = ((uint32_t)fx__shr_u64(fx__mul_u64_hot(fx__magnitude(c), y), shift - 1) + 1) >> 1;
     return c < 0 ? -(fx_real)m : (fx_real)m;
 }
 
