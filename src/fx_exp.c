@@ -153,7 +153,8 @@ fx_real fx_pow(fx_real x, fx_real p)
     w_negative = (log_x < 0) != (p > 0);
     if ((64 - fx__clz64(lm)) + (32 - fx__clz32(pm)) > 62)
         return w_negative ? FX_MAX : 0;
-    w = (lm * pm + 0x8000u) >> 16; /* Q32 */
+    /* lm pm < 2^62 by the test above: two 32x32 products, the high one shifted */
+    w = (fx__mul_u64((uint32_t)lm, pm) + (fx__mul_u64((uint32_t)(lm >> 32), pm) << 32) + 0x8000u) >> 16; /* Q32 */
     if (w >= (uint64_t)40 << 32)
         return w_negative ? FX_MAX : 0;
     return exp2_neg(w_negative ? -(int64_t)w : (int64_t)w);
