@@ -73,14 +73,14 @@ FX_INLINE int32_t fx_floor_int(fx_real a) { return a >> 16; }
 /* The same saturation, from the overflow flag: two instructions where the
  * 64-bit sum takes six (the only overflow-free result that differs, INT32_MIN,
  * is mapped to FX_MIN as fx__saturate does). */
-FX_INLINE fx_real fx_add(fx_real a, fx_real b)
+FX_INLINE fx_real fx__add(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_add_overflow(a, b, &s))
         return a < 0 ? FX_MIN : FX_MAX;
     return s == INT32_MIN ? FX_MIN : s;
 }
-FX_INLINE fx_real fx_sub(fx_real a, fx_real b)
+FX_INLINE fx_real fx__sub(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_sub_overflow(a, b, &s))
@@ -88,11 +88,82 @@ FX_INLINE fx_real fx_sub(fx_real a, fx_real b)
     return s == INT32_MIN ? FX_MIN : s;
 }
 #else
-FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
-FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a - b); }
+FX_INLINE fx_real fx__add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
+FX_INLINE fx_real fx__sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a - b); }
+#endif
+#if FXRT_FORCE_INLINE
+FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return fx__add(a, b); }
+FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__sub(a, b); }
+#else
+/* Out of line anyway without forced inlining (Cortex-M0): one copy (fx_mul.c),
+ * not one per source file. */
+fx_real fx_add(fx_real a, fx_real b);
+fx_real fx_sub(fx_real a, fx_real b);
 #endif
 FX_INLINE fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
 FX_INLINE fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
+
+/* Exact 32x32->64-bit products.  Cortex-M0 (FXRT_MUL_SPLIT) has only a 32x32->32
+ * multiply, and a 64-bit product in C calls libgcc's __aeabi_lmul (~44
+ * instructions plus the widening of both factors); four 16x16->32 products and
+ * their carries are about half that.  Elsewhere they are the plain C product. */
+FX_INLINE uint64_t fx__mul_u64_split(uint32_t a, uint32_t b)
+{
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint32_t lo = al * bl, hi = ah * bh, m1 = al * bh, m2 = ah * bl;
+    uint32_t mid = m1 + m2; /* a carry out of it is worth 2^48 */
+    hi += ((uint32_t)(mid < m1) << 16) + (mid >> 16);
+    mid <<= 16;
+    lo += mid;
+    hi += (uint32_t)(lo < mid);
+    return ((uint64_t)hi << 32) | lo;
+}
+/* a^2 from three 16x16 products: the two cross terms are one. */
+FX_INLINE uint64_t fx__sqr_u64_split(int32_t a)
+{
+    uint32_t m = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+    uint32_t al = m & 0xFFFFu, ah = m >> 16;
+    uint32_t lo = al * al, hi = ah * ah, mid = al * ah; /* 2 mid 2^16 = mid 2^17 */
+    hi += mid >> 15;
+    mid <<= 17;
+    lo += mid;
+    hi += (uint32_t)(lo < mid);
+    return ((uint64_t)hi << 32) | lo;
+}
+/* The signed product from signed high halves (ah = a >> 16) and unsigned low
+ * ones: a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, each cross term fits
+ * an int32_t and is added with its carry into the high word. */
+FX_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
+{
+    int32_t ah = a >> 16, bh = b >> 16;
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    int32_t m1 = ah * (int32_t)bl, m2 = (int32_t)al * bh;
+    uint32_t lo = al * bl, hi = (uint32_t)(ah * bh), t;
+    t = (uint32_t)m1 << 16;
+    lo += t;
+    hi += (uint32_t)(m1 >> 16) + (uint32_t)(lo < t);
+    t = (uint32_t)m2 << 16;
+    lo += t;
+    hi += (uint32_t)(m2 >> 16) + (uint32_t)(lo < t);
+    /* to int64_t modulo 2^64, as gcc and clang define the conversion */
+    return (int64_t)(((uint64_t)hi << 32) | lo);
+}
+#if FXRT_MUL_SPLIT && !FXRT_FORCE_INLINE
+/* Out of line anyway without forced inlining: one copy of the unsigned product
+ * (fx_mul.c) instead of one per source file saves 150 bytes; the signed one
+ * stays per file, where gcc inlines it into the hottest callers. */
+uint64_t fx__mul_u64(uint32_t a, uint32_t b);
+FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return fx__mul_s64_split(a, b); }
+FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return fx__sqr_u64_split(a); }
+#elif FXRT_MUL_SPLIT
+FX_INLINE uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return fx__mul_u64_split(a, b); }
+FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return fx__sqr_u64_split(a); }
+FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return fx__mul_s64_split(a, b); }
+#else
+FX_INLINE uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return (uint64_t)a * b; }
+FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return (uint64_t)((int64_t)a * a); }
+FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return (int64_t)a * b; }
+#endif
 
 /* Multiply, rounded to nearest (ties toward +infinity), saturating. */
 FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
@@ -117,7 +188,7 @@ FX_INLINE fx_real fx_mul(fx_real a, fx_real b)
 #endif
 }
 /* Times a plain integer, saturating. */
-FX_INLINE fx_real fx_mul_int(fx_real a, int32_t n) { return fx__saturate((int64_t)a * n); }
+FX_INLINE fx_real fx_mul_int(fx_real a, int32_t n) { return fx__saturate(fx__mul_s64(a, n)); }
 
 /* a / b rounded to nearest (ties toward +infinity), saturating; see the contracts. */
 fx_real fx_div(fx_real a, fx_real b);

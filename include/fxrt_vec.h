@@ -50,22 +50,38 @@ FX_INLINE fx_vec3 fx_vec3_mul(fx_vec3 a, fx_vec3 b)
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
-FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b)
+FX_INLINE fx_real fx__vec3_dot(fx_vec3 a, fx_vec3 b)
 {
     /* Each product fits 63 bits, their sum may not: add the halves (floor) and
      * keep the dropped low bits, so the single rounding stays exact. */
-    int64_t p0 = (int64_t)a.x * b.x, p1 = (int64_t)a.y * b.y, p2 = (int64_t)a.z * b.z;
-    int64_t halves = (p0 >> 1) + (p1 >> 1) + (p2 >> 1);
-    int64_t lows = (p0 & 1) + (p1 & 1) + (p2 & 1);
+    int64_t p0 = fx__mul_s64(a.x, b.x), p1 = fx__mul_s64(a.y, b.y), p2 = fx__mul_s64(a.z, b.z);
+    /* The usual case: every product below 2^61 in magnitude (high words within
+     * +-2^29), so the plain sum fits and rounds the same; saves the halving, a
+     * third of the dot product on Cortex-M0. */
+    uint32_t tops = ((uint32_t)((uint64_t)p0 >> 32) + 0x20000000u) |
+                    ((uint32_t)((uint64_t)p1 >> 32) + 0x20000000u) |
+                    ((uint32_t)((uint64_t)p2 >> 32) + 0x20000000u);
+    int64_t halves, lows;
+    if (tops < 0x40000000u)
+        return fx__saturate((p0 + p1 + p2 + 0x8000) >> 16);
+    halves = (p0 >> 1) + (p1 >> 1) + (p2 >> 1);
+    lows = (p0 & 1) + (p1 & 1) + (p2 & 1);
     /* round((2 halves + lows) / 2^16) = floor((halves + 2^14 + lows/2) / 2^15) */
     return fx__saturate((halves + 0x4000 + (lows >> 1)) >> 15);
 }
+
+#if FXRT_FORCE_INLINE
+FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b) { return fx__vec3_dot(a, b); }
+#else
+/* Out of line anyway without forced inlining: one copy (vec.c). */
+fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b);
+#endif
 
 /* a*d - b*c rounded once; never overflows 64 bits since |INT32_MIN| = 2^31 is
  * the only factor of that size and it cannot occur on both sides. */
 FX_INLINE fx_real fx__cross_term(fx_real a, fx_real d, fx_real b, fx_real c)
 {
-    return fx__saturate(((int64_t)a * d - (int64_t)b * c + 0x8000) >> 16);
+    return fx__saturate((fx__mul_s64(a, d) - fx__mul_s64(b, c) + 0x8000) >> 16);
 }
 
 FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)

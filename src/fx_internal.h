@@ -66,6 +66,52 @@ FX_INLINE int32_t fx__mul_hi(int32_t h, int32_t u)
 #endif
 }
 
+/* fx__mul_u64 inlined, for the hot steps of the roots and the normalisation
+ * (on Cortex-M0 fx__mul_u64 is one shared out-of-line copy). */
+FX_INLINE uint64_t fx__mul_u64_hot(uint32_t a, uint32_t b)
+{
+#if FXRT_MUL_SPLIT && FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return fx__mul_u64_split(a, b);
+#else
+    return (uint64_t)a * b;
+#endif
+}
+
+/* v >> s, and the top word of v << s, for s < 64.  Cortex-M0 calls libgcc
+ * (__aeabi_llsr, __aeabi_llsl) for a 64-bit shift by a variable; on the halves
+ * it is a branch and three 32-bit shifts. */
+FX_INLINE uint64_t fx__shr_u64(uint64_t v, unsigned s)
+{
+#if FXRT_MUL_SPLIT
+    uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    if (s >= 32)
+        return hi >> (s - 32);
+    if (s == 0)
+        return v;
+    return ((uint64_t)(hi >> s) << 32) | (hi << (32 - s)) | (lo >> s);
+#else
+    return v >> s;
+#endif
+}
+FX_INLINE uint32_t fx__top_shl_u64(uint64_t v, unsigned s)
+{
+#if FXRT_MUL_SPLIT
+    uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    if (s >= 32)
+        return lo << (s - 32);
+    if (s == 0)
+        return hi;
+    return (hi << s) | (lo >> (32 - s));
+#else
+    return (uint32_t)((v << s) >> 32);
+#endif
+}
+
+/* 1/sqrt(m / 2^32) in Q30 for m in [2^30, 2^32): a value in (1, 2], to about
+ * 30 bits; shared by the square roots and the normalisation, whose bits depend
+ * on it exactly. */
+uint32_t fx__rsqrt_q30(uint32_t m);
+
 /* floor(n / d) with its remainder, for d != 0 and n < d * 2^32 (the quotient fits
  * in 32 bits).  fx__udiv64_narrow uses only 32/32-bit divides. */
 uint32_t fx__udiv64_narrow(uint64_t n, uint32_t d, uint32_t *rem);
