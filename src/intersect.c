@@ -42,6 +42,15 @@ static int difference(fx_real a, fx_real b, fx_real *out)
     return 1;
 #endif
 }
+
+/* |d|^2 - 1 in Q32 for a unit direction d (|e| < 2^17): the low 32 bits of the
+ * sum of squares, which 32-bit products give, read as signed. */
+static int32_t low_word(fx_vec3 d)
+{
+    uint32_t e = (uint32_t)d.x * (uint32_t)d.x + (uint32_t)d.y * (uint32_t)d.y +
+                 (uint32_t)d.z * (uint32_t)d.z;
+    return e <= (uint32_t)INT32_MAX ? (int32_t)e : -(int32_t)~e - 1;
+}
 #endif
 
 int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real *t)
@@ -55,7 +64,7 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
     int32_t e;
     int64_t exact_b;
-    uint64_t l2, bb, d2, r2 = (uint64_t)WIDE_MUL(sphere->radius, sphere->radius);
+    uint64_t l2, bb, d2, r2 = fx__sqr_u64(sphere->radius);
     if (!difference(sphere->center.x, ray->origin.x, &l.x) ||
         !difference(sphere->center.y, ray->origin.y, &l.y) ||
         !difference(sphere->center.z, ray->origin.z, &l.z))
@@ -69,8 +78,8 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
      * distance of the centre from the ray up to the rounding of b (2 |b| 2^-17
      * units^2) and the error of |d|^2 (b^2 2^-15): only where that is clearly
      * beyond r^2, so the exact test below would reject them too. */
-    l2 = (uint64_t)WIDE_MUL(l.x, l.x) + (uint64_t)WIDE_MUL(l.y, l.y) + (uint64_t)WIDE_MUL(l.z, l.z);
-    bb = (uint64_t)WIDE_MUL(b, b);
+    l2 = fx__sqr_u64(l.x) + fx__sqr_u64(l.y) + fx__sqr_u64(l.z);
+    bb = fx__sqr_u64(b);
     if (l2 > bb + r2 + (bb >> 13) + 4 * (uint64_t)fx__magnitude(b) + 0x10000u)
         return 0;
 #else
@@ -86,10 +95,10 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     /* A Q16.16 unit vector is unit only to ~1e-5, which 100 units away moves the
      * hit by ~60 ulps: divide by |d|^2 = 1 + e to first order, b/(1 + e) ~ b - b e
      * and sqrt(disc / (1 + e)) ~ h - h e / 2, with e exact in Q32. */
-    e = (int32_t)(WIDE_MUL(d.x, d.x) + WIDE_MUL(d.y, d.y) + WIDE_MUL(d.z, d.z) - (INT64_C(1) << 32));
+    e = low_word(d);
     b = fx_sub(b, fx__mul_hi(b, e));
     v = fx_vec3_sub(l, fx_vec3_scale(d, b));
-    d2 = (uint64_t)WIDE_MUL(v.x, v.x) + (uint64_t)WIDE_MUL(v.y, v.y) + (uint64_t)WIDE_MUL(v.z, v.z);
+    d2 = fx__sqr_u64(v.x) + fx__sqr_u64(v.y) + fx__sqr_u64(v.z);
     if (d2 > r2)
         return 0;
     h = (fx_real)fx__sqrt_u64(r2 - d2);
@@ -178,6 +187,14 @@ static int fit_distance(const fxrt_plane_fit *fit, int two_sided, const fxrt_ray
  * side of the edge a->b the point p lies on.  Exact in the fixed build. */
 static wide edge_side(fx_real au, fx_real av, fx_real bu, fx_real bv, fx_real pu, fx_real pv)
 {
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    /* Differences that fit 32 bits (all but the far edges of the range) take two
+     * 32x32 products, whose difference cannot overflow 64 bits. */
+    fx_real du, dv, eu, ev;
+    if (difference(bu, au, &du) && difference(pv, av, &dv) && difference(bv, av, &ev) &&
+        difference(pu, au, &eu))
+        return fx__mul_s64(du, dv) - fx__mul_s64(ev, eu);
+#endif
     return ((wide)bu - (wide)au) * ((wide)pv - (wide)av) - ((wide)bv - (wide)av) * ((wide)pu - (wide)au);
 }
 
