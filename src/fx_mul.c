@@ -23,14 +23,27 @@ fx_real fx__mul_split(fx_real a, fx_real b)
     int negative = (a < 0) != (b < 0);
     uint32_t al = ua & 0xFFFFu, ah = ua >> 16; /* ah <= 0x8000 */
     uint32_t bl = ub & 0xFFFFu, bh = ub >> 16;
-    uint32_t high = ah * bh, low = al * bl, mid1 = al * bh, mid2 = ah * bl;
-    /* |a*b| = high*2^32 + (mid1 + mid2)*2^16 + low.  fx__mul_wide rounds the signed
-     * product ties toward +infinity: on the magnitude that is +0x8000 for a positive
-     * result and +0x7FFF for a negative one, before dropping 16 bits. */
+    /* fx__mul_wide rounds the signed product ties toward +infinity: on the
+     * magnitude that is +0x8000 for a positive result and +0x7FFF for a negative
+     * one, before dropping 16 bits. */
     uint32_t bias = negative ? 0x7FFFu : 0x8000u;
-    uint32_t sum = mid1 + ((low + bias) >> 16); /* low + bias < 2^32 */
-    int carry = sum < mid1;
-    uint32_t result;
+    uint32_t high, mid1, mid2, sum, result;
+    int carry;
+    if (ah == 0 || bh == 0) { /* one factor below 1, as unit vectors, colours and weights are */
+        uint32_t small = ah == 0 ? al : bl, large = ah == 0 ? ub : ua; /* small < 2^16 */
+        /* small * large = small (large >> 16) 2^16 + small (large & 0xFFFF), both
+         * below 2^31 + 2^16: their sum after the shift cannot carry */
+        result = small * (large >> 16) + ((small * (large & 0xFFFFu) + bias) >> 16);
+        if (result > (uint32_t)INT32_MAX)
+            return negative ? FX_MIN : FX_MAX;
+        return negative ? -(fx_real)result : (fx_real)result;
+    }
+    /* |a*b| = high*2^32 + (mid1 + mid2)*2^16 + low */
+    high = ah * bh;
+    mid1 = al * bh;
+    mid2 = ah * bl;
+    sum = mid1 + ((al * bl + bias) >> 16); /* low + bias < 2^32 */
+    carry = sum < mid1;
     sum += mid2;
     carry |= sum < mid2;
     if (carry || high > 0x7FFFu)
