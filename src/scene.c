@@ -54,7 +54,7 @@ fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
     return FXRT_OK;
 }
 
-static int two_sided(const fxrt_scene *scene, uint16_t material)
+FX_INLINE int two_sided(const fxrt_scene *scene, uint16_t material)
 {
     const fxrt_material *m = &scene->materials[material];
     return m->two_sided || m->transmit > 0;

@@ -23,7 +23,7 @@ fx_real fx_vec3_length(fx_vec3 v)
 /* c * y / 2^shift, rounded to nearest (ties away from zero), for a result
  * below 2^31: floor((p + 2^(k-1)) / 2^k) = floor((floor(p / 2^(k-1)) + 1) / 2)
  * keeps the rounding out of the 64-bit sum. */
-static fx_real scale_component(fx_real c, uint32_t y, unsigned shift)
+FX_INLINE fx_real scale_component(fx_real c, uint32_t y, unsigned shift)
 {
     uint32_t m = ((uint32_t)fx__shr_u64(fx__mul_u64_hot(fx__magnitude(c), y), shift - 1) + 1) >> 1;
     return c < 0 ? -(fx_real)m : (fx_real)m;
