@@ -17,12 +17,13 @@ typedef struct fxrt_builtin {
     const char *name;
     const char *description;
     const fxrt_scene *scene; /* without its fits (copy it, then fxrt_scene_prepare), or
-                              * with them (the tables of tools/nff2c) */
+                              * with them (prepared: the tables of tools/nff2c) */
     uint32_t width, height;  /* the size it is meant to be seen at */
     uint8_t depth;
     uint8_t sampling;        /* enum fxrt_sampling */
     fx_real sample_offset;
     fx_real min_weight;
+    uint8_t prepared;        /* 1: the scene comes with its fits, checked when they were made */
 } fxrt_builtin;
 
 /* The built-in scene of that name, or NULL. */
@@ -30,9 +31,9 @@ const fxrt_builtin *fxrt_builtin_find(const char *name);
 /* The i-th built-in scene (0 is the default, `whitted`), or NULL past the last. */
 const fxrt_builtin *fxrt_builtin_at(uint32_t i);
 
-/* Copies the scene, prepares it into `fits` (each array FXRT_BUILTIN_MAX_FITS
- * long; not used, and may be NULL, for a scene that comes with its fits) and
- * sets *options to the scene's own render settings. */
+/* Copies the scene, prepares (and so checks) it into `fits` (each array
+ * FXRT_BUILTIN_MAX_FITS long; not used, and may be NULL, for a prepared scene)
+ * and sets *options to the scene's own render settings. */
 fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
                               const fxrt_scene_fits *fits, fxrt_render_options *options);
 

@@ -33,9 +33,8 @@ fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
     options->trace.min_weight = builtin->min_weight;
     options->sampling = builtin->sampling;
     options->sample_offset = builtin->sample_offset;
-    if ((!scene->polygon_count || scene->polygon_fits) && (!scene->patch_count || scene->patch_fits) &&
-        (!scene->cone_count || scene->cone_fits))
-        return FXRT_OK; /* tables of nff2c come with their derived data */
+    if (builtin->prepared) /* tables of nff2c: the reader checked the scene and made its fits */
+        return FXRT_OK;
     if (!fits || scene->polygon_count > FXRT_BUILTIN_MAX_FITS ||
         scene->patch_count > FXRT_BUILTIN_MAX_FITS || scene->cone_count > FXRT_BUILTIN_MAX_FITS)
         return FXRT_ERR_ARGUMENT;

@@ -25,6 +25,14 @@ for f in "$spd"/*_1.nff; do
         -c "$tmp/$name.c" -o "$tmp/$name-m0.o"
     n=$((n + 1))
 done
+# scenes with empty tables: no lights, no materials (ISO C has no empty initialiser)
+printf 's 0 0 0 1\n' >"$tmp/no_lights.nff"
+printf 'v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\n' >"$tmp/view_only.nff"
+for name in no_lights view_only; do
+    build/nff2c "$tmp/$name.nff" -o - >"$tmp/$name.c"
+    gcc $warnings -Iinclude -c "$tmp/$name.c" -o "$tmp/$name.o"
+    n=$((n + 1))
+done
 set +e
 build/nff2c host_tests/nff_bad/unknown_keyword.nff -o "$tmp/bad.c" 2>"$tmp/err"; rc=$?
 set -e
@@ -35,4 +43,4 @@ set +e
 build/nff2c --name 9lives "$spd/balls_1.nff" >/dev/null 2>&1; rc=$?
 set -e
 [ $rc -eq 2 ] || { echo "check_nff2c: a bad --name gave exit $rc, not 2"; exit 1; }
-echo "check_nff2c: $n scenes compile (host fixed and float, Cortex-M0); errors refused"
+echo "check_nff2c: $n scenes compile (the SPD ones for host fixed and float and Cortex-M0); errors refused"

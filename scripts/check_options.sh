@@ -35,4 +35,18 @@ typedef char is_double[sizeof(fx_real) == sizeof(double) ? 1 : -1];' |
 else
     echo "a valid FXRT_CONFIG_FILE was refused"; fail=1
 fi
+# every documented non-default value builds the library with the strict warnings
+warnings=$(sed -n 's/^WARNINGS := //p; s/^\t\(-W.*\)$/\1/p' mk/warnings.mk | tr -d '\\')
+srcs=$(sed -n 's/^\t\(src\/[a-z_0-9]*\.c\).*/\1/p' mk/sources.mk)
+for option in FXRT_STATS=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
+    bad=0
+    for f in $srcs; do
+        $cc $warnings -Iinclude -Isrc -D$option -fsyntax-only "$f" >"$tmp/out" 2>&1 || { bad=1; break; }
+    done
+    if [ $bad -eq 0 ]; then
+        echo "the library builds with -D$option"
+    else
+        echo "the library does not build with -D$option ($f):"; head -5 "$tmp/out"; fail=1
+    fi
+done
 exit $fail

@@ -86,9 +86,10 @@ echo "== boards (QEMU): the same bits as the desktop"
 check "build: board programs, fixed and float (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" boards
 for board in $(make --no-print-directory -s print-boards); do
     check "board: $board kernel digests equal the host's" scripts/board_digest.sh "$board"
-    while read -r c; do
+    mapfile -t cases < <(scripts/board_test.sh --cases)
+    for c in "${cases[@]}"; do
         check "board: $board renders $c as the desktop does" scripts/board_test.sh --one "$board" "$c"
-    done < <(scripts/board_test.sh --cases)
+    done
 done
 [ -f "${FXRT_SPD_DIR:-../shared/spd}/balls_2.nff" ] ||
     echo "note  the SPD files are not in ${FXRT_SPD_DIR:-../shared/spd}: no board renders an SPD scene"

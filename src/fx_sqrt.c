@@ -145,8 +145,9 @@ fx_real fx_sqrt(fx_real a)
     return (fx_real)fx__sqrt_u64((uint64_t)a << 16); /* < 2^23.5 */
 }
 
-/* odd^2 x > 2^50, exactly, for odd < 2^26 and x < 2^31: the test that settles
- * fx_rsqrt.  On Cortex-M0 from 32x32->64 products (odd^2 = sh 2^32 + sl). */
+/* odd^2 x > 2^50, exactly, for odd^2 x < 2^64 (fx_rsqrt calls it with odd = 2y +- 1
+ * for y within a few units of the result, so odd^2 x is near 2^50): the test that
+ * settles fx_rsqrt.  On Cortex-M0 from 32x32->64 products (odd^2 = sh 2^32 + sl). */
 static int exceeds_2_50(uint32_t odd, uint32_t x)
 {
 #if FXRT_MUL_SPLIT

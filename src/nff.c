@@ -11,8 +11,12 @@
  * base-10^9 limbs, is multiplied by a power of two (its integer part is the
  * binary fraction), and the result is rounded once, to nearest with ties to
  * even, at the binary scale the value needs (2^-16 for Q16.16, 2^-(16+k) for a
- * coordinate scaled by 2^k, 2^-30 for a direction).  The checks are made on these
- * integers in every number type, so every build finds the same errors.
+ * coordinate scaled by 2^k, 2^-30 for a direction).  The checks of numbers
+ * (syntax, range) are made on these integers in every number type, so every
+ * build finds the same such errors; the checks of geometry (collinear polygon
+ * vertices, coincident cone ends, the view's frame) use the number type, so a
+ * polygon at the edge of its resolution can be degenerate in the fixed build
+ * and not in the float and double ones.
  *
  * With the auto scale, a first pass reads the structure and the magnitudes of
  * the coordinates only; the second converts, checks and stores.

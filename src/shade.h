@@ -14,10 +14,11 @@ fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point);
 fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *n,
                          const fx_vec3 *d, fxrt_stats *stats, uint32_t *tests);
 
-/* n FXRT_SURFACE_OFFSET for a unit normal n: how far a secondary ray starts off
- * the surface.  In the fixed build the product of a unit component and 16 ulps
- * cannot overflow, so it is fx_mul's rounding without its saturation (a shift). */
-static inline fx_vec3 fxrt_surface_offset(fx_vec3 n)
+/* n FXRT_SURFACE_OFFSET for a unit normal n (|n_i| <= 1 + a few ulps, as every
+ * normal of the tracer is): how far a secondary ray starts off the surface.  In
+ * the fixed build such a product cannot overflow, so it is fx_mul's rounding
+ * without its saturation (a shift). */
+FX_INLINE fx_vec3 fxrt_surface_offset(fx_vec3 n)
 {
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
     return fx_vec3_make((n.x * FXRT_SURFACE_OFFSET + 0x8000) >> 16,

@@ -71,10 +71,10 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
     fx_vec3 pixel = fx_vec3_make(0, 0, 0);
     /* intersection tests of the whole tree, counted only for stats: zeroing a
      * counter array per ray would cost more than the tests of a small scene */
-    uint32_t tests[5], *counting = 0;
-    int k;
-
+    uint32_t *counting = 0;
 #if FXRT_STATS
+    uint32_t tests[5];
+    int k;
     if (stats) {
         for (k = 0; k < 5; k++)
             tests[k] = 0;
@@ -165,6 +165,5 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         for (k = 0; k < 5; k++)
             stats->tests[k] += tests[k];
 #endif
-    (void)k;
     return pixel;
 }

@@ -23,6 +23,7 @@
 #include "fxrt_ppm.h"
 #include "fxrt_render.h"
 #include "nff_file.h"
+#include "output_file.h"
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 #define NUMBER_NAME "fixed Q16.16"
@@ -59,7 +60,8 @@ static void help(void)
     for (i = 0; fxrt_builtin_at(i); i++)
         printf("                        %-8s %s\n", fxrt_builtin_at(i)->name,
                fxrt_builtin_at(i)->description);
-    printf("  -o FILE             output file, '-' for standard output (default: NAME.ppm)\n"
+    printf("  -o FILE             output file, '-' for standard output (default: NAME.ppm, NAME the\n"
+           "                      scene's or the NFF file's name)\n"
            "  --size WxH          image size (default: the scene's own, e.g. 320x240)\n"
            "  --depth N           deepest level of the ray tree, the eye ray being 1 (1..%d)\n"
            "  --sampling MODE     center | corners | grid:N | adaptive (default: center)\n"
@@ -69,7 +71,10 @@ static void help(void)
            "  --gamma             encode the output with the sRGB curve (default: linear)\n"
            "  --stats             ray counts, intersection tests per kind, setup and trace\n"
            "                      seconds on standard error\n"
-           "NFF files:\n"
+           "  --threads N         render bands of rows on N threads (default: 1)\n"
+           "  --rows A:B          render only rows A to B-1 (an image B-A rows high)\n"
+           "  --help, --version\n"
+           "For NFF files:\n"
            "  --spd               the SPD test procedure: 512x512 (unless --size), rays through\n"
            "                      pixel corners, depth 5, no adaptive cut-off, opaque surfaces\n"
            "                      seen from the front only\n"
@@ -79,9 +84,6 @@ static void help(void)
            "                      ambient sqrt(n)/2n) | raw (as given, no ambient)\n"
            "  --strict            polygons without area are errors (default: left out, with a note)\n"
            "  --scale K           coordinates times 2^K (-24..16) instead of the reader's choice\n"
-           "  --threads N         render bands of rows on N threads (default: 1)\n"
-           "  --rows A:B          render only rows A to B-1 (an image B-A rows high)\n"
-           "  --help, --version\n"
            "\n"
            "Exit status: 0 done, 1 runtime error (e.g. the scene file has an error, the image\n"
            "cannot be written), 2 usage error.\n",
@@ -198,39 +200,10 @@ static int write_image(FILE *f, const uint8_t *pixels, uint32_t width, uint32_t 
 /* Writes through a temporary file renamed into place; nothing is left on failure. */
 static int save(const char *path, const uint8_t *pixels, uint32_t width, uint32_t height, int text)
 {
-    char *temp;
-    FILE *f;
-    int fd, failed;
-    if (strcmp(path, "-") == 0) {
-        if (write_image(stdout, pixels, width, height, text)) {
-            fprintf(stderr, "%s: cannot write the image to standard output: %s\n", program,
-                    strerror(errno ? errno : EIO));
-            return 1;
-        }
-        return 0;
-    }
-    temp = malloc(strlen(path) + 16);
-    if (!temp)
+    output_file out;
+    if (output_file_open(&out, program, path))
         return 1;
-    sprintf(temp, "%s.tmp.XXXXXX", path);
-    fd = mkstemp(temp);
-    if (fd < 0 || !(f = fdopen(fd, "wb"))) {
-        fprintf(stderr, "%s: cannot create %s: %s\n", program, path, strerror(errno));
-        if (fd >= 0)
-            close(fd), unlink(temp);
-        free(temp);
-        return 1;
-    }
-    failed = write_image(f, pixels, width, height, text);
-    failed |= fclose(f) != 0;
-    if (!failed && rename(temp, path) != 0)
-        failed = 1;
-    if (failed) {
-        fprintf(stderr, "%s: cannot write %s: %s\n", program, path, strerror(errno ? errno : EIO));
-        unlink(temp);
-    }
-    free(temp);
-    return failed;
+    return output_file_close(&out, program, write_image(out.stream, pixels, width, height, text));
 }
 
 int main(int argc, char **argv)

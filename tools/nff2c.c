@@ -26,6 +26,7 @@
 #include "fxrt_nff.h"
 #include "fxrt_render.h"
 #include "nff_file.h"
+#include "output_file.h"
 
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
 #error "nff2c writes the fixed build's values: build it with the fixed library"
@@ -53,21 +54,46 @@ static void help(void)
            "\n"
            "  --name NAME         the scene's name, a C identifier (default: the file's\n"
            "                      name without folder and .nff, e.g. balls_2)\n"
-           "  -o FILE             the C file to write (default: standard output)\n"
-           "  --spd               the SPD procedure: one-sided opaque surfaces, corner\n"
-           "                      sampling, depth 5, no adaptive cut-off (as fxrt --spd)\n"
+           "  -o FILE             the C file to write, '-' for standard output (the default)\n"
+           "  --spd               the SPD procedure: 512x512, one-sided opaque surfaces,\n"
+           "                      corner sampling, depth 5, no adaptive cut-off (as fxrt --spd)\n"
            "  --two-sided         opaque surfaces seen from both sides also with --spd\n"
            "  --lighting KIND     spd (default), notes or raw (as fxrt --lighting)\n"
            "  --scale K           coordinates times 2^K (%d..%d) instead of the reader's choice\n"
            "  --strict            polygons without area are errors, not left out\n"
-           "  --help              this text\n",
+           "  --help              this text\n"
+           "\n"
+           "Exit status: 0 done, 1 the file has an error or the output cannot be written\n"
+           "(nothing is left half-written), 2 usage error.\n",
            program, FXRT_NFF_SCALE_MIN, FXRT_NFF_SCALE_MAX);
 }
 
-/* The exact decimal of a Q16.16 value: FX_CONST of it gives the same bits. */
+/* The exact decimal of a Q16.16 value (at most 16 decimals), so FX_CONST of it
+ * gives the same bits in the fixed build. */
 static void real(FILE *out, fx_real v)
 {
-    fprintf(out, "FX_CONST(%.17g)", (double)v / 65536.0);
+    char text[48];
+    size_t n = (size_t)snprintf(text, sizeof text, "%.16f", (double)v / 65536.0);
+    while (n > 1 && text[n - 1] == '0')
+        n--;
+    if (text[n - 1] == '.')
+        n--;
+    text[n] = '\0';
+    fprintf(out, "FX_CONST(%s)", text);
+}
+
+/* The file name as it may appear in a C comment and string: letters, digits and
+ * ._- kept, anything else as '_'. */
+static void printable(const char *name, char *shown, size_t size)
+{
+    size_t i;
+    for (i = 0; name[i] && i + 1 < size; i++) {
+        char c = name[i];
+        int keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                   c == '.' || c == '_' || c == '-';
+        shown[i] = keep ? c : '_';
+    }
+    shown[i] = '\0';
 }
 
 static void vec(FILE *out, fx_vec3 v)
@@ -84,7 +110,9 @@ static void vec(FILE *out, fx_vec3 v)
 static void write_materials(FILE *out, const fxrt_scene *s)
 {
     uint32_t i;
-    fprintf(out, "static const fxrt_material materials[%u] = {\n", s->material_count);
+    fprintf(out, "static const fxrt_material materials[%u] = {\n", s->material_count ? s->material_count : 1);
+    if (!s->material_count) /* ISO C has no empty initialiser: one unused entry */
+        fputs("    {.diffuse = 0},\n", out);
     for (i = 0; i < s->material_count; i++) {
         const fxrt_material *m = &s->materials[i];
         fputs("    {.color = ", out), vec(out, m->color);
@@ -159,6 +187,8 @@ static void write_geometry(FILE *out, const fxrt_scene *s)
         fputs("};\n\n", out);
     }
     fprintf(out, "static const fxrt_light lights[%u] = {\n", s->light_count ? s->light_count : 1);
+    if (!s->light_count) /* ISO C has no empty initialiser: one unused entry */
+        fputs("    {.sphere = -1},\n", out);
     for (i = 0; i < s->light_count; i++) {
         fputs("    {", out), vec(out, s->lights[i].position), fputs(", ", out);
         vec(out, s->lights[i].color), fprintf(out, ", %d},\n", (int)s->lights[i].sphere);
@@ -219,7 +249,7 @@ static void write_scene(FILE *out, const fxrt_scene *s, const char *name, const 
     fprintf(out, "    \"%s\", \"from %s by nff2c\", &scene, %u, %u, %u, %u,\n    ", name, source,
             o->width, o->height, o->trace.depth, o->sampling);
     real(out, o->sample_offset), fputs(", ", out), real(out, o->trace.min_weight);
-    fputs(",\n};\n", out);
+    fputs(", 1,\n};\n", out);
 }
 
 static int valid_identifier(const char *s)
@@ -236,7 +266,7 @@ static int valid_identifier(const char *s)
 int main(int argc, char **argv)
 {
     const char *path = NULL, *output = NULL, *name = NULL, *base;
-    char default_name[64], temporary[4096];
+    char default_name[64], shown[64];
     int spd = 0, two_sided = 0, strict = 0, lighting = FXRT_NFF_LIGHTING_SPD, i, have_scale = 0;
     long scale = 0;
     char *end;
@@ -245,7 +275,8 @@ int main(int argc, char **argv)
     fxrt_render_options options;
     fxrt_scene scene;
     nff_file_arrays arrays;
-    FILE *out = stdout;
+    output_file file;
+    FILE *out;
     size_t n;
 
     for (i = 1; i < argc; i++) {
@@ -318,34 +349,21 @@ int main(int argc, char **argv)
         return 1;
     nff_file_render_options(&info, spd, &options);
 
-    if (output) {
-        if (snprintf(temporary, sizeof temporary, "%s.tmp", output) >= (int)sizeof temporary)
-            usage_error("output path too long");
-        out = fopen(temporary, "w");
-        if (!out) {
-            fprintf(stderr, "%s: cannot write %s: %s\n", program, temporary, strerror(errno));
-            return 1;
-        }
-    }
+    if (output_file_open(&file, program, output ? output : "-"))
+        return 1;
+    out = file.stream;
+    printable(base, shown, sizeof shown);
     fprintf(out, "/* %s.c - the NFF scene %s as const tables, written by tools/nff2c: do not edit.\n"
                  " * Coordinates are the file's times 2^%d; %u spheres, %u polygons, %u patches,\n"
                  " * %u cones, %u lights. */\n#include \"fxrt_builtin.h\"\n\n",
-            name, base, (int)info.scale_log2, scene.sphere_count, scene.polygon_count, scene.patch_count,
+            name, shown, (int)info.scale_log2, scene.sphere_count, scene.polygon_count, scene.patch_count,
             scene.cone_count, scene.light_count);
     write_materials(out, &scene);
     write_geometry(out, &scene);
     write_fits(out, &scene);
-    write_scene(out, &scene, name, base, &options);
+    write_scene(out, &scene, name, shown, &options);
     nff_file_free(&arrays);
-    if (output) {
-        if (ferror(out) | fclose(out) || rename(temporary, output) != 0) {
-            fprintf(stderr, "%s: cannot write %s: %s\n", program, output, strerror(errno));
-            remove(temporary);
-            return 1;
-        }
-    } else if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "%s: cannot write the output: %s\n", program, strerror(errno));
+    if (output_file_close(&file, program, 0))
         return 1;
-    }
     return 0;
 }

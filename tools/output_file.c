@@ -1,0 +1,67 @@
+/* output_file.c - a file written completely or not at all. */
+#define _POSIX_C_SOURCE 200809L
+#include "output_file.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+int output_file_open(output_file *out, const char *program, const char *path)
+{
+    struct stat st;
+    int fd;
+    out->path = path;
+    out->temporary = NULL;
+    out->stream = NULL;
+    if (strcmp(path, "-") == 0) {
+        out->stream = stdout;
+        return 0;
+    }
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) { /* a device or FIFO: as it is */
+        out->stream = fopen(path, "wb");
+        if (!out->stream) {
+            fprintf(stderr, "%s: cannot write %s: %s\n", program, path, strerror(errno));
+            return 1;
+        }
+        return 0;
+    }
+    out->temporary = malloc(strlen(path) + 16);
+    if (!out->temporary) {
+        fprintf(stderr, "%s: out of memory\n", program);
+        return 1;
+    }
+    sprintf(out->temporary, "%s.tmp.XXXXXX", path);
+    fd = mkstemp(out->temporary);
+    if (fd < 0 || !(out->stream = fdopen(fd, "wb"))) {
+        fprintf(stderr, "%s: cannot create %s: %s\n", program, path, strerror(errno));
+        if (fd >= 0)
+            close(fd), unlink(out->temporary);
+        free(out->temporary);
+        out->temporary = NULL;
+        return 1;
+    }
+    return 0;
+}
+
+int output_file_close(output_file *out, const char *program, int failed)
+{
+    errno = 0;
+    if (out->stream == stdout)
+        failed |= fflush(stdout) != 0 || ferror(stdout);
+    else
+        failed |= ferror(out->stream) | (fclose(out->stream) != 0);
+    if (!failed && out->temporary && rename(out->temporary, out->path) != 0)
+        failed = 1;
+    if (failed) {
+        fprintf(stderr, "%s: cannot write %s: %s\n", program,
+                out->stream == stdout ? "standard output" : out->path, strerror(errno ? errno : EIO));
+        if (out->temporary)
+            unlink(out->temporary);
+    }
+    free(out->temporary);
+    out->temporary = NULL;
+    out->stream = NULL;
+    return failed;
+}
