@@ -210,7 +210,9 @@ int main(int argc, char **argv)
 {
     const fxrt_builtin *builtin = fxrt_builtin_at(0);
     const char *output = NULL, *sampling = NULL, *camera = NULL, *scene_path = NULL;
-    int spd = 0, two_sided = 0, strict = 0, have_scale = 0, scale = 0, lighting = FXRT_NFF_LIGHTING_SPD, have_builtin = 0;
+    int have_builtin = 0;
+    nff_file_flags nff_flags;
+    char reason[160];
     fxrt_nff_info nff_info;
     nff_file_arrays nff_arrays;
     double setup_seconds = 0;
@@ -234,6 +236,7 @@ int main(int argc, char **argv)
     fxrt_stats total;
     double start;
 
+    nff_file_flags_init(&nff_flags);
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *value = i + 1 < argc ? argv[i + 1] : NULL;
@@ -243,7 +246,12 @@ int main(int argc, char **argv)
             usage_error("%s needs a value", a);                                                    \
         i++;                                                                                       \
     } while (0)
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+        int taken = nff_file_flag(argc, argv, &i, &nff_flags, reason, sizeof reason);
+        if (taken < 0)
+            usage_error("%s", reason);
+        if (taken > 0) {
+            continue;
+        } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             help();
         } else if (strcmp(a, "--version") == 0) {
             printf("fxrt %s (%s)\n", fxrt_version(), NUMBER_NAME);
@@ -254,26 +262,6 @@ int main(int argc, char **argv)
             if (!builtin)
                 usage_error("no built-in scene '%s' (see --help)", value);
             have_builtin = 1;
-        } else if (strcmp(a, "--spd") == 0) {
-            spd = 1;
-        } else if (strcmp(a, "--two-sided") == 0) {
-            two_sided = 1;
-        } else if (strcmp(a, "--strict") == 0) {
-            strict = 1;
-        } else if (strcmp(a, "--scale") == 0) {
-            NEEDS_VALUE;
-            scale = (int)parse_whole(value, a, FXRT_NFF_SCALE_MIN, FXRT_NFF_SCALE_MAX);
-            have_scale = 1;
-        } else if (strcmp(a, "--lighting") == 0) {
-            NEEDS_VALUE;
-            if (strcmp(value, "spd") == 0)
-                lighting = FXRT_NFF_LIGHTING_SPD;
-            else if (strcmp(value, "notes") == 0)
-                lighting = FXRT_NFF_LIGHTING_NOTES;
-            else if (strcmp(value, "raw") == 0)
-                lighting = FXRT_NFF_LIGHTING_RAW;
-            else
-                usage_error("--lighting is spd, notes or raw, not '%s'", value);
         } else if (strcmp(a, "-o") == 0) {
             NEEDS_VALUE;
             output = value;
@@ -335,24 +323,17 @@ int main(int argc, char **argv)
 
     if (scene_path && have_builtin)
         usage_error("a scene file or --builtin, not both");
-    if (!scene_path && (spd || two_sided || strict || have_scale || lighting != FXRT_NFF_LIGHTING_SPD))
+    if (!scene_path && nff_file_flags_given(&nff_flags))
         usage_error("--spd, --two-sided, --strict, --scale and --lighting are for NFF scene files");
     start = now();
     if (scene_path) {
         fxrt_nff_options nff;
-        fxrt_nff_defaults(&nff);
-        nff.two_sided = (uint8_t)(!spd || two_sided);
-        nff.lighting = (uint8_t)lighting;
-        nff.drop_degenerate = (uint8_t)!strict;
-        if (have_scale) {
-            nff.auto_scale = 0;
-            nff.scale_log2 = (int8_t)scale;
-        }
+        nff_file_options(&nff_flags, &nff);
         if (nff_file_load(program, scene_path, &nff, &nff_arrays, &scene, &nff_info))
             return 1;
         setup_seconds = nff_arrays.seconds;
         nff_bytes = nff_arrays.bytes;
-        nff_file_render_options(&nff_info, spd, &options);
+        nff_file_render_options(&nff_info, nff_flags.spd, &options);
     } else {
         fits.polygon_fits = polygon_fits;
         fits.patch_fits = patch_fits;
@@ -415,11 +396,9 @@ int main(int argc, char **argv)
             usage_error("the camera cannot be set up with these options (field of view?)");
     }
     if (!output && scene_path) { /* the file's name without its folder and .nff */
-        const char *base = strrchr(scene_path, '/') ? strrchr(scene_path, '/') + 1 : scene_path;
-        size_t n = strlen(base);
-        if (n > 4 && strcmp(base + n - 4, ".nff") == 0)
-            n -= 4;
-        snprintf(default_output, sizeof default_output, "%.*s.ppm", (int)(n < 50 ? n : 50), base);
+        char name[51];
+        nff_file_name(scene_path, name, sizeof name);
+        snprintf(default_output, sizeof default_output, "%s.ppm", name);
         output = default_output;
     } else if (!output) {
         snprintf(default_output, sizeof default_output, "%s.ppm", builtin->name);

@@ -267,9 +267,9 @@ int main(int argc, char **argv)
 {
     const char *path = NULL, *output = NULL, *name = NULL, *base;
     char default_name[64], shown[64];
-    int spd = 0, two_sided = 0, strict = 0, lighting = FXRT_NFF_LIGHTING_SPD, i, have_scale = 0;
-    long scale = 0;
-    char *end;
+    int i;
+    nff_file_flags flags;
+    char reason[160];
     fxrt_nff_options nff;
     fxrt_nff_info info;
     fxrt_render_options options;
@@ -277,42 +277,25 @@ int main(int argc, char **argv)
     nff_file_arrays arrays;
     output_file file;
     FILE *out;
-    size_t n;
 
+    nff_file_flags_init(&flags);
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+        int taken = nff_file_flag(argc, argv, &i, &flags, reason, sizeof reason);
+        if (taken < 0)
+            usage_error("%s", reason);
+        if (taken > 0) {
+            continue;
+        } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             help();
             return 0;
-        } else if (strcmp(a, "--spd") == 0) {
-            spd = 1;
-        } else if (strcmp(a, "--two-sided") == 0) {
-            two_sided = 1;
-        } else if (strcmp(a, "--strict") == 0) {
-            strict = 1;
-        } else if (strcmp(a, "--scale") == 0) {
-            if (i + 1 >= argc)
-                usage_error("%s needs a value", a);
-            scale = strtol(argv[++i], &end, 10);
-            if (*end || end == argv[i] || scale < FXRT_NFF_SCALE_MIN || scale > FXRT_NFF_SCALE_MAX)
-                usage_error("--scale needs a whole number from %d to %d, not '%s'", FXRT_NFF_SCALE_MIN,
-                            FXRT_NFF_SCALE_MAX, argv[i]);
-            have_scale = 1;
-        } else if (strcmp(a, "--lighting") == 0 || strcmp(a, "--name") == 0 || strcmp(a, "-o") == 0) {
+        } else if (strcmp(a, "--name") == 0 || strcmp(a, "-o") == 0) {
             if (i + 1 >= argc)
                 usage_error("%s needs a value", a);
             if (strcmp(a, "-o") == 0)
                 output = argv[++i];
-            else if (strcmp(a, "--name") == 0)
-                name = argv[++i];
-            else if (strcmp(argv[++i], "spd") == 0)
-                lighting = FXRT_NFF_LIGHTING_SPD;
-            else if (strcmp(argv[i], "notes") == 0)
-                lighting = FXRT_NFF_LIGHTING_NOTES;
-            else if (strcmp(argv[i], "raw") == 0)
-                lighting = FXRT_NFF_LIGHTING_RAW;
             else
-                usage_error("--lighting is spd, notes or raw, not '%s'", argv[i]);
+                name = argv[++i];
         } else if (a[0] == '-' && a[1]) {
             usage_error("unknown option '%s'", a);
         } else if (path) {
@@ -325,29 +308,16 @@ int main(int argc, char **argv)
         usage_error("no scene file");
     base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
     if (!name) {
-        n = strlen(base);
-        if (n > 4 && strcmp(base + n - 4, ".nff") == 0)
-            n -= 4;
-        if (n >= sizeof default_name)
-            n = sizeof default_name - 1;
-        memcpy(default_name, base, n);
-        default_name[n] = '\0';
+        nff_file_name(path, default_name, sizeof default_name);
         name = default_name;
     }
     if (!valid_identifier(name))
         usage_error("the scene's name must be a C identifier, not '%s' (use --name)", name);
 
-    fxrt_nff_defaults(&nff);
-    nff.two_sided = (uint8_t)(!spd || two_sided);
-    nff.lighting = (uint8_t)lighting;
-    nff.drop_degenerate = (uint8_t)!strict;
-    if (have_scale) {
-        nff.auto_scale = 0;
-        nff.scale_log2 = (int8_t)scale;
-    }
+    nff_file_options(&flags, &nff);
     if (nff_file_load(program, path, &nff, &arrays, &scene, &info))
         return 1;
-    nff_file_render_options(&info, spd, &options);
+    nff_file_render_options(&info, flags.spd, &options);
 
     if (output_file_open(&file, program, output ? output : "-"))
         return 1;

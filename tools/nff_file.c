@@ -138,3 +138,82 @@ void nff_file_render_options(const fxrt_nff_info *info, int spd, fxrt_render_opt
         options->trace.min_weight = 0;
     }
 }
+
+void nff_file_flags_init(nff_file_flags *flags)
+{
+    memset(flags, 0, sizeof *flags);
+    flags->lighting = FXRT_NFF_LIGHTING_SPD;
+}
+
+int nff_file_flag(int argc, char **argv, int *i, nff_file_flags *flags, char *error, size_t size)
+{
+    const char *a = argv[*i], *value = *i + 1 < argc ? argv[*i + 1] : NULL;
+    char *end;
+    long k;
+    if (strcmp(a, "--spd") == 0)
+        return flags->spd = 1;
+    if (strcmp(a, "--two-sided") == 0)
+        return flags->two_sided = 1;
+    if (strcmp(a, "--strict") == 0)
+        return flags->strict = 1;
+    if (strcmp(a, "--scale") != 0 && strcmp(a, "--lighting") != 0)
+        return 0;
+    if (!value) {
+        snprintf(error, size, "%s needs a value", a);
+        return -1;
+    }
+    ++*i;
+    if (strcmp(a, "--scale") == 0) {
+        errno = 0;
+        k = strtol(value, &end, 10);
+        if (errno || end == value || *end || k < FXRT_NFF_SCALE_MIN || k > FXRT_NFF_SCALE_MAX) {
+            snprintf(error, size, "--scale needs a whole number from %d to %d, not '%s'",
+                     FXRT_NFF_SCALE_MIN, FXRT_NFF_SCALE_MAX, value);
+            return -1;
+        }
+        flags->scale = (int)k;
+        flags->have_scale = 1;
+        return 1;
+    }
+    if (strcmp(value, "spd") == 0)
+        flags->lighting = FXRT_NFF_LIGHTING_SPD;
+    else if (strcmp(value, "notes") == 0)
+        flags->lighting = FXRT_NFF_LIGHTING_NOTES;
+    else if (strcmp(value, "raw") == 0)
+        flags->lighting = FXRT_NFF_LIGHTING_RAW;
+    else {
+        snprintf(error, size, "--lighting is spd, notes or raw, not '%s'", value);
+        return -1;
+    }
+    return 1;
+}
+
+int nff_file_flags_given(const nff_file_flags *flags)
+{
+    return flags->spd || flags->two_sided || flags->strict || flags->have_scale ||
+           flags->lighting != FXRT_NFF_LIGHTING_SPD;
+}
+
+void nff_file_options(const nff_file_flags *flags, fxrt_nff_options *options)
+{
+    fxrt_nff_defaults(options);
+    options->two_sided = (uint8_t)(!flags->spd || flags->two_sided);
+    options->lighting = (uint8_t)flags->lighting;
+    options->drop_degenerate = (uint8_t)!flags->strict;
+    if (flags->have_scale) {
+        options->auto_scale = 0;
+        options->scale_log2 = (int8_t)flags->scale;
+    }
+}
+
+void nff_file_name(const char *path, char *name, size_t size)
+{
+    const char *base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
+    size_t n = strlen(base);
+    if (n > 4 && strcmp(base + n - 4, ".nff") == 0)
+        n -= 4;
+    if (n >= size)
+        n = size - 1;
+    memcpy(name, base, n);
+    name[n] = '\0';
+}

@@ -28,4 +28,23 @@ void nff_file_render_options(const fxrt_nff_info *info, int spd, fxrt_render_opt
 
 void nff_file_free(nff_file_arrays *arrays);
 
+/* The NFF options both programs take: --spd, --two-sided, --strict,
+ * --scale K, --lighting spd|notes|raw. */
+typedef struct nff_file_flags {
+    int spd, two_sided, strict, have_scale, scale, lighting;
+} nff_file_flags;
+
+void nff_file_flags_init(nff_file_flags *flags);
+/* 1 when argv[*i] is one of those options, taken with its value (*i moves past
+ * it); 0 when it is not; -1 with a one-line reason in `error` when its value is
+ * missing or bad. */
+int nff_file_flag(int argc, char **argv, int *i, nff_file_flags *flags, char *error, size_t size);
+/* Whether any of them differs from its default. */
+int nff_file_flags_given(const nff_file_flags *flags);
+/* The reader's options they ask for. */
+void nff_file_options(const nff_file_flags *flags, fxrt_nff_options *options);
+
+/* The file's name without its folder and ".nff", cut to size - 1 bytes. */
+void nff_file_name(const char *path, char *name, size_t size);
+
 #endif
