@@ -138,6 +138,9 @@ typedef struct fxrt_scene {
     fx_vec3 background; /* the colour of a ray that hits nothing */
     fx_vec3 ambient;    /* the ambient light */
     fxrt_camera camera;
+    /* A tree over the bounded primitives (fxrt_bvh.h), or NULL: every primitive
+     * is tested in turn.  The answers are the same; only the time differs. */
+    const struct fxrt_bvh *bvh;
 } fxrt_scene;
 
 /* Room for the derived data of a scene, owned by the caller. */

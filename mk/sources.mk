@@ -11,6 +11,7 @@ LIB_SRCS := \
 	src/vec.c \
 	src/intersect.c \
 	src/scene.c \
+	src/bvh.c \
 	src/shade.c \
 	src/trace.c \
 	src/camera.c \

@@ -50,6 +50,7 @@ static const fxrt_scene card = {
     5, 5, 0, 0, 0, 0, 0, 3,
     GREY(0.02), GREY(0.02),
     {ZERO, RGB(0, 1, 0), RGB(0, 0, 1), FX_CONST(25), FX_EPSILON, FXRT_CAMERA_PINHOLE},
+    NULL,
 };
 
 const fxrt_builtin fxrt_builtin_card = {

@@ -79,6 +79,7 @@ static const fxrt_scene gallery = {
     RGB(0.05, 0.07, 0.12), RGB(0.25, 0.25, 0.28),
     {RGB(0.6, 4.4, -7.0), RGB(0.3, 0.7, 1.2), RGB(0, 1, 0), FX_CONST(52), FX_EPSILON,
      FXRT_CAMERA_PINHOLE},
+    NULL,
 };
 
 const fxrt_builtin fxrt_builtin_gallery = {

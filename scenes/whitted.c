@@ -37,6 +37,7 @@ static const fxrt_scene whitted = {
     RGB(0.3, 0.52, 0.92), RGB(0.3, 0.3, 0.3),
     {RGB(0.4, 2.3, -6.2), RGB(0.35, 0.95, 0.5), RGB(0, 1, 0), FX_CONST(42), FX_EPSILON,
      FXRT_CAMERA_PINHOLE},
+    NULL,
 };
 
 const fxrt_builtin fxrt_builtin_whitted = {

@@ -1436,6 +1436,7 @@ static void empty_scene(fxrt_scene *scene, const fxrt_nff_arrays *arrays)
     scene->background = fx_vec3_make(0, 0, 0);
     scene->ambient = fx_vec3_make(0, 0, 0);
     default_camera(&scene->camera);
+    scene->bvh = NULL;
 }
 
 /* The scene of a successful second pass: counts, lighting convention, fits. */

@@ -1,6 +1,8 @@
 /* scene.c - preparing a scene, and the two questions the tracer asks of it: the
  * nearest hit along a ray, and whether a shadow feeler is blocked.  Every
- * primitive is tested in turn (the acceleration structure comes later). */
+ * primitive is tested in turn, or, when the scene has a BVH (fxrt_bvh.h), the
+ * infinite planes in turn and the rest through the tree. */
+#include "fxrt_bvh.h"
 #include "fxrt_intersect.h"
 
 fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
@@ -67,7 +69,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     fx_vec3 patch_normal = fx_vec3_make(0, 0, 0), normal;
     uint32_t i;
     int found = 0;
-    for (i = 0; i < scene->sphere_count; i++) {
+    for (i = 0; i < scene->sphere_count && !scene->bvh; i++) {
         const fxrt_sphere *s = &scene->spheres[i];
         if (fxrt_hit_sphere(s, two_sided(scene, s->material), ray, &t)) {
             hit->kind = FXRT_KIND_SPHERE;
@@ -82,6 +84,25 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
             hit->index = i;
             found = 1;
         }
+    }
+    if (scene->bvh) {
+        fxrt__bvh_query q;
+        if (tests)
+            tests[FXRT_KIND_PLANE] += scene->plane_count;
+        q.t = t;
+        q.index = found ? hit->index : 0;
+        q.kind = found ? hit->kind : 0;
+        q.found = (uint8_t)found;
+        q.patch_normal = patch_normal;
+        q.tests = tests;
+        if (fxrt__bvh_nearest(scene, ray, &q)) {
+            t = q.t;
+            hit->index = q.index;
+            hit->kind = q.kind;
+            patch_normal = q.patch_normal;
+            found = 1;
+        }
+        goto done;
     }
     for (i = 0; i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
@@ -116,6 +137,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
         tests[FXRT_KIND_PATCH] += scene->patch_count;
         tests[FXRT_KIND_CONE] += scene->cone_count;
     }
+done:
     if (!found)
         return 0;
     hit->t = t;
@@ -154,6 +176,15 @@ int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_m
     uint32_t i;
     /* Shadows fall from both sides of every surface: a one-sided surface seen from
      * behind is invisible, but it still stops light. */
+    if (scene->bvh) {
+        for (i = 0; i < scene->plane_count; i++) {
+            if (tests)
+                tests[FXRT_KIND_PLANE]++;
+            if (fxrt_hit_plane(&scene->planes[i], 1, ray, &t))
+                return 1;
+        }
+        return fxrt__bvh_blocked(scene, ray, t_max, skip_sphere, tests);
+    }
     for (i = 0; i < scene->sphere_count; i++) {
         if (tests)
             tests[FXRT_KIND_SPHERE]++;

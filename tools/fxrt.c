@@ -19,6 +19,7 @@
 
 #include "fxrt.h"
 #include "fxrt_builtin.h"
+#include "fxrt_bvh.h"
 #include "fxrt_nff.h"
 #include "fxrt_ppm.h"
 #include "fxrt_render.h"
@@ -73,6 +74,8 @@ static void help(void)
            "                      seconds on standard error\n"
            "  --threads N         render bands of rows on N threads (default: 1)\n"
            "  --rows A:B          render only rows A to B-1 (an image B-A rows high)\n"
+           "  --no-bvh            test every primitive for every ray (default: a BVH, built\n"
+           "                      in the setup time)\n"
            "  --help, --version\n"
            "For NFF files:\n"
            "  --spd               the SPD test procedure: 512x512 (unless --size), rays through\n"
@@ -218,7 +221,10 @@ int main(int argc, char **argv)
     double setup_seconds = 0;
     size_t nff_bytes = 0;
     long width = 0, height = 0, depth = 0, threads = 1, row_a = -1, row_b = -1;
-    int text = 0, srgb = 0, stats = 0, i;
+    int text = 0, srgb = 0, stats = 0, use_bvh = 1, i;
+    fxrt_bvh bvh;
+    fxrt_bvh_node *bvh_nodes = NULL;
+    fxrt_bvh_ref *bvh_refs = NULL;
     fx_real fov = 0;
     int have_fov = 0;
     fxrt_scene scene;
@@ -299,6 +305,8 @@ int main(int argc, char **argv)
             srgb = 1;
         } else if (strcmp(a, "--stats") == 0) {
             stats = 1;
+        } else if (strcmp(a, "--no-bvh") == 0) {
+            use_bvh = 0;
         } else if (strcmp(a, "--threads") == 0) {
             NEEDS_VALUE;
             threads = parse_whole(value, a, 1, 256);
@@ -344,6 +352,24 @@ int main(int argc, char **argv)
             return 1;
         }
         setup_seconds = now() - start;
+    }
+    if (use_bvh) {
+        double bvh_start = now();
+        uint32_t n = fxrt_bvh_primitive_count(&scene);
+        size_t nodes = n ? 2 * (size_t)n - 1 : 1;
+        bvh_nodes = malloc(nodes * sizeof *bvh_nodes);
+        bvh_refs = malloc((n ? n : 1) * sizeof *bvh_refs);
+        if (!bvh_nodes || !bvh_refs) {
+            fprintf(stderr, "%s: out of memory for the BVH\n", program);
+            return 1;
+        }
+        status = fxrt_bvh_build(&bvh, &scene, bvh_nodes, (uint32_t)nodes, bvh_refs, n);
+        if (status != FXRT_OK) {
+            fprintf(stderr, "%s: cannot build the BVH: %s\n", program, fxrt_status_text(status));
+            return 1;
+        }
+        scene.bvh = &bvh;
+        setup_seconds += now() - bvh_start;
     }
     if (width) {
         options.width = (uint32_t)width;
@@ -478,6 +504,8 @@ int main(int argc, char **argv)
     if (save(output, pixels, options.width, rows, text))
         return 1;
     free(pixels);
+    free(bvh_nodes);
+    free(bvh_refs);
     free(jobs);
     free(workers);
     if (scene_path)

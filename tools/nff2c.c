@@ -244,7 +244,7 @@ static void write_scene(FILE *out, const fxrt_scene *s, const char *name, const 
     vec(out, s->background), fputs(",\n    ", out), vec(out, s->ambient);
     fputs(",\n    {", out), vec(out, c->from), fputs(", ", out), vec(out, c->at), fputs(", ", out);
     vec(out, c->up), fputs(",\n     ", out), real(out, c->fov), fputs(", ", out), real(out, c->hither);
-    fprintf(out, ", %u},\n};\n\n", c->kind);
+    fprintf(out, ", %u},\n    NULL,\n};\n\n", c->kind);
     fprintf(out, "const fxrt_builtin fxrt_builtin_%s = {\n", name);
     fprintf(out, "    \"%s\", \"from %s by nff2c\", &scene, %u, %u, %u, %u,\n    ", name, source,
             o->width, o->height, o->trace.depth, o->sampling);

@@ -1,0 +1,83 @@
+/* fxrt_bvh.h - a bounding volume hierarchy over a scene's bounded primitives.
+ *
+ * Spheres, polygons, patches and cones go into the tree; infinite planes stay
+ * outside and are still tested one by one.  The caller owns the memory: at most
+ * 2N - 1 nodes and N primitive references for N bounded primitives.  The build
+ * is binned SAH (FXRT_BVH_BINS bins) with an explicit stack; below depth
+ * FXRT_BVH_SAH_DEPTH it splits at the object median instead, so no node lies
+ * deeper than FXRT_BVH_MAX_DEPTH and traversal needs a stack of fixed size.
+ * Boxes are rounded outward and the slab test only ever widens the interval, so
+ * the tree never hides a primitive that the brute-force search would hit: with
+ * scene->bvh set, fxrt_scene_hit and fxrt_scene_blocked give the same answers
+ * as without (ties in t go to the lower kind, then the lower index, as in the
+ * brute-force order).
+ */
+#ifndef FXRT_BVH_H
+#define FXRT_BVH_H
+
+#include "fxrt_scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define FXRT_BVH_BINS 12
+#define FXRT_BVH_LEAF_SIZE 2       /* a node of this many references or fewer is a leaf */
+#define FXRT_BVH_SAH_DEPTH 24      /* deeper nodes are split at the median */
+#define FXRT_BVH_MAX_DEPTH 56      /* FXRT_BVH_SAH_DEPTH + 32: the median halves */
+#define FXRT_BVH_MAX_PRIMITIVES (1u << 28) /* keeps the integer SAH costs within 63 bits */
+
+/* A node: a box and either two children (count == 0: nodes index and index + 1)
+ * or `count` references from refs[index]. */
+typedef struct fxrt_bvh_node {
+    fx_real lo[3], hi[3];
+    uint32_t index;
+    uint32_t count;
+} fxrt_bvh_node;
+
+typedef struct fxrt_bvh_ref {
+    uint32_t index; /* in the array of its kind */
+    uint8_t kind;   /* enum fxrt_kind, never FXRT_KIND_PLANE */
+} fxrt_bvh_ref;
+
+typedef struct fxrt_bvh {
+    const fxrt_bvh_node *nodes; /* nodes[0] is the root (when node_count > 0) */
+    const fxrt_bvh_ref *refs;
+    uint32_t node_count, ref_count;
+    uint32_t depth; /* of the deepest node, the root at 0 */
+} fxrt_bvh;
+
+/* The number of bounded primitives of a scene: what the arrays are sized by
+ * (nodes: 2 n - 1, at least 1; refs: n). */
+uint32_t fxrt_bvh_primitive_count(const fxrt_scene *scene);
+
+/* Builds the tree of a prepared scene into nodes[node_capacity] and
+ * refs[ref_capacity] and describes it in *bvh (point scene->bvh at it to use
+ * it).  FXRT_ERR_CAPACITY when an array is too small, FXRT_ERR_ARGUMENT for a
+ * missing pointer, FXRT_ERR_RANGE for more than FXRT_BVH_MAX_PRIMITIVES. */
+fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node *nodes,
+                           uint32_t node_capacity, fxrt_bvh_ref *refs, uint32_t ref_capacity);
+
+/* For scene.c: the nearest bounded primitive along the ray that beats the hit
+ * already in the query (when found != 0) - nearer, or as near and earlier in
+ * the brute-force order.  Returns whether it changed. */
+struct fxrt_ray;
+typedef struct fxrt__bvh_query {
+    fx_real t;            /* the nearest hit so far, or t_max */
+    uint32_t index;       /* of the nearest hit so far */
+    uint8_t kind;
+    uint8_t found;
+    fx_vec3 patch_normal; /* of a patch hit */
+    uint32_t *tests;      /* NULL, or the counts per kind */
+} fxrt__bvh_query;
+int fxrt__bvh_nearest(const fxrt_scene *scene, const struct fxrt_ray *ray, fxrt__bvh_query *query);
+/* Whether a bounded primitive other than sphere skip_sphere lies along the ray
+ * with ray->t_min < t < t_max. */
+int fxrt__bvh_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
+                      int32_t skip_sphere, uint32_t tests[5]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FXRT_BVH_H */

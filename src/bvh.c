@@ -1,0 +1,695 @@
+/* bvh.c - a bounding volume hierarchy in caller memory: binned SAH build with an
+ * explicit stack, and iterative traversal (nearest child first for the nearest
+ * hit, any order for shadow feelers).
+ *
+ * Conservative everywhere: a primitive's box is rounded outward (a relative and
+ * an absolute margin, far more than the rounding of the intersection routines),
+ * and the slab test widens its interval by a bound on its own rounding, so a
+ * primitive the intersection routine would hit is never culled.  In the fixed
+ * build the slab distances are exact 64-bit integers: (box - origin) times the
+ * correctly rounded reciprocal of the direction, widened by the reciprocal's
+ * error; a direction component too small for a useful reciprocal is divided
+ * instead, and a zero component only asks whether the origin is in the slab. */
+#include "fxrt_bvh.h"
+#include "fxrt_intersect.h"
+
+typedef struct bvh_box {
+    fx_real lo[3], hi[3];
+} bvh_box;
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+typedef int64_t bvh_key;  /* lo + hi of a box: twice its centre, exact */
+typedef int64_t bvh_cost; /* SAH cost on a scaled integer area */
+typedef int64_t bvh_t;    /* a distance along a ray in ulps, beyond the fx_real range */
+#else
+typedef fx_real bvh_key;
+typedef fx_real bvh_cost;
+typedef fx_real bvh_t;
+#endif
+
+/* ---- boxes ---- */
+
+static void box_empty(bvh_box *b)
+{
+    int a;
+    for (a = 0; a < 3; a++) {
+        b->lo[a] = FX_MAX;
+        b->hi[a] = FX_MIN;
+    }
+}
+
+static void box_point(bvh_box *b, fx_vec3 p)
+{
+    b->lo[0] = fx_min(b->lo[0], p.x);
+    b->lo[1] = fx_min(b->lo[1], p.y);
+    b->lo[2] = fx_min(b->lo[2], p.z);
+    b->hi[0] = fx_max(b->hi[0], p.x);
+    b->hi[1] = fx_max(b->hi[1], p.y);
+    b->hi[2] = fx_max(b->hi[2], p.z);
+}
+
+static void box_union(bvh_box *b, const bvh_box *c)
+{
+    int a;
+    for (a = 0; a < 3; a++) {
+        b->lo[a] = fx_min(b->lo[a], c->lo[a]);
+        b->hi[a] = fx_max(b->hi[a], c->hi[a]);
+    }
+}
+
+/* A point's box grown by r on every side, e.g. a sphere's centre and radius. */
+static void box_ball(bvh_box *b, fx_vec3 p, fx_real r)
+{
+    bvh_box c;
+    c.lo[0] = fx_sub(p.x, r);
+    c.lo[1] = fx_sub(p.y, r);
+    c.lo[2] = fx_sub(p.z, r);
+    c.hi[0] = fx_add(p.x, r);
+    c.hi[1] = fx_add(p.y, r);
+    c.hi[2] = fx_add(p.z, r);
+    box_union(b, &c);
+}
+
+/* Outward by 1/64 of the extent, 1/16384 of the coordinate and 1/1024: far
+ * beyond the few ulps by which an intersection routine may stray. */
+static void box_pad(bvh_box *b)
+{
+    int a;
+    for (a = 0; a < 3; a++) {
+        fx_real m;
+        if (b->lo[a] > b->hi[a])
+            continue; /* empty: a degenerate primitive, never hit */
+        m = fx_add(fx_add(fx_mul(fx_sub(b->hi[a], b->lo[a]), FX_CONST(1.0 / 64)),
+                          fx_mul(fx_max(fx_abs(b->lo[a]), fx_abs(b->hi[a])), FX_CONST(1.0 / 16384))),
+                   FX_CONST(1.0 / 1024));
+        b->lo[a] = fx_sub(b->lo[a], m);
+        b->hi[a] = fx_add(b->hi[a], m);
+    }
+}
+
+static void primitive_box(const fxrt_scene *scene, const fxrt_bvh_ref *ref, bvh_box *b)
+{
+    uint32_t i;
+    box_empty(b);
+    switch (ref->kind) {
+    case FXRT_KIND_SPHERE: {
+        const fxrt_sphere *s = &scene->spheres[ref->index];
+        box_ball(b, s->center, fx_abs(s->radius));
+        break;
+    }
+    case FXRT_KIND_POLYGON: {
+        const fxrt_polygon *p = &scene->polygons[ref->index];
+        for (i = 0; i < p->count; i++)
+            box_point(b, scene->vertices[p->first + i]);
+        break;
+    }
+    case FXRT_KIND_PATCH:
+        for (i = 0; i < 3; i++)
+            box_point(b, scene->patches[ref->index].vertex[i]);
+        break;
+    default: {
+        const fxrt_cone *c = &scene->cones[ref->index];
+        fx_real r = fx_max(fx_abs(c->base_radius), fx_abs(c->apex_radius));
+        box_ball(b, c->base, r);
+        box_ball(b, c->apex, r);
+        break;
+    }
+    }
+    box_pad(b);
+}
+
+/* ---- the build ---- */
+
+FX_INLINE bvh_key box_key(const bvh_box *b, int axis)
+{
+    return (bvh_key)b->lo[axis] + (bvh_key)b->hi[axis];
+}
+
+static bvh_key ref_key(const fxrt_scene *scene, const fxrt_bvh_ref *ref, int axis)
+{
+    bvh_box b;
+    primitive_box(scene, ref, &b);
+    return box_key(&b, axis);
+}
+
+/* The bin of a key in [kmin, kmax], kmin < kmax. */
+static int bin_of(bvh_key k, bvh_key kmin, bvh_key kmax)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return (int)(((k - kmin) * FXRT_BVH_BINS) / (kmax - kmin + 1));
+#else
+    fx_real f = (k - kmin) / (kmax - kmin) * (fx_real)FXRT_BVH_BINS;
+    if (!(f >= 0)) /* also NaN, whose conversion would be undefined */
+        return 0;
+    return f >= (fx_real)FXRT_BVH_BINS ? FXRT_BVH_BINS - 1 : (int)f;
+#endif
+}
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+/* The shift that brings the largest extent of the node's box below 2^15, so an
+ * area fits 32 bits and area times count (at most 2^28) fits 63. */
+static int area_shift(const bvh_box *b)
+{
+    int64_t e = 0;
+    int a, shift = 0;
+    for (a = 0; a < 3; a++)
+        if ((int64_t)b->hi[a] - b->lo[a] > e)
+            e = (int64_t)b->hi[a] - b->lo[a];
+    while ((e >> shift) >= 0x8000)
+        shift++;
+    return shift;
+}
+static bvh_cost box_area(const bvh_box *b, int shift)
+{
+    int64_t e[3];
+    int a;
+    for (a = 0; a < 3; a++) {
+        if (b->lo[a] > b->hi[a])
+            return 0;
+        e[a] = (((int64_t)b->hi[a] - b->lo[a]) >> shift) + 1;
+    }
+    return e[0] * e[1] + e[1] * e[2] + e[2] * e[0];
+}
+#else
+static int area_shift(const bvh_box *b)
+{
+    (void)b;
+    return 0;
+}
+static bvh_cost box_area(const bvh_box *b, int shift)
+{
+    fx_real e[3];
+    int a;
+    (void)shift;
+    for (a = 0; a < 3; a++) {
+        if (b->lo[a] > b->hi[a])
+            return 0;
+        e[a] = b->hi[a] - b->lo[a];
+    }
+    return e[0] * e[1] + e[1] * e[2] + e[2] * e[0];
+}
+#endif
+
+static void swap_refs(fxrt_bvh_ref *a, fxrt_bvh_ref *b)
+{
+    fxrt_bvh_ref t = *a;
+    *a = *b;
+    *b = t;
+}
+
+/* Reorders refs[0, count) so that the first count/2 have keys no larger than
+ * the rest (quickselect, iterative); returns count / 2. */
+static uint32_t split_median(const fxrt_scene *scene, fxrt_bvh_ref *refs, uint32_t count, int axis)
+{
+    int64_t lo = 0, hi = (int64_t)count - 1, target = (int64_t)(count / 2);
+    while (lo < hi) {
+        bvh_key pivot = ref_key(scene, &refs[lo + (hi - lo) / 2], axis);
+        int64_t i = lo, j = hi;
+        while (i <= j) {
+            while (ref_key(scene, &refs[i], axis) < pivot)
+                i++;
+            while (ref_key(scene, &refs[j], axis) > pivot)
+                j--;
+            if (i <= j) {
+                swap_refs(&refs[i], &refs[j]);
+                i++;
+                j--;
+            }
+        }
+        if (target <= j)
+            hi = j;
+        else if (target >= i)
+            lo = i;
+        else
+            break;
+    }
+    return count / 2;
+}
+
+/* Binned SAH over the keys in [kmin, kmax] (kmin < kmax): reorders refs and
+ * returns the size of the left part, 0 when no split has both sides filled. */
+static uint32_t split_sah(const fxrt_scene *scene, fxrt_bvh_ref *refs, uint32_t count, int axis,
+                          const bvh_key range[2], int shift)
+{
+    bvh_box bins[FXRT_BVH_BINS], left, right_boxes[FXRT_BVH_BINS];
+    uint32_t counts[FXRT_BVH_BINS], i, j, n_left = 0;
+    bvh_cost best_cost = 0;
+    int b, best = -1;
+    for (b = 0; b < FXRT_BVH_BINS; b++) {
+        box_empty(&bins[b]);
+        counts[b] = 0;
+    }
+    for (i = 0; i < count; i++) {
+        bvh_box pb;
+        primitive_box(scene, &refs[i], &pb);
+        b = bin_of(box_key(&pb, axis), range[0], range[1]);
+        box_union(&bins[b], &pb);
+        counts[b]++;
+    }
+    right_boxes[FXRT_BVH_BINS - 1] = bins[FXRT_BVH_BINS - 1];
+    for (b = FXRT_BVH_BINS - 2; b >= 0; b--) {
+        right_boxes[b] = right_boxes[b + 1];
+        box_union(&right_boxes[b], &bins[b]);
+    }
+    box_empty(&left);
+    for (b = 0; b < FXRT_BVH_BINS - 1; b++) {
+        bvh_cost cost;
+        box_union(&left, &bins[b]);
+        n_left += counts[b];
+        if (n_left == 0 || n_left == count)
+            continue;
+        cost = box_area(&left, shift) * (bvh_cost)n_left +
+               box_area(&right_boxes[b + 1], shift) * (bvh_cost)(count - n_left);
+        if (best < 0 || cost < best_cost) {
+            best = b;
+            best_cost = cost;
+        }
+    }
+    if (best < 0)
+        return 0;
+    i = 0;
+    j = count;
+    while (i < j) {
+        bvh_box pb;
+        primitive_box(scene, &refs[i], &pb);
+        if (bin_of(box_key(&pb, axis), range[0], range[1]) <= best)
+            i++;
+        else
+            swap_refs(&refs[i], &refs[--j]);
+    }
+    return i;
+}
+
+typedef struct build_item {
+    uint32_t node, first, count, depth;
+} build_item;
+
+uint32_t fxrt_bvh_primitive_count(const fxrt_scene *scene)
+{
+    uint64_t n = (uint64_t)scene->sphere_count + scene->polygon_count + scene->patch_count +
+                 scene->cone_count;
+    return n > UINT32_MAX ? UINT32_MAX : (uint32_t)n;
+}
+
+static void add_refs(fxrt_bvh_ref *refs, uint32_t *n, uint8_t kind, uint32_t count)
+{
+    uint32_t i;
+    for (i = 0; i < count; i++) {
+        refs[*n].kind = kind;
+        refs[*n].index = i;
+        (*n)++;
+    }
+}
+
+fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node *nodes,
+                           uint32_t node_capacity, fxrt_bvh_ref *refs, uint32_t ref_capacity)
+{
+    /* Depth-first: a node at depth d leaves at most one sibling per level above
+     * it on the stack, plus its own two children. */
+    build_item stack[FXRT_BVH_MAX_DEPTH + 2];
+    uint32_t n, sp = 0, node_count, depth = 0;
+    if (!bvh || !scene || (!nodes && node_capacity) || (!refs && ref_capacity))
+        return FXRT_ERR_ARGUMENT;
+    bvh->nodes = nodes;
+    bvh->refs = refs;
+    bvh->node_count = bvh->ref_count = bvh->depth = 0;
+    n = fxrt_bvh_primitive_count(scene);
+    if (n > FXRT_BVH_MAX_PRIMITIVES)
+        return FXRT_ERR_RANGE;
+    if (n == 0)
+        return FXRT_OK;
+    if (ref_capacity < n || node_capacity < 1)
+        return FXRT_ERR_CAPACITY;
+    if ((scene->sphere_count && !scene->spheres) || (scene->polygon_count && !scene->polygons) ||
+        (scene->patch_count && !scene->patches) || (scene->cone_count && !scene->cones))
+        return FXRT_ERR_ARGUMENT;
+    n = 0;
+    add_refs(refs, &n, FXRT_KIND_SPHERE, scene->sphere_count);
+    add_refs(refs, &n, FXRT_KIND_POLYGON, scene->polygon_count);
+    add_refs(refs, &n, FXRT_KIND_PATCH, scene->patch_count);
+    add_refs(refs, &n, FXRT_KIND_CONE, scene->cone_count);
+    stack[sp].node = 0;
+    stack[sp].first = 0;
+    stack[sp].count = n;
+    stack[sp].depth = 0;
+    sp++;
+    node_count = 1;
+    while (sp > 0) {
+        build_item it = stack[--sp];
+        fxrt_bvh_node *node = &nodes[it.node];
+        fxrt_bvh_ref *r = refs + it.first;
+        bvh_box box, pb;
+        bvh_key kmin[3], kmax[3], range[2];
+        uint32_t i, mid = 0;
+        int a, axis = 0;
+        box_empty(&box);
+        for (i = 0; i < it.count; i++) {
+            primitive_box(scene, &r[i], &pb);
+            box_union(&box, &pb);
+            for (a = 0; a < 3; a++) {
+                bvh_key k = box_key(&pb, a);
+                if (i == 0 || k < kmin[a])
+                    kmin[a] = k;
+                if (i == 0 || k > kmax[a])
+                    kmax[a] = k;
+            }
+        }
+        for (a = 0; a < 3; a++) {
+            node->lo[a] = box.lo[a];
+            node->hi[a] = box.hi[a];
+        }
+        if (it.depth > depth)
+            depth = it.depth;
+        if (it.count <= FXRT_BVH_LEAF_SIZE || it.depth >= FXRT_BVH_MAX_DEPTH) {
+            node->index = it.first;
+            node->count = it.count;
+            continue;
+        }
+        for (a = 1; a < 3; a++)
+            if (kmax[a] - kmin[a] > kmax[axis] - kmin[axis])
+                axis = a;
+        range[0] = kmin[axis];
+        range[1] = kmax[axis];
+        if (!(range[0] < range[1]))
+            mid = it.count / 2; /* every centre in one place: any halves will do */
+        else {
+            if (it.depth < FXRT_BVH_SAH_DEPTH)
+                mid = split_sah(scene, r, it.count, axis, range, area_shift(&box));
+            if (mid == 0 || mid >= it.count)
+                mid = split_median(scene, r, it.count, axis);
+        }
+        if (node_count > node_capacity - 2 || node_capacity < 2)
+            return FXRT_ERR_CAPACITY;
+        node->index = node_count;
+        node->count = 0;
+        stack[sp].node = node_count + 1;
+        stack[sp].first = it.first + mid;
+        stack[sp].count = it.count - mid;
+        stack[sp].depth = it.depth + 1;
+        sp++;
+        stack[sp].node = node_count;
+        stack[sp].first = it.first;
+        stack[sp].count = mid;
+        stack[sp].depth = it.depth + 1;
+        sp++;
+        node_count += 2;
+    }
+    bvh->node_count = node_count;
+    bvh->ref_count = n;
+    bvh->depth = depth;
+    return FXRT_OK;
+}
+
+/* ---- traversal ---- */
+
+#define BVH_STACK (FXRT_BVH_MAX_DEPTH + 1)
+
+typedef struct bvh_ray {
+    bvh_t origin[3];
+    fx_real inv[3]; /* 1 / direction, where mode is 1 */
+    fx_real dir[3];
+    uint8_t mode[3]; /* 0: a zero component, 1: by the reciprocal, 2: divide (fixed) or skip */
+} bvh_ray;
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+#define SMALL_DIRECTION 256 /* ulps: below, the reciprocal (over 256) is divided instead */
+#else
+#define SMALL_DIRECTION FX_CONST(1e-12) /* below, the slab is not tested (always safe) */
+#endif
+
+static void ray_setup(bvh_ray *r, const fxrt_ray *ray)
+{
+    fx_real o[3], d[3];
+    int a;
+    o[0] = ray->origin.x;
+    o[1] = ray->origin.y;
+    o[2] = ray->origin.z;
+    d[0] = ray->direction.x;
+    d[1] = ray->direction.y;
+    d[2] = ray->direction.z;
+    for (a = 0; a < 3; a++) {
+        r->origin[a] = (bvh_t)o[a];
+        r->dir[a] = d[a];
+        r->inv[a] = 0;
+        if (d[a] == 0)
+            r->mode[a] = 0;
+        else if (fx_abs(d[a]) < SMALL_DIRECTION)
+            r->mode[a] = 2;
+        else {
+            r->mode[a] = 1;
+            r->inv[a] = fx_recip(d[a]);
+        }
+    }
+}
+
+/* Whether the ray meets the box with t in [*enter, t_hi]; *enter comes in as the
+ * lower bound and goes out as the (widened) distance of entry. */
+static int box_enter(const bvh_ray *r, const fxrt_bvh_node *n, bvh_t *enter, bvh_t t_hi)
+{
+    bvh_t t_lo = *enter;
+    int a;
+    for (a = 0; a < 3; a++) {
+        bvh_t nl = (bvh_t)n->lo[a] - r->origin[a], nh = (bvh_t)n->hi[a] - r->origin[a], x, y;
+        if (r->mode[a] == 0) {
+            if (nl > 0 || nh < 0)
+                return 0;
+            continue;
+        }
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+        if (r->mode[a] == 1) {
+            /* |nl|, |nh| < 2^33 and |inv| <= 2^24: the products fit; the
+             * reciprocal is off by at most half an ulp, so the distance by at
+             * most |n| / 2^17 ulps, and the shift floors by less than one. */
+            int64_t el = ((nl < 0 ? -nl : nl) >> 17) + 2, eh = ((nh < 0 ? -nh : nh) >> 17) + 2;
+            x = (nl * r->inv[a]) >> 16;
+            y = (nh * r->inv[a]) >> 16;
+            if (r->inv[a] > 0) {
+                x -= el;
+                y += eh;
+            } else {
+                bvh_t s = x + el;
+                x = y - eh;
+                y = s;
+            }
+        } else {
+            /* |n| 2^16 < 2^49; the quotient truncates by less than one ulp */
+            x = (nl * 65536) / r->dir[a];
+            y = (nh * 65536) / r->dir[a];
+            if (r->dir[a] > 0) {
+                x -= 2;
+                y += 2;
+            } else {
+                bvh_t s = x + 2;
+                x = y - 2;
+                y = s;
+            }
+        }
+#else
+        if (r->mode[a] == 2)
+            continue;
+        x = nl * r->inv[a];
+        y = nh * r->inv[a];
+        if (r->inv[a] < 0) {
+            bvh_t s = x;
+            x = y;
+            y = s;
+        }
+        x -= fx_abs(x) * FX_CONST(1.0 / 4096);
+        y += fx_abs(y) * FX_CONST(1.0 / 4096);
+#endif
+        if (x > t_lo)
+            t_lo = x;
+        if (y < t_hi)
+            t_hi = y;
+        if (t_lo > t_hi)
+            return 0;
+    }
+    *enter = t_lo;
+    return 1;
+}
+
+FX_INLINE int two_sided(const fxrt_scene *scene, uint16_t material)
+{
+    const fxrt_material *m = &scene->materials[material];
+    return m->two_sided || m->transmit > 0;
+}
+
+/* One intersection test; shadow feelers see every surface from both sides. */
+static int test_ref(const fxrt_scene *scene, const fxrt_bvh_ref *ref, const fxrt_ray *ray,
+                    int shadow, fx_real *t, fx_vec3 *normal)
+{
+    uint32_t i = ref->index;
+    switch (ref->kind) {
+    case FXRT_KIND_SPHERE:
+        if (i >= scene->sphere_count)
+            return 0;
+        return fxrt_hit_sphere(&scene->spheres[i], shadow || two_sided(scene, scene->spheres[i].material),
+                               ray, t);
+    case FXRT_KIND_POLYGON: {
+        const fxrt_polygon *p;
+        if (i >= scene->polygon_count)
+            return 0;
+        p = &scene->polygons[i];
+        return fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
+                                shadow || two_sided(scene, p->material), ray, t);
+    }
+    case FXRT_KIND_PATCH:
+        if (i >= scene->patch_count)
+            return 0;
+        return fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i],
+                              shadow || two_sided(scene, scene->patches[i].material), ray, t, normal);
+    case FXRT_KIND_CONE:
+        if (i >= scene->cone_count)
+            return 0;
+        return fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i],
+                             shadow || two_sided(scene, scene->cones[i].material), ray, t);
+    default:
+        return 0;
+    }
+}
+
+FX_INLINE fx_real next_up(fx_real t)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return t < FX_MAX ? t + 1 : t;
+#else
+    return FX__M(nextafter)(t, FX_MAX);
+#endif
+}
+
+/* Tests refs[first, first + count) for the nearest hit. */
+static int nearest_in(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_query *q,
+                      uint32_t first, uint32_t count)
+{
+    const fxrt_bvh *bvh = scene->bvh;
+    uint32_t i;
+    int changed = 0;
+    if (first > bvh->ref_count || count > bvh->ref_count - first)
+        return 0;
+    for (i = first; i < first + count; i++) {
+        const fxrt_bvh_ref *ref = &bvh->refs[i];
+        /* one ulp beyond the best, so a tie is found and goes to the earlier primitive */
+        fx_real t = q->found ? next_up(q->t) : q->t;
+        fx_vec3 normal;
+        if (q->tests && ref->kind < 5)
+            q->tests[ref->kind]++;
+        if (test_ref(scene, ref, ray, 0, &t, &normal) &&
+            (!q->found || t < q->t || ref->kind < q->kind ||
+             (ref->kind == q->kind && ref->index < q->index))) {
+            q->t = t;
+            q->kind = ref->kind;
+            q->index = ref->index;
+            q->found = 1;
+            if (ref->kind == FXRT_KIND_PATCH)
+                q->patch_normal = normal;
+            changed = 1;
+        }
+    }
+    return changed;
+}
+
+typedef struct bvh_entry {
+    uint32_t node;
+    bvh_t enter;
+} bvh_entry;
+
+int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_query *q)
+{
+    const fxrt_bvh *bvh = scene->bvh;
+    bvh_entry stack[BVH_STACK];
+    bvh_ray r;
+    uint32_t sp = 0, node = 0;
+    bvh_t enter = (bvh_t)ray->t_min;
+    int changed = 0;
+    if (bvh->node_count == 0)
+        return 0;
+    ray_setup(&r, ray);
+    if (!box_enter(&r, &bvh->nodes[0], &enter, (bvh_t)q->t))
+        return 0;
+    for (;;) {
+        const fxrt_bvh_node *n = &bvh->nodes[node];
+        if (n->count == 0 && n->index < bvh->node_count - 1 && n->index > node) {
+            bvh_t e0 = (bvh_t)ray->t_min, e1 = e0;
+            int h0 = box_enter(&r, &bvh->nodes[n->index], &e0, (bvh_t)q->t);
+            int h1 = box_enter(&r, &bvh->nodes[n->index + 1], &e1, (bvh_t)q->t);
+            if (h0 && h1) {
+                uint32_t near = e1 < e0 ? n->index + 1 : n->index;
+                if (sp == BVH_STACK) /* a tree not from fxrt_bvh_build: test everything */
+                    return nearest_in(scene, ray, q, 0, bvh->ref_count) || changed;
+                stack[sp].node = near == n->index ? n->index + 1 : n->index;
+                stack[sp].enter = near == n->index ? e1 : e0;
+                sp++;
+                node = near;
+                continue;
+            }
+            if (h0 || h1) {
+                node = h0 ? n->index : n->index + 1;
+                continue;
+            }
+        } else if (n->count > 0)
+            changed |= nearest_in(scene, ray, q, n->index, n->count);
+        /* the next pending node the best hit so far does not rule out */
+        for (;;) {
+            if (sp == 0)
+                return changed;
+            sp--;
+            if (stack[sp].enter <= (bvh_t)q->t)
+                break;
+        }
+        node = stack[sp].node;
+    }
+}
+
+static int blocked_in(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
+                      int32_t skip_sphere, const fxrt_bvh_node *n, uint32_t tests[5])
+{
+    const fxrt_bvh *bvh = scene->bvh;
+    uint32_t i;
+    if (n->index > bvh->ref_count || n->count > bvh->ref_count - n->index)
+        return 0;
+    for (i = n->index; i < n->index + n->count; i++) {
+        const fxrt_bvh_ref *ref = &bvh->refs[i];
+        fx_real t = t_max;
+        fx_vec3 normal;
+        if (ref->kind == FXRT_KIND_SPHERE && (int64_t)ref->index == (int64_t)skip_sphere)
+            continue;
+        if (tests && ref->kind < 5)
+            tests[ref->kind]++;
+        if (test_ref(scene, ref, ray, 1, &t, &normal))
+            return 1;
+    }
+    return 0;
+}
+
+int fxrt__bvh_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
+                      int32_t skip_sphere, uint32_t tests[5])
+{
+    const fxrt_bvh *bvh = scene->bvh;
+    uint32_t stack[BVH_STACK];
+    bvh_ray r;
+    uint32_t sp = 0;
+    if (bvh->node_count == 0)
+        return 0;
+    ray_setup(&r, ray);
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const fxrt_bvh_node *n = &bvh->nodes[stack[--sp]];
+        bvh_t enter = (bvh_t)ray->t_min;
+        if (!box_enter(&r, n, &enter, (bvh_t)t_max))
+            continue;
+        if (n->count > 0) {
+            if (blocked_in(scene, ray, t_max, skip_sphere, n, tests))
+                return 1;
+        } else if (n->index < bvh->node_count - 1 && n->index > (uint32_t)(n - bvh->nodes)) {
+            if (sp + 2 > BVH_STACK) { /* not from fxrt_bvh_build: test every leaf */
+                fxrt_bvh_node all;
+                all.index = 0;
+                all.count = bvh->ref_count;
+                return blocked_in(scene, ray, t_max, skip_sphere, &all, tests);
+            }
+            stack[sp++] = n->index + 1;
+            stack[sp++] = n->index;
+        }
+    }
+    return 0;
+}
