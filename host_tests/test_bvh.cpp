@@ -1,0 +1,320 @@
+// test_bvh.cpp - the BVH against brute force: for random rays in every SPD
+// scene of size 1 (from FXRT_SPD_DIR, default ../shared/spd) and in the built-in
+// scenes, the nearest hit (t, kind, index) and the shadow answer are the same
+// with and without the tree; the build stays within its node capacity and its
+// depth bound, and every primitive is in exactly one leaf.
+#include "test_support.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fxrt_builtin.h"
+#include "fxrt_bvh.h"
+#include "fxrt_intersect.h"
+#include "fxrt_nff.h"
+
+namespace {
+
+struct Tree {
+    std::vector<fxrt_bvh_node> nodes;
+    std::vector<fxrt_bvh_ref> refs;
+    fxrt_bvh bvh{};
+    fxrt_status build(const fxrt_scene &scene)
+    {
+        uint32_t n = fxrt_bvh_primitive_count(&scene);
+        nodes.assign(n ? 2 * n - 1 : 1, fxrt_bvh_node{});
+        refs.assign(n ? n : 1, fxrt_bvh_ref{});
+        return fxrt_bvh_build(&bvh, &scene, nodes.data(), (uint32_t)nodes.size(), refs.data(), n);
+    }
+};
+
+// Every primitive once in the leaves, children after their parents, depth and
+// node count within bounds.
+void check_structure(const fxrt_scene &scene, const fxrt_bvh &bvh, const std::string &what)
+{
+    uint32_t n = fxrt_bvh_primitive_count(&scene);
+    ASSERT_EQ(bvh.ref_count, n) << what;
+    if (n == 0) return;
+    EXPECT_LE(bvh.node_count, 2 * n - 1) << what;
+    EXPECT_LE(bvh.depth, (uint32_t)FXRT_BVH_MAX_DEPTH) << what;
+    std::set<std::pair<int, uint32_t>> seen;
+    std::vector<std::pair<uint32_t, uint32_t>> todo{{0, 0}};
+    uint32_t deepest = 0, leaf_refs = 0;
+    while (!todo.empty()) {
+        auto [i, d] = todo.back();
+        todo.pop_back();
+        ASSERT_LT(i, bvh.node_count) << what;
+        const fxrt_bvh_node &node = bvh.nodes[i];
+        deepest = std::max(deepest, d);
+        if (node.count == 0) {
+            ASSERT_GT(node.index, i) << what;
+            ASSERT_LT(node.index + 1, bvh.node_count) << what;
+            todo.push_back({node.index, d + 1});
+            todo.push_back({node.index + 1, d + 1});
+        } else {
+            ASSERT_LE(node.index + node.count, bvh.ref_count) << what;
+            for (uint32_t k = node.index; k < node.index + node.count; k++)
+                seen.insert({bvh.refs[k].kind, bvh.refs[k].index});
+            leaf_refs += node.count;
+        }
+    }
+    EXPECT_EQ(deepest, bvh.depth) << what;
+    EXPECT_EQ(leaf_refs, n) << what;
+    EXPECT_EQ(seen.size(), (size_t)n) << what;
+}
+
+long double lerp(long double a, long double b, long double u) { return a + (b - a) * u; }
+
+fx_vec3 unit_direction(std::mt19937 &rng)
+{
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::uniform_int_distribution<int> pick(0, 9);
+    int p = pick(rng);
+    if (p == 0) { // along an axis: two zero components
+        int axis = (int)(rng() % 3);
+        fx_real s = rng() & 1 ? FX_ONE : -FX_ONE;
+        return fx_vec3_make(axis == 0 ? s : 0, axis == 1 ? s : 0, axis == 2 ? s : 0);
+    }
+    for (;;) {
+        double x = u(rng), y = u(rng), z = u(rng);
+        if (p == 1) x = 0; // one zero component
+        if (p == 2) { y = 1e-4 * y; } // a tiny one (below the reciprocal's range in fixed point)
+        double l = x * x + y * y + z * z;
+        if (l < 0.01 || l > 1) continue;
+        fx_vec3 d = fx_vec3_normalize(fx_vec3_make(from_ld(x), from_ld(y), from_ld(z)));
+        if (fx_vec3_dot(d, d) > 0) return d;
+    }
+}
+
+struct Counts {
+    long rays = 0, hits = 0, blocked = 0;
+};
+
+// Random rays from inside and around the root box, and from surface points.
+void compare(const fxrt_scene &brute, const std::string &what, int rays, Counts *counts)
+{
+    Tree tree;
+    ASSERT_EQ(tree.build(brute), FXRT_OK) << what;
+    check_structure(brute, tree.bvh, what);
+    fxrt_scene fast = brute;
+    fast.bvh = &tree.bvh;
+    long double lo[3], hi[3];
+    for (int a = 0; a < 3; a++) {
+        lo[a] = tree.bvh.node_count ? to_ld(tree.nodes[0].lo[a]) : -1;
+        hi[a] = tree.bvh.node_count ? to_ld(tree.nodes[0].hi[a]) : 1;
+    }
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<double> u(0, 1);
+    fx_vec3 last_point = fx_vec3_make(0, 0, 0);
+    bool have_point = false;
+    for (int k = 0; k < rays; k++) {
+        fxrt_ray ray;
+        int mode = (int)(rng() % 3);
+        if (mode == 2 && have_point) {
+            ray.origin = last_point;
+        } else {
+            long double grow = mode == 0 ? 0 : 1; // outside: the box grown by its size each way
+            fx_real c[3];
+            for (int a = 0; a < 3; a++) {
+                long double e = (hi[a] - lo[a]) * grow;
+                c[a] = from_ld(lerp(lo[a] - e, hi[a] + e, u(rng)));
+            }
+            ray.origin = fx_vec3_make(c[0], c[1], c[2]);
+        }
+        ray.direction = unit_direction(rng);
+        ray.t_min = rng() % 4 == 0 ? FX_CONST(0.01) : FX_EPSILON;
+        fx_real t_max = rng() % 4 == 0 ? from_ld(u(rng) * (hi[0] - lo[0] + hi[1] - lo[1])) : FX_MAX;
+        fxrt_hit a{}, b{};
+        uint32_t tests_a[5] = {0}, tests_b[5] = {0};
+        int ha = fxrt_scene_hit(&brute, &ray, t_max, &a, tests_a);
+        int hb = fxrt_scene_hit(&fast, &ray, t_max, &b, tests_b);
+        ASSERT_EQ(ha, hb) << what << " ray " << k;
+        if (ha) {
+            ASSERT_EQ(a.t, b.t) << what << " ray " << k;
+            ASSERT_EQ(a.kind, b.kind) << what << " ray " << k;
+            ASSERT_EQ(a.index, b.index) << what << " ray " << k;
+            ASSERT_EQ(a.material, b.material) << what << " ray " << k;
+            ASSERT_EQ(a.normal.x, b.normal.x) << what << " ray " << k;
+            ASSERT_EQ(a.normal.y, b.normal.y) << what << " ray " << k;
+            ASSERT_EQ(a.normal.z, b.normal.z) << what << " ray " << k;
+            last_point = a.point;
+            have_point = true;
+            counts->hits++;
+        }
+        int32_t skip = brute.sphere_count && rng() % 2 ? (int32_t)(rng() % brute.sphere_count) : -1;
+        int ba = fxrt_scene_blocked(&brute, &ray, t_max, skip, nullptr);
+        int bb = fxrt_scene_blocked(&fast, &ray, t_max, skip, nullptr);
+        ASSERT_EQ(ba, bb) << what << " ray " << k << " skip " << skip;
+        counts->blocked += ba;
+        counts->rays++;
+    }
+}
+
+std::string spd_dir()
+{
+    const char *d = std::getenv("FXRT_SPD_DIR");
+    return d ? d : "../shared/spd";
+}
+
+bool read_file(const std::string &path, std::string *text)
+{
+    std::ifstream f(path, std::ios::binary);
+    if (!f) return false;
+    std::stringstream s;
+    s << f.rdbuf();
+    *text = s.str();
+    return true;
+}
+
+struct NffScene {
+    std::vector<fxrt_material> materials;
+    std::vector<fxrt_sphere> spheres;
+    std::vector<fxrt_polygon> polygons;
+    std::vector<fx_vec3> vertices;
+    std::vector<fxrt_patch> patches;
+    std::vector<fxrt_cone> cones;
+    std::vector<fxrt_light> lights;
+    std::vector<fxrt_plane_fit> polygon_fits, patch_fits;
+    std::vector<fxrt_cone_fit> cone_fits;
+    fxrt_scene scene{};
+    fxrt_nff_info info{};
+    fxrt_status load(const std::string &text, const fxrt_nff_options &o)
+    {
+        fxrt_nff_arrays arrays{};
+        fxrt_status s = fxrt_nff_load_buffer(text.data(), text.size(), &o, &arrays, &scene, &info);
+        if (s != FXRT_ERR_CAPACITY) return s;
+        const fxrt_nff_counts c = info.needed;
+        materials.resize(c.materials + 1);
+        spheres.resize(c.spheres + 1);
+        polygons.resize(c.polygons + 1);
+        vertices.resize(c.vertices + 1);
+        patches.resize(c.patches + 1);
+        cones.resize(c.cones + 1);
+        lights.resize(c.lights + 1);
+        polygon_fits.resize(c.polygons + 1);
+        patch_fits.resize(c.patches + 1);
+        cone_fits.resize(c.cones + 1);
+        arrays = {materials.data(), spheres.data(), polygons.data(), vertices.data(), patches.data(),
+                  cones.data(), lights.data(), polygon_fits.data(), patch_fits.data(), cone_fits.data(), c};
+        return fxrt_nff_load_buffer(text.data(), text.size(), &o, &arrays, &scene, &info);
+    }
+};
+
+} // namespace
+
+TEST(BvhSpd, SameHitsAsBruteForce)
+{
+    const char *names[] = {"balls_1", "gears_1", "mount_1", "rings_1", "teapot_1", "tetra_1", "tree_1"};
+    std::string text;
+    if (!read_file(spd_dir() + "/balls_1.nff", &text))
+        GTEST_SKIP() << "the SPD files are not in " << spd_dir() << " (set FXRT_SPD_DIR)";
+    Counts counts;
+    for (const char *name : names) {
+        ASSERT_TRUE(read_file(spd_dir() + "/" + name + ".nff", &text)) << name;
+        for (int two_sided = 0; two_sided < 2; two_sided++) {
+            fxrt_nff_options o;
+            fxrt_nff_defaults(&o);
+            o.drop_degenerate = 1;
+            o.two_sided = (uint8_t)two_sided;
+            NffScene s;
+            ASSERT_EQ(s.load(text, o), FXRT_OK) << name << ": " << s.info.error.message;
+            compare(s.scene, std::string(name) + (two_sided ? " two-sided" : " one-sided"), 2500, &counts);
+        }
+    }
+    EXPECT_GT(counts.hits, counts.rays / 10) << "the rays should hit something often";
+    EXPECT_GT(counts.blocked, counts.rays / 10);
+}
+
+TEST(Bvh, BuiltinScenesSameHitsAsBruteForce)
+{
+    Counts counts;
+    for (uint32_t i = 0; fxrt_builtin_at(i); i++) {
+        const fxrt_builtin *b = fxrt_builtin_at(i);
+        fxrt_scene scene;
+        fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
+        fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
+        fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
+        fxrt_render_options options;
+        ASSERT_EQ(fxrt_builtin_load(b, &scene, &fits, &options), FXRT_OK) << b->name;
+        EXPECT_EQ(scene.bvh, nullptr) << b->name << ": built-in scenes come without a tree";
+        compare(scene, b->name, 4000, &counts);
+    }
+    EXPECT_GT(counts.hits, counts.rays / 10);
+}
+
+// Spheres only: the tree needs no fits.
+struct Spheres {
+    fxrt_material material{};
+    std::vector<fxrt_sphere> spheres;
+    fxrt_scene scene{};
+    explicit Spheres(std::vector<fxrt_sphere> s) : spheres(std::move(s))
+    {
+        material.color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
+        material.diffuse = FX_ONE;
+        scene.materials = &material;
+        scene.material_count = 1;
+        scene.spheres = spheres.data();
+        scene.sphere_count = (uint32_t)spheres.size();
+    }
+};
+
+TEST(Bvh, CapacityAndDepthBound)
+{
+    std::mt19937 rng(7);
+    std::vector<std::pair<std::string, std::vector<fxrt_sphere>>> cases;
+    std::vector<fxrt_sphere> same(1000), line(3000), random(2000), one(1);
+    for (auto &s : same) s = {fx_vec3_make(FX_ONE, 2 * FX_ONE, 3 * FX_ONE), FX_HALF, 0};
+    for (size_t i = 0; i < line.size(); i++) { // ever closer together: lopsided SAH splits
+        long double x = 16000.0L * (1 - std::pow(0.995L, (long double)i));
+        line[i] = {fx_vec3_make(from_ld(x), 0, 0), FX_CONST(0.001), 0};
+    }
+    for (auto &s : random)
+        s = {fx_vec3_make(from_ld((int)(rng() % 20000) - 10000), from_ld((int)(rng() % 200) - 100),
+                          from_ld((int)(rng() % 20000) - 10000)),
+             from_ld(1 + rng() % 50), 0};
+    one[0] = {fx_vec3_make(0, 0, 0), FX_ONE, 0};
+    cases = {{"same centre", same}, {"line", line}, {"random", random}, {"one", one}};
+    Counts counts;
+    for (auto &c : cases) {
+        Spheres s(c.second);
+        uint32_t n = (uint32_t)c.second.size();
+        // room for exactly 2n - 1 nodes, and a guard behind it that must stay untouched
+        std::vector<fxrt_bvh_node> nodes(2 * n - 1 + 4);
+        std::vector<fxrt_bvh_ref> refs(n + 4);
+        for (size_t i = 2 * n - 1; i < nodes.size(); i++) nodes[i].index = nodes[i].count = 0xDEADBEEFu;
+        for (size_t i = n; i < refs.size(); i++) refs[i].index = 0xDEADBEEFu;
+        fxrt_bvh bvh;
+        ASSERT_EQ(fxrt_bvh_build(&bvh, &s.scene, nodes.data(), 2 * n - 1, refs.data(), n), FXRT_OK) << c.first;
+        for (size_t i = 2 * n - 1; i < nodes.size(); i++) EXPECT_EQ(nodes[i].index, 0xDEADBEEFu) << c.first;
+        for (size_t i = n; i < refs.size(); i++) EXPECT_EQ(refs[i].index, 0xDEADBEEFu) << c.first;
+        check_structure(s.scene, bvh, c.first);
+        // too small: an error, and nothing written beyond the capacity given
+        uint32_t used = bvh.node_count;
+        if (used > 1) {
+            for (auto &nd : nodes) nd.index = nd.count = 0xDEADBEEFu;
+            EXPECT_EQ(fxrt_bvh_build(&bvh, &s.scene, nodes.data(), used - 1, refs.data(), n), FXRT_ERR_CAPACITY)
+                << c.first;
+            for (size_t i = used - 1; i < nodes.size(); i++) EXPECT_EQ(nodes[i].index, 0xDEADBEEFu) << c.first;
+            EXPECT_EQ(bvh.node_count, 0u) << "a failed build leaves an empty tree";
+        }
+        EXPECT_EQ(fxrt_bvh_build(&bvh, &s.scene, nodes.data(), 2 * n - 1, refs.data(), n - 1), FXRT_ERR_CAPACITY);
+        compare(s.scene, c.first, 500, &counts);
+    }
+    // the empty scene and bad arguments
+    Spheres none({});
+    fxrt_bvh bvh;
+    EXPECT_EQ(fxrt_bvh_build(&bvh, &none.scene, nullptr, 0, nullptr, 0), FXRT_OK);
+    EXPECT_EQ(bvh.node_count, 0u);
+    fxrt_scene fast = none.scene;
+    fast.bvh = &bvh;
+    fxrt_ray ray = {fx_vec3_make(0, 0, 0), fx_vec3_make(0, 0, FX_ONE), FX_EPSILON};
+    fxrt_hit hit;
+    EXPECT_EQ(fxrt_scene_hit(&fast, &ray, FX_MAX, &hit, nullptr), 0);
+    EXPECT_EQ(fxrt_scene_blocked(&fast, &ray, FX_MAX, -1, nullptr), 0);
+    EXPECT_EQ(fxrt_bvh_build(nullptr, &none.scene, nullptr, 0, nullptr, 0), FXRT_ERR_ARGUMENT);
+    EXPECT_EQ(fxrt_bvh_build(&bvh, nullptr, nullptr, 0, nullptr, 0), FXRT_ERR_ARGUMENT);
+}
