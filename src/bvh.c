@@ -307,7 +307,7 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
     /* Depth-first: a node at depth d leaves at most one sibling per level above
      * it on the stack, plus its own two children. */
     build_item stack[FXRT_BVH_MAX_DEPTH + 2];
-    uint32_t n, sp = 0, node_count, depth = 0;
+    uint32_t n, i, sp = 0, node_count, depth = 0;
     if (!bvh || !scene || (!nodes && node_capacity) || (!refs && ref_capacity))
         return FXRT_ERR_ARGUMENT;
     bvh->nodes = nodes;
@@ -323,6 +323,11 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
     if ((scene->sphere_count && !scene->spheres) || (scene->polygon_count && !scene->polygons) ||
         (scene->patch_count && !scene->patches) || (scene->cone_count && !scene->cones))
         return FXRT_ERR_ARGUMENT;
+    for (i = 0; i < scene->polygon_count; i++) { /* as fxrt_scene_prepare checks them */
+        const fxrt_polygon *p = &scene->polygons[i];
+        if (!scene->vertices || p->first > scene->vertex_count || p->count > scene->vertex_count - p->first)
+            return FXRT_ERR_ARGUMENT;
+    }
     n = 0;
     add_refs(refs, &n, FXRT_KIND_SPHERE, scene->sphere_count);
     add_refs(refs, &n, FXRT_KIND_POLYGON, scene->polygon_count);
@@ -340,7 +345,7 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
         fxrt_bvh_ref *r = refs + it.first;
         bvh_box box, pb;
         bvh_key kmin[3], kmax[3], range[2];
-        uint32_t i, mid = 0;
+        uint32_t mid = 0;
         int a, axis = 0;
         box_empty(&box);
         for (i = 0; i < it.count; i++) {
