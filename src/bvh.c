@@ -519,11 +519,19 @@ FX_INLINE int two_sided(const fxrt_scene *scene, uint16_t material)
     return m->two_sided || m->transmit > 0;
 }
 
+/* The bound and result of one test (one pointer, not two: gcc would split the
+ * reference into kind and index and pass a seventh argument on the stack). */
+typedef struct bvh_probe {
+    fx_real t;
+    fx_vec3 normal; /* of a patch hit */
+} bvh_probe;
+
 /* One intersection test; shadow feelers see every surface from both sides. */
 static int test_ref(const fxrt_scene *scene, const fxrt_bvh_ref *ref, const fxrt_ray *ray,
-                    int shadow, fx_real *t, fx_vec3 *normal)
+                    int shadow, bvh_probe *probe)
 {
     uint32_t i = ref->index;
+    fx_real *t = &probe->t;
     switch (ref->kind) {
     case FXRT_KIND_SPHERE:
         if (i >= scene->sphere_count)
@@ -542,7 +550,8 @@ static int test_ref(const fxrt_scene *scene, const fxrt_bvh_ref *ref, const fxrt
         if (i >= scene->patch_count)
             return 0;
         return fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i],
-                              shadow || two_sided(scene, scene->patches[i].material), ray, t, normal);
+                              shadow || two_sided(scene, scene->patches[i].material), ray, t,
+                              &probe->normal);
     case FXRT_KIND_CONE:
         if (i >= scene->cone_count)
             return 0;
@@ -574,19 +583,19 @@ static int nearest_in(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
     for (i = first; i < first + count; i++) {
         const fxrt_bvh_ref *ref = &bvh->refs[i];
         /* one ulp beyond the best, so a tie is found and goes to the earlier primitive */
-        fx_real t = q->found ? next_up(q->t) : q->t;
-        fx_vec3 normal;
+        bvh_probe probe;
+        probe.t = q->found ? next_up(q->t) : q->t;
         if (q->tests && ref->kind < 5)
             q->tests[ref->kind]++;
-        if (test_ref(scene, ref, ray, 0, &t, &normal) &&
-            (!q->found || t < q->t || ref->kind < q->kind ||
+        if (test_ref(scene, ref, ray, 0, &probe) &&
+            (!q->found || probe.t < q->t || ref->kind < q->kind ||
              (ref->kind == q->kind && ref->index < q->index))) {
-            q->t = t;
+            q->t = probe.t;
             q->kind = ref->kind;
             q->index = ref->index;
             q->found = 1;
             if (ref->kind == FXRT_KIND_PATCH)
-                q->patch_normal = normal;
+                q->patch_normal = probe.normal;
             changed = 1;
         }
     }
@@ -654,13 +663,13 @@ static int blocked_in(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_ma
         return 0;
     for (i = n->index; i < n->index + n->count; i++) {
         const fxrt_bvh_ref *ref = &bvh->refs[i];
-        fx_real t = t_max;
-        fx_vec3 normal;
+        bvh_probe probe;
+        probe.t = t_max;
         if (ref->kind == FXRT_KIND_SPHERE && (int64_t)ref->index == (int64_t)skip_sphere)
             continue;
         if (tests && ref->kind < 5)
             tests[ref->kind]++;
-        if (test_ref(scene, ref, ray, 1, &t, &normal))
+        if (test_ref(scene, ref, ray, 1, &probe))
             return 1;
     }
     return 0;
