@@ -604,8 +604,17 @@ static int nearest_in(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
 
 typedef struct bvh_entry {
     uint32_t node;
-    bvh_t enter;
+    fx_real enter; /* clamped to the fx_real range: compared with hit distances only */
 } bvh_entry;
+
+FX_INLINE fx_real clamp_enter(bvh_t e)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return e > FX_MAX ? FX_MAX : e < FX_MIN ? FX_MIN : (fx_real)e;
+#else
+    return e;
+#endif
+}
 
 int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_query *q)
 {
@@ -631,7 +640,7 @@ int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
                 if (sp == BVH_STACK) /* a tree not from fxrt_bvh_build: test everything */
                     return nearest_in(scene, ray, q, 0, bvh->ref_count) || changed;
                 stack[sp].node = near == n->index ? n->index + 1 : n->index;
-                stack[sp].enter = near == n->index ? e1 : e0;
+                stack[sp].enter = clamp_enter(near == n->index ? e1 : e0);
                 sp++;
                 node = near;
                 continue;
@@ -647,7 +656,7 @@ int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
             if (sp == 0)
                 return changed;
             sp--;
-            if (stack[sp].enter <= (bvh_t)q->t)
+            if (stack[sp].enter <= q->t)
                 break;
         }
         node = stack[sp].node;
