@@ -222,7 +222,7 @@ TEST(BvhSpd, SameHitsAsBruteForce)
             o.two_sided = (uint8_t)two_sided;
             NffScene s;
             ASSERT_EQ(s.load(text, o), FXRT_OK) << name << ": " << s.info.error.message;
-            compare(s.scene, std::string(name) + (two_sided ? " two-sided" : " one-sided"), 2500, &counts);
+            compare(s.scene, std::string(name) + (two_sided ? " two-sided" : " one-sided"), 5000, &counts);
         }
     }
     EXPECT_GT(counts.hits, counts.rays / 10) << "the rays should hit something often";
