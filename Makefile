@@ -143,7 +143,7 @@ bench-kernels: board-programs
 	@scripts/bench_kernels.sh $(foreach b,$(BOARDS),"$(b)=$(call BOARD_RUN,$(b)) $(B)/board/$(b)/kernel_cost.elf")
 
 # Instructions per pixel, fixed against float, size, stack, RAM: the README table.
-bench-boards: boards
+bench-boards: boards cross-objects
 	@scripts/bench_boards.sh $(BOARDS)
 
 # The NFF reader's speed on the desktop (fixed build): FXRT_SPD_DIR names the
