@@ -4,6 +4,8 @@
 // with and without the tree; the build stays within its node capacity and its
 // depth bound, and every primitive is in exactly one leaf.
 #include "test_support.h"
+#include "nff_support.h"
+#include <memory>
 
 #include <cstdlib>
 #include <fstream>
@@ -154,53 +156,18 @@ void compare(const fxrt_scene &brute, const std::string &what, int rays, Counts 
     }
 }
 
-std::string spd_dir()
-{
-    const char *d = std::getenv("FXRT_SPD_DIR");
-    return d ? d : "../shared/spd";
-}
-
-bool read_file(const std::string &path, std::string *text)
-{
-    std::ifstream f(path, std::ios::binary);
-    if (!f) return false;
-    std::stringstream s;
-    s << f.rdbuf();
-    *text = s.str();
-    return true;
-}
-
+// An SPD scene loaded into arrays of the size it needs.
 struct NffScene {
-    std::vector<fxrt_material> materials;
-    std::vector<fxrt_sphere> spheres;
-    std::vector<fxrt_polygon> polygons;
-    std::vector<fx_vec3> vertices;
-    std::vector<fxrt_patch> patches;
-    std::vector<fxrt_cone> cones;
-    std::vector<fxrt_light> lights;
-    std::vector<fxrt_plane_fit> polygon_fits, patch_fits;
-    std::vector<fxrt_cone_fit> cone_fits;
+    std::unique_ptr<Storage> storage;
     fxrt_scene scene{};
     fxrt_nff_info info{};
     fxrt_status load(const std::string &text, const fxrt_nff_options &o)
     {
-        fxrt_nff_arrays arrays{};
-        fxrt_status s = fxrt_nff_load_buffer(text.data(), text.size(), &o, &arrays, &scene, &info);
+        fxrt_nff_arrays none{};
+        fxrt_status s = fxrt_nff_load_buffer(text.data(), text.size(), &o, &none, &scene, &info);
         if (s != FXRT_ERR_CAPACITY) return s;
-        const fxrt_nff_counts c = info.needed;
-        materials.resize(c.materials + 1);
-        spheres.resize(c.spheres + 1);
-        polygons.resize(c.polygons + 1);
-        vertices.resize(c.vertices + 1);
-        patches.resize(c.patches + 1);
-        cones.resize(c.cones + 1);
-        lights.resize(c.lights + 1);
-        polygon_fits.resize(c.polygons + 1);
-        patch_fits.resize(c.patches + 1);
-        cone_fits.resize(c.cones + 1);
-        arrays = {materials.data(), spheres.data(), polygons.data(), vertices.data(), patches.data(),
-                  cones.data(), lights.data(), polygon_fits.data(), patch_fits.data(), cone_fits.data(), c};
-        return fxrt_nff_load_buffer(text.data(), text.size(), &o, &arrays, &scene, &info);
+        storage.reset(new Storage(info.needed));
+        return fxrt_nff_load_buffer(text.data(), text.size(), &o, &storage->arrays, &scene, &info);
     }
 };
 
@@ -209,12 +176,14 @@ struct NffScene {
 TEST(BvhSpd, SameHitsAsBruteForce)
 {
     const char *names[] = {"balls_1", "gears_1", "mount_1", "rings_1", "teapot_1", "tetra_1", "tree_1"};
-    std::string text;
-    if (!read_file(spd_dir() + "/balls_1.nff", &text))
+    bool ok = false;
+    std::string text = read_file(spd_dir() + "/balls_1.nff", &ok);
+    if (!ok)
         GTEST_SKIP() << "the SPD files are not in " << spd_dir() << " (set FXRT_SPD_DIR)";
     Counts counts;
     for (const char *name : names) {
-        ASSERT_TRUE(read_file(spd_dir() + "/" + name + ".nff", &text)) << name;
+        text = read_file(spd_dir() + "/" + name + ".nff", &ok);
+        ASSERT_TRUE(ok) << name;
         for (int two_sided = 0; two_sided < 2; two_sided++) {
             fxrt_nff_options o;
             fxrt_nff_defaults(&o);

@@ -4,6 +4,7 @@
 // first line), the SPD files (from FXRT_SPD_DIR, default ../shared/spd), and
 // renders of the project's own NFF scenes.
 #include "test_support.h"
+#include "nff_support.h"
 
 #include <dirent.h>
 
@@ -23,29 +24,6 @@
 #include "fxrt_render.h"
 
 namespace {
-
-// The caller's arrays, each of the given capacity.
-struct Storage {
-    std::vector<fxrt_material> materials;
-    std::vector<fxrt_sphere> spheres;
-    std::vector<fxrt_polygon> polygons;
-    std::vector<fx_vec3> vertices;
-    std::vector<fxrt_patch> patches;
-    std::vector<fxrt_cone> cones;
-    std::vector<fxrt_light> lights;
-    std::vector<fxrt_plane_fit> polygon_fits, patch_fits;
-    std::vector<fxrt_cone_fit> cone_fits;
-    fxrt_nff_arrays arrays{};
-    explicit Storage(const fxrt_nff_counts &c)
-        : materials(c.materials + 1), spheres(c.spheres + 1), polygons(c.polygons + 1),
-          vertices(c.vertices + 1), patches(c.patches + 1), cones(c.cones + 1), lights(c.lights + 1),
-          polygon_fits(c.polygons + 1), patch_fits(c.patches + 1), cone_fits(c.cones + 1)
-    {
-        arrays = {materials.data(), spheres.data(), polygons.data(), vertices.data(), patches.data(),
-                  cones.data(), lights.data(), polygon_fits.data(), patch_fits.data(), cone_fits.data(), c};
-    }
-    explicit Storage(uint32_t n) : Storage(fxrt_nff_counts{n, n, n, n, n, n, n}) {}
-};
 
 struct Loaded {
     Storage storage;
@@ -99,15 +77,6 @@ void load_chunked(Loaded &l, Chunked &c, const fxrt_nff_options &o, bool can_rew
 {
     fxrt_nff_source source = {Chunked::read, can_rewind ? Chunked::rewind : nullptr, &c};
     l.status = fxrt_nff_load(&source, &o, &l.storage.arrays, &l.scene, &l.info);
-}
-
-std::string read_file(const std::string &path, bool *ok = nullptr)
-{
-    std::ifstream f(path, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    if (ok) *ok = bool(f);
-    return s.str();
 }
 
 bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
@@ -643,13 +612,6 @@ TEST(Nff, CorpusOfBadFiles)
         EXPECT_GE(per_class[c.second], 1) << "no bad file of class " << c.first;
 }
 
-namespace {
-std::string spd_dir()
-{
-    const char *d = std::getenv("FXRT_SPD_DIR");
-    return d ? d : "../shared/spd";
-}
-} // namespace
 
 // Every SPD file loads, with the primitives NFF.md lists.
 TEST(NffSpd, EveryFileLoads)
