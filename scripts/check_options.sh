@@ -36,7 +36,11 @@ else
     echo "a valid FXRT_CONFIG_FILE was refused"; fail=1
 fi
 # every documented non-default value builds the library with the strict warnings
-warnings=$(sed -n 's/^WARNINGS := //p; s/^\t\(-W.*\)$/\1/p' mk/warnings.mk | tr -d '\\')
+warnings=$(make --no-print-directory -s -f - print-warnings <<'MK'
+include mk/warnings.mk
+print-warnings: ; @echo $(WARNINGS)
+MK
+)
 srcs=$(sed -n 's/^\t\(src\/[a-z_0-9]*\.c\).*/\1/p' mk/sources.mk)
 for option in FXRT_STATS=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
     bad=0
