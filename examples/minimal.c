@@ -17,7 +17,7 @@ int render_whitted(void)
     fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
     fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
     fxrt_render_options options;
-    static uint8_t workspace[3 * 320 + 64]; /* fxrt_render_workspace_size(&options) */
+    static uint8_t workspace[FXRT_RENDER_WORKSPACE(320)]; /* any sampling, 320 wide */
     fxrt_ppm ppm;
     fxrt_row_output output = {fxrt_ppm_row, &ppm};
 

@@ -1,8 +1,9 @@
 // test_bvh.cpp - the BVH against brute force: for random rays in every SPD
-// scene of size 1 (from FXRT_SPD_DIR, default ../shared/spd) and in the built-in
-// scenes, the nearest hit (t, kind, index) and the shadow answer are the same
-// with and without the tree; the build stays within its node capacity and its
-// depth bound, and every primitive is in exactly one leaf.
+// scene (every size, from FXRT_SPD_DIR, default ../shared/spd) and in the
+// built-in scenes, the nearest hit (t, kind, index) and the shadow answer are the
+// same with and without the tree, and with and without a shadow cache; the build
+// stays within its node capacity and its depth bound, and every primitive is in
+// exactly one leaf.
 #include "test_support.h"
 #include "nff_support.h"
 #include <memory>
@@ -93,7 +94,7 @@ fx_vec3 unit_direction(std::mt19937 &rng)
 }
 
 struct Counts {
-    long rays = 0, hits = 0, blocked = 0;
+    long rays = 0, hits = 0, blocked = 0, cached = 0; // cached: blocked by the cached occluder
 };
 
 // Random rays from inside and around the root box, and from surface points.
@@ -113,6 +114,7 @@ void compare(const fxrt_scene &brute, const std::string &what, int rays, Counts 
     std::uniform_real_distribution<double> u(0, 1);
     fx_vec3 last_point = fx_vec3_make(0, 0, 0);
     bool have_point = false;
+    fxrt_occluder cache_brute = FXRT_NO_OCCLUDER, cache_fast = FXRT_NO_OCCLUDER;
     for (int k = 0; k < rays; k++) {
         fxrt_ray ray;
         int mode = (int)(rng() % 3);
@@ -131,10 +133,16 @@ void compare(const fxrt_scene &brute, const std::string &what, int rays, Counts 
         ray.t_min = rng() % 4 == 0 ? FX_CONST(0.01) : FX_EPSILON;
         fx_real t_max = rng() % 4 == 0 ? from_ld(u(rng) * (hi[0] - lo[0] + hi[1] - lo[1])) : FX_MAX;
         fxrt_hit a{}, b{};
-        uint32_t tests_a[5] = {0}, tests_b[5] = {0};
-        int ha = fxrt_scene_hit(&brute, &ray, t_max, &a, tests_a);
-        int hb = fxrt_scene_hit(&fast, &ray, t_max, &b, tests_b);
+        fxrt_counts counts_a{}, counts_b{};
+        int ha = fxrt_scene_hit(&brute, &ray, t_max, &a, &counts_a);
+        int hb = fxrt_scene_hit(&fast, &ray, t_max, &b, &counts_b);
         ASSERT_EQ(ha, hb) << what << " ray " << k;
+        ASSERT_EQ(counts_a.box_tests, 0u) << what;
+        ASSERT_EQ(counts_a.tests[FXRT_KIND_SPHERE], brute.sphere_count) << what;
+        if (tree.bvh.node_count > 0) {
+            ASSERT_GE(counts_b.box_tests, 1u) << what << " ray " << k;
+        }
+        ASSERT_LE(counts_b.node_visits, counts_b.box_tests) << what << " ray " << k;
         if (ha) {
             ASSERT_EQ(a.t, b.t) << what << " ray " << k;
             ASSERT_EQ(a.kind, b.kind) << what << " ray " << k;
@@ -148,9 +156,20 @@ void compare(const fxrt_scene &brute, const std::string &what, int rays, Counts 
             counts->hits++;
         }
         int32_t skip = brute.sphere_count && rng() % 2 ? (int32_t)(rng() % brute.sphere_count) : -1;
-        int ba = fxrt_scene_blocked(&brute, &ray, t_max, skip, nullptr);
-        int bb = fxrt_scene_blocked(&fast, &ray, t_max, skip, nullptr);
+        int ba = fxrt_scene_blocked(&brute, &ray, t_max, skip, nullptr, nullptr);
+        int bb = fxrt_scene_blocked(&fast, &ray, t_max, skip, nullptr, nullptr);
         ASSERT_EQ(ba, bb) << what << " ray " << k << " skip " << skip;
+        // the shadow cache: what blocked an earlier ray is tried first, same answers
+        fxrt_occluder before = cache_brute;
+        ASSERT_EQ(fxrt_scene_blocked(&brute, &ray, t_max, skip, &cache_brute, nullptr), ba)
+            << what << " ray " << k << " cached " << before;
+        before = cache_fast;
+        ASSERT_EQ(fxrt_scene_blocked(&fast, &ray, t_max, skip, &cache_fast, nullptr), ba)
+            << what << " ray " << k << " cached " << before;
+        if (ba) {
+            ASSERT_NE(cache_fast, FXRT_NO_OCCLUDER) << what << " ray " << k;
+            counts->cached += cache_fast == before;
+        }
         counts->blocked += ba;
         counts->rays++;
     }
@@ -173,9 +192,17 @@ struct NffScene {
 
 } // namespace
 
+// Every SPD file of NFF.md: the size-1 files with both sidedness conventions and
+// many rays, the benchmark sizes (up to 9,400 primitives, each brute-force ray
+// testing all of them) with fewer.
 TEST(BvhSpd, SameHitsAsBruteForce)
 {
-    const char *names[] = {"balls_1", "gears_1", "mount_1", "rings_1", "teapot_1", "tetra_1", "tree_1"};
+    const char *names[] = {"balls_1", "balls_2", "balls_3", "balls_4", "gears_1", "gears_4",
+                           "mount_1", "mount_6", "rings_1", "rings_7", "teapot_1", "teapot_6",
+                           "tetra_1", "tetra_6", "tree_1", "tree_11"};
+    // under the sanitizers every brute-force test costs ten times as much
+    const bool sanitized = std::string(FXRT_TEST_CONFIG).find("asan") != std::string::npos;
+    const int large_rays = sanitized ? 200 : 1000;
     bool ok = false;
     std::string text = read_file(spd_dir() + "/balls_1.nff", &ok);
     if (!ok)
@@ -184,18 +211,23 @@ TEST(BvhSpd, SameHitsAsBruteForce)
     for (const char *name : names) {
         text = read_file(spd_dir() + "/" + name + ".nff", &ok);
         ASSERT_TRUE(ok) << name;
+        bool small = std::string(name).back() == '1';
         for (int two_sided = 0; two_sided < 2; two_sided++) {
+            if (!small && two_sided != (std::string(name).compare(0, 2, "te") == 0)) // teapot, tetra: two-sided
+                continue;
             fxrt_nff_options o;
             fxrt_nff_defaults(&o);
             o.drop_degenerate = 1;
             o.two_sided = (uint8_t)two_sided;
             NffScene s;
             ASSERT_EQ(s.load(text, o), FXRT_OK) << name << ": " << s.info.error.message;
-            compare(s.scene, std::string(name) + (two_sided ? " two-sided" : " one-sided"), 5000, &counts);
+            compare(s.scene, std::string(name) + (two_sided ? " two-sided" : " one-sided"),
+                    small ? 3000 : large_rays, &counts);
         }
     }
     EXPECT_GT(counts.hits, counts.rays / 10) << "the rays should hit something often";
     EXPECT_GT(counts.blocked, counts.rays / 10);
+    EXPECT_GT(counts.cached, 0) << "some feelers should be blocked by the cached occluder";
 }
 
 TEST(Bvh, BuiltinScenesSameHitsAsBruteForce)
@@ -283,7 +315,7 @@ TEST(Bvh, CapacityAndDepthBound)
     fxrt_ray ray = {fx_vec3_make(0, 0, 0), fx_vec3_make(0, 0, FX_ONE), FX_EPSILON};
     fxrt_hit hit;
     EXPECT_EQ(fxrt_scene_hit(&fast, &ray, FX_MAX, &hit, nullptr), 0);
-    EXPECT_EQ(fxrt_scene_blocked(&fast, &ray, FX_MAX, -1, nullptr), 0);
+    EXPECT_EQ(fxrt_scene_blocked(&fast, &ray, FX_MAX, -1, nullptr, nullptr), 0);
     EXPECT_EQ(fxrt_bvh_build(nullptr, &none.scene, nullptr, 0, nullptr, 0), FXRT_ERR_ARGUMENT);
     EXPECT_EQ(fxrt_bvh_build(&bvh, nullptr, nullptr, 0, nullptr, 0), FXRT_ERR_ARGUMENT);
 }

@@ -108,3 +108,58 @@ TEST(Render, RowBandsAndSinkFailure)
     EXPECT_EQ(fxrt_render(&l.scene, &l.options, tiny.data(), tiny.size(), &out, nullptr), FXRT_ERR_ARGUMENT);
     EXPECT_EQ(none.rows, 0u);
 }
+
+// The workspace may start at any address (a byte array on a board), and the
+// static size FXRT_RENDER_WORKSPACE covers every sampling mode; one byte less
+// than fxrt_render_workspace_size is refused.
+TEST(Render, WorkspaceOfAnyAlignment)
+{
+    Loaded l(&fxrt_builtin_whitted);
+    l.options.width = 20;
+    l.options.height = 12;
+    for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
+        l.options.sampling = sampling;
+        size_t size = fxrt_render_workspace_size(&l.options);
+        ASSERT_LE(size, FXRT_RENDER_WORKSPACE(20)) << int(sampling);
+        Image first;
+        ASSERT_EQ(render(l.scene, l.options, &first), FXRT_OK);
+        for (size_t offset = 0; offset < 8; offset++) {
+            std::vector<uint8_t> buffer(size + offset);
+            Image image;
+            fxrt_row_output out = {keep_row, &image};
+            ASSERT_EQ(fxrt_render(&l.scene, &l.options, buffer.data() + offset, size, &out, nullptr), FXRT_OK)
+                << int(sampling) << " offset " << offset;
+            EXPECT_EQ(image.rgb, first.rgb) << int(sampling) << " offset " << offset;
+            EXPECT_EQ(fxrt_render(&l.scene, &l.options, buffer.data() + offset, size - 1, &out, nullptr),
+                      FXRT_ERR_ARGUMENT);
+        }
+    }
+}
+
+// The shadow cache changes no colour: every pixel of every built-in scene traced
+// with one cache kept across the image, and without.
+TEST(Render, ShadowCacheChangesNothing)
+{
+    for (uint32_t i = 0; fxrt_builtin_at(i); i++) {
+        Loaded l(fxrt_builtin_at(i));
+        fxrt_view view;
+        ASSERT_EQ(fxrt_view_setup(&l.scene.camera, 64, 48, &view), FXRT_OK);
+        fxrt_shadow_cache cache;
+        for (auto &level : cache.last)
+            for (auto &o : level) o = FXRT_NO_OCCLUDER;
+        fxrt_stats with{}, without{};
+        for (uint32_t y = 0; y < 48; y++)
+            for (uint32_t x = 0; x < 64; x++) {
+                fxrt_ray ray;
+                if (!fxrt_view_ray(&view, fx_from_int((int32_t)x) + FX_HALF, fx_from_int((int32_t)y) + FX_HALF, &ray))
+                    continue;
+                fx_vec3 a = fxrt_trace(&l.scene, &ray, &l.options.trace, &cache, &with);
+                fx_vec3 b = fxrt_trace(&l.scene, &ray, &l.options.trace, nullptr, &without);
+                ASSERT_EQ(a.x, b.x) << fxrt_builtin_at(i)->name << " " << x << "," << y;
+                ASSERT_EQ(a.y, b.y);
+                ASSERT_EQ(a.z, b.z);
+            }
+        EXPECT_EQ(with.shadow_rays, without.shadow_rays);
+        EXPECT_EQ(with.shadow_hits, without.shadow_hits);
+    }
+}

@@ -68,13 +68,13 @@ typedef struct fxrt__bvh_query {
     uint8_t kind;
     uint8_t found;
     fx_vec3 patch_normal; /* of a patch hit */
-    uint32_t *tests;      /* NULL, or the counts per kind */
+    fxrt_counts *counts;  /* NULL, or what to add the work to */
 } fxrt__bvh_query;
 int fxrt__bvh_nearest(const fxrt_scene *scene, const struct fxrt_ray *ray, fxrt__bvh_query *query);
 /* Whether a bounded primitive other than sphere skip_sphere lies along the ray
- * with ray->t_min < t < t_max. */
+ * with ray->t_min < t < t_max; *found gets the first one found. */
 int fxrt__bvh_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
-                      int32_t skip_sphere, uint32_t tests[5]);
+                      int32_t skip_sphere, fxrt_occluder *found, fxrt_counts *counts);
 
 #ifdef __cplusplus
 }

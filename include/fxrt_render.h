@@ -3,8 +3,9 @@
  * fxrt_render traces every pixel of the rows asked for and hands each finished
  * row of RGB888 bytes to a callback with a context pointer: the library never
  * holds a frame buffer.  It needs a small workspace of the caller's (a row of
- * bytes, and two rows of corner colours for corner sampling), sized by
- * fxrt_render_workspace_size.
+ * bytes, the shadow cache, and two rows of corner colours for corner sampling),
+ * of any alignment, sized by fxrt_render_workspace_size, or for a static array
+ * FXRT_RENDER_WORKSPACE(width), enough for every sampling mode.
  */
 #ifndef FXRT_RENDER_H
 #define FXRT_RENDER_H
@@ -27,6 +28,7 @@ typedef struct fxrt_stats {
     uint64_t shadow_rays, shadow_hits; /* hits: feelers stopped by an occluder */
     uint64_t reflected_rays, refracted_rays, secondary_hits;
     uint64_t tests[5]; /* intersection tests, per enum fxrt_kind */
+    uint64_t box_tests, node_visits; /* of the BVH (fxrt_counts) */
 } fxrt_stats;
 
 typedef struct fxrt_trace_options {
@@ -34,10 +36,29 @@ typedef struct fxrt_trace_options {
     fx_real min_weight; /* rays that would carry less are not traced; 0: all */
 } fxrt_trace_options;
 
+/* The shadow cache (fxrt_scene_blocked) the tracer keeps from one eye ray to the
+ * next: the last occluder of each of the first FXRT_SHADOW_CACHE_LIGHTS lights at
+ * each of the first FXRT_SHADOW_CACHE_LEVELS levels of the ray tree (a mirror's
+ * feelers start elsewhere than the eye ray's).  Fixed sizes, not options, so
+ * that library and program agree on the type.  It changes no result, only the
+ * time: zero it (all FXRT_NO_OCCLUDER) before the first ray. */
+#define FXRT_SHADOW_CACHE_LIGHTS 8
+#define FXRT_SHADOW_CACHE_LEVELS 4
+typedef struct fxrt_shadow_cache {
+    fxrt_occluder last[FXRT_SHADOW_CACHE_LEVELS][FXRT_SHADOW_CACHE_LIGHTS];
+} fxrt_shadow_cache;
+
+/* The largest workspace fxrt_render_workspace_size gives for an image `width`
+ * pixels wide (a constant expression for a constant width). */
+#define FXRT_RENDER_WORKSPACE(width)                                                               \
+    (3u * (size_t)(width) + (FXRT__WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache) +             \
+     2u * ((size_t)(width) + 1u) * sizeof(fx_vec3))
+#define FXRT__WORKSPACE_ALIGN 8u /* the address the cache and corners start at is a multiple */
+
 /* The colour seen along an eye ray: the whole Whitted ray tree, traced as a loop
- * over an explicit stack of pending rays.  stats may be NULL. */
+ * over an explicit stack of pending rays.  cache and stats may be NULL. */
 fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trace_options *options,
-                   fxrt_stats *stats);
+                   fxrt_shadow_cache *cache, fxrt_stats *stats);
 
 /* ---- cameras ---- */
 

@@ -172,15 +172,39 @@ typedef struct fxrt_hit {
 
 struct fxrt_ray;
 
+/* What the searches did, for statistics: intersection tests per enum fxrt_kind,
+ * and in a BVH the boxes tested and the nodes visited (entered: their children's
+ * boxes or their primitives tested). */
+typedef struct fxrt_counts {
+    uint32_t tests[5];
+    uint32_t box_tests;
+    uint32_t node_visits;
+} fxrt_counts;
+
+/* A primitive that blocked a shadow feeler: (kind + 1) << 28 | index, or
+ * FXRT_NO_OCCLUDER.  Primitives of index 2^28 or more are not remembered. */
+typedef uint32_t fxrt_occluder;
+#define FXRT_NO_OCCLUDER 0u
+
 /* The nearest hit along the ray with ray->t_min < t < t_max; 0 when there is
- * none.  `tests`, when not NULL, counts the intersection tests made, per kind. */
+ * none.  `counts`, when not NULL, adds up the work done. */
 int fxrt_scene_hit(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
-                   fxrt_hit *hit, uint32_t tests[5]);
+                   fxrt_hit *hit, fxrt_counts *counts);
 /* Whether anything lies along the ray with ray->t_min < t < t_max: stops at the
  * first occluder.  The sphere of index `skip_sphere` (or none, when negative) is
- * ignored. */
+ * ignored.  `last` (may be NULL) is a shadow cache: the occluder it names is
+ * tested first, and it is set to whatever blocks the ray.  Neighbouring feelers
+ * toward one light are mostly blocked by the same object, so the search usually
+ * ends after one test; the answer is the same with or without it. */
 int fxrt_scene_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
-                       int32_t skip_sphere, uint32_t tests[5]);
+                       int32_t skip_sphere, fxrt_occluder *last, fxrt_counts *counts);
+
+/* For scene.c and bvh.c: one intersection test of primitive `index` of `kind`
+ * (ray->t_min < t < *t; lowers *t on a hit).  Shadow feelers (shadow != 0) see
+ * every surface from both sides; otherwise a one-sided opaque surface is hit from
+ * the front only.  *patch_normal gets a patch's interpolated normal. */
+int fxrt__hit_primitive(const fxrt_scene *scene, uint32_t kind, uint32_t index, int shadow,
+                        const struct fxrt_ray *ray, fx_real *t, fx_vec3 *patch_normal);
 
 #ifdef __cplusplus
 }

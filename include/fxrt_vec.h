@@ -91,6 +91,8 @@ FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)
 }
 
 fx_real fx_vec3_length(fx_vec3 v);
+/* fx_vec3_length(v) > l, exactly, without the square root */
+int fx_vec3_longer_than(fx_vec3 v, fx_real l);
 fx_vec3 fx_vec3_normalize(fx_vec3 v);
 /* The unit vector and, in *length, the length to about 30 bits (not correctly
  * rounded, unlike fx_vec3_length): one reciprocal square root for both. */
@@ -107,6 +109,7 @@ FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)
     return fx_vec3_make(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
 FX_INLINE fx_real fx_vec3_length(fx_vec3 v) { return fx_sqrt(fx_vec3_dot(v, v)); }
+FX_INLINE int fx_vec3_longer_than(fx_vec3 v, fx_real l) { return fx_vec3_length(v) > l; }
 FX_INLINE fx_vec3 fx_vec3_normalize_length(fx_vec3 v, fx_real *length)
 {
     *length = fx_vec3_length(v);

@@ -30,7 +30,7 @@
 
 /* Room for the widest row the demo renders, corner sampling included. */
 #define DEMO_MAX_WIDTH 320
-static uint8_t workspace[3 * DEMO_MAX_WIDTH + 2 * (DEMO_MAX_WIDTH + 1) * sizeof(fx_vec3) + 64];
+static uint8_t workspace[FXRT_RENDER_WORKSPACE(DEMO_MAX_WIDTH)];
 
 typedef struct output {
     int fd;

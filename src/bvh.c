@@ -226,14 +226,14 @@ static uint32_t split_median(const fxrt_scene *scene, fxrt_bvh_ref *refs, uint32
     return count / 2;
 }
 
-/* Binned SAH over the keys in [kmin, kmax] (kmin < kmax): reorders refs and
- * returns the size of the left part, 0 when no split has both sides filled. */
-static uint32_t split_sah(const fxrt_scene *scene, fxrt_bvh_ref *refs, uint32_t count, int axis,
-                          const bvh_key range[2], int shift)
+/* Binned SAH along one axis over the keys in [range[0], range[1]] (range[0] <
+ * range[1]): the cost of the best split (area x count on both sides) and in
+ * *best its last bin on the left; -1 when no split has both sides filled. */
+static int sah_cost(const fxrt_scene *scene, const fxrt_bvh_ref *refs, uint32_t count, int axis,
+                    const bvh_key range[2], int shift, bvh_cost *best_cost)
 {
     bvh_box bins[FXRT_BVH_BINS], left, right_boxes[FXRT_BVH_BINS];
-    uint32_t counts[FXRT_BVH_BINS], i, j, n_left = 0;
-    bvh_cost best_cost = 0;
+    uint32_t counts[FXRT_BVH_BINS], i, n_left = 0;
     int b, best = -1;
     for (b = 0; b < FXRT_BVH_BINS; b++) {
         box_empty(&bins[b]);
@@ -260,24 +260,58 @@ static uint32_t split_sah(const fxrt_scene *scene, fxrt_bvh_ref *refs, uint32_t 
             continue;
         cost = box_area(&left, shift) * (bvh_cost)n_left +
                box_area(&right_boxes[b + 1], shift) * (bvh_cost)(count - n_left);
-        if (best < 0 || cost < best_cost) {
+        if (best < 0 || cost < *best_cost) {
             best = b;
-            best_cost = cost;
+            *best_cost = cost;
         }
     }
-    if (best < 0)
-        return 0;
-    i = 0;
-    j = count;
+    return best;
+}
+
+/* Moves the references whose keys fall in bins [0, last] to the front; returns
+ * how many they are. */
+static uint32_t partition_bins(const fxrt_scene *scene, fxrt_bvh_ref *refs, uint32_t count, int axis,
+                               const bvh_key range[2], int last)
+{
+    uint32_t i = 0, j = count;
     while (i < j) {
         bvh_box pb;
         primitive_box(scene, &refs[i], &pb);
-        if (bin_of(box_key(&pb, axis), range[0], range[1]) <= best)
+        if (bin_of(box_key(&pb, axis), range[0], range[1]) <= last)
             i++;
         else
             swap_refs(&refs[i], &refs[--j]);
     }
     return i;
+}
+
+/* The best binned SAH split over the three axes: reorders refs and returns the
+ * size of the left part, 0 when no axis has a split with both sides filled. */
+static uint32_t split_sah(const fxrt_scene *scene, fxrt_bvh_ref *refs, uint32_t count,
+                          const bvh_key kmin[3], const bvh_key kmax[3], int shift)
+{
+    bvh_cost best_cost = 0;
+    bvh_key range[2], best_range[2] = {0, 0};
+    int a, best_axis = -1, best_bin = -1;
+    for (a = 0; a < 3; a++) {
+        bvh_cost cost = 0;
+        int bin;
+        range[0] = kmin[a];
+        range[1] = kmax[a];
+        if (!(range[0] < range[1]))
+            continue;
+        bin = sah_cost(scene, refs, count, a, range, shift, &cost);
+        if (bin >= 0 && (best_axis < 0 || cost < best_cost)) {
+            best_axis = a;
+            best_bin = bin;
+            best_cost = cost;
+            best_range[0] = range[0];
+            best_range[1] = range[1];
+        }
+    }
+    if (best_axis < 0)
+        return 0;
+    return partition_bins(scene, refs, count, best_axis, best_range, best_bin);
 }
 
 typedef struct build_item {
@@ -379,7 +413,7 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
             mid = it.count / 2; /* every centre in one place: any halves will do */
         else {
             if (it.depth < FXRT_BVH_SAH_DEPTH)
-                mid = split_sah(scene, r, it.count, axis, range, area_shift(&box));
+                mid = split_sah(scene, r, it.count, kmin, kmax, area_shift(&box));
             if (mid == 0 || mid >= it.count)
                 mid = split_median(scene, r, it.count, axis);
         }
@@ -414,6 +448,11 @@ typedef struct bvh_ray {
     fx_real inv[3]; /* 1 / direction, where mode is 1 */
     fx_real dir[3];
     uint8_t mode[3]; /* 0: a zero component, 1: by the reciprocal, 2: divide (fixed) or skip */
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    uint8_t fast;     /* every mode 1: box_enter_fast */
+    uint8_t flip[3];  /* the negative components: the slab is entered at hi */
+    int64_t slack[3]; /* a bound on the rounding of a slab distance, in ulps */
+#endif
 } bvh_ray;
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
@@ -422,7 +461,7 @@ typedef struct bvh_ray {
 #define SMALL_DIRECTION FX_CONST(1e-12) /* below, the slab is not tested (always safe) */
 #endif
 
-static void ray_setup(bvh_ray *r, const fxrt_ray *ray)
+static void ray_setup(bvh_ray *r, const fxrt_ray *ray, const fxrt_bvh_node *root)
 {
     fx_real o[3], d[3];
     int a;
@@ -432,6 +471,9 @@ static void ray_setup(bvh_ray *r, const fxrt_ray *ray)
     d[0] = ray->direction.x;
     d[1] = ray->direction.y;
     d[2] = ray->direction.z;
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    r->fast = 1;
+#endif
     for (a = 0; a < 3; a++) {
         r->origin[a] = (bvh_t)o[a];
         r->dir[a] = d[a];
@@ -444,8 +486,46 @@ static void ray_setup(bvh_ray *r, const fxrt_ray *ray)
             r->mode[a] = 1;
             r->inv[a] = fx_recip(d[a]);
         }
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+        {
+            /* Every box of a tree from fxrt_bvh_build lies in the root's, so
+             * |box - origin| <= reach, and the error of a slab distance (below)
+             * is at most reach / 2^17 + 2 ulps for every node. */
+            int64_t lo = (int64_t)root->lo[a] - o[a], hi = (int64_t)root->hi[a] - o[a];
+            int64_t reach = (lo < 0 ? -lo : lo) > (hi < 0 ? -hi : hi) ? (lo < 0 ? -lo : lo) : (hi < 0 ? -hi : hi);
+            r->slack[a] = (reach >> 17) + 2;
+            r->flip[a] = (uint8_t)(d[a] < 0);
+            r->fast &= (uint8_t)(r->mode[a] == 1);
+        }
+#else
+        (void)root;
+#endif
     }
 }
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+/* box_enter for a ray without small direction components, the common case: per
+ * axis one product for each side, widened by the ray's slack.  |box - origin| <
+ * 2^33 and |inv| <= 2^24, so the products fit; the reciprocal is off by at most
+ * half an ulp, the distance so by at most |box - origin| / 2^17 ulps, and the
+ * shift floors by less than one. */
+FX_INLINE int box_enter_fast(const bvh_ray *r, const fxrt_bvh_node *n, bvh_t *enter, bvh_t t_hi)
+{
+    bvh_t t_lo = *enter;
+    int a;
+    for (a = 0; a < 3; a++) {
+        const fx_real *near = r->flip[a] ? n->hi : n->lo, *far = r->flip[a] ? n->lo : n->hi;
+        bvh_t x = ((((bvh_t)near[a] - r->origin[a]) * r->inv[a]) >> 16) - r->slack[a];
+        bvh_t y = ((((bvh_t)far[a] - r->origin[a]) * r->inv[a]) >> 16) + r->slack[a];
+        t_lo = x > t_lo ? x : t_lo;
+        t_hi = y < t_hi ? y : t_hi;
+    }
+    if (t_lo > t_hi)
+        return 0;
+    *enter = t_lo;
+    return 1;
+}
+#endif
 
 /* Whether the ray meets the box with t in [*enter, t_hi]; *enter comes in as the
  * lower bound and goes out as the (widened) distance of entry. */
@@ -513,53 +593,16 @@ static int box_enter(const bvh_ray *r, const fxrt_bvh_node *n, bvh_t *enter, bvh
     return 1;
 }
 
-FX_INLINE int two_sided(const fxrt_scene *scene, uint16_t material)
-{
-    const fxrt_material *m = &scene->materials[material];
-    return m->two_sided || m->transmit > 0;
-}
-
-/* The bound and result of one test (one pointer, not two: gcc would split the
- * reference into kind and index and pass a seventh argument on the stack). */
+/* The bound and result of one test */
 typedef struct bvh_probe {
     fx_real t;
     fx_vec3 normal; /* of a patch hit */
 } bvh_probe;
 
-/* One intersection test; shadow feelers see every surface from both sides. */
-static int test_ref(const fxrt_scene *scene, const fxrt_bvh_ref *ref, const fxrt_ray *ray,
-                    int shadow, bvh_probe *probe)
+FX_INLINE int test_ref(const fxrt_scene *scene, const fxrt_bvh_ref *ref, const fxrt_ray *ray,
+                       int shadow, bvh_probe *probe)
 {
-    uint32_t i = ref->index;
-    fx_real *t = &probe->t;
-    switch (ref->kind) {
-    case FXRT_KIND_SPHERE:
-        if (i >= scene->sphere_count)
-            return 0;
-        return fxrt_hit_sphere(&scene->spheres[i], shadow || two_sided(scene, scene->spheres[i].material),
-                               ray, t);
-    case FXRT_KIND_POLYGON: {
-        const fxrt_polygon *p;
-        if (i >= scene->polygon_count)
-            return 0;
-        p = &scene->polygons[i];
-        return fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
-                                shadow || two_sided(scene, p->material), ray, t);
-    }
-    case FXRT_KIND_PATCH:
-        if (i >= scene->patch_count)
-            return 0;
-        return fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i],
-                              shadow || two_sided(scene, scene->patches[i].material), ray, t,
-                              &probe->normal);
-    case FXRT_KIND_CONE:
-        if (i >= scene->cone_count)
-            return 0;
-        return fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i],
-                             shadow || two_sided(scene, scene->cones[i].material), ray, t);
-    default:
-        return 0;
-    }
+    return fxrt__hit_primitive(scene, ref->kind, ref->index, shadow, ray, &probe->t, &probe->normal);
 }
 
 FX_INLINE fx_real next_up(fx_real t)
@@ -585,8 +628,8 @@ static int nearest_in(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
         /* one ulp beyond the best, so a tie is found and goes to the earlier primitive */
         bvh_probe probe;
         probe.t = q->found ? next_up(q->t) : q->t;
-        if (q->tests && ref->kind < 5)
-            q->tests[ref->kind]++;
+        if (q->counts && ref->kind < 5)
+            q->counts->tests[ref->kind]++;
         if (test_ref(scene, ref, ray, 0, &probe) &&
             (!q->found || probe.t < q->t || ref->kind < q->kind ||
              (ref->kind == q->kind && ref->index < q->index))) {
@@ -616,6 +659,19 @@ FX_INLINE fx_real clamp_enter(bvh_t e)
 #endif
 }
 
+/* box_enter, counted */
+FX_INLINE int box_test(const bvh_ray *r, const fxrt_bvh_node *n, bvh_t *enter, bvh_t t_hi,
+                       fxrt_counts *counts)
+{
+    if (counts)
+        counts->box_tests++;
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    if (r->fast)
+        return box_enter_fast(r, n, enter, t_hi);
+#endif
+    return box_enter(r, n, enter, t_hi);
+}
+
 int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_query *q)
 {
     const fxrt_bvh *bvh = scene->bvh;
@@ -626,15 +682,17 @@ int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
     int changed = 0;
     if (bvh->node_count == 0)
         return 0;
-    ray_setup(&r, ray);
-    if (!box_enter(&r, &bvh->nodes[0], &enter, (bvh_t)q->t))
+    ray_setup(&r, ray, &bvh->nodes[0]);
+    if (!box_test(&r, &bvh->nodes[0], &enter, (bvh_t)q->t, q->counts))
         return 0;
     for (;;) {
         const fxrt_bvh_node *n = &bvh->nodes[node];
+        if (q->counts)
+            q->counts->node_visits++;
         if (n->count == 0 && n->index < bvh->node_count - 1 && n->index > node) {
             bvh_t e0 = (bvh_t)ray->t_min, e1 = e0;
-            int h0 = box_enter(&r, &bvh->nodes[n->index], &e0, (bvh_t)q->t);
-            int h1 = box_enter(&r, &bvh->nodes[n->index + 1], &e1, (bvh_t)q->t);
+            int h0 = box_test(&r, &bvh->nodes[n->index], &e0, (bvh_t)q->t, q->counts);
+            int h1 = box_test(&r, &bvh->nodes[n->index + 1], &e1, (bvh_t)q->t, q->counts);
             if (h0 && h1) {
                 uint32_t near = e1 < e0 ? n->index + 1 : n->index;
                 if (sp == BVH_STACK) /* a tree not from fxrt_bvh_build: test everything */
@@ -663,29 +721,44 @@ int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
     }
 }
 
-static int blocked_in(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
-                      int32_t skip_sphere, const fxrt_bvh_node *n, uint32_t tests[5])
+#define NO_REF 0xFFFFFFFFu
+
+/* The first reference of leaf n that blocks the feeler, or NO_REF. */
+static uint32_t blocked_in(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
+                           int32_t skip_sphere, const fxrt_bvh_node *n, fxrt_counts *counts)
 {
     const fxrt_bvh *bvh = scene->bvh;
-    uint32_t i;
+    uint32_t i, end;
     if (n->index > bvh->ref_count || n->count > bvh->ref_count - n->index)
-        return 0;
-    for (i = n->index; i < n->index + n->count; i++) {
+        return NO_REF;
+    end = n->index + n->count;
+    for (i = n->index; i < end; i++) {
         const fxrt_bvh_ref *ref = &bvh->refs[i];
         bvh_probe probe;
         probe.t = t_max;
         if (ref->kind == FXRT_KIND_SPHERE && (int64_t)ref->index == (int64_t)skip_sphere)
             continue;
-        if (tests && ref->kind < 5)
-            tests[ref->kind]++;
+        if (counts && ref->kind < 5)
+            counts->tests[ref->kind]++;
         if (test_ref(scene, ref, ray, 1, &probe))
-            return 1;
+            return i;
     }
-    return 0;
+    return NO_REF;
+}
+
+/* Whether reference i (or NO_REF) blocks; names it in *found. */
+FX_INLINE int blocking(const fxrt_bvh *bvh, uint32_t i, fxrt_occluder *found)
+{
+    const fxrt_bvh_ref *ref;
+    if (i >= bvh->ref_count)
+        return 0;
+    ref = &bvh->refs[i];
+    *found = ref->index < (1u << 28) ? (uint32_t)(ref->kind + 1u) << 28 | ref->index : FXRT_NO_OCCLUDER;
+    return 1;
 }
 
 int fxrt__bvh_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
-                      int32_t skip_sphere, uint32_t tests[5])
+                      int32_t skip_sphere, fxrt_occluder *found, fxrt_counts *counts)
 {
     const fxrt_bvh *bvh = scene->bvh;
     uint32_t stack[BVH_STACK];
@@ -693,22 +766,24 @@ int fxrt__bvh_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_ma
     uint32_t sp = 0;
     if (bvh->node_count == 0)
         return 0;
-    ray_setup(&r, ray);
+    ray_setup(&r, ray, &bvh->nodes[0]);
     stack[sp++] = 0;
     while (sp > 0) {
         const fxrt_bvh_node *n = &bvh->nodes[stack[--sp]];
         bvh_t enter = (bvh_t)ray->t_min;
-        if (!box_enter(&r, n, &enter, (bvh_t)t_max))
+        if (!box_test(&r, n, &enter, (bvh_t)t_max, counts))
             continue;
+        if (counts)
+            counts->node_visits++;
         if (n->count > 0) {
-            if (blocked_in(scene, ray, t_max, skip_sphere, n, tests))
+            if (blocking(bvh, blocked_in(scene, ray, t_max, skip_sphere, n, counts), found))
                 return 1;
         } else if (n->index < bvh->node_count - 1 && n->index > (uint32_t)(n - bvh->nodes)) {
             if (sp + 2 > BVH_STACK) { /* not from fxrt_bvh_build: test every leaf */
                 fxrt_bvh_node all;
                 all.index = 0;
                 all.count = bvh->ref_count;
-                return blocked_in(scene, ray, t_max, skip_sphere, &all, tests);
+                return blocking(bvh, blocked_in(scene, ray, t_max, skip_sphere, &all, counts), found);
             }
             stack[sp++] = n->index + 1;
             stack[sp++] = n->index;

@@ -407,6 +407,36 @@ static fx_real refine_cone_root(const fxrt_cone *cone, const fxrt_cone_fit *fit,
     return fx_sub(t, fx_div(fx_sub(length, fx_add(cone->base_radius, fx_mul(fit->slope, h))), slope_of_f));
 }
 
+/* Whether the ray's line certainly passes the cone's axis line farther off than
+ * the cone's larger radius: |(base - origin) . (d x w)| > reach |d x w|, with
+ * |d x w| over-estimated by its 1-norm, the rounding of the dot product added,
+ * and reach widened far beyond the rounding of the full test below (which
+ * therefore finds no hit for such a ray either).  Most rays that reach a cone in
+ * a BVH leaf pass it like that, and this costs a tenth of the full test. */
+static int passes_wide_of_axis(const fxrt_cone *cone, const fxrt_cone_fit *fit, const fxrt_ray *ray,
+                               fx_real bound)
+{
+    fx_vec3 n = fx_vec3_cross(ray->direction, fit->axis);
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    /* exact in 64 bits: |q_i| < 2^32, |n_i| <= 2^17 */
+    int64_t qx = (int64_t)cone->base.x - ray->origin.x, qy = (int64_t)cone->base.y - ray->origin.y;
+    int64_t qz = (int64_t)cone->base.z - ray->origin.z;
+    int64_t dot = qx * n.x + qy * n.y + qz * n.z; /* Q32 */
+    int64_t reach = fx_max(cone->base_radius, cone->apex_radius), n1, q1;
+    reach += (reach >> 2) + 1024 + (bound >> 10);
+    n1 = (int64_t)fx_abs(n.x) + fx_abs(n.y) + fx_abs(n.z);
+    q1 = (qx < 0 ? -qx : qx) + (qy < 0 ? -qy : qy) + (qz < 0 ? -qz : qz);
+    /* each n_i is within half an ulp: the dot within q1 / 2 (Q32) */
+    return (dot < 0 ? -dot : dot) > reach * n1 + q1 + 2 * reach;
+#else
+    fx_vec3 q = fx_vec3_sub(cone->base, ray->origin);
+    fx_real reach = fx_max(cone->base_radius, cone->apex_radius);
+    fx_real n1 = fx_abs(n.x) + fx_abs(n.y) + fx_abs(n.z), q1 = fx_abs(q.x) + fx_abs(q.y) + fx_abs(q.z);
+    reach += reach * FX_CONST(0.25) + FX_CONST(1024.0 / 65536) + bound * FX_CONST(1.0 / 1024);
+    return fx_abs(fx_vec3_dot(q, n)) > reach * n1 + (q1 + 2 * reach) * FX_CONST(1.0 / 65536);
+#endif
+}
+
 int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
                   const fxrt_ray *ray, fx_real *t)
 {
@@ -419,10 +449,12 @@ int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided
     /* Start the ray at the sphere around the base that holds the cone: no hit
      * lies before it, and what follows is small numbers only. */
     bound = fx_add(fit->length, fx_max(cone->base_radius, cone->apex_radius));
+    if (passes_wide_of_axis(cone, fit, ray, bound))
+        return 0;
     q = fx_vec3_sub(cone->base, ray->origin);
     start = fx_max(0, fx_sub(fx_vec3_dot(q, ray->direction), bound));
     q = fx_vec3_sub(fxrt_ray_at(ray, start), cone->base); /* origin relative to the base */
-    if (fx_vec3_length(q) > fx_add(bound, bound))
+    if (fx_vec3_longer_than(q, fx_add(bound, bound)))
         return 0; /* the ray passes the bounding sphere by */
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
     while ((bound >> shift) >= (64 << 16))

@@ -34,18 +34,24 @@ void fxrt_encode_rgb(fx_vec3 color, int srgb, uint8_t rgb[3])
     rgb[2] = (uint8_t)fx_round_int(encode_channel(color.z, srgb));
 }
 
+/* The workspace: a row of bytes, then, aligned for any of the types below by the
+ * address (a caller's byte array need not be), the shadow cache and (corner
+ * sampling) two rows of corners. */
+FXRT_STATIC_ASSERT(sizeof(fxrt_shadow_cache) % FXRT__WORKSPACE_ALIGN == 0, cache_keeps_the_alignment);
+
 size_t fxrt_render_workspace_size(const fxrt_render_options *o)
 {
-    size_t row = 3u * (size_t)o->width;
+    size_t size = 3u * (size_t)o->width + (FXRT__WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache);
     if (o->sampling == FXRT_SAMPLING_CORNERS || o->sampling == FXRT_SAMPLING_ADAPTIVE)
-        row += 2u * ((size_t)o->width + 1u) * sizeof(fx_vec3) + sizeof(fx_vec3);
-    return row;
+        size += 2u * ((size_t)o->width + 1u) * sizeof(fx_vec3);
+    return size;
 }
 
 typedef struct render_state {
     const fxrt_scene *scene;
     const fxrt_render_options *options;
     fxrt_view view;
+    fxrt_shadow_cache *cache;
     fxrt_stats *stats;
 } render_state;
 
@@ -55,7 +61,7 @@ static fx_vec3 sample(const render_state *s, fx_real x, fx_real y)
     fxrt_ray ray;
     if (!fxrt_view_ray(&s->view, x, y, &ray))
         return fx_vec3_make(0, 0, 0); /* outside the fish-eye's circle */
-    return fxrt_trace(s->scene, &ray, &s->options->trace, s->stats);
+    return fxrt_trace(s->scene, &ray, &s->options->trace, s->cache, s->stats);
 }
 
 /* The mean of four colours.  A macro: as a function it takes twelve numbers,
@@ -141,7 +147,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
                         fxrt_stats *stats)
 {
     render_state s;
-    uint8_t *rgb = (uint8_t *)workspace;
+    uint8_t *rgb = (uint8_t *)workspace, *aligned;
     fx_vec3 *above = 0, *below = 0;
     uint32_t x, y, end;
     fxrt_status status;
@@ -161,11 +167,13 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     s.scene = scene;
     s.options = options;
     s.stats = stats;
+    aligned = rgb + 3u * (size_t)options->width;
+    aligned += (FXRT__WORKSPACE_ALIGN - (uintptr_t)aligned % FXRT__WORKSPACE_ALIGN) % FXRT__WORKSPACE_ALIGN;
+    s.cache = (fxrt_shadow_cache *)(void *)aligned;
+    for (x = 0; x < FXRT_SHADOW_CACHE_LEVELS * FXRT_SHADOW_CACHE_LIGHTS; x++)
+        s.cache->last[x / FXRT_SHADOW_CACHE_LIGHTS][x % FXRT_SHADOW_CACHE_LIGHTS] = FXRT_NO_OCCLUDER;
     if (options->sampling == FXRT_SAMPLING_CORNERS || options->sampling == FXRT_SAMPLING_ADAPTIVE) {
-        /* two rows of corners after the bytes, aligned for fx_vec3 */
-        size_t offset = 3u * (size_t)options->width;
-        offset = (offset + sizeof(fx_vec3) - 1) / sizeof(fx_vec3) * sizeof(fx_vec3);
-        above = (fx_vec3 *)(void *)(rgb + offset);
+        above = (fx_vec3 *)(void *)(aligned + sizeof(fxrt_shadow_cache));
         below = above + options->width + 1;
         corner_row(&s, options->row_begin, above);
     }

@@ -62,8 +62,46 @@ FX_INLINE int two_sided(const fxrt_scene *scene, uint16_t material)
     return m->two_sided || m->transmit > 0;
 }
 
+int fxrt__hit_primitive(const fxrt_scene *scene, uint32_t kind, uint32_t i, int shadow,
+                        const fxrt_ray *ray, fx_real *t, fx_vec3 *patch_normal)
+{
+    switch (kind) {
+    case FXRT_KIND_SPHERE:
+        if (i >= scene->sphere_count)
+            return 0;
+        return fxrt_hit_sphere(&scene->spheres[i], shadow || two_sided(scene, scene->spheres[i].material),
+                               ray, t);
+    case FXRT_KIND_PLANE:
+        if (i >= scene->plane_count)
+            return 0;
+        return fxrt_hit_plane(&scene->planes[i], shadow || two_sided(scene, scene->planes[i].material),
+                              ray, t);
+    case FXRT_KIND_POLYGON: {
+        const fxrt_polygon *p;
+        if (i >= scene->polygon_count)
+            return 0;
+        p = &scene->polygons[i];
+        return fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
+                                shadow || two_sided(scene, p->material), ray, t);
+    }
+    case FXRT_KIND_PATCH:
+        if (i >= scene->patch_count)
+            return 0;
+        return fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i],
+                              shadow || two_sided(scene, scene->patches[i].material), ray, t,
+                              patch_normal);
+    case FXRT_KIND_CONE:
+        if (i >= scene->cone_count)
+            return 0;
+        return fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i],
+                             shadow || two_sided(scene, scene->cones[i].material), ray, t);
+    default:
+        return 0;
+    }
+}
+
 int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, fxrt_hit *hit,
-                   uint32_t tests[5])
+                   fxrt_counts *counts)
 {
     fx_real t = t_max; /* each hit lowers it: a later hit must be nearer */
     fx_vec3 patch_normal = fx_vec3_make(0, 0, 0), normal;
@@ -87,14 +125,14 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     }
     if (scene->bvh) {
         fxrt__bvh_query q;
-        if (tests)
-            tests[FXRT_KIND_PLANE] += scene->plane_count;
+        if (counts)
+            counts->tests[FXRT_KIND_PLANE] += scene->plane_count;
         q.t = t;
         q.index = found ? hit->index : 0;
         q.kind = found ? hit->kind : 0;
         q.found = (uint8_t)found;
         q.patch_normal = patch_normal;
-        q.tests = tests;
+        q.counts = counts;
         if (fxrt__bvh_nearest(scene, ray, &q)) {
             t = q.t;
             hit->index = q.index;
@@ -130,12 +168,12 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
             found = 1;
         }
     }
-    if (tests) {
-        tests[FXRT_KIND_SPHERE] += scene->sphere_count;
-        tests[FXRT_KIND_PLANE] += scene->plane_count;
-        tests[FXRT_KIND_POLYGON] += scene->polygon_count;
-        tests[FXRT_KIND_PATCH] += scene->patch_count;
-        tests[FXRT_KIND_CONE] += scene->cone_count;
+    if (counts) {
+        counts->tests[FXRT_KIND_SPHERE] += scene->sphere_count;
+        counts->tests[FXRT_KIND_PLANE] += scene->plane_count;
+        counts->tests[FXRT_KIND_POLYGON] += scene->polygon_count;
+        counts->tests[FXRT_KIND_PATCH] += scene->patch_count;
+        counts->tests[FXRT_KIND_CONE] += scene->cone_count;
     }
 done:
     if (!found)
@@ -168,53 +206,91 @@ done:
     return 1;
 }
 
-int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
-                       int32_t skip_sphere, uint32_t tests[5])
+/* Whether the primitive an occluder names lies along the feeler (not the skipped sphere). */
+static int occluder_blocks(const fxrt_scene *scene, fxrt_occluder o, const fxrt_ray *ray, fx_real t_max,
+                           int32_t skip_sphere, fxrt_counts *counts)
+{
+    uint32_t kind = (o >> 28) - 1u, index = o & 0x0FFFFFFFu;
+    fx_real t = t_max;
+    fx_vec3 normal;
+    if (kind > FXRT_KIND_CONE || (kind == FXRT_KIND_SPHERE && (int64_t)index == (int64_t)skip_sphere))
+        return 0;
+    if (counts)
+        counts->tests[kind]++;
+    return fxrt__hit_primitive(scene, kind, index, 1, ray, &t, &normal);
+}
+
+FX_INLINE fxrt_occluder occluder(uint32_t kind, uint32_t index)
+{
+    return index < (1u << 28) ? (kind + 1u) << 28 | index : FXRT_NO_OCCLUDER;
+}
+
+/* The search of fxrt_scene_blocked without the cache; *found gets the occluder. */
+static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
+                          int32_t skip_sphere, fxrt_occluder *found, fxrt_counts *counts)
 {
     fx_real t = t_max; /* a miss leaves it, and the first hit ends the search */
-    fx_vec3 normal;
     uint32_t i;
     /* Shadows fall from both sides of every surface: a one-sided surface seen from
      * behind is invisible, but it still stops light. */
-    if (scene->bvh) {
-        for (i = 0; i < scene->plane_count; i++) {
-            if (tests)
-                tests[FXRT_KIND_PLANE]++;
-            if (fxrt_hit_plane(&scene->planes[i], 1, ray, &t))
-                return 1;
-        }
-        return fxrt__bvh_blocked(scene, ray, t_max, skip_sphere, tests);
-    }
-    for (i = 0; i < scene->sphere_count; i++) {
-        if (tests)
-            tests[FXRT_KIND_SPHERE]++;
-        if ((int32_t)i != skip_sphere && fxrt_hit_sphere(&scene->spheres[i], 1, ray, &t))
-            return 1;
-    }
     for (i = 0; i < scene->plane_count; i++) {
-        if (tests)
-            tests[FXRT_KIND_PLANE]++;
-        if (fxrt_hit_plane(&scene->planes[i], 1, ray, &t))
+        if (counts)
+            counts->tests[FXRT_KIND_PLANE]++;
+        if (fxrt_hit_plane(&scene->planes[i], 1, ray, &t)) {
+            *found = occluder(FXRT_KIND_PLANE, i);
             return 1;
+        }
+    }
+    if (scene->bvh)
+        return fxrt__bvh_blocked(scene, ray, t_max, skip_sphere, found, counts);
+    /* the brute-force loops by kind, each test direct (boards use no tree) */
+    for (i = 0; i < scene->sphere_count; i++) {
+        if (counts)
+            counts->tests[FXRT_KIND_SPHERE]++;
+        if ((int32_t)i != skip_sphere && fxrt_hit_sphere(&scene->spheres[i], 1, ray, &t)) {
+            *found = occluder(FXRT_KIND_SPHERE, i);
+            return 1;
+        }
     }
     for (i = 0; i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
-        if (tests)
-            tests[FXRT_KIND_POLYGON]++;
-        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i], 1, ray, &t))
+        if (counts)
+            counts->tests[FXRT_KIND_POLYGON]++;
+        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i], 1, ray, &t)) {
+            *found = occluder(FXRT_KIND_POLYGON, i);
             return 1;
+        }
     }
     for (i = 0; i < scene->patch_count; i++) {
-        if (tests)
-            tests[FXRT_KIND_PATCH]++;
-        if (fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i], 1, ray, &t, &normal))
+        fx_vec3 normal;
+        if (counts)
+            counts->tests[FXRT_KIND_PATCH]++;
+        if (fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i], 1, ray, &t, &normal)) {
+            *found = occluder(FXRT_KIND_PATCH, i);
             return 1;
+        }
     }
     for (i = 0; i < scene->cone_count; i++) {
-        if (tests)
-            tests[FXRT_KIND_CONE]++;
-        if (fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i], 1, ray, &t))
+        if (counts)
+            counts->tests[FXRT_KIND_CONE]++;
+        if (fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i], 1, ray, &t)) {
+            *found = occluder(FXRT_KIND_CONE, i);
             return 1;
+        }
     }
     return 0;
+}
+
+int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
+                       int32_t skip_sphere, fxrt_occluder *last, fxrt_counts *counts)
+{
+    fxrt_occluder found = FXRT_NO_OCCLUDER;
+    if (last && *last != FXRT_NO_OCCLUDER &&
+        occluder_blocks(scene, *last, ray, t_max, skip_sphere, counts))
+        return 1;
+    if (!first_occluder(scene, ray, t_max, skip_sphere, &found, counts))
+        return 0;
+    if (last)
+        *last = found;
+    return 1;
 }

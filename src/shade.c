@@ -73,7 +73,7 @@ fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta)
 /* Whether the light reaches the point: a feeler along `dir` up to the light (or,
  * for a luminous sphere, up to where it enters that sphere). */
 static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const fxrt_ray *feeler,
-                         fx_real distance, fxrt_stats *stats, uint32_t *tests)
+                         fx_real distance, fxrt_occluder *last, fxrt_stats *stats, fxrt_counts *counts)
 {
     fx_real limit = distance;
     int blocked;
@@ -82,7 +82,7 @@ static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const
         if (!fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, &limit))
             return 0; /* cannot happen for a feeler aimed at the centre from outside */
     }
-    blocked = fxrt_scene_blocked(scene, feeler, limit, light->sphere, tests);
+    blocked = fxrt_scene_blocked(scene, feeler, limit, light->sphere, last, counts);
 #if FXRT_STATS
     if (stats) {
         stats->shadow_rays++;
@@ -95,7 +95,8 @@ static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const
 }
 
 fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *normal,
-                         const fx_vec3 *incoming, fxrt_stats *stats, uint32_t *tests)
+                         const fx_vec3 *incoming, fxrt_occluder *shadow_cache, fxrt_stats *stats,
+                         fxrt_counts *counts)
 {
     fx_vec3 n = *normal, d = *incoming;
     const fxrt_material *m = &scene->materials[hit->material];
@@ -125,7 +126,9 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
         cos_phi = fx_vec3_dot(n, feeler.direction);
         if (cos_phi <= 0 || (hit->kind == FXRT_KIND_PATCH && fx_vec3_dot(side, feeler.direction) <= 0))
             continue; /* the surface faces away: no feeler at all */
-        if (!light_visible(scene, light, &feeler, distance, stats, tests))
+        if (!light_visible(scene, light, &feeler, distance,
+                           shadow_cache && i < FXRT_SHADOW_CACHE_LIGHTS ? &shadow_cache[i] : 0, stats,
+                           counts))
             continue;
         term = fx_vec3_scale(color, fx_mul(m->diffuse, cos_phi));
         if (m->specular > 0) {

@@ -63,22 +63,23 @@ static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit)
 #endif
 
 fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trace_options *options,
-                   fxrt_stats *stats)
+                   fxrt_shadow_cache *cache, fxrt_stats *stats)
 {
     pending_ray stack[TRACE_STACK_SIZE];
     unsigned pending = 0;
     uint32_t depth = options->depth < FXRT_MAX_DEPTH ? options->depth : FXRT_MAX_DEPTH;
     fx_vec3 pixel = fx_vec3_make(0, 0, 0);
-    /* intersection tests of the whole tree, counted only for stats: zeroing a
-     * counter array per ray would cost more than the tests of a small scene */
-    uint32_t *counting = 0;
+    /* the work of the whole tree, counted only for stats: zeroing counters per
+     * ray would cost more than the tests of a small scene */
+    fxrt_counts *counting = 0;
 #if FXRT_STATS
-    uint32_t tests[5];
+    fxrt_counts counts;
     int k;
     if (stats) {
         for (k = 0; k < 5; k++)
-            tests[k] = 0;
-        counting = tests;
+            counts.tests[k] = 0;
+        counts.box_tests = counts.node_visits = 0;
+        counting = &counts;
     }
 #endif
     stack[0].ray = *eye;
@@ -95,6 +96,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         fx_vec3 n, d = r.ray.direction;
         fx_real kr, kt, cos_i, eta, cos_t = 0;
         fx_vec3 refracted = d;
+        fxrt_occluder *shadow_cache;
         int leaving, refracts, found;
 
         found = fxrt_scene_hit(scene, &r.ray, FX_MAX, &hit, counting);
@@ -115,7 +117,9 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         if (leaving)
             n = fx_vec3_neg(n);
         m = &scene->materials[hit.material];
-        pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &n, &d, stats, counting)));
+        shadow_cache = cache && r.depth <= FXRT_SHADOW_CACHE_LEVELS ? cache->last[r.depth - 1] : 0;
+        pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &n, &d, shadow_cache,
+                                                                           stats, counting)));
         if (r.depth >= depth)
             continue;
 
@@ -161,9 +165,12 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         }
     }
 #if FXRT_STATS
-    if (stats)
+    if (stats) {
         for (k = 0; k < 5; k++)
-            stats->tests[k] += tests[k];
+            stats->tests[k] += counts.tests[k];
+        stats->box_tests += counts.box_tests;
+        stats->node_visits += counts.node_visits;
+    }
 #endif
     return pixel;
 }

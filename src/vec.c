@@ -20,6 +20,20 @@ fx_real fx_vec3_length(fx_vec3 v)
     return length > (uint32_t)INT32_MAX ? FX_MAX : (fx_real)length;
 }
 
+/* The length is the rounded root r of s = |v|^2 (Q32), and r > l exactly when
+ * s > l^2 + l (s is an integer, (l + 1/2)^2 = l^2 + l + 1/4).  A length beyond
+ * the range saturates to FX_MAX, which is never more than l. */
+int fx_vec3_longer_than(fx_vec3 v, fx_real l)
+{
+    uint64_t u;
+    if (l < 0)
+        return 1;
+    if (l == FX_MAX)
+        return 0;
+    u = (uint64_t)l;
+    return squared_length(v) > u * u + u;
+}
+
 /* c * y / 2^shift, rounded to nearest (ties away from zero), for a result
  * below 2^31: floor((p + 2^(k-1)) / 2^k) = floor((floor(p / 2^(k-1)) + 1) / 2)
  * keeps the rounding out of the 64-bit sum. */

@@ -478,6 +478,8 @@ int main(int argc, char **argv)
         total.secondary_hits += jobs[t].stats.secondary_hits;
         for (k = 0; k < 5; k++)
             total.tests[k] += jobs[t].stats.tests[k];
+        total.box_tests += jobs[t].stats.box_tests;
+        total.node_visits += jobs[t].stats.node_visits;
     }
     if (status != FXRT_OK) {
         fprintf(stderr, "%s: render failed: %s\n", program, fxrt_status_text(status));
@@ -500,6 +502,16 @@ int main(int argc, char **argv)
                 (unsigned long long)total.tests[1], (unsigned long long)total.tests[2],
                 (unsigned long long)total.tests[3], (unsigned long long)total.tests[4], setup_seconds,
                 trace_seconds, setup_seconds + trace_seconds);
+        if (use_bvh) {
+            double rays = (double)(total.primary_rays + total.shadow_rays + total.reflected_rays +
+                                   total.refracted_rays);
+            fprintf(stderr,
+                    "bvh_nodes: %u\nbvh_depth: %u\nbox_tests: %llu\nnode_visits: %llu\n"
+                    "box_tests_per_ray: %.2f\nnode_visits_per_ray: %.2f\n",
+                    bvh.node_count, bvh.depth, (unsigned long long)total.box_tests,
+                    (unsigned long long)total.node_visits, rays > 0 ? (double)total.box_tests / rays : 0.0,
+                    rays > 0 ? (double)total.node_visits / rays : 0.0);
+        }
     }
     if (save(output, pixels, options.width, rows, text))
         return 1;
