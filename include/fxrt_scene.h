@@ -199,13 +199,6 @@ int fxrt_scene_hit(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real 
 int fxrt_scene_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
                        int32_t skip_sphere, fxrt_occluder *last, fxrt_counts *counts);
 
-/* For scene.c and bvh.c: one intersection test of primitive `index` of `kind`
- * (ray->t_min < t < *t; lowers *t on a hit).  Shadow feelers (shadow != 0) see
- * every surface from both sides; otherwise a one-sided opaque surface is hit from
- * the front only.  *patch_normal gets a patch's interpolated normal. */
-int fxrt__hit_primitive(const fxrt_scene *scene, uint32_t kind, uint32_t index, int shadow,
-                        const struct fxrt_ray *ray, fx_real *t, fx_vec3 *patch_normal);
-
 #ifdef __cplusplus
 }
 #endif

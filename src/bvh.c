@@ -11,7 +11,7 @@
  * error; a direction component too small for a useful reciprocal is divided
  * instead, and a zero component only asks whether the origin is in the slab. */
 #include "fxrt_bvh.h"
-#include "fxrt_intersect.h"
+#include "primitive.h"
 
 typedef struct bvh_box {
     fx_real lo[3], hi[3];
@@ -450,8 +450,13 @@ typedef struct bvh_ray {
     uint8_t mode[3]; /* 0: a zero component, 1: by the reciprocal, 2: divide (fixed) or skip */
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
     uint8_t fast;     /* every mode 1: box_enter_fast */
-    uint8_t flip[3];  /* the negative components: the slab is entered at hi */
+    /* byte offsets in a node of the side of each slab the ray enters (lo, or hi
+     * for a negative component) and of the side it leaves */
+    uint8_t near_side[3], far_side[3];
     int64_t slack[3]; /* a bound on the rounding of a slab distance, in ulps */
+    /* origin x inv, and minus / plus the slack, in Q32: a slab's sides are at
+     * side x inv - enter_offset and side x inv - leave_offset */
+    int64_t enter_offset[3], leave_offset[3];
 #endif
 } bvh_ray;
 
@@ -459,6 +464,12 @@ typedef struct bvh_ray {
 #define SMALL_DIRECTION 256 /* ulps: below, the reciprocal (over 256) is divided instead */
 #else
 #define SMALL_DIRECTION FX_CONST(1e-12) /* below, the slab is not tested (always safe) */
+#endif
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+static size_t lo_offset(int a) { return offsetof(fxrt_bvh_node, lo) + (size_t)a * sizeof(fx_real); }
+static size_t hi_offset(int a) { return offsetof(fxrt_bvh_node, hi) + (size_t)a * sizeof(fx_real); }
+FXRT_STATIC_ASSERT(sizeof(fxrt_bvh_node) <= 255, node_offsets_fit_a_byte);
 #endif
 
 static void ray_setup(bvh_ray *r, const fxrt_ray *ray, const fxrt_bvh_node *root)
@@ -494,7 +505,10 @@ static void ray_setup(bvh_ray *r, const fxrt_ray *ray, const fxrt_bvh_node *root
             int64_t lo = (int64_t)root->lo[a] - o[a], hi = (int64_t)root->hi[a] - o[a];
             int64_t reach = (lo < 0 ? -lo : lo) > (hi < 0 ? -hi : hi) ? (lo < 0 ? -lo : lo) : (hi < 0 ? -hi : hi);
             r->slack[a] = (reach >> 17) + 2;
-            r->flip[a] = (uint8_t)(d[a] < 0);
+            r->near_side[a] = (uint8_t)(d[a] < 0 ? hi_offset(a) : lo_offset(a));
+            r->far_side[a] = (uint8_t)(d[a] < 0 ? lo_offset(a) : hi_offset(a));
+            r->enter_offset[a] = (int64_t)o[a] * r->inv[a] + r->slack[a] * 65536;
+            r->leave_offset[a] = (int64_t)o[a] * r->inv[a] - r->slack[a] * 65536;
             r->fast &= (uint8_t)(r->mode[a] == 1);
         }
 #else
@@ -505,24 +519,33 @@ static void ray_setup(bvh_ray *r, const fxrt_ray *ray, const fxrt_bvh_node *root
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 /* box_enter for a ray without small direction components, the common case: per
- * axis one product for each side, widened by the ray's slack.  |box - origin| <
- * 2^33 and |inv| <= 2^24, so the products fit; the reciprocal is off by at most
- * half an ulp, the distance so by at most |box - origin| / 2^17 ulps, and the
- * shift floors by less than one. */
+ * axis one product for each side, in Q32 so that nothing is shifted and the
+ * slack is part of the ray's offsets.  |side| < 2^31 and |inv| <= 2^24, so the
+ * products fit; the reciprocal is off by at most half an ulp, the distance so by
+ * at most |side - origin| / 2^17 ulps, which the slack bounds. */
+FX_INLINE fx_real node_side(const fxrt_bvh_node *n, uint8_t offset)
+{
+    return *(const fx_real *)(const void *)((const char *)n + offset);
+}
+
+/* One slab, narrowing [*t_lo, *t_hi] (Q32). */
+FX_INLINE void slab(const bvh_ray *r, const fxrt_bvh_node *n, int a, int64_t *t_lo, int64_t *t_hi)
+{
+    int64_t x = (int64_t)node_side(n, r->near_side[a]) * r->inv[a] - r->enter_offset[a];
+    int64_t y = (int64_t)node_side(n, r->far_side[a]) * r->inv[a] - r->leave_offset[a];
+    *t_lo = x > *t_lo ? x : *t_lo;
+    *t_hi = y < *t_hi ? y : *t_hi;
+}
+
 FX_INLINE int box_enter_fast(const bvh_ray *r, const fxrt_bvh_node *n, bvh_t *enter, bvh_t t_hi)
 {
-    bvh_t t_lo = *enter;
-    int a;
-    for (a = 0; a < 3; a++) {
-        const fx_real *near = r->flip[a] ? n->hi : n->lo, *far = r->flip[a] ? n->lo : n->hi;
-        bvh_t x = ((((bvh_t)near[a] - r->origin[a]) * r->inv[a]) >> 16) - r->slack[a];
-        bvh_t y = ((((bvh_t)far[a] - r->origin[a]) * r->inv[a]) >> 16) + r->slack[a];
-        t_lo = x > t_lo ? x : t_lo;
-        t_hi = y < t_hi ? y : t_hi;
-    }
-    if (t_lo > t_hi)
+    int64_t lo = *enter * 65536, hi = t_hi * 65536;
+    slab(r, n, 0, &lo, &hi);
+    slab(r, n, 1, &lo, &hi);
+    slab(r, n, 2, &lo, &hi);
+    if (lo > hi)
         return 0;
-    *enter = t_lo;
+    *enter = lo >> 16; /* floored: still a lower bound */
     return 1;
 }
 #endif

@@ -3,7 +3,7 @@
  * primitive is tested in turn, or, when the scene has a BVH (fxrt_bvh.h), the
  * infinite planes in turn and the rest through the tree. */
 #include "fxrt_bvh.h"
-#include "fxrt_intersect.h"
+#include "primitive.h"
 
 fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
                                uint32_t *degenerate)
@@ -56,50 +56,6 @@ fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
     return FXRT_OK;
 }
 
-FX_INLINE int two_sided(const fxrt_scene *scene, uint16_t material)
-{
-    const fxrt_material *m = &scene->materials[material];
-    return m->two_sided || m->transmit > 0;
-}
-
-int fxrt__hit_primitive(const fxrt_scene *scene, uint32_t kind, uint32_t i, int shadow,
-                        const fxrt_ray *ray, fx_real *t, fx_vec3 *patch_normal)
-{
-    switch (kind) {
-    case FXRT_KIND_SPHERE:
-        if (i >= scene->sphere_count)
-            return 0;
-        return fxrt_hit_sphere(&scene->spheres[i], shadow || two_sided(scene, scene->spheres[i].material),
-                               ray, t);
-    case FXRT_KIND_PLANE:
-        if (i >= scene->plane_count)
-            return 0;
-        return fxrt_hit_plane(&scene->planes[i], shadow || two_sided(scene, scene->planes[i].material),
-                              ray, t);
-    case FXRT_KIND_POLYGON: {
-        const fxrt_polygon *p;
-        if (i >= scene->polygon_count)
-            return 0;
-        p = &scene->polygons[i];
-        return fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
-                                shadow || two_sided(scene, p->material), ray, t);
-    }
-    case FXRT_KIND_PATCH:
-        if (i >= scene->patch_count)
-            return 0;
-        return fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i],
-                              shadow || two_sided(scene, scene->patches[i].material), ray, t,
-                              patch_normal);
-    case FXRT_KIND_CONE:
-        if (i >= scene->cone_count)
-            return 0;
-        return fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i],
-                             shadow || two_sided(scene, scene->cones[i].material), ray, t);
-    default:
-        return 0;
-    }
-}
-
 int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, fxrt_hit *hit,
                    fxrt_counts *counts)
 {
@@ -109,7 +65,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     int found = 0;
     for (i = 0; i < scene->sphere_count && !scene->bvh; i++) {
         const fxrt_sphere *s = &scene->spheres[i];
-        if (fxrt_hit_sphere(s, two_sided(scene, s->material), ray, &t)) {
+        if (fxrt_hit_sphere(s, fxrt__two_sided(scene, s->material), ray, &t)) {
             hit->kind = FXRT_KIND_SPHERE;
             hit->index = i;
             found = 1;
@@ -117,7 +73,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     }
     for (i = 0; i < scene->plane_count; i++) {
         const fxrt_plane *p = &scene->planes[i];
-        if (fxrt_hit_plane(p, two_sided(scene, p->material), ray, &t)) {
+        if (fxrt_hit_plane(p, fxrt__two_sided(scene, p->material), ray, &t)) {
             hit->kind = FXRT_KIND_PLANE;
             hit->index = i;
             found = 1;
@@ -145,7 +101,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     for (i = 0; i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
         if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
-                             two_sided(scene, p->material), ray, &t)) {
+                             fxrt__two_sided(scene, p->material), ray, &t)) {
             hit->kind = FXRT_KIND_POLYGON;
             hit->index = i;
             found = 1;
@@ -153,7 +109,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     }
     for (i = 0; i < scene->patch_count; i++) {
         const fxrt_patch *p = &scene->patches[i];
-        if (fxrt_hit_patch(p, &scene->patch_fits[i], two_sided(scene, p->material), ray, &t, &normal)) {
+        if (fxrt_hit_patch(p, &scene->patch_fits[i], fxrt__two_sided(scene, p->material), ray, &t, &normal)) {
             patch_normal = normal;
             hit->kind = FXRT_KIND_PATCH;
             hit->index = i;
@@ -162,7 +118,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     }
     for (i = 0; i < scene->cone_count; i++) {
         const fxrt_cone *c = &scene->cones[i];
-        if (fxrt_hit_cone(c, &scene->cone_fits[i], two_sided(scene, c->material), ray, &t)) {
+        if (fxrt_hit_cone(c, &scene->cone_fits[i], fxrt__two_sided(scene, c->material), ray, &t)) {
             hit->kind = FXRT_KIND_CONE;
             hit->index = i;
             found = 1;

@@ -1,0 +1,59 @@
+/* primitive.h - one intersection test of a primitive given by kind and index,
+ * shared by the brute-force search and the shadow cache (scene.c) and the BVH's
+ * leaves (bvh.c); inline, since it is the innermost call of both (private). */
+#ifndef FXRT_PRIMITIVE_H
+#define FXRT_PRIMITIVE_H
+
+#include "fxrt_intersect.h"
+#include "fxrt_scene.h"
+
+/* Transparent and two-sided materials are hit from both sides. */
+FX_INLINE int fxrt__two_sided(const fxrt_scene *scene, uint16_t material)
+{
+    const fxrt_material *m = &scene->materials[material];
+    return m->two_sided || m->transmit > 0;
+}
+
+/* Primitive `i` of `kind` along the ray, ray->t_min < t < *t (lowers *t on a
+ * hit; 0 for an index out of range).  Shadow feelers (shadow != 0) see every
+ * surface from both sides; otherwise a one-sided opaque surface is hit from the
+ * front only.  *patch_normal gets a patch's interpolated normal. */
+FX_INLINE int fxrt__hit_primitive(const fxrt_scene *scene, uint32_t kind, uint32_t i, int shadow,
+                                  const fxrt_ray *ray, fx_real *t, fx_vec3 *patch_normal)
+{
+    switch (kind) {
+    case FXRT_KIND_SPHERE:
+        if (i >= scene->sphere_count)
+            return 0;
+        return fxrt_hit_sphere(&scene->spheres[i],
+                               shadow || fxrt__two_sided(scene, scene->spheres[i].material), ray, t);
+    case FXRT_KIND_PLANE:
+        if (i >= scene->plane_count)
+            return 0;
+        return fxrt_hit_plane(&scene->planes[i],
+                              shadow || fxrt__two_sided(scene, scene->planes[i].material), ray, t);
+    case FXRT_KIND_POLYGON: {
+        const fxrt_polygon *p;
+        if (i >= scene->polygon_count)
+            return 0;
+        p = &scene->polygons[i];
+        return fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
+                                shadow || fxrt__two_sided(scene, p->material), ray, t);
+    }
+    case FXRT_KIND_PATCH:
+        if (i >= scene->patch_count)
+            return 0;
+        return fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i],
+                              shadow || fxrt__two_sided(scene, scene->patches[i].material), ray, t,
+                              patch_normal);
+    case FXRT_KIND_CONE:
+        if (i >= scene->cone_count)
+            return 0;
+        return fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i],
+                             shadow || fxrt__two_sided(scene, scene->cones[i].material), ray, t);
+    default:
+        return 0;
+    }
+}
+
+#endif /* FXRT_PRIMITIVE_H */
