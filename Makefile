@@ -111,8 +111,8 @@ BOARD_ELFS += $(B)/board/$(1)/$(2).elf
 endef
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-fixed,ports/demo.c,$(NUMBER_fixed))))
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-float,ports/demo.c,$(NUMBER_float))))
-# The demo with an SPD scene from flash: nff2c's tables of BOARD_NFF_SCENE (when
-# the SPD files are there: FXRT_SPD_DIR, default ../shared/spd).
+# The demo with an SPD scene from flash: nff2c's tables of BOARD_NFF_SCENE, with
+# its BVH (when the SPD files are there: FXRT_SPD_DIR, default ../shared/spd).
 SPD_DIR := $(or $(FXRT_SPD_DIR),../shared/spd)
 BOARD_NFF_SCENE := balls_2
 ifneq ($(wildcard $(SPD_DIR)/$(BOARD_NFF_SCENE).nff),)
@@ -144,7 +144,7 @@ bench-kernels: board-programs
 
 # Instructions per pixel, fixed against float, size, stack, RAM: the README table.
 bench-boards: boards cross-objects
-	@scripts/bench_boards.sh $(BOARDS)
+	@BOARD_NFF_SCENE=$(BOARD_NFF_SCENE) scripts/bench_boards.sh $(BOARDS)
 
 # The NFF reader's speed on the desktop (fixed build): FXRT_SPD_DIR names the
 # SPD files (default ../shared/spd).

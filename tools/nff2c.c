@@ -4,7 +4,7 @@
  * parser, and no RAM for the scene.
  *
  *     nff2c [--name NAME] [--spd] [--two-sided] [--lighting spd|notes|raw]
- *           [--scale K] [--strict] [-o FILE.c] SCENE.nff
+ *           [--scale K] [--strict] [--no-bvh] [-o FILE.c] SCENE.nff
  *
  * The tables hold the values the fixed build's reader produces (every number
  * is written as the exact decimal of its Q16.16 value, so FX_CONST gives the
@@ -13,6 +13,15 @@
  * the file's resolution (or 512x512) and the library's defaults, or with --spd
  * the SPD procedure's.  Exit status 0, 1 on an error of the file, 2 on a usage
  * error; the output is written under a temporary name and renamed when complete.
+ *
+ * The tables also hold the BVH that fxrt_bvh_build makes of the scene (unless
+ * --no-bvh), so a board traverses the tree from flash instead of testing every
+ * primitive.  It is compiled in for the fixed number type only: its boxes are
+ * the fixed build's, padded to be conservative for the fixed geometry and the
+ * fixed slab test.  The same tables compiled for float or double give each
+ * value as the nearest float of the fixed decimal, in which no such bound has
+ * been shown to hold, so there the scene has no tree (brute force, the same
+ * answers) rather than one that might cull a primitive it should not.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -23,6 +32,7 @@
 
 #include "fxrt.h"
 #include "fxrt_builtin.h"
+#include "fxrt_bvh.h"
 #include "fxrt_nff.h"
 #include "fxrt_render.h"
 #include "nff_file.h"
@@ -61,6 +71,12 @@ static void help(void)
            "  --lighting KIND     spd (default), notes or raw (as fxrt --lighting)\n"
            "  --scale K           coordinates times 2^K (%d..%d) instead of the reader's choice\n"
            "  --strict            polygons without area are errors, not left out\n"
+           "  --no-bvh            no BVH in the tables: the board tests every primitive\n"
+           "                      for every ray (by default the tables hold the tree that\n"
+           "                      fxrt builds at run time, for the fixed build only: with\n"
+           "                      FXRT_NUMBER float or double the same file compiles\n"
+           "                      without it, as its fixed boxes are not shown to bound\n"
+           "                      the float geometry)\n"
            "  --help              this text\n"
            "\n"
            "Exit status: 0 done, 1 the file has an error or the output cannot be written\n"
@@ -225,8 +241,54 @@ static void write_fits(FILE *out, const fxrt_scene *s)
     }
 }
 
+/* The tree fxrt_bvh_build made of the scene, inside #if FXRT_NUMBER ==
+ * FXRT_NUMBER_FIXED (see the head of this file for why).  There fx_real is
+ * int32_t, so the boxes are written as raw Q16.16 integers: exactly the bits the
+ * build computed, with no decimal to round.  Designated initialisers, so that a
+ * renamed field of fxrt_bvh_node is a compile error rather than a wrong tree. */
+static void write_bvh(FILE *out, const fxrt_bvh *bvh)
+{
+    static const char *const kinds[] = {"FXRT_KIND_SPHERE", "FXRT_KIND_PLANE", "FXRT_KIND_POLYGON",
+                                        "FXRT_KIND_PATCH", "FXRT_KIND_CONE"};
+    uint32_t i;
+    int a;
+    fprintf(out, "/* The BVH over the %u bounded primitives, as fxrt builds it at run time: %u nodes,\n"
+                 " * depth %u.  Fixed build only; boxes in raw Q16.16 (the value times 65536). */\n",
+            bvh->ref_count, bvh->node_count, bvh->depth);
+    fputs("#if FXRT_NUMBER == FXRT_NUMBER_FIXED\n", out);
+    /* The traversal's stack holds FXRT_BVH_MAX_DEPTH + 1 entries: a library
+     * built with a lower bound than this tree's depth must not traverse it. */
+    fprintf(out, "#if FXRT_BVH_MAX_DEPTH < %u\n"
+                 "#error \"the tree is deeper than this library traverses: write the tables again\"\n"
+                 "#endif\n",
+            bvh->depth);
+    fprintf(out, "static const fxrt_bvh_node bvh_nodes[%u] = {\n", bvh->node_count);
+    for (i = 0; i < bvh->node_count; i++) {
+        const fxrt_bvh_node *n = &bvh->nodes[i];
+        fputs("    {.lo = {", out);
+        for (a = 0; a < 3; a++)
+            fprintf(out, "%ld%s", (long)n->lo[a], a < 2 ? ", " : "}, .hi = {");
+        for (a = 0; a < 3; a++)
+            fprintf(out, "%ld%s", (long)n->hi[a], a < 2 ? ", " : "}, ");
+        fprintf(out, ".index = %lu, .count = %lu},\n", (unsigned long)n->index, (unsigned long)n->count);
+    }
+    fputs("};\n\n", out);
+    fprintf(out, "static const fxrt_bvh_ref bvh_refs[%u] = {\n", bvh->ref_count);
+    for (i = 0; i < bvh->ref_count; i++) {
+        const fxrt_bvh_ref *r = &bvh->refs[i];
+        if (r->kind < sizeof kinds / sizeof kinds[0])
+            fprintf(out, "    {.index = %lu, .kind = %s},\n", (unsigned long)r->index, kinds[r->kind]);
+        else /* never made by the build; written as it is */
+            fprintf(out, "    {.index = %lu, .kind = %u},\n", (unsigned long)r->index, r->kind);
+    }
+    fputs("};\n\n", out);
+    fprintf(out, "static const fxrt_bvh bvh = {.nodes = bvh_nodes, .refs = bvh_refs,\n"
+                 "    .node_count = %u, .ref_count = %u, .depth = %u};\n#endif\n\n",
+            bvh->node_count, bvh->ref_count, bvh->depth);
+}
+
 static void write_scene(FILE *out, const fxrt_scene *s, const char *name, const char *source,
-                        const fxrt_render_options *o)
+                        const fxrt_render_options *o, int has_bvh)
 {
     const fxrt_camera *c = &s->camera;
 #define ARRAY(count, array) ((count) ? (array) : "NULL")
@@ -244,7 +306,11 @@ static void write_scene(FILE *out, const fxrt_scene *s, const char *name, const 
     vec(out, s->background), fputs(",\n    ", out), vec(out, s->ambient);
     fputs(",\n    {", out), vec(out, c->from), fputs(", ", out), vec(out, c->at), fputs(", ", out);
     vec(out, c->up), fputs(",\n     ", out), real(out, c->fov), fputs(", ", out), real(out, c->hither);
-    fprintf(out, ", %u},\n    NULL,\n};\n\n", c->kind);
+    fprintf(out, ", %u},\n", c->kind);
+    if (has_bvh)
+        fputs("#if FXRT_NUMBER == FXRT_NUMBER_FIXED\n    &bvh,\n#else\n    NULL,\n#endif\n};\n\n", out);
+    else
+        fputs("    NULL,\n};\n\n", out);
     fprintf(out, "const fxrt_builtin fxrt_builtin_%s = {\n", name);
     fprintf(out, "    \"%s\", \"from %s by nff2c\", &scene, %u, %u, %u, %u,\n    ", name, source,
             o->width, o->height, o->trace.depth, o->sampling);
@@ -267,7 +333,7 @@ int main(int argc, char **argv)
 {
     const char *path = NULL, *output = NULL, *name = NULL, *base;
     char default_name[64], shown[64];
-    int i;
+    int i, use_bvh = 1;
     nff_file_flags flags;
     char reason[160];
     fxrt_nff_options nff;
@@ -275,6 +341,9 @@ int main(int argc, char **argv)
     fxrt_render_options options;
     fxrt_scene scene;
     nff_file_arrays arrays;
+    fxrt_bvh bvh;
+    fxrt_bvh_node *bvh_nodes = NULL;
+    fxrt_bvh_ref *bvh_refs = NULL;
     output_file file;
     FILE *out;
 
@@ -289,6 +358,8 @@ int main(int argc, char **argv)
         } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             help();
             return 0;
+        } else if (strcmp(a, "--no-bvh") == 0) {
+            use_bvh = 0;
         } else if (strcmp(a, "--name") == 0 || strcmp(a, "-o") == 0) {
             if (i + 1 >= argc)
                 usage_error("%s needs a value", a);
@@ -318,6 +389,23 @@ int main(int argc, char **argv)
     if (nff_file_load(program, path, &nff, &arrays, &scene, &info))
         return 1;
     nff_file_render_options(&info, flags.spd, &options);
+    bvh.node_count = 0;
+    if (use_bvh) { /* as fxrt does at run time, so both search the same tree */
+        uint32_t n = fxrt_bvh_primitive_count(&scene);
+        size_t nodes = n ? 2 * (size_t)n - 1 : 1;
+        fxrt_status status;
+        bvh_nodes = malloc(nodes * sizeof *bvh_nodes);
+        bvh_refs = malloc((n ? n : 1) * sizeof *bvh_refs);
+        if (!bvh_nodes || !bvh_refs) {
+            fprintf(stderr, "%s: out of memory for the BVH\n", program);
+            return 1;
+        }
+        status = fxrt_bvh_build(&bvh, &scene, bvh_nodes, (uint32_t)nodes, bvh_refs, n);
+        if (status != FXRT_OK) {
+            fprintf(stderr, "%s: cannot build the BVH: %s\n", program, fxrt_status_text(status));
+            return 1;
+        }
+    }
 
     if (output_file_open(&file, program, output ? output : "-"))
         return 1;
@@ -325,14 +413,18 @@ int main(int argc, char **argv)
     printable(base, shown, sizeof shown);
     fprintf(out, "/* %s.c - the NFF scene %s as const tables, written by tools/nff2c: do not edit.\n"
                  " * Coordinates are the file's times 2^%d; %u spheres, %u polygons, %u patches,\n"
-                 " * %u cones, %u lights. */\n#include \"fxrt_builtin.h\"\n\n",
+                 " * %u cones, %u lights. */\n#include \"fxrt_builtin.h\"\n#include \"fxrt_bvh.h\"\n\n",
             name, shown, (int)info.scale_log2, scene.sphere_count, scene.polygon_count, scene.patch_count,
             scene.cone_count, scene.light_count);
     write_materials(out, &scene);
     write_geometry(out, &scene);
     write_fits(out, &scene);
-    write_scene(out, &scene, name, shown, &options);
+    if (bvh.node_count) /* none without bounded primitives: brute force over the planes */
+        write_bvh(out, &bvh);
+    write_scene(out, &scene, name, shown, &options, bvh.node_count > 0);
     nff_file_free(&arrays);
+    free(bvh_nodes);
+    free(bvh_refs);
     if (output_file_close(&file, program, 0))
         return 1;
     return 0;
