@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# tools/nff2c: the C tables of every size-1 SPD scene compile with the strict
-# warnings for the host and for Cortex-M0 (fixed) and the host float build; a bad
-# file or a bad option is refused (exit 1 / 2) and leaves no output file.  (The
-# board test renders nff2c's balls_2 on every board, byte for byte as the desktop.)
+# tools/nff2c: the C tables of every size-1 SPD scene, with their BVH, compile
+# with the strict warnings for the host (gcc and clang) and for Cortex-M0 (fixed)
+# and the host float build; rendered on the host from the tables, with the BVH
+# and with --no-bvh tables, each equals `fxrt SCENE.nff` byte for byte, and the
+# tree in the tables is the one fxrt builds at run time (host_tests/nff2c_render.c);
+# a bad file or a bad option is refused (exit 1 / 2) and leaves no output file.
+# (The board test renders nff2c's balls_2 on every board, byte for byte as the
+# desktop.)  Needs make libs tools.
 set -eu
 cd "$(dirname "$0")/.."
 spd=${FXRT_SPD_DIR:-../shared/spd}
@@ -14,17 +18,34 @@ MK
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 n=0
+size=48x48 # small: the --no-bvh tables test every primitive for every ray
 for f in "$spd"/*_1.nff; do
     [ -f "$f" ] || { echo "check_nff2c: no SPD files in $spd (set FXRT_SPD_DIR)"; exit 1; }
     name=$(basename "$f" .nff)
     build/nff2c "$f" -o "$tmp/$name.c"
+    build/nff2c --no-bvh "$f" -o "$tmp/$name-nobvh.c"
     grep -q "const fxrt_builtin fxrt_builtin_$name = {" "$tmp/$name.c"
+    grep -q "static const fxrt_bvh bvh = " "$tmp/$name.c" || { echo "check_nff2c: $name: no BVH in the tables"; exit 1; }
+    ! grep -q "fxrt_bvh_node" "$tmp/$name-nobvh.c" || { echo "check_nff2c: $name: a BVH despite --no-bvh"; exit 1; }
     gcc $warnings -Iinclude -c "$tmp/$name.c" -o "$tmp/$name.o"
+    clang $warnings -Iinclude -c "$tmp/$name.c" -o "$tmp/$name-clang.o"
     gcc $warnings -DFXRT_NUMBER=1 -Iinclude -c "$tmp/$name.c" -o "$tmp/$name-float.o"
     arm-none-eabi-gcc $warnings -mthumb -mcpu=cortex-m0 -Os --specs=picolibc.specs -Iinclude \
         -c "$tmp/$name.c" -o "$tmp/$name-m0.o"
+    # the image from the tables, with their tree and without, against the desktop's
+    build/fxrt "$f" --size $size --sampling center -o "$tmp/$name-desktop.ppm"
+    for tables in "$name" "$name-nobvh"; do
+        gcc $warnings -O2 -Iinclude -DNFF2C_SCENE="fxrt_builtin_$name" host_tests/nff2c_render.c \
+            "$tmp/$tables.c" build/libfxrt.a -o "$tmp/$tables-render" -lm
+        "$tmp/$tables-render" ${size%x*} ${size#*x} center "$tmp/$tables.ppm" 2>"$tmp/err" ||
+            { echo "check_nff2c: $tables: $(cat "$tmp/err")"; exit 1; }
+        cmp -s "$tmp/$name-desktop.ppm" "$tmp/$tables.ppm" ||
+            { echo "check_nff2c: $tables: the image from the tables differs from fxrt's"; exit 1; }
+    done
     n=$((n + 1))
 done
+# the render program with clang's strict warnings too (the loop builds it with gcc)
+clang $warnings -Iinclude -DNFF2C_SCENE=fxrt_builtin_balls_1 -c host_tests/nff2c_render.c -o "$tmp/render-clang.o"
 # scenes with empty tables: no lights, no materials (ISO C has no empty initialiser)
 printf 's 0 0 0 1\n' >"$tmp/no_lights.nff"
 printf 'v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\n' >"$tmp/view_only.nff"
@@ -43,4 +64,5 @@ set +e
 build/nff2c --name 9lives "$spd/balls_1.nff" >/dev/null 2>&1; rc=$?
 set -e
 [ $rc -eq 2 ] || { echo "check_nff2c: a bad --name gave exit $rc, not 2"; exit 1; }
-echo "check_nff2c: $n scenes compile (the SPD ones for host fixed and float and Cortex-M0); errors refused"
+echo "check_nff2c: $n scenes compile (the SPD ones for host fixed, clang, float and Cortex-M0, and render"\
+     "from the tables, with and without their BVH, as fxrt does at $size); errors refused"
