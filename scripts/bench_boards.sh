@@ -3,39 +3,64 @@
 # the fixed and of the float build of the same demo (qemu -icount shift=0: exact
 # and repeatable), their ratio, the fixed demo's .text/.data/.bss, the most stack
 # it used (painted and checked at run time) and its peak RAM (.data + .bss +
-# stack; the demo allocates nothing).  Usage: bench_boards.sh BOARD...
+# stack; the demo allocates nothing).  The SPD scene balls_2 (when its tables
+# were built: demo-nff-fixed) is rendered from nff2c's tables in flash, with
+# their BVH; it has no float column, as the tables carry the tree for the fixed
+# build only (tools/nff2c.c), so a float render would test every sphere for every
+# ray and compare nothing.  Its sizes are those of demo-nff-fixed, which holds
+# the tables.  Usage: bench_boards.sh BOARD...
 set -eu
 cd "$(dirname "$0")/.."
 scenes=("whitted 160x120" "card 32x32" "gallery 96x72")
+nff_scene=${BOARD_NFF_SCENE:-balls_2}
+nff_size=64x64
 core() { case $1 in microbit) echo "Cortex-M0";; mps2-an385) echo "Cortex-M3";; mps2-an386) echo "Cortex-M4F";; virt-rv32) echo "RV32IMAC";; *) echo "$1";; esac; }
 value() { sed -n "s/^$1: //p" <<<"$2"; }
 echo "Board table: \`make bench-boards\`, $(date -u +%Y-%m-%d), commit $(git describe --always --dirty 2>/dev/null || echo '?'); centre sampling, 1 ray per pixel."
 echo
 echo "| board | scene | fixed instr/pixel | float instr/pixel | float / fixed | .text | .data | .bss | stack | peak RAM |"
 echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+sizes() { # elf board: ".text .data .bss" of the program, by section (the linker's
+    # .stack reservation is not RAM in use: the stack is measured)
+    local size_tool=arm-none-eabi-size sections
+    [ "$2" = virt-rv32 ] && size_tool=riscv64-unknown-elf-size
+    sections=$($size_tool -A "$1")
+    awk '$1==".init"||$1==".text"||$1==".rodata"||$1==".srodata"{t+=$2}
+         $1==".data"||$1==".sdata"{d+=$2}
+         $1==".bss"||$1==".sbss"||$1==".tbss_space"{b+=$2} END{print t+0, d+0, b+0}' <<<"$sections"
+}
+run() { # board program scene size number
+    make --no-print-directory -s board-run-"$1" PROGRAM="$2" \
+        ARGS="--builtin $3 --size $4 -o build/bench-$1-$5.ppm" 2>&1
+}
+row() { # board scene size fixed-output float-output(or empty) text data bss
+    local fi fl stack ratio=-
+    fi=$(value instructions_per_pixel "$4") stack=$(value stack_bytes "$4") fl=-
+    [ -n "$5" ] && fl=$(value instructions_per_pixel "$5")
+    [ -n "$fi" ] && [ -n "$fl" ] || { echo "bench_boards: $1 $2 failed: $4 $5" >&2; exit 1; }
+    [ "$fl" != - ] && ratio=$(awk -v a="$fl" -v b="$fi" 'BEGIN { printf "%.2fx", a / b }')
+    printf '| %s (%s) | %s %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "$(core "$1")" "$1" \
+        "$2" "$3" "$fi" "$fl" "$ratio" "$6" "$7" "$8" "$stack" $(($7 + $8 + stack))
+}
 for board in "$@"; do
-    elf=build/board/$board/demo-fixed.elf
-    size_tool=arm-none-eabi-size; [ "$board" = virt-rv32 ] && size_tool=riscv64-unknown-elf-size
-    # by section: the linker's .stack reservation is not RAM in use (the stack is measured)
-    sections=$($size_tool -A "$elf")
-    text=$(awk '$1==".init"||$1==".text"||$1==".rodata"||$1==".srodata"{s+=$2} END{print s+0}' <<<"$sections")
-    data=$(awk '$1==".data"||$1==".sdata"{s+=$2} END{print s+0}' <<<"$sections")
-    bss=$(awk '$1==".bss"||$1==".sbss"||$1==".tbss_space"{s+=$2} END{print s+0}' <<<"$sections")
+    read -r text data bss <<<"$(sizes build/board/$board/demo-fixed.elf "$board")"
     for s in "${scenes[@]}"; do
         read -r scene size <<<"$s"
-        fixed=$(make --no-print-directory -s board-run-"$board" PROGRAM=demo-fixed \
-                ARGS="--builtin $scene --size $size -o build/bench-$board-fixed.ppm" 2>&1)
-        float=$(make --no-print-directory -s board-run-"$board" PROGRAM=demo-float \
-                ARGS="--builtin $scene --size $size -o build/bench-$board-float.ppm" 2>&1)
-        fi=$(value instructions_per_pixel "$fixed") fl=$(value instructions_per_pixel "$float")
-        stack=$(value stack_bytes "$fixed")
-        [ -n "$fi" ] && [ -n "$fl" ] || { echo "bench_boards: $board $scene failed: $fixed $float" >&2; exit 1; }
-        ratio=$(awk -v a="$fl" -v b="$fi" 'BEGIN { printf "%.2fx", a / b }')
-        printf '| %s (%s) | %s %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "$(core "$board")" "$board" \
-            "$scene" "$size" "$fi" "$fl" "$ratio" "$text" "$data" "$bss" "$stack" $((data + bss + stack))
+        row "$board" "$scene" "$size" "$(run "$board" demo-fixed "$scene" "$size" fixed)" \
+            "$(run "$board" demo-float "$scene" "$size" float)" "$text" "$data" "$bss"
     done
+    elf=build/board/$board/demo-nff-fixed.elf
+    if [ -f "$elf" ]; then
+        read -r text data bss <<<"$(sizes "$elf" "$board")"
+        row "$board" "$nff_scene" "$nff_size" "$(run "$board" demo-nff-fixed "$nff_scene" "$nff_size" fixed)" \
+            "" "$text" "$data" "$bss"
+    fi
 done
 echo
 lib=$(find build/cross/cortex-m0-fixed -name '*.o' -path '*src/*' ! -name nff.o | sort)
 nff=build/cross/cortex-m0-fixed/src/nff.o
-echo "The library alone on Cortex-M0 (fixed, -Os, every object of src/ but the NFF reader): $(arm-none-eabi-size -t $lib | tail -n 1 | awk '{print $1}') bytes of .text; the NFF reader (src/nff.c) $(arm-none-eabi-size $nff | tail -n 1 | awk '{print $1}') more."
+bvh=build/cross/cortex-m0-fixed/src/bvh.o
+echo "The library alone on Cortex-M0 (fixed, -Os, every object of src/ but the NFF reader): $(arm-none-eabi-size -t $lib | tail -n 1 | awk '{print $1}') bytes of .text, $(arm-none-eabi-size $bvh | tail -n 1 | awk '{print $1}') of them the BVH (src/bvh.c); the NFF reader (src/nff.c) $(arm-none-eabi-size $nff | tail -n 1 | awk '{print $1}') more."
+if [ -f "build/board/${1:-}/demo-nff-fixed.elf" ]; then
+    echo "$nff_scene: nff2c's tables in flash with their BVH (tools/nff2c.c: for the fixed build only, so no float column); its .text and .data are those of demo-nff-fixed, which holds the tables."
+fi
