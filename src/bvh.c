@@ -507,8 +507,8 @@ static void ray_setup(bvh_ray *r, const fxrt_ray *ray, const fxrt_bvh_node *root
             r->slack[a] = (reach >> 17) + 2;
             r->near_side[a] = (uint8_t)(d[a] < 0 ? hi_offset(a) : lo_offset(a));
             r->far_side[a] = (uint8_t)(d[a] < 0 ? lo_offset(a) : hi_offset(a));
-            r->enter_offset[a] = (int64_t)o[a] * r->inv[a] + r->slack[a] * 65536;
-            r->leave_offset[a] = (int64_t)o[a] * r->inv[a] - r->slack[a] * 65536;
+            r->enter_offset[a] = fx__mul_s64(o[a], r->inv[a]) + r->slack[a] * 65536;
+            r->leave_offset[a] = fx__mul_s64(o[a], r->inv[a]) - r->slack[a] * 65536;
             r->fast &= (uint8_t)(r->mode[a] == 1);
         }
 #else
@@ -531,8 +531,8 @@ FX_INLINE fx_real node_side(const fxrt_bvh_node *n, uint8_t offset)
 /* One slab, narrowing [*t_lo, *t_hi] (Q32). */
 FX_INLINE void slab(const bvh_ray *r, const fxrt_bvh_node *n, int a, int64_t *t_lo, int64_t *t_hi)
 {
-    int64_t x = (int64_t)node_side(n, r->near_side[a]) * r->inv[a] - r->enter_offset[a];
-    int64_t y = (int64_t)node_side(n, r->far_side[a]) * r->inv[a] - r->leave_offset[a];
+    int64_t x = fx__mul_s64(node_side(n, r->near_side[a]), r->inv[a]) - r->enter_offset[a];
+    int64_t y = fx__mul_s64(node_side(n, r->far_side[a]), r->inv[a]) - r->leave_offset[a];
     *t_lo = x > *t_lo ? x : *t_lo;
     *t_hi = y < *t_hi ? y : *t_hi;
 }
