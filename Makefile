@@ -12,6 +12,8 @@
 #   make bench-boards    instructions per pixel, size, stack and RAM on every board
 #   make bench-kernels   instructions per kernel call on every board
 #   make bench-nff       the NFF reader's speed (MB/s) on the SPD files
+#   make bench           fxrt against POV-Ray on the seven SPD scenes, one thread;
+#                        RUNS=5 rounds by default, SCENES="tetra_6" for a subset
 #   make accuracy-table  re-measures the accuracy table and writes it into README.md
 #   make clean
 #
@@ -36,13 +38,13 @@ B := build
 HOST_OPT := -O2
 DEPFLAGS = -MMD -MP
 
-.PHONY: all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels test test-binaries accuracy-table run clean help
+.PHONY: all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
 
 help:
-	@sed -n '3,17p' Makefile | sed 's/^# \{0,1\}//'
+	@sed -n '3,19p' Makefile | sed 's/^# \{0,1\}//'
 
 # ---- the host libraries, one per number type --------------------------------
 
@@ -153,6 +155,16 @@ $(B)/nff-speed: bench/nff_speed.c $(LIB_fixed)
 	$(CC) $(WARNINGS) $(HOST_OPT) -Iinclude $^ -o $@ -lm
 bench-nff: $(B)/nff-speed
 	$(B)/nff-speed $(sort $(wildcard $(FXRT_SPD_DIR)/*.nff)) scenes/*.nff
+
+# fxrt (fixed, float, double) against POV-Ray 3.7 on the SPD scenes, one thread,
+# the median of RUNS rounds (scripts/bench.py; it installs POV-Ray and GNU time
+# when missing).  SCENES picks scenes of the table, SCALING those of the cost per
+# ray (default balls_1..balls_4; empty: none).  Output: markdown, and build/bench/.
+RUNS ?= 5
+bench: $(TOOL_fixed) $(TOOL_float) $(TOOL_double)
+	@scripts/install_deps.sh bench
+	@scripts/bench.py --runs $(RUNS) --spd-dir $(SPD_DIR) $(if $(SCENES),--scenes $(SCENES)) \
+		$(if $(filter-out undefined,$(origin SCALING)),--scaling $(SCALING))
 
 # ---- host tests: one GoogleTest binary per configuration ---------------------
 # name, C compiler, C++ compiler, flags for both (number type, options, sanitizers)

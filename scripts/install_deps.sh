@@ -1,28 +1,43 @@
 #!/usr/bin/env bash
-# Installs what `make test` needs and this machine lacks, from Debian's packages.
-# Prints what it installs; needs root (CI runs as root).  Does nothing when all
-# is present.
+# Installs what `make test` (or, with the argument bench, `make bench`) needs and
+# this machine lacks, from Debian's packages.  Prints what it installs; needs
+# root (CI runs as root).  Does nothing when all is present.
+# Usage: install_deps.sh [test|bench]
 set -eu
 
+list=${1:-test}
 missing=()
 need() { # package, test command
     if ! eval "$2" >/dev/null 2>&1; then missing+=("$1"); fi
 }
-need make          'command -v make'
-need g++           'command -v g++'
-need clang         'command -v clang && command -v clang++'
-need pkg-config    'command -v pkg-config'
-need python3       'command -v python3'
-need libgtest-dev  'test -f /usr/include/gtest/gtest.h && ls /usr/lib/*/libgtest.a'
-need libopenimageio-dev 'pkg-config --exists OpenImageIO'
-need openimageio-tools  'command -v oiiotool'
-need gcc-arm-none-eabi  'command -v arm-none-eabi-gcc'
-need picolibc-arm-none-eabi 'test -d /usr/lib/picolibc/arm-none-eabi'
-need libnewlib-arm-none-eabi 'test -d /usr/lib/arm-none-eabi/newlib || test -d /usr/lib/arm-none-eabi/lib'
-need gcc-riscv64-unknown-elf 'command -v riscv64-unknown-elf-gcc'
-need picolibc-riscv64-unknown-elf 'test -d /usr/lib/picolibc/riscv64-unknown-elf'
-need qemu-system-arm    'command -v qemu-system-arm'
-need qemu-system-misc   'command -v qemu-system-riscv32'
+case $list in
+bench) # scripts/bench.py, GNU time for the peak memory, and POV-Ray to compare with
+    need python3 'command -v python3'
+    need time    'env time --version 2>&1 | grep -q GNU'
+    need povray  'command -v povray'
+    ;;
+test)
+    need make          'command -v make'
+    need g++           'command -v g++'
+    need clang         'command -v clang && command -v clang++'
+    need pkg-config    'command -v pkg-config'
+    need python3       'command -v python3'
+    need libgtest-dev  'test -f /usr/include/gtest/gtest.h && ls /usr/lib/*/libgtest.a'
+    need libopenimageio-dev 'pkg-config --exists OpenImageIO'
+    need openimageio-tools  'command -v oiiotool'
+    need gcc-arm-none-eabi  'command -v arm-none-eabi-gcc'
+    need picolibc-arm-none-eabi 'test -d /usr/lib/picolibc/arm-none-eabi'
+    need libnewlib-arm-none-eabi 'test -d /usr/lib/arm-none-eabi/newlib || test -d /usr/lib/arm-none-eabi/lib'
+    need gcc-riscv64-unknown-elf 'command -v riscv64-unknown-elf-gcc'
+    need picolibc-riscv64-unknown-elf 'test -d /usr/lib/picolibc/riscv64-unknown-elf'
+    need qemu-system-arm    'command -v qemu-system-arm'
+    need qemu-system-misc   'command -v qemu-system-riscv32'
+    ;;
+*)
+    echo "usage: install_deps.sh [test|bench]" >&2
+    exit 2
+    ;;
+esac
 
 if [ ${#missing[@]} -eq 0 ]; then
     exit 0
