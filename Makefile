@@ -157,9 +157,9 @@ bench-nff: $(B)/nff-speed
 	$(B)/nff-speed $(sort $(wildcard $(FXRT_SPD_DIR)/*.nff)) scenes/*.nff
 
 # fxrt (fixed, float, double) against POV-Ray 3.7 on the SPD scenes, one thread,
-# the median of RUNS rounds (scripts/bench.py; it installs POV-Ray and GNU time
-# when missing).  SCENES picks scenes of the table, SCALING those of the cost per
-# ray (default balls_1..balls_4; empty: none).  Output: markdown, and build/bench/.
+# the median of RUNS rounds (scripts/bench.py), after installing POV-Ray and GNU
+# time when missing.  SCENES picks scenes of the table, SCALING those of the cost
+# per ray (default balls_1..balls_4; empty: none).  Output: markdown, and build/bench/.
 RUNS ?= 5
 bench: $(TOOL_fixed) $(TOOL_float) $(TOOL_double)
 	@scripts/install_deps.sh bench
