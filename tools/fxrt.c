@@ -1,8 +1,10 @@
 /* fxrt.c - the desktop program: renders a built-in scene or an NFF file to a
  * PPM file.
  *
- * Bands of rows go to worker threads; every pixel depends only on the scene and
- * its position, so the bytes are the same for any number of threads.  The image
+ * Worker threads take bands of rows from a shared queue, large ones first and
+ * smaller ones toward the end so that they finish together (rows differ a lot
+ * in cost); every pixel depends only on the scene and its position, so the
+ * bytes are the same for any number of threads.  The image
  * is written to a temporary file next to the requested one and renamed into
  * place only when every byte was written, so a failed run leaves nothing that
  * looks valid.  Exit status: 0 done, 1 runtime error, 2 usage error.
@@ -72,7 +74,7 @@ static void help(void)
            "  --gamma             encode the output with the sRGB curve (default: linear)\n"
            "  --stats             ray counts, intersection tests per kind, setup and trace\n"
            "                      seconds on standard error\n"
-           "  --threads N         render bands of rows on N threads (default: 1)\n"
+           "  --threads N         render bands of rows on N threads (default: 1; the same bytes)\n"
            "  --rows A:B          render only rows A to B-1 (an image B-A rows high)\n"
            "  --no-bvh            test every primitive for every ray (default: a BVH, built\n"
            "                      in the setup time)\n"
@@ -117,22 +119,25 @@ static fx_real parse_real(const char *text, const char *option)
 
 /* ---- the image, rendered in bands ---- */
 
-typedef struct job {
-    const fxrt_scene *scene;
-    fxrt_render_options options; /* rows of this band */
-    uint8_t *pixels;             /* the band's rows of the whole output */
-    uint32_t first_row;          /* the output's first row */
-    fxrt_stats stats;
-    fxrt_status status;
-    struct progress *progress;
-} job;
-
 typedef struct progress {
-    pthread_mutex_t lock;
+    pthread_mutex_t lock; /* of the queue and the count */
+    uint32_t next_row, end_row, threads; /* the queue: rows not yet taken */
     uint32_t done, total;
     int show;
     double start;
 } progress;
+
+typedef struct job {
+    const fxrt_scene *scene;
+    fxrt_render_options options; /* the image's; rows set per band */
+    uint8_t *image;              /* the whole output, from row image_row */
+    uint32_t image_row;
+    uint8_t *pixels;             /* the current band's rows of the output */
+    uint32_t first_row;          /* the current band's first row */
+    fxrt_stats stats;
+    fxrt_status status;
+    struct progress *progress;
+} job;
 
 static double now(void)
 {
@@ -156,6 +161,24 @@ static void progress_step(progress *p)
     pthread_mutex_unlock(&p->lock);
 }
 
+/* The next band of rows into [*a, *b); 0 when none is left.  With corner
+ * sampling each band traces the row of corners above it once more, so bands are
+ * not made smaller than 8 rows. */
+static int take_band(progress *p, uint32_t *a, uint32_t *b)
+{
+    uint32_t left, size;
+    pthread_mutex_lock(&p->lock);
+    left = p->end_row - p->next_row;
+    size = p->threads == 1 ? left : left / (2u * p->threads);
+    if (size < 8)
+        size = left < 8 ? left : 8;
+    *a = p->next_row;
+    *b = p->next_row + size;
+    p->next_row = *b;
+    pthread_mutex_unlock(&p->lock);
+    return size > 0;
+}
+
 static int keep_row(void *context, uint32_t row, const uint8_t *rgb, uint32_t width)
 {
     job *j = (job *)context;
@@ -164,19 +187,26 @@ static int keep_row(void *context, uint32_t row, const uint8_t *rgb, uint32_t wi
     return 0;
 }
 
-static void *render_band(void *arg)
+static void *render_bands(void *arg)
 {
     job *j = (job *)arg;
     size_t size = fxrt_render_workspace_size(&j->options);
     void *workspace = malloc(size);
+    fxrt_row_output output;
+    uint32_t a, b;
     if (!workspace) {
         j->status = FXRT_ERR_OUTPUT;
         return NULL;
     }
-    fxrt_row_output output;
     output.sink = keep_row;
     output.context = j;
-    j->status = fxrt_render(j->scene, &j->options, workspace, size, &output, &j->stats);
+    while (j->status == FXRT_OK && take_band(j->progress, &a, &b)) {
+        j->options.row_begin = a;
+        j->options.row_end = b;
+        j->first_row = a;
+        j->pixels = j->image + (size_t)(a - j->image_row) * 3u * j->options.width;
+        j->status = fxrt_render(j->scene, &j->options, workspace, size, &output, &j->stats);
+    }
     free(workspace);
     return NULL;
 }
@@ -442,22 +472,22 @@ int main(int argc, char **argv)
         return 1;
     }
     pthread_mutex_init(&prog.lock, NULL);
+    prog.next_row = options.row_begin;
+    prog.end_row = options.row_end;
+    prog.threads = (uint32_t)threads;
     prog.done = 0;
     prog.total = rows;
     prog.show = isatty(2);
     prog.start = now();
     for (t = 0; t < (uint32_t)threads; t++) {
         job *j = &jobs[t];
-        uint32_t a = options.row_begin + rows * t / (uint32_t)threads;
-        uint32_t b = options.row_begin + rows * (t + 1) / (uint32_t)threads;
         j->scene = &scene;
         j->options = options;
-        j->options.row_begin = a;
-        j->options.row_end = b;
-        j->first_row = a;
-        j->pixels = pixels + (size_t)(a - options.row_begin) * 3u * options.width;
+        j->image = pixels;
+        j->image_row = options.row_begin;
+        j->status = FXRT_OK;
         j->progress = &prog;
-        if (pthread_create(&workers[t], NULL, render_band, j) != 0) {
+        if (pthread_create(&workers[t], NULL, render_bands, j) != 0) {
             fprintf(stderr, "%s: cannot start thread %u\n", program, t);
             return 1;
         }
