@@ -7,9 +7,9 @@
  * and the slab test widens its interval by a bound on its own rounding, so a
  * primitive the intersection routine would hit is never culled.  In the fixed
  * build the slab distances are exact 64-bit integers: (box - origin) times the
- * correctly rounded reciprocal of the direction, widened by the reciprocal's
- * error; a direction component too small for a useful reciprocal is divided
- * instead, and a zero component only asks whether the origin is in the slab. */
+ * reciprocal of the direction (to one ulp), widened by the reciprocal's error;
+ * a direction component too small for a useful reciprocal is divided instead,
+ * and a zero component only asks whether the origin is in the slab. */
 #include "fxrt_bvh.h"
 #include "primitive.h"
 
@@ -472,6 +472,21 @@ static size_t hi_offset(int a) { return offsetof(fxrt_bvh_node, hi) + (size_t)a 
 FXRT_STATIC_ASSERT(sizeof(fxrt_bvh_node) <= 255, node_offsets_fit_a_byte);
 #endif
 
+/* 1 / d for the slab test.  Fixed: 2^32 / |d| truncated, by one 32-bit divide
+ * (a 64-bit one takes twice as long, and the cores without a divider call a
+ * routine either way): for |d| >= SMALL_DIRECTION at most 2^24, and within one
+ * ulp of the true reciprocal, which the slack allows for. */
+static fx_real slab_reciprocal(fx_real d)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    uint32_t m = d < 0 ? 0u - (uint32_t)d : (uint32_t)d;
+    fx_real q = (fx_real)(UINT32_MAX / m);
+    return d < 0 ? -q : q;
+#else
+    return fx_recip(d);
+#endif
+}
+
 static void ray_setup(bvh_ray *r, const fxrt_ray *ray, const fxrt_bvh_node *root)
 {
     fx_real o[3], d[3];
@@ -495,16 +510,16 @@ static void ray_setup(bvh_ray *r, const fxrt_ray *ray, const fxrt_bvh_node *root
             r->mode[a] = 2;
         else {
             r->mode[a] = 1;
-            r->inv[a] = fx_recip(d[a]);
+            r->inv[a] = slab_reciprocal(d[a]);
         }
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
         {
             /* Every box of a tree from fxrt_bvh_build lies in the root's, so
              * |box - origin| <= reach, and the error of a slab distance (below)
-             * is at most reach / 2^17 + 2 ulps for every node. */
+             * is at most reach / 2^16 + 2 ulps for every node. */
             int64_t lo = (int64_t)root->lo[a] - o[a], hi = (int64_t)root->hi[a] - o[a];
             int64_t reach = (lo < 0 ? -lo : lo) > (hi < 0 ? -hi : hi) ? (lo < 0 ? -lo : lo) : (hi < 0 ? -hi : hi);
-            r->slack[a] = (reach >> 17) + 2;
+            r->slack[a] = (reach >> 16) + 2;
             r->near_side[a] = (uint8_t)(d[a] < 0 ? hi_offset(a) : lo_offset(a));
             r->far_side[a] = (uint8_t)(d[a] < 0 ? lo_offset(a) : hi_offset(a));
             r->enter_offset[a] = fx__mul_s64(o[a], r->inv[a]) + r->slack[a] * 65536;
@@ -521,8 +536,8 @@ static void ray_setup(bvh_ray *r, const fxrt_ray *ray, const fxrt_bvh_node *root
 /* box_enter for a ray without small direction components, the common case: per
  * axis one product for each side, in Q32 so that nothing is shifted and the
  * slack is part of the ray's offsets.  |side| < 2^31 and |inv| <= 2^24, so the
- * products fit; the reciprocal is off by at most half an ulp, the distance so by
- * at most |side - origin| / 2^17 ulps, which the slack bounds. */
+ * products fit; the reciprocal is off by at most one ulp, the distance so by at
+ * most |side - origin| / 2^16 ulps, which the slack bounds. */
 FX_INLINE fx_real node_side(const fxrt_bvh_node *n, uint8_t offset)
 {
     return *(const fx_real *)(const void *)((const char *)n + offset);
@@ -566,9 +581,9 @@ static int box_enter(const bvh_ray *r, const fxrt_bvh_node *n, bvh_t *enter, bvh
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
         if (r->mode[a] == 1) {
             /* |nl|, |nh| < 2^33 and |inv| <= 2^24: the products fit; the
-             * reciprocal is off by at most half an ulp, so the distance by at
-             * most |n| / 2^17 ulps, and the shift floors by less than one. */
-            int64_t el = ((nl < 0 ? -nl : nl) >> 17) + 2, eh = ((nh < 0 ? -nh : nh) >> 17) + 2;
+             * reciprocal is off by at most one ulp, so the distance by at most
+             * |n| / 2^16 ulps, and the shift floors by less than one. */
+            int64_t el = ((nl < 0 ? -nl : nl) >> 16) + 2, eh = ((nh < 0 ? -nh : nh) >> 16) + 2;
             x = (nl * r->inv[a]) >> 16;
             y = (nh * r->inv[a]) >> 16;
             if (r->inv[a] > 0) {
