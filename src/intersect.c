@@ -407,9 +407,18 @@ static fx_real refine_cone_root(const fxrt_cone *cone, const fxrt_cone_fit *fit,
     return fx_sub(t, fx_div(fx_sub(length, fx_add(cone->base_radius, fx_mul(fit->slope, h))), slope_of_f));
 }
 
+/* |v| <= largest + (the other two) / 2 of the |v_i|: with a >= b >= c >= 0,
+ * (a + (b + c)/2)^2 >= a^2 + a (b + c) >= a^2 + b^2 + c^2; at most 15% over. */
+static wide norm_bound(fx_vec3 v)
+{
+    wide a = fx_abs(v.x), b = fx_abs(v.y), c = fx_abs(v.z);
+    wide largest = a > b ? (a > c ? a : c) : (b > c ? b : c);
+    return largest + (a + b + c - largest) / 2;
+}
+
 /* Whether the ray's line certainly passes the cone's axis line farther off than
  * the cone's larger radius: |(base - origin) . (d x w)| > reach |d x w|, with
- * |d x w| over-estimated by its 1-norm, the rounding of the dot product added,
+ * |d x w| over-estimated by norm_bound, the rounding of the dot product added,
  * and reach widened far beyond the rounding of the full test below (which
  * therefore finds no hit for such a ray either).  Most rays that reach a cone in
  * a BVH leaf pass it like that, and this costs a tenth of the full test. */
@@ -418,22 +427,24 @@ static int passes_wide_of_axis(const fxrt_cone *cone, const fxrt_cone_fit *fit, 
 {
     fx_vec3 n = fx_vec3_cross(ray->direction, fit->axis);
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    int64_t size = norm_bound(n); /* >= every |n_i| */
+    if (size > (1 << 17))
+        return 0; /* not a unit direction: no shortcut */
     /* exact in 64 bits: |q_i| < 2^32, |n_i| <= 2^17 */
     int64_t qx = (int64_t)cone->base.x - ray->origin.x, qy = (int64_t)cone->base.y - ray->origin.y;
     int64_t qz = (int64_t)cone->base.z - ray->origin.z;
     int64_t dot = qx * n.x + qy * n.y + qz * n.z; /* Q32 */
-    int64_t reach = fx_max(cone->base_radius, cone->apex_radius), n1, q1;
+    int64_t reach = fx_max(cone->base_radius, cone->apex_radius), q1;
     reach += (reach >> 2) + 1024 + (bound >> 10);
-    n1 = (int64_t)fx_abs(n.x) + fx_abs(n.y) + fx_abs(n.z);
     q1 = (qx < 0 ? -qx : qx) + (qy < 0 ? -qy : qy) + (qz < 0 ? -qz : qz);
-    /* each n_i is within half an ulp: the dot within q1 / 2 (Q32) */
-    return (dot < 0 ? -dot : dot) > reach * n1 + q1 + 2 * reach;
+    /* each n_i is within half an ulp: the dot within q1 / 2 (Q32), |n| within 2 ulps */
+    return (dot < 0 ? -dot : dot) > reach * (size + 2) + q1;
 #else
     fx_vec3 q = fx_vec3_sub(cone->base, ray->origin);
     fx_real reach = fx_max(cone->base_radius, cone->apex_radius);
-    fx_real n1 = fx_abs(n.x) + fx_abs(n.y) + fx_abs(n.z), q1 = fx_abs(q.x) + fx_abs(q.y) + fx_abs(q.z);
+    fx_real q1 = fx_abs(q.x) + fx_abs(q.y) + fx_abs(q.z);
     reach += reach * FX_CONST(0.25) + FX_CONST(1024.0 / 65536) + bound * FX_CONST(1.0 / 1024);
-    return fx_abs(fx_vec3_dot(q, n)) > reach * n1 + (q1 + 2 * reach) * FX_CONST(1.0 / 65536);
+    return fx_abs(fx_vec3_dot(q, n)) > reach * norm_bound(n) + (q1 + 2 * reach) * FX_CONST(1.0 / 65536);
 #endif
 }
 
