@@ -45,6 +45,7 @@ GOAL_SCALING = 3.0       # cost per ray, balls_4 / balls_1
 GOAL_THREADS = 1.8       # speedup of --threads 2 on 2 cores
 
 RENDERERS = ["fixed", "float", "double", "povray"]
+POVRAY_STATS = "povray-stats"  # POV-Ray again, with its statistics (not timed)
 FXRT_TOOLS = {"fixed": "fxrt", "float": "fxrt-float", "double": "fxrt-double"}
 # The SPD procedure renders the teapot two-sided (NFF.md, rule 5).
 FXRT_EXTRA = {"teapot": ["--two-sided"]}
@@ -65,7 +66,7 @@ class Job:
         return f"{self.scene}-{self.renderer}{suffix}"
 
     def image(self, config):
-        extension = "png" if self.renderer == "povray" else "ppm"
+        extension = "png" if self.renderer in ("povray", POVRAY_STATS) else "ppm"
         return os.path.join(config.out, "img", f"{self.name}.{extension}")
 
     def log(self, config):
@@ -73,12 +74,14 @@ class Job:
 
     def argv(self, config):
         width, height = config.size.split("x")
-        if self.renderer == "povray":
-            # The issue's command without -GA: -GA also silences the statistics,
-            # which are where the parse, bounding and trace times are.
+        if self.renderer in ("povray", POVRAY_STATS):
+            # The issue's command, timed; and once more without -GA, which also
+            # silences the statistics (its parse, bounding and trace times and
+            # ray counts), for those.
+            quiet = ["-GA"] if self.renderer == "povray" else []
             return ["povray", "+I" + os.path.join(config.spd_dir, "pov", self.scene + ".pov"),
                     "+O" + self.image(config), "+FN", "+W" + width, "+H" + height,
-                    "-D", "-P", "+WT1"]
+                    "-D", "-P"] + quiet + ["+WT1"]
         family = self.scene.split("_")[0]
         return ([os.path.join(config.build, FXRT_TOOLS[self.renderer]),
                  os.path.join(config.spd_dir, self.scene + ".nff"), "--spd",
@@ -159,8 +162,10 @@ def measure(job, config):
         tail = "\n".join(log.replace("\r", "\n").splitlines()[-15:])
         sys.exit(f"bench: {' '.join(argv)} failed with status {code}:\n{tail}")
     sample = {"wall": wall, "cpu": cpu, "rss_kib": rss}
-    if job.renderer == "povray":
+    if job.renderer == POVRAY_STATS:
         sample.update(povray_stats(log))
+    elif job.renderer == "povray":
+        pass  # -GA: no statistics; setup, trace and rays come from POVRAY_STATS
     else:
         stats = fxrt_stats(log)
         sample["setup"] = stats.get("setup_seconds")
@@ -177,7 +182,7 @@ def plan(config):
     serve the scaling and the threads test too."""
     jobs = []
     for scene in config.scenes:
-        jobs += [Job(renderer, scene) for renderer in RENDERERS]
+        jobs += [Job(renderer, scene) for renderer in RENDERERS + [POVRAY_STATS]]
         if config.threads > 1:
             jobs.append(Job("fixed", scene, config.threads))
     jobs += [Job("fixed", scene) for scene in config.scaling if scene not in config.scenes]
@@ -266,12 +271,13 @@ def main_table(config, samples):
         whole = {r: median(samples[Job(r, scene)], "wall") for r in RENDERERS}
         for renderer in RENDERERS:
             runs = samples[Job(renderer, scene)]
-            trace, rays = median(runs, "trace"), median(runs, "rays")
+            counted = samples[Job(POVRAY_STATS, scene)] if renderer == "povray" else runs
+            trace, rays = median(counted, "trace"), median(counted, "rays")
             mrays = ratio(rays, trace and trace * 1e6)
             rss = median(runs, "rss_kib")
             vs_float = ratio(whole["fixed"], whole["float"]) if renderer == "fixed" else None
             lines.append(
-                f"| {scene} | {renderer} | {fmt(median(runs, 'setup'), 3)} | {fmt(trace, 3)} "
+                f"| {scene} | {renderer} | {fmt(median(counted, 'setup'), 3)} | {fmt(trace, 3)} "
                 f"| {fmt(whole[renderer])} | {fmt(median(runs, 'cpu'))} | {fmt_count(rays)} "
                 f"| {fmt(mrays)} "
                 f"| {fmt(None if rss is None else rss / 1024, 1)} "
@@ -351,6 +357,12 @@ def goals(config, samples, same_bytes):
     lines.append("- fixed faster than POV-Ray (whole process) on all 7 scenes: "
                  f"{verdict(faster, config.scenes)}; "
                  f"fixed takes {spread(vs_pov)} POV-Ray's time")
+    # POV-Ray's process idles for most of a second (its front end): CPU time too
+    cpu = {(r, s): median(samples[Job(r, s)], "cpu") for s in config.scenes for r in ("fixed", "povray")}
+    vs_pov_cpu = {s: ratio(cpu["fixed", s], cpu["povray", s]) for s in config.scenes}
+    lines.append("  - on CPU time (user + system), which leaves out POV-Ray's idle start: fixed "
+                 f"faster on {sum(1 for r in vs_pov_cpu.values() if r is not None and r < 1)} of "
+                 f"{len(config.scenes)}; fixed takes {spread(vs_pov_cpu)} POV-Ray's CPU time")
 
     limit = 1 / GOAL_VS_FLOAT
     vs_float = {s: ratio(whole["fixed", s], whole["float", s]) for s in config.scenes}
@@ -383,15 +395,17 @@ def report(config, samples, same_bytes, started_at, loads):
     cpus, model = machine()
     when = started_at.strftime("%Y-%m-%d %H:%M")
     width, height = config.size.split("x")
-    povray = samples[Job("povray", config.scenes[0])][0].get("version") or "?"
+    povray = samples[Job(POVRAY_STATS, config.scenes[0])][0].get("version") or "?"
     lines = [f"`make bench`, {when} UTC, commit {commit()}; {cpus} CPUs ({model}), load "
              f"average {loads[0]:.2f} at the start, {loads[1]:.2f} at the end; {config.size} "
-             f"`--spd`, one thread (POV-Ray {povray} with `+WT1`), median of {config.runs} "
+             f"`--spd`, one thread (POV-Ray {povray} with `+WT1 -GA`), median of {config.runs} "
              + ("runs." if config.runs > 1 else "run."), ""]
     lines += main_table(config, samples)
     lines += ["",
               "Setup: fxrt's `setup_seconds` (reading the file, the fits, the BVH), POV-Ray's "
-              "parse and bounding times; trace: `trace_seconds`, POV-Ray's trace time; whole: "
+              "parse and bounding times; trace: `trace_seconds`, POV-Ray's trace time (POV-Ray's "
+              "setup, trace and rays from a second, untimed run without `-GA`, which silences its "
+              "statistics); whole: "
               "the wall time of the process; CPU: its user and system time; rays: fxrt's eye "
               f"({int(width) + 1}x{int(height) + 1}), shadow, reflected and refracted rays, "
               f"POV-Ray's rays ({width}x{height} eye rays, reflected, refracted) and shadow rays; "
@@ -441,8 +455,10 @@ def parse_args(argv):
 
 def check(config, samples, same_bytes):
     """The smoke test's verdict: every number parsed, the same bytes."""
+    def keys(job):  # the timed POV-Ray run is silent (-GA): its numbers come from the other
+        return ("rss_kib",) if job.renderer == "povray" else ("setup", "trace", "rays", "rss_kib")
     problems = [f"{job.name}: no {key}" for job, runs in samples.items()
-                for key in ("setup", "trace", "rays", "rss_kib") if median(runs, key) is None]
+                for key in keys(job) if median(runs, key) is None]
     problems += [f"{job.name}: not the bytes of one thread" for job, same in same_bytes.items()
                  if not same]
     for problem in problems:
