@@ -172,6 +172,7 @@ def measure(job, config):
         sample["trace"] = stats.get("trace_seconds")
         counts = [stats.get(key) for key in RAY_KEYS]
         sample["rays"] = None if None in counts else sum(counts)
+        sample["stats"] = stats
     return sample
 
 
@@ -283,6 +284,29 @@ def main_table(config, samples):
                 f"| {fmt(None if rss is None else rss / 1024, 1)} "
                 f"| {fmt(ratio(whole[renderer], whole['povray']), 2, 'x')} "
                 f"| {'' if renderer != 'fixed' else fmt(vs_float, 2, 'x')} |")
+    return lines
+
+
+# The SPD's statistics (NFF.md) and the BVH's work, from fxrt --stats: the same
+# in every run and on every machine (one thread), so from the first run.
+STATS_COLUMNS = [("eye rays", "primary_rays"), ("eye hits", "primary_hits"),
+                 ("shadow rays", "shadow_rays"), ("shadow hits", "shadow_hits"),
+                 ("reflected", "reflected_rays"), ("refracted", "refracted_rays"),
+                 ("secondary hits", "secondary_hits"), ("sphere tests", "sphere_tests"),
+                 ("polygon tests", "polygon_tests"), ("patch tests", "patch_tests"),
+                 ("cone tests", "cone_tests"), ("plane tests", "plane_tests"),
+                 ("box tests", "box_tests"), ("node visits", "node_visits")]
+
+
+def stats_table(config, samples):
+    names = [name for name, _ in STATS_COLUMNS]
+    lines = ["| scene (fixed) | " + " | ".join(names) + " | box tests per ray | nodes |",
+             "|---|" + "---:|" * (len(names) + 2)]
+    for scene in config.scenes:
+        stats = samples[Job("fixed", scene)][0].get("stats", {})
+        cells = [fmt_count(stats.get(key)) for _, key in STATS_COLUMNS]
+        lines.append(f"| {scene} | " + " | ".join(cells)
+                     + f" | {fmt(stats.get('box_tests_per_ray'))} | {fmt_count(stats.get('bvh_nodes'))} |")
     return lines
 
 
@@ -411,6 +435,8 @@ def report(config, samples, same_bytes, started_at, loads):
               f"POV-Ray's rays ({width}x{height} eye rays, reflected, refracted) and shadow rays; "
               "Mrays/s: rays per trace second; peak: the most resident memory; the ratios are "
               "of the whole times."]
+    lines += ["", "The SPD statistics of the fixed build (one thread; the same on every run):", ""]
+    lines += stats_table(config, samples)
     if config.scaling:
         lines += [""] + scaling_table(config, samples)
     if config.threads > 1:
