@@ -193,9 +193,10 @@ int fxrt_scene_hit(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real 
 /* Whether anything lies along the ray with ray->t_min < t < t_max: stops at the
  * first occluder.  The sphere of index `skip_sphere` (or none, when negative) is
  * ignored.  `last` (may be NULL) is a shadow cache: the occluder it names is
- * tested first, and it is set to whatever blocks the ray.  Neighbouring feelers
- * toward one light are mostly blocked by the same object, so the search usually
- * ends after one test; the answer is the same with or without it. */
+ * tested first, and it is set to what blocks the ray, or to FXRT_NO_OCCLUDER when
+ * nothing does.  Neighbouring feelers toward one light are mostly blocked by the
+ * same object, so a shadowed run usually ends after one test, and a lit run
+ * costs no extra test; the answer is the same with or without it. */
 int fxrt_scene_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
                        int32_t skip_sphere, fxrt_occluder *last, fxrt_counts *counts);
 

@@ -241,12 +241,14 @@ int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_m
                        int32_t skip_sphere, fxrt_occluder *last, fxrt_counts *counts)
 {
     fxrt_occluder found = FXRT_NO_OCCLUDER;
+    int blocked;
     if (last && *last != FXRT_NO_OCCLUDER &&
         occluder_blocks(scene, *last, ray, t_max, skip_sphere, counts))
         return 1;
-    if (!first_occluder(scene, ray, t_max, skip_sphere, &found, counts))
-        return 0;
+    /* the cache names what blocked the last feeler, or nothing after one that
+     * got through: a run of lit points then costs no extra test */
+    blocked = first_occluder(scene, ray, t_max, skip_sphere, &found, counts);
     if (last)
         *last = found;
-    return 1;
+    return blocked;
 }
