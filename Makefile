@@ -14,6 +14,7 @@
 #   make bench-nff       the NFF reader's speed (MB/s) on the SPD files
 #   make bench           fxrt against POV-Ray on the seven SPD scenes, one thread;
 #                        RUNS=5 rounds by default, SCENES="tetra_6" for a subset
+#   make fuzz            the libFuzzer targets (fuzz/), FUZZ_SECONDS each (default 600)
 #   make accuracy-table  re-measures the accuracy table and writes it into README.md
 #   make clean
 #
@@ -38,7 +39,7 @@ B := build
 HOST_OPT := -O2
 DEPFLAGS = -MMD -MP
 
-.PHONY: all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
+.PHONY: fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -208,6 +209,19 @@ endef
 $(foreach c,$(TEST_CONFIGS),$(eval $(call TEST_CONFIG,$(c))))
 
 test-binaries: $(TEST_BINARIES)
+
+# Fuzzing with libFuzzer (clang): the NFF reader, and a fuzzed scene rendered in
+# the fixed build with and without its BVH, under ASan and UBSan.
+FUZZ_FLAGS := $(WARNINGS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+	$(NUMBER_fixed) -Iinclude -Isrc
+FUZZ_BINARIES := $(B)/fuzz/fuzz_nff $(B)/fuzz/fuzz_render
+FUZZ_SECONDS ?= 600
+$(B)/fuzz/fuzz_%: fuzz/fuzz_%.c $(LIB_SRCS) $(wildcard include/*.h src/*.h)
+	@mkdir -p $(@D)
+	clang $(FUZZ_FLAGS) $< $(LIB_SRCS) -o $@
+fuzz-binaries: $(FUZZ_BINARIES)
+fuzz: fuzz-binaries
+	scripts/fuzz.sh $(FUZZ_SECONDS)
 
 # Image tests: the programs as a user runs them, images read with OpenImageIO.
 OIIO_FLAGS = $(shell pkg-config --cflags --libs OpenImageIO 2>/dev/null)

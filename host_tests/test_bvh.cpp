@@ -19,6 +19,9 @@
 #include "fxrt_bvh.h"
 #include "fxrt_intersect.h"
 #include "fxrt_nff.h"
+#include "fxrt_render.h"
+
+#include <dirent.h>
 
 namespace {
 
@@ -245,6 +248,67 @@ TEST(Bvh, BuiltinScenesSameHitsAsBruteForce)
         compare(scene, b->name, 4000, &counts);
     }
     EXPECT_GT(counts.hits, counts.rays / 10);
+}
+
+// What the fuzzer found (fuzz/findings/*.nff, make fuzz): each file loaded both
+// ways round (one- and two-sided), its random rays against brute force, and its
+// image with the tree and without the same, in every sampling mode.
+TEST(BvhRegressions, FuzzFindings)
+{
+    const std::string dir = "fuzz/findings";
+    DIR *d = opendir(dir.c_str());
+    ASSERT_NE(d, nullptr) << "run the tests from the project's root (" << dir << ")";
+    std::vector<std::string> files;
+    while (dirent *e = readdir(d)) {
+        std::string name = e->d_name;
+        if (name.size() > 4 && name.substr(name.size() - 4) == ".nff") files.push_back(dir + "/" + name);
+    }
+    closedir(d);
+    ASSERT_FALSE(files.empty());
+    Counts counts;
+    for (const std::string &file : files) {
+        bool ok = false;
+        std::string text = read_file(file, &ok);
+        ASSERT_TRUE(ok) << file;
+        for (int two_sided = 0; two_sided < 2; two_sided++) {
+            fxrt_nff_options o;
+            fxrt_nff_defaults(&o);
+            o.drop_degenerate = 1;
+            o.two_sided = (uint8_t)two_sided;
+            NffScene s;
+            ASSERT_EQ(s.load(text, o), FXRT_OK) << file << ": " << s.info.error.message;
+            compare(s.scene, file, 3000, &counts);
+            Tree tree;
+            ASSERT_EQ(tree.build(s.scene), FXRT_OK);
+            for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
+                fxrt_render_options r{};
+                r.width = 32;
+                r.height = 24;
+                r.trace.depth = 5;
+                r.sampling = sampling;
+                r.grid = 2;
+                r.adaptive_levels = 2;
+                r.adaptive_threshold = FX_CONST(0.1);
+                r.sample_offset = FX_HALF;
+                std::vector<uint8_t> images[2];
+                for (int use_tree = 0; use_tree < 2; use_tree++) {
+                    fxrt_scene scene = s.scene;
+                    scene.bvh = use_tree ? &tree.bvh : nullptr;
+                    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&r));
+                    fxrt_row_output out = {
+                        [](void *c, uint32_t, const uint8_t *rgb, uint32_t w) {
+                            auto *v = static_cast<std::vector<uint8_t> *>(c);
+                            v->insert(v->end(), rgb, rgb + 3 * w);
+                            return 0;
+                        },
+                        &images[use_tree]};
+                    ASSERT_EQ(fxrt_render(&scene, &r, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
+                }
+                EXPECT_EQ(images[0], images[1]) << file << " sampling " << int(sampling) << " two-sided "
+                                                << two_sided;
+            }
+        }
+    }
 }
 
 // Spheres only: the tree needs no fits.

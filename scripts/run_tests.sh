@@ -82,6 +82,11 @@ gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/res
 check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
 check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
 
+echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
+check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries
+check "fuzz: NFF reader, buffer and chunked source agree (25 s)" scripts/fuzz.sh 25 nff
+check "fuzz: fuzzed scenes render the same with and without the BVH (25 s)" scripts/fuzz.sh 25 render
+
 echo "== boards (QEMU): the same bits as the desktop"
 check "build: board programs, fixed and float (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" boards
 for board in $(make --no-print-directory -s print-boards); do

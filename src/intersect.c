@@ -448,13 +448,30 @@ static int passes_wide_of_axis(const fxrt_cone *cone, const fxrt_cone_fit *fit, 
 #endif
 }
 
+/* Whether the point at t lies on the cone's wall between its ends, to within
+ * `slack`: a root of the rounded quadratic is a hit only then.  A cone far
+ * thinner or shorter than the resolution its quadratic is solved at (a needle
+ * hundreds of units long and a few ulps thick, a cone a few ulps across) gives
+ * roots nowhere near it.  Within 2 slack of the cone's ends and wall, the hit
+ * is inside the box the BVH gives the cone (padded by 64 ulps and 1/32 of the
+ * radius), so the tree and the brute-force search agree. */
+static int on_wall(const fxrt_cone *cone, const fxrt_cone_fit *fit, const fxrt_ray *ray, fx_real t,
+                   fx_real slack)
+{
+    fx_vec3 q = fx_vec3_sub(fxrt_ray_at(ray, t), cone->base);
+    fx_real h = fx_vec3_dot(q, fit->axis);
+    fx_real length = fx_vec3_length(fx_vec3_sub(q, fx_vec3_scale(fit->axis, h)));
+    fx_real off = fx_abs(fx_sub(length, fx_add(cone->base_radius, fx_mul(fit->slope, h))));
+    return off <= slack && h >= fx_neg(slack) && h <= fx_add(fit->length, slack);
+}
+
 int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
                   const fxrt_ray *ray, fx_real *t)
 {
     fx_real t_min = ray->t_min, t_max = *t, bound, start, hq, dw, rq, a, b, c, h, roots[2], k = fit->slope;
     fx_vec3 q, qp, dp;
     unsigned shift = 0;
-    int i;
+    int i, found;
     if (!fit->valid)
         return 0;
     /* Start the ray at the sphere around the base that holds the cone: no hit
@@ -521,12 +538,21 @@ int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided
             roots[1] = swap;
         }
     }
+    /* The nearer of the roots that hit: refined, a far root can come out nearer
+     * than the near one (a cone of a few ulps), and taking the first that fits
+     * would make the answer depend on t_max. */
+    found = 0;
     for (i = 0; i < 2; i++) {
         fx_real height = fx_add(hq, fx_mul(roots[i], dw)), along;
         if (height < 0 || height > scale_down(fit->length, shift))
             continue; /* beyond the ends: the cone has no caps */
         along = refine_cone_root(cone, fit, ray, fx_add(start, scale_up(roots[i], shift)));
-        if (along <= t_min || along >= t_max)
+        if (along <= t_min || along >= t_max || (found && along >= *t))
+            continue;
+        /* on the wall to 24 ulps and 1/256 of the radius (the accuracy tests
+         * find every hit within 20 ulps) */
+        if (!on_wall(cone, fit, ray, along,
+                     fx_add(24 * FX_EPSILON, fx_max(cone->base_radius, cone->apex_radius) / 256)))
             continue;
         if (!two_sided) {
             fx_vec3 n = fxrt_cone_normal(cone, fit, fxrt_ray_at(ray, along));
@@ -534,9 +560,9 @@ int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided
                 continue; /* the inside, seen through the open end */
         }
         *t = along;
-        return 1;
+        found = 1;
     }
-    return 0;
+    return found;
 }
 
 fx_vec3 fxrt_cone_normal(const fxrt_cone *cone, const fxrt_cone_fit *fit, fx_vec3 point)

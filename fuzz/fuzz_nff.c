@@ -1,0 +1,128 @@
+/* fuzz_nff.c - libFuzzer target for the NFF reader (make fuzz).
+ *
+ * Every input is read twice: from a buffer in memory and through the chunked
+ * byte source, whose chunk sizes come from the input's own first byte (1 to 64
+ * bytes a call, so tokens and lines split at every place).  Both must give the
+ * same status, error code, line and column and the same counts; a crash,
+ * sanitizer report or disagreement is a finding (abort).
+ */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fxrt_nff.h"
+
+#define CAPACITY 64 /* of every array: fuzzed files are small */
+
+typedef struct arrays_storage {
+    fxrt_material materials[CAPACITY];
+    fxrt_sphere spheres[CAPACITY];
+    fxrt_polygon polygons[CAPACITY];
+    fx_vec3 vertices[CAPACITY];
+    fxrt_patch patches[CAPACITY];
+    fxrt_cone cones[CAPACITY];
+    fxrt_light lights[CAPACITY];
+    fxrt_plane_fit polygon_fits[CAPACITY], patch_fits[CAPACITY];
+    fxrt_cone_fit cone_fits[CAPACITY];
+} arrays_storage;
+
+static fxrt_nff_arrays arrays_of(arrays_storage *s)
+{
+    fxrt_nff_arrays a;
+    fxrt_nff_counts c = {CAPACITY, CAPACITY, CAPACITY, CAPACITY, CAPACITY, CAPACITY, CAPACITY};
+    a.materials = s->materials;
+    a.spheres = s->spheres;
+    a.polygons = s->polygons;
+    a.vertices = s->vertices;
+    a.patches = s->patches;
+    a.cones = s->cones;
+    a.lights = s->lights;
+    a.polygon_fits = s->polygon_fits;
+    a.patch_fits = s->patch_fits;
+    a.cone_fits = s->cone_fits;
+    a.capacity = c;
+    return a;
+}
+
+typedef struct chunked {
+    const char *text;
+    size_t length, at, chunk;
+} chunked;
+
+static long read_chunk(void *context, char *buffer, size_t capacity)
+{
+    chunked *c = (chunked *)context;
+    size_t n = c->length - c->at;
+    if (n > c->chunk)
+        n = c->chunk;
+    if (n > capacity)
+        n = capacity;
+    memcpy(buffer, c->text + c->at, n);
+    c->at += n;
+    return (long)n;
+}
+
+static int rewind_chunks(void *context)
+{
+    ((chunked *)context)->at = 0;
+    return 0;
+}
+
+static int same_spheres(const fxrt_sphere *a, const fxrt_sphere *b, uint32_t n)
+{
+    uint32_t i;
+    for (i = 0; i < n; i++)
+        if (a[i].center.x != b[i].center.x || a[i].center.y != b[i].center.y ||
+            a[i].center.z != b[i].center.z || a[i].radius != b[i].radius || a[i].material != b[i].material)
+            return 0;
+    return 1;
+}
+
+static int same_counts(const fxrt_nff_counts *a, const fxrt_nff_counts *b)
+{
+    return a->materials == b->materials && a->spheres == b->spheres && a->polygons == b->polygons &&
+           a->vertices == b->vertices && a->patches == b->patches && a->cones == b->cones &&
+           a->lights == b->lights;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    static arrays_storage one, two;
+    fxrt_nff_arrays a = arrays_of(&one), b = arrays_of(&two);
+    fxrt_nff_options options;
+    fxrt_nff_info info_a, info_b;
+    fxrt_scene scene_a, scene_b;
+    fxrt_nff_source source;
+    chunked c;
+    fxrt_status sa, sb;
+    const char *text = (const char *)data;
+
+    fxrt_nff_defaults(&options);
+    if (size > 0) { /* the first byte picks the options and the chunk size */
+        options.two_sided = (uint8_t)(data[0] & 1);
+        options.drop_degenerate = (uint8_t)((data[0] >> 1) & 1);
+        options.lighting = (uint8_t)((data[0] >> 2) % 3);
+    }
+    c.text = text;
+    c.length = size;
+    c.at = 0;
+    c.chunk = size > 0 ? 1 + (data[0] >> 2) : 1;
+    source.read = read_chunk;
+    source.rewind = rewind_chunks;
+    source.context = &c;
+
+    sa = fxrt_nff_load_buffer(text, size, &options, &a, &scene_a, &info_a);
+    sb = fxrt_nff_load(&source, &options, &b, &scene_b, &info_b);
+    if (sa != sb || info_a.error.code != info_b.error.code || info_a.error.line != info_b.error.line ||
+        info_a.error.column != info_b.error.column || !same_counts(&info_a.needed, &info_b.needed) ||
+        info_a.scale_log2 != info_b.scale_log2)
+        abort(); /* the two ways of reading disagree */
+    if (sa == FXRT_OK && (scene_a.sphere_count != scene_b.sphere_count ||
+                          scene_a.polygon_count != scene_b.polygon_count ||
+                          !same_spheres(one.spheres, two.spheres, scene_a.sphere_count)))
+        abort();
+    if (sa != FXRT_OK && (info_a.error.code == FXRT_NFF_OK || info_a.error.message[0] == 0))
+        abort(); /* an error without its code or message */
+    return 0;
+}

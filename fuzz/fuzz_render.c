@@ -1,0 +1,114 @@
+/* fuzz_render.c - libFuzzer target for the tracer (make fuzz): a fuzzed NFF
+ * scene, read in the fixed build, rendered at 8x6 with its BVH and without.
+ *
+ * So intersection, BVH build and traversal, shading and the cameras see
+ * arbitrary geometry and materials under the sanitizers, and the two renders
+ * must be the same bytes (the BVH never changes an answer): a crash, a
+ * sanitizer report, an error status from a loaded scene or differing images is
+ * a finding (abort).  The first byte picks the sampling and sides.
+ */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fxrt_render.h"
+#include "fxrt_bvh.h"
+#include "fxrt_nff.h"
+
+#define CAPACITY 256
+#define WIDTH 8
+#define HEIGHT 6
+
+typedef struct image {
+    uint8_t rgb[WIDTH * HEIGHT * 3];
+    uint32_t rows;
+} image;
+
+static int keep_row(void *context, uint32_t row, const uint8_t *rgb, uint32_t width)
+{
+    image *im = (image *)context;
+    if (row >= HEIGHT || width != WIDTH)
+        abort();
+    memcpy(im->rgb + row * WIDTH * 3, rgb, WIDTH * 3);
+    im->rows++;
+    return 0;
+}
+
+static fxrt_status render(const fxrt_scene *scene, const fxrt_render_options *options, image *im)
+{
+    static uint8_t workspace[FXRT_RENDER_WORKSPACE(WIDTH)];
+    fxrt_row_output out;
+    out.sink = keep_row;
+    out.context = im;
+    im->rows = 0;
+    return fxrt_render(scene, options, workspace, sizeof workspace, &out, NULL);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    static fxrt_material materials[CAPACITY];
+    static fxrt_sphere spheres[CAPACITY];
+    static fxrt_polygon polygons[CAPACITY];
+    static fx_vec3 vertices[CAPACITY];
+    static fxrt_patch patches[CAPACITY];
+    static fxrt_cone cones[CAPACITY];
+    static fxrt_light lights[CAPACITY];
+    static fxrt_plane_fit polygon_fits[CAPACITY], patch_fits[CAPACITY];
+    static fxrt_cone_fit cone_fits[CAPACITY];
+    static fxrt_bvh_node nodes[4 * CAPACITY];
+    static fxrt_bvh_ref refs[4 * CAPACITY];
+    static image with, without;
+    fxrt_nff_counts capacity = {CAPACITY, CAPACITY, CAPACITY, CAPACITY, CAPACITY, CAPACITY, CAPACITY};
+    fxrt_nff_arrays arrays;
+    fxrt_nff_options nff;
+    fxrt_nff_info info;
+    fxrt_scene scene;
+    fxrt_bvh bvh;
+    fxrt_render_options options;
+    fxrt_status s1, s2;
+    uint32_t n;
+
+    arrays.materials = materials;
+    arrays.spheres = spheres;
+    arrays.polygons = polygons;
+    arrays.vertices = vertices;
+    arrays.patches = patches;
+    arrays.cones = cones;
+    arrays.lights = lights;
+    arrays.polygon_fits = polygon_fits;
+    arrays.patch_fits = patch_fits;
+    arrays.cone_fits = cone_fits;
+    arrays.capacity = capacity;
+    fxrt_nff_defaults(&nff);
+    nff.drop_degenerate = 1;
+    memset(&options, 0, sizeof options);
+    options.width = WIDTH;
+    options.height = HEIGHT;
+    options.trace.depth = 5;
+    options.sampling = FXRT_SAMPLING_CENTER;
+    options.grid = 2;
+    options.adaptive_levels = 2;
+    options.adaptive_threshold = FX_CONST(0.1);
+    options.sample_offset = FX_HALF;
+    if (size > 0) {
+        nff.two_sided = (uint8_t)(data[0] & 1);
+        options.sampling = (uint8_t)((data[0] >> 1) % 4);
+        options.trace.depth = 1u + (uint32_t)((data[0] >> 3) % 5);
+    }
+    if (fxrt_nff_load_buffer((const char *)data, size, &nff, &arrays, &scene, &info) != FXRT_OK)
+        return 0; /* bad input: the reader's target checks its errors */
+
+    n = fxrt_bvh_primitive_count(&scene);
+    if (fxrt_bvh_build(&bvh, &scene, nodes, n ? 2 * n - 1 : 1, refs, n ? n : 1) != FXRT_OK)
+        abort(); /* room for 2n - 1 nodes always suffices */
+    scene.bvh = NULL;
+    s1 = render(&scene, &options, &without);
+    scene.bvh = &bvh;
+    s2 = render(&scene, &options, &with);
+    if (s1 != s2)
+        abort();
+    if (s1 == FXRT_OK && (with.rows != HEIGHT || memcmp(with.rgb, without.rgb, sizeof with.rgb)))
+        abort(); /* the tree changed a pixel */
+    return 0;
+}
