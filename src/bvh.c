@@ -87,6 +87,26 @@ static void box_pad(bvh_box *b)
     }
 }
 
+/* A polygon is hit on its fitted plane, inside its outline projected along the
+ * plane's dominant axis.  When the vertices are not coplanar such a point lies
+ * off them along that axis by up to the largest distance d of a vertex from the
+ * plane over the normal's dominant component (at least 1/sqrt 3): the box grows
+ * by 2 d along that axis. */
+static void box_plane_slack(bvh_box *b, const fxrt_plane_fit *fit, const fx_vec3 *v, uint32_t count)
+{
+    fx_real far = 0, grow;
+    uint32_t i;
+    if (!fit->valid || fit->axis > 2)
+        return;
+    for (i = 0; i < count; i++) {
+        fx_real d = fx_abs(fx_sub(fx_vec3_dot(fit->normal, v[i]), fit->offset));
+        far = fx_max(far, d);
+    }
+    grow = fx_add(far, far);
+    b->lo[fit->axis] = fx_sub(b->lo[fit->axis], grow);
+    b->hi[fit->axis] = fx_add(b->hi[fit->axis], grow);
+}
+
 static void primitive_box(const fxrt_scene *scene, const fxrt_bvh_ref *ref, bvh_box *b)
 {
     uint32_t i;
@@ -101,6 +121,8 @@ static void primitive_box(const fxrt_scene *scene, const fxrt_bvh_ref *ref, bvh_
         const fxrt_polygon *p = &scene->polygons[ref->index];
         for (i = 0; i < p->count; i++)
             box_point(b, scene->vertices[p->first + i]);
+        if (scene->polygon_fits)
+            box_plane_slack(b, &scene->polygon_fits[ref->index], scene->vertices + p->first, p->count);
         break;
     }
     case FXRT_KIND_PATCH:
