@@ -84,8 +84,8 @@ check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make 
 
 echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
 check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries
-check "fuzz: NFF reader, buffer and chunked source agree (25 s)" scripts/fuzz.sh 25 nff
-check "fuzz: fuzzed scenes render the same with and without the BVH (25 s)" scripts/fuzz.sh 25 render
+check "fuzz: NFF reader, buffer and chunked source agree (200,000 runs)" scripts/fuzz.sh --check 200000 nff
+check "fuzz: scenes render the same with and without the BVH (100,000 runs)" scripts/fuzz.sh --check 100000 render
 
 echo "== boards (QEMU): the same bits as the desktop"
 check "build: board programs, fixed and float (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" boards
