@@ -172,11 +172,20 @@ FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
      * [-2^15, 2^15): one add and one shift test that, where comparing the
      * shifted 64-bit value with both bounds takes eight instructions. */
     int64_t p = (int64_t)a * b + 0x8000;
+#if UINTPTR_MAX > 0xFFFFFFFFu
+    /* A 64-bit host tests the shifted value with one unsigned compare, which
+     * also sends INT32_MIN to FX_MIN: the same results, three instructions fewer. */
+    int64_t q = p >> 16;
+    if ((uint64_t)(q + INT32_MAX) > 2 * (uint64_t)INT32_MAX)
+        return q < 0 ? FX_MIN : FX_MAX;
+    return (fx_real)q;
+#else
     int32_t r;
     if (((uint32_t)((uint64_t)p >> 32) + 0x8000u) >> 16)
         return p < 0 ? FX_MIN : FX_MAX;
     r = (int32_t)(p >> 16); /* in range now */
     return r == INT32_MIN ? FX_MIN : r;
+#endif
 }
 fx_real fx__mul_split(fx_real a, fx_real b); /* same result, 16x16-bit products only */
 FX_INLINE fx_real fx_mul(fx_real a, fx_real b)
