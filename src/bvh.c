@@ -487,49 +487,48 @@ static fx_real slab_reciprocal(fx_real d)
 #endif
 }
 
+/* One axis of ray_setup: origin o, direction d. */
+FX_INLINE void axis_setup(bvh_ray *r, int a, fx_real o, fx_real d, const fxrt_bvh_node *root)
+{
+    r->origin[a] = (bvh_t)o;
+    r->dir[a] = d;
+    r->inv[a] = 0;
+    if (d == 0)
+        r->mode[a] = 0;
+    else if (fx_abs(d) < SMALL_DIRECTION)
+        r->mode[a] = 2;
+    else {
+        r->mode[a] = 1;
+        r->inv[a] = slab_reciprocal(d);
+    }
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    {
+        /* Every box of a tree from fxrt_bvh_build lies in the root's, so
+         * |box - origin| <= reach, and the error of a slab distance (below)
+         * is at most reach / 2^16 + 2 ulps for every node. */
+        int64_t lo = (int64_t)root->lo[a] - o, hi = (int64_t)root->hi[a] - o;
+        int64_t reach = (lo < 0 ? -lo : lo) > (hi < 0 ? -hi : hi) ? (lo < 0 ? -lo : lo) : (hi < 0 ? -hi : hi);
+        int64_t at = fx__mul_s64(o, r->inv[a]);
+        r->slack[a] = (reach >> 16) + 2;
+        r->near_side[a] = (uint8_t)(d < 0 ? hi_offset(a) : lo_offset(a));
+        r->far_side[a] = (uint8_t)(d < 0 ? lo_offset(a) : hi_offset(a));
+        r->enter_offset[a] = at + r->slack[a] * 65536;
+        r->leave_offset[a] = at - r->slack[a] * 65536;
+    }
+#else
+    (void)root;
+#endif
+}
+
+/* The three axes written out: the loop over them cost a third of the setup. */
 static void ray_setup(bvh_ray *r, const fxrt_ray *ray, const fxrt_bvh_node *root)
 {
-    fx_real o[3], d[3];
-    int a;
-    o[0] = ray->origin.x;
-    o[1] = ray->origin.y;
-    o[2] = ray->origin.z;
-    d[0] = ray->direction.x;
-    d[1] = ray->direction.y;
-    d[2] = ray->direction.z;
+    axis_setup(r, 0, ray->origin.x, ray->direction.x, root);
+    axis_setup(r, 1, ray->origin.y, ray->direction.y, root);
+    axis_setup(r, 2, ray->origin.z, ray->direction.z, root);
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
-    r->fast = 1;
+    r->fast = (uint8_t)(r->mode[0] == 1 && r->mode[1] == 1 && r->mode[2] == 1);
 #endif
-    for (a = 0; a < 3; a++) {
-        r->origin[a] = (bvh_t)o[a];
-        r->dir[a] = d[a];
-        r->inv[a] = 0;
-        if (d[a] == 0)
-            r->mode[a] = 0;
-        else if (fx_abs(d[a]) < SMALL_DIRECTION)
-            r->mode[a] = 2;
-        else {
-            r->mode[a] = 1;
-            r->inv[a] = slab_reciprocal(d[a]);
-        }
-#if FXRT_NUMBER == FXRT_NUMBER_FIXED
-        {
-            /* Every box of a tree from fxrt_bvh_build lies in the root's, so
-             * |box - origin| <= reach, and the error of a slab distance (below)
-             * is at most reach / 2^16 + 2 ulps for every node. */
-            int64_t lo = (int64_t)root->lo[a] - o[a], hi = (int64_t)root->hi[a] - o[a];
-            int64_t reach = (lo < 0 ? -lo : lo) > (hi < 0 ? -hi : hi) ? (lo < 0 ? -lo : lo) : (hi < 0 ? -hi : hi);
-            r->slack[a] = (reach >> 16) + 2;
-            r->near_side[a] = (uint8_t)(d[a] < 0 ? hi_offset(a) : lo_offset(a));
-            r->far_side[a] = (uint8_t)(d[a] < 0 ? lo_offset(a) : hi_offset(a));
-            r->enter_offset[a] = fx__mul_s64(o[a], r->inv[a]) + r->slack[a] * 65536;
-            r->leave_offset[a] = fx__mul_s64(o[a], r->inv[a]) - r->slack[a] * 65536;
-            r->fast &= (uint8_t)(r->mode[a] == 1);
-        }
-#else
-        (void)root;
-#endif
-    }
 }
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
