@@ -340,7 +340,22 @@ TEST(CommandLine, ErrorsAndExitStatus)
     if (exists("/dev/full")) {
         Outcome full = run("fxrt", "--size 64x48 -o - > /dev/full");
         EXPECT_EQ(full.status, 1) << full.err;
+        full = run("fxrt", "--size 64x48 -o /dev/full");
+        EXPECT_EQ(full.status, 1) << full.err;
+        EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
     }
+    // a reader that goes away: a message and status 1, not death by SIGPIPE
+    std::string status_file = temp_dir() + "/pipe-status.txt", err_file = temp_dir() + "/pipe-err.txt";
+    std::string cmd = "( " + bin_dir() + "/fxrt --size 1000x1000 -o - 2>" + err_file + "; echo $? >" +
+                      status_file + " ) | head -c 100 > /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    std::ifstream st(status_file), er(err_file);
+    int piped = -1;
+    st >> piped;
+    std::stringstream piped_err;
+    piped_err << er.rdbuf();
+    EXPECT_EQ(piped, 1) << piped_err.str();
+    EXPECT_NE(piped_err.str().find("Broken pipe"), std::string::npos) << piped_err.str();
 }
 
 TEST(CommandLine, StatsCountRaysByKind)

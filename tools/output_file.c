@@ -3,6 +3,7 @@
 #include "output_file.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -15,6 +16,9 @@ int output_file_open(output_file *out, const char *program, const char *path)
     out->path = path;
     out->temporary = NULL;
     out->stream = NULL;
+    /* a reader that goes away (fxrt ... -o - | head) is a write error to report
+     * with exit status 1, not a signal that ends the program without a word */
+    signal(SIGPIPE, SIG_IGN);
     if (strcmp(path, "-") == 0) {
         out->stream = stdout;
         return 0;
@@ -47,6 +51,7 @@ int output_file_open(output_file *out, const char *program, const char *path)
 
 int output_file_close(output_file *out, const char *program, int failed)
 {
+    int cause = failed ? errno : 0; /* why the writing failed (ENOSPC, EPIPE, ...) */
     errno = 0;
     if (out->stream == stdout)
         failed |= fflush(stdout) != 0 || ferror(stdout);
@@ -56,7 +61,8 @@ int output_file_close(output_file *out, const char *program, int failed)
         failed = 1;
     if (failed) {
         fprintf(stderr, "%s: cannot write %s: %s\n", program,
-                out->stream == stdout ? "standard output" : out->path, strerror(errno ? errno : EIO));
+                out->stream == stdout ? "standard output" : out->path,
+                strerror(cause ? cause : errno ? errno : EIO));
         if (out->temporary)
             unlink(out->temporary);
     }
