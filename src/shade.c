@@ -73,7 +73,7 @@ fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta)
 /* Whether the light reaches the point: a feeler along `dir` up to the light (or,
  * for a luminous sphere, up to where it enters that sphere). */
 static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const fxrt_ray *feeler,
-                         fx_real distance, fxrt_occluder *last, fxrt_stats *stats, fxrt_counts *counts)
+                         fx_real distance, fxrt_occluder *last, const fxrt__tally *tally)
 {
     fx_real limit = distance;
     int blocked;
@@ -82,21 +82,18 @@ static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const
         if (!fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, &limit))
             return 0; /* cannot happen for a feeler aimed at the centre from outside */
     }
-    blocked = fxrt_scene_blocked(scene, feeler, limit, light->sphere, last, counts);
+    blocked = fxrt_scene_blocked(scene, feeler, limit, light->sphere, last, tally->counts);
 #if FXRT_STATS
-    if (stats) {
-        stats->shadow_rays++;
-        stats->shadow_hits += (uint64_t)blocked;
+    if (tally->stats) {
+        tally->stats->shadow_rays++;
+        tally->stats->shadow_hits += (uint64_t)blocked;
     }
-#else
-    (void)stats;
 #endif
     return !blocked;
 }
 
 fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *normal,
-                         const fx_vec3 *incoming, fxrt_occluder *shadow_cache, fxrt_stats *stats,
-                         fxrt_counts *counts)
+                         const fx_vec3 *incoming, fxrt_occluder *shadow_cache, const fxrt__tally *tally)
 {
     fx_vec3 n = *normal, d = *incoming;
     const fxrt_material *m = &scene->materials[hit->material];
@@ -127,8 +124,7 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
         if (cos_phi <= 0 || (hit->kind == FXRT_KIND_PATCH && fx_vec3_dot(side, feeler.direction) <= 0))
             continue; /* the surface faces away: no feeler at all */
         if (!light_visible(scene, light, &feeler, distance,
-                           shadow_cache && i < FXRT_SHADOW_CACHE_LIGHTS ? &shadow_cache[i] : 0, stats,
-                           counts))
+                           shadow_cache && i < FXRT_SHADOW_CACHE_LIGHTS ? &shadow_cache[i] : 0, tally))
             continue;
         term = fx_vec3_scale(color, fx_mul(m->diffuse, cos_phi));
         if (m->specular > 0) {

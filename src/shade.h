@@ -7,15 +7,21 @@
 /* The surface colour at a point: the material's colour, or its pattern. */
 fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point);
 
+/* What shading counts for statistics: feelers in stats, their work in counts
+ * (either may be NULL).  One pointer: with one more argument gcc gives the
+ * callers of fxrt_shade_local dynamic stack frames. */
+typedef struct fxrt__tally {
+    fxrt_stats *stats;
+    fxrt_counts *counts;
+} fxrt__tally;
+
 /* Emission + ambient + the sum over lights that the point sees of
  * (kd cos phi color + ks cos^shine theta) * light.  *n faces the viewer, *d is
  * the viewing ray's direction.  Shadow feelers go only where cos phi > 0.
  * shadow_cache (may be NULL) holds the last occluder of each of the first
- * FXRT_SHADOW_CACHE_LIGHTS lights; stats and counts (may be NULL) count the
- * feelers and their work. */
+ * FXRT_SHADOW_CACHE_LIGHTS lights. */
 fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *n,
-                         const fx_vec3 *d, fxrt_occluder *shadow_cache, fxrt_stats *stats,
-                         fxrt_counts *counts);
+                         const fx_vec3 *d, fxrt_occluder *shadow_cache, const fxrt__tally *tally);
 
 /* n FXRT_SURFACE_OFFSET for a unit normal n (|n_i| <= 1 + a few ulps, as every
  * normal of the tracer is): how far a secondary ray starts off the surface.  In

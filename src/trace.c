@@ -72,6 +72,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
     /* the work of the whole tree, counted only for stats: zeroing counters per
      * ray would cost more than the tests of a small scene */
     fxrt_counts *counting = 0;
+    fxrt__tally tally;
 #if FXRT_STATS
     fxrt_counts counts;
     int k;
@@ -82,6 +83,8 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         counting = &counts;
     }
 #endif
+    tally.stats = stats;
+    tally.counts = counting;
     stack[0].ray = *eye;
     stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
     stack[0].medium = NO_MEDIUM;
@@ -119,7 +122,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         m = &scene->materials[hit.material];
         shadow_cache = cache && r.depth <= FXRT_SHADOW_CACHE_LEVELS ? cache->last[r.depth - 1] : 0;
         pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &n, &d, shadow_cache,
-                                                                           stats, counting)));
+                                                                           &tally)));
         if (r.depth >= depth)
             continue;
 
