@@ -74,6 +74,15 @@
 #define FXRT_STATS 1
 #endif
 
+/* The most stack, in bytes, the render path (fxrt_render and everything it
+ * calls) may take on any of the board CPUs, as GCC's call graph with stack
+ * usage gives it (scripts/stack_report.sh --check, run by make test, fails
+ * beyond it, and on any recursion or dynamic stack frame).  A budget for the
+ * library, not an option of it: a board's stack must hold this plus its own. */
+#if !defined(FXRT_STACK_BUDGET)
+#define FXRT_STACK_BUDGET 4096
+#endif
+
 /* Bytes the NFF reader asks its byte source for at a time; they live in the
  * reader's frame on the C stack.  Larger chunks mean fewer calls of the source. */
 #if !defined(FXRT_NFF_CHUNK)

@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
 # Worst-case stack of the render path on each board CPU, from GCC's own call
-# graph with stack usage (-fcallgraph-info=su) and ../shared/tools/callgraph.py
-# (falls back to a copy of the same check if absent).  Excludes libgcc helpers.
+# graph with stack usage (-fcallgraph-info=su) and ../shared/tools/callgraph.py.
+# Excludes libgcc helpers.  With --check: exit 1 when fxrt_render's stack on any
+# CPU exceeds FXRT_STACK_BUDGET (include/fxrt_options.h), or when the call graph
+# has a recursion or a dynamic stack frame.
 set -eu
 cd "$(dirname "$0")/.."
+check=0
+[ "${1:-}" = --check ] && check=1
+budget=$(printf '#include "fxrt_options.h"\nFXRT_STACK_BUDGET\n' | cpp -P -Iinclude - | tail -n 1)
+status=0
 tool=../shared/tools/callgraph.py
 [ -f "$tool" ] || { echo "stack_report: $tool not found" >&2; exit 1; }
 srcs=$(sed -n 's/^\t\(src\/[a-z_0-9]*\.c\|scenes\/[a-z_0-9]*\.c\).*/\1/p' mk/sources.mk)
@@ -16,6 +22,14 @@ for cpu in "cortex-m0:-mthumb -mcpu=cortex-m0" "cortex-m3:-mthumb -mcpu=cortex-m
         $cc -std=c99 $flags $opt --specs=picolibc.specs -Iinclude -Isrc -fcallgraph-info=su \
             -c "$f" -o "$tmp/$(basename "$f" .c).o" -dumpdir "$tmp/"
     done
-    printf '%-10s ' "$name"; python3 "$tool" "$tmp"/*.ci --entry fxrt_render --entry fxrt_trace | tr '\n' ' '; echo
+    report=$(python3 "$tool" "$tmp"/*.ci --entry fxrt_render --entry fxrt_trace) || status=1
+    printf '%-10s %s\n' "$name" "$(tr '\n' ' ' <<<"$report")"
+    used=$(sed -n 's/^stack fxrt_render: \([0-9]*\) bytes.*/\1/p' <<<"$report")
+    if [ -z "$used" ] || [ "$used" -gt "$budget" ]; then
+        echo "stack_report: $name: fxrt_render takes ${used:-?} bytes, FXRT_STACK_BUDGET is $budget" >&2
+        status=1
+    fi
     rm -rf "$tmp"
 done
+[ $check = 1 ] && [ $status != 0 ] && exit 1
+echo "budget (FXRT_STACK_BUDGET): $budget bytes"
