@@ -39,7 +39,7 @@ B := build
 HOST_OPT := -O2
 DEPFLAGS = -MMD -MP
 
-.PHONY: fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
+.PHONY: print-warnings fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -128,6 +128,9 @@ $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),board_digest,host_tests/b
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),kernel_cost,bench/kernel_cost.c,)))
 
 boards board-programs: $(BOARD_ELFS)
+
+print-warnings:
+	@echo $(WARNINGS)
 
 print-boards:
 	@echo $(BOARDS)

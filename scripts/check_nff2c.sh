@@ -10,11 +10,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 spd=${FXRT_SPD_DIR:-../shared/spd}
-warnings=$(make --no-print-directory -s -f - print-warnings <<'MK'
-include mk/warnings.mk
-print-warnings: ; @echo $(WARNINGS)
-MK
-)
+warnings=$(make --no-print-directory -s print-warnings)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 n=0

@@ -36,11 +36,7 @@ else
     echo "a valid FXRT_CONFIG_FILE was refused"; fail=1
 fi
 # every documented non-default value builds the library with the strict warnings
-warnings=$(make --no-print-directory -s -f - print-warnings <<'MK'
-include mk/warnings.mk
-print-warnings: ; @echo $(WARNINGS)
-MK
-)
+warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(sed -n 's/^\t\(src\/[a-z_0-9]*\.c\).*/\1/p' mk/sources.mk)
 for option in FXRT_STATS=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
     bad=0
