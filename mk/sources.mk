@@ -42,7 +42,8 @@ TEST_SRCS := \
 	host_tests/test_intersect.cpp \
 	host_tests/test_render.cpp \
 	host_tests/test_nff.cpp \
-	host_tests/test_bvh.cpp
+	host_tests/test_bvh.cpp \
+	host_tests/test_stress.cpp
 
 # Test helpers in plain C99 (board programs can use them too).
 TEST_C_SRCS := \

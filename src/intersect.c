@@ -65,6 +65,11 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     int32_t e;
     int64_t exact_b;
     uint64_t l2, bb, d2, r2 = fx__sqr_u64(sphere->radius);
+    /* The products below need a unit direction (|d_i| <= 2^17 with rounding);
+     * one far from unit length, which the tracer never makes, misses. */
+    if ((uint32_t)d.x + (1u << 17) > (1u << 18) || (uint32_t)d.y + (1u << 17) > (1u << 18) ||
+        (uint32_t)d.z + (1u << 17) > (1u << 18))
+        return 0;
     if (!difference(sphere->center.x, ray->origin.x, &l.x) ||
         !difference(sphere->center.y, ray->origin.y, &l.y) ||
         !difference(sphere->center.z, ray->origin.z, &l.z))
@@ -156,6 +161,8 @@ int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, 
         return 0; /* beyond t_max by at least an ulp, whatever the rounding */
     q = fx__udiv64(nm << 16, (uint32_t)fm, &rem);
     q += (uint32_t)(2 * (uint64_t)rem >= fm);
+    if (q > (uint32_t)INT32_MAX)
+        return 0; /* rounded up to 2^31: beyond the range too */
     d = (num < 0) != (facing < 0) ? -(fx_real)q : (fx_real)q;
 #else
     fx_real facing = fx_vec3_dot(plane->normal, ray->direction);
@@ -188,14 +195,19 @@ static int fit_distance(const fxrt_plane_fit *fit, int two_sided, const fxrt_ray
 static wide edge_side(fx_real au, fx_real av, fx_real bu, fx_real bv, fx_real pu, fx_real pv)
 {
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
-    /* Differences that fit 32 bits (all but the far edges of the range) take two
-     * 32x32 products, whose difference cannot overflow 64 bits. */
+    /* Differences that fit 32 bits (everything within FXRT_COORD_LIMIT) take two
+     * 32x32 products, whose difference cannot overflow 64 bits.  Beyond that the
+     * differences (up to 2^32) are quartered first: the products are then below
+     * 2^60, and the side is right but where it is nearly zero. */
     fx_real du, dv, eu, ev;
     if (difference(bu, au, &du) && difference(pv, av, &dv) && difference(bv, av, &ev) &&
         difference(pu, au, &eu))
         return fx__mul_s64(du, dv) - fx__mul_s64(ev, eu);
+    return (((int64_t)bu - au) / 4) * (((int64_t)pv - av) / 4) -
+           (((int64_t)bv - av) / 4) * (((int64_t)pu - au) / 4);
+#else
+    return (bu - au) * (pv - av) - (bv - av) * (pu - au);
 #endif
-    return ((wide)bu - (wide)au) * ((wide)pv - (wide)av) - ((wide)bv - (wide)av) * ((wide)pu - (wide)au);
 }
 
 /* edge_side of three points, given as vectors and the two kept axes */
