@@ -65,10 +65,11 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     int32_t e;
     int64_t exact_b;
     uint64_t l2, bb, d2, r2 = fx__sqr_u64(sphere->radius);
-    /* The products below need a unit direction (|d_i| <= 2^17 with rounding);
-     * one far from unit length, which the tracer never makes, misses. */
-    if ((uint32_t)d.x + (1u << 17) > (1u << 18) || (uint32_t)d.y + (1u << 17) > (1u << 18) ||
-        (uint32_t)d.z + (1u << 17) > (1u << 18))
+    /* The products below need a unit direction (|d_i| < 2^17 with rounding);
+     * one far from unit length, which the tracer never makes, misses.  (Each
+     * d_i + 2^17 is below 2^18 exactly when all their bits together are.) */
+    if ((((uint32_t)d.x + (1u << 17)) | ((uint32_t)d.y + (1u << 17)) | ((uint32_t)d.z + (1u << 17))) >>
+        18)
         return 0;
     if (!difference(sphere->center.x, ray->origin.x, &l.x) ||
         !difference(sphere->center.y, ray->origin.y, &l.y) ||
