@@ -128,10 +128,17 @@ static void primitive_box(const fxrt_scene *scene, const fxrt_bvh_ref *ref, bvh_
     case FXRT_KIND_PATCH:
         for (i = 0; i < 3; i++)
             box_point(b, scene->patches[ref->index].vertex[i]);
+        if (scene->patch_fits)
+            box_plane_slack(b, &scene->patch_fits[ref->index], scene->patches[ref->index].vertex, 3);
         break;
     default: {
         const fxrt_cone *c = &scene->cones[ref->index];
         fx_real r = fx_max(fx_abs(c->base_radius), fx_abs(c->apex_radius));
+        /* The test follows the rounded unit axis from the base: at the apex end
+         * that line is off the true one by up to about length / 2^16 per
+         * component (a needle of 559 units ends 280 ulps away): pad by 4x that. */
+        if (scene->cone_fits)
+            r = fx_add(r, fx_add(scene->cone_fits[ref->index].length / 16384, 2 * FX_EPSILON));
         box_ball(b, c->base, r);
         box_ball(b, c->apex, r);
         break;
