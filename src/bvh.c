@@ -819,7 +819,7 @@ FX_INLINE int blocking(const fxrt_bvh *bvh, uint32_t i, fxrt_occluder *found)
     if (i >= bvh->ref_count)
         return 0;
     ref = &bvh->refs[i];
-    *found = ref->index < (1u << 28) ? (uint32_t)(ref->kind + 1u) << 28 | ref->index : FXRT_NO_OCCLUDER;
+    *found = fxrt__occluder(ref->kind, ref->index);
     return 1;
 }
 

@@ -166,7 +166,7 @@ done:
 static int occluder_blocks(const fxrt_scene *scene, fxrt_occluder o, const fxrt_ray *ray, fx_real t_max,
                            int32_t skip_sphere, fxrt_counts *counts)
 {
-    uint32_t kind = (o >> 28) - 1u, index = o & 0x0FFFFFFFu;
+    uint32_t kind = fxrt__occluder_kind(o), index = fxrt__occluder_index(o);
     fx_real t = t_max;
     fx_vec3 normal;
     if (kind > FXRT_KIND_CONE || (kind == FXRT_KIND_SPHERE && (int64_t)index == (int64_t)skip_sphere))
@@ -174,11 +174,6 @@ static int occluder_blocks(const fxrt_scene *scene, fxrt_occluder o, const fxrt_
     if (counts)
         counts->tests[kind]++;
     return fxrt__hit_primitive(scene, kind, index, 1, ray, &t, &normal);
-}
-
-FX_INLINE fxrt_occluder occluder(uint32_t kind, uint32_t index)
-{
-    return index < (1u << 28) ? (kind + 1u) << 28 | index : FXRT_NO_OCCLUDER;
 }
 
 /* The search of fxrt_scene_blocked without the cache; *found gets the occluder. */
@@ -193,7 +188,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
         if (counts)
             counts->tests[FXRT_KIND_PLANE]++;
         if (fxrt_hit_plane(&scene->planes[i], 1, ray, &t)) {
-            *found = occluder(FXRT_KIND_PLANE, i);
+            *found = fxrt__occluder(FXRT_KIND_PLANE, i);
             return 1;
         }
     }
@@ -204,7 +199,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
         if (counts)
             counts->tests[FXRT_KIND_SPHERE]++;
         if ((int32_t)i != skip_sphere && fxrt_hit_sphere(&scene->spheres[i], 1, ray, &t)) {
-            *found = occluder(FXRT_KIND_SPHERE, i);
+            *found = fxrt__occluder(FXRT_KIND_SPHERE, i);
             return 1;
         }
     }
@@ -213,7 +208,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
         if (counts)
             counts->tests[FXRT_KIND_POLYGON]++;
         if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i], 1, ray, &t)) {
-            *found = occluder(FXRT_KIND_POLYGON, i);
+            *found = fxrt__occluder(FXRT_KIND_POLYGON, i);
             return 1;
         }
     }
@@ -222,7 +217,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
         if (counts)
             counts->tests[FXRT_KIND_PATCH]++;
         if (fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i], 1, ray, &t, &normal)) {
-            *found = occluder(FXRT_KIND_PATCH, i);
+            *found = fxrt__occluder(FXRT_KIND_PATCH, i);
             return 1;
         }
     }
@@ -230,7 +225,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
         if (counts)
             counts->tests[FXRT_KIND_CONE]++;
         if (fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i], 1, ray, &t)) {
-            *found = occluder(FXRT_KIND_CONE, i);
+            *found = fxrt__occluder(FXRT_KIND_CONE, i);
             return 1;
         }
     }

@@ -71,20 +71,21 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
     fx_vec3 pixel = fx_vec3_make(0, 0, 0);
     /* the work of the whole tree, counted only for stats: zeroing counters per
      * ray would cost more than the tests of a small scene */
-    fxrt_counts *counting = 0;
     fxrt__tally tally;
 #if FXRT_STATS
     fxrt_counts counts;
     int k;
+#endif
+    tally.stats = stats;
+    tally.counts = 0;
+#if FXRT_STATS
     if (stats) {
         for (k = 0; k < 5; k++)
             counts.tests[k] = 0;
         counts.box_tests = counts.node_visits = 0;
-        counting = &counts;
+        tally.counts = &counts;
     }
 #endif
-    tally.stats = stats;
-    tally.counts = counting;
     stack[0].ray = *eye;
     stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
     stack[0].medium = NO_MEDIUM;
@@ -102,7 +103,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         fxrt_occluder *shadow_cache;
         int leaving, refracts, found;
 
-        found = fxrt_scene_hit(scene, &r.ray, FX_MAX, &hit, counting);
+        found = fxrt_scene_hit(scene, &r.ray, FX_MAX, &hit, tally.counts);
 #if FXRT_STATS
         if (stats)
             count_ray(stats, &r, found);
