@@ -24,9 +24,9 @@ LIB_SRCS := \
 	scenes/gallery.c
 
 # The desktop programs (pthreads and stdio are fine here, not in the library).
-TOOL_SRCS := tools/fxrt.c tools/nff_file.c tools/output_file.c
+TOOL_SRCS := tools/fxrt.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c
 # NFF to C tables (fixed build only).
-NFF2C_SRCS := tools/nff2c.c tools/nff_file.c tools/output_file.c
+NFF2C_SRCS := tools/nff2c.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c
 
 # Host tests (GoogleTest, C++17): one binary per configuration holds them all.
 TEST_SRCS := \

@@ -21,7 +21,7 @@
 
 #include "fxrt.h"
 #include "fxrt_builtin.h"
-#include "fxrt_bvh.h"
+#include "heap_bvh.h"
 #include "fxrt_nff.h"
 #include "fxrt_ppm.h"
 #include "fxrt_render.h"
@@ -252,9 +252,7 @@ int main(int argc, char **argv)
     size_t nff_bytes = 0;
     long width = 0, height = 0, depth = 0, threads = 1, row_a = -1, row_b = -1;
     int text = 0, srgb = 0, stats = 0, use_bvh = 1, i;
-    fxrt_bvh bvh;
-    fxrt_bvh_node *bvh_nodes = NULL;
-    fxrt_bvh_ref *bvh_refs = NULL;
+    heap_bvh tree = {{0}, NULL, NULL};
     fx_real fov = 0;
     int have_fov = 0;
     fxrt_scene scene;
@@ -385,20 +383,9 @@ int main(int argc, char **argv)
     }
     if (use_bvh) {
         double bvh_start = now();
-        uint32_t n = fxrt_bvh_primitive_count(&scene);
-        size_t nodes = n ? 2 * (size_t)n - 1 : 1;
-        bvh_nodes = malloc(nodes * sizeof *bvh_nodes);
-        bvh_refs = malloc((n ? n : 1) * sizeof *bvh_refs);
-        if (!bvh_nodes || !bvh_refs) {
-            fprintf(stderr, "%s: out of memory for the BVH\n", program);
+        if (heap_bvh_build(&tree, program, &scene))
             return 1;
-        }
-        status = fxrt_bvh_build(&bvh, &scene, bvh_nodes, (uint32_t)nodes, bvh_refs, n);
-        if (status != FXRT_OK) {
-            fprintf(stderr, "%s: cannot build the BVH: %s\n", program, fxrt_status_text(status));
-            return 1;
-        }
-        scene.bvh = &bvh;
+        scene.bvh = &tree.bvh;
         setup_seconds += now() - bvh_start;
     }
     if (width) {
@@ -538,7 +525,7 @@ int main(int argc, char **argv)
             fprintf(stderr,
                     "bvh_nodes: %u\nbvh_depth: %u\nbox_tests: %llu\nnode_visits: %llu\n"
                     "box_tests_per_ray: %.2f\nnode_visits_per_ray: %.2f\n",
-                    bvh.node_count, bvh.depth, (unsigned long long)total.box_tests,
+                    tree.bvh.node_count, tree.bvh.depth, (unsigned long long)total.box_tests,
                     (unsigned long long)total.node_visits, rays > 0 ? (double)total.box_tests / rays : 0.0,
                     rays > 0 ? (double)total.node_visits / rays : 0.0);
         }
@@ -546,8 +533,7 @@ int main(int argc, char **argv)
     if (save(output, pixels, options.width, rows, text))
         return 1;
     free(pixels);
-    free(bvh_nodes);
-    free(bvh_refs);
+    heap_bvh_free(&tree);
     free(jobs);
     free(workers);
     if (scene_path)

@@ -32,7 +32,7 @@
 
 #include "fxrt.h"
 #include "fxrt_builtin.h"
-#include "fxrt_bvh.h"
+#include "heap_bvh.h"
 #include "fxrt_nff.h"
 #include "fxrt_render.h"
 #include "nff_file.h"
@@ -341,9 +341,7 @@ int main(int argc, char **argv)
     fxrt_render_options options;
     fxrt_scene scene;
     nff_file_arrays arrays;
-    fxrt_bvh bvh;
-    fxrt_bvh_node *bvh_nodes = NULL;
-    fxrt_bvh_ref *bvh_refs = NULL;
+    heap_bvh tree = {{0}, NULL, NULL};
     output_file file;
     FILE *out;
 
@@ -389,23 +387,8 @@ int main(int argc, char **argv)
     if (nff_file_load(program, path, &nff, &arrays, &scene, &info))
         return 1;
     nff_file_render_options(&info, flags.spd, &options);
-    bvh.node_count = 0;
-    if (use_bvh) { /* as fxrt does at run time, so both search the same tree */
-        uint32_t n = fxrt_bvh_primitive_count(&scene);
-        size_t nodes = n ? 2 * (size_t)n - 1 : 1;
-        fxrt_status status;
-        bvh_nodes = malloc(nodes * sizeof *bvh_nodes);
-        bvh_refs = malloc((n ? n : 1) * sizeof *bvh_refs);
-        if (!bvh_nodes || !bvh_refs) {
-            fprintf(stderr, "%s: out of memory for the BVH\n", program);
-            return 1;
-        }
-        status = fxrt_bvh_build(&bvh, &scene, bvh_nodes, (uint32_t)nodes, bvh_refs, n);
-        if (status != FXRT_OK) {
-            fprintf(stderr, "%s: cannot build the BVH: %s\n", program, fxrt_status_text(status));
-            return 1;
-        }
-    }
+    if (use_bvh && heap_bvh_build(&tree, program, &scene)) /* as fxrt builds it at run time */
+        return 1;
 
     if (output_file_open(&file, program, output ? output : "-"))
         return 1;
@@ -419,12 +402,11 @@ int main(int argc, char **argv)
     write_materials(out, &scene);
     write_geometry(out, &scene);
     write_fits(out, &scene);
-    if (bvh.node_count) /* none without bounded primitives: brute force over the planes */
-        write_bvh(out, &bvh);
-    write_scene(out, &scene, name, shown, &options, bvh.node_count > 0);
+    if (tree.bvh.node_count) /* none without bounded primitives: brute force over the planes */
+        write_bvh(out, &tree.bvh);
+    write_scene(out, &scene, name, shown, &options, tree.bvh.node_count > 0);
     nff_file_free(&arrays);
-    free(bvh_nodes);
-    free(bvh_refs);
+    heap_bvh_free(&tree);
     if (output_file_close(&file, program, 0))
         return 1;
     return 0;
