@@ -82,15 +82,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     arrays.capacity = capacity;
     fxrt_nff_defaults(&nff);
     nff.drop_degenerate = 1;
-    memset(&options, 0, sizeof options);
+    fxrt_render_defaults(&options);
     options.width = WIDTH;
     options.height = HEIGHT;
     options.trace.depth = 5;
-    options.sampling = FXRT_SAMPLING_CENTER;
-    options.grid = 2;
-    options.adaptive_levels = 2;
-    options.adaptive_threshold = FX_CONST(0.1);
-    options.sample_offset = FX_HALF;
+    options.trace.min_weight = 0; /* every ray of the tree, however faint */
     if (size > 0) {
         nff.two_sided = (uint8_t)(data[0] & 1);
         options.sampling = (uint8_t)((data[0] >> 1) % 4);

@@ -193,6 +193,17 @@ struct NffScene {
     }
 };
 
+// The reader's options of these tests: polygons without area left out, and
+// opaque surfaces seen from one side or both.
+fxrt_nff_options reader_options(int two_sided)
+{
+    fxrt_nff_options o;
+    fxrt_nff_defaults(&o);
+    o.drop_degenerate = 1;
+    o.two_sided = (uint8_t)two_sided;
+    return o;
+}
+
 } // namespace
 
 // Every SPD file of NFF.md: the size-1 files with both sidedness conventions and
@@ -218,10 +229,7 @@ TEST(BvhSpd, SameHitsAsBruteForce)
         for (int two_sided = 0; two_sided < 2; two_sided++) {
             if (!small && two_sided != (std::string(name).compare(0, 2, "te") == 0)) // teapot, tetra: two-sided
                 continue;
-            fxrt_nff_options o;
-            fxrt_nff_defaults(&o);
-            o.drop_degenerate = 1;
-            o.two_sided = (uint8_t)two_sided;
+            fxrt_nff_options o = reader_options(two_sided);
             NffScene s;
             ASSERT_EQ(s.load(text, o), FXRT_OK) << name << ": " << s.info.error.message;
             compare(s.scene, std::string(name) + (two_sided ? " two-sided" : " one-sided"),
@@ -271,25 +279,20 @@ TEST(BvhRegressions, FuzzFindings)
         std::string text = read_file(file, &ok);
         ASSERT_TRUE(ok) << file;
         for (int two_sided = 0; two_sided < 2; two_sided++) {
-            fxrt_nff_options o;
-            fxrt_nff_defaults(&o);
-            o.drop_degenerate = 1;
-            o.two_sided = (uint8_t)two_sided;
+            fxrt_nff_options o = reader_options(two_sided);
             NffScene s;
             ASSERT_EQ(s.load(text, o), FXRT_OK) << file << ": " << s.info.error.message;
             compare(s.scene, file, 3000, &counts);
             Tree tree;
             ASSERT_EQ(tree.build(s.scene), FXRT_OK);
             for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
-                fxrt_render_options r{};
+                fxrt_render_options r;
+                fxrt_render_defaults(&r);
                 r.width = 32;
                 r.height = 24;
                 r.trace.depth = 5;
+                r.trace.min_weight = 0;
                 r.sampling = sampling;
-                r.grid = 2;
-                r.adaptive_levels = 2;
-                r.adaptive_threshold = FX_CONST(0.1);
-                r.sample_offset = FX_HALF;
                 std::vector<uint8_t> images[2];
                 for (int use_tree = 0; use_tree < 2; use_tree++) {
                     fxrt_scene scene = s.scene;
