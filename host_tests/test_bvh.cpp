@@ -285,11 +285,13 @@ TEST(BvhRegressions, FuzzFindings)
             compare(s.scene, file, 3000, &counts);
             Tree tree;
             ASSERT_EQ(tree.build(s.scene), FXRT_OK);
-            for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
+            // 8x6 is fuzz_render's size, whose pixels hit the rays it found
+            for (unsigned run = 0; run < 8; run++) {
+                uint8_t sampling = (uint8_t)(run % 4);
                 fxrt_render_options r;
                 fxrt_render_defaults(&r);
-                r.width = 32;
-                r.height = 24;
+                r.width = run < 4 ? 8 : 32;
+                r.height = run < 4 ? 6 : 24;
                 r.trace.depth = 5;
                 r.trace.min_weight = 0;
                 r.sampling = sampling;
@@ -307,8 +309,8 @@ TEST(BvhRegressions, FuzzFindings)
                         &images[use_tree]};
                     ASSERT_EQ(fxrt_render(&scene, &r, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
                 }
-                EXPECT_EQ(images[0], images[1]) << file << " sampling " << int(sampling) << " two-sided "
-                                                << two_sided;
+                EXPECT_EQ(images[0], images[1]) << file << " " << r.width << "x" << r.height << " sampling "
+                                                << int(sampling) << " two-sided " << two_sided;
             }
         }
     }

@@ -134,6 +134,42 @@ TEST(Intersect, SphereAgainstOracle)
     report("sphere", e, kFixed ? 3 : 4, kFixed ? 3 : 4, kFixed ? 2e-5L : 1e-5L);
 }
 
+// A BVH offers a sphere the best t so far as t_max: its answer must not depend
+// on it, also for directions that mirror bounces have moved off unit length
+// (|d|^2 - 1 up to ~2^-12 after five; fuzz/findings/huge_glass_sphere.nff).
+TEST(Intersect, SphereHitDoesNotDependOnTMax)
+{
+    long hits = 0;
+    for (int i = 0; i < 200000; i++) {
+        D c = random_point(40);
+        ld r = std::pow((ld)10, uniform(-1.5, 3));
+        D o = random_point(800);
+        D aim = c + (r * uniform(0, 1.02)) * random_unit();
+        fxrt_sphere s;
+        s.center = v_of(c);
+        s.radius = from_ld(r);
+        s.material = 0;
+        fxrt_ray ray = make_ray(o, aim - o);
+        ld stretch = 1 + uniform(-1, 1) * std::ldexp((ld)1, -11); // |d| off by up to 2^-12
+        ray.direction = v_of(stretch * d_of(ray.direction));
+        for (int two_sided = 0; two_sided < 2; two_sided++) {
+            fx_real t = FX_MAX;
+            if (!fxrt_hit_sphere(&s, two_sided, &ray, &t)) continue;
+            hits++;
+            const fx_real nearest = t;
+            for (fx_real above : {fx_real(1), fx_real(2), fx_real(1000), fx_real(from_ld(uniform(0, 50)) + 1)}) {
+                fx_real limit = fx_add(nearest, above);
+                t = limit;
+                ASSERT_TRUE(fxrt_hit_sphere(&s, two_sided, &ray, &t)) << "case " << i << " t_max +" << above;
+                ASSERT_EQ(t, nearest) << "case " << i << " t_max +" << above;
+            }
+            t = nearest; // nothing nearer
+            ASSERT_FALSE(fxrt_hit_sphere(&s, two_sided, &ray, &t)) << "case " << i;
+        }
+    }
+    EXPECT_GT(hits, 50000);
+}
+
 TEST(Intersect, PlaneAndPolygonAgainstOracle)
 {
     Errors e;

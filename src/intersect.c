@@ -71,6 +71,13 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     if ((((uint32_t)d.x + (1u << 17)) | ((uint32_t)d.y + (1u << 17)) | ((uint32_t)d.z + (1u << 17))) >>
         18)
         return 0;
+    /* |d|^2 = 1 + e, e in Q32 (exact while |e| < 1/2; it wraps beyond, where the
+     * answer is unspecified but defined).  The tracer's directions are unit to
+     * |e| < 2^-15 when made, but mirror bounces add their rounding (five of them
+     * up to 2^-12); a direction off by a quarter or more misses. */
+    e = low_word(d);
+    if (e > INT32_MAX / 4 || e < -(INT32_MAX / 4))
+        return 0;
     if (!difference(sphere->center.x, ray->origin.x, &l.x) ||
         !difference(sphere->center.y, ray->origin.y, &l.y) ||
         !difference(sphere->center.z, ray->origin.z, &l.z))
@@ -82,27 +89,36 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     b = (fx_real)exact_b;
     /* Most tests miss: reject them first, cheaply, with |L|^2 - b^2, the squared
      * distance of the centre from the ray up to the rounding of b (2 |b| 2^-17
-     * units^2) and the error of |d|^2 (b^2 2^-15): only where that is clearly
-     * beyond r^2, so the exact test below would reject them too. */
+     * units^2) and the error of |d|^2 (b^2 |e| <= b^2 2^-15 for a fresh direction;
+     * the margin holds to |e| = 2^-14, beyond which the exact test decides):
+     * only where that is clearly beyond r^2, so the exact test would reject them
+     * too. */
     l2 = fx__sqr_u64(l.x) + fx__sqr_u64(l.y) + fx__sqr_u64(l.z);
     bb = fx__sqr_u64(b);
-    if (l2 > bb + r2 + (bb >> 13) + 4 * (uint64_t)fx__magnitude(b) + 0x10000u)
+    if (l2 > bb + r2 + (bb >> 13) + 4 * (uint64_t)fx__magnitude(b) + 0x10000u &&
+        fx__magnitude(e) <= (1u << 18))
+        return 0;
+    /* A Q16.16 unit vector is unit only to ~1e-5, which 100 units away moves the
+     * hit by ~60 ulps: divide by |d|^2 = 1 + e to first order, b/(1 + e) ~ b - b e
+     * and sqrt(disc / (1 + e)) ~ h - h e / 2. */
+    b = fx_sub(b, fx__mul_hi(b, e));
+    /* Both roots b -+ h lie within reach of b, h <= r (1 + |e|) (+ the rounding of
+     * the square root and of h e): a sphere wholly behind t_min or beyond t_max is
+     * missed here exactly when the roots below would be. */
+    reach = fx_add(sphere->radius, fx_add((fx_real)fx__mul_hi(sphere->radius, (int32_t)fx__magnitude(e)),
+                                          4 * FX_EPSILON));
+    if (fx_add(b, reach) <= t_min || fx_sub(b, reach) >= t_max)
         return 0;
 #else
     l = fx_vec3_sub(sphere->center, ray->origin);
     b = fx_vec3_dot(l, d);
-#endif
-    /* Both roots lie within r of b: a sphere wholly behind t_min or beyond t_max
-     * is missed without the rest (the margin covers the |d| correction below). */
+    /* Both roots lie within r of b (the margin covers the rounding): a sphere
+     * wholly behind t_min or beyond t_max is missed without the rest. */
     reach = fx_add(sphere->radius, fx_add(fx_abs(b) / 16384, 2 * FX_EPSILON));
     if (fx_add(b, reach) <= t_min || fx_sub(b, reach) >= t_max)
         return 0;
+#endif
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
-    /* A Q16.16 unit vector is unit only to ~1e-5, which 100 units away moves the
-     * hit by ~60 ulps: divide by |d|^2 = 1 + e to first order, b/(1 + e) ~ b - b e
-     * and sqrt(disc / (1 + e)) ~ h - h e / 2, with e exact in Q32. */
-    e = low_word(d);
-    b = fx_sub(b, fx__mul_hi(b, e));
     v = fx_vec3_sub(l, fx_vec3_scale(d, b));
     d2 = fx__sqr_u64(v.x) + fx__sqr_u64(v.y) + fx__sqr_u64(v.z);
     if (d2 > r2)
