@@ -69,7 +69,7 @@ TEST(Stress, PrimitivesUnderExtremeNumbers)
             break;
         }
         case 1: {
-            fxrt_plane p = {fx_vec3_normalize(any_vector(rng)), any_value(rng), 0};
+            fxrt_plane p = {any_direction(rng), any_value(rng), 0}; // not always unit
             hit = fxrt_hit_plane(&p, two_sided, &ray, &t);
             break;
         }
@@ -134,11 +134,11 @@ fx_vec3 within(fx_vec3 v, fx_real limit)
 // overflows in the build or the slab test, whatever the numbers; and where the
 // scene and the rays stay within FXRT_COORD_LIMIT (the range the fixed build
 // promises answers for: beyond it a hit point itself may not be representable),
-// the tree and brute force agree (for t_min >= 0, as every ray of the tracer has:
-// with a negative t_min they can differ, left for later).
+// the tree and brute force agree, for any t_min.
 TEST(Stress, BvhOverExtremeSpheres)
 {
     std::mt19937 rng(77);
+    long negative_hits = 0;
     for (int round = 0; round < 40; round++) {
         const bool valid = round % 2 == 0;
         const fx_real half = FXRT_COORD_LIMIT / 2;
@@ -176,9 +176,9 @@ TEST(Stress, BvhOverExtremeSpheres)
                 (void)fxrt_scene_blocked(&fast, &ray, FX_MAX, -1, &cache, nullptr);
                 continue; /* beyond the range: no undefined behaviour is all that counts */
             }
-            /* the tracer's rays: within the range, t_min >= 0, a unit direction */
+            /* the tracer's rays: within the range, a unit direction (any t_min: one
+             * below 0 sees hits behind the origin, also through the tree) */
             ray.origin = within(ray.origin, FXRT_COORD_LIMIT);
-            ray.t_min = fx_abs(ray.t_min);
             ray.direction = fx_vec3_normalize(ray.direction);
             if (fx_vec3_dot(ray.direction, ray.direction) < FX_HALF)
                 continue; /* a zero vector has no direction */
@@ -190,6 +190,7 @@ TEST(Stress, BvhOverExtremeSpheres)
                               << "; brute: sphere " << a.index << " (" << spheres[a.index].center.x << " "
                               << spheres[a.index].center.y << " " << spheres[a.index].center.z << " r "
                               << spheres[a.index].radius << ") t " << a.t;
+            if (ha && a.t < 0) negative_hits++;
             if (ha) {
                 ASSERT_EQ(a.t, b.t);
                 ASSERT_EQ(a.index, b.index);
@@ -200,6 +201,7 @@ TEST(Stress, BvhOverExtremeSpheres)
                 << "round " << round << " ray " << k;
         }
     }
+    EXPECT_GT(negative_hits, 100) << "rays with a negative t_min should see hits behind them";
 }
 
 #endif // FXRT_NUMBER == FXRT_NUMBER_FIXED

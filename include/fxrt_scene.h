@@ -150,10 +150,49 @@ typedef struct fxrt_scene_fits {
     fxrt_cone_fit *cone_fits;     /* cone_count entries */
 } fxrt_scene_fits;
 
-/* Computes the derived data of every polygon, patch and cone into `fits` and
- * points the scene at it.  Degenerate primitives are marked invalid (never hit)
- * and counted in *degenerate (may be NULL).  FXRT_ERR_ARGUMENT for a missing
- * array or a material index out of range. */
+/* The parts of a scene, for saying where fxrt_scene_check found a fault. */
+enum fxrt_scene_part {
+    FXRT_PART_SCENE,    /* the scene itself: a missing array, no material */
+    FXRT_PART_MATERIAL,
+    FXRT_PART_SPHERE,
+    FXRT_PART_PLANE,
+    FXRT_PART_POLYGON,
+    FXRT_PART_VERTEX,
+    FXRT_PART_PATCH,
+    FXRT_PART_CONE,
+    FXRT_PART_LIGHT,
+    FXRT_PART_CAMERA
+};
+
+typedef struct fxrt_scene_fault {
+    uint32_t index; /* in the array of the part (0 for the scene and the camera) */
+    uint8_t part;   /* enum fxrt_scene_part */
+} fxrt_scene_fault;
+
+/* Whether a scene built by hand keeps the promises the tracer relies on; the
+ * first fault found goes to *fault (may be NULL):
+ *   FXRT_ERR_ARGUMENT  a missing array; a material, sphere (of a light) or
+ *                      vertex index beyond its array
+ *   FXRT_ERR_RANGE     fixed build: a point of a primitive (a sphere's centre
+ *                      +- its radius, a cone's ends +- its radii, a vertex), a
+ *                      plane's offset, a light or the camera at or beyond
+ *                      +-FXRT_COORD_LIMIT, where differences and products no
+ *                      longer fit
+ *                      (float and double builds: a value that is not finite)
+ *   FXRT_ERR_SCENE     a negative radius, a plane normal not of unit length
+ *                      (|n|^2 off 1 by more than 2^-10), a transmitting
+ *                      material without a positive index of refraction
+ * The NFF reader's scenes pass by construction (it scales them into range). */
+fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault);
+
+/* "sphere", "vertex", ...: the name of an enum fxrt_scene_part, for messages. */
+const char *fxrt_scene_part_name(uint8_t part);
+
+/* Checks the scene (fxrt_scene_check, and returns its status), then computes the
+ * derived data of every polygon, patch and cone into `fits` and points the
+ * scene at it.  Degenerate primitives are marked invalid (never hit) and
+ * counted in *degenerate (may be NULL).  FXRT_ERR_ARGUMENT also for missing
+ * fits arrays. */
 fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
                                uint32_t *degenerate);
 
@@ -187,7 +226,7 @@ typedef uint32_t fxrt_occluder;
 #define FXRT_NO_OCCLUDER 0u
 
 /* The nearest hit along the ray with ray->t_min < t < t_max; 0 when there is
- * none.  `counts`, when not NULL, adds up the work done. */
+ * none.   `counts`, when not NULL, adds up the work done. */
 int fxrt_scene_hit(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
                    fxrt_hit *hit, fxrt_counts *counts);
 /* Whether anything lies along the ray with ray->t_min < t < t_max: stops at the

@@ -41,6 +41,7 @@ TEST_SRCS := \
 	host_tests/test_digest.cpp \
 	host_tests/test_intersect.cpp \
 	host_tests/test_render.cpp \
+	host_tests/test_scene.cpp \
 	host_tests/test_nff.cpp \
 	host_tests/test_bvh.cpp \
 	host_tests/test_stress.cpp

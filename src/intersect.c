@@ -43,7 +43,16 @@ static int difference(fx_real a, fx_real b, fx_real *out)
 #endif
 }
 
-/* |d|^2 - 1 in Q32 for a unit direction d (|e| < 2^17): the low 32 bits of the
+/* Zero when every component of v lies in (-2, 2), as those of a unit vector with
+ * rounding do: then products with coordinates fit 49 bits, and sums of three of
+ * them cannot overflow.  (Each v_i + 2^17 is below 2^18 exactly when all their
+ * bits together are.) */
+static uint32_t bits_beyond_two(fx_vec3 v)
+{
+    return (((uint32_t)v.x + (1u << 17)) | ((uint32_t)v.y + (1u << 17)) | ((uint32_t)v.z + (1u << 17))) >> 18;
+}
+
+/* e = |d|^2 - 1 in Q32 (exact while |e| < 1/2): the low 32 bits of the
  * sum of squares, which 32-bit products give, read as signed. */
 static int32_t low_word(fx_vec3 d)
 {
@@ -65,19 +74,15 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     int32_t e;
     int64_t exact_b;
     uint64_t l2, bb, d2, r2 = fx__sqr_u64(sphere->radius);
-    /* The products below need a unit direction (|d_i| < 2^17 with rounding);
-     * one far from unit length, which the tracer never makes, misses.  (Each
-     * d_i + 2^17 is below 2^18 exactly when all their bits together are.) */
-    if ((((uint32_t)d.x + (1u << 17)) | ((uint32_t)d.y + (1u << 17)) | ((uint32_t)d.z + (1u << 17))) >>
-        18)
+    /* The products below need a unit direction; one far from unit length, which
+     * the tracer never makes, misses. */
+    if (bits_beyond_two(d))
         return 0;
     /* |d|^2 = 1 + e, e in Q32 (exact while |e| < 1/2; it wraps beyond, where the
      * answer is unspecified but defined).  The tracer's directions are unit to
      * |e| < 2^-15 when made, but mirror bounces add their rounding (five of them
-     * up to 2^-12); a direction off by a quarter or more misses. */
+     * up to 2^-12). */
     e = low_word(d);
-    if (e > INT32_MAX / 4 || e < -(INT32_MAX / 4))
-        return 0;
     if (!difference(sphere->center.x, ray->origin.x, &l.x) ||
         !difference(sphere->center.y, ray->origin.y, &l.y) ||
         !difference(sphere->center.z, ray->origin.z, &l.z))
@@ -159,11 +164,15 @@ int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, 
     /* Numerator and cosine exact in Q32: a cosine rounded to Q16.16 would move a
      * hit 50 units away by 25 ulps off the plane. */
     fx_vec3 n = plane->normal, o = ray->origin, dir = ray->direction;
-    int64_t facing = WIDE_MUL(n.x, dir.x) + WIDE_MUL(n.y, dir.y) + WIDE_MUL(n.z, dir.z);
-    int64_t num = (int64_t)plane->offset * 65536 - (WIDE_MUL(n.x, o.x) + WIDE_MUL(n.y, o.y) + WIDE_MUL(n.z, o.z));
-    uint64_t nm = num < 0 ? (uint64_t)-num : (uint64_t)num;
-    uint64_t fm = facing < 0 ? (uint64_t)-facing : (uint64_t)facing;
+    int64_t facing, num;
+    uint64_t nm, fm;
     uint32_t q, rem;
+    if (bits_beyond_two(n) | bits_beyond_two(dir))
+        return 0; /* not unit vectors (fxrt_scene_check refuses such a plane) */
+    facing = WIDE_MUL(n.x, dir.x) + WIDE_MUL(n.y, dir.y) + WIDE_MUL(n.z, dir.z);
+    num = (int64_t)plane->offset * 65536 - (WIDE_MUL(n.x, o.x) + WIDE_MUL(n.y, o.y) + WIDE_MUL(n.z, o.z));
+    nm = num < 0 ? (uint64_t)-num : (uint64_t)num;
+    fm = facing < 0 ? (uint64_t)-facing : (uint64_t)facing;
     if (facing == 0 || (facing > 0 && !two_sided))
         return 0; /* parallel, or seen from behind */
     if ((num < 0) != (facing < 0) && num != 0 && t_min >= 0)

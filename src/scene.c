@@ -3,36 +3,152 @@
  * primitive is tested in turn, or, when the scene has a BVH (fxrt_bvh.h), the
  * infinite planes in turn and the rest through the tree. */
 #include "fxrt_bvh.h"
+#include "fx_internal.h"
 #include "primitive.h"
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+/* |c| + r < FXRT_COORD_LIMIT, summed in 64 bits so that nothing wraps */
+static int within(fx_real c, fx_real r)
+{
+    return (uint64_t)fx__magnitude(c) + fx__magnitude(r) < (uint64_t)FXRT_COORD_LIMIT;
+}
+#else
+/* finite: false for NaN and infinities, which no comparison would stop later */
+static int within(fx_real c, fx_real r)
+{
+    return fx_abs(c) + fx_abs(r) <= FX_MAX;
+}
+#endif
+
+/* every coordinate of p grown by r in range */
+static int point_within(fx_vec3 p, fx_real r)
+{
+    return within(p.x, r) && within(p.y, r) && within(p.z, r);
+}
+
+/* |n|^2 within 2^-10 of 1 (exact in the fixed build, 64 bits) */
+static int unit_length(fx_vec3 n)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    uint64_t n2 = fx__sqr_u64(n.x) + fx__sqr_u64(n.y) + fx__sqr_u64(n.z), one = (uint64_t)1 << 32;
+    return n2 >= one - (one >> 10) && n2 <= one + (one >> 10);
+#else
+    fx_real n2 = fx_vec3_dot(n, n);
+    return n2 >= 1 - FX_CONST(1.0 / 1024) && n2 <= 1 + FX_CONST(1.0 / 1024);
+#endif
+}
+
+/* Records where the check failed and returns its status. */
+static fxrt_status fault_at(fxrt_scene_fault *fault, uint8_t part, uint32_t index, fxrt_status status)
+{
+    if (fault) {
+        fault->part = part;
+        fault->index = index;
+    }
+    return status;
+}
+
+fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
+{
+    uint32_t i, k;
+    if (!scene || scene->material_count == 0 || !scene->materials ||
+        (scene->sphere_count && !scene->spheres) || (scene->plane_count && !scene->planes) ||
+        (scene->polygon_count && !scene->polygons) || (scene->vertex_count && !scene->vertices) ||
+        (scene->patch_count && !scene->patches) || (scene->cone_count && !scene->cones) ||
+        (scene->light_count && !scene->lights))
+        return fault_at(fault, FXRT_PART_SCENE, 0, FXRT_ERR_ARGUMENT);
+    for (i = 0; i < scene->material_count; i++) {
+        const fxrt_material *m = &scene->materials[i];
+        if (m->transmit > 0 && m->ior <= 0)
+            return fault_at(fault, FXRT_PART_MATERIAL, i, FXRT_ERR_SCENE);
+#if FXRT_NUMBER != FXRT_NUMBER_FIXED
+        /* every Q16.16 value is finite; a float may not be */
+        if (!point_within(m->color, 0) || !point_within(m->color2, 0) || !point_within(m->absorption, 0) ||
+            !point_within(m->emission, 0) || !within(m->pattern_scale, m->ambient) ||
+            !within(m->diffuse, m->specular) || !within(m->shine, m->reflect) || !within(m->transmit, m->ior))
+            return fault_at(fault, FXRT_PART_MATERIAL, i, FXRT_ERR_RANGE);
+#endif
+    }
+    for (i = 0; i < scene->sphere_count; i++) {
+        const fxrt_sphere *s = &scene->spheres[i];
+        if (s->material >= scene->material_count)
+            return fault_at(fault, FXRT_PART_SPHERE, i, FXRT_ERR_ARGUMENT);
+        if (s->radius < 0)
+            return fault_at(fault, FXRT_PART_SPHERE, i, FXRT_ERR_SCENE);
+        if (!point_within(s->center, s->radius))
+            return fault_at(fault, FXRT_PART_SPHERE, i, FXRT_ERR_RANGE);
+    }
+    for (i = 0; i < scene->plane_count; i++) {
+        const fxrt_plane *p = &scene->planes[i];
+        if (p->material >= scene->material_count)
+            return fault_at(fault, FXRT_PART_PLANE, i, FXRT_ERR_ARGUMENT);
+        if (!within(p->offset, 0) || !point_within(p->normal, 0))
+            return fault_at(fault, FXRT_PART_PLANE, i, FXRT_ERR_RANGE);
+        if (!unit_length(p->normal))
+            return fault_at(fault, FXRT_PART_PLANE, i, FXRT_ERR_SCENE);
+    }
+    for (i = 0; i < scene->polygon_count; i++) {
+        const fxrt_polygon *p = &scene->polygons[i];
+        if (p->material >= scene->material_count || p->first > scene->vertex_count ||
+            p->count > scene->vertex_count - p->first)
+            return fault_at(fault, FXRT_PART_POLYGON, i, FXRT_ERR_ARGUMENT);
+    }
+    for (i = 0; i < scene->vertex_count; i++)
+        if (!point_within(scene->vertices[i], 0))
+            return fault_at(fault, FXRT_PART_VERTEX, i, FXRT_ERR_RANGE);
+    for (i = 0; i < scene->patch_count; i++) {
+        const fxrt_patch *p = &scene->patches[i];
+        if (p->material >= scene->material_count)
+            return fault_at(fault, FXRT_PART_PATCH, i, FXRT_ERR_ARGUMENT);
+        for (k = 0; k < 3; k++)
+            if (!point_within(p->vertex[k], 0) || !point_within(p->normal[k], 0))
+                return fault_at(fault, FXRT_PART_PATCH, i, FXRT_ERR_RANGE);
+    }
+    for (i = 0; i < scene->cone_count; i++) {
+        const fxrt_cone *c = &scene->cones[i];
+        fx_real wider = c->base_radius > c->apex_radius ? c->base_radius : c->apex_radius;
+        if (c->material >= scene->material_count)
+            return fault_at(fault, FXRT_PART_CONE, i, FXRT_ERR_ARGUMENT);
+        if (c->base_radius < 0 || c->apex_radius < 0)
+            return fault_at(fault, FXRT_PART_CONE, i, FXRT_ERR_SCENE);
+        if (!point_within(c->base, wider) || !point_within(c->apex, wider))
+            return fault_at(fault, FXRT_PART_CONE, i, FXRT_ERR_RANGE);
+    }
+    for (i = 0; i < scene->light_count; i++) {
+        const fxrt_light *l = &scene->lights[i];
+        if (l->sphere >= (int32_t)scene->sphere_count)
+            return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_ARGUMENT);
+        if (!point_within(l->position, 0) || !point_within(l->color, 0))
+            return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_RANGE);
+    }
+    if (!point_within(scene->camera.from, 0) || !point_within(scene->camera.at, 0) ||
+        !point_within(scene->camera.up, 0))
+        return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_RANGE);
+    return FXRT_OK;
+}
+
+const char *fxrt_scene_part_name(uint8_t part)
+{
+    static const char *const names[] = {"scene", "material", "sphere", "plane", "polygon",
+                                        "vertex", "patch", "cone", "light", "camera"};
+    return part < sizeof names / sizeof names[0] ? names[part] : "unknown part";
+}
 
 fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
                                uint32_t *degenerate)
 {
     uint32_t i, bad = 0;
+    fxrt_status status;
     if (degenerate)
         *degenerate = 0;
-    if (!scene || !fits || (scene->polygon_count && (!fits->polygon_fits || !scene->polygons)) ||
-        (scene->patch_count && (!fits->patch_fits || !scene->patches)) ||
-        (scene->cone_count && (!fits->cone_fits || !scene->cones)) ||
-        (scene->material_count == 0 || !scene->materials))
+    status = fxrt_scene_check(scene, NULL);
+    if (status != FXRT_OK)
+        return status;
+    if (!fits || (scene->polygon_count && !fits->polygon_fits) ||
+        (scene->patch_count && !fits->patch_fits) || (scene->cone_count && !fits->cone_fits))
         return FXRT_ERR_ARGUMENT;
-#define CHECK_MATERIALS(array, count)                                                              \
-    for (i = 0; i < (count); i++)                                                                  \
-        if ((array)[i].material >= scene->material_count)                                          \
-            return FXRT_ERR_ARGUMENT;
-    CHECK_MATERIALS(scene->spheres, scene->sphere_count)
-    CHECK_MATERIALS(scene->planes, scene->plane_count)
-    CHECK_MATERIALS(scene->polygons, scene->polygon_count)
-    CHECK_MATERIALS(scene->patches, scene->patch_count)
-    CHECK_MATERIALS(scene->cones, scene->cone_count)
-#undef CHECK_MATERIALS
-    for (i = 0; i < scene->light_count; i++)
-        if (scene->lights[i].sphere >= (int32_t)scene->sphere_count)
-            return FXRT_ERR_ARGUMENT;
     for (i = 0; i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
-        if (p->first > scene->vertex_count || p->count > scene->vertex_count - p->first)
-            return FXRT_ERR_ARGUMENT;
         bad += !fxrt_fit_polygon(scene->vertices + p->first, p->count, &fits->polygon_fits[i]);
     }
     for (i = 0; i < scene->patch_count; i++) {
@@ -237,6 +353,7 @@ int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_m
 {
     fxrt_occluder found = FXRT_NO_OCCLUDER;
     int blocked;
+
     if (last && *last != FXRT_NO_OCCLUDER &&
         occluder_blocks(scene, *last, ray, t_max, skip_sphere, counts))
         return 1;

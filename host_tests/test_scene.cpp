@@ -1,0 +1,212 @@
+// test_scene.cpp - fxrt_scene_check and fxrt_scene_prepare on scenes built by
+// hand: a scene with one of everything passes; each broken promise (an index
+// beyond its array, a point at the coordinate limit, a negative radius, a plane
+// normal that is not unit, ...) gives its status and says which part and which
+// entry, and prepare refuses the scene with the same status.
+#include "test_support.h"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "fxrt_builtin.h"
+#include "fxrt_intersect.h"
+
+namespace {
+
+// One of every part, well within range.
+struct Small {
+    fxrt_material materials[2]{};
+    fxrt_sphere spheres[2]{};
+    fxrt_plane planes[1]{};
+    fx_vec3 vertices[3];
+    fxrt_polygon polygons[1]{};
+    fxrt_patch patches[1]{};
+    fxrt_cone cones[1]{};
+    fxrt_light lights[1]{};
+    fxrt_plane_fit polygon_fits[1]{}, patch_fits[1]{};
+    fxrt_cone_fit cone_fits[1]{};
+    fxrt_scene scene{};
+
+    Small()
+    {
+        for (auto &m : materials) {
+            m.color = fx_vec3_make(FX_HALF, FX_HALF, FX_HALF);
+            m.diffuse = FX_ONE;
+            m.ior = FX_ONE;
+        }
+        materials[1].transmit = FX_HALF;
+        materials[1].ior = FX_CONST(1.5);
+        spheres[0] = {fx_vec3_make(0, FX_ONE, 0), FX_ONE, 0};
+        spheres[1] = {fx_vec3_make(FX_CONST(3.0), FX_ONE, 0), FX_HALF, 1};
+        planes[0] = {fx_vec3_make(0, FX_ONE, 0), 0, 0};
+        vertices[0] = fx_vec3_make(0, 0, 0);
+        vertices[1] = fx_vec3_make(FX_ONE, 0, 0);
+        vertices[2] = fx_vec3_make(0, FX_ONE, 0);
+        polygons[0].first = 0;
+        polygons[0].count = 3;
+        for (int i = 0; i < 3; i++) {
+            patches[0].vertex[i] = fx_vec3_add(vertices[i], fx_vec3_make(0, 0, FX_ONE));
+            patches[0].normal[i] = fx_vec3_make(0, 0, FX_ONE);
+        }
+        cones[0].base = fx_vec3_make(-FX_CONST(3.0), 0, 0);
+        cones[0].apex = fx_vec3_make(-FX_CONST(3.0), FX_ONE, 0);
+        cones[0].base_radius = FX_HALF;
+        cones[0].apex_radius = 0;
+        lights[0].position = fx_vec3_make(FX_CONST(10.0), FX_CONST(10.0), FX_CONST(10.0));
+        lights[0].color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
+        lights[0].sphere = -1;
+        scene.materials = materials;
+        scene.material_count = 2;
+        scene.spheres = spheres;
+        scene.sphere_count = 2;
+        scene.planes = planes;
+        scene.plane_count = 1;
+        scene.vertices = vertices;
+        scene.vertex_count = 3;
+        scene.polygons = polygons;
+        scene.polygon_count = 1;
+        scene.patches = patches;
+        scene.patch_count = 1;
+        scene.cones = cones;
+        scene.cone_count = 1;
+        scene.lights = lights;
+        scene.light_count = 1;
+        scene.camera.from = fx_vec3_make(0, FX_CONST(2.0), FX_CONST(-8.0));
+        scene.camera.at = fx_vec3_make(0, FX_ONE, 0);
+        scene.camera.up = fx_vec3_make(0, FX_ONE, 0);
+        scene.camera.fov = FX_CONST(45.0);
+    }
+
+    fxrt_status prepare()
+    {
+        fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
+        return fxrt_scene_prepare(&scene, &fits, nullptr);
+    }
+};
+
+struct Case {
+    const char *what;
+    std::function<void(Small &)> spoil;
+    fxrt_status status;
+    uint8_t part;
+    uint32_t index;
+};
+
+// Just inside and at the limit of the fixed build's coordinates.
+const fx_real kInside = FXRT_COORD_LIMIT - 1;
+
+} // namespace
+
+TEST(SceneCheck, OneOfEverythingPasses)
+{
+    Small s;
+    fxrt_scene_fault fault = {99, 99};
+    EXPECT_EQ(fxrt_scene_check(&s.scene, &fault), FXRT_OK);
+    EXPECT_EQ(fault.part, 99) << "the fault is left alone when there is none";
+    EXPECT_EQ(s.prepare(), FXRT_OK);
+    EXPECT_EQ(fxrt_scene_check(&s.scene, nullptr), FXRT_OK);
+}
+
+TEST(SceneCheck, EveryBuiltInSceneAndItsCopyPass)
+{
+    for (uint32_t i = 0; const fxrt_builtin *b = fxrt_builtin_at(i); i++) {
+        fxrt_scene_fault fault{};
+        EXPECT_EQ(fxrt_scene_check(b->scene, &fault), FXRT_OK)
+            << b->name << ": " << fxrt_scene_part_name(fault.part) << " " << fault.index;
+    }
+}
+
+TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
+{
+    const bool fixed = FXRT_NUMBER == FXRT_NUMBER_FIXED;
+    std::vector<Case> cases = {
+        {"no scene", [](Small &) {}, FXRT_ERR_ARGUMENT, FXRT_PART_SCENE, 0},
+        {"no material", [](Small &s) { s.scene.material_count = 0; }, FXRT_ERR_ARGUMENT, FXRT_PART_SCENE, 0},
+        {"spheres missing", [](Small &s) { s.scene.spheres = nullptr; }, FXRT_ERR_ARGUMENT, FXRT_PART_SCENE, 0},
+        {"lights missing", [](Small &s) { s.scene.lights = nullptr; }, FXRT_ERR_ARGUMENT, FXRT_PART_SCENE, 0},
+        {"glass without an ior", [](Small &s) { s.materials[1].ior = 0; }, FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 1},
+        {"sphere material", [](Small &s) { s.spheres[1].material = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_SPHERE, 1},
+        {"negative radius", [](Small &s) { s.spheres[1].radius = -1; }, FXRT_ERR_SCENE, FXRT_PART_SPHERE, 1},
+        {"plane material", [](Small &s) { s.planes[0].material = 7; }, FXRT_ERR_ARGUMENT, FXRT_PART_PLANE, 0},
+        {"plane normal too long",
+         [](Small &s) { s.planes[0].normal = fx_vec3_make(0, FX_ONE + FX_ONE / 512, 0); }, FXRT_ERR_SCENE,
+         FXRT_PART_PLANE, 0},
+        {"plane normal zero", [](Small &s) { s.planes[0].normal = fx_vec3_make(0, 0, 0); }, FXRT_ERR_SCENE,
+         FXRT_PART_PLANE, 0},
+        {"polygon beyond its vertices", [](Small &s) { s.polygons[0].first = 1; }, FXRT_ERR_ARGUMENT,
+         FXRT_PART_POLYGON, 0},
+        {"polygon material", [](Small &s) { s.polygons[0].material = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_POLYGON, 0},
+        {"patch material", [](Small &s) { s.patches[0].material = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_PATCH, 0},
+        {"cone material", [](Small &s) { s.cones[0].material = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_CONE, 0},
+        {"cone radius", [](Small &s) { s.cones[0].apex_radius = -FX_HALF; }, FXRT_ERR_SCENE, FXRT_PART_CONE, 0},
+        {"light's sphere", [](Small &s) { s.lights[0].sphere = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_LIGHT, 0},
+    };
+    if (fixed) {
+        std::vector<Case> range = {
+            {"sphere grows past the limit", [](Small &s) { s.spheres[1].center.x = kInside; }, FXRT_ERR_RANGE,
+             FXRT_PART_SPHERE, 1},
+            {"huge radius", [](Small &s) { s.spheres[0].radius = FXRT_COORD_LIMIT; }, FXRT_ERR_RANGE,
+             FXRT_PART_SPHERE, 0},
+            {"plane offset", [](Small &s) { s.planes[0].offset = -FXRT_COORD_LIMIT; }, FXRT_ERR_RANGE,
+             FXRT_PART_PLANE, 0},
+            {"plane normal huge", [](Small &s) { s.planes[0].normal = fx_vec3_make(FX_MAX, FX_MAX, FX_MAX); },
+             FXRT_ERR_RANGE, FXRT_PART_PLANE, 0},
+            {"vertex", [](Small &s) { s.vertices[2].z = FX_MIN; }, FXRT_ERR_RANGE, FXRT_PART_VERTEX, 2},
+            {"patch vertex", [](Small &s) { s.patches[0].vertex[1].y = FXRT_COORD_LIMIT; }, FXRT_ERR_RANGE,
+             FXRT_PART_PATCH, 0},
+            {"cone end grown by its radius", [](Small &s) { s.cones[0].apex.z = kInside; }, FXRT_ERR_RANGE,
+             FXRT_PART_CONE, 0},
+            {"light", [](Small &s) { s.lights[0].position.x = FXRT_COORD_LIMIT; }, FXRT_ERR_RANGE,
+             FXRT_PART_LIGHT, 0},
+            {"camera", [](Small &s) { s.scene.camera.from.y = -FXRT_COORD_LIMIT; }, FXRT_ERR_RANGE,
+             FXRT_PART_CAMERA, 0},
+        };
+        cases.insert(cases.end(), range.begin(), range.end());
+    } else {
+        const fx_real nan = std::numeric_limits<fx_real>::quiet_NaN(),
+                      inf = std::numeric_limits<fx_real>::infinity();
+        std::vector<Case> range = {
+            {"NaN colour", [nan](Small &s) { s.materials[0].color.y = nan; }, FXRT_ERR_RANGE, FXRT_PART_MATERIAL, 0},
+            {"infinite ior", [inf](Small &s) { s.materials[1].ior = inf; }, FXRT_ERR_RANGE, FXRT_PART_MATERIAL, 1},
+            {"NaN centre", [nan](Small &s) { s.spheres[1].center.z = nan; }, FXRT_ERR_RANGE, FXRT_PART_SPHERE, 1},
+            {"infinite vertex", [inf](Small &s) { s.vertices[0].x = -inf; }, FXRT_ERR_RANGE, FXRT_PART_VERTEX, 0},
+            {"NaN camera", [nan](Small &s) { s.scene.camera.at.x = nan; }, FXRT_ERR_RANGE, FXRT_PART_CAMERA, 0},
+        };
+        cases.insert(cases.end(), range.begin(), range.end());
+    }
+    for (const Case &c : cases) {
+        Small s;
+        c.spoil(s);
+        fxrt_scene_fault fault = {99, 99};
+        const fxrt_scene *scene = std::string(c.what) == "no scene" ? nullptr : &s.scene;
+        EXPECT_EQ(fxrt_scene_check(scene, &fault), c.status) << c.what;
+        EXPECT_STREQ(fxrt_scene_part_name(fault.part), fxrt_scene_part_name(c.part)) << c.what;
+        EXPECT_EQ(fault.index, c.index) << c.what;
+        if (scene) {
+            EXPECT_EQ(s.prepare(), c.status) << c.what << ": prepare checks first";
+        }
+    }
+}
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED // the coordinate limit is the fixed build's
+TEST(SceneCheck, LimitIsExclusive)
+{
+    Small s;
+    s.vertices[1].x = kInside;
+    s.spheres[0].center.x = kInside - s.spheres[0].radius;
+    s.lights[0].position = fx_vec3_make(-kInside, -kInside, kInside);
+    EXPECT_EQ(fxrt_scene_check(&s.scene, nullptr), FXRT_OK);
+    s.vertices[1].x = kInside + 1;
+    EXPECT_EQ(fxrt_scene_check(&s.scene, nullptr), FXRT_ERR_RANGE);
+}
+#endif
+
+TEST(SceneCheck, PartNames)
+{
+    EXPECT_STREQ(fxrt_scene_part_name(FXRT_PART_SCENE), "scene");
+    EXPECT_STREQ(fxrt_scene_part_name(FXRT_PART_VERTEX), "vertex");
+    EXPECT_STREQ(fxrt_scene_part_name(FXRT_PART_CAMERA), "camera");
+    EXPECT_STREQ(fxrt_scene_part_name(200), "unknown part");
+}
