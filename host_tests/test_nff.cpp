@@ -574,7 +574,7 @@ TEST(Nff, CorpusOfBadFiles)
         {FXRT_NFF_DEGENERATE, FXRT_ERR_SCENE},       {FXRT_NFF_ZERO_NORMAL, FXRT_ERR_SCENE},
         {FXRT_NFF_END_OF_FILE, FXRT_ERR_SYNTAX}};
     std::vector<Expectation> all = corpus();
-    ASSERT_GE(all.size(), 30u) << "run the tests from the project's root (host_tests/nff_bad)";
+    ASSERT_GE(all.size(), 40u) << "run the tests from the project's root (host_tests/nff_bad)";
     std::map<uint32_t, int> per_class;
     for (const Expectation &x : all) {
         ASSERT_TRUE(codes.count(x.code)) << x.file << ": unknown class '" << x.code << "' on its first line";
