@@ -425,6 +425,29 @@ TEST(NffScenes, OwnScenesFixedAgainstDouble)
     }
 }
 
+// The extremes a scene file can hold (host_tests/stress.nff: a sphere of radius
+// 5000 beside spheres of 0.002, a Phong exponent of 30000, glass in glass with
+// total internal reflection, a polygon edge-on, a cone almost a cylinder, five
+// levels deep): the fixed build's image stays close to the double build's, with
+// no garbage - hardly any channel more than 32 levels off.
+TEST(NffScenes, StressSceneStaysSane)
+{
+    const std::string args = "host_tests/stress.nff --depth 5";
+    std::vector<uint8_t> dbl = pixels(load(render("fxrt-double", args, "stress-double.ppm")));
+    for (const char *program : {"fxrt", "fxrt-float"}) {
+        std::string out = render(program, args, std::string("stress-") + program + ".ppm");
+        std::vector<uint8_t> p = pixels(load(out));
+        ASSERT_EQ(p.size(), dbl.size()) << program;
+        size_t far_off = 0;
+        for (size_t i = 0; i < p.size(); i++) far_off += std::abs(p[i] - dbl[i]) > 32;
+        double db = psnr(out, render("fxrt-double", args, std::string("stress-double-") + program + ".ppm"));
+        std::printf("host_tests/stress.nff 160x120: %s vs double PSNR %.2f dB, %zu of %zu channels > 32 levels off\n",
+                    program, db, far_off, p.size());
+        EXPECT_GE(db, std::string(program) == "fxrt" ? 38.0 : 55.0) << program;
+        EXPECT_LE(far_off, p.size() / 200) << program << ": more than 0.5% of the channels far off";
+    }
+}
+
 TEST(CommandLine, NffFilesAndErrors)
 {
     // the file's resolution is the default size; the output is named after it
