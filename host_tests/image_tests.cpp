@@ -17,6 +17,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <dirent.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -356,6 +357,38 @@ TEST(CommandLine, ErrorsAndExitStatus)
     piped_err << er.rdbuf();
     EXPECT_EQ(piped, 1) << piped_err.str();
     EXPECT_NE(piped_err.str().find("Broken pipe"), std::string::npos) << piped_err.str();
+}
+
+// A write that fails half-way (here at a file size limit, as a full disk or a
+// quota would): status 1 and a message, the earlier file of that name intact,
+// and no temporary file left beside it.
+TEST(Output, FailedWriteLeavesTheOldFileAndNoTemporary)
+{
+    std::string dir = temp_dir() + "/limited";
+    ASSERT_EQ(mkdir(dir.c_str(), 0755), 0);
+    std::string path = dir + "/out.ppm";
+    Outcome first = run("fxrt", "--size 16x12 -o " + path);
+    ASSERT_EQ(first.status, 0) << first.err;
+    std::vector<uint8_t> before = pixels(load(path));
+    std::string err_file = temp_dir() + "/limited-err.txt", status_file = temp_dir() + "/limited-status.txt";
+    std::string cmd = "( ulimit -f 8; " + bin_dir() + "/fxrt --size 400x300 -o " + path + " 2>" + err_file +
+                      "; echo $? >" + status_file + " )";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    std::ifstream st(status_file), er(err_file);
+    int status = -1;
+    st >> status;
+    std::stringstream err;
+    err << er.rdbuf();
+    EXPECT_EQ(status, 1) << err.str();
+    EXPECT_NE(err.str().find("File too large"), std::string::npos) << err.str();
+    EXPECT_EQ(pixels(load(path)), before) << "the old file is replaced only by a complete one";
+    DIR *d = opendir(dir.c_str());
+    ASSERT_NE(d, nullptr);
+    std::vector<std::string> names;
+    while (dirent *e = readdir(d))
+        if (e->d_name[0] != '.') names.push_back(e->d_name);
+    closedir(d);
+    EXPECT_EQ(names, std::vector<std::string>{"out.ppm"});
 }
 
 TEST(CommandLine, StatsCountRaysByKind)

@@ -16,9 +16,13 @@ int output_file_open(output_file *out, const char *program, const char *path)
     out->path = path;
     out->temporary = NULL;
     out->stream = NULL;
-    /* a reader that goes away (fxrt ... -o - | head) is a write error to report
-     * with exit status 1, not a signal that ends the program without a word */
+    /* a reader that goes away (fxrt ... -o - | head) or a file size limit
+     * (ulimit -f) is a write error to report with exit status 1, not a signal
+     * that ends the program without a word and leaves the temporary file */
     signal(SIGPIPE, SIG_IGN);
+#ifdef SIGXFSZ
+    signal(SIGXFSZ, SIG_IGN);
+#endif
     if (strcmp(path, "-") == 0) {
         out->stream = stdout;
         return 0;
