@@ -334,6 +334,11 @@ TEST(CommandLine, ErrorsAndExitStatus)
         EXPECT_NE(r.err.find("fxrt: "), std::string::npos) << bad << ": " << r.err;
         EXPECT_FALSE(exists(temp_dir() + "/never.ppm")) << bad;
     }
+    // input without end: refused at 256 MiB, not read until the memory is full
+    Outcome endless = run("fxrt", "/dev/zero -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(endless.status, 1);
+    EXPECT_NE(endless.err.find("256 MiB or more"), std::string::npos) << endless.err;
+    EXPECT_FALSE(exists(temp_dir() + "/never.ppm"));
     // a file that cannot be written: status 1, a message, and nothing left behind
     Outcome r = run("fxrt", "--size 16x12 -o /nonexistent-dir/out.ppm");
     EXPECT_EQ(r.status, 1);

@@ -15,6 +15,11 @@ static double seconds_now(void)
     return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
 }
 
+/* The largest scene file read: the SPD generators' largest sizes make files of
+ * tens of MB; a stream without end (/dev/zero) is refused instead of filling
+ * the memory. */
+#define MAX_FILE_BYTES ((size_t)256 << 20)
+
 /* The whole file in memory, or NULL with a message. */
 static char *read_file(const char *program, const char *path, size_t *size)
 {
@@ -28,6 +33,13 @@ static char *read_file(const char *program, const char *path, size_t *size)
     }
     do {
         if (*size == cap) {
+            if (cap >= MAX_FILE_BYTES) { /* /dev/zero, or a file no scene needs */
+                fprintf(stderr, "%s: %s: %u MiB or more, larger than any scene file fxrt reads\n", program,
+                        path, (unsigned)(MAX_FILE_BYTES >> 20));
+                free(text);
+                fclose(f);
+                return NULL;
+            }
             bigger = realloc(text, cap = cap ? 2 * cap : 65536);
             if (!bigger) {
                 fprintf(stderr, "%s: out of memory reading %s\n", program, path);
