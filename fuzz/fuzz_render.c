@@ -56,7 +56,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     static fxrt_light lights[CAPACITY];
     static fxrt_plane_fit polygon_fits[CAPACITY], patch_fits[CAPACITY];
     static fxrt_cone_fit cone_fits[CAPACITY];
-    static fxrt_bvh_node nodes[4 * CAPACITY];
+    /* up to 4 CAPACITY bounded primitives (spheres, polygons, patches, cones) */
+    static fxrt_bvh_node nodes[FXRT_BVH_NODE_CAPACITY(4 * CAPACITY)];
     static fxrt_bvh_ref refs[4 * CAPACITY];
     static image with, without;
     fxrt_nff_counts capacity = {CAPACITY, CAPACITY, CAPACITY, CAPACITY, CAPACITY, CAPACITY, CAPACITY};
@@ -95,9 +96,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (fxrt_nff_load_buffer((const char *)data, size, &nff, &arrays, &scene, &info) != FXRT_OK)
         return 0; /* bad input: the reader's target checks its errors */
 
+    /* the arrays' real sizes (2n - 1 nodes would claim more than there is once
+     * the scene has over 512 bounded primitives); room for 2n - 1 nodes always
+     * suffices, so any error is a finding */
     n = fxrt_bvh_primitive_count(&scene);
-    if (fxrt_bvh_build(&bvh, &scene, nodes, n ? 2 * n - 1 : 1, refs, n ? n : 1) != FXRT_OK)
-        abort(); /* room for 2n - 1 nodes always suffices */
+    if (n > sizeof refs / sizeof refs[0] ||
+        fxrt_bvh_build(&bvh, &scene, nodes, sizeof nodes / sizeof nodes[0], refs, sizeof refs / sizeof refs[0]) !=
+            FXRT_OK)
+        abort();
     scene.bvh = NULL;
     s1 = render(&scene, &options, &without);
     scene.bvh = &bvh;

@@ -2,7 +2,8 @@
  *
  * Spheres, polygons, patches and cones go into the tree; infinite planes stay
  * outside and are still tested one by one.  The caller owns the memory: at most
- * 2N - 1 nodes and N primitive references for N bounded primitives.  The build
+ * 2N - 1 nodes (FXRT_BVH_NODE_CAPACITY) and N primitive references for N bounded
+ * primitives; the build says what it needed when they are too small.  The build
  * is binned SAH (FXRT_BVH_BINS bins) with an explicit stack; below depth
  * FXRT_BVH_SAH_DEPTH it splits at the object median instead, so no node lies
  * deeper than FXRT_BVH_MAX_DEPTH and traversal needs a stack of fixed size.
@@ -45,16 +46,32 @@ typedef struct fxrt_bvh {
     const fxrt_bvh_ref *refs;
     uint32_t node_count, ref_count;
     uint32_t depth; /* of the deepest node, the root at 0 */
+    /* What fxrt_bvh_build needed, set also when it fails with FXRT_ERR_CAPACITY
+     * (the library cannot print, so this is how it says which array and how
+     * much): the references, n, and the nodes of this very tree, or, when the
+     * references had no room and so no tree was made, FXRT_BVH_NODE_CAPACITY(n),
+     * enough for any.  Not read by the traversal. */
+    uint32_t nodes_needed, refs_needed;
 } fxrt_bvh;
 
 /* The number of bounded primitives of a scene: what the arrays are sized by
- * (nodes: 2 n - 1, at least 1; refs: n). */
+ * (nodes: FXRT_BVH_NODE_CAPACITY(n); refs: n). */
 uint32_t fxrt_bvh_primitive_count(const fxrt_scene *scene);
+
+/* Nodes that hold the tree of any n primitives: a leaf holds at least one, so a
+ * binary tree has at most n leaves and 2n - 1 nodes (1 for n = 0).  For n up to
+ * FXRT_BVH_MAX_PRIMITIVES (2n - 1 then fits 32 bits); a constant expression for
+ * a constant n, e.g. for a static array. */
+#define FXRT_BVH_NODE_CAPACITY(n) ((n) > 0u ? 2u * (uint32_t)(n) - 1u : 1u)
 
 /* Builds the tree of a prepared scene into nodes[node_capacity] and
  * refs[ref_capacity] and describes it in *bvh (point scene->bvh at it to use
- * it).  FXRT_ERR_CAPACITY when an array is too small, FXRT_ERR_ARGUMENT for a
- * missing pointer, FXRT_ERR_RANGE for more than FXRT_BVH_MAX_PRIMITIVES. */
+ * it).  Writes no entry beyond either capacity.  FXRT_ERR_CAPACITY when an
+ * array is too small, with bvh->nodes_needed and bvh->refs_needed saying what
+ * it takes and an empty tree (node_count 0) in *bvh; node_capacity 0 (nodes
+ * may then be NULL) so asks for the exact node count of the tree.
+ * FXRT_ERR_ARGUMENT for a missing pointer or a polygon outside the vertex
+ * array, FXRT_ERR_RANGE for more than FXRT_BVH_MAX_PRIMITIVES. */
 fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node *nodes,
                            uint32_t node_capacity, fxrt_bvh_ref *refs, uint32_t ref_capacity);
 

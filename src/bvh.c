@@ -367,8 +367,10 @@ static void add_refs(fxrt_bvh_ref *refs, uint32_t *n, uint8_t kind, uint32_t cou
 fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node *nodes,
                            uint32_t node_capacity, fxrt_bvh_ref *refs, uint32_t ref_capacity)
 {
-    /* Depth-first: a node at depth d leaves at most one sibling per level above
-     * it on the stack, plus its own two children. */
+    /* Depth-first: when a node at depth d < FXRT_BVH_MAX_DEPTH is split, the
+     * stack holds at most one pending sibling for each depth 1..d plus its two
+     * children, d + 2 <= FXRT_BVH_MAX_DEPTH + 1 items; nodes at
+     * FXRT_BVH_MAX_DEPTH become leaves and push nothing. */
     build_item stack[FXRT_BVH_MAX_DEPTH + 2];
     uint32_t n, i, sp = 0, node_count, depth = 0;
     if (!bvh || !scene || (!nodes && node_capacity) || (!refs && ref_capacity))
@@ -376,13 +378,7 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
     bvh->nodes = nodes;
     bvh->refs = refs;
     bvh->node_count = bvh->ref_count = bvh->depth = 0;
-    n = fxrt_bvh_primitive_count(scene);
-    if (n > FXRT_BVH_MAX_PRIMITIVES)
-        return FXRT_ERR_RANGE;
-    if (n == 0)
-        return FXRT_OK;
-    if (ref_capacity < n || node_capacity < 1)
-        return FXRT_ERR_CAPACITY;
+    bvh->nodes_needed = bvh->refs_needed = 0;
     if ((scene->sphere_count && !scene->spheres) || (scene->polygon_count && !scene->polygons) ||
         (scene->patch_count && !scene->patches) || (scene->cone_count && !scene->cones))
         return FXRT_ERR_ARGUMENT;
@@ -390,6 +386,16 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
         const fxrt_polygon *p = &scene->polygons[i];
         if (!scene->vertices || p->first > scene->vertex_count || p->count > scene->vertex_count - p->first)
             return FXRT_ERR_ARGUMENT;
+    }
+    n = fxrt_bvh_primitive_count(scene);
+    if (n > FXRT_BVH_MAX_PRIMITIVES)
+        return FXRT_ERR_RANGE;
+    if (n == 0)
+        return FXRT_OK;
+    bvh->refs_needed = n;
+    if (ref_capacity < n) { /* the build works in the references: no tree without them */
+        bvh->nodes_needed = FXRT_BVH_NODE_CAPACITY(n);
+        return FXRT_ERR_CAPACITY;
     }
     n = 0;
     add_refs(refs, &n, FXRT_KIND_SPHERE, scene->sphere_count);
@@ -402,9 +408,12 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
     stack[sp].depth = 0;
     sp++;
     node_count = 1;
+    /* Nodes are only written, never read back, so the build goes on past the
+     * capacity and counts what the whole tree takes: the same tree, whatever
+     * room there is.  node_count stays below 2n <= 2^29. */
     while (sp > 0) {
         build_item it = stack[--sp];
-        fxrt_bvh_node *node = &nodes[it.node];
+        fxrt_bvh_node node;
         fxrt_bvh_ref *r = refs + it.first;
         bvh_box box, pb;
         bvh_key kmin[3], kmax[3], range[2];
@@ -423,14 +432,16 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
             }
         }
         for (a = 0; a < 3; a++) {
-            node->lo[a] = box.lo[a];
-            node->hi[a] = box.hi[a];
+            node.lo[a] = box.lo[a];
+            node.hi[a] = box.hi[a];
         }
         if (it.depth > depth)
             depth = it.depth;
         if (it.count <= FXRT_BVH_LEAF_SIZE || it.depth >= FXRT_BVH_MAX_DEPTH) {
-            node->index = it.first;
-            node->count = it.count;
+            node.index = it.first;
+            node.count = it.count;
+            if (it.node < node_capacity)
+                nodes[it.node] = node;
             continue;
         }
         for (a = 1; a < 3; a++)
@@ -446,10 +457,11 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
             if (mid == 0 || mid >= it.count)
                 mid = split_median(scene, r, it.count, axis);
         }
-        if (node_count > node_capacity - 2 || node_capacity < 2)
-            return FXRT_ERR_CAPACITY;
-        node->index = node_count;
-        node->count = 0;
+        /* mid in [1, count - 1]: no leaf is empty, hence at most 2n - 1 nodes */
+        node.index = node_count;
+        node.count = 0;
+        if (it.node < node_capacity)
+            nodes[it.node] = node;
         stack[sp].node = node_count + 1;
         stack[sp].first = it.first + mid;
         stack[sp].count = it.count - mid;
@@ -462,6 +474,9 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
         sp++;
         node_count += 2;
     }
+    bvh->nodes_needed = node_count;
+    if (node_count > node_capacity)
+        return FXRT_ERR_CAPACITY;
     bvh->node_count = node_count;
     bvh->ref_count = n;
     bvh->depth = depth;
