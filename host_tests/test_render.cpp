@@ -105,13 +105,13 @@ TEST(Render, RowBandsAndSinkFailure)
     EXPECT_EQ(render(l.scene, o, &none), FXRT_ERR_ARGUMENT);
     std::vector<uint8_t> tiny(4);
     fxrt_row_output out = {keep_row, &none};
-    EXPECT_EQ(fxrt_render(&l.scene, &l.options, tiny.data(), tiny.size(), &out, nullptr), FXRT_ERR_ARGUMENT);
+    EXPECT_EQ(fxrt_render(&l.scene, &l.options, tiny.data(), tiny.size(), &out, nullptr), FXRT_ERR_CAPACITY);
     EXPECT_EQ(none.rows, 0u);
 }
 
 // The workspace may start at any address (a byte array on a board), and the
 // static size FXRT_RENDER_WORKSPACE covers every sampling mode; one byte less
-// than fxrt_render_workspace_size is refused.
+// than fxrt_render_workspace_size is refused as a capacity error.
 TEST(Render, WorkspaceOfAnyAlignment)
 {
     Loaded l(&fxrt_builtin_whitted);
@@ -131,7 +131,7 @@ TEST(Render, WorkspaceOfAnyAlignment)
                 << int(sampling) << " offset " << offset;
             EXPECT_EQ(image.rgb, first.rgb) << int(sampling) << " offset " << offset;
             EXPECT_EQ(fxrt_render(&l.scene, &l.options, buffer.data() + offset, size - 1, &out, nullptr),
-                      FXRT_ERR_ARGUMENT);
+                      FXRT_ERR_CAPACITY);
         }
     }
 }

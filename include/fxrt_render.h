@@ -40,13 +40,20 @@ typedef struct fxrt_trace_options {
  * next: the last occluder of each of the first FXRT_SHADOW_CACHE_LIGHTS lights at
  * each of the first FXRT_SHADOW_CACHE_LEVELS levels of the ray tree (a mirror's
  * feelers start elsewhere than the eye ray's).  Fixed sizes, not options, so
- * that library and program agree on the type.  It changes no result, only the
- * time: zero it (all FXRT_NO_OCCLUDER) before the first ray. */
+ * that library and program agree on the type.  Lights and levels beyond them
+ * are traced without a cache entry (tested in full each time), which is why
+ * they need none.  It changes no result, only the time: zero it (all
+ * FXRT_NO_OCCLUDER) before the first ray. */
 #define FXRT_SHADOW_CACHE_LIGHTS 8
 #define FXRT_SHADOW_CACHE_LEVELS 4
 typedef struct fxrt_shadow_cache {
     fxrt_occluder last[FXRT_SHADOW_CACHE_LEVELS][FXRT_SHADOW_CACHE_LIGHTS];
 } fxrt_shadow_cache;
+
+/* The largest image side fxrt_view_setup and fxrt_render take: pixel
+ * coordinates up to it are fx_real in Q16.16, and a workspace for it fits a
+ * 32-bit size_t. */
+#define FXRT_MAX_IMAGE_SIZE 32767u
 
 /* The largest workspace fxrt_render_workspace_size gives for an image `width`
  * pixels wide (a constant expression for a constant width). */
@@ -56,7 +63,9 @@ typedef struct fxrt_shadow_cache {
 #define FXRT__WORKSPACE_ALIGN 8u /* the address the cache and corners start at is a multiple */
 
 /* The colour seen along an eye ray: the whole Whitted ray tree, traced as a loop
- * over an explicit stack of pending rays.  cache and stats may be NULL. */
+ * over an explicit stack of pending rays.  cache and stats may be NULL.  The
+ * stack has room for FXRT_MAX_DEPTH levels: a deeper options->depth is traced
+ * as FXRT_MAX_DEPTH (fxrt_render refuses it), and depth 0 as 1, the eye ray. */
 fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trace_options *options,
                    fxrt_shadow_cache *cache, fxrt_stats *stats);
 
@@ -93,11 +102,16 @@ typedef struct fxrt_render_options {
     fxrt_trace_options trace;
     uint8_t sampling;        /* enum fxrt_sampling */
     uint8_t grid;            /* rays per side for FXRT_SAMPLING_GRID, 1..16 */
-    uint8_t adaptive_levels; /* deepest subdivision for FXRT_SAMPLING_ADAPTIVE, 1..4 */
+    uint8_t adaptive_levels; /* deepest subdivision for FXRT_SAMPLING_ADAPTIVE, 0..4
+                              * (FXRT_ADAPTIVE_MAX_LEVELS; 0: the corners only) */
     uint8_t srgb;            /* 1: encode output with the sRGB curve; 0: linear */
     fx_real adaptive_threshold; /* corner difference that triggers subdivision */
     fx_real sample_offset;   /* where the centre ray crosses its pixel; 0.5: centre */
 } fxrt_render_options;
+
+/* The deepest adaptive subdivision: the sampler's stack holds 3 x levels + 1
+ * squares. */
+#define FXRT_ADAPTIVE_MAX_LEVELS 4
 
 /* Defaults: 160x120, all rows, depth 5, cut-off below what 8-bit output shows,
  * centre sampling, linear output. */
@@ -113,11 +127,16 @@ typedef struct fxrt_row_output {
     void *context;
 } fxrt_row_output;
 
-/* Bytes of workspace fxrt_render needs for these options. */
+/* Bytes of workspace fxrt_render needs for these options; 0 for a width it
+ * refuses (0 or above FXRT_MAX_IMAGE_SIZE). */
 size_t fxrt_render_workspace_size(const fxrt_render_options *options);
 
 /* Renders the rows asked for, top to bottom.  FXRT_ERR_ARGUMENT for bad options
- * or too small a workspace; FXRT_ERR_OUTPUT when the sink asked to stop. */
+ * (image sides 1..FXRT_MAX_IMAGE_SIZE, depth 1..FXRT_MAX_DEPTH, grid 1..16,
+ * adaptive_levels 0..FXRT_ADAPTIVE_MAX_LEVELS, rows within the image);
+ * FXRT_ERR_CAPACITY when workspace_size is below fxrt_render_workspace_size
+ * (the workspace is its only array: nothing is written then);
+ * FXRT_ERR_OUTPUT when the sink asked to stop. */
 fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *options,
                         void *workspace, size_t workspace_size, const fxrt_row_output *output,
                         fxrt_stats *stats);

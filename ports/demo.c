@@ -100,15 +100,18 @@ static int fail(const char *message)
     return 1;
 }
 
+/* Digits stop counting past 10^6, so a long number cannot wrap into range. */
 static int parse_size(const char *s, uint32_t *w, uint32_t *h)
 {
     unsigned long a = 0, b = 0;
-    while (*s >= '0' && *s <= '9')
-        a = a * 10 + (unsigned long)(*s++ - '0');
+    for (; *s >= '0' && *s <= '9'; s++)
+        if (a <= 1000000ul)
+            a = a * 10 + (unsigned long)(*s - '0');
     if (*s++ != 'x')
         return 0;
-    while (*s >= '0' && *s <= '9')
-        b = b * 10 + (unsigned long)(*s++ - '0');
+    for (; *s >= '0' && *s <= '9'; s++)
+        if (b <= 1000000ul)
+            b = b * 10 + (unsigned long)(*s - '0');
     if (*s || a == 0 || b == 0 || a > DEMO_MAX_WIDTH || b > 16384)
         return 0;
     *w = (uint32_t)a;
@@ -190,8 +193,11 @@ int main(int argc, char **argv)
         options.width = width;
         options.height = height;
     }
-    if (options.width > DEMO_MAX_WIDTH)
-        return fail("the scene is wider than the demo's row buffer");
+    if (options.width > DEMO_MAX_WIDTH) { /* the workspace is sized for DEMO_MAX_WIDTH */
+        printf("fxrt-board: the scene is %lu pixels wide, the workspace has room for %d (DEMO_MAX_WIDTH)\n",
+               (unsigned long)options.width, DEMO_MAX_WIDTH);
+        return 1;
+    }
     if (sampling >= 0)
         options.sampling = (uint8_t)sampling;
     if (depth)
@@ -218,6 +224,9 @@ int main(int argc, char **argv)
 
     if (sys_semihost_close(out.fd) != 0 || status != FXRT_OK) {
         sys_semihost_remove(temp);
+        if (status == FXRT_ERR_CAPACITY) /* not with the check above; named if it happens */
+            printf("fxrt-board: the render needs %lu bytes of workspace, there are %lu\n",
+                   (unsigned long)fxrt_render_workspace_size(&options), (unsigned long)sizeof workspace);
         return fail(status != FXRT_OK ? fxrt_status_text(status) : "cannot close the output file");
     }
     sys_semihost_remove(path);

@@ -15,7 +15,7 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
 {
     fx_vec3 forward = fx_vec3_sub(camera->at, camera->from), right;
     fx_real w, h, half;
-    if (width == 0 || height == 0 || width > 32767 || height > 32767)
+    if (width == 0 || height == 0 || width > FXRT_MAX_IMAGE_SIZE || height > FXRT_MAX_IMAGE_SIZE)
         return FXRT_ERR_ARGUMENT;
     if (forward.x == 0 && forward.y == 0 && forward.z == 0)
         return FXRT_ERR_ARGUMENT;

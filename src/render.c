@@ -36,12 +36,21 @@ void fxrt_encode_rgb(fx_vec3 color, int srgb, uint8_t rgb[3])
 
 /* The workspace: a row of bytes, then, aligned for any of the types below by the
  * address (a caller's byte array need not be), the shadow cache and (corner
- * sampling) two rows of corners. */
+ * sampling) two rows of corners.  fxrt_render_workspace_size adds up exactly
+ * these: 3 x width bytes, at most ALIGN - 1 of padding, the cache, and
+ * 2 x (width + 1) corners (corner_row writes x = 0..width). */
 FXRT_STATIC_ASSERT(sizeof(fxrt_shadow_cache) % FXRT__WORKSPACE_ALIGN == 0, cache_keeps_the_alignment);
+
+/* At FXRT_MAX_IMAGE_SIZE the largest workspace (double build: 24-byte vectors)
+ * is about 1.7 MB, so the sizes below cannot wrap even in a 32-bit size_t. */
+FXRT_STATIC_ASSERT(FXRT_RENDER_WORKSPACE(FXRT_MAX_IMAGE_SIZE) < 0x7FFFFFFFu, workspace_size_fits_32_bits);
 
 size_t fxrt_render_workspace_size(const fxrt_render_options *o)
 {
-    size_t size = 3u * (size_t)o->width + (FXRT__WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache);
+    size_t size;
+    if (o->width == 0 || o->width > FXRT_MAX_IMAGE_SIZE)
+        return 0; /* fxrt_render refuses it; and 3 x width could wrap a 32-bit size_t */
+    size = 3u * (size_t)o->width + (FXRT__WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache);
     if (o->sampling == FXRT_SAMPLING_CORNERS || o->sampling == FXRT_SAMPLING_ADAPTIVE)
         size += 2u * ((size_t)o->width + 1u) * sizeof(fx_vec3);
     return size;
@@ -77,8 +86,11 @@ static fx_real difference(fx_vec3 a, fx_vec3 b)
 /* Whitted's adaptive supersampling of the square (x, y, size) with its corner
  * colours: where the corners differ by more than the threshold, split it in four
  * and do the same to each, down to `levels` splits; the pixel is the area-weighted
- * mean.  An explicit stack instead of recursion: at most 3 * levels + 1 squares. */
-#define ADAPTIVE_MAX_LEVELS 4
+ * mean.  An explicit stack instead of recursion, depth first: splitting a square
+ * of level l < levels leaves at most 3 pending squares of each level 1..l and
+ * pushes 4 of level l + 1, so it never holds more than 3 levels + 1.  levels is
+ * clamped here (fxrt_render also refuses more), which is what bounds the stack. */
+#define ADAPTIVE_MAX_LEVELS FXRT_ADAPTIVE_MAX_LEVELS
 static fx_vec3 adaptive_pixel(const render_state *s, fx_real x, fx_real y, const fx_vec3 corner[4])
 {
     struct square {
@@ -152,15 +164,20 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     uint32_t x, y, end;
     fxrt_status status;
 
-    if (!scene || !options || !output || !output->sink || !workspace ||
-        workspace_size < fxrt_render_workspace_size(options) || options->width == 0 ||
-        options->height == 0 || options->trace.depth < 1 || options->trace.depth > FXRT_MAX_DEPTH ||
+    if (!scene || !options || !output || !output->sink || !workspace || options->width == 0 ||
+        options->height == 0 || options->width > FXRT_MAX_IMAGE_SIZE || options->height > FXRT_MAX_IMAGE_SIZE ||
+        options->trace.depth < 1 || options->trace.depth > FXRT_MAX_DEPTH ||
         options->sampling > FXRT_SAMPLING_ADAPTIVE ||
-        (options->sampling == FXRT_SAMPLING_GRID && (options->grid < 1 || options->grid > 16)))
+        (options->sampling == FXRT_SAMPLING_GRID && (options->grid < 1 || options->grid > 16)) ||
+        (options->sampling == FXRT_SAMPLING_ADAPTIVE && options->adaptive_levels > FXRT_ADAPTIVE_MAX_LEVELS))
         return FXRT_ERR_ARGUMENT;
     end = options->row_end ? options->row_end : options->height;
     if (options->row_begin >= end || end > options->height)
         return FXRT_ERR_ARGUMENT;
+    /* the one array of the caller's: its size, checked before anything is
+     * written, bounds every write below (the row, the cache, the corners) */
+    if (workspace_size < fxrt_render_workspace_size(options))
+        return FXRT_ERR_CAPACITY;
     status = fxrt_view_setup(&scene->camera, options->width, options->height, &s.view);
     if (status != FXRT_OK)
         return status;
