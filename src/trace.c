@@ -12,25 +12,35 @@
  *
  * A ray's weight is the product of the coefficients on its path, so the pixel is
  * the sum of weight x local colour over the tree, which is what the recursion
- * computes.  Depth-first, the stack holds at most one pending sibling per level
- * plus the two children of the deepest: FXRT_MAX_DEPTH + 1 entries.
+ * computes.
+ *
+ * The stack's bound.  Depth-first, the stack is ordered by level, with at most
+ * one ray of each level below its top one and at most two of the top one.  A
+ * ray of level d has children (two at most, of level d + 1) only when d < depth,
+ * so once they are pushed the stack holds at most one ray of each level
+ * 2..d and two of d + 1: d + 1 <= depth <= FXRT_MAX_DEPTH rays; depth is
+ * clamped to FXRT_MAX_DEPTH below, and that clamp is what bounds every write.
  */
 #include "shade.h"
 
-#define NO_MEDIUM 0xFFFFu
-
 enum ray_kind { RAY_EYE, RAY_REFLECTED, RAY_REFRACTED };
+/* A flag in pending_ray.kind: the ray travels inside the material `medium`.  A
+ * flag, not a reserved material index, so that all 65536 indices of a uint16_t
+ * are materials. */
+#define INSIDE 0x80u
+#define KIND_OF(k) ((k) & 0x7Fu)
 
 typedef struct pending_ray {
     fxrt_ray ray;
     fx_vec3 weight;
-    uint16_t medium; /* material of the object the ray travels inside, or NO_MEDIUM */
+    uint16_t medium; /* with INSIDE: the material of the object the ray travels inside */
     uint8_t depth;   /* the eye ray is 1 */
-    uint8_t kind;    /* enum ray_kind */
+    uint8_t kind;    /* enum ray_kind, | INSIDE */
 } pending_ray;
 
-#define TRACE_STACK_SIZE (FXRT_MAX_DEPTH + 1)
-FXRT_STATIC_ASSERT(TRACE_STACK_SIZE >= FXRT_MAX_DEPTH + 1, trace_stack_holds_the_deepest_tree);
+#define TRACE_STACK_SIZE (FXRT_MAX_DEPTH + 1) /* one more than the bound above shows */
+FXRT_STATIC_ASSERT(TRACE_STACK_SIZE >= FXRT_MAX_DEPTH, trace_stack_holds_the_deepest_tree);
+FXRT_STATIC_ASSERT(FXRT_MAX_DEPTH < 255, depth_fits_pending_ray_depth);
 
 static int worth_tracing(fx_vec3 w, fx_real min_weight)
 {
@@ -49,11 +59,11 @@ static fx_vec3 beer_lambert(fx_vec3 absorption, fx_real t)
 #if FXRT_STATS
 static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit)
 {
-    if (r->kind == RAY_EYE) {
+    if (KIND_OF(r->kind) == RAY_EYE) {
         stats->primary_rays++;
         stats->primary_hits += (uint64_t)hit;
     } else {
-        if (r->kind == RAY_REFLECTED)
+        if (KIND_OF(r->kind) == RAY_REFLECTED)
             stats->reflected_rays++;
         else
             stats->refracted_rays++;
@@ -88,7 +98,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 #endif
     stack[0].ray = *eye;
     stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
-    stack[0].medium = NO_MEDIUM;
+    stack[0].medium = 0;
     stack[0].depth = 1;
     stack[0].kind = RAY_EYE;
     pending = 1;
@@ -112,7 +122,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, scene->background));
             continue;
         }
-        if (r.medium != NO_MEDIUM)
+        if (r.kind & INSIDE)
             r.weight = fx_vec3_mul(r.weight, beer_lambert(scene->materials[r.medium].absorption, hit.t));
 
         /* the normal facing the ray: flipped when the ray leaves the object */
@@ -148,9 +158,9 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
                 c->ray.origin = fx_vec3_sub(hit.point, fxrt_surface_offset(n));
                 c->ray.direction = refracted;
                 c->ray.t_min = 0;
-                c->medium = leaving ? NO_MEDIUM : hit.material;
+                c->medium = hit.material;
                 c->depth = (uint8_t)(r.depth + 1);
-                c->kind = RAY_REFRACTED;
+                c->kind = (uint8_t)(leaving ? RAY_REFRACTED : RAY_REFRACTED | INSIDE);
                 pending++;
             }
         }
@@ -163,7 +173,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
                 c->ray.t_min = 0;
                 c->medium = r.medium;
                 c->depth = (uint8_t)(r.depth + 1);
-                c->kind = RAY_REFLECTED;
+                c->kind = (uint8_t)(RAY_REFLECTED | (r.kind & INSIDE));
                 pending++;
             }
         }
