@@ -283,6 +283,7 @@ static const char *const keyword_names[K_COUNT] = {"", "v", "from", "at", "up", 
 enum group { G_NONE, G_FROM, G_AT, G_UP, G_ANGLE, G_HITHER, G_RESOLUTION, G_BACKGROUND, G_LIGHT,
              G_LIGHT_COLOR, G_FILL, G_CONE, G_SPHERE, G_COUNT, G_VERTEX, G_PATCH_VERTEX };
 static const uint8_t group_size[] = {0, 3, 3, 3, 1, 1, 2, 3, 3, 3, 8, 8, 4, 1, 3, 6};
+FXRT_STATIC_ASSERT(sizeof group_size == G_PATCH_VERTEX + 1, a_size_for_every_group);
 
 /* how a number is converted */
 enum role { R_COORD, R_RADIUS, R_DISTANCE, R_PLAIN, R_SHINE, R_DIRECTION, R_WHOLE };
@@ -352,11 +353,19 @@ static void fail(reader *r, uint32_t code, uint32_t line, uint32_t column)
     r->message_length = 0;
 }
 
+/* Appends to the message, within FXRT_NFF_MESSAGE_SIZE bytes with its NUL.  A
+ * message that does not fit ends in "...", so a cut is never silent; the parts
+ * that matter come first (the capacity message's counts end by its 81st byte). */
+FXRT_STATIC_ASSERT(FXRT_NFF_MESSAGE_SIZE >= 82, messages_keep_their_counts);
 static void say_char(reader *r, char c)
 {
     if (r->message_length + 1 < FXRT_NFF_MESSAGE_SIZE) {
         r->error.message[r->message_length++] = c;
         r->error.message[r->message_length] = 0;
+    } else {
+        r->error.message[FXRT_NFF_MESSAGE_SIZE - 4] = '.';
+        r->error.message[FXRT_NFF_MESSAGE_SIZE - 3] = '.';
+        r->error.message[FXRT_NFF_MESSAGE_SIZE - 2] = '.';
     }
 }
 
@@ -447,12 +456,14 @@ static uint32_t capacity_of(const fxrt_nff_counts *c, int which)
 }
 
 /* Counts `add` more entries of an array: 1 when they fit, and then they may be
- * stored (in the second pass). */
+ * stored (in the second pass): every store goes to an index below the count,
+ * so below the capacity.  A count that would pass UINT32_MAX stays there and
+ * fits no array (its entries would have no uint32_t index). */
 static int room(reader *r, int which, uint32_t add)
 {
     uint32_t *needed = count_of(&r->needed, which), before = *needed;
-    *needed = add > UINT32_MAX - before ? UINT32_MAX : before + add;
-    if (*needed <= capacity_of(&r->arrays->capacity, which))
+    *needed = add >= UINT32_MAX - before ? UINT32_MAX : before + add;
+    if (*needed < UINT32_MAX && *needed <= capacity_of(&r->arrays->capacity, which))
         return !r->measuring;
     if (!r->overflow) {
         r->overflow = (uint8_t)(1 + which);
@@ -1252,6 +1263,10 @@ static void on_number(reader *r)
         r->have = 0;
         r->can_end = 0;
     }
+    /* have < group_size[group] <= 8 < MAX_VALUES: every group a number reaches
+     * here has a size of at least 1 (begin_entity gives every entity but v one,
+     * and v's numbers need one of its parts), and group_done is called, and
+     * have reset, when have reaches it */
     s = &r->values[r->have];
     s->line = r->token_line;
     s->column = r->token_column;
@@ -1411,6 +1426,8 @@ static void check_capacity(reader *r)
     say_u64(r, capacity_of(&r->arrays->capacity, which));
     say(r, ", the file needs ");
     say_u64(r, *count_of(&r->needed, which));
+    if (*count_of(&r->needed, which) == UINT32_MAX)
+        say(r, " or more");
     if (more) {
         say(r, " (and ");
         say_u64(r, (uint64_t)more);
@@ -1439,6 +1456,27 @@ static void empty_scene(fxrt_scene *scene, const fxrt_nff_arrays *arrays)
     scene->bvh = NULL;
 }
 
+/* 1 / sqrt(n) for n >= 1, the weight of each of n lights.  Beyond 32767 lights
+ * n is no Q16.16 number: 1 / sqrt(n) = 2^-k / sqrt(n / 4^k) with n / 4^k below
+ * 32768 (k <= 9 for n < 2^32; n / 4^k to 2^-16, rounded). */
+static fx_real light_weight(uint32_t n)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    int k = 1;
+    fx_real x;
+    if (n <= 32767)
+        return fx_rsqrt(fx_from_int((int32_t)n));
+    while ((n >> (2 * k)) > 32767)
+        k++;
+    /* n < 2^15 4^k, so n 2^(16 - 2k) < 2^31 */
+    x = 2 * k <= 16 ? (fx_real)(n << (16 - 2 * k))
+                    : (fx_real)((n >> (2 * k - 16)) + ((n >> (2 * k - 17)) & 1u));
+    return fx_div(FX_ONE >> k, fx_sqrt(x));
+#else
+    return n <= 32767 ? fx_rsqrt(fx_from_int((int32_t)n)) : fx_rsqrt((fx_real)n);
+#endif
+}
+
 /* The scene of a successful second pass: counts, lighting convention, fits. */
 static void build_scene(reader *r, fxrt_scene *scene)
 {
@@ -1455,7 +1493,7 @@ static void build_scene(reader *r, fxrt_scene *scene)
     scene->cone_count = r->needed.cones;
     scene->light_count = n;
     if (r->options->lighting != FXRT_NFF_LIGHTING_RAW) {
-        light = fx_rsqrt(fx_from_int((int32_t)(n == 0 ? 1 : n > 65536 ? 65536 : n)));
+        light = light_weight(n == 0 ? 1 : n);
         if (r->options->lighting == FXRT_NFF_LIGHTING_NOTES)
             light = fx_mul(light, FX_HALF); /* sqrt(n) / 2n */
         ambient = r->options->lighting == FXRT_NFF_LIGHTING_NOTES ? light : FX_ONE;

@@ -50,19 +50,30 @@ static char *read_file(const char *program, const char *path, size_t *size)
     return text;
 }
 
-/* Room for c entries of every array (one more, so that none is empty). */
+/* count + 1 entries of size bytes (one more, so that none is empty), or NULL
+ * when that many bytes do not fit a size_t: count + 1 in uint32_t would wrap
+ * to 0 for a saturated count, and the product could wrap on a 32-bit host. */
+static void *room_for(uint32_t count, size_t size)
+{
+    size_t n = (size_t)count + 1u;
+    if (n == 0 || n > SIZE_MAX / size)
+        return NULL;
+    return malloc(n * size);
+}
+
+/* Room for c entries of every array. */
 static int allocate(fxrt_nff_arrays *a, const fxrt_nff_counts *c)
 {
-    a->materials = malloc((c->materials + 1) * sizeof *a->materials);
-    a->spheres = malloc((c->spheres + 1) * sizeof *a->spheres);
-    a->polygons = malloc((c->polygons + 1) * sizeof *a->polygons);
-    a->vertices = malloc((c->vertices + 1) * sizeof *a->vertices);
-    a->patches = malloc((c->patches + 1) * sizeof *a->patches);
-    a->cones = malloc((c->cones + 1) * sizeof *a->cones);
-    a->lights = malloc((c->lights + 1) * sizeof *a->lights);
-    a->polygon_fits = malloc((c->polygons + 1) * sizeof *a->polygon_fits);
-    a->patch_fits = malloc((c->patches + 1) * sizeof *a->patch_fits);
-    a->cone_fits = malloc((c->cones + 1) * sizeof *a->cone_fits);
+    a->materials = room_for(c->materials, sizeof *a->materials);
+    a->spheres = room_for(c->spheres, sizeof *a->spheres);
+    a->polygons = room_for(c->polygons, sizeof *a->polygons);
+    a->vertices = room_for(c->vertices, sizeof *a->vertices);
+    a->patches = room_for(c->patches, sizeof *a->patches);
+    a->cones = room_for(c->cones, sizeof *a->cones);
+    a->lights = room_for(c->lights, sizeof *a->lights);
+    a->polygon_fits = room_for(c->polygons, sizeof *a->polygon_fits);
+    a->patch_fits = room_for(c->patches, sizeof *a->patch_fits);
+    a->cone_fits = room_for(c->cones, sizeof *a->cone_fits);
     a->capacity = *c;
     return a->materials && a->spheres && a->polygons && a->vertices && a->patches && a->cones &&
            a->lights && a->polygon_fits && a->patch_fits && a->cone_fits;
