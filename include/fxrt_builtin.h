@@ -33,7 +33,9 @@ const fxrt_builtin *fxrt_builtin_at(uint32_t i);
 
 /* Copies the scene, prepares (and so checks) it into `fits` (each array
  * FXRT_BUILTIN_MAX_FITS long; not used, and may be NULL, for a prepared scene)
- * and sets *options to the scene's own render settings. */
+ * and sets *options to the scene's own render settings.  FXRT_ERR_CAPACITY
+ * when the scene has more polygons, patches or cones than FXRT_BUILTIN_MAX_FITS
+ * (builtin->scene's counts say how many), before anything is written. */
 fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
                               const fxrt_scene_fits *fits, fxrt_render_options *options);
 

@@ -35,8 +35,11 @@ fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
     options->sample_offset = builtin->sample_offset;
     if (builtin->prepared) /* tables of nff2c: the reader checked the scene and made its fits */
         return FXRT_OK;
-    if (!fits || scene->polygon_count > FXRT_BUILTIN_MAX_FITS ||
-        scene->patch_count > FXRT_BUILTIN_MAX_FITS || scene->cone_count > FXRT_BUILTIN_MAX_FITS)
+    if (!fits)
         return FXRT_ERR_ARGUMENT;
+    /* the fits arrays' room: the scene's counts are the sizes they would need */
+    if (scene->polygon_count > FXRT_BUILTIN_MAX_FITS || scene->patch_count > FXRT_BUILTIN_MAX_FITS ||
+        scene->cone_count > FXRT_BUILTIN_MAX_FITS)
+        return FXRT_ERR_CAPACITY;
     return fxrt_scene_prepare(scene, fits, NULL);
 }

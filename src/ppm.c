@@ -18,7 +18,7 @@ static size_t put_decimal(uint8_t *out, uint32_t v)
 fxrt_status fxrt_ppm_begin(fxrt_ppm *ppm, fxrt_byte_sink sink, void *context, uint32_t width,
                            uint32_t height, int text)
 {
-    uint8_t header[32];
+    uint8_t header[32]; /* "P6\n" + 10 digits + ' ' + 10 digits + "\n255\n": 29 bytes at most */
     size_t n = 0;
     if (!ppm || !sink || width == 0 || height == 0)
         return FXRT_ERR_ARGUMENT;
@@ -47,12 +47,14 @@ int fxrt_ppm_row(void *writer, uint32_t row, const uint8_t *rgb, uint32_t width)
     uint8_t line[72]; /* P3 lines stay within the format's 70 characters */
     size_t n = 0, i;
     (void)row;
-    if (width != ppm->width)
+    /* width 0 (a writer not set up by fxrt_ppm_begin) would end an empty line
+     * at line[-1] */
+    if (width != ppm->width || width == 0)
         return 1;
     if (!ppm->text)
         return ppm->sink(ppm->context, rgb, 3u * (size_t)width);
     for (i = 0; i < 3u * (size_t)width; i++) {
-        if (n + 4 > 70) {
+        if (n + 4 > 70) { /* a value takes at most 4 bytes, "255 ": n stays within 70 */
             line[n - 1] = '\n'; /* the last separator ends the line */
             if (ppm->sink(ppm->context, line, n) != 0)
                 return 1;
