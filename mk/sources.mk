@@ -43,7 +43,8 @@ TEST_SRCS := \
 	host_tests/test_render.cpp \
 	host_tests/test_nff.cpp \
 	host_tests/test_bvh.cpp \
-	host_tests/test_stress.cpp
+	host_tests/test_stress.cpp \
+	host_tests/test_limits.cpp
 
 # Test helpers in plain C99 (board programs can use them too).
 TEST_C_SRCS := \
