@@ -142,6 +142,7 @@ TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
         {"cone material", [](Small &s) { s.cones[0].material = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_CONE, 0},
         {"cone radius", [](Small &s) { s.cones[0].apex_radius = -FX_HALF; }, FXRT_ERR_SCENE, FXRT_PART_CONE, 0},
         {"light's sphere", [](Small &s) { s.lights[0].sphere = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_LIGHT, 0},
+        {"light's sphere below -1", [](Small &s) { s.lights[0].sphere = -2; }, FXRT_ERR_ARGUMENT, FXRT_PART_LIGHT, 0},
     };
     if (fixed) {
         std::vector<Case> range = {

@@ -116,7 +116,7 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
     }
     for (i = 0; i < scene->light_count; i++) {
         const fxrt_light *l = &scene->lights[i];
-        if (l->sphere >= (int32_t)scene->sphere_count)
+        if (l->sphere < -1 || l->sphere >= (int32_t)scene->sphere_count)
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_ARGUMENT);
         if (!point_within(l->position, 0) || !point_within(l->color, 0))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_RANGE);
