@@ -56,8 +56,11 @@ static int check_tree(const fxrt_scene *tables)
     fxrt_bvh built;
     const fxrt_bvh *given = tables->bvh;
     int bad = 0;
-    if (!nodes || !refs)
+    if (!nodes || !refs) {
+        free(nodes);
+        free(refs);
         return fail("out of memory");
+    }
     scene.bvh = NULL;
     if (fxrt_bvh_build(&built, &scene, nodes, capacity, refs, n) != FXRT_OK)
         bad = fail("fxrt_bvh_build failed on the tables' scene");
@@ -109,14 +112,18 @@ int main(int argc, char **argv)
     options.sampling = strcmp(argv[3], "center") == 0 ? FXRT_SAMPLING_CENTER : FXRT_SAMPLING_CORNERS;
     size = fxrt_render_workspace_size(&options);
     workspace = malloc(size);
+    if (!workspace)
+        return fail("out of memory");
     out = fopen(argv[4], "wb");
-    if (!workspace || !out)
-        return fail(!workspace ? "out of memory" : "cannot create the output file");
+    if (!out) { /* freed on every exit: check_nff2c.sh runs this under LeakSanitizer too */
+        free(workspace);
+        return fail("cannot create the output file");
+    }
     rows.sink = fxrt_ppm_row;
     rows.context = &ppm;
-    if (fxrt_ppm_begin(&ppm, file_sink, out, options.width, options.height, 0) != FXRT_OK)
-        return fail("cannot write the output file");
-    status = fxrt_render(&scene, &options, workspace, size, &rows, NULL);
+    status = fxrt_ppm_begin(&ppm, file_sink, out, options.width, options.height, 0);
+    if (status == FXRT_OK)
+        status = fxrt_render(&scene, &options, workspace, size, &rows, NULL);
     free(workspace);
     if (fclose(out) != 0 || status != FXRT_OK)
         return fail(status != FXRT_OK ? fxrt_status_text(status) : "cannot write the output file");

@@ -262,10 +262,11 @@ int main(int argc, char **argv)
     fxrt_render_options options;
     fxrt_status status;
     char default_output[64];
-    uint8_t *pixels;
-    uint32_t rows, t;
-    job *jobs;
-    pthread_t *workers;
+    uint8_t *pixels = NULL;
+    uint32_t rows, t, started = 0;
+    job *jobs = NULL;
+    pthread_t *workers = NULL;
+    int result = 1; /* every error after the scene is loaded goes to `done`, which frees */
     progress prog;
     fxrt_stats total;
     double start;
@@ -384,7 +385,7 @@ int main(int argc, char **argv)
     if (use_bvh) {
         double bvh_start = now();
         if (heap_bvh_build(&tree, program, &scene))
-            return 1;
+            goto done;
         scene.bvh = &tree.bvh;
         setup_seconds += now() - bvh_start;
     }
@@ -456,7 +457,7 @@ int main(int argc, char **argv)
     workers = calloc((size_t)threads, sizeof *workers);
     if (!pixels || !jobs || !workers) {
         fprintf(stderr, "%s: out of memory for a %ux%u image\n", program, options.width, rows);
-        return 1;
+        goto done;
     }
     pthread_mutex_init(&prog.lock, NULL);
     prog.next_row = options.row_begin;
@@ -476,8 +477,19 @@ int main(int argc, char **argv)
         j->progress = &prog;
         if (pthread_create(&workers[t], NULL, render_bands, j) != 0) {
             fprintf(stderr, "%s: cannot start thread %u\n", program, t);
-            return 1;
+            break;
         }
+        started++;
+    }
+    if (started < (uint32_t)threads) {
+        /* the threads that run use the image and the scene: empty the queue so
+         * that they stop after their band, and wait for them before freeing */
+        pthread_mutex_lock(&prog.lock);
+        prog.next_row = prog.end_row;
+        pthread_mutex_unlock(&prog.lock);
+        for (t = 0; t < started; t++)
+            pthread_join(workers[t], NULL);
+        goto done;
     }
     memset(&total, 0, sizeof total);
     status = FXRT_OK;
@@ -500,7 +512,7 @@ int main(int argc, char **argv)
     }
     if (status != FXRT_OK) {
         fprintf(stderr, "%s: render failed: %s\n", program, fxrt_status_text(status));
-        return 1;
+        goto done;
     }
     if (stats) {
         double trace_seconds = now() - prog.start;
@@ -530,13 +542,15 @@ int main(int argc, char **argv)
                     rays > 0 ? (double)total.node_visits / rays : 0.0);
         }
     }
-    if (save(output, pixels, options.width, rows, text))
-        return 1;
+    result = save(output, pixels, options.width, rows, text);
+done:
+    /* freed also on the error paths, so that LeakSanitizer checks every exit
+     * (the usage errors exit() with all of it still referenced from here) */
     free(pixels);
     heap_bvh_free(&tree);
     free(jobs);
     free(workers);
     if (scene_path)
         nff_file_free(&nff_arrays);
-    return 0;
+    return result;
 }

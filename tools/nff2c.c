@@ -387,11 +387,14 @@ int main(int argc, char **argv)
     if (nff_file_load(program, path, &nff, &arrays, &scene, &info))
         return 1;
     nff_file_render_options(&info, flags.spd, &options);
-    if (use_bvh && heap_bvh_build(&tree, program, &scene)) /* as fxrt builds it at run time */
+    /* on an error the arrays and the tree are freed too, so that LeakSanitizer
+     * can check every exit */
+    if ((use_bvh && heap_bvh_build(&tree, program, &scene)) || /* as fxrt builds it at run time */
+        output_file_open(&file, program, output ? output : "-")) {
+        nff_file_free(&arrays);
+        heap_bvh_free(&tree);
         return 1;
-
-    if (output_file_open(&file, program, output ? output : "-"))
-        return 1;
+    }
     out = file.stream;
     printable(base, shown, sizeof shown);
     fprintf(out, "/* %s.c - the NFF scene %s as const tables, written by tools/nff2c: do not edit.\n"
