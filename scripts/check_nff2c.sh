@@ -4,35 +4,64 @@
 # and the host float build; rendered on the host from the tables, with the BVH
 # and with --no-bvh tables, each equals `fxrt SCENE.nff` byte for byte, and the
 # tree in the tables is the one fxrt builds at run time (host_tests/nff2c_render.c);
-# a bad file or a bad option is refused (exit 1 / 2) and leaves no output file.
+# a bad file or a bad option is refused (exit 1 / 2) and leaves no output file;
+# an output that cannot be created is exit 1.
 # (The board test renders nff2c's balls_2 on every board, byte for byte as the
 # desktop.)  Needs make libs tools.
+#
+# FXRT_BIN_DIR names the folder of nff2c, fxrt and libfxrt.a (default build;
+# build/asan for the sanitized ones of make asan-tools), FXRT_RENDER_FLAGS the
+# flags nff2c_render is compiled and linked with (default -O2; the sanitizer
+# flags with build/asan, whose library needs their run-time).  With
+# FXRT_NFF2C_SAME_AS=DIR every C file must be byte for byte the one DIR/nff2c
+# writes, instead of being compiled by the four compilers: the run with DIR's
+# programs has compiled those (run_tests.sh: the sanitized nff2c against build/).
 set -eu
 cd "$(dirname "$0")/.."
 spd=${FXRT_SPD_DIR:-../shared/spd}
+bin=${FXRT_BIN_DIR:-build}
+render_flags=${FXRT_RENDER_FLAGS:--O2}
+same_as=${FXRT_NFF2C_SAME_AS:-}
 warnings=$(make --no-print-directory -s print-warnings)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 n=0
+compiles() { # C file, its name, all|gcc, nff2c's arguments: compiles it with gcc,
+             # and with all also with clang, for the host float build and for
+             # Cortex-M0; or checks that DIR/nff2c writes the same file
+    local c=$1 name=$2 which=$3
+    shift 3
+    if [ -n "$same_as" ]; then
+        "$same_as/nff2c" "$@" -o "$tmp/$name-same-as.c"
+        cmp -s "$c" "$tmp/$name-same-as.c" ||
+            { echo "check_nff2c: $name: $bin/nff2c wrote other tables than $same_as/nff2c"; exit 1; }
+        return
+    fi
+    gcc $warnings -Iinclude -c "$c" -o "$tmp/$name.o"
+    [ "$which" = all ] || return 0
+    clang $warnings -Iinclude -c "$c" -o "$tmp/$name-clang.o"
+    gcc $warnings -DFXRT_NUMBER=1 -Iinclude -c "$c" -o "$tmp/$name-float.o"
+    arm-none-eabi-gcc $warnings -mthumb -mcpu=cortex-m0 -Os --specs=picolibc.specs -Iinclude \
+        -c "$c" -o "$tmp/$name-m0.o"
+}
 size=48x48 # small: the --no-bvh tables test every primitive for every ray
 for f in "$spd"/*_1.nff; do
     [ -f "$f" ] || { echo "check_nff2c: no SPD files in $spd (set FXRT_SPD_DIR)"; exit 1; }
     name=$(basename "$f" .nff)
-    build/nff2c "$f" -o "$tmp/$name.c"
-    build/nff2c --no-bvh "$f" -o "$tmp/$name-nobvh.c"
+    "$bin/nff2c" "$f" -o "$tmp/$name.c"
+    "$bin/nff2c" --no-bvh "$f" -o "$tmp/$name-nobvh.c"
     grep -q "const fxrt_builtin fxrt_builtin_$name = {" "$tmp/$name.c"
     grep -q "static const fxrt_bvh bvh = " "$tmp/$name.c" || { echo "check_nff2c: $name: no BVH in the tables"; exit 1; }
     ! grep -q "fxrt_bvh_node" "$tmp/$name-nobvh.c" || { echo "check_nff2c: $name: a BVH despite --no-bvh"; exit 1; }
-    gcc $warnings -Iinclude -c "$tmp/$name.c" -o "$tmp/$name.o"
-    clang $warnings -Iinclude -c "$tmp/$name.c" -o "$tmp/$name-clang.o"
-    gcc $warnings -DFXRT_NUMBER=1 -Iinclude -c "$tmp/$name.c" -o "$tmp/$name-float.o"
-    arm-none-eabi-gcc $warnings -mthumb -mcpu=cortex-m0 -Os --specs=picolibc.specs -Iinclude \
-        -c "$tmp/$name.c" -o "$tmp/$name-m0.o"
+    compiles "$tmp/$name.c" "$name" all "$f"
+    [ -z "$same_as" ] || compiles "$tmp/$name-nobvh.c" "$name-nobvh" all --no-bvh "$f"
     # the image from the tables, with their tree and without, against the desktop's
-    build/fxrt "$f" --size $size --sampling center -o "$tmp/$name-desktop.ppm"
+    "$bin/fxrt" "$f" --size $size --sampling center -o "$tmp/$name-desktop.ppm"
+    gcc $warnings $render_flags -Iinclude -DNFF2C_SCENE="fxrt_builtin_$name" -c host_tests/nff2c_render.c \
+        -o "$tmp/$name-render.o"
     for tables in "$name" "$name-nobvh"; do
-        gcc $warnings -O2 -Iinclude -DNFF2C_SCENE="fxrt_builtin_$name" host_tests/nff2c_render.c \
-            "$tmp/$tables.c" build/libfxrt.a -o "$tmp/$tables-render" -lm
+        gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$tables.c" "$bin/libfxrt.a" \
+            -o "$tmp/$tables-render" -lm
         "$tmp/$tables-render" ${size%x*} ${size#*x} center "$tmp/$tables.ppm" 2>"$tmp/err" ||
             { echo "check_nff2c: $tables: $(cat "$tmp/err")"; exit 1; }
         cmp -s "$tmp/$name-desktop.ppm" "$tmp/$tables.ppm" ||
@@ -41,24 +70,37 @@ for f in "$spd"/*_1.nff; do
     n=$((n + 1))
 done
 # the render program with clang's strict warnings too (the loop builds it with gcc)
-clang $warnings -Iinclude -DNFF2C_SCENE=fxrt_builtin_balls_1 -c host_tests/nff2c_render.c -o "$tmp/render-clang.o"
+[ -n "$same_as" ] ||
+    clang $warnings -Iinclude -DNFF2C_SCENE=fxrt_builtin_balls_1 -c host_tests/nff2c_render.c -o "$tmp/render-clang.o"
 # scenes with empty tables: no lights, no materials (ISO C has no empty initialiser)
 printf 's 0 0 0 1\n' >"$tmp/no_lights.nff"
 printf 'v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\n' >"$tmp/view_only.nff"
 for name in no_lights view_only; do
-    build/nff2c "$tmp/$name.nff" -o - >"$tmp/$name.c"
-    gcc $warnings -Iinclude -c "$tmp/$name.c" -o "$tmp/$name.o"
+    "$bin/nff2c" "$tmp/$name.nff" -o - >"$tmp/$name.c"
+    compiles "$tmp/$name.c" "$name" gcc "$tmp/$name.nff"
     n=$((n + 1))
 done
 set +e
-build/nff2c host_tests/nff_bad/unknown_keyword.nff -o "$tmp/bad.c" 2>"$tmp/err"; rc=$?
+"$bin/nff2c" host_tests/nff_bad/unknown_keyword.nff -o "$tmp/bad.c" 2>"$tmp/err"; rc=$?
 set -e
 [ $rc -eq 1 ] || { echo "check_nff2c: a bad file gave exit $rc, not 1"; exit 1; }
 grep -q "unknown_keyword.nff:[0-9]*:[0-9]*: " "$tmp/err" || { echo "check_nff2c: no line:column in: $(cat "$tmp/err")"; exit 1; }
 [ ! -e "$tmp/bad.c" ] && [ ! -e "$tmp/bad.c.tmp" ] || { echo "check_nff2c: a bad file left output"; exit 1; }
 set +e
-build/nff2c --name 9lives "$spd/balls_1.nff" >/dev/null 2>&1; rc=$?
+"$bin/nff2c" --name 9lives "$spd/balls_1.nff" >/dev/null 2>&1; rc=$?
 set -e
 [ $rc -eq 2 ] || { echo "check_nff2c: a bad --name gave exit $rc, not 2"; exit 1; }
-echo "check_nff2c: $n scenes compile (the SPD ones for host fixed, clang, float and Cortex-M0, and render"\
-     "from the tables, with and without their BVH, as fxrt does at $size); errors refused"
+# an output that cannot be created, after the scene and its tree are loaded
+# (under LeakSanitizer: they must be freed on this path too)
+set +e
+"$bin/nff2c" "$spd/balls_1.nff" -o "$tmp/no-such-dir/balls_1.c" 2>"$tmp/err"; rc=$?
+set -e
+[ $rc -eq 1 ] && grep -q "cannot create" "$tmp/err" ||
+    { echo "check_nff2c: an output that cannot be created gave exit $rc: $(cat "$tmp/err")"; exit 1; }
+if [ -n "$same_as" ]; then
+    echo "check_nff2c: $bin/nff2c writes the tables $same_as/nff2c does for $n scenes; they render"\
+         "(with $render_flags), with and without their BVH, as $bin/fxrt does at $size; errors refused"
+else
+    echo "check_nff2c: $n scenes compile (the SPD ones for host fixed, clang, float and Cortex-M0, and render"\
+         "from the tables, with and without their BVH, as fxrt does at $size); errors refused"
+fi
