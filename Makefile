@@ -39,7 +39,7 @@ B := build
 HOST_OPT := -O2
 DEPFLAGS = -MMD -MP
 
-.PHONY: print-warnings fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
+.PHONY: print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -232,6 +232,32 @@ $(B)/image-tests/fxrt_image_tests: host_tests/image_tests.cpp host_tests/golden_
 	@mkdir -p $(@D)
 	$(CXX) $(CXX_WARNINGS) -O1 -Ihost_tests $< -o $@ $(OIIO_FLAGS) -lgtest -lgtest_main -pthread
 image-tests: $(B)/image-tests/fxrt_image_tests tools
+
+# The programs again under ASan and UBSan (-fno-sanitize-recover=all), for the
+# image tests and check_nff2c.sh to run (FXRT_BIN_DIR=build/asan): the same
+# names, the library objects in folders of their own, and the fixed library
+# build/asan/libfxrt.a for the render program check_nff2c.sh links with nff2c's
+# tables.  -g1: the reports need only file and line, and full debug information
+# took about a third longer to compile.
+ASAN_B := $(B)/asan
+ASAN_FLAGS := $(SANITIZE) -g1
+define ASAN_BUILD
+$(ASAN_B)/lib-$(1)/%.o: %.c
+	@mkdir -p $$(@D)
+	$(CC) $(WARNINGS) $(ASAN_FLAGS) $(NUMBER_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
+$(ASAN_B)/$(notdir $(TOOL_$(1))): $(TOOL_SRCS:%.c=$(ASAN_B)/lib-$(1)/%.o) $(LIB_SRCS:%.c=$(ASAN_B)/lib-$(1)/%.o)
+	$(CC) $(ASAN_FLAGS) $$^ -o $$@ -pthread -lm
+ASAN_TOOLS += $(ASAN_B)/$(notdir $(TOOL_$(1)))
+endef
+$(foreach t,fixed float double,$(eval $(call ASAN_BUILD,$(t))))
+$(ASAN_B)/libfxrt.a: $(LIB_SRCS:%.c=$(ASAN_B)/lib-fixed/%.o)
+	@rm -f $@
+	$(AR) rcs $@ $^
+$(ASAN_B)/nff2c: $(NFF2C_SRCS:%.c=$(ASAN_B)/lib-fixed/%.o) $(ASAN_B)/libfxrt.a
+	$(CC) $(ASAN_FLAGS) $^ -o $@ -lm
+asan-tools: $(ASAN_TOOLS) $(ASAN_B)/nff2c $(ASAN_B)/libfxrt.a
+print-asan-flags:
+	@echo $(ASAN_FLAGS)
 
 # Installs missing tools first; run_tests.sh builds and runs each part as a test.
 test:

@@ -234,7 +234,9 @@ TEST(FixedAgainstDouble, BuiltinScenesAt320x240)
 TEST(FixedAgainstDouble, EveryCameraAndSampling)
 {
     // every built-in scene through every camera and sampling mode at 320x240;
-    // the lower limits are what was measured, rounded down by a dB or so
+    // the lower limits are what was measured, rounded down by a dB or so.  Two
+    // threads (the same bytes as one): this is the longest image test, and it
+    // runs again on the sanitized programs
     struct Case {
         const char *args;
         double min_psnr[2]; // whitted, gallery
@@ -248,7 +250,7 @@ TEST(FixedAgainstDouble, EveryCameraAndSampling)
     const char *scenes[2] = {"whitted", "gallery"};
     for (const Case &c : cases)
         for (int k = 0; k < 2; k++) {
-            std::string args = std::string("--builtin ") + scenes[k] + " --size 320x240 " + c.args;
+            std::string args = std::string("--builtin ") + scenes[k] + " --size 320x240 --threads 2 " + c.args;
             std::string name = std::to_string(&c - cases) + scenes[k];
             double p = psnr(render("fxrt", args, "cam-fixed-" + name + ".ppm"),
                             render("fxrt-double", args, "cam-double-" + name + ".ppm"));
@@ -345,8 +347,9 @@ TEST(CommandLine, ErrorsAndExitStatus)
         EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
     }
     // a reader that goes away: a message and status 1, not death by SIGPIPE
+    // (two threads for the large image: the same bytes, half the wait)
     std::string status_file = temp_dir() + "/pipe-status.txt", err_file = temp_dir() + "/pipe-err.txt";
-    std::string cmd = "( " + bin_dir() + "/fxrt --size 1000x1000 -o - 2>" + err_file + "; echo $? >" +
+    std::string cmd = "( " + bin_dir() + "/fxrt --size 1000x1000 --threads 2 -o - 2>" + err_file + "; echo $? >" +
                       status_file + " ) | head -c 100 > /dev/null";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     std::ifstream st(status_file), er(err_file);

@@ -23,8 +23,10 @@ check() { # name, command...: one test that passes when the command does
     fi
 }
 
-gtest_binary() { # name, binary, xml report: runs it, counts its cases from the report
+gtest_binary() { # name, binary, xml report[, config[, VAR=value...]]: runs it (with
+                 # those variables), counts its cases from the report
     local name=$1 bin=$2 xml=$3 cfg=${4:-}
+    shift $(($# < 4 ? $# : 4))
     local t0=$SECONDS log="$B/logs/${name//[^A-Za-z0-9_.-]/_}.log"
     rm -f "$xml"
     if [ ! -x "$bin" ]; then
@@ -33,6 +35,7 @@ gtest_binary() { # name, binary, xml report: runs it, counts its cases from the 
     fi
     local env=()
     [ "$cfg" = fixed ] && env=(FXRT_ACCURACY_TABLE="$B/accuracy.md")
+    env+=("$@")
     env "${env[@]}" timeout 900 "$bin" --gtest_brief=1 --gtest_output="xml:$xml" >"$log" 2>&1
     local rc=$?
     if [ ! -f "$xml" ]; then
@@ -54,7 +57,7 @@ gtest_binary() { # name, binary, xml report: runs it, counts its cases from the 
     local mark=ok; [ "$f" -ne 0 ] && { mark=FAIL; failures+=("$name"); }
     printf '%-5s %-52s %3ds  %d cases, %d failed%s\n' "$mark" "$name" \
         $((SECONDS - t0)) "$n" "$f" "$([ "$s" -gt 0 ] && echo ", $s skipped")"
-    [ "$f" -ne 0 ] && grep -E '^\[  FAILED  \]|Failure|error:' "$log" | head -n 20 | sed 's/^/      /'
+    [ "$f" -ne 0 ] && grep -E '^\[  FAILED  \]|Failure|error:|Sanitizer' "$log" | head -n 20 | sed 's/^/      /'
     return 0
 }
 
@@ -82,6 +85,23 @@ gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/res
 check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
 check "check: gcc and clang at -O0/-O2/-Os render the built-ins to the same bytes" scripts/check_determinism.sh
 check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
+
+echo "== the programs again under ASan and UBSan (any report fails)"
+# abort_on_error: a report ends the program by SIGABRT, never with the status 1
+# that ASan and UBSan exit with by default, which is also what a test expects of
+# a bad file or a write error: no test can take a report for the error it
+# provoked (the image tests give a program killed by a signal status 128).  Each
+# runtime reads its own variable: UBSan's reports abort only by UBSAN_OPTIONS.
+# (Checked once each with a one-byte overread and a signed overflow put into
+# fxrt.c: all 13 image tests and the nff2c check failed.)
+sanitizer_env=(ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
+    UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1)
+check "build: fxrt, fxrt-float, fxrt-double, nff2c under ASan/UBSan" make --no-print-directory -j"$jobs" asan-tools
+gtest_binary "image tests under ASan/UBSan" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results-asan.xml" \
+    "" "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan
+check "check: nff2c under ASan/UBSan: the same tables, rendered as fxrt does" \
+    env "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan FXRT_NFF2C_SAME_AS=$B \
+    FXRT_RENDER_FLAGS="$(make --no-print-directory -s print-asan-flags)" scripts/check_nff2c.sh
 
 echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
 check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries
