@@ -94,6 +94,9 @@ struct Case {
     uint32_t index;
 };
 
+fx_real not_a_number() { return std::numeric_limits<fx_real>::quiet_NaN(); }
+fx_real infinity() { return std::numeric_limits<fx_real>::infinity(); }
+
 // Just inside and at the limit of the fixed build's coordinates.
 const fx_real kInside = FXRT_COORD_LIMIT - 1;
 
@@ -166,14 +169,12 @@ TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
         };
         cases.insert(cases.end(), range.begin(), range.end());
     } else {
-        const fx_real nan = std::numeric_limits<fx_real>::quiet_NaN(),
-                      inf = std::numeric_limits<fx_real>::infinity();
         std::vector<Case> range = {
-            {"NaN colour", [nan](Small &s) { s.materials[0].color.y = nan; }, FXRT_ERR_RANGE, FXRT_PART_MATERIAL, 0},
-            {"infinite ior", [inf](Small &s) { s.materials[1].ior = inf; }, FXRT_ERR_RANGE, FXRT_PART_MATERIAL, 1},
-            {"NaN centre", [nan](Small &s) { s.spheres[1].center.z = nan; }, FXRT_ERR_RANGE, FXRT_PART_SPHERE, 1},
-            {"infinite vertex", [inf](Small &s) { s.vertices[0].x = -inf; }, FXRT_ERR_RANGE, FXRT_PART_VERTEX, 0},
-            {"NaN camera", [nan](Small &s) { s.scene.camera.at.x = nan; }, FXRT_ERR_RANGE, FXRT_PART_CAMERA, 0},
+            {"NaN colour", [](Small &s) { s.materials[0].color.y = not_a_number(); }, FXRT_ERR_RANGE, FXRT_PART_MATERIAL, 0},
+            {"infinite ior", [](Small &s) { s.materials[1].ior = infinity(); }, FXRT_ERR_RANGE, FXRT_PART_MATERIAL, 1},
+            {"NaN centre", [](Small &s) { s.spheres[1].center.z = not_a_number(); }, FXRT_ERR_RANGE, FXRT_PART_SPHERE, 1},
+            {"infinite vertex", [](Small &s) { s.vertices[0].x = -infinity(); }, FXRT_ERR_RANGE, FXRT_PART_VERTEX, 0},
+            {"NaN camera", [](Small &s) { s.scene.camera.at.x = not_a_number(); }, FXRT_ERR_RANGE, FXRT_PART_CAMERA, 0},
         };
         cases.insert(cases.end(), range.begin(), range.end());
     }
