@@ -374,7 +374,7 @@ TEST(Limits, TraceStackAtMaxDepth)
         fxrt_ray eye = {fx_vec3_make(0, 0, 0), dir, 0};
         fxrt_stats st{};
         fxrt_trace_options t = full_tree(FXRT_MAX_DEPTH);
-        fx_vec3 c = fxrt_trace(&s.scene, &eye, &t, nullptr, &st);
+        fx_vec3 c = fxrt_trace(&s.scene, &eye, &t, nullptr, &st, nullptr);
         EXPECT_EQ(st.primary_hits, 1u);
         EXPECT_EQ(st.reflected_rays, secondary);
         EXPECT_EQ(st.refracted_rays, secondary);
@@ -382,13 +382,13 @@ TEST(Limits, TraceStackAtMaxDepth)
         for (uint32_t deeper : {FXRT_MAX_DEPTH + 1u, FXRT_MAX_DEPTH + 7u, 255u, UINT32_MAX}) {
             fxrt_stats st2{};
             fxrt_trace_options t2 = full_tree(deeper);
-            fx_vec3 c2 = fxrt_trace(&s.scene, &eye, &t2, nullptr, &st2);
+            fx_vec3 c2 = fxrt_trace(&s.scene, &eye, &t2, nullptr, &st2, nullptr);
             EXPECT_EQ(st2.reflected_rays, secondary) << deeper;
             EXPECT_EQ(std::memcmp(&c, &c2, sizeof c), 0) << deeper;
         }
         fxrt_stats st0{};
         fxrt_trace_options t0 = full_tree(0);
-        fxrt_trace(&s.scene, &eye, &t0, nullptr, &st0);
+        fxrt_trace(&s.scene, &eye, &t0, nullptr, &st0, nullptr);
         EXPECT_EQ(st0.primary_rays, 1u);
         EXPECT_EQ(st0.reflected_rays + st0.refracted_rays, 0u);
     }
@@ -415,8 +415,8 @@ TEST(Limits, ShadowCacheLightsAndLevels)
     for (int k = 0; k < 20; k++) {
         fxrt_ray eye = {fx_vec3_make(0, 0, 0), fx_vec3_normalize(vec(k - 10, 3, -7)), 0};
         fxrt_stats with{}, without{};
-        fx_vec3 a = fxrt_trace(&s.scene, &eye, &t, &g.cache, &with);
-        fx_vec3 b = fxrt_trace(&s.scene, &eye, &t, nullptr, &without);
+        fx_vec3 a = fxrt_trace(&s.scene, &eye, &t, &g.cache, &with, nullptr);
+        fx_vec3 b = fxrt_trace(&s.scene, &eye, &t, nullptr, &without, nullptr);
         EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << k;
         EXPECT_EQ(with.shadow_hits, without.shadow_hits) << k;
         shadow_rays += with.shadow_rays;
@@ -446,7 +446,7 @@ TEST(Limits, NinthLightIsNotCached)
     fxrt_ray eye = {vec(0, 1, 5), fx_vec3_normalize(vec(0, -1, -5)), 0};
     fxrt_trace_options t = full_tree(1);
     fxrt_stats st{};
-    fxrt_trace(&s.scene, &eye, &t, &cache, &st);
+    fxrt_trace(&s.scene, &eye, &t, &cache, &st, nullptr);
     EXPECT_EQ(st.shadow_rays, 9u);
     EXPECT_EQ(st.shadow_hits, 1u) << "the ninth light is blocked";
     for (int level = 0; level < FXRT_SHADOW_CACHE_LEVELS; level++)
@@ -473,7 +473,7 @@ TEST(Limits, MaterialIndex65535)
         ASSERT_EQ(s.prepare(), FXRT_OK);
         fxrt_ray eye = {fx_vec3_make(0, 0, 0), fx_vec3_make(0, 0, -FX_ONE), 0};
         fxrt_trace_options t = full_tree(3);
-        colour[k] = fxrt_trace(&s.scene, &eye, &t, nullptr, nullptr);
+        colour[k] = fxrt_trace(&s.scene, &eye, &t, nullptr, nullptr, nullptr);
     }
     EXPECT_EQ(std::memcmp(&colour[0], &colour[1], sizeof colour[0]), 0);
     EXPECT_NEAR((double)to_ld(colour[0].x), std::exp(-2.0), 1e-3) << "e^-2 through the sphere's diameter";

@@ -153,8 +153,8 @@ TEST(Render, ShadowCacheChangesNothing)
                 fxrt_ray ray;
                 if (!fxrt_view_ray(&view, fx_from_int((int32_t)x) + FX_HALF, fx_from_int((int32_t)y) + FX_HALF, &ray))
                     continue;
-                fx_vec3 a = fxrt_trace(&l.scene, &ray, &l.options.trace, &cache, &with);
-                fx_vec3 b = fxrt_trace(&l.scene, &ray, &l.options.trace, nullptr, &without);
+                fx_vec3 a = fxrt_trace(&l.scene, &ray, &l.options.trace, &cache, &with, nullptr);
+                fx_vec3 b = fxrt_trace(&l.scene, &ray, &l.options.trace, nullptr, &without, nullptr);
                 ASSERT_EQ(a.x, b.x) << fxrt_builtin_at(i)->name << " " << x << "," << y;
                 ASSERT_EQ(a.y, b.y);
                 ASSERT_EQ(a.z, b.z);

@@ -74,6 +74,14 @@
 #define FXRT_STATS 1
 #endif
 
+/* Record the ray tree of a pixel when asked to (fxrt_ray_tree.h: fxrt_trace's
+ * tree, fxrt_trace_pixel).  Unasked, recording costs a test of a null pointer
+ * per ray and light (about 1% of a render on Cortex-M0 and M3); 0 removes the
+ * code, and fxrt_trace and fxrt_trace_pixel then record nothing. */
+#if !defined(FXRT_RAY_TREE)
+#define FXRT_RAY_TREE 1
+#endif
+
 /* The most stack, in bytes, the render path (fxrt_render and everything it
  * calls) may take on any of the board CPUs, as GCC's call graph with stack
  * usage gives it (scripts/stack_report.sh --check, run by make test, fails
@@ -117,6 +125,9 @@
 #endif
 #if FXRT_MAX_DEPTH < 1 || FXRT_MAX_DEPTH > 64
 #error "FXRT_MAX_DEPTH must be between 1 and 64"
+#endif
+#if FXRT_RAY_TREE != 0 && FXRT_RAY_TREE != 1
+#error "FXRT_RAY_TREE must be 0 or 1"
 #endif
 #if FXRT_STATS != 0 && FXRT_STATS != 1
 #error "FXRT_STATS must be 0 or 1"

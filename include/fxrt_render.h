@@ -11,6 +11,7 @@
 #define FXRT_RENDER_H
 
 #include "fxrt_intersect.h"
+#include "fxrt_ray_tree.h"
 #include "fxrt_scene.h"
 
 #ifdef __cplusplus
@@ -63,11 +64,12 @@ typedef struct fxrt_shadow_cache {
 #define FXRT__WORKSPACE_ALIGN 8u /* the address the cache and corners start at is a multiple */
 
 /* The colour seen along an eye ray: the whole Whitted ray tree, traced as a loop
- * over an explicit stack of pending rays.  cache and stats may be NULL.  The
- * stack has room for FXRT_MAX_DEPTH levels: a deeper options->depth is traced
- * as FXRT_MAX_DEPTH (fxrt_render refuses it), and depth 0 as 1, the eye ray. */
+ * over an explicit stack of pending rays.  cache, stats and tree may be NULL;
+ * with a tree, every ray of it is recorded there (fxrt_ray_record).  The stack
+ * has room for FXRT_MAX_DEPTH levels: a deeper options->depth is traced as
+ * FXRT_MAX_DEPTH (fxrt_render refuses it), and depth 0 as 1, the eye ray. */
 fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trace_options *options,
-                   fxrt_shadow_cache *cache, fxrt_stats *stats);
+                   fxrt_shadow_cache *cache, fxrt_stats *stats, fxrt_ray_tree *tree);
 
 /* ---- cameras ---- */
 
@@ -140,6 +142,16 @@ size_t fxrt_render_workspace_size(const fxrt_render_options *options);
 fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *options,
                         void *workspace, size_t workspace_size, const fxrt_row_output *output,
                         fxrt_stats *stats);
+
+/* The colour of pixel (x, y) as fxrt_render computes it for these options (the
+ * same rays in the same sampling mode, the same bytes once encoded), with every
+ * ray of every eye ray of the pixel recorded in `tree`, eye ray k of the pixel
+ * with sample = k (in the order the sampler takes them: for corner and adaptive
+ * sampling the four corners first).  FXRT_ERR_ARGUMENT for bad options or a
+ * pixel outside the image (as fxrt_render); FXRT_ERR_CAPACITY when the tree had
+ * more records than room (the colour is right all the same). */
+fxrt_status fxrt_trace_pixel(const fxrt_scene *scene, const fxrt_render_options *options, uint32_t x,
+                             uint32_t y, fxrt_ray_tree *tree, fx_vec3 *color);
 
 /* A linear colour to RGB888: clamped to [0, 1], sRGB-encoded if asked, rounded. */
 void fxrt_encode_rgb(fx_vec3 color, int srgb, uint8_t rgb[3]);

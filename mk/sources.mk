@@ -14,6 +14,7 @@ LIB_SRCS := \
 	src/bvh.c \
 	src/shade.c \
 	src/trace.c \
+	src/ray_tree.c \
 	src/camera.c \
 	src/render.c \
 	src/ppm.c \
@@ -24,7 +25,7 @@ LIB_SRCS := \
 	scenes/gallery.c
 
 # The desktop programs (pthreads and stdio are fine here, not in the library).
-TOOL_SRCS := tools/fxrt.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c
+TOOL_SRCS := tools/fxrt.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c tools/ray_tree_out.c
 # NFF to C tables (fixed build only).
 NFF2C_SRCS := tools/nff2c.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c
 
@@ -42,6 +43,7 @@ TEST_SRCS := \
 	host_tests/test_intersect.cpp \
 	host_tests/test_render.cpp \
 	host_tests/test_scene.cpp \
+	host_tests/test_ray_tree.cpp \
 	host_tests/test_nff.cpp \
 	host_tests/test_bvh.cpp \
 	host_tests/test_stress.cpp \

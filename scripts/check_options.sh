@@ -38,7 +38,7 @@ fi
 # every documented non-default value builds the library with the strict warnings
 warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(sed -n 's/^\t\(src\/[a-z_0-9]*\.c\).*/\1/p' mk/sources.mk)
-for option in FXRT_STATS=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
+for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
     bad=0
     for f in $srcs; do
         $cc $warnings -Iinclude -Isrc -D$option -fsyntax-only "$f" >"$tmp/out" 2>&1 || { bad=1; break; }

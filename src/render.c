@@ -62,6 +62,7 @@ typedef struct render_state {
     fxrt_view view;
     fxrt_shadow_cache *cache;
     fxrt_stats *stats;
+    fxrt_ray_tree *tree; /* fxrt_trace_pixel's, or NULL */
 } render_state;
 
 /* The colour seen through the image point (x, y), in pixels. */
@@ -70,7 +71,7 @@ static fx_vec3 sample(const render_state *s, fx_real x, fx_real y)
     fxrt_ray ray;
     if (!fxrt_view_ray(&s->view, x, y, &ray))
         return fx_vec3_make(0, 0, 0); /* outside the fish-eye's circle */
-    return fxrt_trace(s->scene, &ray, &s->options->trace, s->cache, s->stats);
+    return fxrt_trace(s->scene, &ray, &s->options->trace, s->cache, s->stats, s->tree);
 }
 
 /* The mean of four colours.  A macro: as a function it takes twelve numbers,
@@ -146,12 +147,44 @@ static fx_vec3 adaptive_pixel(const render_state *s, fx_real x, fx_real y, const
     return total;
 }
 
+/* A pixel of centre or grid sampling, whose rays are its own.  (Inline: in
+ * fxrt_render's loop a call per pixel would cost as much as a ray's setup.) */
+FX_INLINE fx_vec3 own_rays_pixel(const render_state *s, uint32_t x, uint32_t y)
+{
+    fx_vec3 c;
+    if (s->options->sampling == FXRT_SAMPLING_GRID && s->options->grid > 1) {
+        /* grid x grid rays at the centres of equal sub-squares */
+        uint32_t i, j, g = s->options->grid;
+        fx_real step = fx_ratio(1, (int32_t)g), weight = fx_mul(step, step);
+        c = fx_vec3_make(0, 0, 0);
+        for (j = 0; j < g; j++)
+            for (i = 0; i < g; i++) {
+                fx_real sx = fx_add(fx_from_int((int32_t)x), fx_mul(step, fx_add(fx_from_int((int32_t)i), FX_HALF)));
+                fx_real sy = fx_add(fx_from_int((int32_t)y), fx_mul(step, fx_add(fx_from_int((int32_t)j), FX_HALF)));
+                c = fx_vec3_add(c, fx_vec3_scale(sample(s, sx, sy), weight));
+            }
+        return c;
+    }
+    return sample(s, fx_add(fx_from_int((int32_t)x), s->options->sample_offset),
+                  fx_add(fx_from_int((int32_t)y), s->options->sample_offset));
+}
+
 /* One row of corner colours: the image points (x, y) for x = 0..width. */
 static void corner_row(const render_state *s, uint32_t y, fx_vec3 *corners)
 {
     uint32_t x;
     for (x = 0; x <= s->options->width; x++)
         corners[x] = sample(s, fx_from_int((int32_t)x), fx_from_int((int32_t)y));
+}
+
+/* The options fxrt_render and fxrt_trace_pixel take. */
+static int options_valid(const fxrt_render_options *o)
+{
+    return o && o->width > 0 && o->height > 0 && o->width <= FXRT_MAX_IMAGE_SIZE &&
+           o->height <= FXRT_MAX_IMAGE_SIZE && o->trace.depth >= 1 && o->trace.depth <= FXRT_MAX_DEPTH &&
+           o->sampling <= FXRT_SAMPLING_ADAPTIVE &&
+           !(o->sampling == FXRT_SAMPLING_GRID && (o->grid < 1 || o->grid > 16)) &&
+           !(o->sampling == FXRT_SAMPLING_ADAPTIVE && o->adaptive_levels > FXRT_ADAPTIVE_MAX_LEVELS);
 }
 
 fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *options,
@@ -164,12 +197,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     uint32_t x, y, end;
     fxrt_status status;
 
-    if (!scene || !options || !output || !output->sink || !workspace || options->width == 0 ||
-        options->height == 0 || options->width > FXRT_MAX_IMAGE_SIZE || options->height > FXRT_MAX_IMAGE_SIZE ||
-        options->trace.depth < 1 || options->trace.depth > FXRT_MAX_DEPTH ||
-        options->sampling > FXRT_SAMPLING_ADAPTIVE ||
-        (options->sampling == FXRT_SAMPLING_GRID && (options->grid < 1 || options->grid > 16)) ||
-        (options->sampling == FXRT_SAMPLING_ADAPTIVE && options->adaptive_levels > FXRT_ADAPTIVE_MAX_LEVELS))
+    if (!scene || !output || !output->sink || !workspace || !options_valid(options))
         return FXRT_ERR_ARGUMENT;
     end = options->row_end ? options->row_end : options->height;
     if (options->row_begin >= end || end > options->height)
@@ -184,6 +212,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     s.scene = scene;
     s.options = options;
     s.stats = stats;
+    s.tree = 0;
     aligned = rgb + 3u * (size_t)options->width;
     aligned += (FXRT__WORKSPACE_ALIGN - (uintptr_t)aligned % FXRT__WORKSPACE_ALIGN) % FXRT__WORKSPACE_ALIGN;
     s.cache = (fxrt_shadow_cache *)(void *)aligned;
@@ -217,28 +246,45 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
             above = below;
             below = swap;
         } else {
-            for (x = 0; x < options->width; x++) {
-                fx_vec3 c;
-                if (options->sampling == FXRT_SAMPLING_GRID && options->grid > 1) {
-                    /* grid x grid rays at the centres of equal sub-squares */
-                    uint32_t i, j, g = options->grid;
-                    fx_real step = fx_ratio(1, (int32_t)g), weight = fx_mul(step, step);
-                    c = fx_vec3_make(0, 0, 0);
-                    for (j = 0; j < g; j++)
-                        for (i = 0; i < g; i++) {
-                            fx_real sx = fx_add(fx_from_int((int32_t)x), fx_mul(step, fx_add(fx_from_int((int32_t)i), FX_HALF)));
-                            fx_real sy = fx_add(fx_from_int((int32_t)y), fx_mul(step, fx_add(fx_from_int((int32_t)j), FX_HALF)));
-                            c = fx_vec3_add(c, fx_vec3_scale(sample(&s, sx, sy), weight));
-                        }
-                } else {
-                    c = sample(&s, fx_add(fx_from_int((int32_t)x), options->sample_offset),
-                               fx_add(fx_from_int((int32_t)y), options->sample_offset));
-                }
-                fxrt_encode_rgb(c, options->srgb, rgb + 3 * x);
-            }
+            for (x = 0; x < options->width; x++)
+                fxrt_encode_rgb(own_rays_pixel(&s, x, y), options->srgb, rgb + 3 * x);
         }
         if (output->sink(output->context, y, rgb, options->width) != 0)
             return FXRT_ERR_OUTPUT;
     }
     return FXRT_OK;
+}
+
+fxrt_status fxrt_trace_pixel(const fxrt_scene *scene, const fxrt_render_options *options, uint32_t x,
+                             uint32_t y, fxrt_ray_tree *tree, fx_vec3 *color)
+{
+    render_state s;
+    fxrt_status status;
+    if (!scene || !color || !options_valid(options) || x >= options->width || y >= options->height)
+        return FXRT_ERR_ARGUMENT;
+    status = fxrt_view_setup(&scene->camera, options->width, options->height, &s.view);
+    if (status != FXRT_OK)
+        return status;
+    s.scene = scene;
+    s.options = options;
+    s.cache = 0; /* it changes no colour, only the time */
+    s.stats = 0;
+    s.tree = tree;
+    if (tree)
+        tree->sample = 0;
+    if (options->sampling == FXRT_SAMPLING_CORNERS || options->sampling == FXRT_SAMPLING_ADAPTIVE) {
+        /* the corners fxrt_render shares between pixels, in its order */
+        fx_vec3 c[4];
+        fx_real x0 = fx_from_int((int32_t)x), y0 = fx_from_int((int32_t)y);
+        fx_real x1 = fx_from_int((int32_t)x + 1), y1 = fx_from_int((int32_t)y + 1);
+        c[0] = sample(&s, x0, y0);
+        c[1] = sample(&s, x1, y0);
+        c[2] = sample(&s, x0, y1);
+        c[3] = sample(&s, x1, y1);
+        *color = options->sampling == FXRT_SAMPLING_CORNERS ? AVERAGE4(c[0], c[1], c[2], c[3])
+                                                             : adaptive_pixel(&s, x0, y0, c);
+    } else {
+        *color = own_rays_pixel(&s, x, y);
+    }
+    return tree && tree->needed > tree->capacity ? FXRT_ERR_CAPACITY : FXRT_OK;
 }

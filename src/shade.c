@@ -1,6 +1,7 @@
 /* shade.c - the local lighting model, shadow feelers, reflection, refraction and
  * the Fresnel terms. */
 #include "shade.h"
+#include "primitive.h"
 
 /* floor(coord / size) for size > 0: the index of the checker square.  In the
  * fixed build both are Q16.16, so their ratio is that of the raw integers: one
@@ -92,6 +93,51 @@ static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const
     return !blocked;
 }
 
+/* A blocked feeler whose blocker is not remembered (index 2^28 or more) */
+#define BLOCKED_UNNAMED 0xFFFFFFFFu
+
+/* The record of a feeler toward light `i`: where it ends (the light, or what
+ * blocks it: `blocker`, FXRT_NO_OCCLUDER when the light is visible). */
+static void record_feeler(const fxrt_scene *scene, uint32_t i, const fxrt_ray *feeler, fx_real distance,
+                          fxrt_occluder blocker, const fxrt__tally *tally)
+{
+    const fxrt_light *light = &scene->lights[i];
+    uint32_t number;
+    fxrt_ray_record *rec = fxrt__ray_tree_add(tally->tree, &number);
+    fx_real t = distance;
+    fx_vec3 normal;
+    if (!rec)
+        return;
+    rec->ray = *feeler;
+    rec->parent = tally->parent;
+    rec->light = i;
+    rec->kind = FXRT_RAY_SHADOW;
+    rec->depth = tally->tree->records[rec->parent].depth; /* kept, as it comes before */
+    rec->weight = tally->weight;
+    rec->color = fx_vec3_make(0, 0, 0); /* the light's share, once known (note_light) */
+    rec->material = 0;
+    rec->hit_kind = 0;
+    rec->primitive = FXRT_RECORD_NONE;
+    rec->hit = (uint8_t)(blocker != FXRT_NO_OCCLUDER);
+    if (blocker != FXRT_NO_OCCLUDER && blocker != BLOCKED_UNNAMED) {
+        t = FX_MAX;
+        rec->hit_kind = (uint8_t)fxrt__occluder_kind(blocker);
+        rec->primitive = fxrt__occluder_index(blocker);
+        (void)fxrt__hit_primitive(scene, rec->hit_kind, rec->primitive, 1, feeler, &t, &normal);
+    } else if (blocker == FXRT_NO_OCCLUDER && light->sphere >= 0) {
+        t = FX_MAX; /* where it enters the luminous sphere */
+        (void)fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, &t);
+    }
+    rec->t = t;
+}
+
+/* The light a feeler let through, into its record (the latest one, if kept). */
+static void note_light(fxrt_ray_tree *tree, fx_vec3 weight, fx_vec3 light)
+{
+    if (tree->count > 0 && tree->count == tree->needed)
+        tree->records[tree->count - 1].color = fx_vec3_mul(weight, light);
+}
+
 fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *normal,
                          const fx_vec3 *incoming, fxrt_occluder *shadow_cache, const fxrt__tally *tally)
 {
@@ -117,14 +163,24 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
         const fxrt_light *light = &scene->lights[i];
         fx_real distance, cos_phi;
         fx_vec3 term;
+        fxrt_occluder *last, spare;
+        int visible;
         feeler.direction = fx_vec3_normalize_length(fx_vec3_sub(light->position, feeler.origin), &distance);
         if (distance == 0)
             continue;
         cos_phi = fx_vec3_dot(n, feeler.direction);
         if (cos_phi <= 0 || (hit->kind == FXRT_KIND_PATCH && fx_vec3_dot(side, feeler.direction) <= 0))
             continue; /* the surface faces away: no feeler at all */
-        if (!light_visible(scene, light, &feeler, distance,
-                           shadow_cache && i < FXRT_SHADOW_CACHE_LIGHTS ? &shadow_cache[i] : 0, tally))
+        last = shadow_cache && i < FXRT_SHADOW_CACHE_LIGHTS ? &shadow_cache[i] : 0;
+        if (FXRT_RAY_TREE && tally->tree && !last) { /* a record names the blocker: a cache entry of its own */
+            spare = FXRT_NO_OCCLUDER;
+            last = &spare;
+        }
+        visible = light_visible(scene, light, &feeler, distance, last, tally);
+        if (FXRT_RAY_TREE && tally->tree)
+            record_feeler(scene, i, &feeler, distance,
+                          visible ? FXRT_NO_OCCLUDER : *last != FXRT_NO_OCCLUDER ? *last : BLOCKED_UNNAMED, tally);
+        if (!visible)
             continue;
         term = fx_vec3_scale(color, fx_mul(m->diffuse, cos_phi));
         if (m->specular > 0) {
@@ -136,7 +192,10 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
                 term = fx_vec3_add(term, fx_vec3_make(highlight, highlight, highlight));
             }
         }
-        result = fx_vec3_add(result, fx_vec3_mul(term, light->color));
+        term = fx_vec3_mul(term, light->color);
+        result = fx_vec3_add(result, term);
+        if (FXRT_RAY_TREE && tally->tree)
+            note_light(tally->tree, tally->weight, term);
     }
     return result;
 }

@@ -7,13 +7,21 @@
 /* The surface colour at a point: the material's colour, or its pattern. */
 fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point);
 
-/* What shading counts for statistics: feelers in stats, their work in counts
- * (either may be NULL).  One pointer: with one more argument gcc gives the
- * callers of fxrt_shade_local dynamic stack frames. */
+/* What shading counts for statistics, and records: feelers in stats, their work
+ * in counts, each feeler in tree (any may be NULL) as a child of record number
+ * `parent`, whose weight is `weight`.  One pointer: with one more argument gcc
+ * gives the callers of fxrt_shade_local dynamic stack frames. */
 typedef struct fxrt__tally {
     fxrt_stats *stats;
     fxrt_counts *counts;
+    fxrt_ray_tree *tree;
+    uint32_t parent;
+    fx_vec3 weight;
 } fxrt__tally;
+
+/* The next record of the tree, or NULL when it is full; *number gets its number
+ * either way (the tree's count of records so far). */
+fxrt_ray_record *fxrt__ray_tree_add(fxrt_ray_tree *tree, uint32_t *number);
 
 /* Emission + ambient + the sum over lights that the point sees of
  * (kd cos phi color + ks cos^shine theta) * light.  *n faces the viewer, *d is

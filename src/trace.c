@@ -23,7 +23,6 @@
  */
 #include "shade.h"
 
-enum ray_kind { RAY_EYE, RAY_REFLECTED, RAY_REFRACTED };
 /* A flag in pending_ray.kind: the ray travels inside the material `medium`.  A
  * flag, not a reserved material index, so that all 65536 indices of a uint16_t
  * are materials. */
@@ -35,7 +34,7 @@ typedef struct pending_ray {
     fx_vec3 weight;
     uint16_t medium; /* with INSIDE: the material of the object the ray travels inside */
     uint8_t depth;   /* the eye ray is 1 */
-    uint8_t kind;    /* enum ray_kind, | INSIDE */
+    uint8_t kind;    /* enum fxrt_ray_kind, | INSIDE */
 } pending_ray;
 
 #define TRACE_STACK_SIZE (FXRT_MAX_DEPTH + 1) /* one more than the bound above shows */
@@ -59,11 +58,11 @@ static fx_vec3 beer_lambert(fx_vec3 absorption, fx_real t)
 #if FXRT_STATS
 static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit)
 {
-    if (KIND_OF(r->kind) == RAY_EYE) {
+    if (KIND_OF(r->kind) == FXRT_RAY_PRIMARY) {
         stats->primary_rays++;
         stats->primary_hits += (uint64_t)hit;
     } else {
-        if (KIND_OF(r->kind) == RAY_REFLECTED)
+        if (KIND_OF(r->kind) == FXRT_RAY_REFLECTED)
             stats->reflected_rays++;
         else
             stats->refracted_rays++;
@@ -72,10 +71,46 @@ static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit)
 }
 #endif
 
+/* Starts the record of a ray taken from the stack, if there is room; returns
+ * its number (which its children and shadow rays name) either way. */
+static uint32_t record_ray(fxrt_ray_tree *tree, const pending_ray *r, uint32_t parent)
+{
+    uint32_t number;
+    fxrt_ray_record *rec = fxrt__ray_tree_add(tree, &number);
+    if (rec) {
+        rec->ray = r->ray;
+        rec->parent = parent;
+        rec->light = FXRT_RECORD_NONE;
+        rec->kind = (uint8_t)KIND_OF(r->kind);
+        rec->depth = r->depth;
+    }
+    return number;
+}
+
+/* What record `number` says of its ray's hit (found or not) and its colour. */
+static void record_hit(fxrt_ray_tree *tree, uint32_t number, const fxrt_hit *hit, int found,
+                       const fx_vec3 *weight, const fx_vec3 *color)
+{
+    fxrt_ray_record *rec;
+    if (number >= tree->count)
+        return; /* not kept */
+    rec = &tree->records[number];
+    rec->t = found ? hit->t : FX_MAX;
+    rec->primitive = found ? hit->index : FXRT_RECORD_NONE;
+    rec->hit_kind = found ? hit->kind : 0;
+    rec->material = found ? hit->material : 0;
+    rec->hit = (uint8_t)(found != 0);
+    rec->weight = *weight;
+    rec->color = *color;
+}
+
 fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trace_options *options,
-                   fxrt_shadow_cache *cache, fxrt_stats *stats)
+                   fxrt_shadow_cache *cache, fxrt_stats *stats, fxrt_ray_tree *tree)
 {
     pending_ray stack[TRACE_STACK_SIZE];
+    /* beside the stack, not in it, so that a pending ray stays 44 bytes, which
+     * Cortex-M0 copies without a call: the record numbers of their parents */
+    uint32_t parent[TRACE_STACK_SIZE];
     unsigned pending = 0;
     uint32_t depth = options->depth < FXRT_MAX_DEPTH ? options->depth : FXRT_MAX_DEPTH;
     fx_vec3 pixel = fx_vec3_make(0, 0, 0);
@@ -88,6 +123,10 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 #endif
     tally.stats = stats;
     tally.counts = 0;
+    if (!FXRT_RAY_TREE) /* compiled out: every test of it below goes */
+        tree = 0;
+    tally.tree = tree;
+    tally.parent = FXRT_RECORD_NONE;
 #if FXRT_STATS
     if (stats) {
         for (k = 0; k < 5; k++)
@@ -98,9 +137,10 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 #endif
     stack[0].ray = *eye;
     stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
+    parent[0] = FXRT_RECORD_NONE;
     stack[0].medium = 0;
     stack[0].depth = 1;
-    stack[0].kind = RAY_EYE;
+    stack[0].kind = FXRT_RAY_PRIMARY;
     pending = 1;
 
     while (pending > 0) {
@@ -111,15 +151,21 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         fx_real kr, kt, cos_i, eta, cos_t = 0;
         fx_vec3 refracted = d;
         fxrt_occluder *shadow_cache;
+        fx_vec3 color;
         int leaving, refracts, found;
 
+        if (tree) /* its number: what its shadow rays and children name */
+            tally.parent = record_ray(tree, &r, parent[pending]);
         found = fxrt_scene_hit(scene, &r.ray, FX_MAX, &hit, tally.counts);
 #if FXRT_STATS
         if (stats)
             count_ray(stats, &r, found);
 #endif
         if (!found) {
-            pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, scene->background));
+            color = fx_vec3_mul(r.weight, scene->background);
+            pixel = fx_vec3_add(pixel, color);
+            if (tree)
+                record_hit(tree, tally.parent, &hit, 0, &r.weight, &color);
             continue;
         }
         if (r.kind & INSIDE)
@@ -132,8 +178,12 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             n = fx_vec3_neg(n);
         m = &scene->materials[hit.material];
         shadow_cache = cache && r.depth <= FXRT_SHADOW_CACHE_LEVELS ? cache->last[r.depth - 1] : 0;
-        pixel = fx_vec3_add(pixel, fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &n, &d, shadow_cache,
-                                                                           &tally)));
+        if (tree)
+            tally.weight = r.weight; /* what its shadow rays' records say */
+        color = fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &n, &d, shadow_cache, &tally));
+        pixel = fx_vec3_add(pixel, color);
+        if (tree)
+            record_hit(tree, tally.parent, &hit, 1, &r.weight, &color);
         if (r.depth >= depth)
             continue;
 
@@ -158,9 +208,11 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
                 c->ray.origin = fx_vec3_sub(hit.point, fxrt_surface_offset(n));
                 c->ray.direction = refracted;
                 c->ray.t_min = 0;
+                if (tree)
+                    parent[pending] = tally.parent;
                 c->medium = hit.material;
                 c->depth = (uint8_t)(r.depth + 1);
-                c->kind = (uint8_t)(leaving ? RAY_REFRACTED : RAY_REFRACTED | INSIDE);
+                c->kind = (uint8_t)(leaving ? FXRT_RAY_REFRACTED : FXRT_RAY_REFRACTED | INSIDE);
                 pending++;
             }
         }
@@ -171,13 +223,17 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
                 c->ray.origin = fx_vec3_add(hit.point, fxrt_surface_offset(n));
                 c->ray.direction = fxrt_reflect(d, n);
                 c->ray.t_min = 0;
+                if (tree)
+                    parent[pending] = tally.parent;
                 c->medium = r.medium;
                 c->depth = (uint8_t)(r.depth + 1);
-                c->kind = (uint8_t)(RAY_REFLECTED | (r.kind & INSIDE));
+                c->kind = (uint8_t)(FXRT_RAY_REFLECTED | (r.kind & INSIDE));
                 pending++;
             }
         }
     }
+    if (tree)
+        tree->sample++; /* the next eye ray's records */
 #if FXRT_STATS
     if (stats) {
         for (k = 0; k < 5; k++)

@@ -27,6 +27,7 @@
 #include "fxrt_render.h"
 #include "nff_file.h"
 #include "output_file.h"
+#include "ray_tree_out.h"
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 #define NUMBER_NAME "fixed Q16.16"
@@ -78,6 +79,10 @@ static void help(void)
            "  --rows A:B          render only rows A to B-1 (an image B-A rows high)\n"
            "  --no-bvh            test every primitive for every ray (default: a BVH, built\n"
            "                      in the setup time)\n"
+           "  --ray-tree X,Y      print every ray of pixel (X, Y)'s ray tree on standard output:\n"
+           "                      kind, t, what it hit, weight, colour, origin, direction\n"
+           "  --ray-tree-svg FILE draw that tree over the image, projected by the camera\n"
+           "  --ray-tree-obj FILE write that tree's rays as OBJ lines (for a 3D viewer)\n"
            "  --help, --version\n"
            "For NFF files:\n"
            "  --spd               the SPD test procedure: 512x512 (unless --size), rays through\n"
@@ -239,6 +244,49 @@ static int save(const char *path, const uint8_t *pixels, uint32_t width, uint32_
     return output_file_close(&out, program, write_image(out.stream, pixels, width, height, text));
 }
 
+/* --ray-tree: the tree of one pixel, traced again with a recorder (the same
+ * colour as in the image), printed, and drawn if asked.  0, or 1 with a message. */
+static int show_ray_tree(const fxrt_scene *scene, const fxrt_render_options *options, const char *sampling,
+                         const ray_tree_picture *picture, const char *svg, const char *obj)
+{
+    uint32_t capacity = 4096;
+    fxrt_ray_record *records = NULL;
+    fxrt_ray_tree tree;
+    fx_vec3 color;
+    fxrt_status status;
+    int failed = 0;
+    for (;;) { /* once, or twice when the tree needs more room than the first guess */
+        free(records);
+        records = malloc((size_t)capacity * sizeof *records);
+        if (!records) {
+            fprintf(stderr, "%s: out of memory for %u ray records\n", program, capacity);
+            return 1;
+        }
+        fxrt_ray_tree_init(&tree, records, capacity);
+        status = fxrt_trace_pixel(scene, options, picture->x, picture->y, &tree, &color);
+        if (status != FXRT_ERR_CAPACITY || tree.needed == capacity || tree.needed > (1u << 24))
+            break;
+        capacity = tree.needed;
+    }
+    if (status != FXRT_OK) {
+        fprintf(stderr, "%s: cannot trace pixel %u,%u: %s\n", program, picture->x, picture->y,
+                fxrt_status_text(status));
+        free(records);
+        return 1;
+    }
+    ray_tree_print(stdout, &tree, picture->x, picture->y, color, sampling);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "%s: cannot write standard output: %s\n", program, strerror(errno));
+        failed = 1;
+    }
+    if (!failed && svg)
+        failed = ray_tree_svg(program, svg, &tree, picture);
+    if (!failed && obj)
+        failed = ray_tree_obj(program, obj, &tree, 0);
+    free(records);
+    return failed;
+}
+
 int main(int argc, char **argv)
 {
     const fxrt_builtin *builtin = fxrt_builtin_at(0);
@@ -260,6 +308,7 @@ int main(int argc, char **argv)
     fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
     fxrt_scene_fits fits;
     fxrt_render_options options;
+    fxrt_view view;
     fxrt_status status;
     char default_output[64];
     uint8_t *pixels = NULL;
@@ -270,6 +319,8 @@ int main(int argc, char **argv)
     progress prog;
     fxrt_stats total;
     double start;
+    long tree_x = -1, tree_y = -1;
+    const char *tree_svg = NULL, *tree_obj = NULL;
 
     nff_file_flags_init(&nff_flags);
     for (i = 1; i < argc; i++) {
@@ -348,6 +399,21 @@ int main(int argc, char **argv)
             *colon = 0;
             row_a = parse_whole(value, "--rows start", 0, 16383);
             row_b = parse_whole(colon + 1, "--rows end", 1, 16384);
+        } else if (strcmp(a, "--ray-tree") == 0) {
+            char *comma;
+            NEEDS_VALUE;
+            comma = strchr(value, ',');
+            if (!comma)
+                usage_error("--ray-tree needs X,Y, e.g. 160,120, not '%s'", value);
+            *comma = 0;
+            tree_x = parse_whole(value, "--ray-tree X", 0, 16383);
+            tree_y = parse_whole(comma + 1, "--ray-tree Y", 0, 16383);
+        } else if (strcmp(a, "--ray-tree-svg") == 0) {
+            NEEDS_VALUE;
+            tree_svg = value;
+        } else if (strcmp(a, "--ray-tree-obj") == 0) {
+            NEEDS_VALUE;
+            tree_obj = value;
         } else if (a[0] == '-') {
             usage_error("unknown option '%s'", a);
         } else if (scene_path) {
@@ -360,6 +426,8 @@ int main(int argc, char **argv)
 
     if (scene_path && have_builtin)
         usage_error("a scene file or --builtin, not both");
+    if ((tree_svg || tree_obj) && tree_x < 0)
+        usage_error("--ray-tree-svg and --ray-tree-obj draw the tree of --ray-tree X,Y");
     if (!scene_path && nff_file_flags_given(&nff_flags))
         usage_error("--spd, --two-sided, --strict, --scale and --lighting are for NFF scene files");
     start = now();
@@ -434,11 +502,11 @@ int main(int argc, char **argv)
         options.row_begin = 0;
         options.row_end = options.height;
     }
-    {
-        fxrt_view probe;
-        if (fxrt_view_setup(&scene.camera, options.width, options.height, &probe) != FXRT_OK)
-            usage_error("the camera cannot be set up with these options (field of view?)");
-    }
+    if (fxrt_view_setup(&scene.camera, options.width, options.height, &view) != FXRT_OK)
+        usage_error("the camera cannot be set up with these options (field of view?)");
+    if (tree_x >= (long)options.width || tree_y >= (long)options.height)
+        usage_error("--ray-tree %ld,%ld is not within the %ux%u image", tree_x, tree_y, options.width,
+                    options.height);
     if (!output && scene_path) { /* the file's name without its folder and .nff */
         char name[51];
         nff_file_name(scene_path, name, sizeof name);
@@ -448,6 +516,8 @@ int main(int argc, char **argv)
         snprintf(default_output, sizeof default_output, "%s.ppm", builtin->name);
         output = default_output;
     }
+    if (tree_x >= 0 && strcmp(output, "-") == 0)
+        usage_error("--ray-tree prints the tree on standard output: give the image a file (-o FILE)");
 
     rows = options.row_end - options.row_begin;
     if ((uint32_t)threads > rows)
@@ -543,6 +613,18 @@ int main(int argc, char **argv)
         }
     }
     result = save(output, pixels, options.width, rows, text);
+    if (result == 0 && tree_x >= 0) {
+        ray_tree_picture picture;
+        picture.view = &view;
+        picture.pixels = pixels;
+        picture.width = options.width;
+        picture.height = options.height;
+        picture.first = options.row_begin;
+        picture.rows = rows;
+        picture.x = (uint32_t)tree_x;
+        picture.y = (uint32_t)tree_y;
+        result = show_ray_tree(&scene, &options, sampling ? sampling : "center", &picture, tree_svg, tree_obj);
+    }
 done:
     /* freed also on the error paths, so that LeakSanitizer checks every exit
      * (the usage errors exit() with all of it still referenced from here) */

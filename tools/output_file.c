@@ -12,7 +12,7 @@
 int output_file_open(output_file *out, const char *program, const char *path)
 {
     struct stat st;
-    int fd;
+    int fd, existing;
     out->path = path;
     out->temporary = NULL;
     out->stream = NULL;
@@ -27,7 +27,8 @@ int output_file_open(output_file *out, const char *program, const char *path)
         out->stream = stdout;
         return 0;
     }
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) { /* a device or FIFO: as it is */
+    existing = stat(path, &st) == 0;
+    if (existing && !S_ISREG(st.st_mode)) { /* a device or FIFO: as it is */
         out->stream = fopen(path, "wb");
         if (!out->stream) {
             fprintf(stderr, "%s: cannot write %s: %s\n", program, path, strerror(errno));
@@ -42,6 +43,13 @@ int output_file_open(output_file *out, const char *program, const char *path)
     }
     sprintf(out->temporary, "%s.tmp.XXXXXX", path);
     fd = mkstemp(out->temporary);
+    if (fd >= 0) {
+        /* mkstemp makes the file 0600: give it the mode of the file it replaces,
+         * or what the umask gives a new one, as fopen would */
+        mode_t mask = umask(0);
+        umask(mask);
+        (void)fchmod(fd, existing ? st.st_mode & 07777 : 0666 & ~mask);
+    }
     if (fd < 0 || !(out->stream = fdopen(fd, "wb"))) {
         fprintf(stderr, "%s: cannot create %s: %s\n", program, path, strerror(errno));
         if (fd >= 0)

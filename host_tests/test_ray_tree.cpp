@@ -1,0 +1,369 @@
+// test_ray_tree.cpp - the recorded ray tree of a pixel (fxrt_trace_pixel):
+// its colour is the rendered pixel's in every scene, camera and sampling mode;
+// the colours of an eye ray's records add up to what the tracer returned; the
+// tree has the shape Whitted's model gives (a glass sphere spawns a reflected and
+// a refracted ray, total internal reflection exactly where Snell's law has no
+// solution, a shadow ray toward every light the surface faces); a full array is
+// reported, not overrun; each record prints as one aligned line.
+#include "test_support.h"
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <vector>
+
+#include "fxrt_builtin.h"
+#include "fxrt_render.h"
+
+namespace {
+
+struct Loaded {
+    fxrt_scene scene;
+    fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_render_options options;
+    explicit Loaded(const fxrt_builtin *b)
+    {
+        fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
+        EXPECT_EQ(fxrt_builtin_load(b, &scene, &fits, &options), FXRT_OK) << b->name;
+    }
+};
+
+std::vector<uint8_t> render(const fxrt_scene &scene, const fxrt_render_options &options)
+{
+    std::vector<uint8_t> rgb, workspace(fxrt_render_workspace_size(&options));
+    fxrt_row_output out = {[](void *c, uint32_t, const uint8_t *row, uint32_t w) {
+                               auto *v = static_cast<std::vector<uint8_t> *>(c);
+                               v->insert(v->end(), row, row + 3 * w);
+                               return 0;
+                           },
+                           &rgb};
+    EXPECT_EQ(fxrt_render(&scene, &options, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
+    return rgb;
+}
+
+struct Tree {
+    std::vector<fxrt_ray_record> records;
+    fxrt_ray_tree tree;
+    fx_vec3 color;
+    explicit Tree(uint32_t capacity = 1u << 16) : records(capacity) { fxrt_ray_tree_init(&tree, records.data(), capacity); }
+    fxrt_status trace(const fxrt_scene &scene, const fxrt_render_options &o, uint32_t x, uint32_t y)
+    {
+        fxrt_ray_tree_init(&tree, records.data(), (uint32_t)records.size());
+        return fxrt_trace_pixel(&scene, &o, x, y, &tree, &color);
+    }
+    const fxrt_ray_record &operator[](uint32_t i) const { return records[i]; }
+};
+
+// The shape every tree must have, whatever the scene.
+void check_shape(const fxrt_scene &scene, const Tree &t, const std::string &where)
+{
+    for (uint32_t i = 0; i < t.tree.count; i++) {
+        const fxrt_ray_record &r = t[i];
+        if (r.kind == FXRT_RAY_PRIMARY) {
+            ASSERT_EQ(r.parent, FXRT_RECORD_NONE) << where << " record " << i;
+            ASSERT_EQ(r.depth, 1) << where;
+            ASSERT_TRUE(i == 0 || t[i - 1].sample + 1 == r.sample) << where << ": a new eye ray, a new sample";
+            continue;
+        }
+        ASSERT_LT(r.parent, i) << where << " record " << i << ": after its parent";
+        const fxrt_ray_record &p = t[r.parent];
+        ASSERT_EQ(r.sample, p.sample) << where;
+        ASSERT_TRUE(p.hit) << where << ": only a ray that hits has children";
+        ASSERT_NE(p.kind, FXRT_RAY_SHADOW) << where;
+        if (r.kind == FXRT_RAY_SHADOW) {
+            ASSERT_EQ(r.depth, p.depth) << where;
+            ASSERT_LT(r.light, scene.light_count) << where;
+            ASSERT_EQ(r.weight.x, p.weight.x) << where;
+            if (r.hit) {
+                EXPECT_EQ(r.color.x, 0) << where << ": a blocked light adds nothing";
+            }
+        } else {
+            ASSERT_EQ(r.depth, p.depth + 1) << where;
+            ASSERT_EQ(r.light, FXRT_RECORD_NONE) << where;
+        }
+    }
+}
+
+// Adds each eye ray's record colours (not shadow rays', which are part of their
+// parent's) in the tracer's order: the same bits as the colour it returned.
+std::vector<fx_vec3> sample_sums(const Tree &t)
+{
+    std::vector<fx_vec3> sums;
+    for (uint32_t i = 0; i < t.tree.count; i++) {
+        const fxrt_ray_record &r = t[i];
+        if (r.sample >= sums.size()) sums.resize(r.sample + 1u, fx_vec3_make(0, 0, 0));
+        if (r.kind != FXRT_RAY_SHADOW) sums[r.sample] = fx_vec3_add(sums[r.sample], r.color);
+    }
+    return sums;
+}
+
+bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+// Field by field: the padding between them is not written.
+bool same(const fxrt_ray_record &a, const fxrt_ray_record &b)
+{
+    return same(a.ray.origin, b.ray.origin) && same(a.ray.direction, b.ray.direction) &&
+           a.ray.t_min == b.ray.t_min && a.t == b.t && same(a.weight, b.weight) && same(a.color, b.color) &&
+           a.parent == b.parent && a.primitive == b.primitive && a.light == b.light && a.material == b.material &&
+           a.sample == b.sample && a.kind == b.kind && a.depth == b.depth && a.hit_kind == b.hit_kind &&
+           a.hit == b.hit;
+}
+
+} // namespace
+
+// The tree's pixel is the image's pixel, for every built-in scene, camera and
+// sampling mode, and its shape holds.
+TEST(RayTree, PixelIsTheRenderedPixel)
+{
+    long pixels = 0, rays = 0;
+    for (uint32_t i = 0; fxrt_builtin_at(i); i++) {
+        const fxrt_builtin *b = fxrt_builtin_at(i);
+        for (uint8_t camera = FXRT_CAMERA_PINHOLE; camera <= FXRT_CAMERA_CYLINDER; camera++)
+            for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
+                Loaded l(b);
+                l.scene.camera.kind = camera;
+                if (camera == FXRT_CAMERA_FISHEYE) l.scene.camera.fov = fx_from_int(180);
+                if (camera == FXRT_CAMERA_ORTHO) l.scene.camera.fov = fx_from_int(8);
+                l.options.width = 20;
+                l.options.height = 15;
+                l.options.sampling = sampling;
+                l.options.grid = 3;
+                std::vector<uint8_t> image = render(l.scene, l.options);
+                Tree t;
+                for (uint32_t y = 0; y < 15; y += 2)
+                    for (uint32_t x = 0; x < 20; x += 3) {
+                        std::string where = std::string(b->name) + " camera " + std::to_string(camera) +
+                                            " sampling " + std::to_string(sampling) + " pixel " +
+                                            std::to_string(x) + "," + std::to_string(y);
+                        ASSERT_EQ(t.trace(l.scene, l.options, x, y), FXRT_OK) << where;
+                        uint8_t rgb[3];
+                        fxrt_encode_rgb(t.color, l.options.srgb, rgb);
+                        ASSERT_EQ(0, std::memcmp(rgb, &image[3 * (y * 20 + x)], 3)) << where;
+                        check_shape(l.scene, t, where);
+                        if (sampling == FXRT_SAMPLING_CENTER) {
+                            // one eye ray: its records' colours are the pixel's, bit for bit
+                            std::vector<fx_vec3> sums = sample_sums(t);
+                            fx_vec3 sum = sums.empty() ? fx_vec3_make(0, 0, 0) : sums[0];
+                            ASSERT_EQ(sum.x, t.color.x) << where;
+                            ASSERT_EQ(sum.y, t.color.y) << where;
+                            ASSERT_EQ(sum.z, t.color.z) << where;
+                        }
+                        pixels++;
+                        rays += t.tree.count;
+                    }
+            }
+    }
+    EXPECT_GT(rays, 3 * pixels) << "trees with more than an eye ray each";
+}
+
+// Every eye ray's records add up to what fxrt_trace returns for it.
+TEST(RayTree, ColoursAddUpToEachEyeRay)
+{
+    Loaded l(&fxrt_builtin_gallery);
+    fxrt_view view;
+    ASSERT_EQ(fxrt_view_setup(&l.scene.camera, l.options.width, l.options.height, &view), FXRT_OK);
+    Tree t;
+    int checked = 0;
+    for (uint32_t y = 0; y < l.options.height; y += 7)
+        for (uint32_t x = 0; x < l.options.width; x += 11) {
+            fxrt_ray eye;
+            ASSERT_TRUE(fxrt_view_ray(&view, fx_from_int((int32_t)x) + FX_HALF, fx_from_int((int32_t)y) + FX_HALF, &eye));
+            fxrt_ray_tree_init(&t.tree, t.records.data(), (uint32_t)t.records.size());
+            fx_vec3 with = fxrt_trace(&l.scene, &eye, &l.options.trace, nullptr, nullptr, &t.tree);
+            fx_vec3 without = fxrt_trace(&l.scene, &eye, &l.options.trace, nullptr, nullptr, nullptr);
+            ASSERT_EQ(with.x, without.x) << "recording changes nothing";
+            ASSERT_EQ(with.z, without.z);
+            fx_vec3 sum = sample_sums(t)[0];
+            ASSERT_EQ(sum.x, with.x) << x << "," << y;
+            ASSERT_EQ(sum.y, with.y) << x << "," << y;
+            ASSERT_EQ(sum.z, with.z) << x << "," << y;
+            checked++;
+        }
+    EXPECT_GT(checked, 100);
+}
+
+// The glass sphere of `whitted`: a primary ray that hits it spawns a reflected
+// and a refracted ray; inside, a ray meeting the surface beyond the critical
+// angle has only a reflected child (total internal reflection), below it also a
+// refracted one; every hit sends a shadow ray to the light when it faces it.
+TEST(RayTree, WhittedGlassSphere)
+{
+    Loaded l(&fxrt_builtin_whitted);
+    l.options.trace.min_weight = 0; // the whole tree, however faint
+    const uint16_t glass = l.scene.spheres[0].material;
+    ASSERT_GT(l.scene.materials[glass].transmit, 0) << "whitted's sphere 0 is the glass one";
+    const double ior = (double)to_ld(l.scene.materials[glass].ior);
+    Tree t;
+    int primaries = 0, total_internal = 0, leaving_refracted = 0, shadow_checks = 0;
+    for (uint32_t y = 0; y < l.options.height; y += 4)
+        for (uint32_t x = 0; x < l.options.width; x += 4) {
+            ASSERT_EQ(t.trace(l.scene, l.options, x, y), FXRT_OK);
+            check_shape(l.scene, t, "whitted " + std::to_string(x) + "," + std::to_string(y));
+            std::map<uint32_t, std::vector<uint32_t>> children;
+            for (uint32_t i = 1; i < t.tree.count; i++) children[t[i].parent].push_back(i);
+            for (uint32_t i = 0; i < t.tree.count; i++) {
+                const fxrt_ray_record &r = t[i];
+                if (r.kind == FXRT_RAY_SHADOW || !r.hit) continue;
+                int reflected = 0, refracted = 0, shadows = 0;
+                for (uint32_t c : children[i]) {
+                    reflected += t[c].kind == FXRT_RAY_REFLECTED;
+                    refracted += t[c].kind == FXRT_RAY_REFRACTED;
+                    shadows += t[c].kind == FXRT_RAY_SHADOW;
+                }
+                // the light: a shadow ray exactly when the surface faces it (from the ray's side)
+                fx_vec3 p = fxrt_ray_at(&r.ray, r.t);
+                auto d = [](fx_real v) { return (double)to_ld(v); };
+                double lx = d(l.scene.lights[0].position.x) - d(p.x), ly = d(l.scene.lights[0].position.y) - d(p.y),
+                       lz = d(l.scene.lights[0].position.z) - d(p.z);
+                if (r.hit_kind == FXRT_KIND_SPHERE) {
+                    const fxrt_sphere &s = l.scene.spheres[r.primitive];
+                    double nx = d(p.x) - d(s.center.x), ny = d(p.y) - d(s.center.y), nz = d(p.z) - d(s.center.z);
+                    double side = nx * d(r.ray.direction.x) + ny * d(r.ray.direction.y) +
+                                  nz * d(r.ray.direction.z); // > 0: leaving
+                    double facing = (nx * lx + ny * ly + nz * lz) * (side > 0 ? -1 : 1);
+                    double nl = std::sqrt(nx * nx + ny * ny + nz * nz) * std::sqrt(lx * lx + ly * ly + lz * lz);
+                    if (std::fabs(facing) > 1e-3 * nl) { // not grazing the terminator
+                        EXPECT_EQ(shadows, facing > 0 ? 1 : 0) << "record " << i << " at " << x << "," << y;
+                        shadow_checks++;
+                    }
+                    if (r.primitive == 0 && r.depth < l.options.trace.depth && to_ld(r.weight.x) > 0.01) {
+                        if (r.kind == FXRT_RAY_PRIMARY) {
+                            EXPECT_EQ(reflected, 1) << x << "," << y;
+                            EXPECT_EQ(refracted, 1) << x << "," << y;
+                            primaries++;
+                        }
+                        if (side > 0) { // from inside: Snell says whether it can leave
+                            double cos_i = side / std::sqrt(nx * nx + ny * ny + nz * nz);
+                            double sin2_t = ior * ior * (1 - cos_i * cos_i);
+                            if (std::fabs(sin2_t - 1) < 1e-3) continue; // at the critical angle
+                            if (sin2_t > 1) {
+                                EXPECT_EQ(refracted, 0) << "total internal reflection, record " << i;
+                                EXPECT_EQ(reflected, 1) << "total internal reflection, record " << i;
+                                total_internal++;
+                            } else {
+                                EXPECT_EQ(refracted, 1) << "record " << i << " at " << x << "," << y;
+                                leaving_refracted++;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    std::printf("whitted glass sphere: %d primary hits, %d internal rays leaving, %d totally reflected, "
+                "%d shadow-ray checks\n",
+                primaries, leaving_refracted, total_internal, shadow_checks);
+    EXPECT_GT(primaries, 50);
+    // a ray that enters a sphere meets its inside at the angle it refracted to,
+    // below the critical angle: no eye ray totally reflects inside a sphere
+    EXPECT_EQ(total_internal, 0);
+    EXPECT_GT(leaving_refracted, 50);
+    EXPECT_GT(shadow_checks, 1000);
+
+    // From inside, at the distance k r from the centre, square to the radius: the
+    // surface is met at sin i = k.  Beyond 1 / ior every bounce is total internal
+    // reflection, a chain of reflected rays and no refracted one; below, each hit
+    // also lets a refracted ray out.
+    const fxrt_sphere &s = l.scene.spheres[0];
+    for (double k : {0.3, 0.9}) {
+        fxrt_ray eye;
+        eye.origin = fx_vec3_add(s.center, fx_vec3_make(0, fx_mul(s.radius, from_ld(k)), 0));
+        eye.direction = fx_vec3_make(FX_ONE, 0, 0);
+        eye.t_min = 0;
+        fxrt_ray_tree_init(&t.tree, t.records.data(), (uint32_t)t.records.size());
+        fxrt_trace(&l.scene, &eye, &l.options.trace, nullptr, nullptr, &t.tree);
+        check_shape(l.scene, t, "from inside");
+        const bool total = k * ior > 1;
+        int refracted = 0, reflected = 0, lit = 0;
+        for (uint32_t i = 0; i < t.tree.count; i++) {
+            refracted += t[i].kind == FXRT_RAY_REFRACTED;
+            reflected += t[i].kind == FXRT_RAY_REFLECTED;
+            lit += t[i].kind == FXRT_RAY_SHADOW && !t[i].hit;
+        }
+        EXPECT_EQ(t[0].primitive, 0u);
+        EXPECT_EQ(reflected, (int)l.options.trace.depth - 1) << "k " << k << ": one mirror ray per level";
+        if (total) {
+            EXPECT_EQ(refracted, 0) << "k " << k << ": total internal reflection all the way";
+            EXPECT_EQ(lit, 0) << "inside, the glass itself is in the way of the light";
+        } else {
+            EXPECT_EQ(refracted, (int)l.options.trace.depth - 1) << "k " << k << ": each hit lets one out";
+        }
+    }
+}
+
+// A full array: the records that fit are kept (the first ones, as in a tree
+// with room), the rest are counted; the colour is the same.
+TEST(RayTree, FullArrayIsReportedNotOverrun)
+{
+    Loaded l(&fxrt_builtin_whitted);
+    l.options.sampling = FXRT_SAMPLING_CORNERS;
+    Tree whole;
+    ASSERT_EQ(whole.trace(l.scene, l.options, 200, 110), FXRT_OK);
+    ASSERT_GT(whole.tree.count, 8u);
+    for (uint32_t capacity : {0u, 1u, 5u, whole.tree.count - 1}) {
+        // guard records on both sides: nothing may be written there
+        std::vector<fxrt_ray_record> room(capacity + 2);
+        std::memset(room.data(), 0xA5, room.size() * sizeof room[0]);
+        fxrt_ray_tree tree;
+        fxrt_ray_tree_init(&tree, room.data() + 1, capacity);
+        fx_vec3 color;
+        EXPECT_EQ(fxrt_trace_pixel(&l.scene, &l.options, 200, 110, &tree, &color), FXRT_ERR_CAPACITY) << capacity;
+        EXPECT_EQ(tree.count, capacity);
+        EXPECT_EQ(tree.needed, whole.tree.count);
+        EXPECT_EQ(color.x, whole.color.x);
+        EXPECT_EQ(color.y, whole.color.y);
+        for (uint32_t i = 0; i < capacity; i++)
+            EXPECT_TRUE(same(room[i + 1], whole.records[i])) << "record " << i;
+        const unsigned char *before = reinterpret_cast<const unsigned char *>(&room[0]);
+        const unsigned char *after = reinterpret_cast<const unsigned char *>(&room[capacity + 1]);
+        for (size_t k = 0; k < sizeof room[0]; k++) {
+            ASSERT_EQ(before[k], 0xA5) << "written before the array";
+            ASSERT_EQ(after[k], 0xA5) << "written past the capacity of " << capacity;
+        }
+    }
+    fx_vec3 color;
+    EXPECT_EQ(fxrt_trace_pixel(&l.scene, &l.options, 200, 110, nullptr, &color), FXRT_OK) << "no tree: just the colour";
+    EXPECT_EQ(color.x, whole.color.x);
+    EXPECT_EQ(fxrt_trace_pixel(&l.scene, &l.options, l.options.width, 0, nullptr, &color), FXRT_ERR_ARGUMENT);
+    EXPECT_EQ(fxrt_trace_pixel(nullptr, &l.options, 0, 0, nullptr, &color), FXRT_ERR_ARGUMENT);
+}
+
+// Every record is one line with its columns where the heading puts them.
+TEST(RayTree, TextLinesLineUp)
+{
+    Loaded l(&fxrt_builtin_gallery);
+    l.options.sampling = FXRT_SAMPLING_ADAPTIVE;
+    Tree t;
+    char heading[FXRT_RAY_TREE_LINE];
+    size_t n = fxrt_ray_tree_heading(heading, sizeof heading);
+    ASSERT_GT(n, 100u);
+    const std::string h(heading);
+    const size_t hit_column = h.find("hit"), weight_column = h.find("weight"), origin_column = h.find("origin");
+    int lines = 0;
+    for (uint32_t y = 10; y < l.options.height; y += 37)
+        for (uint32_t x = 10; x < l.options.width; x += 53) {
+            ASSERT_EQ(t.trace(l.scene, l.options, x, y), FXRT_OK);
+            for (uint32_t i = 0; i < t.tree.count; i++) {
+                char text[FXRT_RAY_TREE_LINE];
+                size_t len = fxrt_ray_tree_line(&t.tree, i, text, sizeof text);
+                ASSERT_EQ(len, std::strlen(text));
+                ASSERT_LT(len + 1, sizeof text) << "FXRT_RAY_TREE_LINE holds a whole line";
+                const std::string s(text);
+                ASSERT_EQ(s.find('\n'), std::string::npos);
+                // the field before each column ends in a space, the column starts with text
+                for (size_t c : {hit_column, weight_column, origin_column}) {
+                    ASSERT_EQ(s[c - 1], ' ') << s;
+                }
+                EXPECT_NE(s[hit_column], ' ') << s;
+                EXPECT_NE(s.find(fxrt_ray_kind_name(t[i].kind)), std::string::npos) << s;
+                lines++;
+            }
+            char small[20];
+            size_t cut = fxrt_ray_tree_line(&t.tree, 0, small, sizeof small);
+            EXPECT_EQ(cut, std::strlen(small)) << "a short buffer gets what fits, terminated";
+            EXPECT_LT(cut, sizeof small);
+        }
+    EXPECT_GT(lines, 20);
+    char text[8];
+    EXPECT_EQ(fxrt_ray_tree_line(&t.tree, t.tree.count, text, sizeof text), 0u) << "no such record";
+}
