@@ -3,9 +3,12 @@
  *
  * So intersection, BVH build and traversal, shading and the cameras see
  * arbitrary geometry and materials under the sanitizers, and the two renders
- * must be the same bytes (the BVH never changes an answer): a crash, a
- * sanitizer report, an error status from a loaded scene or differing images is
- * a finding (abort).  The first byte picks the sampling and sides.
+ * must be the same bytes (the BVH never changes an answer); the ray tree of one
+ * pixel, recorded into a small array, must give that pixel (and with centre
+ * sampling, its records' colours must add up to it).  A crash, a sanitizer
+ * report, an error status from a loaded scene or a broken promise is a finding
+ * (abort).  The first byte picks the sampling, depth and sides, the second the
+ * pixel whose tree is recorded.
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -42,6 +45,39 @@ static fxrt_status render(const fxrt_scene *scene, const fxrt_render_options *op
     out.context = im;
     im->rows = 0;
     return fxrt_render(scene, options, workspace, sizeof workspace, &out, NULL);
+}
+
+/* One pixel's ray tree, recorded into a small array: the pixel is the image's,
+ * the records fit or are counted, and with one eye ray (centre sampling) their
+ * colours add up to the pixel's exactly. */
+static void check_ray_tree(const fxrt_scene *scene, const fxrt_render_options *options, uint8_t pick,
+                           const image *rendered)
+{
+    static fxrt_ray_record records[48];
+    fxrt_ray_tree tree;
+    fx_vec3 color, sum = fx_vec3_make(0, 0, 0);
+    uint32_t x = pick % WIDTH, y = (uint32_t)(pick / WIDTH) % HEIGHT, i;
+    uint8_t rgb[3];
+    fxrt_status status;
+    fxrt_ray_tree_init(&tree, records, sizeof records / sizeof records[0]);
+    status = fxrt_trace_pixel(scene, options, x, y, &tree, &color);
+    if (status != FXRT_OK && !(status == FXRT_ERR_CAPACITY && tree.needed > tree.capacity))
+        abort();
+    if (tree.count != (tree.needed < tree.capacity ? tree.needed : tree.capacity))
+        abort();
+    fxrt_encode_rgb(color, options->srgb, rgb);
+    if (memcmp(rgb, rendered->rgb + 3 * (y * WIDTH + x), 3) != 0)
+        abort(); /* not the rendered pixel */
+    if (options->sampling != FXRT_SAMPLING_CENTER || status != FXRT_OK)
+        return;
+    for (i = 0; i < tree.count; i++) {
+        if (records[i].kind != FXRT_RAY_SHADOW)
+            sum = fx_vec3_add(sum, records[i].color);
+        if (i > 0 && records[i].parent >= i)
+            abort(); /* a record before its parent */
+    }
+    if (tree.count > 0 && (sum.x != color.x || sum.y != color.y || sum.z != color.z))
+        abort();
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -112,5 +148,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         abort();
     if (s1 == FXRT_OK && (with.rows != HEIGHT || memcmp(with.rgb, without.rgb, sizeof with.rgb)))
         abort(); /* the tree changed a pixel */
+    if (s1 == FXRT_OK)
+        check_ray_tree(&scene, &options, size > 1 ? data[1] : 0, &with);
     return 0;
 }
