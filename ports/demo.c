@@ -3,12 +3,14 @@
  *
  * Arguments come from qemu's -append:
  *     [--builtin whitted|card|gallery|NFF] [--size WxH] [--sampling center|corners]
- *     [--depth N] [-o FILE]                  (defaults: whitted, its own size,
+ *     [--depth N] [--ray-tree X,Y] [-o FILE] (defaults: whitted, its own size,
  *                                             centre sampling, fxrt-board.ppm)
  * It prints, on the semihosting console, `name: value` lines: the scene and
  * options, the instructions the render executed (writing the file excluded),
  * per pixel, and the most stack the program used.  Exit status 0, or 1 with a
  * message.  The file is written under a temporary name and renamed when done.
+ * With --ray-tree X,Y it then prints that pixel's ray tree, one ray a line, as
+ * fxrt --ray-tree does.
  * Built with -DDEMO_NFF_SCENE=fxrt_builtin_NAME and the C tables tools/nff2c
  * wrote of an NFF file, it also knows that scene by its name (e.g. balls_2).
  */
@@ -133,6 +135,56 @@ static const fxrt_builtin *find_scene(const char *name)
     return fxrt_builtin_find(name);
 }
 
+/* --ray-tree X,Y: the ray tree of one pixel, after the render, as the desktop's
+ * fxrt --ray-tree prints it (the same library lines).  The records live on the
+ * stack here, where the render's frames were: no RAM is set aside for them. */
+#define DEMO_RAY_RECORDS 40
+static int print_ray_tree(const fxrt_scene *scene, const fxrt_render_options *options, uint32_t x, uint32_t y)
+{
+    fxrt_ray_record records[DEMO_RAY_RECORDS];
+    char line[FXRT_RAY_TREE_LINE];
+    fxrt_ray_tree tree;
+    fx_vec3 color;
+    uint32_t i;
+    fxrt_status status;
+    fxrt_ray_tree_init(&tree, records, DEMO_RAY_RECORDS);
+    status = fxrt_trace_pixel(scene, options, x, y, &tree, &color);
+    if (status != FXRT_OK && status != FXRT_ERR_CAPACITY)
+        return fail(fxrt_status_text(status));
+    printf("ray_tree: %lu,%lu\nray_tree_rays: %lu\n", (unsigned long)x, (unsigned long)y,
+           (unsigned long)tree.needed);
+    if (tree.needed > tree.count)
+        printf("ray_tree_kept: %lu (DEMO_RAY_RECORDS)\n", (unsigned long)tree.count);
+    fxrt_ray_tree_heading(line, sizeof line);
+    printf("%s\n", line);
+    for (i = 0; i < tree.count; i++) {
+        fxrt_ray_tree_line(&tree, i, line, sizeof line);
+        printf("%s\n", line);
+    }
+    return 0;
+}
+
+/* "X,Y" */
+static int parse_pixel(const char *s, uint32_t *x, uint32_t *y)
+{
+    uint32_t v[2] = {0, 0};
+    int k = 0, digits = 0;
+    for (; *s; s++) {
+        if (*s == ',' && k == 0 && digits) {
+            k = 1;
+            digits = 0;
+        } else if (*s >= '0' && *s <= '9' && digits < 5) {
+            v[k] = v[k] * 10u + (uint32_t)(*s - '0');
+            digits++;
+        } else {
+            return 0;
+        }
+    }
+    *x = v[0];
+    *y = v[1];
+    return k == 1 && digits > 0;
+}
+
 int main(int argc, char **argv)
 {
     const fxrt_builtin *builtin = fxrt_builtin_find("whitted");
@@ -150,6 +202,8 @@ int main(int argc, char **argv)
     output out;
     uint64_t instructions, pixels;
     char b1[24], b2[24], b3[24];
+    uint32_t tree_x = 0, tree_y = 0;
+    int want_tree = 0;
 
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -174,6 +228,11 @@ int main(int argc, char **argv)
             depth = (uint32_t)(v[0] - '0');
             if (v[0] < '1' || v[0] > '0' + FXRT_MAX_DEPTH || v[1])
                 return fail("--depth needs 1 to FXRT_MAX_DEPTH");
+            i++;
+        } else if (strcmp(a, "--ray-tree") == 0 && v) {
+            if (!parse_pixel(v, &tree_x, &tree_y))
+                return fail("--ray-tree needs X,Y");
+            want_tree = 1;
             i++;
         } else if (strcmp(a, "-o") == 0 && v) {
             path = v;
@@ -240,5 +299,10 @@ int main(int argc, char **argv)
            options.sampling == FXRT_SAMPLING_CORNERS ? "corners" : "center");
     printf("instructions: %s\ninstructions_per_pixel: %s\nstack_bytes: %s\n", decimal(instructions, b1),
            decimal((instructions + pixels / 2) / pixels, b2), decimal(stack_used(), b3));
+    if (want_tree) {
+        if (tree_x >= options.width || tree_y >= options.height)
+            return fail("--ray-tree X,Y is not within the image");
+        return print_ray_tree(&scene, &options, tree_x, tree_y);
+    }
     return 0;
 }

@@ -14,6 +14,9 @@ cases=("card 32x32 center" "card 32x32 corners" "whitted 160x120 center" "whitte
 spd_dir=${SPD_DIR:-${FXRT_SPD_DIR:-../shared/spd}}
 nff_scene=${BOARD_NFF_SCENE:-balls_2}
 [ -f "$spd_dir/$nff_scene.nff" ] && cases+=("$nff_scene 64x64 center" "$nff_scene 64x64 corners")
+# The ray tree of a pixel on the glass sphere, printed by the board over
+# semihosting: the same lines as the desktop's fxrt --ray-tree.
+cases+=("whitted 80x60 center 50,27")
 
 first_difference() { # a b: "pixel (x, y)" of the first differing byte of two PPMs
     python3 - "$1" "$2" <<'PY'
@@ -36,7 +39,28 @@ print("pixel (%d, %d), channel %d: %d here, %d on the desktop" % (p % w, p // w,
 PY
 }
 
-run_case() { # board scene size sampling: 0 when the board's file equals the desktop's
+# The tree's lines (heading and records) of what fxrt --ray-tree or the demo printed.
+tree_lines() { sed -n '/^    # ray/,$p' "$1" | grep -v -e '^instructions' -e '^stack_bytes'; }
+
+run_tree_case() { # board scene size sampling pixel: 0 when the board prints the desktop's tree
+    local board=$1 scene=$2 size=$3 sampling=$4 pixel=$5
+    local name="$scene-$size-$sampling-tree-${pixel/,/-}" desk="$out/desktop-$scene-$size-tree.txt"
+    local log="$out/$board-$scene-$size-tree.log"
+    build/fxrt --builtin "$scene" --size "$size" --sampling "$sampling" --ray-tree "$pixel" \
+        -o "$out/desktop-$scene-$size-tree.ppm" >"$desk" || return 1
+    if ! make --no-print-directory -s board-run-"$board" PROGRAM=demo-fixed \
+            ARGS="--builtin $scene --size $size --sampling $sampling --ray-tree $pixel -o $out/$board-tree.ppm" \
+            >"$log" 2>&1; then
+        echo "$board: $name: the demo failed:"; cat "$log"; return 1
+    fi
+    if [ "$(tree_lines "$desk" | wc -l)" -lt 3 ] || ! diff <(tree_lines "$desk") <(tree_lines "$log") >"$out/$board-tree.diff"; then
+        echo "$board: $name: the tree differs from the desktop's:"; head -20 "$out/$board-tree.diff"; return 1
+    fi
+    echo "$board: $name: the same $(($(tree_lines "$desk" | wc -l) - 1)) rays as the desktop's, line for line"
+}
+
+run_case() { # board scene size sampling [pixel]: 0 when the board's file equals the desktop's
+    [ $# -ge 5 ] && [ -n "$5" ] && { run_tree_case "$@"; return; }
     local board=$1 scene=$2 size=$3 sampling=$4
     local name="$scene-$size-$sampling" desk="$out/desktop-$2-$3-$4.ppm" mine="$out/$board-$2-$3-$4.ppm"
     local program=demo-fixed source=(--builtin "$scene")
@@ -60,15 +84,15 @@ if [ "${1:-}" = --cases ]; then
     exit
 fi
 if [ "${1:-}" = --one ]; then
-    read -r scene size sampling <<<"$3"
-    run_case "$2" "$scene" "$size" "$sampling"
+    read -r scene size sampling pixel <<<"$3"
+    run_case "$2" "$scene" "$size" "$sampling" "$pixel"
     exit
 fi
 status=0
 for board in "$@"; do
     for c in "${cases[@]}"; do
-        read -r scene size sampling <<<"$c"
-        run_case "$board" "$scene" "$size" "$sampling" || status=1
+        read -r scene size sampling pixel <<<"$c"
+        run_case "$board" "$scene" "$size" "$sampling" "$pixel" || status=1
     done
 done
 exit $status
