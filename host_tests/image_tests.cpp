@@ -544,3 +544,115 @@ TEST(Spd, TetraStatistics)
     EXPECT_NEAR(shadows, 46100, 461);
     EXPECT_EQ(stat("reflected_rays") + stat("refracted_rays"), 0);
 }
+
+// ---- the ray tree of a pixel: text, SVG over the image, OBJ ----
+
+namespace {
+
+std::string slurp(const std::string &path)
+{
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+size_t count_of(const std::string &text, const std::string &what)
+{
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) n++;
+    return n;
+}
+
+std::vector<uint8_t> from_base64(const std::string &text)
+{
+    std::vector<uint8_t> out;
+    uint32_t bits = 0;
+    int have = 0;
+    for (char c : text) {
+        int v = c >= 'A' && c <= 'Z' ? c - 'A' : c >= 'a' && c <= 'z' ? c - 'a' + 26
+              : c >= '0' && c <= '9' ? c - '0' + 52 : c == '+' ? 62 : c == '/' ? 63 : -1;
+        if (v < 0) break;
+        bits = bits << 6 | (uint32_t)v;
+        if ((have += 6) >= 8) out.push_back((uint8_t)(bits >> (have -= 8)));
+    }
+    return out;
+}
+
+} // namespace
+
+TEST(RayTree, TextSvgAndObjOfAPixel)
+{
+    const std::string dir = temp_dir();
+    Outcome r = run("fxrt", "--builtin whitted --ray-tree 200,110 --ray-tree-svg " + dir + "/tree.svg --ray-tree-obj " +
+                                dir + "/tree.obj -o " + dir + "/tree.ppm > " + dir + "/tree.txt");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::string text = slurp(dir + "/tree.txt");
+    ASSERT_EQ(text.rfind("pixel 200,110 (center sampling): colour ", 0), 0u) << text;
+    const size_t rays = count_of(text, "\n") - 2; // the pixel's line and the heading
+    EXPECT_GE(rays, 6u) << text;
+    EXPECT_EQ(count_of(text, " primary "), 1u) << text;
+    EXPECT_GE(count_of(text, " refracted "), 1u) << text;
+    EXPECT_GE(count_of(text, " shadow light 0 "), 1u) << text;
+    EXPECT_NE(text.find(std::to_string(rays) + " rays"), std::string::npos) << text;
+
+    // the SVG: the image itself (a BMP of the same pixels), a polyline per ray
+    // that has an image, the pixel marked
+    std::string svg = slurp(dir + "/tree.svg");
+    ASSERT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+    EXPECT_NE(svg.find("</svg>\n"), std::string::npos);
+    const std::string tag = "data:image/bmp;base64,";
+    size_t at = svg.find(tag);
+    ASSERT_NE(at, std::string::npos);
+    std::vector<uint8_t> bmp = from_base64(svg.substr(at + tag.size()));
+    ASSERT_GT(bmp.size(), 54u);
+    ASSERT_EQ(bmp[0], 'B');
+    const uint32_t w = bmp[18] | bmp[19] << 8, h = bmp[22] | bmp[23] << 8, stride = (3 * w + 3) & ~3u;
+    ASSERT_EQ(w, 320u);
+    ASSERT_EQ(h, 240u);
+    ASSERT_EQ(bmp.size(), 54u + (size_t)stride * h);
+    std::vector<uint8_t> ppm = pixels(load(dir + "/tree.ppm"));
+    for (uint32_t y = 0; y < h; y += 7)
+        for (uint32_t x = 0; x < w; x += 5)
+            for (int c = 0; c < 3; c++)
+                ASSERT_EQ(bmp[54 + (size_t)(h - 1 - y) * stride + 3 * x + (2 - c)], ppm[3 * (y * w + x) + c])
+                    << "pixel " << x << "," << y;
+    EXPECT_GE(count_of(svg, "<polyline "), rays - 1) << "the primary ray is seen end-on: a point";
+    EXPECT_NE(svg.find("<rect x=\"200\" y=\"110\" width=\"1\" height=\"1\""), std::string::npos);
+    EXPECT_EQ(count_of(svg, "<polyline "), count_of(svg, "\"/>\n<polyline ") + 1) << "every polyline closed";
+    EXPECT_EQ(count_of(svg, "\"/>\n</g>"), 1u);
+
+    // OBJ: two vertices and a line per ray, grouped by kind
+    std::string obj = slurp(dir + "/tree.obj");
+    EXPECT_EQ(count_of(obj, "\nv "), 2 * rays);
+    EXPECT_EQ(count_of(obj, "\nl "), rays);
+    EXPECT_EQ(count_of(obj, "\ng "), 4u);
+
+    // every camera and sampling mode draws a tree
+    for (const char *camera : {"pinhole", "ortho", "fisheye", "dome", "panorama", "cylinder"})
+        for (const char *sampling : {"center", "corners", "grid:2", "adaptive"}) {
+            std::string name = dir + "/tree-" + camera + "-" + sampling;
+            Outcome c = run("fxrt", std::string("--builtin gallery --size 64x48 --camera ") + camera +
+                                        " --sampling " + sampling + " --ray-tree 30,20 --ray-tree-svg " + name +
+                                        ".svg -o " + name + ".ppm > " + name + ".txt");
+            ASSERT_EQ(c.status, 0) << camera << " " << sampling << ": " << c.err;
+            EXPECT_GE(count_of(slurp(name + ".svg"), "<polyline "), 1u) << camera << " " << sampling;
+            std::string t = slurp(name + ".txt");
+            EXPECT_EQ(t.rfind("pixel 30,20 (" + std::string(sampling) + " sampling)", 0), 0u) << t;
+        }
+
+    // usage errors: status 2, a message, nothing written
+    for (const char *bad : {"--ray-tree 5", "--ray-tree 320,10", "--ray-tree -1,4", "--ray-tree-svg x.svg",
+                            "--ray-tree-obj x.obj", "--ray-tree 3,4 -o -"}) {
+        Outcome e = run("fxrt", "--builtin whitted -o " + dir + "/never-tree.ppm " + bad);
+        EXPECT_EQ(e.status, 2) << bad;
+        EXPECT_NE(e.err.find("fxrt: "), std::string::npos) << bad << ": " << e.err;
+        EXPECT_FALSE(exists(dir + "/never-tree.ppm")) << bad;
+    }
+    // a new file gets the usual mode (0666 less the umask), not a temporary file's 0600
+    struct stat st;
+    ASSERT_EQ(stat((dir + "/tree.svg").c_str(), &st), 0);
+    mode_t mask = umask(0);
+    umask(mask);
+    EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask);
+}
