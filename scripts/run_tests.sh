@@ -123,6 +123,7 @@ done
 echo "== documentation and promises"
 check "check: README accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
 check "check: README example is examples/minimal.c, builds, runs" scripts/check_readme_example.sh
+check "check: README's fxrt --ray-tree example is what it prints" scripts/check_readme_ray_tree.sh
 check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
     scripts/stack_report.sh --check
 if [ -x ../shared/tools/audit ]; then
