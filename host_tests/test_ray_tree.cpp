@@ -291,6 +291,54 @@ TEST(RayTree, WhittedGlassSphere)
     }
 }
 
+// Every hit on a sphere sends one shadow ray toward each light its surface faces
+// (from the side the ray comes from) and none toward the others: in the scenes
+// with one light (whitted), two (gallery) and three luminous spheres (card).
+TEST(RayTree, ShadowRayTowardEachLightFaced)
+{
+    for (const fxrt_builtin *b : {&fxrt_builtin_whitted, &fxrt_builtin_gallery, &fxrt_builtin_card}) {
+        Loaded l(b);
+        l.options.trace.min_weight = 0;
+        auto d = [](fx_real v) { return (double)to_ld(v); };
+        Tree t;
+        int checked = 0, several = 0;
+        for (uint32_t y = 0; y < l.options.height; y += 5)
+            for (uint32_t x = 0; x < l.options.width; x += 5) {
+                ASSERT_EQ(t.trace(l.scene, l.options, x, y), FXRT_OK);
+                for (uint32_t i = 0; i < t.tree.count; i++) {
+                    const fxrt_ray_record &r = t[i];
+                    if (r.kind == FXRT_RAY_SHADOW || !r.hit || r.hit_kind != FXRT_KIND_SPHERE) continue;
+                    std::vector<int> toward(l.scene.light_count, 0);
+                    for (uint32_t c = i + 1; c < t.tree.count; c++)
+                        if (t[c].parent == i && t[c].kind == FXRT_RAY_SHADOW) toward[t[c].light]++;
+                    const fxrt_sphere &s = l.scene.spheres[r.primitive];
+                    fx_vec3 p = fxrt_ray_at(&r.ray, r.t);
+                    double nx = d(p.x) - d(s.center.x), ny = d(p.y) - d(s.center.y), nz = d(p.z) - d(s.center.z);
+                    double side = nx * d(r.ray.direction.x) + ny * d(r.ray.direction.y) + nz * d(r.ray.direction.z);
+                    int faced = 0;
+                    for (uint32_t k = 0; k < l.scene.light_count; k++) {
+                        const fx_vec3 &q = l.scene.lights[k].position;
+                        double lx = d(q.x) - d(p.x), ly = d(q.y) - d(p.y), lz = d(q.z) - d(p.z);
+                        double facing = (nx * lx + ny * ly + nz * lz) * (side > 0 ? -1 : 1);
+                        double scale = std::sqrt((nx * nx + ny * ny + nz * nz) * (lx * lx + ly * ly + lz * lz));
+                        if (std::fabs(facing) < 1e-3 * scale) continue; // grazing the terminator
+                        EXPECT_EQ(toward[k], facing > 0 ? 1 : 0)
+                            << b->name << " pixel " << x << "," << y << " record " << i << " light " << k;
+                        faced += facing > 0;
+                        checked++;
+                    }
+                    several += faced > 1;
+                }
+            }
+        std::printf("%s: %d sphere hit x light pairs checked, %d hits facing more than one light\n", b->name,
+                    checked, several);
+        EXPECT_GT(checked, 100) << b->name;
+        if (l.scene.light_count > 1) {
+            EXPECT_GT(several, 20) << b->name;
+        }
+    }
+}
+
 // A full array: the records that fit are kept (the first ones, as in a tree
 // with room), the rest are counted; the colour is the same.
 TEST(RayTree, FullArrayIsReportedNotOverrun)
