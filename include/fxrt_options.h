@@ -63,7 +63,8 @@
 
 /* The deepest ray tree a render may ask for (the eye ray is depth 1).  The
  * explicit trace stack holds FXRT_MAX_DEPTH + 1 pending rays of ~44 bytes each,
- * on the C stack of fxrt_trace: 5 gives the SPD's depth and 264 bytes. */
+ * and 4 bytes each of the recorder's parent numbers, on the C stack of
+ * fxrt_trace: 5 gives the SPD's depth and 288 bytes. */
 #if !defined(FXRT_MAX_DEPTH)
 #define FXRT_MAX_DEPTH 5
 #endif
