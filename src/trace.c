@@ -12,7 +12,9 @@
  *
  * A ray's weight is the product of the coefficients on its path, so the pixel is
  * the sum of weight x local colour over the tree, which is what the recursion
- * computes.
+ * computes.  Given a tree (fxrt_ray_tree.h), each ray is recorded as it is taken
+ * from the stack, with what it hit and that sum's term: the records show the
+ * tree that made the pixel.
  *
  * The stack's bound.  Depth-first, the stack is ordered by level, with at most
  * one ray of each level below its top one and at most two of the top one.  A
