@@ -173,11 +173,17 @@ bench: $(TOOL_fixed) $(TOOL_float) $(TOOL_double)
 # ---- host tests: one GoogleTest binary per configuration ---------------------
 # name, C compiler, C++ compiler, flags for both (number type, options, sanitizers)
 
-SANITIZE := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+# -g1: line tables are all a sanitizer report needs, and full debug information
+# makes the nine GoogleTest builds a third slower
+SANITIZE := -O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
 NARROW := -DFXRT_CONFIG_FILE='"configs/fxrt_config_narrow.h"' -Ihost_tests
 
-TEST_CONFIGS := fixed float double fixed-narrow fixed-clang \
-	fixed-asan fixed-narrow-asan float-asan double-asan
+# make test runs TEST_CONFIGS; the two of MORE_TEST_CONFIGS add little to them
+# (fixed-narrow's code runs under the sanitizers in fixed-narrow-asan and at -O2
+# on the Cortex-M0 board; float-asan's in double-asan), and build them with
+# `make build/test-NAME/fxrt_tests`.
+TEST_CONFIGS := fixed float double fixed-clang fixed-asan fixed-narrow-asan double-asan
+MORE_TEST_CONFIGS := fixed-narrow float-asan
 
 TC_fixed := $(CC) $(CXX) $(HOST_OPT) $(NUMBER_fixed)
 TC_float := $(CC) $(CXX) $(HOST_OPT) $(NUMBER_float)
@@ -209,7 +215,7 @@ $(B)/test-$(1)/fxrt_tests: $(LIB_SRCS:%.c=$(B)/test-$(1)/lib/%.o) \
 	$$($(1)_CXX) $$($(1)_FLAGS) $$^ -o $$@ -lgtest -pthread
 TEST_BINARIES += $(B)/test-$(1)/fxrt_tests
 endef
-$(foreach c,$(TEST_CONFIGS),$(eval $(call TEST_CONFIG,$(c))))
+$(foreach c,$(TEST_CONFIGS) $(MORE_TEST_CONFIGS),$(eval $(call TEST_CONFIG,$(c))))
 
 test-binaries: $(TEST_BINARIES)
 
