@@ -137,9 +137,12 @@ static const fxrt_builtin *find_scene(const char *name)
 
 /* --ray-tree X,Y: the ray tree of one pixel, after the render, as the desktop's
  * fxrt --ray-tree prints it (the same library lines).  The records live on the
- * stack here, where the render's frames were: no RAM is set aside for them. */
-#define DEMO_RAY_RECORDS 40
-static int print_ray_tree(const fxrt_scene *scene, const fxrt_render_options *options, uint32_t x, uint32_t y)
+ * stack of this function, where the render's frames were: no RAM is set aside
+ * for them.  Never inlined, or they would sit in main's frame during the render
+ * (the micro:bit's 16 KB hold the render's 4.9 KB of stack or the tree's 16
+ * records, 1.3 KB, over the tracer's 3.8 KB, not both). */
+#define DEMO_RAY_RECORDS 16
+__attribute__((noinline)) static int print_ray_tree(const fxrt_scene *scene, const fxrt_render_options *options, uint32_t x, uint32_t y)
 {
     fxrt_ray_record records[DEMO_RAY_RECORDS];
     char line[FXRT_RAY_TREE_LINE];
@@ -302,7 +305,9 @@ int main(int argc, char **argv)
     if (want_tree) {
         if (tree_x >= options.width || tree_y >= options.height)
             return fail("--ray-tree X,Y is not within the image");
-        return print_ray_tree(&scene, &options, tree_x, tree_y);
+        if (print_ray_tree(&scene, &options, tree_x, tree_y) != 0)
+            return 1;
+        printf("stack_bytes_with_tree: %s\n", decimal(stack_used(), b3));
     }
     return 0;
 }
