@@ -67,7 +67,8 @@ run_case() { # board scene size sampling [pixel]: 0 when the board's file equals
     if [ "$scene" = "$nff_scene" ]; then
         program=demo-nff-fixed source=("$spd_dir/$scene.nff")
     fi
-    [ -s "$desk" ] || build/fxrt "${source[@]}" --size "$size" --sampling "$sampling" -o "$desk" || return 1
+    # rendered each time: a reference kept from an earlier build would test that one
+    build/fxrt "${source[@]}" --size "$size" --sampling "$sampling" -o "$desk" || return 1
     rm -f "$mine"
     if ! make --no-print-directory -s board-run-"$board" PROGRAM=$program \
             ARGS="--builtin $scene --size $size --sampling $sampling -o $mine" >"$out/$board-$name.log" 2>&1; then
