@@ -17,18 +17,6 @@
 
 namespace {
 
-struct Loaded {
-    fxrt_scene scene;
-    fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
-    fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
-    fxrt_render_options options;
-    explicit Loaded(const fxrt_builtin *b)
-    {
-        fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
-        EXPECT_EQ(fxrt_builtin_load(b, &scene, &fits, &options), FXRT_OK) << b->name;
-    }
-};
-
 std::vector<uint8_t> render(const fxrt_scene &scene, const fxrt_render_options &options)
 {
     std::vector<uint8_t> rgb, workspace(fxrt_render_workspace_size(&options));
@@ -121,7 +109,7 @@ TEST(RayTree, PixelIsTheRenderedPixel)
         const fxrt_builtin *b = fxrt_builtin_at(i);
         for (uint8_t camera = FXRT_CAMERA_PINHOLE; camera <= FXRT_CAMERA_CYLINDER; camera++)
             for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
-                Loaded l(b);
+                BuiltinScene l(b);
                 l.scene.camera.kind = camera;
                 if (camera == FXRT_CAMERA_FISHEYE) l.scene.camera.fov = fx_from_int(180);
                 if (camera == FXRT_CAMERA_ORTHO) l.scene.camera.fov = fx_from_int(8);
@@ -160,7 +148,7 @@ TEST(RayTree, PixelIsTheRenderedPixel)
 // Every eye ray's records add up to what fxrt_trace returns for it.
 TEST(RayTree, ColoursAddUpToEachEyeRay)
 {
-    Loaded l(&fxrt_builtin_gallery);
+    BuiltinScene l(&fxrt_builtin_gallery);
     fxrt_view view;
     ASSERT_EQ(fxrt_view_setup(&l.scene.camera, l.options.width, l.options.height, &view), FXRT_OK);
     Tree t;
@@ -189,7 +177,7 @@ TEST(RayTree, ColoursAddUpToEachEyeRay)
 // refracted one; every hit sends a shadow ray to the light when it faces it.
 TEST(RayTree, WhittedGlassSphere)
 {
-    Loaded l(&fxrt_builtin_whitted);
+    BuiltinScene l(&fxrt_builtin_whitted);
     l.options.trace.min_weight = 0; // the whole tree, however faint
     const uint16_t glass = l.scene.spheres[0].material;
     ASSERT_GT(l.scene.materials[glass].transmit, 0) << "whitted's sphere 0 is the glass one";
@@ -297,7 +285,7 @@ TEST(RayTree, WhittedGlassSphere)
 TEST(RayTree, ShadowRayTowardEachLightFaced)
 {
     for (const fxrt_builtin *b : {&fxrt_builtin_whitted, &fxrt_builtin_gallery, &fxrt_builtin_card}) {
-        Loaded l(b);
+        BuiltinScene l(b);
         l.options.trace.min_weight = 0;
         auto d = [](fx_real v) { return (double)to_ld(v); };
         Tree t;
@@ -343,7 +331,7 @@ TEST(RayTree, ShadowRayTowardEachLightFaced)
 // with room), the rest are counted; the colour is the same.
 TEST(RayTree, FullArrayIsReportedNotOverrun)
 {
-    Loaded l(&fxrt_builtin_whitted);
+    BuiltinScene l(&fxrt_builtin_whitted);
     l.options.sampling = FXRT_SAMPLING_CORNERS;
     Tree whole;
     ASSERT_EQ(whole.trace(l.scene, l.options, 200, 110), FXRT_OK);
@@ -379,7 +367,7 @@ TEST(RayTree, FullArrayIsReportedNotOverrun)
 // Every record is one line with its columns where the heading puts them.
 TEST(RayTree, TextLinesLineUp)
 {
-    Loaded l(&fxrt_builtin_gallery);
+    BuiltinScene l(&fxrt_builtin_gallery);
     l.options.sampling = FXRT_SAMPLING_ADAPTIVE;
     Tree t;
     char heading[FXRT_RAY_TREE_LINE];

@@ -27,18 +27,6 @@ int keep_row(void *context, uint32_t row, const uint8_t *rgb, uint32_t width)
     return 0;
 }
 
-struct Loaded {
-    fxrt_scene scene;
-    fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
-    fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
-    fxrt_render_options options;
-    explicit Loaded(const fxrt_builtin *b)
-    {
-        fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
-        EXPECT_EQ(fxrt_builtin_load(b, &scene, &fits, &options), FXRT_OK) << b->name;
-    }
-};
-
 fxrt_status render(const fxrt_scene &scene, const fxrt_render_options &options, Image *image,
                    fxrt_stats *stats = nullptr)
 {
@@ -56,7 +44,7 @@ TEST(Render, EveryBuiltinCameraAndSampling)
         const fxrt_builtin *b = fxrt_builtin_at(i);
         for (uint8_t camera = FXRT_CAMERA_PINHOLE; camera <= FXRT_CAMERA_CYLINDER; camera++)
             for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
-                Loaded l(b);
+                BuiltinScene l(b);
                 l.scene.camera.kind = camera;
                 if (camera == FXRT_CAMERA_FISHEYE) l.scene.camera.fov = fx_from_int(180);
                 if (camera == FXRT_CAMERA_ORTHO) l.scene.camera.fov = fx_from_int(8);
@@ -80,7 +68,7 @@ TEST(Render, EveryBuiltinCameraAndSampling)
 
 TEST(Render, RowBandsAndSinkFailure)
 {
-    Loaded l(&fxrt_builtin_gallery);
+    BuiltinScene l(&fxrt_builtin_gallery);
     l.options.width = 40;
     l.options.height = 30;
     l.options.sampling = FXRT_SAMPLING_CORNERS;
@@ -114,7 +102,7 @@ TEST(Render, RowBandsAndSinkFailure)
 // than fxrt_render_workspace_size is refused as a capacity error.
 TEST(Render, WorkspaceOfAnyAlignment)
 {
-    Loaded l(&fxrt_builtin_whitted);
+    BuiltinScene l(&fxrt_builtin_whitted);
     l.options.width = 20;
     l.options.height = 12;
     for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
@@ -141,7 +129,7 @@ TEST(Render, WorkspaceOfAnyAlignment)
 TEST(Render, ShadowCacheChangesNothing)
 {
     for (uint32_t i = 0; fxrt_builtin_at(i); i++) {
-        Loaded l(fxrt_builtin_at(i));
+        BuiltinScene l(fxrt_builtin_at(i));
         fxrt_view view;
         ASSERT_EQ(fxrt_view_setup(&l.scene.camera, 64, 48, &view), FXRT_OK);
         fxrt_shadow_cache cache;

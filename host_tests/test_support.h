@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fxrt.h"
+#include "fxrt_builtin.h"
 extern "C" {
 #include "fx_internal.h"
 }
@@ -90,3 +91,16 @@ inline int32_t random_q16()
     return (r & (1ull << 6)) ? -(int32_t)m : (int32_t)m;
 }
 inline std::string q16_str(int32_t v) { return std::to_string((double)v / 65536); }
+
+// A built-in scene copied and prepared, with its own render options.
+struct BuiltinScene {
+    fxrt_scene scene;
+    fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
+    fxrt_render_options options;
+    explicit BuiltinScene(const fxrt_builtin *b)
+    {
+        fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
+        EXPECT_EQ(fxrt_builtin_load(b, &scene, &fits, &options), FXRT_OK) << b->name;
+    }
+};

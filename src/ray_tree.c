@@ -35,6 +35,18 @@ typedef struct line {
     size_t size, length;
 } line;
 
+/* An empty line over text[size]; 0 when there is no room even for its end. */
+static int line_start(line *l, char *text, size_t size)
+{
+    l->text = text;
+    l->size = size;
+    l->length = 0;
+    if (size == 0)
+        return 0;
+    text[0] = '\0';
+    return 1;
+}
+
 static void put_char(line *l, char c)
 {
     if (l->length + 1 < l->size) {
@@ -132,12 +144,8 @@ enum { COL_TREE = 6, COL_T = 32, COL_HIT = 43, COL_WEIGHT = 64, COL_COLOR = 84, 
 size_t fxrt_ray_tree_heading(char *text, size_t size)
 {
     line l;
-    l.text = text;
-    l.size = size;
-    l.length = 0;
-    if (size == 0)
+    if (!line_start(&l, text, size))
         return 0;
-    text[0] = '\0';
     put_text(&l, "    #");
     pad_to(&l, COL_TREE);
     put_text(&l, "ray");
@@ -161,13 +169,7 @@ size_t fxrt_ray_tree_line(const fxrt_ray_tree *tree, uint32_t i, char *text, siz
     const fxrt_ray_record *r;
     line l;
     unsigned indent;
-    l.text = text;
-    l.size = size;
-    l.length = 0;
-    if (size == 0)
-        return 0;
-    text[0] = '\0';
-    if (!tree || i >= tree->count)
+    if (!line_start(&l, text, size) || !tree || i >= tree->count)
         return 0;
     r = &tree->records[i];
     /* the number, right-aligned, then the kind indented by level */
