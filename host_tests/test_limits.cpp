@@ -359,7 +359,7 @@ struct Shells : Scene {
         for (int i = 1; i <= count; i++) spheres.push_back({fx_vec3_make(0, 0, 0), fx_from_int(i), 0});
     }
 };
-fxrt_trace_options full_tree(uint32_t depth) { return fxrt_trace_options{depth, 0}; }
+fxrt_trace_options full_tree(uint32_t depth) { return fxrt_trace_options{depth, 0, 0}; }
 } // namespace
 
 // A full ray tree of FXRT_MAX_DEPTH levels: 2^(D-1) - 1 reflected and as many
@@ -401,7 +401,7 @@ TEST(Limits, TraceStackAtMaxDepth)
 TEST(Limits, ShadowCacheLightsAndLevels)
 {
     Shells s(FXRT_MAX_DEPTH + 2);
-    for (int i = 0; i < 10; i++) s.lights.push_back({vec(0.08L * i - 0.4L, 0.3L, 0.1L), vec(0.1L, 0.1L, 0.1L), -1});
+    for (int i = 0; i < 10; i++) s.lights.push_back(point_light(vec(0.08L * i - 0.4L, 0.3L, 0.1L), vec(0.1L, 0.1L, 0.1L)));
     ASSERT_EQ(s.prepare(), FXRT_OK);
     struct Guarded {
         fxrt_shadow_cache cache;
@@ -437,8 +437,8 @@ TEST(Limits, NinthLightIsNotCached)
     Scene s;
     s.planes.push_back({fx_vec3_make(0, FX_ONE, 0), 0, 0}); // the floor y = 0
     s.spheres.push_back({vec(0, 5, -5), FX_ONE, 0});        // between the floor's origin and light 8
-    for (int i = 0; i < 8; i++) s.lights.push_back({vec(i - 4, 10, 5), vec(0.1L, 0.1L, 0.1L), -1});
-    s.lights.push_back({vec(0, 10, -10), vec(0.1L, 0.1L, 0.1L), -1});
+    for (int i = 0; i < 8; i++) s.lights.push_back(point_light(vec(i - 4, 10, 5), vec(0.1L, 0.1L, 0.1L)));
+    s.lights.push_back(point_light(vec(0, 10, -10), vec(0.1L, 0.1L, 0.1L)));
     ASSERT_EQ(s.prepare(), FXRT_OK);
     fxrt_shadow_cache cache;
     for (auto &level : cache.last)

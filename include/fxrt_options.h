@@ -62,11 +62,19 @@
 #endif
 
 /* The deepest ray tree a render may ask for (the eye ray is depth 1).  The
- * explicit trace stack holds FXRT_MAX_DEPTH + 1 pending rays of ~44 bytes each,
- * and 4 bytes each of the recorder's parent numbers, on the C stack of
- * fxrt_trace: 5 gives the SPD's depth and 288 bytes. */
+ * explicit trace stack holds FXRT_TRACE_STACK (fxrt_render.h) pending rays of
+ * 44 bytes each, and 4 bytes each of the recorder's parent numbers, on the C
+ * stack of fxrt_trace: 5 gives the SPD's depth; with dispersion 11 rays, 528
+ * bytes (without, 6 rays, 288 bytes). */
 #if !defined(FXRT_MAX_DEPTH)
 #define FXRT_MAX_DEPTH 5
+#endif
+
+/* Dispersion (fxrt_material.abbe): 0 removes it, and the trace stack's room for
+ * the FXRT_BANDS - 1 more rays a split leaves pending; materials' Abbe numbers
+ * are then ignored (their ior holds for all light). */
+#if !defined(FXRT_DISPERSION)
+#define FXRT_DISPERSION 1
 #endif
 
 /* Count rays by kind and intersection tests (struct fxrt_stats).  0 removes the
@@ -126,6 +134,9 @@
 #endif
 #if FXRT_MAX_DEPTH < 1 || FXRT_MAX_DEPTH > 64
 #error "FXRT_MAX_DEPTH must be between 1 and 64"
+#endif
+#if FXRT_DISPERSION != 0 && FXRT_DISPERSION != 1
+#error "FXRT_DISPERSION must be 0 or 1"
 #endif
 #if FXRT_RAY_TREE != 0 && FXRT_RAY_TREE != 1
 #error "FXRT_RAY_TREE must be 0 or 1"

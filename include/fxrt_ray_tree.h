@@ -42,6 +42,8 @@ typedef struct fxrt_ray_record {
     uint8_t depth;      /* the primary ray is 1; shadow rays have their parent's */
     uint8_t hit_kind;   /* enum fxrt_kind of `primitive` */
     uint8_t hit;        /* 1: it hit something (a shadow ray: it was blocked) */
+    uint8_t band;       /* 1..FXRT_BANDS: the wavelength band a ray split off by
+                         * dispersion carries (its children the same); 0: all light */
 } fxrt_ray_record;
 
 /* Where the tracer records: the caller's array.  Records beyond the capacity are

@@ -24,17 +24,31 @@ extern "C" {
  * of that bound, and the same in every number type so their images compare. */
 #define FXRT_SURFACE_OFFSET FX_CONST(16.0 / 65536.0)
 
+/* Room for pending rays in fxrt_trace's explicit stack: one more than it can
+ * hold at most (the bound is proved in trace.c), FXRT_MAX_DEPTH without
+ * dispersion, FXRT_BANDS - 1 more with it. */
+#if FXRT_DISPERSION
+#define FXRT_TRACE_STACK (FXRT_MAX_DEPTH + FXRT_BANDS)
+#else
+#define FXRT_TRACE_STACK (FXRT_MAX_DEPTH + 1)
+#endif
+
 typedef struct fxrt_stats {
     uint64_t primary_rays, primary_hits;
     uint64_t shadow_rays, shadow_hits; /* hits: feelers stopped by an occluder */
     uint64_t reflected_rays, refracted_rays, secondary_hits;
     uint64_t tests[5]; /* intersection tests, per enum fxrt_kind */
     uint64_t box_tests, node_visits; /* of the BVH (fxrt_counts) */
+    uint32_t deepest_stack; /* the most rays the trace stack held at once (at most
+                             * FXRT_TRACE_STACK) */
 } fxrt_stats;
 
 typedef struct fxrt_trace_options {
     uint32_t depth;     /* the deepest level of the tree, the eye ray being 1 */
     fx_real min_weight; /* rays that would carry less are not traced; 0: all */
+    uint32_t seed;      /* the eye ray's random numbers (area lights, gloss, the
+                         * wavelengths of dispersion): any value; fxrt_render sets it
+                         * for each eye ray from its pixel and sample (fxrt_random.h) */
 } fxrt_trace_options;
 
 /* The shadow cache (fxrt_scene_blocked) the tracer keeps from one eye ray to the
@@ -78,6 +92,7 @@ typedef struct fxrt_view {
     fx_real scale;   /* per kind: image-plane units or radians per pixel */
     fx_real center_x, center_y; /* the image centre, in pixels */
     fx_real hither;
+    fx_real lens_radius, focus; /* the thin lens (pin-hole only; radius 0: none) */
     uint8_t kind;
 } fxrt_view;
 
@@ -88,6 +103,11 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
 /* The eye ray through the image point (x, y), in pixels from the top-left corner.
  * Returns 0 for points outside the image circle of the fish-eye and dome. */
 int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray);
+/* The same through the point of the thin lens that (u, v) in [0, 1)^2 picks
+ * (radius R sqrt(u), angle 2 pi v; fxrt_render draws them from the eye ray's
+ * seed): from there toward where the pin-hole ray meets the plane of focus.
+ * Without a lens, fxrt_view_ray. */
+int fxrt_view_lens_ray(const fxrt_view *view, fx_real x, fx_real y, fx_real u, fx_real v, fxrt_ray *ray);
 
 /* ---- rendering ---- */
 

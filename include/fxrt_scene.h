@@ -27,6 +27,13 @@ enum fxrt_pattern {
     FXRT_PATTERN_CHECKER = 1 /* colour and color2 in squares of pattern_scale (x and z) */
 };
 
+/* Dispersion splits refracted light into FXRT_BANDS bands of wavelength, of equal
+ * width from 400 to 700 nm, each with the share of red, green and blue it gives
+ * (which add up to white).  Abbe numbers below FXRT_MIN_ABBE (more than 5 times
+ * the dispersion of the densest flint glass) are refused. */
+#define FXRT_BANDS 6
+#define FXRT_MIN_ABBE FX_CONST(4)
+
 typedef struct fxrt_material {
     fx_vec3 color;        /* surface colour: ambient and diffuse light are filtered by it */
     fx_vec3 color2;       /* the second colour of a pattern */
@@ -43,6 +50,13 @@ typedef struct fxrt_material {
     uint8_t two_sided;    /* seen from both sides; otherwise only from the front */
     uint8_t fresnel;      /* enum fxrt_fresnel */
     uint8_t pattern;      /* enum fxrt_pattern */
+    fx_real gloss;        /* Phong exponent of a glossy mirror: the reflected ray is one
+                           * random sample of the lobe cos^gloss around the mirror
+                           * direction; 0: a perfect mirror */
+    fx_real abbe;         /* Abbe number V_d of a transmitting material: its index of
+                           * refraction (ior at the d line, 587.6 nm) varies with the
+                           * wavelength, and light refracted into or out of it splits into
+                           * FXRT_BANDS wavelength bands; 0: no dispersion */
 } fxrt_material;
 
 typedef struct fxrt_sphere {
@@ -96,13 +110,30 @@ typedef struct fxrt_cone_fit {
     uint8_t valid;
 } fxrt_cone_fit;
 
+enum fxrt_light_shape {
+    FXRT_LIGHT_POINT = 0,  /* all light from `position` */
+    FXRT_LIGHT_SPHERE = 1, /* a ball of `radius` around it: soft shadows */
+    FXRT_LIGHT_RECT = 2    /* the parallelogram position +- edge_u / 2 +- edge_v / 2 */
+};
+
+/* The most shadow rays per side of an area light's stratified grid. */
+#define FXRT_MAX_LIGHT_SAMPLES 16
+
 /* A point light; or, with sphere >= 0, the luminous sphere of that index: the
  * light comes from its centre, and only when that sphere is the first thing hit
- * on the way there (the 1987 business-card rule). */
+ * on the way there (the 1987 business-card rule).  An area light (shape sphere
+ * or rect, with sphere < 0) sends the same light in all from its surface: a point
+ * it shades sends samples x samples shadow rays to stratified random points of it,
+ * each carrying 1 / samples^2 of the colour, so its shadows have soft edges.  An
+ * area light is not seen by eye rays (put a luminous primitive where it is). */
 typedef struct fxrt_light {
     fx_vec3 position;
     fx_vec3 color;
     int32_t sphere;
+    fx_vec3 edge_u, edge_v; /* a rectangle's sides */
+    fx_real radius;         /* a sphere's */
+    uint8_t shape;          /* enum fxrt_light_shape */
+    uint8_t samples;        /* an area light's shadow rays per side, 1..FXRT_MAX_LIGHT_SAMPLES */
 } fxrt_light;
 
 enum fxrt_camera_kind {
@@ -119,6 +150,12 @@ typedef struct fxrt_camera {
     fx_real fov;    /* degrees (ortho: width in scene units) */
     fx_real hither; /* the smallest distance along an eye ray that counts as a hit */
     uint8_t kind;   /* enum fxrt_camera_kind */
+    /* A thin lens (pin-hole camera only): eye rays start at random points of a
+     * disc of lens_radius around `from` and meet at the plane `focus` away along
+     * the view (0: at the distance of `at`), which is in focus: depth of field.
+     * lens_radius 0 is the pin-hole. */
+    fx_real lens_radius;
+    fx_real focus;
 } fxrt_camera;
 
 typedef struct fxrt_scene {
@@ -181,7 +218,12 @@ typedef struct fxrt_scene_fault {
  *                      (float and double builds: a value that is not finite)
  *   FXRT_ERR_SCENE     a negative radius, a plane normal not of unit length
  *                      (|n|^2 off 1 by more than 2^-10), a transmitting
- *                      material without a positive index of refraction
+ *                      material without a positive index of refraction; a
+ *                      negative gloss or Abbe number, or an Abbe number below
+ *                      FXRT_MIN_ABBE; an area light of an unknown shape, with
+ *                      samples outside 1..FXRT_MAX_LIGHT_SAMPLES, a negative
+ *                      radius or on a luminous sphere; a negative lens radius
+ *                      or focus
  * The NFF reader's scenes pass by construction (it scales them into range). */
 fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault);
 

@@ -13,6 +13,8 @@ LIB_SRCS := \
 	src/scene.c \
 	src/bvh.c \
 	src/shade.c \
+	src/dispersion.c \
+	src/random.c \
 	src/trace.c \
 	src/ray_tree.c \
 	src/camera.c \

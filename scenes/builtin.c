@@ -33,6 +33,7 @@ fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
     options->trace.min_weight = builtin->min_weight;
     options->sampling = builtin->sampling;
     options->sample_offset = builtin->sample_offset;
+    options->grid = builtin->grid;
     if (builtin->prepared) /* tables of nff2c: the reader checked the scene and made its fits */
         return FXRT_OK;
     if (!fits)

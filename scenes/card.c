@@ -20,7 +20,7 @@
 #define CARD(r, g, b, kd, ks, kt, kl, ir)                                                          \
     {RGB(r, g, b), ZERO, 0, FX_CONST(kd), FX_CONST(kd), 0, 0, FX_CONST(ks), FX_CONST(kt),           \
      FX_CONST(1.0 / (ir)), ZERO, RGB((kl) * (r), (kl) * (g), (kl) * (b)), 0, FXRT_FRESNEL_OFF,      \
-     FXRT_PATTERN_NONE}
+     FXRT_PATTERN_NONE, 0, 0}
 
 static const fxrt_material materials[] = {
     CARD(1, 1, 1, 0.05, 0.2, 0.85, 0, 1.7),
@@ -40,20 +40,20 @@ static const fxrt_sphere spheres[] = {
 
 /* every sphere with kl > 0 is a light of colour kl * colour at its centre */
 static const fxrt_light lights[] = {
-    {RGB(-1, 8, -0.5), RGB(0.05 * 1, 0.05 * 0.5, 0.05 * 0.2), 1},
-    {RGB(3, -6, 15), RGB(0.6 * 1, 0.6 * 0.8, 0.6 * 1), 3},
-    {RGB(-3, -3, 12), RGB(0.5 * 0.8, 0.5 * 1, 0.5 * 1), 4},
+    {RGB(-1, 8, -0.5), RGB(0.05 * 1, 0.05 * 0.5, 0.05 * 0.2), 1, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
+    {RGB(3, -6, 15), RGB(0.6 * 1, 0.6 * 0.8, 0.6 * 1), 3, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
+    {RGB(-3, -3, 12), RGB(0.5 * 0.8, 0.5 * 1, 0.5 * 1), 4, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
 };
 
 static const fxrt_scene card = {
     materials, spheres, NULL, NULL, NULL, NULL, NULL, lights, NULL, NULL, NULL,
     5, 5, 0, 0, 0, 0, 0, 3,
     GREY(0.02), GREY(0.02),
-    {ZERO, RGB(0, 1, 0), RGB(0, 0, 1), FX_CONST(25), FX_EPSILON, FXRT_CAMERA_PINHOLE},
+    {ZERO, RGB(0, 1, 0), RGB(0, 0, 1), FX_CONST(25), FX_EPSILON, FXRT_CAMERA_PINHOLE, 0, 0},
     NULL,
 };
 
 const fxrt_builtin fxrt_builtin_card = {
     "card", "Heckbert's 1987 business-card scene: five spheres, two of them luminous",
-    &card, 32, 32, 3, FXRT_SAMPLING_CENTER, 0, 0, 0,
+    &card, 32, 32, 3, FXRT_SAMPLING_CENTER, 0, 0, 0, 2,
 };

@@ -9,27 +9,27 @@
 /* colour, ambient, diffuse, specular, shine, reflect */
 #define OPAQUE(r, g, b, ka, kd, ks, shine, kr)                                                     \
     {RGB(r, g, b), ZERO, 0, FX_CONST(ka), FX_CONST(kd), FX_CONST(ks), FX_CONST(shine),              \
-     FX_CONST(kr), 0, FX_ONE, ZERO, ZERO, 0, FXRT_FRESNEL_OFF, FXRT_PATTERN_NONE}
+     FX_CONST(kr), 0, FX_ONE, ZERO, ZERO, 0, FXRT_FRESNEL_OFF, FXRT_PATTERN_NONE, 0, 0}
 
 static const fxrt_material materials[] = {
     /* 0: floor, grey and white squares */
     {RGB(0.35, 0.35, 0.4), RGB(0.9, 0.9, 0.88), FX_CONST(1.5), FX_CONST(0.3), FX_CONST(0.7), 0, 0,
-     FX_CONST(0.1), 0, FX_ONE, ZERO, ZERO, 0, FXRT_FRESNEL_OFF, FXRT_PATTERN_CHECKER},
+     FX_CONST(0.1), 0, FX_ONE, ZERO, ZERO, 0, FXRT_FRESNEL_OFF, FXRT_PATTERN_CHECKER, 0, 0},
     /* 1: mirror */
     OPAQUE(0.8, 0.8, 0.8, 0.05, 0.1, 0.6, 80, 0.85),
     /* 2: clear glass, Schlick */
     {RGB(1, 1, 1), ZERO, 0, 0, 0, FX_CONST(0.7), FX_CONST(90), 0, FX_CONST(1), FX_CONST(1.52),
-     ZERO, ZERO, 1, FXRT_FRESNEL_SCHLICK, FXRT_PATTERN_NONE},
+     ZERO, ZERO, 1, FXRT_FRESNEL_SCHLICK, FXRT_PATTERN_NONE, 0, 0},
     /* 3: green-tinted glass, exact Fresnel, Lambert-Beer */
     {RGB(1, 1, 1), ZERO, 0, 0, 0, FX_CONST(0.5), FX_CONST(60), 0, FX_CONST(1), FX_CONST(1.45),
-     RGB(1.4, 0.15, 0.9), ZERO, 1, FXRT_FRESNEL_EXACT, FXRT_PATTERN_NONE},
+     RGB(1.4, 0.15, 0.9), ZERO, 1, FXRT_FRESNEL_EXACT, FXRT_PATTERN_NONE, 0, 0},
     /* 4: matte orange (the cone) */
     OPAQUE(0.95, 0.45, 0.1, 0.25, 0.75, 0.3, 20, 0),
     /* 5: blue plastic (the cylinder) */
     OPAQUE(0.15, 0.3, 0.9, 0.25, 0.7, 0.5, 4.81884, 0.05),
     /* 6: the concave star, two-sided crimson */
     {RGB(0.85, 0.1, 0.3), ZERO, 0, FX_CONST(0.3), FX_CONST(0.7), FX_CONST(0.2), FX_CONST(10), 0, 0,
-     FX_ONE, ZERO, ZERO, 1, FXRT_FRESNEL_OFF, FXRT_PATTERN_NONE},
+     FX_ONE, ZERO, ZERO, 1, FXRT_FRESNEL_OFF, FXRT_PATTERN_NONE, 0, 0},
     /* 7: the smooth patch surface, gold */
     OPAQUE(0.9, 0.7, 0.25, 0.2, 0.6, 0.8, 30, 0.25),
 };
@@ -69,8 +69,8 @@ static const fxrt_cone cones[] = {
 };
 
 static const fxrt_light lights[] = {
-    {RGB(-5, 8, -4), RGB(0.75, 0.7, 0.6), -1},
-    {RGB(6, 5, -3), RGB(0.35, 0.45, 0.8), -1},
+    {RGB(-5, 8, -4), RGB(0.75, 0.7, 0.6), -1, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
+    {RGB(6, 5, -3), RGB(0.35, 0.45, 0.8), -1, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
 };
 
 static const fxrt_scene gallery = {
@@ -78,11 +78,11 @@ static const fxrt_scene gallery = {
     8, 3, 1, 1, 10, 4, 2, 2,
     RGB(0.05, 0.07, 0.12), RGB(0.25, 0.25, 0.28),
     {RGB(0.6, 4.4, -7.0), RGB(0.3, 0.7, 1.2), RGB(0, 1, 0), FX_CONST(52), FX_EPSILON,
-     FXRT_CAMERA_PINHOLE},
+     FXRT_CAMERA_PINHOLE, 0, 0},
     NULL,
 };
 
 const fxrt_builtin fxrt_builtin_gallery = {
     "gallery", "every primitive and effect: plane, concave polygon, patches, cones, mirror, glass",
-    &gallery, 320, 240, 5, FXRT_SAMPLING_CENTER, FX_HALF, FX_CONST(0.5 / 255.0), 0,
+    &gallery, 320, 240, 5, FXRT_SAMPLING_CENTER, FX_HALF, FX_CONST(0.5 / 255.0), 0, 2,
 };

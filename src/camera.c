@@ -29,6 +29,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
     view->up = fx_vec3_normalize(fx_vec3_cross(view->right, forward));
     view->kind = camera->kind;
     view->hither = camera->hither;
+    view->lens_radius = camera->kind == FXRT_CAMERA_PINHOLE ? camera->lens_radius : 0;
+    view->focus = camera->focus > 0 ? camera->focus : fx_vec3_length(fx_vec3_sub(camera->at, camera->from));
     w = fx_from_int((int32_t)width);
     h = fx_from_int((int32_t)height);
     view->center_x = fx_mul(w, FX_HALF);
@@ -128,4 +130,26 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
         return 1;
     }
     }
+}
+
+int fxrt_view_lens_ray(const fxrt_view *view, fx_real x, fx_real y, fx_real u, fx_real v, fxrt_ray *ray)
+{
+    fx_real r, angle, along;
+    fx_vec3 focal, lens;
+    if (!fxrt_view_ray(view, x, y, ray))
+        return 0;
+    if (view->lens_radius <= 0)
+        return 1;
+    /* the point in focus: where the pin-hole ray crosses the plane of focus
+     * (d . forward > 0 for every pin-hole ray: the field of view is < 180) */
+    along = fx_vec3_dot(ray->direction, view->forward);
+    focal = fxrt_ray_at(ray, fx_div(view->focus, along));
+    /* a point of the lens disc, uniform in area */
+    r = fx_mul(view->lens_radius, fx_sqrt(u));
+    angle = fx_mul(v, fx_add(PI_Q, PI_Q));
+    lens = fx_vec3_add(view->from, fx_vec3_add(fx_vec3_scale(view->right, fx_mul(r, fx_cos(angle))),
+                                               fx_vec3_scale(view->up, fx_mul(r, fx_sin(angle)))));
+    ray->origin = lens;
+    ray->direction = fx_vec3_normalize(fx_vec3_sub(focal, lens));
+    return 1;
 }

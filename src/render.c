@@ -1,4 +1,5 @@
 /* render.c - the pixel loop: sampling, a row at a time, to RGB888. */
+#include "fxrt_random.h"
 #include "fxrt_render.h"
 
 void fxrt_render_defaults(fxrt_render_options *o)
@@ -65,14 +66,38 @@ typedef struct render_state {
     fxrt_ray_tree *tree; /* fxrt_trace_pixel's, or NULL */
 } render_state;
 
-/* The colour seen through the image point (x, y), in pixels. */
-static fx_vec3 sample(const render_state *s, fx_real x, fx_real y)
+/* The colour seen through the image point (x, y), in pixels, by the eye ray
+ * whose random numbers are those of `seed`. */
+static fx_vec3 sample(const render_state *s, fx_real x, fx_real y, uint32_t seed)
 {
     fxrt_ray ray;
-    if (!fxrt_view_ray(&s->view, x, y, &ray))
+    fxrt_trace_options trace = s->options->trace;
+    int seen;
+    trace.seed = seed;
+    if (s->view.lens_radius > 0) {
+        uint32_t lens = fxrt_random(seed, FXRT_RANDOM_LENS);
+        seen = fxrt_view_lens_ray(&s->view, x, y, fxrt_unit(lens), fxrt_unit(lens >> 16), &ray);
+    } else {
+        seen = fxrt_view_ray(&s->view, x, y, &ray);
+    }
+    if (!seen)
         return fx_vec3_make(0, 0, 0); /* outside the fish-eye's circle */
-    return fxrt_trace(s->scene, &ray, &s->options->trace, s->cache, s->stats, s->tree);
+    return fxrt_trace(s->scene, &ray, &trace, s->cache, s->stats, s->tree);
 }
+
+/* The seed of the eye ray through a point of an image grid of 1/16 pixel (where
+ * the corners and adaptive samples lie) in pixel (x, y): sample 0 at the pixel's
+ * corner (x, y), shared with its neighbours by corner sampling, 1 + the point's
+ * place among the 17 x 17 of the square otherwise. */
+static uint32_t grid_point_seed(fx_real x, fx_real y, fx_real px, fx_real py)
+{
+    int32_t ix = fx_floor_int(x), iy = fx_floor_int(y);
+    int32_t sx = fx_round_int(fx_mul_int(fx_sub(px, x), 16));
+    int32_t sy = fx_round_int(fx_mul_int(fx_sub(py, y), 16));
+    return fxrt_sample_seed((uint32_t)ix, (uint32_t)iy, (uint32_t)(1 + sx + 17 * sy));
+}
+
+#define CORNER_SEED(x, y) fxrt_sample_seed(x, y, 0)
 
 /* The mean of four colours.  A macro: as a function it takes twelve numbers,
  * more than fit in argument registers, and its callers' frames become dynamic. */
@@ -123,11 +148,13 @@ static fx_vec3 adaptive_pixel(const render_state *s, fx_real x, fx_real y, const
         }
         {
             fx_real h = fx_mul(q.size, FX_HALF);
-            fx_vec3 top = sample(s, fx_add(q.x, h), q.y);
-            fx_vec3 left = sample(s, q.x, fx_add(q.y, h));
-            fx_vec3 mid = sample(s, fx_add(q.x, h), fx_add(q.y, h));
-            fx_vec3 right = sample(s, fx_add(q.x, q.size), fx_add(q.y, h));
-            fx_vec3 bottom = sample(s, fx_add(q.x, h), fx_add(q.y, q.size));
+            fx_real cx = fx_add(q.x, h), cy = fx_add(q.y, h);
+            fx_real ex = fx_add(q.x, q.size), ey = fx_add(q.y, q.size);
+            fx_vec3 top = sample(s, cx, q.y, grid_point_seed(x, y, cx, q.y));
+            fx_vec3 left = sample(s, q.x, cy, grid_point_seed(x, y, q.x, cy));
+            fx_vec3 mid = sample(s, cx, cy, grid_point_seed(x, y, cx, cy));
+            fx_vec3 right = sample(s, ex, cy, grid_point_seed(x, y, ex, cy));
+            fx_vec3 bottom = sample(s, cx, ey, grid_point_seed(x, y, cx, ey));
             const fx_vec3 quads[4][4] = {{q.c[0], top, left, mid},
                                          {top, q.c[1], mid, right},
                                          {left, mid, q.c[2], bottom},
@@ -161,12 +188,12 @@ FX_INLINE fx_vec3 own_rays_pixel(const render_state *s, uint32_t x, uint32_t y)
             for (i = 0; i < g; i++) {
                 fx_real sx = fx_add(fx_from_int((int32_t)x), fx_mul(step, fx_add(fx_from_int((int32_t)i), FX_HALF)));
                 fx_real sy = fx_add(fx_from_int((int32_t)y), fx_mul(step, fx_add(fx_from_int((int32_t)j), FX_HALF)));
-                c = fx_vec3_add(c, fx_vec3_scale(sample(s, sx, sy), weight));
+                c = fx_vec3_add(c, fx_vec3_scale(sample(s, sx, sy, fxrt_sample_seed(x, y, j * g + i)), weight));
             }
         return c;
     }
     return sample(s, fx_add(fx_from_int((int32_t)x), s->options->sample_offset),
-                  fx_add(fx_from_int((int32_t)y), s->options->sample_offset));
+                  fx_add(fx_from_int((int32_t)y), s->options->sample_offset), fxrt_sample_seed(x, y, 0));
 }
 
 /* One row of corner colours: the image points (x, y) for x = 0..width. */
@@ -174,7 +201,7 @@ static void corner_row(const render_state *s, uint32_t y, fx_vec3 *corners)
 {
     uint32_t x;
     for (x = 0; x <= s->options->width; x++)
-        corners[x] = sample(s, fx_from_int((int32_t)x), fx_from_int((int32_t)y));
+        corners[x] = sample(s, fx_from_int((int32_t)x), fx_from_int((int32_t)y), CORNER_SEED(x, y));
 }
 
 /* The options fxrt_render and fxrt_trace_pixel take. */
@@ -277,10 +304,10 @@ fxrt_status fxrt_trace_pixel(const fxrt_scene *scene, const fxrt_render_options 
         fx_vec3 c[4];
         fx_real x0 = fx_from_int((int32_t)x), y0 = fx_from_int((int32_t)y);
         fx_real x1 = fx_from_int((int32_t)x + 1), y1 = fx_from_int((int32_t)y + 1);
-        c[0] = sample(&s, x0, y0);
-        c[1] = sample(&s, x1, y0);
-        c[2] = sample(&s, x0, y1);
-        c[3] = sample(&s, x1, y1);
+        c[0] = sample(&s, x0, y0, CORNER_SEED(x, y));
+        c[1] = sample(&s, x1, y0, CORNER_SEED(x + 1, y));
+        c[2] = sample(&s, x0, y1, CORNER_SEED(x, y + 1));
+        c[3] = sample(&s, x1, y1, CORNER_SEED(x + 1, y + 1));
         *color = options->sampling == FXRT_SAMPLING_CORNERS ? AVERAGE4(c[0], c[1], c[2], c[3])
                                                              : adaptive_pixel(&s, x0, y0, c);
     } else {

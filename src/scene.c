@@ -38,6 +38,15 @@ static int unit_length(fx_vec3 n)
 #endif
 }
 
+/* a rectangular light in range: position +- (|edge_u| + |edge_v|), a margin
+ * over its corners */
+static int rectangle_within(const fxrt_light *l)
+{
+    return within(l->position.x, fx_add(fx_abs(l->edge_u.x), fx_abs(l->edge_v.x))) &&
+           within(l->position.y, fx_add(fx_abs(l->edge_u.y), fx_abs(l->edge_v.y))) &&
+           within(l->position.z, fx_add(fx_abs(l->edge_u.z), fx_abs(l->edge_v.z)));
+}
+
 /* Records where the check failed and returns its status. */
 static fxrt_status fault_at(fxrt_scene_fault *fault, uint8_t part, uint32_t index, fxrt_status status)
 {
@@ -59,13 +68,15 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
         return fault_at(fault, FXRT_PART_SCENE, 0, FXRT_ERR_ARGUMENT);
     for (i = 0; i < scene->material_count; i++) {
         const fxrt_material *m = &scene->materials[i];
-        if (m->transmit > 0 && m->ior <= 0)
+        if ((m->transmit > 0 && m->ior <= 0) || m->gloss < 0 || m->abbe < 0 ||
+            (m->abbe > 0 && m->abbe < FXRT_MIN_ABBE))
             return fault_at(fault, FXRT_PART_MATERIAL, i, FXRT_ERR_SCENE);
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
         /* every Q16.16 value is finite; a float may not be */
         if (!point_within(m->color, 0) || !point_within(m->color2, 0) || !point_within(m->absorption, 0) ||
             !point_within(m->emission, 0) || !within(m->pattern_scale, m->ambient) ||
-            !within(m->diffuse, m->specular) || !within(m->shine, m->reflect) || !within(m->transmit, m->ior))
+            !within(m->diffuse, m->specular) || !within(m->shine, m->reflect) || !within(m->transmit, m->ior) ||
+            !within(m->gloss, m->abbe))
             return fault_at(fault, FXRT_PART_MATERIAL, i, FXRT_ERR_RANGE);
 #endif
     }
@@ -118,12 +129,20 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
         const fxrt_light *l = &scene->lights[i];
         if (l->sphere < -1 || l->sphere >= (int32_t)scene->sphere_count)
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_ARGUMENT);
-        if (!point_within(l->position, 0) || !point_within(l->color, 0))
+        if (l->shape > FXRT_LIGHT_RECT ||
+            (l->shape != FXRT_LIGHT_POINT &&
+             (l->samples < 1 || l->samples > FXRT_MAX_LIGHT_SAMPLES || l->radius < 0 || l->sphere >= 0)))
+            return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_SCENE);
+        if (!point_within(l->position, l->shape == FXRT_LIGHT_SPHERE ? l->radius : 0) ||
+            !point_within(l->color, 0) || !point_within(l->edge_u, 0) || !point_within(l->edge_v, 0) ||
+            (l->shape == FXRT_LIGHT_RECT && !rectangle_within(l)))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_RANGE);
     }
-    if (!point_within(scene->camera.from, 0) || !point_within(scene->camera.at, 0) ||
-        !point_within(scene->camera.up, 0))
+    if (!point_within(scene->camera.from, scene->camera.lens_radius) || !point_within(scene->camera.at, 0) ||
+        !point_within(scene->camera.up, 0) || !within(scene->camera.focus, 0))
         return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_RANGE);
+    if (scene->camera.lens_radius < 0 || scene->camera.focus < 0)
+        return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_SCENE);
     return FXRT_OK;
 }
 

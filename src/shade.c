@@ -71,6 +71,52 @@ fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta)
     return 0;
 }
 
+#define TWO_PI FX_CONST(6.28318530717959)
+
+/* Two unit vectors that make an orthonormal frame with the unit vector w. */
+static void frame_around(fx_vec3 w, fx_vec3 *a, fx_vec3 *b)
+{
+    fx_vec3 other = fx_abs(w.x) > FX_HALF ? fx_vec3_make(0, FX_ONE, 0) : fx_vec3_make(FX_ONE, 0, 0);
+    *a = fx_vec3_normalize(fx_vec3_cross(w, other));
+    *b = fx_vec3_cross(w, *a);
+}
+
+/* a cos(angle) + b sin(angle) */
+static fx_vec3 on_circle(const fx_vec3 *a, const fx_vec3 *b, fx_real angle)
+{
+    return fx_vec3_add(fx_vec3_scale(*a, fx_cos(angle)), fx_vec3_scale(*b, fx_sin(angle)));
+}
+
+fx_vec3 fxrt_glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits)
+{
+    /* the lobe's density is proportional to cos^gloss of the angle to the mirror
+     * direction: inverting its distribution, cos = u^(1 / (gloss + 1)) */
+    fx_real cos_t = fx_pow(fxrt_unit(bits), fx_div(FX_ONE, fx_add(gloss, FX_ONE)));
+    fx_real sin_t = fx_sqrt(fx_sub(FX_ONE, fx_mul(cos_t, cos_t)));
+    fx_vec3 a, b, dir;
+    frame_around(mirror, &a, &b);
+    dir = fx_vec3_normalize(fx_vec3_add(fx_vec3_scale(mirror, cos_t),
+                                        fx_vec3_scale(on_circle(&a, &b, fx_mul(fxrt_unit(bits >> 16), TWO_PI)), sin_t)));
+    if (fx_vec3_dot(dir, n) <= 0) /* below the surface: the mirror image above it */
+        dir = fxrt_reflect(dir, n);
+    return dir;
+}
+
+/* Where shadow ray j of an area light's samples x samples goes: a random point of
+ * stratum j of the rectangle, or of the disc (a, b) of a sphere's silhouette as
+ * seen from the shaded point (uniform in area: radius r sqrt(u)). */
+static fx_vec3 light_point(const fxrt_light *light, const fx_vec3 *a, const fx_vec3 *b, uint32_t j,
+                           uint32_t bits)
+{
+    uint32_t n = light->samples;
+    fx_real u = fxrt_stratum(j % n, n, bits), v = fxrt_stratum(j / n, n, bits >> 16);
+    if (light->shape == FXRT_LIGHT_RECT)
+        return fx_vec3_add(light->position, fx_vec3_add(fx_vec3_scale(light->edge_u, fx_sub(u, FX_HALF)),
+                                                        fx_vec3_scale(light->edge_v, fx_sub(v, FX_HALF))));
+    return fx_vec3_add(light->position,
+                       fx_vec3_scale(on_circle(a, b, fx_mul(v, TWO_PI)), fx_mul(light->radius, fx_sqrt(u))));
+}
+
 /* Whether the light reaches the point: a feeler along `dir` up to the light (or,
  * for a luminous sphere, up to where it enters that sphere). */
 static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const fxrt_ray *feeler,
@@ -161,41 +207,52 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
     feeler.t_min = 0;
     for (i = 0; i < scene->light_count; i++) {
         const fxrt_light *light = &scene->lights[i];
-        fx_real distance, cos_phi;
-        fx_vec3 term;
-        fxrt_occluder *last, spare;
-        int visible;
-        feeler.direction = fx_vec3_normalize_length(fx_vec3_sub(light->position, feeler.origin), &distance);
-        if (distance == 0)
-            continue;
-        cos_phi = fx_vec3_dot(n, feeler.direction);
-        if (cos_phi <= 0 || (hit->kind == FXRT_KIND_PATCH && fx_vec3_dot(side, feeler.direction) <= 0))
-            continue; /* the surface faces away: no feeler at all */
-        last = shadow_cache && i < FXRT_SHADOW_CACHE_LIGHTS ? &shadow_cache[i] : 0;
+        /* a point light: one feeler; an area light: one per stratum */
+        uint32_t per_side = light->shape == FXRT_LIGHT_POINT ? 1u : light->samples;
+        uint32_t count = per_side * per_side, j;
+        fx_real share = count > 1 ? fx_ratio(1, (int32_t)count) : FX_ONE;
+        fx_vec3 lit = fx_vec3_make(0, 0, 0), target = light->position, a, b;
+        fxrt_occluder *last = shadow_cache && i < FXRT_SHADOW_CACHE_LIGHTS ? &shadow_cache[i] : 0, spare;
         if (FXRT_RAY_TREE && tally->tree && !last) { /* a record names the blocker: a cache entry of its own */
             spare = FXRT_NO_OCCLUDER;
             last = &spare;
         }
-        visible = light_visible(scene, light, &feeler, distance, last, tally);
-        if (FXRT_RAY_TREE && tally->tree)
-            record_feeler(scene, i, &feeler, distance,
-                          visible ? FXRT_NO_OCCLUDER : *last != FXRT_NO_OCCLUDER ? *last : BLOCKED_UNNAMED, tally);
-        if (!visible)
-            continue;
-        term = fx_vec3_scale(color, fx_mul(m->diffuse, cos_phi));
-        if (m->specular > 0) {
-            /* Phong: the light's mirror direction against the way to the viewer,
-             * (2 (L.n) n - L) . (-d) = reflect(L, n) . d */
-            fx_real cos_theta = fx_vec3_dot(fxrt_reflect(feeler.direction, n), d);
-            if (cos_theta > 0) {
-                fx_real highlight = fx_mul(m->specular, fx_pow(cos_theta, m->shine));
-                term = fx_vec3_add(term, fx_vec3_make(highlight, highlight, highlight));
+        if (light->shape == FXRT_LIGHT_SPHERE)
+            frame_around(fx_vec3_normalize(fx_vec3_sub(light->position, feeler.origin)), &a, &b);
+        for (j = 0; j < count; j++) {
+            fx_real distance, cos_phi;
+            fx_vec3 term;
+            int visible;
+            if (light->shape != FXRT_LIGHT_POINT)
+                target = light_point(light, &a, &b, j, fxrt_random(tally->seed, i << 8 | j));
+            feeler.direction = fx_vec3_normalize_length(fx_vec3_sub(target, feeler.origin), &distance);
+            if (distance == 0)
+                continue;
+            cos_phi = fx_vec3_dot(n, feeler.direction);
+            if (cos_phi <= 0 || (hit->kind == FXRT_KIND_PATCH && fx_vec3_dot(side, feeler.direction) <= 0))
+                continue; /* the surface faces away: no feeler at all */
+            visible = light_visible(scene, light, &feeler, distance, last, tally);
+            if (FXRT_RAY_TREE && tally->tree)
+                record_feeler(scene, i, &feeler, distance,
+                              visible ? FXRT_NO_OCCLUDER : *last != FXRT_NO_OCCLUDER ? *last : BLOCKED_UNNAMED, tally);
+            if (!visible)
+                continue;
+            term = fx_vec3_scale(color, fx_mul(m->diffuse, cos_phi));
+            if (m->specular > 0) {
+                /* Phong: the light's mirror direction against the way to the viewer,
+                 * (2 (L.n) n - L) . (-d) = reflect(L, n) . d */
+                fx_real cos_theta = fx_vec3_dot(fxrt_reflect(feeler.direction, n), d);
+                if (cos_theta > 0) {
+                    fx_real highlight = fx_mul(m->specular, fx_pow(cos_theta, m->shine));
+                    term = fx_vec3_add(term, fx_vec3_make(highlight, highlight, highlight));
+                }
             }
+            term = fx_vec3_mul(term, light->color);
+            lit = fx_vec3_add(lit, term);
+            if (FXRT_RAY_TREE && tally->tree)
+                note_light(tally->tree, tally->weight, fx_vec3_scale(term, share));
         }
-        term = fx_vec3_mul(term, light->color);
-        result = fx_vec3_add(result, term);
-        if (FXRT_RAY_TREE && tally->tree)
-            note_light(tally->tree, tally->weight, term);
+        result = fx_vec3_add(result, count > 1 ? fx_vec3_scale(lit, share) : lit);
     }
     return result;
 }

@@ -2,6 +2,7 @@
 #ifndef FXRT_SHADE_H
 #define FXRT_SHADE_H
 
+#include "fxrt_random.h"
 #include "fxrt_render.h"
 
 /* The surface colour at a point: the material's colour, or its pattern. */
@@ -17,6 +18,7 @@ typedef struct fxrt__tally {
     fxrt_ray_tree *tree;
     uint32_t parent;
     fx_vec3 weight;
+    uint32_t seed; /* the random numbers of the ray being shaded (area lights) */
 } fxrt__tally;
 
 /* The next record of the tree, or NULL when it is full; *number gets its number
@@ -53,5 +55,16 @@ fx_vec3 fxrt_reflect(fx_vec3 d, fx_vec3 n);
 int fxrt_refract(const fx_vec3 *d, const fx_vec3 *n, fx_real eta, fx_vec3 *t, fx_real *cos_t);
 /* The reflected fraction of light at an interface, by enum fxrt_fresnel. */
 fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta);
+
+/* A direction of the Phong lobe cos^gloss around the unit mirror direction,
+ * picked by the two 16-bit halves of `bits`, on the side of the surface n faces
+ * (a direction below it is mirrored in the surface). */
+fx_vec3 fxrt_glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits);
+
+/* Dispersion (dispersion.c): the red, green and blue share of band 1..FXRT_BANDS,
+ * and the index of refraction there, at the fraction u in [0, 1) of the band's
+ * width, of a glass of index ior at the d line and Abbe number abbe. */
+fx_vec3 fxrt__band_share(uint32_t band);
+fx_real fxrt__band_ior(fx_real ior, fx_real abbe, uint32_t band, fx_real u);
 
 #endif

@@ -7,8 +7,8 @@
  *         pop it; find the nearest hit          (none: add its weight x background)
  *         attenuate by the medium it crossed    (Lambert-Beer)
  *         add its weight x the local colour     (ambient, shadow feelers, Phong)
- *         push the reflected ray                (weight x kr)
  *         push the refracted ray, unless total internal reflection (weight x kt)
+ *         push the reflected ray                (weight x kr)
  *
  * A ray's weight is the product of the coefficients on its path, so the pixel is
  * the sum of weight x local colour over the tree, which is what the recursion
@@ -16,32 +16,77 @@
  * from the stack, with what it hit and that sum's term: the records show the
  * tree that made the pixel.
  *
- * The stack's bound.  Depth-first, the stack is ordered by level, with at most
- * one ray of each level below its top one and at most two of the top one.  A
- * ray of level d has children (two at most, of level d + 1) only when d < depth,
- * so once they are pushed the stack holds at most one ray of each level
- * 2..d and two of d + 1: d + 1 <= depth <= FXRT_MAX_DEPTH rays; depth is
- * clamped to FXRT_MAX_DEPTH below, and that clamp is what bounds every write.
+ * Distribution ray tracing changes three steps, never the shape of the loop:
+ * area lights send several feelers (shade.c), a glossy mirror ray goes in a
+ * random direction of its lobe, and at a dispersive material the refracted ray
+ * is FXRT_BANDS rays, one per band of wavelength (split_into_bands).  Their
+ * random numbers come from each ray's seed, the eye ray's mixed with the branch
+ * taken at every level (fxrt_random.h).
+ *
+ * The stack's bound.  Depth-first: when a ray of level d is taken, the stack
+ * holds, for each level 2..d of its path, the siblings of the path's ray there
+ * that are still pending.  Children are pushed only when d < depth.  An ordinary
+ * ray has two children, the refracted pushed first, so a path through the
+ * reflected one leaves at most one pending: one per level.  A split has a
+ * mirror ray, pushed first, and up to FXRT_BANDS bands: a path through a band
+ * leaves at most FXRT_BANDS pending (the other bands and the mirror ray), one
+ * through the mirror ray none.  Bands never split again, so a path has at most
+ * one such level.  After a ray of level d pushes its children the stack holds
+ * at most (d - 1) + FXRT_BANDS - 1 + 2 (it is a band's descendant) or
+ * (d - 1) + FXRT_BANDS + 1 (it splits): d + FXRT_BANDS rays, with d < depth,
+ * so at most depth - 1 + FXRT_BANDS <= FXRT_MAX_DEPTH + FXRT_BANDS - 1 (and
+ * depth without dispersion): one less than FXRT_TRACE_STACK.  depth is clamped
+ * to FXRT_MAX_DEPTH below, and that clamp is what bounds every write.
  */
 #include "shade.h"
 
-/* A flag in pending_ray.kind: the ray travels inside the material `medium`.  A
- * flag, not a reserved material index, so that all 65536 indices of a uint16_t
- * are materials. */
+/* pending_ray.kind: an enum fxrt_ray_kind in the low two bits, the wavelength
+ * band (1..FXRT_BANDS, 0: all light) above them, and a flag: the ray travels
+ * inside the material `medium`.  A flag, not a reserved material index, so that
+ * all 65536 indices of a uint16_t are materials. */
 #define INSIDE 0x80u
-#define KIND_OF(k) ((k) & 0x7Fu)
+#define BAND_SHIFT 2
+#define KIND_OF(k) ((k) & 0x3u)
+#define BAND_OF(k) (((k) >> BAND_SHIFT) & 0x1Fu)
 
+/* 44 bytes, which Cortex-M0 copies without a call: the origin is the eye ray's,
+ * whose t_min is the camera's hither, or a surface's (t_min 0). */
 typedef struct pending_ray {
-    fxrt_ray ray;
+    fx_vec3 origin, direction;
     fx_vec3 weight;
+    uint32_t seed;   /* its random numbers: the eye ray's seed, then mixed per branch */
     uint16_t medium; /* with INSIDE: the material of the object the ray travels inside */
     uint8_t depth;   /* the eye ray is 1 */
-    uint8_t kind;    /* enum fxrt_ray_kind, | INSIDE */
+    uint8_t kind;    /* enum fxrt_ray_kind | band << BAND_SHIFT | INSIDE */
 } pending_ray;
 
-#define TRACE_STACK_SIZE (FXRT_MAX_DEPTH + 1) /* one more than the bound above shows */
-FXRT_STATIC_ASSERT(TRACE_STACK_SIZE >= FXRT_MAX_DEPTH, trace_stack_holds_the_deepest_tree);
+FXRT_STATIC_ASSERT(FXRT_TRACE_STACK >= FXRT_MAX_DEPTH + (FXRT_DISPERSION ? FXRT_BANDS - 1 : 0),
+                   trace_stack_holds_the_deepest_tree);
 FXRT_STATIC_ASSERT(FXRT_MAX_DEPTH < 255, depth_fits_pending_ray_depth);
+FXRT_STATIC_ASSERT(FXRT_BANDS < 32 && (KIND_OF(0xFFu) | 0x1Fu << BAND_SHIFT) < INSIDE, kind_band_and_flag_fit);
+
+/* The pending rays, and what pushing one needs to know. */
+typedef struct tree_walk {
+    pending_ray stack[FXRT_TRACE_STACK];
+    /* beside the stack, not in it, so that a pending ray stays 44 bytes: the
+     * record numbers of their parents */
+    uint32_t parent[FXRT_TRACE_STACK];
+    unsigned pending;
+    fx_real min_weight;
+    uint32_t seed; /* the eye ray's: the wavelength of each band */
+    int recording;
+} tree_walk;
+
+/* What a ray found where it hit, for its children. */
+typedef struct surface {
+    const fxrt_material *m;
+    fx_vec3 point;
+    fx_vec3 n;       /* facing the ray */
+    fx_vec3 d;       /* the ray's direction */
+    uint32_t number; /* of the ray's record */
+    uint16_t material;
+    uint8_t leaving; /* the ray leaves the object: n was flipped */
+} surface;
 
 static int worth_tracing(fx_vec3 w, fx_real min_weight)
 {
@@ -55,6 +100,113 @@ static fx_vec3 beer_lambert(fx_vec3 absorption, fx_real t)
     return fx_vec3_make(fx_exp(fx_neg(fx_mul(absorption.x, t))),
                         fx_exp(fx_neg(fx_mul(absorption.y, t))),
                         fx_exp(fx_neg(fx_mul(absorption.z, t))));
+}
+
+/* The next slot of the stack for a child of r carrying `weight`, with its depth,
+ * weight, seed (r's, mixed with `branch`) and parent filled in; NULL when it
+ * would carry too little to be worth tracing. */
+static pending_ray *push_child(tree_walk *w, const pending_ray *r, const surface *s, fx_vec3 weight,
+                               uint32_t branch)
+{
+    pending_ray *c;
+    if (!worth_tracing(weight, w->min_weight))
+        return 0;
+    c = &w->stack[w->pending];
+    if (w->recording)
+        w->parent[w->pending] = s->number;
+    w->pending++;
+    c->weight = weight;
+    c->seed = fxrt_random(r->seed, FXRT_RANDOM_CHILD + branch);
+    c->depth = (uint8_t)(r->depth + 1);
+    return c;
+}
+
+/* The mirror ray of r into slot c: the mirror direction, or with a glossy
+ * material a random one of its lobe around it. */
+static void fill_reflected(pending_ray *c, const pending_ray *r, const surface *s)
+{
+    fx_vec3 mirror = fxrt_reflect(s->d, s->n);
+    c->origin = fx_vec3_add(s->point, fxrt_surface_offset(s->n));
+    c->direction = s->m->gloss > 0 ? fxrt_glossy(mirror, s->n, s->m->gloss, fxrt_random(r->seed, FXRT_RANDOM_GLOSS))
+                                   : mirror;
+    c->medium = r->medium;
+    c->kind = (uint8_t)(FXRT_RAY_REFLECTED | (r->kind & ~0x3u)); /* its band and medium */
+}
+
+/* The refracted ray of r into slot c, of `band`, entering or leaving the object. */
+static void fill_refracted(pending_ray *c, const surface *s, fx_vec3 direction, uint32_t band)
+{
+    c->origin = fx_vec3_sub(s->point, fxrt_surface_offset(s->n));
+    c->direction = direction;
+    c->medium = s->material;
+    c->kind = (uint8_t)(FXRT_RAY_REFRACTED | band << BAND_SHIFT | (s->leaving ? 0u : INSIDE));
+}
+
+/* The index of refraction r sees: a band's own in a dispersive material. */
+static fx_real index_for(const tree_walk *w, const fxrt_material *m, uint32_t band)
+{
+    if (!FXRT_DISPERSION || band == 0 || m->abbe <= 0)
+        return m->ior;
+    return fxrt__band_ior(m->ior, m->abbe, band, fxrt_unit(fxrt_random(w->seed, FXRT_RANDOM_BAND + band)));
+}
+
+/* The transmitted share of light refracted at s with n1 / n2 = eta, Fresnel's
+ * when asked (the rest is reflected); 0 on total internal reflection, where
+ * *direction is not set. */
+static fx_real transmitted(const surface *s, fx_real eta, fx_vec3 *direction)
+{
+    fx_real cos_t;
+    if (!fxrt_refract(&s->d, &s->n, eta, direction, &cos_t))
+        return 0;
+    if (s->m->fresnel == FXRT_FRESNEL_OFF)
+        return FX_ONE;
+    return fx_sub(FX_ONE, fxrt_fresnel(s->m->fresnel, fx_neg(fx_vec3_dot(s->d, s->n)), cos_t, eta));
+}
+
+/* Light refracted at a dispersive surface splits into FXRT_BANDS rays, one per
+ * band of wavelength, each refracted by its own index and carrying its share of
+ * the colour; each band's reflected part joins one mirror ray.  The mirror ray
+ * is pushed first, below the bands, so that they are traced before it: then
+ * the ray being traced never has more than one split's rays pending below it
+ * (the bound at the top).  Without Fresnel terms, light totally reflected is
+ * lost, as for one refracted ray. */
+static void split_into_bands(tree_walk *w, const pending_ray *r, const surface *s)
+{
+    unsigned mirror = w->pending;
+    fx_vec3 kr = fx_vec3_make(0, 0, 0);
+    uint32_t band;
+    if (w->recording)
+        w->parent[mirror] = s->number;
+    w->pending++; /* its slot, filled once its weight is known */
+    for (band = 1; band <= FXRT_BANDS; band++) {
+        fx_vec3 share = fxrt__band_share(band), direction;
+        fx_real ior = index_for(w, s->m, band);
+        fx_real t = transmitted(s, s->leaving ? ior : fx_div(FX_ONE, ior), &direction);
+        fx_real reflected = fx_add(s->m->reflect, fx_mul(s->m->transmit, fx_sub(FX_ONE, t)));
+        pending_ray *c;
+        if (t == 0 && s->m->fresnel == FXRT_FRESNEL_OFF)
+            reflected = s->m->reflect;
+        kr = fx_vec3_add(kr, fx_vec3_scale(share, reflected));
+        if (t == 0)
+            continue;
+        c = push_child(w, r, s, fx_vec3_scale(fx_vec3_mul(r->weight, share), fx_mul(s->m->transmit, t)), 1 + band);
+        if (c)
+            fill_refracted(c, s, direction, band);
+    }
+    kr = fx_vec3_mul(r->weight, kr);
+    if (worth_tracing(kr, w->min_weight)) {
+        pending_ray *c = &w->stack[mirror];
+        c->weight = kr;
+        c->seed = fxrt_random(r->seed, FXRT_RANDOM_CHILD + 0);
+        c->depth = (uint8_t)(r->depth + 1);
+        fill_reflected(c, r, s);
+    } else { /* no mirror ray: the last band takes its slot */
+        w->pending--;
+        if (w->pending > mirror) {
+            w->stack[mirror] = w->stack[w->pending];
+            w->parent[mirror] = w->parent[w->pending];
+        }
+    }
 }
 
 #if FXRT_STATS
@@ -75,12 +227,13 @@ static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit)
 
 /* Starts the record of a ray taken from the stack, if there is room; returns
  * its number (which its children and shadow rays name) either way. */
-static uint32_t record_ray(fxrt_ray_tree *tree, const pending_ray *r, uint32_t parent)
+static uint32_t record_ray(fxrt_ray_tree *tree, const pending_ray *r, const fxrt_ray *ray, uint32_t parent)
 {
     uint32_t number;
     fxrt_ray_record *rec = fxrt__ray_tree_add(tree, &number);
     if (rec) {
-        rec->ray = r->ray;
+        rec->ray = *ray;
+        rec->band = (uint8_t)BAND_OF(r->kind);
         rec->parent = parent;
         rec->light = FXRT_RECORD_NONE;
         rec->kind = (uint8_t)KIND_OF(r->kind);
@@ -109,11 +262,7 @@ static void record_hit(fxrt_ray_tree *tree, uint32_t number, const fxrt_hit *hit
 fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trace_options *options,
                    fxrt_shadow_cache *cache, fxrt_stats *stats, fxrt_ray_tree *tree)
 {
-    pending_ray stack[TRACE_STACK_SIZE];
-    /* beside the stack, not in it, so that a pending ray stays 44 bytes, which
-     * Cortex-M0 copies without a call: the record numbers of their parents */
-    uint32_t parent[TRACE_STACK_SIZE];
-    unsigned pending = 0;
+    tree_walk w;
     uint32_t depth = options->depth < FXRT_MAX_DEPTH ? options->depth : FXRT_MAX_DEPTH;
     fx_vec3 pixel = fx_vec3_make(0, 0, 0);
     /* the work of the whole tree, counted only for stats: zeroing counters per
@@ -122,6 +271,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 #if FXRT_STATS
     fxrt_counts counts;
     int k;
+    unsigned deepest = 1;
 #endif
     tally.stats = stats;
     tally.counts = 0;
@@ -137,28 +287,36 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         tally.counts = &counts;
     }
 #endif
-    stack[0].ray = *eye;
-    stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
-    parent[0] = FXRT_RECORD_NONE;
-    stack[0].medium = 0;
-    stack[0].depth = 1;
-    stack[0].kind = FXRT_RAY_PRIMARY;
-    pending = 1;
+    w.min_weight = options->min_weight;
+    w.seed = options->seed;
+    w.recording = tree != 0;
+    w.stack[0].origin = eye->origin;
+    w.stack[0].direction = eye->direction;
+    w.stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
+    w.stack[0].seed = options->seed;
+    w.parent[0] = FXRT_RECORD_NONE;
+    w.stack[0].medium = 0;
+    w.stack[0].depth = 1;
+    w.stack[0].kind = FXRT_RAY_PRIMARY;
+    w.pending = 1;
 
-    while (pending > 0) {
-        pending_ray r = stack[--pending];
-        const fxrt_material *m;
+    while (w.pending > 0) {
+        pending_ray r = w.stack[--w.pending];
+        fxrt_ray ray;
         fxrt_hit hit;
-        fx_vec3 n, d = r.ray.direction;
-        fx_real kr, kt, cos_i, eta, cos_t = 0;
-        fx_vec3 refracted = d;
+        surface s;
+        fx_real kr, kt;
         fxrt_occluder *shadow_cache;
-        fx_vec3 color;
-        int leaving, refracts, found;
+        fx_vec3 color, refracted;
+        uint32_t band = BAND_OF(r.kind);
+        int found;
 
+        ray.origin = r.origin;
+        ray.direction = r.direction;
+        ray.t_min = r.depth == 1 ? eye->t_min : 0;
         if (tree) /* its number: what its shadow rays and children name */
-            tally.parent = record_ray(tree, &r, parent[pending]);
-        found = fxrt_scene_hit(scene, &r.ray, FX_MAX, &hit, tally.counts);
+            tally.parent = record_ray(tree, &r, &ray, w.parent[w.pending]);
+        found = fxrt_scene_hit(scene, &ray, FX_MAX, &hit, tally.counts);
 #if FXRT_STATS
         if (stats)
             count_ray(stats, &r, found);
@@ -174,15 +332,20 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             r.weight = fx_vec3_mul(r.weight, beer_lambert(scene->materials[r.medium].absorption, hit.t));
 
         /* the normal facing the ray: flipped when the ray leaves the object */
-        n = hit.normal;
-        leaving = fx_vec3_dot(n, d) > 0;
-        if (leaving)
-            n = fx_vec3_neg(n);
-        m = &scene->materials[hit.material];
+        s.m = &scene->materials[hit.material];
+        s.point = hit.point;
+        s.d = r.direction;
+        s.n = hit.normal;
+        s.leaving = fx_vec3_dot(s.n, s.d) > 0;
+        if (s.leaving)
+            s.n = fx_vec3_neg(s.n);
+        s.material = hit.material;
+        s.number = tally.parent;
         shadow_cache = cache && r.depth <= FXRT_SHADOW_CACHE_LEVELS ? cache->last[r.depth - 1] : 0;
         if (tree)
             tally.weight = r.weight; /* what its shadow rays' records say */
-        color = fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &n, &d, shadow_cache, &tally));
+        tally.seed = r.seed;
+        color = fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &s.n, &s.d, shadow_cache, &tally));
         pixel = fx_vec3_add(pixel, color);
         if (tree)
             record_hit(tree, tally.parent, &hit, 1, &r.weight, &color);
@@ -190,49 +353,34 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             continue;
 
         /* split the light between the mirror and the refracted ray */
-        kr = m->reflect;
-        kt = m->transmit;
-        refracts = 0;
-        if (kt > 0) {
-            eta = leaving ? m->ior : fx_div(FX_ONE, m->ior); /* n1 / n2 */
-            cos_i = fx_neg(fx_vec3_dot(d, n));
-            refracts = fxrt_refract(&d, &n, eta, &refracted, &cos_t);
-            if (m->fresnel != FXRT_FRESNEL_OFF) {
-                fx_real f = refracts ? fxrt_fresnel(m->fresnel, cos_i, cos_t, eta) : FX_ONE;
-                kr = fx_add(kr, fx_mul(kt, f));
-                kt = fx_mul(kt, fx_sub(FX_ONE, f));
+        kr = s.m->reflect;
+        kt = s.m->transmit;
+        if (FXRT_DISPERSION && kt > 0 && band == 0 && s.m->abbe > 0) {
+            split_into_bands(&w, &r, &s);
+        } else {
+            if (kt > 0) {
+                fx_real ior = index_for(&w, s.m, band);
+                fx_real t = transmitted(&s, s.leaving ? ior : fx_div(FX_ONE, ior), &refracted);
+                if (t > 0 || s.m->fresnel != FXRT_FRESNEL_OFF) { /* else: lost, as without Fresnel */
+                    kr = fx_add(kr, fx_mul(kt, fx_sub(FX_ONE, t)));
+                    kt = fx_mul(kt, t);
+                }
+                if (t > 0) {
+                    pending_ray *c = push_child(&w, &r, &s, fx_vec3_scale(r.weight, kt), 1);
+                    if (c)
+                        fill_refracted(c, &s, refracted, band);
+                }
+            }
+            if (kr > 0) {
+                pending_ray *c = push_child(&w, &r, &s, fx_vec3_scale(r.weight, kr), 0);
+                if (c)
+                    fill_reflected(c, &r, &s);
             }
         }
-        if (refracts && kt > 0) {
-            pending_ray *c = &stack[pending];
-            c->weight = fx_vec3_scale(r.weight, kt);
-            if (worth_tracing(c->weight, options->min_weight)) {
-                c->ray.origin = fx_vec3_sub(hit.point, fxrt_surface_offset(n));
-                c->ray.direction = refracted;
-                c->ray.t_min = 0;
-                if (tree)
-                    parent[pending] = tally.parent;
-                c->medium = hit.material;
-                c->depth = (uint8_t)(r.depth + 1);
-                c->kind = (uint8_t)(leaving ? FXRT_RAY_REFRACTED : FXRT_RAY_REFRACTED | INSIDE);
-                pending++;
-            }
-        }
-        if (kr > 0) {
-            pending_ray *c = &stack[pending];
-            c->weight = fx_vec3_scale(r.weight, kr);
-            if (worth_tracing(c->weight, options->min_weight)) {
-                c->ray.origin = fx_vec3_add(hit.point, fxrt_surface_offset(n));
-                c->ray.direction = fxrt_reflect(d, n);
-                c->ray.t_min = 0;
-                if (tree)
-                    parent[pending] = tally.parent;
-                c->medium = r.medium;
-                c->depth = (uint8_t)(r.depth + 1);
-                c->kind = (uint8_t)(FXRT_RAY_REFLECTED | (r.kind & INSIDE));
-                pending++;
-            }
-        }
+#if FXRT_STATS
+        if (w.pending > deepest)
+            deepest = w.pending;
+#endif
     }
     if (tree)
         tree->sample++; /* the next eye ray's records */
@@ -242,6 +390,8 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             stats->tests[k] += counts.tests[k];
         stats->box_tests += counts.box_tests;
         stats->node_visits += counts.node_visits;
+        if (deepest > stats->deepest_stack)
+            stats->deepest_stack = deepest;
     }
 #endif
     return pixel;
