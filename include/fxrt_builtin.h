@@ -43,6 +43,8 @@ fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
 extern const fxrt_builtin fxrt_builtin_whitted;
 extern const fxrt_builtin fxrt_builtin_card;
 extern const fxrt_builtin fxrt_builtin_gallery;
+extern const fxrt_builtin fxrt_builtin_soft;
+extern const fxrt_builtin fxrt_builtin_prism;
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,5 @@
 /* fxrt_random.h - the random numbers of distribution ray tracing (area lights,
- * glossy reflection, the thin lens, the wavelengths of dispersion).
+ * glossy reflection, the thin lens).
  *
  * Not a generator with a state that every draw advances, but a hash of what the
  * number is for: the eye ray's seed (from its pixel and sample), the path of the
@@ -37,11 +37,10 @@ static inline uint32_t fxrt_random(uint32_t seed, uint32_t counter)
 
 /* The counters of the numbers an eye ray's tree draws, after the light samples'
  * (light << 8 | stratum, for light < 2^24): the lens, a glossy ray's direction,
- * the wavelength in each band, and the seeds of a ray's children. */
+ * and the seeds of a ray's children. */
 #define FXRT_RANDOM_LENS 0xFFFF0000u
 #define FXRT_RANDOM_GLOSS 0xFFFF0001u
-#define FXRT_RANDOM_BAND 0xFFFF0100u  /* + band */
-#define FXRT_RANDOM_CHILD 0xFFFF0200u /* + 0: reflected, 1: refracted, 1 + band */
+#define FXRT_RANDOM_CHILD 0xFFFF0100u /* + 0: reflected, 1: refracted, 1 + band: a band */
 
 /* The seed of eye ray `sample` through pixel (x, y): what fxrt_render gives
  * fxrt_trace_options.seed. */

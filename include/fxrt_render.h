@@ -46,9 +46,9 @@ typedef struct fxrt_stats {
 typedef struct fxrt_trace_options {
     uint32_t depth;     /* the deepest level of the tree, the eye ray being 1 */
     fx_real min_weight; /* rays that would carry less are not traced; 0: all */
-    uint32_t seed;      /* the eye ray's random numbers (area lights, gloss, the
-                         * wavelengths of dispersion): any value; fxrt_render sets it
-                         * for each eye ray from its pixel and sample (fxrt_random.h) */
+    uint32_t seed;      /* the eye ray's random numbers (area lights, gloss): any
+                         * value; fxrt_render sets it for each eye ray from its pixel
+                         * and sample (fxrt_random.h) */
 } fxrt_trace_options;
 
 /* The shadow cache (fxrt_scene_blocked) the tracer keeps from one eye ray to the

@@ -24,7 +24,9 @@ LIB_SRCS := \
 	scenes/builtin.c \
 	scenes/whitted.c \
 	scenes/card.c \
-	scenes/gallery.c
+	scenes/gallery.c \
+	scenes/soft.c \
+	scenes/prism.c
 
 # The desktop programs (pthreads and stdio are fine here, not in the library).
 TOOL_SRCS := tools/fxrt.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c tools/ray_tree_out.c

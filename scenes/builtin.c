@@ -3,8 +3,8 @@
 
 #include "fxrt_builtin.h"
 
-static const fxrt_builtin *const all[] = {&fxrt_builtin_whitted, &fxrt_builtin_card,
-                                          &fxrt_builtin_gallery};
+static const fxrt_builtin *const all[] = {&fxrt_builtin_whitted, &fxrt_builtin_card, &fxrt_builtin_gallery,
+                                          &fxrt_builtin_soft, &fxrt_builtin_prism};
 
 const fxrt_builtin *fxrt_builtin_at(uint32_t i)
 {

@@ -23,22 +23,21 @@ fx_vec3 fxrt__band_share(uint32_t band)
     return band_share[band - 1];
 }
 
-/* Wavelengths in micrometres: the d, F and C Fraunhofer lines that define the
- * Abbe number V = (n_d - 1) / (n_F - n_C), and the bands' range. */
-#define LAMBDA_D 0.5876
-#define LAMBDA_F 0.4861
-#define LAMBDA_C 0.6563
-#define BAND_FIRST 0.400
-#define BAND_WIDTH (0.300 / FXRT_BANDS)
+/* Each band refracts at its centre wavelength, 425, 475, ... 675 nm: a ray per
+ * band, each bent by its own index.  (A random wavelength within the band would
+ * blur the six copies of an edge into one spectrum, but only with many samples
+ * per pixel; with a few it is noise.)  By Cauchy's n = A + B / lambda^2, through
+ * n_d and the Abbe number V = (n_d - 1) / (n_F - n_C):
+ *     n = n_d + (n_d - 1) / V x shape,
+ *     shape = (1/lambda^2 - 1/lambda_d^2) / (1/lambda_F^2 - 1/lambda_C^2)
+ * with the d, F and C Fraunhofer lines at 587.6, 486.1 and 656.3 nm. */
+#define INVERSE_SQUARE(nm) (1.0 / ((nm) * (nm) * 1e-6))
+#define SHAPE(nm)                                                                                  \
+    FX_CONST((INVERSE_SQUARE(nm) - INVERSE_SQUARE(587.6)) / (INVERSE_SQUARE(486.1) - INVERSE_SQUARE(656.3)))
+static const fx_real band_shape[FXRT_BANDS] = {SHAPE(425.0), SHAPE(475.0), SHAPE(525.0),
+                                               SHAPE(575.0), SHAPE(625.0), SHAPE(675.0)};
 
-fx_real fxrt__band_ior(fx_real ior, fx_real abbe, uint32_t band, fx_real u)
+fx_real fxrt__band_ior(fx_real ior, fx_real abbe, uint32_t band)
 {
-    /* Cauchy: n = A + B / lambda^2.  Through n_d and V:
-     * n(lambda) = n_d + (n_d - 1) / V x (1/lambda^2 - 1/lambda_d^2) / (1/lambda_F^2 - 1/lambda_C^2) */
-    fx_real lambda = fx_add(FX_CONST(BAND_FIRST), fx_mul(fx_add(fx_from_int((int32_t)band - 1), u),
-                                                        FX_CONST(BAND_WIDTH)));
-    fx_real inverse_square = fx_div(FX_ONE, fx_mul(lambda, lambda));
-    fx_real shape = fx_mul(fx_sub(inverse_square, FX_CONST(1.0 / (LAMBDA_D * LAMBDA_D))),
-                           FX_CONST(1.0 / (1.0 / (LAMBDA_F * LAMBDA_F) - 1.0 / (LAMBDA_C * LAMBDA_C))));
-    return fx_add(ior, fx_mul(fx_div(fx_sub(ior, FX_ONE), abbe), shape));
+    return fx_add(ior, fx_mul(fx_div(fx_sub(ior, FX_ONE), abbe), band_shape[band - 1]));
 }

@@ -62,9 +62,9 @@ fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta);
 fx_vec3 fxrt_glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits);
 
 /* Dispersion (dispersion.c): the red, green and blue share of band 1..FXRT_BANDS,
- * and the index of refraction there, at the fraction u in [0, 1) of the band's
- * width, of a glass of index ior at the d line and Abbe number abbe. */
+ * and the index of refraction there of a glass of index ior at the d line and
+ * Abbe number abbe. */
 fx_vec3 fxrt__band_share(uint32_t band);
-fx_real fxrt__band_ior(fx_real ior, fx_real abbe, uint32_t band, fx_real u);
+fx_real fxrt__band_ior(fx_real ior, fx_real abbe, uint32_t band);
 
 #endif

@@ -73,7 +73,6 @@ typedef struct tree_walk {
     uint32_t parent[FXRT_TRACE_STACK];
     unsigned pending;
     fx_real min_weight;
-    uint32_t seed; /* the eye ray's: the wavelength of each band */
     int recording;
 } tree_walk;
 
@@ -143,11 +142,11 @@ static void fill_refracted(pending_ray *c, const surface *s, fx_vec3 direction, 
 }
 
 /* The index of refraction r sees: a band's own in a dispersive material. */
-static fx_real index_for(const tree_walk *w, const fxrt_material *m, uint32_t band)
+static fx_real index_for(const fxrt_material *m, uint32_t band)
 {
     if (!FXRT_DISPERSION || band == 0 || m->abbe <= 0)
         return m->ior;
-    return fxrt__band_ior(m->ior, m->abbe, band, fxrt_unit(fxrt_random(w->seed, FXRT_RANDOM_BAND + band)));
+    return fxrt__band_ior(m->ior, m->abbe, band);
 }
 
 /* The transmitted share of light refracted at s with n1 / n2 = eta, Fresnel's
@@ -180,7 +179,7 @@ static void split_into_bands(tree_walk *w, const pending_ray *r, const surface *
     w->pending++; /* its slot, filled once its weight is known */
     for (band = 1; band <= FXRT_BANDS; band++) {
         fx_vec3 share = fxrt__band_share(band), direction;
-        fx_real ior = index_for(w, s->m, band);
+        fx_real ior = index_for(s->m, band);
         fx_real t = transmitted(s, s->leaving ? ior : fx_div(FX_ONE, ior), &direction);
         fx_real reflected = fx_add(s->m->reflect, fx_mul(s->m->transmit, fx_sub(FX_ONE, t)));
         pending_ray *c;
@@ -288,7 +287,6 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
     }
 #endif
     w.min_weight = options->min_weight;
-    w.seed = options->seed;
     w.recording = tree != 0;
     w.stack[0].origin = eye->origin;
     w.stack[0].direction = eye->direction;
@@ -359,7 +357,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             split_into_bands(&w, &r, &s);
         } else {
             if (kt > 0) {
-                fx_real ior = index_for(&w, s.m, band);
+                fx_real ior = index_for(s.m, band);
                 fx_real t = transmitted(&s, s.leaving ? ior : fx_div(FX_ONE, ior), &refracted);
                 if (t > 0 || s.m->fresnel != FXRT_FRESNEL_OFF) { /* else: lost, as without Fresnel */
                     kr = fx_add(kr, fx_mul(kt, fx_sub(FX_ONE, t)));
