@@ -146,6 +146,28 @@ TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
         {"cone radius", [](Small &s) { s.cones[0].apex_radius = -FX_HALF; }, FXRT_ERR_SCENE, FXRT_PART_CONE, 0},
         {"light's sphere", [](Small &s) { s.lights[0].sphere = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_LIGHT, 0},
         {"light's sphere below -1", [](Small &s) { s.lights[0].sphere = -2; }, FXRT_ERR_ARGUMENT, FXRT_PART_LIGHT, 0},
+        // distribution effects
+        {"negative gloss", [](Small &s) { s.materials[1].gloss = -FX_ONE; }, FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 1},
+        {"negative Abbe number", [](Small &s) { s.materials[0].abbe = -FX_ONE; }, FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 0},
+        {"Abbe number below the least", [](Small &s) { s.materials[1].abbe = FXRT_MIN_ABBE - FX_ONE / 64; },
+         FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 1},
+        {"unknown light shape", [](Small &s) { s.lights[0].shape = FXRT_LIGHT_RECT + 1; }, FXRT_ERR_SCENE,
+         FXRT_PART_LIGHT, 0},
+        {"area light without samples",
+         [](Small &s) { s.lights[0].shape = FXRT_LIGHT_SPHERE; s.lights[0].samples = 0; }, FXRT_ERR_SCENE,
+         FXRT_PART_LIGHT, 0},
+        {"area light with too many samples",
+         [](Small &s) { s.lights[0].shape = FXRT_LIGHT_RECT; s.lights[0].samples = FXRT_MAX_LIGHT_SAMPLES + 1; },
+         FXRT_ERR_SCENE, FXRT_PART_LIGHT, 0},
+        {"area light of negative radius",
+         [](Small &s) { s.lights[0].shape = FXRT_LIGHT_SPHERE; s.lights[0].samples = 2; s.lights[0].radius = -FX_HALF; },
+         FXRT_ERR_SCENE, FXRT_PART_LIGHT, 0},
+        {"area light on a luminous sphere",
+         [](Small &s) { s.lights[0].shape = FXRT_LIGHT_SPHERE; s.lights[0].samples = 2; s.lights[0].sphere = 0; },
+         FXRT_ERR_SCENE, FXRT_PART_LIGHT, 0},
+        {"negative lens radius", [](Small &s) { s.scene.camera.lens_radius = -FX_HALF; }, FXRT_ERR_SCENE,
+         FXRT_PART_CAMERA, 0},
+        {"negative focus", [](Small &s) { s.scene.camera.focus = -FX_ONE; }, FXRT_ERR_SCENE, FXRT_PART_CAMERA, 0},
     };
     if (fixed) {
         std::vector<Case> range = {
@@ -166,6 +188,28 @@ TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
              FXRT_PART_LIGHT, 0},
             {"camera", [](Small &s) { s.scene.camera.from.y = -FXRT_COORD_LIMIT; }, FXRT_ERR_RANGE,
              FXRT_PART_CAMERA, 0},
+            {"sphere light grows past the limit",
+             [](Small &s) {
+                 s.lights[0].shape = FXRT_LIGHT_SPHERE;
+                 s.lights[0].samples = 2;
+                 s.lights[0].position.x = kInside;
+                 s.lights[0].radius = FX_ONE;
+             },
+             FXRT_ERR_RANGE, FXRT_PART_LIGHT, 0},
+            {"rectangle light's corner past the limit",
+             [](Small &s) {
+                 s.lights[0].shape = FXRT_LIGHT_RECT;
+                 s.lights[0].samples = 2;
+                 s.lights[0].position.z = -kInside;
+                 s.lights[0].edge_v = fx_vec3_make(0, 0, FX_ONE);
+             },
+             FXRT_ERR_RANGE, FXRT_PART_LIGHT, 0},
+            {"lens past the limit",
+             [](Small &s) {
+                 s.scene.camera.from.x = kInside;
+                 s.scene.camera.lens_radius = FX_ONE;
+             },
+             FXRT_ERR_RANGE, FXRT_PART_CAMERA, 0},
         };
         cases.insert(cases.end(), range.begin(), range.end());
     } else {

@@ -48,6 +48,7 @@ TEST_SRCS := \
 	host_tests/test_render.cpp \
 	host_tests/test_scene.cpp \
 	host_tests/test_ray_tree.cpp \
+	host_tests/test_distribution.cpp \
 	host_tests/test_nff.cpp \
 	host_tests/test_bvh.cpp \
 	host_tests/test_stress.cpp \

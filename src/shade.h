@@ -5,6 +5,10 @@
 #include "fxrt_random.h"
 #include "fxrt_render.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The surface colour at a point: the material's colour, or its pattern. */
 fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point);
 
@@ -66,5 +70,9 @@ fx_vec3 fxrt_glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits);
  * Abbe number abbe. */
 fx_vec3 fxrt__band_share(uint32_t band);
 fx_real fxrt__band_ior(fx_real ior, fx_real abbe, uint32_t band);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
