@@ -8,7 +8,10 @@
  * sampling, its records' colours must add up to it).  A crash, a sanitizer
  * report, an error status from a loaded scene or a broken promise is a finding
  * (abort).  The first byte picks the sampling, depth and sides, the second the
- * pixel whose tree is recorded.
+ * pixel whose tree is recorded, the third and fourth the distribution effects
+ * laid over the scene (a lens, gloss, dispersion, area lights: see
+ * distribution_effects), so that they are fuzzed whether or not the input
+ * spells them out in #fxrt directives.
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -80,6 +83,35 @@ static void check_ray_tree(const fxrt_scene *scene, const fxrt_render_options *o
         abort();
 }
 
+/* Byte a: 1 a thin lens (radius a fraction of the camera's distance to `at`,
+ * from bits 1-3), 0x10 gloss on every material, 0x20 dispersion in every
+ * material, 0x40 every point light an area light (0x80: a rectangle, else a
+ * ball); byte b their sizes and samples.  The arrays are the reader's own. */
+static void distribution_effects(fxrt_scene *scene, fxrt_material *materials, fxrt_light *lights, uint8_t a,
+                                 uint8_t b)
+{
+    fx_real reach = fx_vec3_length(fx_vec3_sub(scene->camera.at, scene->camera.from));
+    uint32_t i;
+    if (a & 1)
+        scene->camera.lens_radius = fx_mul(reach, fx_ratio((a >> 1) & 7, 16));
+    for (i = 0; i < scene->material_count; i++) {
+        if (a & 0x10)
+            materials[i].gloss = fx_from_int(b % 64);
+        if (a & 0x20)
+            materials[i].abbe = fx_add(FXRT_MIN_ABBE, fx_from_int(b % 60));
+    }
+    for (i = 0; i < scene->light_count && (a & 0x40); i++) {
+        fxrt_light *l = &lights[i];
+        if (l->sphere >= 0)
+            continue;
+        l->shape = (a & 0x80) ? FXRT_LIGHT_RECT : FXRT_LIGHT_SPHERE;
+        l->samples = (uint8_t)(1 + b % 3);
+        l->radius = fx_mul(reach, fx_ratio(1 + b % 5, 8));
+        l->edge_u = fx_vec3_make(l->radius, 0, 0);
+        l->edge_v = fx_vec3_make(0, fx_mul(l->radius, FX_HALF), l->radius);
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -131,6 +163,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     if (fxrt_nff_load_buffer((const char *)data, size, &nff, &arrays, &scene, &info) != FXRT_OK)
         return 0; /* bad input: the reader's target checks its errors */
+    if (size > 3) {
+        distribution_effects(&scene, materials, lights, data[2], data[3]);
+        if (fxrt_scene_check(&scene, NULL) != FXRT_OK)
+            return 0; /* grown out of range: what a caller checks before a render */
+    }
 
     /* the arrays' real sizes (2n - 1 nodes would claim more than there is once
      * the scene has over 512 bounded primitives); room for 2n - 1 nodes always

@@ -232,6 +232,24 @@ TEST(FixedAgainstDouble, BuiltinScenesAt320x240)
     }
 }
 
+TEST(FixedAgainstDouble, DistributionScenesAt320x240)
+{
+    // soft shadows, gloss and depth of field (soft, 4 x 4 rays per pixel) and
+    // dispersion (prism, 2 x 2), the same random numbers in both builds: the
+    // issue's goal is 40 dB; the limits are what was measured, less 2 dB
+    struct Case {
+        const char *scene;
+        double min_psnr;
+    } cases[] = {{"soft", 61}, {"prism", 45}};
+    for (const Case &c : cases) {
+        std::string args = std::string("--builtin ") + c.scene + " --size 320x240 --threads 2";
+        double p = psnr(render("fxrt", args, std::string(c.scene) + "-fixed.ppm"),
+                        render("fxrt-double", args, std::string(c.scene) + "-double.ppm"));
+        std::printf("%s 320x240: fixed vs double PSNR %.2f dB\n", c.scene, p);
+        EXPECT_GE(p, c.min_psnr) << c.scene;
+    }
+}
+
 TEST(FixedAgainstDouble, EveryCameraAndSampling)
 {
     // every built-in scene through every camera and sampling mode at 320x240;
@@ -280,6 +298,8 @@ TEST(Golden, PixelHashesOfTheFixedBuild)
         "--builtin gallery --size 128x64 --camera panorama",
         "--builtin gallery --size 128x64 --camera cylinder",
         "--builtin whitted --size 96x72 --gamma",
+        "--builtin soft --size 80x60",
+        "--builtin prism --size 80x60",
     };
     std::string now;
     std::map<std::string, uint64_t> measured;
