@@ -499,6 +499,10 @@ TEST(Dispersion, VioletBendsMoreThanRed)
             ASSERT_LE(records[i].band, FXRT_BANDS);
             cos_of_band[records[i].band] = dot(records[i].ray.direction, eye.direction);
             seen++;
+            char line[FXRT_RAY_TREE_LINE];
+            ASSERT_GT(fxrt_ray_tree_line(&tree, i, line, sizeof line), 0u);
+            EXPECT_NE(std::string(line).find("refracted band " + std::to_string(records[i].band)), std::string::npos)
+                << line;
         }
     ASSERT_EQ(seen, FXRT_BANDS) << "one refracted ray per band";
     for (int b = 1; b < FXRT_BANDS; b++)

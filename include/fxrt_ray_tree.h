@@ -65,7 +65,7 @@ const char *fxrt_ray_kind_name(uint8_t kind);
 
 /* Record i of the tree as one line of text, NUL-terminated, without a newline:
  * its number, its kind indented two spaces per level (shadow rays under their
- * parent), t, what it hit, weight, colour, origin and direction, in columns
+ * parent; "band N" after a ray of dispersed light), t, what it hit, weight, colour, origin and direction, in columns
  * that line up from record to record (FXRT_RAY_TREE_LINE bytes hold it all).
  * Returns its length; 0 for a record the tree does not hold. */
 size_t fxrt_ray_tree_line(const fxrt_ray_tree *tree, uint32_t i, char *text, size_t size);

@@ -191,6 +191,9 @@ size_t fxrt_ray_tree_line(const fxrt_ray_tree *tree, uint32_t i, char *text, siz
     if (r->kind == FXRT_RAY_SHADOW) {
         put_text(&l, " light ");
         put_uint(&l, r->light);
+    } else if (r->band > 0) { /* a band of dispersed light */
+        put_text(&l, " band ");
+        put_uint(&l, r->band);
     }
     pad_to(&l, COL_T);
     if (r->t == FX_MAX)

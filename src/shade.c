@@ -158,6 +158,7 @@ static void record_feeler(const fxrt_scene *scene, uint32_t i, const fxrt_ray *f
     rec->parent = tally->parent;
     rec->light = i;
     rec->kind = FXRT_RAY_SHADOW;
+    rec->band = 0;
     rec->depth = tally->tree->records[rec->parent].depth; /* kept, as it comes before */
     rec->weight = tally->weight;
     rec->color = fx_vec3_make(0, 0, 0); /* the light's share, once known (note_light) */
