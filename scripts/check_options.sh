@@ -20,6 +20,7 @@ refuse "FXRT_NUMBER must be" -DFXRT_NUMBER=7
 refuse "FXRT_MUL_SPLIT must be 0 or 1" -DFXRT_MUL_SPLIT=2
 refuse "FXRT_DIV_WIDE must be 0 or 1" -DFXRT_DIV_WIDE=-1
 refuse "FXRT_DIVIDE_FREE must be 0 or 1" -DFXRT_DIVIDE_FREE=3
+refuse "FXRT_DISPERSION must be 0 or 1" -DFXRT_DISPERSION=2
 # an option defined without a value cannot be tested with #if: the build stops
 refuse "error" -DFXRT_NUMBER=
 # a user config file that misspells a value it uses in #if: -Wundef catches it
@@ -38,7 +39,7 @@ fi
 # every documented non-default value builds the library with the strict warnings
 warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(sed -n 's/^\t\(src\/[a-z_0-9]*\.c\).*/\1/p' mk/sources.mk)
-for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
+for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
     bad=0
     for f in $srcs; do
         $cc $warnings -Iinclude -Isrc -D$option -fsyntax-only "$f" >"$tmp/out" 2>&1 || { bad=1; break; }
