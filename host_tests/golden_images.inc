@@ -10,5 +10,5 @@
     {"--builtin gallery --size 128x64 --camera panorama", UINT64_C(0x5B598DD1C8A29F10)},
     {"--builtin gallery --size 128x64 --camera cylinder", UINT64_C(0x2105AE7C055676D5)},
     {"--builtin whitted --size 96x72 --gamma", UINT64_C(0x9FFF6BD535056E51)},
-    {"--builtin soft --size 80x60", UINT64_C(0xD7843CD9371B5E12)},
+    {"--builtin soft --size 80x60", UINT64_C(0x8EE2B6660D0BE451)},
     {"--builtin prism --size 80x60", UINT64_C(0xDB2457DC12001AEB)},

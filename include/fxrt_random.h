@@ -35,12 +35,20 @@ static inline uint32_t fxrt_random(uint32_t seed, uint32_t counter)
     return fxrt_hash(seed ^ fxrt_hash(counter));
 }
 
-/* The counters of the numbers an eye ray's tree draws, after the light samples'
- * (light << 8 | stratum, for light < 2^24): the lens, a glossy ray's direction,
- * and the seeds of a ray's children. */
+/* The counters of the numbers a ray draws, after the light samples' (light << 8
+ * | stratum, for light < 2^24): the lens (the eye ray's), a glossy ray's
+ * direction. */
 #define FXRT_RANDOM_LENS 0xFFFF0000u
 #define FXRT_RANDOM_GLOSS 0xFFFF0001u
-#define FXRT_RANDOM_CHILD 0xFFFF0100u /* + 0: reflected, 1: refracted, 1 + band: a band */
+
+/* The seed of a ray's child on `branch` (0: reflected, 1: refracted, 1 + band: a
+ * band of dispersed light): one multiply-add, distinct for each branch, as every
+ * use hashes the seed again (fxrt_random).  A hash here would cost every ray of
+ * every render, random numbers or not. */
+static inline uint32_t fxrt_random_child(uint32_t seed, uint32_t branch)
+{
+    return seed * 747796405u + 2891336453u * (2u * branch + 1u);
+}
 
 /* The seed of eye ray `sample` through pixel (x, y): what fxrt_render gives
  * fxrt_trace_options.seed. */

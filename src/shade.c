@@ -119,7 +119,7 @@ static fx_vec3 light_point(const fxrt_light *light, const fx_vec3 *a, const fx_v
 
 /* Whether the light reaches the point: a feeler along `dir` up to the light (or,
  * for a luminous sphere, up to where it enters that sphere). */
-static int light_visible(const fxrt_scene *scene, const fxrt_light *light, const fxrt_ray *feeler,
+FX_INLINE int light_visible(const fxrt_scene *scene, const fxrt_light *light, const fxrt_ray *feeler,
                          fx_real distance, fxrt_occluder *last, const fxrt__tally *tally)
 {
     fx_real limit = distance;
@@ -185,75 +185,110 @@ static void note_light(fxrt_ray_tree *tree, fx_vec3 weight, fx_vec3 light)
         tree->records[tree->count - 1].color = fx_vec3_mul(weight, light);
 }
 
+/* What every shadow feeler of one shaded point shares. */
+typedef struct shading {
+    const fxrt_scene *scene;
+    const fxrt_hit *hit;
+    const fxrt_material *m;
+    const fxrt__tally *tally;
+    fx_vec3 n, d;  /* the normal facing the viewer, the viewing direction */
+    fx_vec3 side;  /* the side of the surface the viewer is on (a patch's plane) */
+    fx_vec3 color; /* the surface's */
+    fxrt_ray feeler;
+} shading;
+
+/* The light of light i that reaches the point from `target` on it:
+ * (kd cos phi color + ks cos^shine theta) light, or 0 when the surface faces
+ * away or something is in the way; its record says `share` of that (the part
+ * of the light this feeler stands for).  `last` is the light's shadow cache
+ * entry.  Inline: a point light's one feeler should cost no call. */
+FX_INLINE fx_vec3 feeler_light(shading *c, uint32_t i, fx_vec3 target, fxrt_occluder *last, fx_real share)
+{
+    const fxrt_light *light = &c->scene->lights[i];
+    const fxrt_material *m = c->m;
+    fx_real distance, cos_phi;
+    fx_vec3 term;
+    int visible;
+    c->feeler.direction = fx_vec3_normalize_length(fx_vec3_sub(target, c->feeler.origin), &distance);
+    if (distance == 0)
+        return fx_vec3_make(0, 0, 0);
+    cos_phi = fx_vec3_dot(c->n, c->feeler.direction);
+    if (cos_phi <= 0 || (c->hit->kind == FXRT_KIND_PATCH && fx_vec3_dot(c->side, c->feeler.direction) <= 0))
+        return fx_vec3_make(0, 0, 0); /* the surface faces away: no feeler at all */
+    visible = light_visible(c->scene, light, &c->feeler, distance, last, c->tally);
+    if (FXRT_RAY_TREE && c->tally->tree)
+        record_feeler(c->scene, i, &c->feeler, distance,
+                      visible ? FXRT_NO_OCCLUDER : *last != FXRT_NO_OCCLUDER ? *last : BLOCKED_UNNAMED, c->tally);
+    if (!visible)
+        return fx_vec3_make(0, 0, 0);
+    term = fx_vec3_scale(c->color, fx_mul(m->diffuse, cos_phi));
+    if (m->specular > 0) {
+        /* Phong: the light's mirror direction against the way to the viewer,
+         * (2 (L.n) n - L) . (-d) = reflect(L, n) . d */
+        fx_real cos_theta = fx_vec3_dot(fxrt_reflect(c->feeler.direction, c->n), c->d);
+        if (cos_theta > 0) {
+            fx_real highlight = fx_mul(m->specular, fx_pow(cos_theta, m->shine));
+            term = fx_vec3_add(term, fx_vec3_make(highlight, highlight, highlight));
+        }
+    }
+    term = fx_vec3_mul(term, light->color);
+    if (FXRT_RAY_TREE && c->tally->tree)
+        note_light(c->tally->tree, c->tally->weight, share == FX_ONE ? term : fx_vec3_scale(term, share));
+    return term;
+}
+
+/* The light of area light i: samples x samples feelers, one to a random point
+ * of each stratum of it, each with 1 / samples^2 of its light. */
+static fx_vec3 area_light(shading *c, uint32_t i, fxrt_occluder *last)
+{
+    const fxrt_light *light = &c->scene->lights[i];
+    uint32_t count = (uint32_t)light->samples * light->samples, j;
+    fx_real share = fx_ratio(1, (int32_t)count);
+    fx_vec3 sum = fx_vec3_make(0, 0, 0), a, b;
+    if (light->shape == FXRT_LIGHT_SPHERE) /* the disc it shows the point */
+        frame_around(fx_vec3_normalize(fx_vec3_sub(light->position, c->feeler.origin)), &a, &b);
+    for (j = 0; j < count; j++) {
+        fx_vec3 target = light_point(light, &a, &b, j, fxrt_random(c->tally->seed, i << 8 | j));
+        sum = fx_vec3_add(sum, feeler_light(c, i, target, last, share));
+    }
+    return fx_vec3_scale(sum, share); /* once: n equal feelers give the point light's, exactly */
+}
+
 fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *normal,
                          const fx_vec3 *incoming, fxrt_occluder *shadow_cache, const fxrt__tally *tally)
 {
-    fx_vec3 n = *normal, d = *incoming;
-    const fxrt_material *m = &scene->materials[hit->material];
-    fx_vec3 color = fxrt_surface_color(m, hit->point);
-    fx_vec3 result = fx_vec3_add(m->emission,
-                                 fx_vec3_scale(fx_vec3_mul(scene->ambient, color), m->ambient));
-    fxrt_ray feeler;
-    fx_vec3 side = n; /* the side of the surface the ray is on */
+    shading c;
+    fx_vec3 result;
     uint32_t i;
+    c.scene = scene;
+    c.hit = hit;
+    c.m = &scene->materials[hit->material];
+    c.tally = tally;
+    c.n = *normal;
+    c.d = *incoming;
+    c.color = fxrt_surface_color(c.m, hit->point);
+    result = fx_vec3_add(c.m->emission, fx_vec3_scale(fx_vec3_mul(scene->ambient, c.color), c.m->ambient));
+    c.side = c.n;
     if (hit->kind == FXRT_KIND_PATCH) {
         /* A smooth patch's shading normal can face a light its plane faces
          * away from: the patch itself is then in the way.  Feelers start off
          * the plane, on the ray's side. */
-        side = scene->patch_fits[hit->index].normal;
-        if (fx_vec3_dot(side, d) > 0)
-            side = fx_vec3_neg(side);
+        c.side = scene->patch_fits[hit->index].normal;
+        if (fx_vec3_dot(c.side, c.d) > 0)
+            c.side = fx_vec3_neg(c.side);
     }
-    feeler.origin = fx_vec3_add(hit->point, fxrt_surface_offset(side));
-    feeler.t_min = 0;
+    c.feeler.origin = fx_vec3_add(hit->point, fxrt_surface_offset(c.side));
+    c.feeler.t_min = 0;
     for (i = 0; i < scene->light_count; i++) {
         const fxrt_light *light = &scene->lights[i];
-        /* a point light: one feeler; an area light: one per stratum */
-        uint32_t per_side = light->shape == FXRT_LIGHT_POINT ? 1u : light->samples;
-        uint32_t count = per_side * per_side, j;
-        fx_real share = count > 1 ? fx_ratio(1, (int32_t)count) : FX_ONE;
-        fx_vec3 lit = fx_vec3_make(0, 0, 0), target = light->position, a, b;
         fxrt_occluder *last = shadow_cache && i < FXRT_SHADOW_CACHE_LIGHTS ? &shadow_cache[i] : 0, spare;
         if (FXRT_RAY_TREE && tally->tree && !last) { /* a record names the blocker: a cache entry of its own */
             spare = FXRT_NO_OCCLUDER;
             last = &spare;
         }
-        if (light->shape == FXRT_LIGHT_SPHERE)
-            frame_around(fx_vec3_normalize(fx_vec3_sub(light->position, feeler.origin)), &a, &b);
-        for (j = 0; j < count; j++) {
-            fx_real distance, cos_phi;
-            fx_vec3 term;
-            int visible;
-            if (light->shape != FXRT_LIGHT_POINT)
-                target = light_point(light, &a, &b, j, fxrt_random(tally->seed, i << 8 | j));
-            feeler.direction = fx_vec3_normalize_length(fx_vec3_sub(target, feeler.origin), &distance);
-            if (distance == 0)
-                continue;
-            cos_phi = fx_vec3_dot(n, feeler.direction);
-            if (cos_phi <= 0 || (hit->kind == FXRT_KIND_PATCH && fx_vec3_dot(side, feeler.direction) <= 0))
-                continue; /* the surface faces away: no feeler at all */
-            visible = light_visible(scene, light, &feeler, distance, last, tally);
-            if (FXRT_RAY_TREE && tally->tree)
-                record_feeler(scene, i, &feeler, distance,
-                              visible ? FXRT_NO_OCCLUDER : *last != FXRT_NO_OCCLUDER ? *last : BLOCKED_UNNAMED, tally);
-            if (!visible)
-                continue;
-            term = fx_vec3_scale(color, fx_mul(m->diffuse, cos_phi));
-            if (m->specular > 0) {
-                /* Phong: the light's mirror direction against the way to the viewer,
-                 * (2 (L.n) n - L) . (-d) = reflect(L, n) . d */
-                fx_real cos_theta = fx_vec3_dot(fxrt_reflect(feeler.direction, n), d);
-                if (cos_theta > 0) {
-                    fx_real highlight = fx_mul(m->specular, fx_pow(cos_theta, m->shine));
-                    term = fx_vec3_add(term, fx_vec3_make(highlight, highlight, highlight));
-                }
-            }
-            term = fx_vec3_mul(term, light->color);
-            lit = fx_vec3_add(lit, term);
-            if (FXRT_RAY_TREE && tally->tree)
-                note_light(tally->tree, tally->weight, fx_vec3_scale(term, share));
-        }
-        result = fx_vec3_add(result, count > 1 ? fx_vec3_scale(lit, share) : lit);
+        result = fx_vec3_add(result, light->shape == FXRT_LIGHT_POINT
+                                         ? feeler_light(&c, i, light->position, last, FX_ONE)
+                                         : area_light(&c, i, last));
     }
     return result;
 }

@@ -49,12 +49,10 @@
 #define KIND_OF(k) ((k) & 0x3u)
 #define BAND_OF(k) (((k) >> BAND_SHIFT) & 0x1Fu)
 
-/* 44 bytes, which Cortex-M0 copies without a call: the origin is the eye ray's,
- * whose t_min is the camera's hither, or a surface's (t_min 0). */
+/* 44 bytes, which Cortex-M0 copies without a call. */
 typedef struct pending_ray {
-    fx_vec3 origin, direction;
+    fxrt_ray ray;
     fx_vec3 weight;
-    uint32_t seed;   /* its random numbers: the eye ray's seed, then mixed per branch */
     uint16_t medium; /* with INSIDE: the material of the object the ray travels inside */
     uint8_t depth;   /* the eye ray is 1 */
     uint8_t kind;    /* enum fxrt_ray_kind | band << BAND_SHIFT | INSIDE */
@@ -65,12 +63,17 @@ FXRT_STATIC_ASSERT(FXRT_TRACE_STACK >= FXRT_MAX_DEPTH + (FXRT_DISPERSION ? FXRT_
 FXRT_STATIC_ASSERT(FXRT_MAX_DEPTH < 255, depth_fits_pending_ray_depth);
 FXRT_STATIC_ASSERT(FXRT_BANDS < 32 && (KIND_OF(0xFFu) | 0x1Fu << BAND_SHIFT) < INSIDE, kind_band_and_flag_fit);
 
+/* The helpers below are inline (FX_INLINE): each is used by the ordinary step and
+ * by split_into_bands, and as calls they cost Cortex-M3 5% of a Whitted render. */
+
 /* The pending rays, and what pushing one needs to know. */
 typedef struct tree_walk {
     pending_ray stack[FXRT_TRACE_STACK];
     /* beside the stack, not in it, so that a pending ray stays 44 bytes: the
-     * record numbers of their parents */
+     * record numbers of their parents, and their random numbers' seeds (the eye
+     * ray's, then mixed with the branch taken at each level) */
     uint32_t parent[FXRT_TRACE_STACK];
+    uint32_t seed[FXRT_TRACE_STACK];
     unsigned pending;
     fx_real min_weight;
     int recording;
@@ -79,10 +82,11 @@ typedef struct tree_walk {
 /* What a ray found where it hit, for its children. */
 typedef struct surface {
     const fxrt_material *m;
-    fx_vec3 point;
-    fx_vec3 n;       /* facing the ray */
-    fx_vec3 d;       /* the ray's direction */
+    const fx_vec3 *point; /* the hit's */
+    const fx_vec3 *d;     /* the ray's direction */
+    fx_vec3 n;            /* facing the ray */
     uint32_t number; /* of the ray's record */
+    uint32_t seed;   /* of the ray's random numbers */
     uint16_t material;
     uint8_t leaving; /* the ray leaves the object: n was flipped */
 } surface;
@@ -104,7 +108,7 @@ static fx_vec3 beer_lambert(fx_vec3 absorption, fx_real t)
 /* The next slot of the stack for a child of r carrying `weight`, with its depth,
  * weight, seed (r's, mixed with `branch`) and parent filled in; NULL when it
  * would carry too little to be worth tracing. */
-static pending_ray *push_child(tree_walk *w, const pending_ray *r, const surface *s, fx_vec3 weight,
+FX_INLINE pending_ray *push_child(tree_walk *w, const pending_ray *r, const surface *s, fx_vec3 weight,
                                uint32_t branch)
 {
     pending_ray *c;
@@ -113,36 +117,38 @@ static pending_ray *push_child(tree_walk *w, const pending_ray *r, const surface
     c = &w->stack[w->pending];
     if (w->recording)
         w->parent[w->pending] = s->number;
+    w->seed[w->pending] = fxrt_random_child(s->seed, branch);
     w->pending++;
     c->weight = weight;
-    c->seed = fxrt_random(r->seed, FXRT_RANDOM_CHILD + branch);
     c->depth = (uint8_t)(r->depth + 1);
     return c;
 }
 
 /* The mirror ray of r into slot c: the mirror direction, or with a glossy
  * material a random one of its lobe around it. */
-static void fill_reflected(pending_ray *c, const pending_ray *r, const surface *s)
+FX_INLINE void fill_reflected(pending_ray *c, const pending_ray *r, const surface *s)
 {
-    fx_vec3 mirror = fxrt_reflect(s->d, s->n);
-    c->origin = fx_vec3_add(s->point, fxrt_surface_offset(s->n));
-    c->direction = s->m->gloss > 0 ? fxrt_glossy(mirror, s->n, s->m->gloss, fxrt_random(r->seed, FXRT_RANDOM_GLOSS))
-                                   : mirror;
+    fx_vec3 mirror = fxrt_reflect(*s->d, s->n);
+    c->ray.origin = fx_vec3_add(*s->point, fxrt_surface_offset(s->n));
+    c->ray.direction = s->m->gloss > 0 ? fxrt_glossy(mirror, s->n, s->m->gloss, fxrt_random(s->seed, FXRT_RANDOM_GLOSS))
+                                       : mirror;
+    c->ray.t_min = 0;
     c->medium = r->medium;
     c->kind = (uint8_t)(FXRT_RAY_REFLECTED | (r->kind & ~0x3u)); /* its band and medium */
 }
 
 /* The refracted ray of r into slot c, of `band`, entering or leaving the object. */
-static void fill_refracted(pending_ray *c, const surface *s, fx_vec3 direction, uint32_t band)
+FX_INLINE void fill_refracted(pending_ray *c, const surface *s, fx_vec3 direction, uint32_t band)
 {
-    c->origin = fx_vec3_sub(s->point, fxrt_surface_offset(s->n));
-    c->direction = direction;
+    c->ray.origin = fx_vec3_sub(*s->point, fxrt_surface_offset(s->n));
+    c->ray.direction = direction;
+    c->ray.t_min = 0;
     c->medium = s->material;
     c->kind = (uint8_t)(FXRT_RAY_REFRACTED | band << BAND_SHIFT | (s->leaving ? 0u : INSIDE));
 }
 
 /* The index of refraction r sees: a band's own in a dispersive material. */
-static fx_real index_for(const fxrt_material *m, uint32_t band)
+FX_INLINE fx_real index_for(const fxrt_material *m, uint32_t band)
 {
     if (!FXRT_DISPERSION || band == 0 || m->abbe <= 0)
         return m->ior;
@@ -152,14 +158,14 @@ static fx_real index_for(const fxrt_material *m, uint32_t band)
 /* The transmitted share of light refracted at s with n1 / n2 = eta, Fresnel's
  * when asked (the rest is reflected); 0 on total internal reflection, where
  * *direction is not set. */
-static fx_real transmitted(const surface *s, fx_real eta, fx_vec3 *direction)
+FX_INLINE fx_real transmitted(const surface *s, fx_real eta, fx_vec3 *direction)
 {
     fx_real cos_t;
-    if (!fxrt_refract(&s->d, &s->n, eta, direction, &cos_t))
+    if (!fxrt_refract(s->d, &s->n, eta, direction, &cos_t))
         return 0;
     if (s->m->fresnel == FXRT_FRESNEL_OFF)
         return FX_ONE;
-    return fx_sub(FX_ONE, fxrt_fresnel(s->m->fresnel, fx_neg(fx_vec3_dot(s->d, s->n)), cos_t, eta));
+    return fx_sub(FX_ONE, fxrt_fresnel(s->m->fresnel, fx_neg(fx_vec3_dot(*s->d, s->n)), cos_t, eta));
 }
 
 /* Light refracted at a dispersive surface splits into FXRT_BANDS rays, one per
@@ -196,7 +202,7 @@ static void split_into_bands(tree_walk *w, const pending_ray *r, const surface *
     if (worth_tracing(kr, w->min_weight)) {
         pending_ray *c = &w->stack[mirror];
         c->weight = kr;
-        c->seed = fxrt_random(r->seed, FXRT_RANDOM_CHILD + 0);
+        w->seed[mirror] = fxrt_random_child(s->seed, 0);
         c->depth = (uint8_t)(r->depth + 1);
         fill_reflected(c, r, s);
     } else { /* no mirror ray: the last band takes its slot */
@@ -204,6 +210,7 @@ static void split_into_bands(tree_walk *w, const pending_ray *r, const surface *
         if (w->pending > mirror) {
             w->stack[mirror] = w->stack[w->pending];
             w->parent[mirror] = w->parent[w->pending];
+            w->seed[mirror] = w->seed[w->pending];
         }
     }
 }
@@ -226,12 +233,12 @@ static void count_ray(fxrt_stats *stats, const pending_ray *r, int hit)
 
 /* Starts the record of a ray taken from the stack, if there is room; returns
  * its number (which its children and shadow rays name) either way. */
-static uint32_t record_ray(fxrt_ray_tree *tree, const pending_ray *r, const fxrt_ray *ray, uint32_t parent)
+static uint32_t record_ray(fxrt_ray_tree *tree, const pending_ray *r, uint32_t parent)
 {
     uint32_t number;
     fxrt_ray_record *rec = fxrt__ray_tree_add(tree, &number);
     if (rec) {
-        rec->ray = *ray;
+        rec->ray = r->ray;
         rec->band = (uint8_t)BAND_OF(r->kind);
         rec->parent = parent;
         rec->light = FXRT_RECORD_NONE;
@@ -288,10 +295,9 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 #endif
     w.min_weight = options->min_weight;
     w.recording = tree != 0;
-    w.stack[0].origin = eye->origin;
-    w.stack[0].direction = eye->direction;
+    w.stack[0].ray = *eye;
     w.stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
-    w.stack[0].seed = options->seed;
+    w.seed[0] = options->seed;
     w.parent[0] = FXRT_RECORD_NONE;
     w.stack[0].medium = 0;
     w.stack[0].depth = 1;
@@ -300,7 +306,6 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 
     while (w.pending > 0) {
         pending_ray r = w.stack[--w.pending];
-        fxrt_ray ray;
         fxrt_hit hit;
         surface s;
         fx_real kr, kt;
@@ -309,12 +314,9 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         uint32_t band = BAND_OF(r.kind);
         int found;
 
-        ray.origin = r.origin;
-        ray.direction = r.direction;
-        ray.t_min = r.depth == 1 ? eye->t_min : 0;
         if (tree) /* its number: what its shadow rays and children name */
-            tally.parent = record_ray(tree, &r, &ray, w.parent[w.pending]);
-        found = fxrt_scene_hit(scene, &ray, FX_MAX, &hit, tally.counts);
+            tally.parent = record_ray(tree, &r, w.parent[w.pending]);
+        found = fxrt_scene_hit(scene, &r.ray, FX_MAX, &hit, tally.counts);
 #if FXRT_STATS
         if (stats)
             count_ray(stats, &r, found);
@@ -331,10 +333,10 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 
         /* the normal facing the ray: flipped when the ray leaves the object */
         s.m = &scene->materials[hit.material];
-        s.point = hit.point;
-        s.d = r.direction;
+        s.point = &hit.point;
+        s.d = &r.ray.direction;
         s.n = hit.normal;
-        s.leaving = fx_vec3_dot(s.n, s.d) > 0;
+        s.leaving = fx_vec3_dot(s.n, r.ray.direction) > 0;
         if (s.leaving)
             s.n = fx_vec3_neg(s.n);
         s.material = hit.material;
@@ -342,8 +344,9 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         shadow_cache = cache && r.depth <= FXRT_SHADOW_CACHE_LEVELS ? cache->last[r.depth - 1] : 0;
         if (tree)
             tally.weight = r.weight; /* what its shadow rays' records say */
-        tally.seed = r.seed;
-        color = fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &s.n, &s.d, shadow_cache, &tally));
+        s.seed = w.seed[w.pending];
+        tally.seed = s.seed;
+        color = fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &s.n, s.d, shadow_cache, &tally));
         pixel = fx_vec3_add(pixel, color);
         if (tree)
             record_hit(tree, tally.parent, &hit, 1, &r.weight, &color);
