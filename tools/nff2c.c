@@ -143,8 +143,10 @@ static void write_materials(FILE *out, const fxrt_scene *s)
         fputs(", .ior = ", out), real(out, m->ior);
         fputs(",\n     .absorption = ", out), vec(out, m->absorption);
         fputs(", .emission = ", out), vec(out, m->emission);
-        fprintf(out, ",\n     .two_sided = %u, .fresnel = %u, .pattern = %u},\n", m->two_sided,
+        fprintf(out, ",\n     .two_sided = %u, .fresnel = %u, .pattern = %u", m->two_sided,
                 m->fresnel, m->pattern);
+        fputs(", .gloss = ", out), real(out, m->gloss), fputs(", .abbe = ", out), real(out, m->abbe);
+        fputs("},\n", out);
     }
     fputs("};\n\n", out);
 }
@@ -206,8 +208,11 @@ static void write_geometry(FILE *out, const fxrt_scene *s)
     if (!s->light_count) /* ISO C has no empty initialiser: one unused entry */
         fputs("    {.sphere = -1},\n", out);
     for (i = 0; i < s->light_count; i++) {
-        fputs("    {", out), vec(out, s->lights[i].position), fputs(", ", out);
-        vec(out, s->lights[i].color), fprintf(out, ", %d},\n", (int)s->lights[i].sphere);
+        const fxrt_light *l = &s->lights[i];
+        fputs("    {", out), vec(out, l->position), fputs(", ", out);
+        vec(out, l->color), fprintf(out, ", %d,\n     ", (int)l->sphere);
+        vec(out, l->edge_u), fputs(", ", out), vec(out, l->edge_v), fputs(", ", out);
+        real(out, l->radius), fprintf(out, ", %u, %u},\n", l->shape, l->samples);
     }
     fputs("};\n\n", out);
 }
@@ -306,7 +311,8 @@ static void write_scene(FILE *out, const fxrt_scene *s, const char *name, const 
     vec(out, s->background), fputs(",\n    ", out), vec(out, s->ambient);
     fputs(",\n    {", out), vec(out, c->from), fputs(", ", out), vec(out, c->at), fputs(", ", out);
     vec(out, c->up), fputs(",\n     ", out), real(out, c->fov), fputs(", ", out), real(out, c->hither);
-    fprintf(out, ", %u},\n", c->kind);
+    fprintf(out, ", %u, ", c->kind), real(out, c->lens_radius), fputs(", ", out), real(out, c->focus);
+    fputs("},\n", out);
     if (has_bvh)
         fputs("#if FXRT_NUMBER == FXRT_NUMBER_FIXED\n    &bvh,\n#else\n    NULL,\n#endif\n};\n\n", out);
     else
@@ -315,7 +321,7 @@ static void write_scene(FILE *out, const fxrt_scene *s, const char *name, const 
     fprintf(out, "    \"%s\", \"from %s by nff2c\", &scene, %u, %u, %u, %u,\n    ", name, source,
             o->width, o->height, o->trace.depth, o->sampling);
     real(out, o->sample_offset), fputs(", ", out), real(out, o->trace.min_weight);
-    fputs(", 1,\n};\n", out);
+    fprintf(out, ", 1, %u,\n};\n", o->grid);
 }
 
 static int valid_identifier(const char *s)
