@@ -2,13 +2,18 @@
  * a time through semihosting to a file on the host, with no frame buffer.
  *
  * Arguments come from qemu's -append:
- *     [--builtin whitted|card|gallery|NFF] [--size WxH] [--sampling center|corners]
- *     [--depth N] [--ray-tree X,Y] [-o FILE] (defaults: whitted, its own size,
- *                                             centre sampling, fxrt-board.ppm)
+ *     [--builtin whitted|card|gallery|soft|prism|NFF] [--size WxH]
+ *     [--sampling center|corners|grid:N] [--depth N] [--ray-tree X,Y] [-o FILE]
+ * (defaults: whitted; the scene's own size, sampling (grid N included) and
+ * depth; fxrt-board.ppm).  grid:N is N x N stratified rays per pixel, N 1..16,
+ * as fxrt --sampling grid:N.
  * It prints, on the semihosting console, `name: value` lines: the scene and
- * options, the instructions the render executed (writing the file excluded),
- * per pixel, and the most stack the program used.  Exit status 0, or 1 with a
- * message.  The file is written under a temporary name and renamed when done.
+ * options (the sampling, and the eye rays it traces per pixel: 1, N x N, or
+ * (W+1)(H+1) / WH for the shared corners), the instructions the render executed
+ * (writing the file excluded), per pixel and per sample (per eye ray, the
+ * distribution effects' unit of cost), and the most stack the program used.
+ * Exit status 0, or 1 with a message.  The file is written under a temporary
+ * name and renamed when done.
  * With --ray-tree X,Y it then prints that pixel's ray tree, one ray a line, as
  * fxrt --ray-tree does.
  * Built with -DDEMO_NFF_SCENE=fxrt_builtin_NAME and the C tables tools/nff2c
@@ -167,6 +172,18 @@ __attribute__((noinline)) static int print_ray_tree(const fxrt_scene *scene, con
     return 0;
 }
 
+/* "grid:N", N 1..16: N, or 0 */
+static unsigned parse_grid(const char *s)
+{
+    unsigned n = 0;
+    int digits = 0;
+    if (strncmp(s, "grid:", 5) != 0)
+        return 0;
+    for (s += 5; *s >= '0' && *s <= '9' && digits < 3; s++, digits++)
+        n = n * 10u + (unsigned)(*s - '0');
+    return *s || !digits || n < 1 || n > 16 ? 0 : n;
+}
+
 /* "X,Y" */
 static int parse_pixel(const char *s, uint32_t *x, uint32_t *y)
 {
@@ -188,6 +205,33 @@ static int parse_pixel(const char *s, uint32_t *x, uint32_t *y)
     return k == 1 && digits > 0;
 }
 
+/* The `sampling` and `rays_per_pixel` lines; returns the eye rays the render
+ * traced (0 for adaptive sampling, whose count depends on the image).  Not
+ * inlined, so that its locals do not sit in main's frame during the render. */
+__attribute__((noinline)) static uint64_t print_sampling(const fxrt_render_options *options)
+{
+    uint64_t pixels = (uint64_t)options->width * options->height, rays, hundredths;
+    char b[24];
+    switch (options->sampling) {
+    case FXRT_SAMPLING_CENTER:
+        printf("sampling: center\nrays_per_pixel: 1\n");
+        return pixels;
+    case FXRT_SAMPLING_GRID:
+        printf("sampling: grid:%u\nrays_per_pixel: %u\n", (unsigned)options->grid,
+               (unsigned)options->grid * options->grid);
+        return pixels * options->grid * options->grid;
+    case FXRT_SAMPLING_CORNERS: /* shared between neighbours: (W+1) x (H+1) */
+        rays = (uint64_t)(options->width + 1u) * (options->height + 1u);
+        hundredths = (rays * 100u + pixels / 2) / pixels;
+        printf("sampling: corners\nrays_per_pixel: %s.%02u\n", decimal(hundredths / 100u, b),
+               (unsigned)(hundredths % 100u));
+        return rays;
+    default:
+        printf("sampling: adaptive\n");
+        return 0;
+    }
+}
+
 int main(int argc, char **argv)
 {
     const fxrt_builtin *builtin = fxrt_builtin_find("whitted");
@@ -195,6 +239,7 @@ int main(int argc, char **argv)
     char temp[96];
     uint32_t width = 0, height = 0, depth = 0;
     int sampling = -1, i;
+    unsigned grid = 0;
     fxrt_scene scene;
     fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
     fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
@@ -204,6 +249,7 @@ int main(int argc, char **argv)
     fxrt_status status;
     output out;
     uint64_t instructions, pixels;
+    uint64_t eye_rays;
     char b1[24], b2[24], b3[24];
     uint32_t tree_x = 0, tree_y = 0;
     int want_tree = 0;
@@ -224,8 +270,10 @@ int main(int argc, char **argv)
                 sampling = FXRT_SAMPLING_CENTER;
             else if (strcmp(v, "corners") == 0)
                 sampling = FXRT_SAMPLING_CORNERS;
+            else if ((grid = parse_grid(v)) != 0)
+                sampling = FXRT_SAMPLING_GRID;
             else
-                return fail("--sampling is center or corners");
+                return fail("--sampling is center, corners or grid:N (N 1..16)");
             i++;
         } else if (strcmp(a, "--depth") == 0 && v) {
             depth = (uint32_t)(v[0] - '0');
@@ -262,6 +310,8 @@ int main(int argc, char **argv)
     }
     if (sampling >= 0)
         options.sampling = (uint8_t)sampling;
+    if (grid)
+        options.grid = (uint8_t)grid;
     if (depth)
         options.trace.depth = depth;
     if (strlen(path) + 5 > sizeof temp)
@@ -297,11 +347,14 @@ int main(int argc, char **argv)
 
     instructions = out.ticks * BOARD_NS_PER_TICK_X1000 / 1000u;
     pixels = (uint64_t)options.width * options.height;
-    printf("scene: %s\nnumber: %s\nsize: %lux%lu\nsampling: %s\n", builtin->name, NUMBER_NAME,
-           (unsigned long)options.width, (unsigned long)options.height,
-           options.sampling == FXRT_SAMPLING_CORNERS ? "corners" : "center");
-    printf("instructions: %s\ninstructions_per_pixel: %s\nstack_bytes: %s\n", decimal(instructions, b1),
-           decimal((instructions + pixels / 2) / pixels, b2), decimal(stack_used(), b3));
+    printf("scene: %s\nnumber: %s\nsize: %lux%lu\n", builtin->name, NUMBER_NAME,
+           (unsigned long)options.width, (unsigned long)options.height);
+    eye_rays = print_sampling(&options);
+    printf("instructions: %s\ninstructions_per_pixel: %s\n", decimal(instructions, b1),
+           decimal((instructions + pixels / 2) / pixels, b2));
+    if (eye_rays)
+        printf("instructions_per_sample: %s\n", decimal((instructions + eye_rays / 2) / eye_rays, b1));
+    printf("stack_bytes: %s\n", decimal(stack_used(), b3));
     if (want_tree) {
         if (tree_x >= options.width || tree_y >= options.height)
             return fail("--ray-tree X,Y is not within the image");
