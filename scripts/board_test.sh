@@ -2,13 +2,20 @@
 # Renders the test scenes on each QEMU board (fixed build) and compares the files
 # byte for byte with the desktop fixed build of the same scene, size and options.
 # One line per board and case; a difference names the board and the first pixel
-# that differs.  Usage: board_test.sh [--one BOARD CASE | --cases] BOARD...
+# that differs.  A case is "SCENE WxH SAMPLING [X,Y]": SAMPLING is given to both
+# as --sampling (center, corners, grid:N), or `default` for none, the scene's own
+# (grid 4 for soft).  Usage: board_test.sh [--one BOARD CASE | --cases] BOARD...
 set -u
 cd "$(dirname "$0")/.."
 out=build/board-test
 mkdir -p "$out"
 cases=("card 32x32 center" "card 32x32 corners" "whitted 160x120 center" "whitted 160x120 corners"
        "gallery 96x72 center" "gallery 96x72 corners")
+# Distribution ray tracing: soft's area lights, gloss and thin lens, prism's
+# dispersion into wavelength bands; random numbers hashed from pixel, sample and
+# path, so the same bytes on every board.  Small, as each pixel traces 4 or 16 eye
+# rays (these three add about 15 s to the four boards: 5.6 s of it the micro:bit).
+cases+=("soft 40x30 grid:2" "prism 48x36 grid:2" "soft 20x15 default")
 # An SPD scene from flash (the demo-nff program: nff2c's tables), when the SPD
 # files are there; the desktop renders the NFF file itself.
 spd_dir=${SPD_DIR:-${FXRT_SPD_DIR:-../shared/spd}}
@@ -17,6 +24,8 @@ nff_scene=${BOARD_NFF_SCENE:-balls_2}
 # The ray tree of a pixel on the glass sphere, printed by the board over
 # semihosting: the same lines as the desktop's fxrt --ray-tree.
 cases+=("whitted 80x60 center 50,27")
+# (None on the prism's glass: every pixel whose tree splits into wavelength bands
+# has more rays than the demo's 16 records hold, e.g. 73 for 24,18 at 48x36.)
 
 first_difference() { # a b: "pixel (x, y)" of the first differing byte of two PPMs
     python3 - "$1" "$2" <<'PY'
@@ -63,21 +72,22 @@ run_case() { # board scene size sampling [pixel]: 0 when the board's file equals
     [ $# -ge 5 ] && [ -n "$5" ] && { run_tree_case "$@"; return; }
     local board=$1 scene=$2 size=$3 sampling=$4
     local name="$scene-$size-$sampling" desk="$out/desktop-$2-$3-$4.ppm" mine="$out/$board-$2-$3-$4.ppm"
-    local program=demo-fixed source=(--builtin "$scene")
+    local program=demo-fixed source=(--builtin "$scene") sampling_args=(--sampling "$sampling")
+    [ "$sampling" = default ] && sampling_args=()
     if [ "$scene" = "$nff_scene" ]; then
         program=demo-nff-fixed source=("$spd_dir/$scene.nff")
     fi
     # rendered each time: a reference kept from an earlier build would test that one
-    build/fxrt "${source[@]}" --size "$size" --sampling "$sampling" -o "$desk" || return 1
+    build/fxrt "${source[@]}" --size "$size" "${sampling_args[@]}" -o "$desk" || return 1
     rm -f "$mine"
     if ! make --no-print-directory -s board-run-"$board" PROGRAM=$program \
-            ARGS="--builtin $scene --size $size --sampling $sampling -o $mine" >"$out/$board-$name.log" 2>&1; then
+            ARGS="--builtin $scene --size $size ${sampling_args[*]} -o $mine" >"$out/$board-$name.log" 2>&1; then
         echo "$board: $name: the demo failed:"; cat "$out/$board-$name.log"; return 1
     fi
     if ! cmp -s "$desk" "$mine"; then
         echo "$board: $name differs from the desktop's at $(first_difference "$desk" "$mine")"; return 1
     fi
-    echo "$board: $name equals the desktop's, byte for byte ($(grep instructions_per_pixel "$out/$board-$name.log"))"
+    echo "$board: $name equals the desktop's, byte for byte ($(grep -e instructions_per_pixel -e instructions_per_sample "$out/$board-$name.log" | paste -sd ' ' -))"
 }
 
 if [ "${1:-}" = --cases ]; then
