@@ -8,15 +8,21 @@
 # their BVH; it has no float column, as the tables carry the tree for the fixed
 # build only (tools/nff2c.c), so a float render would test every sphere for every
 # ray and compare nothing.  Its sizes are those of demo-nff-fixed, which holds
-# the tables.  Usage: bench_boards.sh BOARD...
+# the tables.  The distribution scenes soft and prism render with their own
+# sampling (grid 4 and grid 2: 16 and 4 eye rays per pixel) at small sizes; a
+# second table gives their cost per sample, the instructions per eye ray (per
+# pixel / rays per pixel, the demo's instructions_per_sample), with everything
+# each eye ray's tree traces (area-light shadow rays, glossy and band rays).
+# Usage: bench_boards.sh BOARD...
 set -eu
 cd "$(dirname "$0")/.."
-scenes=("whitted 160x120" "card 32x32" "gallery 96x72")
+scenes=("whitted 160x120" "card 32x32" "gallery 96x72" "soft 40x30" "prism 48x36")
+per_sample=(soft prism) # the scenes of the second table
 nff_scene=${BOARD_NFF_SCENE:-balls_2}
 nff_size=64x64
 core() { case $1 in microbit) echo "Cortex-M0";; mps2-an385) echo "Cortex-M3";; mps2-an386) echo "Cortex-M4F";; virt-rv32) echo "RV32IMAC";; *) echo "$1";; esac; }
 value() { sed -n "s/^$1: //p" <<<"$2"; }
-echo "Board table: \`make bench-boards\`, $(date -u +%Y-%m-%d), commit $(git describe --always --dirty 2>/dev/null || echo '?'); centre sampling, 1 ray per pixel."
+echo "Board table: \`make bench-boards\`, $(date -u +%Y-%m-%d), commit $(git describe --always --dirty 2>/dev/null || echo '?'); each scene's own sampling: centre, 1 ray per pixel, but soft grid 4 (16 rays) and prism grid 2 (4 rays)."
 echo
 echo "| board | scene | fixed instr/pixel | float instr/pixel | float / fixed | .text | .data | .bss | stack | peak RAM |"
 echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
@@ -33,6 +39,16 @@ run() { # board program scene size number
     make --no-print-directory -s board-run-"$1" PROGRAM="$2" \
         ARGS="--builtin $3 --size $4 -o build/bench-$1-$5.ppm" 2>&1
 }
+samples= # the second table's rows, gathered while the first is printed
+sample_row() { # board scene size fixed-output float-output
+    local fi fl ratio
+    fi=$(value instructions_per_sample "$4") fl=$(value instructions_per_sample "$5")
+    [ -n "$fi" ] && [ -n "$fl" ] || { echo "bench_boards: $1 $2 has no instructions_per_sample: $4 $5" >&2; exit 1; }
+    ratio=$(awk -v a="$fl" -v b="$fi" 'BEGIN { printf "%.2fx", a / b }')
+    samples+=$(printf '| %s (%s) | %s %s | %s | %s | %s | %s | %s | %s |' "$(core "$1")" "$1" "$2" "$3" \
+        "$(value sampling "$4")" "$(value rays_per_pixel "$4")" "$(value instructions_per_pixel "$4")" \
+        "$fi" "$fl" "$ratio")$'\n'
+}
 row() { # board scene size fixed-output float-output(or empty) text data bss
     local fi fl stack ratio=-
     fi=$(value instructions_per_pixel "$4") stack=$(value stack_bytes "$4") fl=-
@@ -46,8 +62,10 @@ for board in "$@"; do
     read -r text data bss <<<"$(sizes build/board/$board/demo-fixed.elf "$board")"
     for s in "${scenes[@]}"; do
         read -r scene size <<<"$s"
-        row "$board" "$scene" "$size" "$(run "$board" demo-fixed "$scene" "$size" fixed)" \
-            "$(run "$board" demo-float "$scene" "$size" float)" "$text" "$data" "$bss"
+        fixed=$(run "$board" demo-fixed "$scene" "$size" fixed)
+        float=$(run "$board" demo-float "$scene" "$size" float)
+        row "$board" "$scene" "$size" "$fixed" "$float" "$text" "$data" "$bss"
+        [[ " ${per_sample[*]} " == *" $scene "* ]] && sample_row "$board" "$scene" "$size" "$fixed" "$float"
     done
     elf=build/board/$board/demo-nff-fixed.elf
     if [ -f "$elf" ]; then
@@ -56,6 +74,12 @@ for board in "$@"; do
             "" "$text" "$data" "$bss"
     fi
 done
+echo
+echo "Cost per sample (distribution ray tracing): instructions per eye ray, each with its whole tree (shadow rays to stratified points of the area lights, glossy mirror rays, the wavelength bands of dispersion)."
+echo
+echo "| board | scene | sampling | rays/pixel | fixed instr/pixel | fixed instr/sample | float instr/sample | float / fixed |"
+echo "|---|---|---|---:|---:|---:|---:|---:|"
+printf '%s' "$samples"
 echo
 lib=$(find build/cross/cortex-m0-fixed -name '*.o' -path '*src/*' ! -name nff.o | sort)
 nff=build/cross/cortex-m0-fixed/src/nff.o
