@@ -246,6 +246,18 @@ static int save(const char *path, const uint8_t *pixels, uint32_t width, uint32_
 
 /* --ray-tree: the tree of one pixel, traced again with a recorder (the same
  * colour as in the image), printed, and drawn if asked.  0, or 1 with a message. */
+/* "center", "corners", "grid:4", "adaptive": the sampling the options say, as
+ * --sampling spells it (a scene's own, when none was given). */
+static const char *sampling_name(const fxrt_render_options *options, char *text, size_t size)
+{
+    static const char *const names[] = {"center", "corners", "grid", "adaptive"};
+    if (options->sampling == FXRT_SAMPLING_GRID) {
+        snprintf(text, size, "grid:%u", (unsigned)options->grid);
+        return text;
+    }
+    return options->sampling < 4 ? names[options->sampling] : "?";
+}
+
 static int show_ray_tree(const fxrt_scene *scene, const fxrt_render_options *options, const char *sampling,
                          const ray_tree_picture *picture, const char *svg, const char *obj)
 {
@@ -623,7 +635,9 @@ int main(int argc, char **argv)
         picture.rows = rows;
         picture.x = (uint32_t)tree_x;
         picture.y = (uint32_t)tree_y;
-        result = show_ray_tree(&scene, &options, sampling ? sampling : "center", &picture, tree_svg, tree_obj);
+        char name[16];
+        result = show_ray_tree(&scene, &options, sampling_name(&options, name, sizeof name), &picture, tree_svg,
+                               tree_obj);
     }
 done:
     /* freed also on the error paths, so that LeakSanitizer checks every exit
