@@ -251,6 +251,40 @@ TEST(Nff, EveryKeyword)
     EXPECT_NEAR((double)ld(s.polygon_fits[0].normal.z), 1, 2e-5) << "counter-clockwise: the front faces +z";
 }
 
+// The fields of distribution ray tracing get their plain values (a perfect
+// mirror, no dispersion, point lights, a pin-hole) also in arrays that held
+// garbage: the desktop programs' arrays come from malloc.
+TEST(Nff, DistributionFieldsAreSetInArraysOfGarbage)
+{
+    Loaded l(16);
+    Storage &st = l.storage;
+    std::memset((void *)st.materials.data(), 0xa5, st.materials.size() * sizeof st.materials[0]);
+    std::memset((void *)st.lights.data(), 0xa5, st.lights.size() * sizeof st.lights[0]);
+    std::memset((void *)&l.scene, 0xa5, sizeof l.scene);
+    load_text(l, every_keyword, defaults());
+    ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+    for (uint32_t i = 0; i < l.scene.material_count; i++) {
+        EXPECT_EQ(l.scene.materials[i].gloss, 0) << i;
+        EXPECT_EQ(l.scene.materials[i].abbe, 0) << i;
+    }
+    for (uint32_t i = 0; i < l.scene.light_count; i++) {
+        const fxrt_light &light = l.scene.lights[i];
+        EXPECT_EQ(light.shape, FXRT_LIGHT_POINT) << i;
+        EXPECT_EQ(light.samples, 1) << i;
+        EXPECT_EQ(light.radius, 0) << i;
+        EXPECT_TRUE(same(light.edge_u, fx_vec3_make(0, 0, 0)) && same(light.edge_v, fx_vec3_make(0, 0, 0))) << i;
+    }
+    EXPECT_EQ(l.scene.camera.lens_radius, 0);
+    EXPECT_EQ(l.scene.camera.focus, 0);
+    // a failed load leaves the default camera, also its lens
+    Loaded bad(16);
+    std::memset((void *)&bad.scene, 0xa5, sizeof bad.scene);
+    load_text(bad, "s 0 0", defaults());
+    ASSERT_NE(bad.status, FXRT_OK);
+    EXPECT_EQ(bad.scene.camera.lens_radius, 0);
+    EXPECT_EQ(bad.scene.camera.focus, 0);
+}
+
 TEST(Nff, LightingConventionsAndSides)
 {
     const std::string text = "l 0 0 5\nl 1 0 5\nl 2 0 5\nl 3 0 5 0.5 0.5 0.5\nf 1 1 1 0.25 0.25 3 0.25 1.5\ns 0 0 0 1\n";

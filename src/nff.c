@@ -695,6 +695,8 @@ static void default_camera(fxrt_camera *c)
     c->fov = fx_from_int(45);
     c->hither = 0;
     c->kind = FXRT_CAMERA_PINHOLE;
+    c->lens_radius = 0; /* a pin-hole */
+    c->focus = 0;
 }
 
 static void default_material(fxrt_material *m, const fxrt_nff_options *options)
@@ -714,6 +716,8 @@ static void default_material(fxrt_material *m, const fxrt_nff_options *options)
     m->two_sided = options->two_sided ? 1 : 0;
     m->fresnel = FXRT_FRESNEL_OFF;
     m->pattern = FXRT_PATTERN_NONE;
+    m->gloss = 0; /* a perfect mirror */
+    m->abbe = 0;  /* no dispersion */
 }
 
 /* The material of the next object: the last f, or a default one before any. */
@@ -830,6 +834,10 @@ static void light_done(reader *r)
         l->position = slot_vec(r, 0);
         l->color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
         l->sphere = -1;
+        l->edge_u = l->edge_v = fx_vec3_make(0, 0, 0);
+        l->radius = 0;
+        l->shape = FXRT_LIGHT_POINT;
+        l->samples = 1;
     }
 }
 
