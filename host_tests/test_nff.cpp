@@ -81,8 +81,9 @@ void load_chunked(Loaded &l, Chunked &c, const fxrt_nff_options &o, bool can_rew
 
 bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
-// Two loaded scenes are the same, primitive by primitive.
-void expect_same_scene(const Loaded &a, const Loaded &b, const std::string &what)
+// Two loaded scenes are the same, primitive by primitive; with `distribution`
+// also in what the #fxrt directives set (gloss, Abbe numbers, area lights, lens).
+void expect_same_scene(const Loaded &a, const Loaded &b, const std::string &what, bool distribution = true)
 {
     const fxrt_scene &s = a.scene, &t = b.scene;
     ASSERT_EQ(a.status, b.status) << what;
@@ -104,6 +105,9 @@ void expect_same_scene(const Loaded &a, const Loaded &b, const std::string &what
                     m.shine == n.shine && m.reflect == n.reflect && m.transmit == n.transmit &&
                     m.ior == n.ior && m.ambient == n.ambient && m.two_sided == n.two_sided)
             << what << " material " << i;
+        if (distribution) {
+            EXPECT_TRUE(m.gloss == n.gloss && m.abbe == n.abbe) << what << " material " << i;
+        }
     }
     for (uint32_t i = 0; i < s.sphere_count; i++)
         EXPECT_TRUE(same(s.spheres[i].center, t.spheres[i].center) && s.spheres[i].radius == t.spheres[i].radius &&
@@ -125,13 +129,23 @@ void expect_same_scene(const Loaded &a, const Loaded &b, const std::string &what
                     s.cones[i].base_radius == t.cones[i].base_radius &&
                     s.cones[i].apex_radius == t.cones[i].apex_radius)
             << what << " cone " << i;
-    for (uint32_t i = 0; i < s.light_count; i++)
-        EXPECT_TRUE(same(s.lights[i].position, t.lights[i].position) && same(s.lights[i].color, t.lights[i].color))
+    for (uint32_t i = 0; i < s.light_count; i++) {
+        const fxrt_light &l = s.lights[i], &m = t.lights[i];
+        EXPECT_TRUE(same(l.position, m.position) && same(l.color, m.color) && l.sphere == m.sphere)
             << what << " light " << i;
+        if (distribution) {
+            EXPECT_TRUE(l.shape == m.shape && l.samples == m.samples && l.radius == m.radius &&
+                        same(l.edge_u, m.edge_u) && same(l.edge_v, m.edge_v))
+                << what << " light " << i;
+        }
+    }
     EXPECT_TRUE(same(s.camera.from, t.camera.from) && same(s.camera.at, t.camera.at) &&
                 same(s.camera.up, t.camera.up) && s.camera.fov == t.camera.fov &&
                 s.camera.hither == t.camera.hither)
         << what;
+    if (distribution) {
+        EXPECT_TRUE(s.camera.lens_radius == t.camera.lens_radius && s.camera.focus == t.camera.focus) << what;
+    }
     EXPECT_TRUE(same(s.background, t.background) && same(s.ambient, t.ambient)) << what;
 }
 
@@ -457,8 +471,11 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
 {
     std::vector<std::string> texts = {every_keyword};
     // and a few bad files
-    for (const char *bad : {"capacity_spheres.nff", "malformed_exponent.nff", "zero_normal.nff", "end_of_file.nff"})
+    for (const char *bad : {"capacity_spheres.nff", "malformed_exponent.nff", "zero_normal.nff", "end_of_file.nff",
+                            "missing_numbers_directive_word.nff", "end_of_file_light_directive.nff",
+                            "unknown_keyword_directive_empty.nff"})
         texts.push_back(read_file(std::string("host_tests/nff_bad/") + bad));
+    texts.push_back(read_file("host_tests/nff_distribution.nff")); // every #fxrt directive
     for (const std::string &text : texts) {
         Loaded buffer(16);
         load_text(buffer, text, defaults());
@@ -746,6 +763,279 @@ TEST(NffScenes, OwnScenesRender)
             colours.insert(image.rgb[i] << 16 | image.rgb[i + 1] << 8 | image.rgb[i + 2]);
         EXPECT_GT(colours.size(), 50u) << name << ": a picture, not a flat colour";
     }
+}
+
+// ---- #fxrt directives: distribution effects in comments ----
+
+namespace {
+// The text with its #fxrt lines emptied (the line numbers stay): what another
+// NFF reader sees.
+std::string without_directives(const std::string &text)
+{
+    std::istringstream in(text);
+    std::string line, out;
+    while (std::getline(in, line)) {
+        size_t first = line.find_first_not_of(" \t");
+        if (first != std::string::npos && line.compare(first, 6, "#fxrt ") == 0) line.clear();
+        out += line + "\n";
+    }
+    return out;
+}
+
+fxrt_nff_options scale_given(int k)
+{
+    fxrt_nff_options o = defaults();
+    o.auto_scale = 0;
+    o.scale_log2 = (int8_t)k;
+    return o;
+}
+
+// The largest coordinate is from's 20: scale 5 (640), so every length shows
+// whether it was scaled.
+const char *const every_directive = R"(v
+from 0 -20 5
+at 0 0 0
+up 0 0 1
+angle 30
+#fxrt lens 0.375 18.5
+#fxrt gloss 12.5
+	#fxrt abbe 35
+f 1 1 1 0.5 0.5 20 0.5 1.5
+s 0 0 0 1
+f 1 1 1 0.5 0.5 20 0.5 1.5
+  #fxrt	abbe	4
+s 1 0 0 1
+f 0.5 0.5 0.5 1 0 0 0 1
+#fxrt light sphere 0.75 5
+l 1 2 3
+l 4 5 6
+#fxrt light rect 2 0 0 0 0 1.5 16
+l -1 -2 3 0.5 0.5 0.5
+#fxrt light rect -1 0.5 0 0 0 -0.25 1
+l 0 0 9
+)";
+} // namespace
+
+// Each directive sets its fields, scaled like coordinates (by the auto scale
+// and by a scale given), and only on the next f or l.
+TEST(NffDirectives, EachSetsItsFields)
+{
+    for (int given : {0, 1}) {
+        Loaded l(16);
+        load_text(l, every_directive, given ? scale_given(-2) : defaults());
+        ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+        const fxrt_scene &s = l.scene;
+        int k = l.info.scale_log2;
+        ASSERT_EQ(k, given ? -2 : 5);
+        ASSERT_EQ(s.material_count, 3u);
+        ASSERT_EQ(s.light_count, 4u);
+        // materials: gloss and abbe together on the first f; nothing on the
+        // second; abbe waits across an s for the third
+        EXPECT_NEAR((double)ld(s.materials[0].gloss), 12.5, 1e-9) << "exponents do not scale";
+        EXPECT_NEAR((double)ld(s.materials[0].abbe), 35, 1e-9);
+        EXPECT_EQ(s.materials[1].gloss, 0);
+        EXPECT_EQ(s.materials[1].abbe, 0);
+        EXPECT_EQ(s.materials[2].gloss, 0);
+        EXPECT_EQ(s.materials[2].abbe, FXRT_MIN_ABBE);
+        // lights
+        const fxrt_light &sphere = s.lights[0], &point = s.lights[1], &rect = s.lights[2], &thin = s.lights[3];
+        EXPECT_EQ(sphere.shape, FXRT_LIGHT_SPHERE);
+        EXPECT_EQ(sphere.samples, 5);
+        EXPECT_EQ(sphere.sphere, -1);
+        EXPECT_NEAR((double)unscaled(sphere.radius, k), 0.75, 1e-9);
+        EXPECT_NEAR((double)unscaled(sphere.position.z, k), 3, 1e-9);
+        EXPECT_EQ(point.shape, FXRT_LIGHT_POINT) << "the directive was for the l before";
+        EXPECT_EQ(point.samples, 1);
+        EXPECT_EQ(point.radius, 0);
+        EXPECT_EQ(rect.shape, FXRT_LIGHT_RECT);
+        EXPECT_EQ(rect.samples, 16);
+        EXPECT_EQ(rect.radius, 0);
+        EXPECT_NEAR((double)unscaled(rect.edge_u.x, k), 2, 1e-9);
+        EXPECT_EQ(rect.edge_u.y, 0);
+        EXPECT_NEAR((double)unscaled(rect.edge_v.z, k), 1.5, 1e-9);
+        EXPECT_NEAR((double)ld(rect.color.x), 0.5 / 2, 2e-5) << "1/sqrt(4) of the file's colour, as a point light";
+        EXPECT_EQ(thin.shape, FXRT_LIGHT_RECT);
+        EXPECT_EQ(thin.samples, 1);
+        EXPECT_NEAR((double)unscaled(thin.edge_u.x, k), -1, 1e-9);
+        EXPECT_NEAR((double)unscaled(thin.edge_u.y, k), 0.5, 1e-9);
+        EXPECT_NEAR((double)unscaled(thin.edge_v.z, k), -0.25, 1e-9);
+        // the lens (before a directive's f: it is the camera's)
+        EXPECT_NEAR((double)unscaled(s.camera.lens_radius, k), 0.375, 1e-9);
+        EXPECT_NEAR((double)unscaled(s.camera.focus, k), 18.5, 1e-9);
+        EXPECT_NEAR((double)unscaled(s.camera.from.y, k), -20, 1e-9);
+        fxrt_scene_fault fault;
+        EXPECT_EQ(fxrt_scene_check(&s, &fault), FXRT_OK);
+    }
+    // a lens without focus; before the v (anywhere); without any v
+    for (const char *text : {"v from 0 -4 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 0.5\n",
+                             "#fxrt lens 0.5 0\nv from 0 -4 0 at 0 0 0 up 0 0 1 angle 40\n", "#fxrt lens 0.5\n"}) {
+        Loaded l(4);
+        load_text(l, text, defaults());
+        ASSERT_EQ(l.status, FXRT_OK) << text << ": " << l.info.error.message;
+        EXPECT_NEAR((double)unscaled(l.scene.camera.lens_radius, l.info.scale_log2), 0.5, 1e-9) << text;
+        EXPECT_EQ(l.scene.camera.focus, 0) << text << ": 0, the distance from 'from' to 'at'";
+    }
+}
+
+// Area lights get the lighting convention of point lights: the same weight
+// of their colour (which their shadow rays share).
+TEST(NffDirectives, AreaLightsFollowTheLightingConvention)
+{
+    const std::string text = "l 0 0 5\n#fxrt light sphere 1 3\nl 1 0 5\n#fxrt light rect 1 0 0 0 1 0 2\n"
+                             "l 2 0 5 0.5 0.5 0.5\nf 1 1 1 0.25 0.25 3 0.25 1.5\ns 0 0 0 1\n";
+    for (uint8_t lighting : {FXRT_NFF_LIGHTING_SPD, FXRT_NFF_LIGHTING_NOTES, FXRT_NFF_LIGHTING_RAW}) {
+        fxrt_nff_options o = defaults();
+        o.lighting = lighting;
+        Loaded l(8), plain(8);
+        load_text(l, text, o);
+        load_text(plain, without_directives(text), o);
+        ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+        ASSERT_EQ(plain.status, FXRT_OK);
+        for (uint32_t i = 0; i < 3; i++)
+            EXPECT_TRUE(same(l.scene.lights[i].color, plain.scene.lights[i].color)) << int(lighting) << " light " << i;
+        EXPECT_TRUE(same(l.scene.ambient, plain.scene.ambient)) << int(lighting);
+        EXPECT_EQ(l.scene.lights[1].shape, FXRT_LIGHT_SPHERE);
+        EXPECT_EQ(l.scene.lights[2].shape, FXRT_LIGHT_RECT);
+    }
+}
+
+// Comments that are not directives stay comments, even ones that would be bad
+// directives: '#' not first on its line, a blank after '#', other letters.
+TEST(NffDirectives, PlainCommentsStayComments)
+{
+    const std::string comments = "# fxrt gloss -5\n#fxrtgloss 5\n#FXRT gloss 5\n#fxrt_gloss 5\n##fxrt gloss 5\n"
+                                 "#  #fxrt gloss 5\n"
+                                 "f 1 1 1 0.5 0.5 10 0 1 #fxrt gloss -5\n"
+                                 "s 0 0 0 1#fxrt light cube\n"
+                                 "l 1 2 3 # #fxrt lens -1\n";
+    const std::string plain = "\n\n\n\n\n\nf 1 1 1 0.5 0.5 10 0 1\ns 0 0 0 1\nl 1 2 3\n";
+    Loaded a(4), b(4);
+    load_text(a, comments, defaults());
+    load_text(b, plain, defaults());
+    ASSERT_EQ(a.status, FXRT_OK) << a.info.error.line << ": " << a.info.error.message;
+    expect_same_scene(a, b, "plain comments");
+    EXPECT_EQ(a.scene.materials[0].gloss, 0);
+    EXPECT_EQ(a.scene.lights[0].shape, FXRT_LIGHT_POINT);
+    EXPECT_EQ(a.scene.camera.lens_radius, 0);
+    EXPECT_EQ(a.info.lines, 9u);
+    // and a directive may end in a comment, or at the end of the text
+    Loaded c(4);
+    load_text(c, "#fxrt gloss 7 # seven\nf 1 1 1 0.5 0.5 10 0 1\n#fxrt lens 2", defaults());
+    ASSERT_EQ(c.status, FXRT_OK) << c.info.error.message;
+    EXPECT_NEAR((double)ld(c.scene.materials[0].gloss), 7, 1e-9);
+    EXPECT_NEAR((double)unscaled(c.scene.camera.lens_radius, c.info.scale_log2), 2, 1e-9);
+}
+
+// A file with directives is the file without them (what other NFF readers see)
+// but for the fields the directives set; chunked reading gives the same.
+TEST(NffDirectives, SameSceneAsWithoutThemButForTheirFields)
+{
+    bool ok = false;
+    const std::string text = read_file("host_tests/nff_distribution.nff", &ok);
+    ASSERT_TRUE(ok) << "run the tests from the project's root";
+    Loaded with(16), without(16);
+    load_text(with, text, defaults());
+    load_text(without, without_directives(text), defaults());
+    ASSERT_EQ(with.status, FXRT_OK) << with.info.error.line << ": " << with.info.error.message;
+    ASSERT_EQ(without.status, FXRT_OK) << without.info.error.message;
+    ASSERT_NE(with.info.scale_log2, 0) << "a scene whose lengths scale";
+    EXPECT_EQ(with.info.scale_log2, without.info.scale_log2) << "the area lights and the lens fit in its range";
+    expect_same_scene(with, without, "without the directives", false);
+    const fxrt_scene &s = with.scene, &t = without.scene;
+    int k = with.info.scale_log2;
+    // exactly the directives' fields differ
+    EXPECT_NEAR((double)ld(s.materials[0].gloss), 40, 1e-9);
+    EXPECT_NEAR((double)ld(s.materials[1].abbe), 20, 1e-9);
+    EXPECT_EQ(s.materials[0].abbe, 0);
+    EXPECT_EQ(s.materials[1].gloss, 0);
+    EXPECT_EQ(s.materials[2].gloss + s.materials[2].abbe, 0);
+    EXPECT_EQ(s.lights[0].shape, FXRT_LIGHT_SPHERE);
+    EXPECT_EQ(s.lights[0].samples, 3);
+    EXPECT_NEAR((double)unscaled(s.lights[0].radius, k), 1.5, 1e-9);
+    EXPECT_EQ(s.lights[1].shape, FXRT_LIGHT_RECT);
+    EXPECT_EQ(s.lights[1].samples, 2);
+    EXPECT_NEAR((double)unscaled(s.lights[1].edge_u.x, k), 3, 1e-9);
+    EXPECT_NEAR((double)unscaled(s.lights[1].edge_v.z, k), 2, 1e-9);
+    EXPECT_NEAR((double)unscaled(s.camera.lens_radius, k), 0.25, 1e-9);
+    EXPECT_NEAR((double)unscaled(s.camera.focus, k), 11.5, 1e-9);
+    for (uint32_t i = 0; i < t.material_count; i++) EXPECT_EQ(t.materials[i].gloss + t.materials[i].abbe, 0);
+    for (uint32_t i = 0; i < t.light_count; i++) EXPECT_EQ(t.lights[i].shape, FXRT_LIGHT_POINT);
+    EXPECT_EQ(t.camera.lens_radius + t.camera.focus, 0);
+    // through a byte source, in chunks that split "#fxrt" and its numbers
+    for (size_t chunk : {1, 2, 3, 5, 64}) {
+        Chunked c;
+        c.text = text;
+        c.chunk = chunk;
+        Loaded l(16);
+        load_chunked(l, c, defaults());
+        expect_same_scene(with, l, "chunk " + std::to_string(chunk));
+    }
+    // and the effects happen: the area lights send more shadow rays
+    fxrt_stats a{}, b{};
+    render(s, 12, 12, &a);
+    render(t, 12, 12, &b);
+    EXPECT_GT(a.shadow_rays, 2 * b.shadow_rays) << "3x3 and 2x2 rays instead of 1 and 1";
+}
+
+// The lengths of directives count for the auto scale, and a scale given must
+// hold them: an area light or a lens beyond 16384 is an error, not a wrap.
+TEST(NffDirectives, LengthsCountForTheScale)
+{
+    struct Case {
+        const char *text;
+        int scale;
+    } cases[] = {
+        {"s 0 0 0 1\nl 1 0 0\n", 9}, // the largest is 1 (and the rounding: 1024 is out)
+        {"s 0 0 0 1\n#fxrt light sphere 100 1\nl 1 0 0\n", 3},      // 101
+        {"s 0 0 0 1\n#fxrt light rect 30 0 0 0 -40 0 1\nl 1 0 0\n", 4}, // |u| + |v| per axis: 40
+        {"v from 0 -10 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 100\ns 0 0 0 1\n", 3}, // 10 + 100
+        {"#fxrt lens 100\nv from 0 -10 0 at 0 0 0 up 0 0 1 angle 40\ns 0 0 0 1\n", 3},
+        {"#fxrt lens 1 500\ns 0 0 0 1\n", 1},                        // the focus: 500
+    };
+    for (const Case &c : cases) {
+        Loaded l(4);
+        load_text(l, c.text, defaults());
+        ASSERT_EQ(l.status, FXRT_OK) << c.text << l.info.error.message;
+        EXPECT_EQ(l.info.scale_log2, c.scale) << c.text;
+    }
+    struct Bad {
+        const char *text;
+        uint32_t line, column;
+        const char *says;
+    } bad[] = {
+        {"s 0 0 0 1\n#fxrt light sphere 10 1\nl 10 0 0\n", 3, 1, "the area light reaches 16384 or more at the scale 2^10"},
+        {"#fxrt light rect 0 0 6 0 0 -6 1\nl 0 0 5\n", 2, 1, "the area light reaches 16384 or more"},
+        {"v from 10 0 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 6.5\n", 2, 12, "the lens reaches 16384 or more around 'from'"},
+        {"#fxrt lens 1 16\n", 1, 14, "is too large for the scale 2^10 (16384 or more)"},
+    };
+    for (const Bad &b : bad) {
+        Loaded l(4);
+        load_text(l, b.text, scale_given(10));
+        EXPECT_EQ(l.status, FXRT_ERR_RANGE) << b.text;
+        EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_OUT_OF_RANGE) << b.text;
+        EXPECT_EQ(l.info.error.line, b.line) << b.text << l.info.error.message;
+        EXPECT_EQ(l.info.error.column, b.column) << b.text << l.info.error.message;
+        EXPECT_NE(std::string(l.info.error.message).find(b.says), std::string::npos) << l.info.error.message;
+        Loaded fits(4); // and at the auto scale they fit
+        load_text(fits, b.text, defaults());
+        EXPECT_EQ(fits.status, FXRT_OK) << b.text << fits.info.error.message;
+    }
+}
+
+// Values at the reader's resolution are the same in every build: what rounds
+// to 0 at 2^-16 is 0 (no gloss, no dispersion, a pin-hole), an Abbe number
+// that rounds to 4 is 4 (the float value below it would fail the scene check).
+TEST(NffDirectives, ValuesAtTheResolutionAgreeInEveryBuild)
+{
+    Loaded l(4);
+    load_text(l, "#fxrt gloss 0.000000001\n#fxrt abbe 3.9999999999\nf 1 1 1 0.5 0.5 10 0.5 1.5\n"
+                 "#fxrt abbe 0.000000001\nf 1 1 1 0.5 0.5 10 0.5 1.5\n#fxrt lens 0.0000000000001\n",
+              scale_given(0));
+    ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+    EXPECT_EQ(l.scene.materials[0].gloss, 0);
+    EXPECT_EQ(l.scene.materials[0].abbe, FXRT_MIN_ABBE);
+    EXPECT_EQ(l.scene.materials[1].abbe, 0);
+    EXPECT_EQ(l.scene.camera.lens_radius, 0);
 }
 
 // Memory per primitive kind, for the README (the fixed build on any target).

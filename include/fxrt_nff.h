@@ -8,6 +8,28 @@
  * hither, resolution), b, l (with an optional colour), f, c (on one line or
  * three: it reads tokens), s, p, pp and # comments.
  *
+ * Directives.  fxrt's distribution effects are written in comments, so that
+ * other NFF readers skip them: a line whose first word is #fxrt (the '#' the
+ * first thing on the line but blanks, then a blank) is a directive; any other
+ * # comment, also "# fxrt" or "#fxrtx", is a comment.
+ *     #fxrt gloss G          the next f: gloss G (>= 0; 0 a perfect mirror)
+ *     #fxrt abbe V           the next f: Abbe number V (0 none, or >= 4)
+ *     #fxrt light sphere R N the next l: a sphere of radius R, N x N shadow rays
+ *     #fxrt light rect UX UY UZ VX VY VZ N
+ *                            the next l: the rectangle position +- U/2 +- V/2,
+ *                            N x N shadow rays (N from 1 to 16)
+ *     #fxrt lens R [F]       the camera: a thin lens of radius R focused at the
+ *                            distance F (left out or 0: from `from` to `at`);
+ *                            anywhere in the file
+ * gloss and abbe (both may precede one f) and light apply to the next f or l
+ * only, whatever comes between; lengths (R, U, V, F) are scaled as coordinates
+ * are, and count for the scale (a sphere light's position plus R, a rectangle's
+ * plus |U| + |V|, `from` plus the lens radius).  An area light is a light
+ * like any other for the lighting convention (its colour is weighted alike),
+ * its N x N rays sharing it.  A # after the numbers starts a comment.  Errors: a directive amid an entity's numbers, a second one of a
+ * kind before its f or l (or a second lens), one without its f or l at the end
+ * of the text, and bad, missing or extra words and numbers.
+ *
  * Scale.  Q16.16 has a range of about +-32767 and a resolution of 2^-16, so the
  * reader scales every coordinate of the file by one power of two, 2^scale_log2,
  * chosen so that the largest lands in (512, 1024] (well within FXRT_COORD_LIMIT,
@@ -37,7 +59,7 @@ extern "C" {
 /* What went wrong (fxrt_nff_error.code). */
 enum fxrt_nff_error_code {
     FXRT_NFF_OK = 0,
-    FXRT_NFF_UNKNOWN_KEYWORD = 1,  /* a word that is no NFF keyword */
+    FXRT_NFF_UNKNOWN_KEYWORD = 1,  /* a word that is no NFF keyword or directive, or one out of place */
     FXRT_NFF_MISSING_NUMBERS = 2,  /* a keyword where a number belongs; a v without from/at/up/angle */
     FXRT_NFF_EXTRA_NUMBERS = 3,    /* a number where a keyword belongs */
     FXRT_NFF_MALFORMED_NUMBER = 4, /* a token that starts like a number but is none, e.g. 1.2.3 */
@@ -45,7 +67,7 @@ enum fxrt_nff_error_code {
     FXRT_NFF_CAPACITY = 6,         /* an array of the caller's is too small */
     FXRT_NFF_DEGENERATE = 7,       /* a primitive or view that has no shape or direction */
     FXRT_NFF_ZERO_NORMAL = 8,      /* a vertex normal of zero length */
-    FXRT_NFF_END_OF_FILE = 9,      /* the text ends inside an entity */
+    FXRT_NFF_END_OF_FILE = 9,      /* the text ends inside an entity, or before the f or l of a directive */
     FXRT_NFF_READ_FAILED = 10,     /* the byte source reported an error */
     FXRT_NFF_BAD_ARGUMENT = 11     /* a missing pointer, an array without room, a bad option */
 };

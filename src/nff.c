@@ -7,6 +7,11 @@
  * the group its entity is reading (s: 4 numbers, f: 8, a polygon vertex: 3...),
  * and each complete group is checked and stored.
  *
+ * A comment line that starts with the word #fxrt is a directive instead (its
+ * words go through the same tokens): fxrt's extensions for distribution ray
+ * tracing live in comments so that every other NFF reader skips them.  gloss,
+ * abbe and light leave values for the next f or l; lens sets the camera's.
+ *
  * Numbers are converted exactly, with integers only: the decimal fraction, in
  * base-10^9 limbs, is multiplied by a power of two (its integer part is the
  * binary fraction), and the result is rounded once, to nearest with ties to
@@ -292,6 +297,18 @@ enum array { A_MATERIALS, A_SPHERES, A_POLYGONS, A_VERTICES, A_PATCHES, A_CONES,
 static const char *const array_names[] = {"materials", "spheres", "polygons", "polygon vertices",
                                           "patches", "cones", "lights"};
 
+/* #fxrt directives (fxrt_nff.h); light takes a shape word, sphere or rect */
+enum directive { D_NONE, D_GLOSS, D_ABBE, D_LIGHT, D_LENS, D_COUNT };
+static const char *const directive_names[D_COUNT] = {"", "gloss", "abbe", "light", "lens"};
+#define DIRECTIVE_WORD "#fxrt"
+#define DIRECTIVE_LENGTH 5 /* of DIRECTIVE_WORD */
+
+/* What a directive left for the next f, the next l, or (lens) the camera. */
+typedef struct pending {
+    uint8_t set;           /* read and not used yet (lens: read) */
+    uint32_t line, column; /* of its word, for the errors about it */
+} pending;
+
 /* One number of the group being read. */
 typedef struct slot {
     int64_t q;     /* the exact integer: Q(16 + scale) coordinates, Q16 plain values,
@@ -339,6 +356,23 @@ typedef struct reader {
     fxrt_camera camera;
     fx_vec3 background;
     uint32_t width, height;
+
+    /* the #fxrt directive being read (the rest of its line) */
+    uint8_t line_blank;  /* only blanks so far on this line: a '#' here may start a directive */
+    uint8_t hash_match;  /* in a comment: the characters of DIRECTIVE_WORD it starts with; 0: none */
+    uint8_t in_directive, directive, directive_shape, directive_have;
+    uint32_t hash_line, hash_column;           /* of its '#' */
+    uint32_t directive_line, directive_column; /* of its word */
+    /* what directives left */
+    pending gloss, abbe, light, lens;
+    fx_real gloss_value, abbe_value;
+    uint8_t light_shape, light_samples;
+    fx_real light_radius;
+    fx_vec3 light_u, light_v;
+    int64_t light_q[6];  /* the q of the radius ([0]) or of u and v: how far the light reaches */
+    uint32_t light_line, light_column; /* of its first length */
+    int64_t lens_q;      /* of the lens radius */
+    uint32_t lens_line, lens_column;
 } reader;
 
 /* ---- messages ---- */
@@ -637,14 +671,20 @@ static void extent_of(reader *r, uint32_t first, int radius)
     }
 }
 
+/* a magnitude the scene must hold, found at that place */
+static void extent_value(reader *r, uint64_t m, uint32_t line, uint32_t column)
+{
+    if (r->measuring && m > r->extent) {
+        r->extent = m;
+        r->extent_line = line;
+        r->extent_column = column;
+    }
+}
+
 /* a single coordinate slot (hither) */
 static void extent_one(reader *r, uint32_t index)
 {
-    if (r->measuring && magnitude(r->values[index].q) > r->extent) {
-        r->extent = magnitude(r->values[index].q);
-        r->extent_line = r->values[index].line;
-        r->extent_column = r->values[index].column;
-    }
+    extent_value(r, magnitude(r->values[index].q), r->values[index].line, r->values[index].column);
 }
 
 /* The largest k with the extent times 2^k within TARGET; 0 when none is. */
@@ -825,9 +865,40 @@ static void view_done(reader *r)
     }
 }
 
+/* How far an area light of the pending #fxrt light reaches from its position
+ * along an axis: the radius of a sphere, |u| + |v| of a rectangle (the bound
+ * fxrt_scene_check takes, a margin over the corners at +-u/2 +-v/2). */
+static uint64_t light_reach(const reader *r, int axis)
+{
+    if (!r->light.set)
+        return 0;
+    if (r->light_shape == FXRT_LIGHT_SPHERE)
+        return magnitude(r->light_q[0]);
+    return add_magnitudes(magnitude(r->light_q[axis]), magnitude(r->light_q[3 + axis]));
+}
+
 static void light_done(reader *r)
 {
-    extent_of(r, 0, -1);
+    uint64_t reach = 0, position = 0, most = 0;
+    int axis, area = r->light.set;
+    /* the light's point and all it reaches must be in range, like a sphere's */
+    for (axis = 0; axis < 3; axis++) {
+        uint64_t p = magnitude(r->values[axis].q), m = light_reach(r, axis);
+        reach = add_magnitudes(p, m) > reach ? add_magnitudes(p, m) : reach;
+        position = p > position ? p : position;
+        most = m > most ? m : most;
+    }
+    if (position >= most) /* blame the position, or the directive's length that makes it too large */
+        extent_value(r, reach, r->values[0].line, r->values[0].column);
+    else
+        extent_value(r, reach, r->light_line, r->light_column);
+    r->light.set = 0; /* the directive was for this l */
+    if (!r->measuring && reach >= LIMIT) { /* only with a scale given: the auto one fits it */
+        fail_entity(r, FXRT_NFF_OUT_OF_RANGE);
+        say(r, "the area light reaches 16384 or more at the scale 2^");
+        say_int(r, r->scale);
+        return;
+    }
     r->light_stored = (uint8_t)room(r, A_LIGHTS, 1);
     if (r->light_stored) {
         fxrt_light *l = &r->arrays->lights[r->needed.lights - 1];
@@ -838,6 +909,16 @@ static void light_done(reader *r)
         l->radius = 0;
         l->shape = FXRT_LIGHT_POINT;
         l->samples = 1;
+        if (area) {
+            l->shape = r->light_shape;
+            l->samples = r->light_samples;
+            if (l->shape == FXRT_LIGHT_SPHERE) {
+                l->radius = r->light_radius;
+            } else {
+                l->edge_u = r->light_u;
+                l->edge_v = r->light_v;
+            }
+        }
     }
 }
 
@@ -852,8 +933,9 @@ static void light_color_done(reader *r)
 static void fill_done(reader *r)
 {
     static const char *const names[8] = {"red", "green", "blue", "Kd", "Ks", "Shine", "T", "ior"};
-    int stored;
+    int stored, glossy = r->gloss.set, dispersive = r->abbe.set;
     uint32_t i;
+    r->gloss.set = r->abbe.set = 0; /* the directives were for this f */
     stored = room(r, A_MATERIALS, 1);
     if (r->needed.materials > 65535) {
         fail_entity(r, FXRT_NFF_OUT_OF_RANGE);
@@ -884,6 +966,10 @@ static void fill_done(reader *r)
         m->ior = r->values[6].q > 0 ? r->values[7].value : FX_ONE;
         if (r->options->lighting == FXRT_NFF_LIGHTING_SPD) /* 1 - Kd - Ks - T, from 0 */
             m->ambient = fx_max(0, fx_sub(fx_sub(fx_sub(FX_ONE, m->diffuse), m->specular), m->transmit));
+        if (glossy)
+            m->gloss = r->gloss_value;
+        if (dispersive)
+            m->abbe = r->abbe_value;
     }
 }
 
@@ -1287,19 +1373,355 @@ static void on_number(reader *r)
     }
 }
 
+/* ---- #fxrt directives ---- */
+
+/* Whether the current word is `name`. */
+static int word_is(const reader *r, const char *name)
+{
+    uint32_t i = 0;
+    if (r->text_cut)
+        return 0;
+    while (i < r->text_length && name[i] && name[i] == r->text[i])
+        i++;
+    return i == r->text_length && name[i] == 0;
+}
+
+static pending *pending_of(reader *r, uint8_t directive)
+{
+    switch (directive) {
+    case D_GLOSS: return &r->gloss;
+    case D_ABBE: return &r->abbe;
+    case D_LIGHT: return &r->light;
+    default: return &r->lens;
+    }
+}
+
+/* the numbers the directive takes: at most, and at least (lens: its focus may be left out) */
+static uint32_t directive_most(const reader *r)
+{
+    switch (r->directive) {
+    case D_LIGHT: return r->directive_shape == FXRT_LIGHT_RECT ? 7u : 2u;
+    case D_LENS: return 2u;
+    default: return 1u;
+    }
+}
+
+static uint32_t directive_least(const reader *r)
+{
+    return r->directive == D_LENS ? 1u : directive_most(r);
+}
+
+static uint8_t directive_role(const reader *r, uint32_t index)
+{
+    switch (r->directive) {
+    case D_LIGHT:
+        if (index + 1 == directive_most(r))
+            return R_WHOLE; /* the samples */
+        return r->directive_shape == FXRT_LIGHT_RECT ? R_COORD : R_RADIUS;
+    case D_LENS: return index == 0 ? R_RADIUS : R_DISTANCE;
+    default: return R_PLAIN; /* gloss, abbe: exponents and ratios do not scale */
+    }
+}
+
+/* '#fxrt gloss', '#fxrt light rect' */
+static void say_directive(reader *r)
+{
+    say(r, "'" DIRECTIVE_WORD " ");
+    say(r, directive_names[r->directive < D_COUNT ? r->directive : 0]);
+    if (r->directive == D_LIGHT && r->directive_shape != FXRT_LIGHT_POINT)
+        say(r, r->directive_shape == FXRT_LIGHT_RECT ? " rect" : " sphere");
+    say_char(r, '\'');
+}
+
+/* A value its check passed as not negative: one that rounds to 0 at 2^-16 is 0
+ * in every build (a gloss of 1e-9 would be a perfect mirror in the fixed build
+ * but a glossy one, and a dispersive glass, in the float build). */
+static fx_real checked_value(const slot *s)
+{
+    return s->q <= 0 ? 0 : s->value;
+}
+
+/* 1 (and the error) when `bad` */
+static int directive_out_of_range(reader *r, const slot *s, int bad, const char *what)
+{
+    if (bad) {
+        fail(r, FXRT_NFF_OUT_OF_RANGE, s->line, s->column);
+        say(r, what);
+    }
+    return bad;
+}
+
+/* The number `index` of the directive, converted: checked (in the second pass,
+ * as the numbers of entities are) and kept for what it is for. */
+static void directive_value(reader *r, const slot *s, uint32_t index)
+{
+    switch (r->directive) {
+    case D_GLOSS:
+        if (r->measuring)
+            return;
+        if (!directive_out_of_range(r, s, s->q < 0, "the gloss must not be negative"))
+            r->gloss_value = checked_value(s);
+        return;
+    case D_ABBE:
+        if (r->measuring)
+            return;
+        /* the fixed check of fxrt_scene_check, on the rounded value; the float
+         * builds get the same answer from the same integer */
+        if (!directive_out_of_range(r, s, s->q != 0 && s->q < (int64_t)4 << 16,
+                                    "the Abbe number must be 0 (no dispersion) or at least 4"))
+            r->abbe_value = s->q == 0 ? 0 : fx_max(s->value, FXRT_MIN_ABBE);
+        return;
+    case D_LIGHT:
+        if (index + 1 == directive_most(r)) {
+            if (!r->measuring &&
+                !directive_out_of_range(r, s, s->q < 1 || s->q > FXRT_MAX_LIGHT_SAMPLES,
+                                        "the light's samples must be from 1 to 16 (per side)"))
+                r->light_samples = (uint8_t)s->q;
+            return;
+        }
+        r->light_q[index] = s->q;
+        if (index == 0) {
+            r->light_line = s->line;
+            r->light_column = s->column;
+        }
+        if (r->measuring)
+            return;
+        if (r->directive_shape == FXRT_LIGHT_SPHERE) {
+            if (!directive_out_of_range(r, s, s->q < 0, "the light's radius must not be negative"))
+                r->light_radius = checked_value(s);
+        } else {
+            fx_vec3 *edge = index < 3 ? &r->light_u : &r->light_v;
+            *(index % 3 == 0 ? &edge->x : index % 3 == 1 ? &edge->y : &edge->z) = s->value;
+        }
+        return;
+    default: /* D_LENS */
+        if (index == 0) {
+            r->lens_q = s->q;
+            r->lens_line = s->line;
+            r->lens_column = s->column;
+        } else {
+            extent_value(r, magnitude(s->q), s->line, s->column);
+        }
+        if (r->measuring)
+            return;
+        if (directive_out_of_range(r, s, s->q < 0,
+                                   index == 0 ? "the lens radius must not be negative"
+                                              : "the focus distance must not be negative"))
+            return;
+        if (index == 0)
+            r->camera.lens_radius = checked_value(s);
+        else
+            r->camera.focus = checked_value(s);
+        return;
+    }
+}
+
+/* "#fxrt" and a blank at the start of a line: its words follow. */
+static void begin_directive(reader *r)
+{
+    r->in_comment = 0;
+    r->in_directive = 1;
+    r->directive = D_NONE;
+    r->directive_shape = FXRT_LIGHT_POINT;
+    r->directive_have = 0;
+    if (r->group != G_NONE && !r->can_end) {
+        /* amid an entity's numbers, whether it is for this f or l or for the
+         * next would be a guess: an error, as a keyword there is */
+        fail(r, FXRT_NFF_MISSING_NUMBERS, r->hash_line, r->hash_column);
+        say_keyword(r, group_keyword(r));
+        say(r, " lacks numbers: found '" DIRECTIVE_WORD "'");
+        say_progress(r);
+    }
+}
+
+static void directive_word(reader *r)
+{
+    uint8_t d;
+    if (r->directive == D_NONE) {
+        for (d = D_COUNT - 1; d > D_NONE && !word_is(r, directive_names[d]); d--)
+            ;
+        if (d == D_NONE) {
+            fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->token_line, r->token_column);
+            say(r, "unknown directive ");
+            say_token(r);
+            say(r, ": " DIRECTIVE_WORD " takes gloss, abbe, light or lens");
+            return;
+        }
+        if (pending_of(r, d)->set) {
+            /* the first would be lost (or, for the lens, overruled) without a word */
+            fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->token_line, r->token_column);
+            say(r, "a second '" DIRECTIVE_WORD " ");
+            say(r, directive_names[d]);
+            say(r, d == D_LENS ? "'" : d == D_LIGHT ? "' before its 'l'" : "' before its 'f'");
+            say(r, " (the first: line ");
+            say_u64(r, pending_of(r, d)->line);
+            say_char(r, ')');
+            return;
+        }
+        r->directive = d;
+        r->directive_line = r->token_line;
+        r->directive_column = r->token_column;
+        return;
+    }
+    if (r->directive == D_LIGHT && r->directive_shape == FXRT_LIGHT_POINT) {
+        r->directive_shape = word_is(r, "sphere") ? FXRT_LIGHT_SPHERE
+                             : word_is(r, "rect") ? FXRT_LIGHT_RECT : FXRT_LIGHT_POINT;
+        if (r->directive_shape == FXRT_LIGHT_POINT) {
+            fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->token_line, r->token_column);
+            say(r, "unknown light shape ");
+            say_token(r);
+            say(r, ": '" DIRECTIVE_WORD " light' takes sphere or rect");
+        }
+        return;
+    }
+    if (r->directive_have >= directive_least(r)) {
+        fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->token_line, r->token_column);
+        say_token(r);
+        say(r, " after the numbers of ");
+        say_directive(r);
+        return;
+    }
+    fail(r, FXRT_NFF_MISSING_NUMBERS, r->token_line, r->token_column);
+    say_directive(r);
+    say(r, " lacks numbers: found ");
+    say_token(r);
+    say(r, " after ");
+    say_u64(r, r->directive_have);
+    say(r, " of its ");
+    say_u64(r, directive_most(r));
+    say(r, " numbers");
+}
+
+static void directive_number(reader *r)
+{
+    slot s;
+    uint32_t index = r->directive_have;
+    if (r->directive == D_NONE || (r->directive == D_LIGHT && r->directive_shape == FXRT_LIGHT_POINT)) {
+        fail(r, FXRT_NFF_EXTRA_NUMBERS, r->token_line, r->token_column);
+        say(r, "number ");
+        say_token(r);
+        say(r, r->directive == D_NONE ? " where a directive belongs: gloss, abbe, light or lens"
+                                      : " where the light's shape belongs: sphere or rect");
+        return;
+    }
+    if (index == directive_most(r)) {
+        fail(r, FXRT_NFF_EXTRA_NUMBERS, r->token_line, r->token_column);
+        say(r, "number ");
+        say_token(r);
+        say(r, " after the numbers of ");
+        say_directive(r);
+        say(r, " (it takes ");
+        if (r->directive == D_LENS)
+            say(r, "1 or 2");
+        else
+            say_u64(r, directive_most(r));
+        say_char(r, ')');
+        return;
+    }
+    s.q = 0; /* convert leaves it for plain values in the first pass */
+    s.line = r->token_line;
+    s.column = r->token_column;
+    convert(r, &s, directive_role(r, index));
+    if (r->failed)
+        return;
+    r->directive_have++;
+    directive_value(r, &s, index);
+}
+
+/* The end of the directive's line (or of the text, or a '#' after it). */
+static void end_directive(reader *r)
+{
+    r->in_directive = 0;
+    if (r->failed)
+        return;
+    if (r->directive == D_NONE) {
+        fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->hash_line, r->hash_column);
+        say(r, "'" DIRECTIVE_WORD "' names no directive: gloss, abbe, light or lens");
+        return;
+    }
+    if (r->directive == D_LIGHT && r->directive_shape == FXRT_LIGHT_POINT) {
+        fail(r, FXRT_NFF_MISSING_NUMBERS, r->directive_line, r->directive_column);
+        say(r, "'" DIRECTIVE_WORD " light' lacks its shape: sphere or rect");
+        return;
+    }
+    if (r->directive_have < directive_least(r)) {
+        fail(r, FXRT_NFF_MISSING_NUMBERS, r->directive_line, r->directive_column);
+        say_directive(r);
+        say(r, " lacks numbers: the line ends after ");
+        say_u64(r, r->directive_have);
+        say(r, " of its ");
+        say_u64(r, directive_most(r));
+        say(r, " numbers");
+        return;
+    }
+    pending_of(r, r->directive)->set = 1;
+    pending_of(r, r->directive)->line = r->directive_line;
+    pending_of(r, r->directive)->column = r->directive_column;
+    if (r->directive == D_LIGHT)
+        r->light_shape = r->directive_shape;
+}
+
+/* At the end of the text: a gloss, abbe or light directive without its f or l
+ * (the earliest is named); and the lens around `from` in range (the first pass
+ * measures it, the second checks it, which only a scale given can fail). */
+static void end_directives(reader *r)
+{
+    static const uint8_t waiting[] = {D_GLOSS, D_ABBE, D_LIGHT};
+    const pending *first = NULL;
+    uint8_t which = D_NONE;
+    uint32_t i;
+    for (i = 0; i < sizeof waiting; i++) {
+        const pending *p = pending_of(r, waiting[i]);
+        if (p->set && (!first || p->line < first->line)) {
+            first = p;
+            which = waiting[i];
+        }
+    }
+    if (first) {
+        fail(r, FXRT_NFF_END_OF_FILE, first->line, first->column);
+        say(r, "'" DIRECTIVE_WORD " ");
+        say(r, directive_names[which]);
+        say(r, which == D_LIGHT ? "' has no 'l' after it" : "' has no 'f' after it");
+        return;
+    }
+    if (r->lens.set) {
+        uint64_t m = 0;
+        for (i = 0; i < 3; i++)
+            if (magnitude(r->from_q[i]) > m)
+                m = magnitude(r->from_q[i]);
+        m = add_magnitudes(m, magnitude(r->lens_q));
+        extent_value(r, m, r->lens_line, r->lens_column);
+        if (!r->measuring && m >= LIMIT) {
+            fail(r, FXRT_NFF_OUT_OF_RANGE, r->lens_line, r->lens_column);
+            say(r, "the lens reaches 16384 or more around 'from' at the scale 2^");
+            say_int(r, r->scale);
+        }
+    }
+}
+
 static void end_token(reader *r)
 {
     r->in_token = 0;
     r->text[r->text_length] = 0;
     if (!r->token_is_number) {
-        on_word(r);
+        if (r->in_directive)
+            directive_word(r);
+        else
+            on_word(r);
     } else if (!number_end(&r->number)) {
         fail(r, FXRT_NFF_MALFORMED_NUMBER, r->token_line, r->token_column);
         say(r, "malformed number ");
         say_token(r);
+    } else if (r->in_directive) {
+        directive_number(r);
     } else {
         on_number(r);
     }
+}
+
+static int blank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
 }
 
 static void feed(reader *r, const char *bytes, size_t n)
@@ -1308,28 +1730,48 @@ static void feed(reader *r, const char *bytes, size_t n)
     for (i = 0; i < n && !r->failed; i++) {
         char c = bytes[i];
         if (r->in_comment) {
-            if (c == '\n') {
-                r->in_comment = 0;
-                r->line++;
-                r->column = 1;
+            if (r->hash_match == DIRECTIVE_LENGTH && (blank(c) || c == '\n')) {
+                begin_directive(r); /* c separates its first word */
             } else {
-                r->column++;
+                r->hash_match = (uint8_t)(r->hash_match > 0 && r->hash_match < DIRECTIVE_LENGTH &&
+                                                  c == DIRECTIVE_WORD[r->hash_match]
+                                              ? r->hash_match + 1
+                                              : 0);
+                if (c == '\n') {
+                    r->in_comment = 0;
+                    r->line++;
+                    r->column = 1;
+                    r->line_blank = 1;
+                } else {
+                    r->column++;
+                }
+                continue;
             }
-            continue;
         }
-        if (c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '#' || c == '\f' || c == '\v') {
+        if (blank(c) || c == '\n' || c == '#') {
             if (r->in_token)
                 end_token(r);
-            if (c == '#')
+            if (c == '#') {
+                if (r->in_directive)
+                    end_directive(r); /* the rest of its line is a comment */
                 r->in_comment = 1;
+                r->hash_match = r->line_blank; /* a directive is the first word of its line */
+                r->line_blank = 0;
+                r->hash_line = r->line;
+                r->hash_column = r->column;
+            }
             if (c == '\n') {
+                if (r->in_directive)
+                    end_directive(r);
                 r->line++;
                 r->column = 1;
+                r->line_blank = 1;
             } else {
                 r->column++;
             }
             continue;
         }
+        r->line_blank = 0;
         if (!r->in_token) {
             r->in_token = 1;
             r->token_line = r->line;
@@ -1353,18 +1795,27 @@ static void feed(reader *r, const char *bytes, size_t n)
 /* The end of the text. */
 static void finish(reader *r)
 {
-    if (r->in_token)
+    if (r->in_comment && r->hash_match == DIRECTIVE_LENGTH)
+        begin_directive(r); /* "#fxrt" at the very end: a directive without a word */
+    if (r->in_token && !r->failed)
         end_token(r);
-    if (r->failed || r->entity == K_NONE)
+    if (r->in_directive)
+        end_directive(r);
+    if (r->failed)
         return;
-    if (r->group == G_NONE || r->can_end) {
+    if (r->entity != K_NONE) {
+        if (r->group != G_NONE && !r->can_end) {
+            fail_entity(r, FXRT_NFF_END_OF_FILE);
+            say(r, "the file ends inside ");
+            say_keyword(r, group_keyword(r));
+            say_progress(r);
+            return;
+        }
         end_entity(r);
-        return;
+        if (r->failed)
+            return;
     }
-    fail_entity(r, FXRT_NFF_END_OF_FILE);
-    say(r, "the file ends inside ");
-    say_keyword(r, group_keyword(r));
-    say_progress(r);
+    end_directives(r);
 }
 
 /* ---- loading ---- */
@@ -1413,6 +1864,7 @@ static void reader_init(reader *r, const fxrt_nff_options *options, const fxrt_n
     r->scale = scale;
     r->line = 1;
     r->column = 1;
+    r->line_blank = 1;
     default_camera(&r->camera);
 }
 
