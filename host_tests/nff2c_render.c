@@ -2,7 +2,9 @@
  * scripts/check_nff2c.sh to compare with `fxrt SCENE.nff` byte for byte, and
  * checks that the tree in the tables is the one fxrt builds at run time.
  *
- *     nff2c_render WIDTH HEIGHT center|corners OUT.ppm
+ *     nff2c_render WIDTH HEIGHT center|corners|grid OUT.ppm
+ *
+ * (grid: the tables' own grid, fxrt_builtin.grid, rays per side.)
  *
  * Built with the tables (-DNFF2C_SCENE=fxrt_builtin_NAME) and a library.  The
  * tree check rebuilds the BVH of the tables' scene with fxrt_bvh_build and
@@ -97,8 +99,9 @@ int main(int argc, char **argv)
     long w, h;
 
     if (argc != 5 || (w = strtol(argv[1], NULL, 10)) < 1 || (h = strtol(argv[2], NULL, 10)) < 1 ||
-        w > 16384 || h > 16384 || (strcmp(argv[3], "center") != 0 && strcmp(argv[3], "corners") != 0)) {
-        fprintf(stderr, "usage: nff2c_render WIDTH HEIGHT center|corners OUT.ppm\n");
+        w > 16384 || h > 16384 ||
+        (strcmp(argv[3], "center") != 0 && strcmp(argv[3], "corners") != 0 && strcmp(argv[3], "grid") != 0)) {
+        fprintf(stderr, "usage: nff2c_render WIDTH HEIGHT center|corners|grid OUT.ppm\n");
         return 1;
     }
     if (fxrt_builtin_load(&NFF2C_SCENE, &scene, NULL, &options) != FXRT_OK)
@@ -109,7 +112,9 @@ int main(int argc, char **argv)
     options.height = (uint32_t)h;
     options.row_begin = 0;
     options.row_end = options.height;
-    options.sampling = strcmp(argv[3], "center") == 0 ? FXRT_SAMPLING_CENTER : FXRT_SAMPLING_CORNERS;
+    options.sampling = strcmp(argv[3], "center") == 0   ? FXRT_SAMPLING_CENTER
+                       : strcmp(argv[3], "corners") == 0 ? FXRT_SAMPLING_CORNERS
+                                                         : FXRT_SAMPLING_GRID;
     size = fxrt_render_workspace_size(&options);
     workspace = malloc(size);
     if (!workspace)

@@ -4,6 +4,9 @@
 # and the host float build; rendered on the host from the tables, with the BVH
 # and with --no-bvh tables, each equals `fxrt SCENE.nff` byte for byte, and the
 # tree in the tables is the one fxrt builds at run time (host_tests/nff2c_render.c);
+# host_tests/nff_distribution.nff (every #fxrt directive: gloss, dispersion, area
+# lights, a thin lens) the same way, also with grid sampling at the tables' own
+# grid (fxrt_builtin.grid);
 # a bad file or a bad option is refused (exit 1 / 2) and leaves no output file;
 # an output that cannot be created is exit 1.
 # (The board test renders nff2c's balls_2 on every board, byte for byte as the
@@ -69,6 +72,25 @@ for f in "$spd"/*_1.nff; do
     done
     n=$((n + 1))
 done
+# the fields of distribution ray tracing: the tables reproduce them (the image is
+# fxrt's, also with grid sampling, which the tables' grid field sets up)
+f=host_tests/nff_distribution.nff
+name=nff_distribution
+"$bin/nff2c" "$f" -o "$tmp/$name.c"
+grep -q "\.gloss = FX_CONST(40)" "$tmp/$name.c" && grep -q "\.abbe = FX_CONST(20)" "$tmp/$name.c" ||
+    { echo "check_nff2c: $name: the tables lack the gloss or Abbe number of the file"; exit 1; }
+compiles "$tmp/$name.c" "$name" all "$f"
+gcc $warnings $render_flags -Iinclude -DNFF2C_SCENE="fxrt_builtin_$name" -c host_tests/nff2c_render.c \
+    -o "$tmp/$name-render.o"
+gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$name.c" "$bin/libfxrt.a" -o "$tmp/$name-render" -lm
+for sampling in center grid; do
+    "$bin/fxrt" "$f" --size $size --sampling "$sampling$([ $sampling = grid ] && echo :2)" -o "$tmp/$name-desktop.ppm"
+    "$tmp/$name-render" ${size%x*} ${size#*x} $sampling "$tmp/$name.ppm" 2>"$tmp/err" ||
+        { echo "check_nff2c: $name: $(cat "$tmp/err")"; exit 1; }
+    cmp -s "$tmp/$name-desktop.ppm" "$tmp/$name.ppm" ||
+        { echo "check_nff2c: $name: the image from the tables differs from fxrt's ($sampling sampling)"; exit 1; }
+done
+n=$((n + 1))
 # the render program with clang's strict warnings too (the loop builds it with gcc)
 [ -n "$same_as" ] ||
     clang $warnings -Iinclude -DNFF2C_SCENE=fxrt_builtin_balls_1 -c host_tests/nff2c_render.c -o "$tmp/render-clang.o"
