@@ -3,8 +3,9 @@
  * Every input is read twice: from a buffer in memory and through the chunked
  * byte source, whose chunk sizes come from the input's own first byte (1 to 64
  * bytes a call, so tokens and lines split at every place).  Both must give the
- * same status, error code, line and column and the same counts; a crash,
- * sanitizer report or disagreement is a finding (abort).
+ * same status, error code, line and column and the same counts, spheres and
+ * what the #fxrt directives set (gloss, Abbe numbers, area lights, the lens); a
+ * crash, sanitizer report or disagreement is a finding (abort).
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -78,6 +79,27 @@ static int same_spheres(const fxrt_sphere *a, const fxrt_sphere *b, uint32_t n)
     return 1;
 }
 
+static int same_vec(fx_vec3 a, fx_vec3 b)
+{
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+/* the fields of the #fxrt directives */
+static int same_distribution(const fxrt_scene *a, const fxrt_scene *b)
+{
+    uint32_t i;
+    for (i = 0; i < a->material_count; i++)
+        if (a->materials[i].gloss != b->materials[i].gloss || a->materials[i].abbe != b->materials[i].abbe)
+            return 0;
+    for (i = 0; i < a->light_count; i++) {
+        const fxrt_light *l = &a->lights[i], *m = &b->lights[i];
+        if (l->shape != m->shape || l->samples != m->samples || l->radius != m->radius ||
+            !same_vec(l->edge_u, m->edge_u) || !same_vec(l->edge_v, m->edge_v) || !same_vec(l->color, m->color))
+            return 0;
+    }
+    return a->camera.lens_radius == b->camera.lens_radius && a->camera.focus == b->camera.focus;
+}
+
 static int same_counts(const fxrt_nff_counts *a, const fxrt_nff_counts *b)
 {
     return a->materials == b->materials && a->spheres == b->spheres && a->polygons == b->polygons &&
@@ -120,7 +142,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         abort(); /* the two ways of reading disagree */
     if (sa == FXRT_OK && (scene_a.sphere_count != scene_b.sphere_count ||
                           scene_a.polygon_count != scene_b.polygon_count ||
-                          !same_spheres(one.spheres, two.spheres, scene_a.sphere_count)))
+                          scene_a.material_count != scene_b.material_count ||
+                          scene_a.light_count != scene_b.light_count ||
+                          !same_spheres(one.spheres, two.spheres, scene_a.sphere_count) ||
+                          !same_distribution(&scene_a, &scene_b)))
         abort();
     if (sa != FXRT_OK && (info_a.error.code == FXRT_NFF_OK || info_a.error.message[0] == 0))
         abort(); /* an error without its code or message */

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets (fuzz/fuzz_*.c, built by make fuzz-binaries) for
 # SECONDS each, from a corpus seeded with the SPD size-1 files, scenes/, the
-# bad-input corpus and every earlier finding.  Exit 1 on any finding (a crash,
+# bad-input corpus, host_tests/nff_distribution.nff (every #fxrt directive) and
+# every earlier finding.  Exit 1 on any finding (a crash,
 # a sanitizer report, a failed check of the target), whose input libFuzzer
 # writes to build/fuzz/findings/.
 #
@@ -32,7 +33,7 @@ for t in "${targets[@]}"; do
     fi
     mkdir -p "$corpus" build/fuzz/findings
     # seeds: copied once; libFuzzer adds what it finds new to the same directory
-    for f in "$spd"/*_1.nff scenes/*.nff fuzz/findings/*.nff; do
+    for f in "$spd"/*_1.nff scenes/*.nff host_tests/nff_distribution.nff fuzz/findings/*.nff; do
         [ -f "$f" ] && cp -n "$f" "$corpus/" 2>/dev/null || true
     done
     [ "$t" = nff ] && cp -n host_tests/nff_bad/*.nff "$corpus/" 2>/dev/null || true
