@@ -591,6 +591,8 @@ int main(int argc, char **argv)
             total.tests[k] += jobs[t].stats.tests[k];
         total.box_tests += jobs[t].stats.box_tests;
         total.node_visits += jobs[t].stats.node_visits;
+        if (jobs[t].stats.deepest_stack > total.deepest_stack)
+            total.deepest_stack = jobs[t].stats.deepest_stack;
     }
     if (status != FXRT_OK) {
         fprintf(stderr, "%s: render failed: %s\n", program, fxrt_status_text(status));
@@ -613,6 +615,8 @@ int main(int argc, char **argv)
                 (unsigned long long)total.tests[1], (unsigned long long)total.tests[2],
                 (unsigned long long)total.tests[3], (unsigned long long)total.tests[4], setup_seconds,
                 trace_seconds, setup_seconds + trace_seconds);
+        fprintf(stderr, "deepest_trace_stack: %u of %u\n", (unsigned)total.deepest_stack,
+                (unsigned)FXRT_TRACE_STACK);
         if (use_bvh) {
             double rays = (double)(total.primary_rays + total.shadow_rays + total.reflected_rays +
                                    total.refracted_rays);
