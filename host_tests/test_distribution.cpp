@@ -288,14 +288,13 @@ TEST(Gloss, LobeHasTheMeanAngleOfCosToTheGloss)
     fx_vec3 n = vec(0, 1, 0);
     for (long double g : {1.0L, 10.0L, 100.0L}) {
         fx_vec3 mirror = fx_vec3_normalize(vec(0.3L, 1, 0.2L));
-        long double sum = 0, below = 0;
+        long double sum = 0;
         const int count = 20000;
         for (int k = 0; k < count; k++) {
             fx_vec3 d = fxrt_glossy(mirror, n, from_ld(g), fxrt_random(99u, (uint32_t)k));
             ASSERT_NEAR(length(d), 1, 1e-3L);
             ASSERT_GE(dot(d, n), 0);
             sum += dot(d, mirror);
-            below += dot(d, n) <= 0;
         }
         long double expected = (g + 1) / (g + 2);
         if (g >= 10) { // with a wide lobe some directions are mirrored above the surface
