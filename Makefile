@@ -178,12 +178,15 @@ bench: $(TOOL_fixed) $(TOOL_float) $(TOOL_double)
 SANITIZE := -O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
 NARROW := -DFXRT_CONFIG_FILE='"configs/fxrt_config_narrow.h"' -Ihost_tests
 
-# make test runs TEST_CONFIGS; the two of MORE_TEST_CONFIGS add little to them
+# make test runs TEST_CONFIGS; the three of MORE_TEST_CONFIGS add little to them
 # (fixed-narrow's code runs under the sanitizers in fixed-narrow-asan and at -O2
-# on the Cortex-M0 board; float-asan's in double-asan), and build them with
-# `make build/test-NAME/fxrt_tests`.
-TEST_CONFIGS := fixed float double fixed-clang fixed-asan fixed-narrow-asan double-asan
-MORE_TEST_CONFIGS := fixed-narrow float-asan
+# on the Cortex-M0 board; float-asan's in double-asan; fixed-asan's tests run
+# under the sanitizers in fixed-narrow-asan, and its wide arithmetic in both fuzz
+# targets and the sanitized programs' image tests), and build them with
+# `make build/test-NAME/fxrt_tests`.  Each configuration takes about 1.5 minutes
+# of make test's 15.
+TEST_CONFIGS := fixed float double fixed-clang fixed-narrow-asan double-asan
+MORE_TEST_CONFIGS := fixed-narrow float-asan fixed-asan
 
 TC_fixed := $(CC) $(CXX) $(HOST_OPT) $(NUMBER_fixed)
 TC_float := $(CC) $(CXX) $(HOST_OPT) $(NUMBER_float)
