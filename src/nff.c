@@ -1724,6 +1724,18 @@ static int blank(char c)
     return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
 }
 
+/* The line and column after the character c. */
+static void advance(reader *r, char c)
+{
+    if (c == '\n') {
+        r->line++;
+        r->column = 1;
+        r->line_blank = 1;
+    } else {
+        r->column++;
+    }
+}
+
 static void feed(reader *r, const char *bytes, size_t n)
 {
     size_t i;
@@ -1737,14 +1749,9 @@ static void feed(reader *r, const char *bytes, size_t n)
                                                   c == DIRECTIVE_WORD[r->hash_match]
                                               ? r->hash_match + 1
                                               : 0);
-                if (c == '\n') {
+                if (c == '\n')
                     r->in_comment = 0;
-                    r->line++;
-                    r->column = 1;
-                    r->line_blank = 1;
-                } else {
-                    r->column++;
-                }
+                advance(r, c);
                 continue;
             }
         }
@@ -1760,15 +1767,9 @@ static void feed(reader *r, const char *bytes, size_t n)
                 r->hash_line = r->line;
                 r->hash_column = r->column;
             }
-            if (c == '\n') {
-                if (r->in_directive)
-                    end_directive(r);
-                r->line++;
-                r->column = 1;
-                r->line_blank = 1;
-            } else {
-                r->column++;
-            }
+            if (c == '\n' && r->in_directive)
+                end_directive(r);
+            advance(r, c);
             continue;
         }
         r->line_blank = 0;
