@@ -105,23 +105,28 @@ static fx_vec3 beer_lambert(fx_vec3 absorption, fx_real t)
                         fx_exp(fx_neg(fx_mul(absorption.z, t))));
 }
 
-/* The next slot of the stack for a child of r carrying `weight`, with its depth,
- * weight, seed (r's, mixed with `branch`) and parent filled in; NULL when it
- * would carry too little to be worth tracing. */
-FX_INLINE pending_ray *push_child(tree_walk *w, const pending_ray *r, const surface *s, fx_vec3 weight,
-                               uint32_t branch)
+/* Slot i of the stack as a child of r on `branch` carrying `weight`: its weight,
+ * depth, seed (r's, mixed with the branch) and parent filled in. */
+FX_INLINE pending_ray *child_at(tree_walk *w, unsigned i, const pending_ray *r, const surface *s, fx_vec3 weight,
+                                uint32_t branch)
 {
-    pending_ray *c;
-    if (!worth_tracing(weight, w->min_weight))
-        return 0;
-    c = &w->stack[w->pending];
+    pending_ray *c = &w->stack[i];
     if (w->recording)
-        w->parent[w->pending] = s->number;
-    w->seed[w->pending] = fxrt_random_child(s->seed, branch);
-    w->pending++;
+        w->parent[i] = s->number;
+    w->seed[i] = fxrt_random_child(s->seed, branch);
     c->weight = weight;
     c->depth = (uint8_t)(r->depth + 1);
     return c;
+}
+
+/* The next slot of the stack as such a child; NULL when it would carry too
+ * little to be worth tracing. */
+FX_INLINE pending_ray *push_child(tree_walk *w, const pending_ray *r, const surface *s, fx_vec3 weight,
+                                  uint32_t branch)
+{
+    if (!worth_tracing(weight, w->min_weight))
+        return 0;
+    return child_at(w, w->pending++, r, s, weight, branch);
 }
 
 /* The mirror ray of r into slot c: the mirror direction, or with a glossy
@@ -155,6 +160,16 @@ FX_INLINE fx_real index_for(const fxrt_material *m, uint32_t band)
     return fxrt__band_ior(m->ior, m->abbe, band);
 }
 
+/* The mirror ray's weight at s when `t` of the transmitted light gets through:
+ * the material's reflection, and the rest of the transmitted light when Fresnel
+ * terms say where it goes (without them, light totally reflected is lost). */
+FX_INLINE fx_real reflected_share(const fxrt_material *m, fx_real t)
+{
+    if (t == 0 && m->fresnel == FXRT_FRESNEL_OFF)
+        return m->reflect;
+    return fx_add(m->reflect, fx_mul(m->transmit, fx_sub(FX_ONE, t)));
+}
+
 /* The transmitted share of light refracted at s with n1 / n2 = eta, Fresnel's
  * when asked (the rest is reflected); 0 on total internal reflection, where
  * *direction is not set. */
@@ -173,25 +188,18 @@ FX_INLINE fx_real transmitted(const surface *s, fx_real eta, fx_vec3 *direction)
  * the colour; each band's reflected part joins one mirror ray.  The mirror ray
  * is pushed first, below the bands, so that they are traced before it: then
  * the ray being traced never has more than one split's rays pending below it
- * (the bound at the top).  Without Fresnel terms, light totally reflected is
- * lost, as for one refracted ray. */
+ * (the bound at the top). */
 static void split_into_bands(tree_walk *w, const pending_ray *r, const surface *s)
 {
-    unsigned mirror = w->pending;
+    unsigned mirror = w->pending++; /* its slot, filled once its weight is known */
     fx_vec3 kr = fx_vec3_make(0, 0, 0);
     uint32_t band;
-    if (w->recording)
-        w->parent[mirror] = s->number;
-    w->pending++; /* its slot, filled once its weight is known */
     for (band = 1; band <= FXRT_BANDS; band++) {
         fx_vec3 share = fxrt__band_share(band), direction;
         fx_real ior = index_for(s->m, band);
         fx_real t = transmitted(s, s->leaving ? ior : fx_div(FX_ONE, ior), &direction);
-        fx_real reflected = fx_add(s->m->reflect, fx_mul(s->m->transmit, fx_sub(FX_ONE, t)));
         pending_ray *c;
-        if (t == 0 && s->m->fresnel == FXRT_FRESNEL_OFF)
-            reflected = s->m->reflect;
-        kr = fx_vec3_add(kr, fx_vec3_scale(share, reflected));
+        kr = fx_vec3_add(kr, fx_vec3_scale(share, reflected_share(s->m, t)));
         if (t == 0)
             continue;
         c = push_child(w, r, s, fx_vec3_scale(fx_vec3_mul(r->weight, share), fx_mul(s->m->transmit, t)), 1 + band);
@@ -200,11 +208,7 @@ static void split_into_bands(tree_walk *w, const pending_ray *r, const surface *
     }
     kr = fx_vec3_mul(r->weight, kr);
     if (worth_tracing(kr, w->min_weight)) {
-        pending_ray *c = &w->stack[mirror];
-        c->weight = kr;
-        w->seed[mirror] = fxrt_random_child(s->seed, 0);
-        c->depth = (uint8_t)(r->depth + 1);
-        fill_reflected(c, r, s);
+        fill_reflected(child_at(w, mirror, r, s, kr, 0), r, s);
     } else { /* no mirror ray: the last band takes its slot */
         w->pending--;
         if (w->pending > mirror) {
@@ -362,12 +366,9 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             if (kt > 0) {
                 fx_real ior = index_for(s.m, band);
                 fx_real t = transmitted(&s, s.leaving ? ior : fx_div(FX_ONE, ior), &refracted);
-                if (t > 0 || s.m->fresnel != FXRT_FRESNEL_OFF) { /* else: lost, as without Fresnel */
-                    kr = fx_add(kr, fx_mul(kt, fx_sub(FX_ONE, t)));
-                    kt = fx_mul(kt, t);
-                }
+                kr = reflected_share(s.m, t);
                 if (t > 0) {
-                    pending_ray *c = push_child(&w, &r, &s, fx_vec3_scale(r.weight, kt), 1);
+                    pending_ray *c = push_child(&w, &r, &s, fx_vec3_scale(r.weight, fx_mul(kt, t)), 1);
                     if (c)
                         fill_refracted(c, &s, refracted, band);
                 }
