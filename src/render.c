@@ -214,6 +214,19 @@ static int options_valid(const fxrt_render_options *o)
            !(o->sampling == FXRT_SAMPLING_ADAPTIVE && o->adaptive_levels > FXRT_ADAPTIVE_MAX_LEVELS);
 }
 
+/* The state of a render or a traced pixel: the camera's frame for the image, and
+ * no shadow cache (the caller may give one: it changes no colour, only the time). */
+static fxrt_status state_setup(render_state *s, const fxrt_scene *scene, const fxrt_render_options *options,
+                               fxrt_stats *stats, fxrt_ray_tree *tree)
+{
+    s->scene = scene;
+    s->options = options;
+    s->cache = 0;
+    s->stats = stats;
+    s->tree = tree;
+    return fxrt_view_setup(&scene->camera, options->width, options->height, &s->view);
+}
+
 fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *options,
                         void *workspace, size_t workspace_size, const fxrt_row_output *output,
                         fxrt_stats *stats)
@@ -233,13 +246,9 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
      * written, bounds every write below (the row, the cache, the corners) */
     if (workspace_size < fxrt_render_workspace_size(options))
         return FXRT_ERR_CAPACITY;
-    status = fxrt_view_setup(&scene->camera, options->width, options->height, &s.view);
+    status = state_setup(&s, scene, options, stats, 0);
     if (status != FXRT_OK)
         return status;
-    s.scene = scene;
-    s.options = options;
-    s.stats = stats;
-    s.tree = 0;
     aligned = rgb + 3u * (size_t)options->width;
     aligned += (FXRT__WORKSPACE_ALIGN - (uintptr_t)aligned % FXRT__WORKSPACE_ALIGN) % FXRT__WORKSPACE_ALIGN;
     s.cache = (fxrt_shadow_cache *)(void *)aligned;
@@ -289,14 +298,9 @@ fxrt_status fxrt_trace_pixel(const fxrt_scene *scene, const fxrt_render_options 
     fxrt_status status;
     if (!scene || !color || !options_valid(options) || x >= options->width || y >= options->height)
         return FXRT_ERR_ARGUMENT;
-    status = fxrt_view_setup(&scene->camera, options->width, options->height, &s.view);
+    status = state_setup(&s, scene, options, 0, tree);
     if (status != FXRT_OK)
         return status;
-    s.scene = scene;
-    s.options = options;
-    s.cache = 0; /* it changes no colour, only the time */
-    s.stats = 0;
-    s.tree = tree;
     if (tree)
         tree->sample = 0;
     if (options->sampling == FXRT_SAMPLING_CORNERS || options->sampling == FXRT_SAMPLING_ADAPTIVE) {
