@@ -421,6 +421,16 @@ static void say_u64(reader *r, uint64_t v)
         say_char(r, digits[--n]);
 }
 
+/* " after H of its N numbers": how far an entity's or directive's numbers got */
+static void say_numbers_read(reader *r, uint64_t have, uint64_t all)
+{
+    say(r, " after ");
+    say_u64(r, have);
+    say(r, " of its ");
+    say_u64(r, all);
+    say(r, " numbers");
+}
+
 static void say_int(reader *r, int32_t v)
 {
     if (v < 0) {
@@ -1236,11 +1246,7 @@ static void say_progress(reader *r)
         say(r, " of ");
         say_u64(r, r->vertex_total);
     } else {
-        say(r, " after ");
-        say_u64(r, r->have);
-        say(r, " of its ");
-        say_u64(r, group_size[r->group]);
-        say(r, " numbers");
+        say_numbers_read(r, r->have, group_size[r->group]);
     }
 }
 
@@ -1585,11 +1591,7 @@ static void directive_word(reader *r)
     say_directive(r);
     say(r, " lacks numbers: found ");
     say_token(r);
-    say(r, " after ");
-    say_u64(r, r->directive_have);
-    say(r, " of its ");
-    say_u64(r, directive_most(r));
-    say(r, " numbers");
+    say_numbers_read(r, r->directive_have, directive_most(r));
 }
 
 static void directive_number(reader *r)
@@ -1647,11 +1649,8 @@ static void end_directive(reader *r)
     if (r->directive_have < directive_least(r)) {
         fail(r, FXRT_NFF_MISSING_NUMBERS, r->directive_line, r->directive_column);
         say_directive(r);
-        say(r, " lacks numbers: the line ends after ");
-        say_u64(r, r->directive_have);
-        say(r, " of its ");
-        say_u64(r, directive_most(r));
-        say(r, " numbers");
+        say(r, " lacks numbers: the line ends");
+        say_numbers_read(r, r->directive_have, directive_most(r));
         return;
     }
     pending_of(r, r->directive)->set = 1;
