@@ -18,61 +18,27 @@
 
 namespace {
 
-fx_vec3 vec(long double x, long double y, long double z) { return fx_vec3_make(from_ld(x), from_ld(y), from_ld(z)); }
 long double dot(fx_vec3 a, fx_vec3 b) { return to_ld(a.x) * to_ld(b.x) + to_ld(a.y) * to_ld(b.y) + to_ld(a.z) * to_ld(b.z); }
 long double length(fx_vec3 a) { return std::sqrt(dot(a, a)); }
 
-// A scene of vectors the tests fill in: materials, spheres, polygons, lights.
-struct Scene {
-    std::vector<fxrt_material> materials;
-    std::vector<fxrt_sphere> spheres;
-    std::vector<fx_vec3> vertices;
-    std::vector<fxrt_polygon> polygons;
-    std::vector<fxrt_light> lights;
-    std::vector<fxrt_plane_fit> polygon_fits;
-    fxrt_scene scene{};
+// A plain material of this colour and diffuse weight; its index.
+uint16_t add_material(VectorScene &s, fx_vec3 color, long double diffuse)
+{
+    fxrt_material m = plain_material();
+    m.color = color;
+    m.diffuse = from_ld(diffuse);
+    s.materials.push_back(m);
+    return (uint16_t)(s.materials.size() - 1);
+}
 
-    uint16_t material(fx_vec3 color, long double diffuse)
-    {
-        fxrt_material m{};
-        m.color = color;
-        m.diffuse = from_ld(diffuse);
-        m.ior = FX_ONE;
-        materials.push_back(m);
-        return (uint16_t)(materials.size() - 1);
-    }
-    // the square |x|, |z| <= half at height y, facing up (or down)
-    void square(long double y, long double half, uint16_t m, bool up = true)
-    {
-        uint32_t first = (uint32_t)vertices.size();
-        long double s = up ? 1 : -1;
-        vertices.push_back(vec(-half, y, -half));
-        vertices.push_back(vec(-half * s, y, half * s));
-        vertices.push_back(vec(half, y, half));
-        vertices.push_back(vec(half * s, y, -half * s));
-        polygons.push_back({first, 4, m});
-    }
-    fxrt_status prepare()
-    {
-        polygon_fits.resize(std::max<size_t>(1, polygons.size()));
-        scene.materials = materials.data();
-        scene.material_count = (uint32_t)materials.size();
-        scene.spheres = spheres.data();
-        scene.sphere_count = (uint32_t)spheres.size();
-        scene.vertices = vertices.data();
-        scene.vertex_count = (uint32_t)vertices.size();
-        scene.polygons = polygons.data();
-        scene.polygon_count = (uint32_t)polygons.size();
-        scene.lights = lights.data();
-        scene.light_count = (uint32_t)lights.size();
-        scene.camera.from = vec(0, 1, -6);
-        scene.camera.at = vec(0, 1, 0);
-        scene.camera.up = vec(0, 1, 0);
-        scene.camera.fov = from_ld(45);
-        fxrt_scene_fits fits = {polygon_fits.data(), nullptr, nullptr};
-        return fxrt_scene_prepare(&scene, &fits, nullptr);
-    }
-};
+// The square |x|, |z| <= half at height y, facing up.
+void add_square(VectorScene &s, long double y, long double half, uint16_t m)
+{
+    uint32_t first = (uint32_t)s.vertices.size();
+    for (auto v : {vec(-half, y, -half), vec(-half, y, half), vec(half, y, half), vec(half, y, -half)})
+        s.vertices.push_back(v);
+    s.polygons.push_back({first, 4, m});
+}
 
 fxrt_trace_options options(uint32_t depth = FXRT_MAX_DEPTH, uint32_t seed = 1)
 {
@@ -112,11 +78,11 @@ fxrt_status render(const fxrt_scene &scene, const fxrt_render_options &o, Image 
 
 // The floor of the area-light tests: a white square at y = 0 under a light at
 // (0, 10, 0); `cover` puts an opaque square over the half x < 0 at y = 5.
-struct UnderALight : Scene {
+struct UnderALight : VectorScene {
     explicit UnderALight(bool cover)
     {
-        uint16_t white = material(vec(1, 1, 1), 1);
-        square(0, 20, white);
+        uint16_t white = add_material(*this, vec(1, 1, 1), 1);
+        add_square(*this, 0, 20, white);
         if (cover) {
             uint32_t first = (uint32_t)vertices.size();
             for (auto v : {vec(-20, 5, -20), vec(-20, 5, 20), vec(0, 5, 20), vec(0, 5, -20)})
@@ -314,10 +280,10 @@ TEST(Gloss, ZeroIsThePerfectMirror)
 {
     // a mirror floor: gloss 0 reflects every eye ray the same way whatever its
     // seed; gloss 20 scatters them, and they stay above the floor
-    Scene s;
-    uint16_t floor = s.material(vec(0.5L, 0.5L, 0.5L), 0.5L);
+    VectorScene s;
+    uint16_t floor = add_material(s, vec(0.5L, 0.5L, 0.5L), 0.5L);
     s.materials[floor].reflect = FX_HALF;
-    s.square(0, 20, floor);
+    add_square(s, 0, 20, floor);
     s.lights.push_back(light(vec(0, 10, 0), FXRT_LIGHT_POINT, 1));
     ASSERT_EQ(s.prepare(), FXRT_OK);
     fxrt_ray eye = ray(vec(0, 2, -4), vec(0.1L, -0.5L, 1));
@@ -429,17 +395,16 @@ TEST(Dispersion, BandsAddUpToWhiteAndTheIndexFallsWithWavelength)
 namespace {
 // A glass ball of `abbe` in a white world with no other light: whatever the
 // glass does to the rays, they all end in the white background.
-struct GlassInWhite : Scene {
+struct GlassInWhite : VectorScene { // its background is white
     explicit GlassInWhite(long double abbe, uint8_t fresnel)
     {
-        uint16_t glass = material(vec(1, 1, 1), 0);
+        uint16_t glass = add_material(*this, vec(1, 1, 1), 0);
         materials[glass].transmit = FX_ONE;
         materials[glass].ior = from_ld(1.5L);
         materials[glass].abbe = from_ld(abbe);
         materials[glass].fresnel = fresnel;
         materials[glass].two_sided = 1;
         spheres.push_back({vec(0, 1, 0), FX_ONE, glass});
-        scene.background = vec(1, 1, 1);
     }
 };
 } // namespace

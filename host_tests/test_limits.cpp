@@ -23,64 +23,8 @@
 
 namespace {
 
-fxrt_material plain_material()
-{
-    fxrt_material m{};
-    m.color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
-    m.diffuse = FX_HALF;
-    m.ior = FX_ONE;
-    return m;
-}
-
-// A scene of the caller's vectors, prepared.
-struct Scene {
-    std::vector<fxrt_material> materials{plain_material()};
-    std::vector<fxrt_sphere> spheres;
-    std::vector<fxrt_plane> planes;
-    std::vector<fxrt_polygon> polygons;
-    std::vector<fx_vec3> vertices;
-    std::vector<fxrt_patch> patches;
-    std::vector<fxrt_cone> cones;
-    std::vector<fxrt_light> lights;
-    std::vector<fxrt_plane_fit> polygon_fits, patch_fits;
-    std::vector<fxrt_cone_fit> cone_fits;
-    fxrt_scene scene{};
-    fxrt_status prepare()
-    {
-        polygon_fits.resize(polygons.size());
-        patch_fits.resize(patches.size());
-        cone_fits.resize(cones.size());
-        scene = fxrt_scene{};
-        scene.materials = materials.data();
-        scene.spheres = spheres.data();
-        scene.planes = planes.data();
-        scene.polygons = polygons.data();
-        scene.vertices = vertices.data();
-        scene.patches = patches.data();
-        scene.cones = cones.data();
-        scene.lights = lights.data();
-        scene.material_count = (uint32_t)materials.size();
-        scene.sphere_count = (uint32_t)spheres.size();
-        scene.plane_count = (uint32_t)planes.size();
-        scene.polygon_count = (uint32_t)polygons.size();
-        scene.vertex_count = (uint32_t)vertices.size();
-        scene.patch_count = (uint32_t)patches.size();
-        scene.cone_count = (uint32_t)cones.size();
-        scene.light_count = (uint32_t)lights.size();
-        scene.background = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
-        scene.camera.from = fx_vec3_make(0, 0, 0);
-        scene.camera.at = fx_vec3_make(0, 0, -FX_ONE);
-        scene.camera.up = fx_vec3_make(0, FX_ONE, 0);
-        scene.camera.fov = fx_from_int(60);
-        fxrt_scene_fits fits = {polygon_fits.data(), patch_fits.data(), cone_fits.data()};
-        return fxrt_scene_prepare(&scene, &fits, nullptr);
-    }
-};
-
-fx_vec3 vec(long double x, long double y, long double z) { return fx_vec3_make(from_ld(x), from_ld(y), from_ld(z)); }
-
 // Spheres, polygons, patches and cones scattered over a few hundred units.
-void fill_mixed(Scene &s, int n)
+void fill_mixed(VectorScene &s, int n)
 {
     std::mt19937 g(7);
     auto coord = [&] { return (long double)((int)(g() % 400) - 200); };
@@ -120,7 +64,7 @@ bool same_node(const fxrt_bvh_node &a, const fxrt_bvh_node &b)
 TEST(Limits, BvhSaysWhichArrayAndHowMuch)
 {
     for (int n : {1, 2, 3, 5, 57, 400}) {
-        Scene s;
+        VectorScene s;
         fill_mixed(s, n);
         ASSERT_EQ(s.prepare(), FXRT_OK);
         uint32_t prims = fxrt_bvh_primitive_count(&s.scene);
@@ -223,7 +167,7 @@ TEST(Limits, BvhOfBuiltinScenesAtExactSize)
 // so reading it would be caught).
 TEST(Limits, BvhMaxPrimitives)
 {
-    Scene s;
+    VectorScene s;
     s.spheres.push_back({fx_vec3_make(0, 0, 0), FX_ONE, 0});
     ASSERT_EQ(s.prepare(), FXRT_OK);
     fxrt_scene big = s.scene;
@@ -348,7 +292,7 @@ namespace {
 // Concentric glass shells around the eye (radii 1, 2, ...): every ray of the
 // tree hits one, reflects and refracts (ior 1: no total internal reflection),
 // so the tree is full and the trace stack as deep as it gets.
-struct Shells : Scene {
+struct Shells : VectorScene {
     explicit Shells(int count)
     {
         fxrt_material glass = plain_material();
@@ -434,7 +378,7 @@ TEST(Limits, ShadowCacheLightsAndLevels)
 // lights, only the ninth blocked.
 TEST(Limits, NinthLightIsNotCached)
 {
-    Scene s;
+    VectorScene s;
     s.planes.push_back({fx_vec3_make(0, FX_ONE, 0), 0, 0}); // the floor y = 0
     s.spheres.push_back({vec(0, 5, -5), FX_ONE, 0});        // between the floor's origin and light 8
     for (int i = 0; i < 8; i++) s.lights.push_back(point_light(vec(i - 4, 10, 5), vec(0.1L, 0.1L, 0.1L)));
@@ -465,7 +409,7 @@ TEST(Limits, MaterialIndex65535)
     glass.absorption = fx_vec3_make(FX_ONE, FX_HALF, 0);
     fx_vec3 colour[2];
     for (int k = 0; k < 2; k++) {
-        Scene s;
+        VectorScene s;
         s.materials.assign(65536, plain_material());
         uint16_t index = k == 0 ? 65535 : 7;
         s.materials[index] = glass;
@@ -487,7 +431,7 @@ TEST(Limits, BuiltinFits)
 {
     for (int kind = 0; kind < 3; kind++)
         for (uint32_t count : {(uint32_t)FXRT_BUILTIN_MAX_FITS, FXRT_BUILTIN_MAX_FITS + 1u}) {
-            Scene s;
+            VectorScene s;
             s.vertices = {vec(0, 0, -5), vec(1, 0, -5), vec(0, 1, -5)};
             for (uint32_t i = 0; i < count; i++) {
                 if (kind == 0) s.polygons.push_back({0, 3, 0});

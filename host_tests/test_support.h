@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "fxrt.h"
 #include "fxrt_builtin.h"
@@ -101,6 +102,65 @@ inline fxrt_light point_light(fx_vec3 p, fx_vec3 c, int32_t sphere = -1)
     l.samples = 1;
     return l;
 }
+
+inline fx_vec3 vec(long double x, long double y, long double z) { return fx_vec3_make(from_ld(x), from_ld(y), from_ld(z)); }
+
+// A white diffuse material.
+inline fxrt_material plain_material()
+{
+    fxrt_material m{};
+    m.color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
+    m.diffuse = FX_HALF;
+    m.ior = FX_ONE;
+    return m;
+}
+
+// A scene of the caller's vectors (a plain material 0, a white background, a
+// camera at the origin looking down -z), prepared.
+struct VectorScene {
+    std::vector<fxrt_material> materials{plain_material()};
+    std::vector<fxrt_sphere> spheres;
+    std::vector<fxrt_plane> planes;
+    std::vector<fxrt_polygon> polygons;
+    std::vector<fx_vec3> vertices;
+    std::vector<fxrt_patch> patches;
+    std::vector<fxrt_cone> cones;
+    std::vector<fxrt_light> lights;
+    std::vector<fxrt_plane_fit> polygon_fits, patch_fits;
+    std::vector<fxrt_cone_fit> cone_fits;
+    fxrt_scene scene{};
+    fxrt_status prepare()
+    {
+        polygon_fits.resize(polygons.size());
+        patch_fits.resize(patches.size());
+        cone_fits.resize(cones.size());
+        scene = fxrt_scene{};
+        scene.materials = materials.data();
+        scene.spheres = spheres.data();
+        scene.planes = planes.data();
+        scene.polygons = polygons.data();
+        scene.vertices = vertices.data();
+        scene.patches = patches.data();
+        scene.cones = cones.data();
+        scene.lights = lights.data();
+        scene.material_count = (uint32_t)materials.size();
+        scene.sphere_count = (uint32_t)spheres.size();
+        scene.plane_count = (uint32_t)planes.size();
+        scene.polygon_count = (uint32_t)polygons.size();
+        scene.vertex_count = (uint32_t)vertices.size();
+        scene.patch_count = (uint32_t)patches.size();
+        scene.cone_count = (uint32_t)cones.size();
+        scene.light_count = (uint32_t)lights.size();
+        scene.background = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
+        scene.camera.from = fx_vec3_make(0, 0, 0);
+        scene.camera.at = fx_vec3_make(0, 0, -FX_ONE);
+        scene.camera.up = fx_vec3_make(0, FX_ONE, 0);
+        scene.camera.fov = fx_from_int(60);
+        fxrt_scene_fits fits = {polygon_fits.data(), patch_fits.data(), cone_fits.data()};
+        return fxrt_scene_prepare(&scene, &fits, nullptr);
+    }
+};
+
 
 inline std::string q16_str(int32_t v) { return std::to_string((double)v / 65536); }
 
