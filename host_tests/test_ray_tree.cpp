@@ -110,9 +110,7 @@ TEST(RayTree, PixelIsTheRenderedPixel)
         for (uint8_t camera = FXRT_CAMERA_PINHOLE; camera <= FXRT_CAMERA_CYLINDER; camera++)
             for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
                 BuiltinScene l(b);
-                l.scene.camera.kind = camera;
-                if (camera == FXRT_CAMERA_FISHEYE) l.scene.camera.fov = fx_from_int(180);
-                if (camera == FXRT_CAMERA_ORTHO) l.scene.camera.fov = fx_from_int(8);
+                l.use_camera(camera);
                 l.options.width = 20;
                 l.options.height = 15;
                 l.options.sampling = sampling;

@@ -45,9 +45,7 @@ TEST(Render, EveryBuiltinCameraAndSampling)
         for (uint8_t camera = FXRT_CAMERA_PINHOLE; camera <= FXRT_CAMERA_CYLINDER; camera++)
             for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
                 BuiltinScene l(b);
-                l.scene.camera.kind = camera;
-                if (camera == FXRT_CAMERA_FISHEYE) l.scene.camera.fov = fx_from_int(180);
-                if (camera == FXRT_CAMERA_ORTHO) l.scene.camera.fov = fx_from_int(8);
+                l.use_camera(camera);
                 l.options.width = 24;
                 l.options.height = 18;
                 l.options.sampling = sampling;

@@ -175,4 +175,12 @@ struct BuiltinScene {
         fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
         EXPECT_EQ(fxrt_builtin_load(b, &scene, &fits, &options), FXRT_OK) << b->name;
     }
+    // Seen through camera `kind` (enum fxrt_camera_kind), with a view that suits it:
+    // a fish-eye of 180 degrees, an orthographic view 8 units wide.
+    void use_camera(uint8_t kind)
+    {
+        scene.camera.kind = kind;
+        if (kind == FXRT_CAMERA_FISHEYE) scene.camera.fov = fx_from_int(180);
+        if (kind == FXRT_CAMERA_ORTHO) scene.camera.fov = fx_from_int(8);
+    }
 };
