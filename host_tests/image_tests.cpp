@@ -347,7 +347,8 @@ TEST(CommandLine, ErrorsAndExitStatus)
     Outcome help = run("fxrt", "--help > /dev/null");
     EXPECT_EQ(help.status, 0);
     EXPECT_EQ(run("fxrt", "--version > /dev/null").status, 0);
-    for (const char *bad : {"--bogus", "--size 0x5", "--size 12", "--depth 99", "--builtin nothing",
+    for (const char *bad : {"--bogus", "--size 0x5", "--size 12", "--size 16385x1", "--size 1x16385",
+                            "--rows 0:16385", "--depth 99", "--builtin nothing",
                             "--sampling sideways", "--camera eye", "--format p4", "--rows 5:2",
                             "--threads 0", "--fov", "a.nff b.nff", "--spd", "--builtin card x.nff",
                             "--lighting dim x.nff"}) {
@@ -536,6 +537,19 @@ TEST(CommandLine, NffFilesAndErrors)
     Outcome r = run("fxrt", bad + " -o " + temp_dir() + "/never.ppm");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find(bad + ":3:3: unknown keyword: unknown keyword 'sphere'"), std::string::npos) << r.err;
+    EXPECT_FALSE(exists(temp_dir() + "/never.ppm"));
+    // the command line's size limit is the file's: a resolution beyond it is an
+    // error at that number, before anything is rendered
+    std::string huge = temp_dir() + "/huge.nff";
+    {
+        std::ofstream f(huge);
+        f << "v\nfrom 0 -5 1\nat 0 0 0\nup 0 0 1\nangle 40\nresolution 16385 16385\ns 0 0 0 1\n";
+    }
+    Outcome too_large = run("fxrt", huge + " -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(too_large.status, 1);
+    EXPECT_NE(too_large.err.find(huge + ":6:12: value out of range: the resolution must be from 1 to 16384 pixels"),
+              std::string::npos)
+        << too_large.err;
     EXPECT_FALSE(exists(temp_dir() + "/never.ppm"));
     Outcome missing = run("fxrt", temp_dir() + "/no-such.nff -o " + temp_dir() + "/never.ppm");
     EXPECT_EQ(missing.status, 1);

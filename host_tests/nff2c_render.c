@@ -99,7 +99,7 @@ int main(int argc, char **argv)
     long w, h;
 
     if (argc != 5 || (w = strtol(argv[1], NULL, 10)) < 1 || (h = strtol(argv[2], NULL, 10)) < 1 ||
-        w > 16384 || h > 16384 ||
+        w > (long)FXRT_MAX_IMAGE_SIZE || h > (long)FXRT_MAX_IMAGE_SIZE ||
         (strcmp(argv[3], "center") != 0 && strcmp(argv[3], "corners") != 0 && strcmp(argv[3], "grid") != 0)) {
         fprintf(stderr, "usage: nff2c_render WIDTH HEIGHT center|corners|grid OUT.ppm\n");
         return 1;

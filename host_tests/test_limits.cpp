@@ -582,6 +582,32 @@ TEST(Limits, NffMessageCutVisibly)
     EXPECT_EQ(std::string(fits.info.error.message), "too many polygon vertices: room for 10000, the file needs 20000");
 }
 
+// One image limit for the reader and the renderer: an NFF resolution of
+// FXRT_MAX_IMAGE_SIZE a side loads and sets up a view, one pixel more is a range
+// error at that number, naming the limit (so fxrt never gets a size that
+// fxrt_view_setup and fxrt_render would refuse after the file was read).
+TEST(Limits, NffResolutionIsTheImageLimit)
+{
+    const std::string limit = std::to_string(FXRT_MAX_IMAGE_SIZE), over = std::to_string(FXRT_MAX_IMAGE_SIZE + 1);
+    const std::string view = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\n";
+    ExactArrays fits(fxrt_nff_counts{1, 0, 0, 0, 0, 0, 0});
+    ASSERT_EQ(fits.load(view + "resolution " + limit + " " + limit + "\n"), FXRT_OK) << fits.info.error.message;
+    EXPECT_EQ(fits.info.width, FXRT_MAX_IMAGE_SIZE);
+    EXPECT_EQ(fits.info.height, FXRT_MAX_IMAGE_SIZE);
+    fxrt_view v;
+    EXPECT_EQ(fxrt_view_setup(&fits.scene.camera, fits.info.width, fits.info.height, &v), FXRT_OK);
+    EXPECT_EQ(fxrt_view_setup(&fits.scene.camera, fits.info.width + 1, fits.info.height, &v), FXRT_ERR_ARGUMENT);
+    for (int which = 0; which < 2; which++) {
+        std::string line = "resolution " + (which ? limit + " " + over : over + " " + limit);
+        ExactArrays l(fxrt_nff_counts{1, 0, 0, 0, 0, 0, 0});
+        EXPECT_EQ(l.load(view + line + "\n"), FXRT_ERR_RANGE) << line;
+        EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_OUT_OF_RANGE) << line;
+        EXPECT_EQ(l.info.error.line, 6u) << line;
+        EXPECT_EQ(l.info.error.column, which ? 12u + limit.size() + 1u : 12u) << line;
+        EXPECT_EQ(std::string(l.info.error.message), "the resolution must be from 1 to " + limit + " pixels") << line;
+    }
+}
+
 // Vertices per polygon are 16 bits: 65535 load (and the count is not wrapped),
 // 65536 are an error that says so.
 TEST(Limits, NffVerticesPerPolygon)

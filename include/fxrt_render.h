@@ -65,10 +65,14 @@ typedef struct fxrt_shadow_cache {
     fxrt_occluder last[FXRT_SHADOW_CACHE_LEVELS][FXRT_SHADOW_CACHE_LIGHTS];
 } fxrt_shadow_cache;
 
-/* The largest image side fxrt_view_setup and fxrt_render take: pixel
- * coordinates up to it are fx_real in Q16.16, and a workspace for it fits a
- * 32-bit size_t. */
-#define FXRT_MAX_IMAGE_SIZE 32767u
+/* The largest image side fxrt_view_setup and fxrt_render take, and the one
+ * limit of the whole project: an NFF `resolution` beyond it is a range error,
+ * `fxrt --size` beyond it a usage error.  16384, so that the desktop program's
+ * whole image at that size, 16384 x 16384 RGB pixels (768 MiB), fits a 32-bit
+ * address space (32767 a side would be 3 GiB, asked for by a 70-byte file);
+ * pixel coordinates up to it (corners included) are fx_real in Q16.16, and a
+ * workspace for it fits a 32-bit size_t. */
+#define FXRT_MAX_IMAGE_SIZE 16384u
 
 /* The largest workspace fxrt_render_workspace_size gives for an image `width`
  * pixels wide (a constant expression for a constant width). */

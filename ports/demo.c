@@ -119,7 +119,7 @@ static int parse_size(const char *s, uint32_t *w, uint32_t *h)
     for (; *s >= '0' && *s <= '9'; s++)
         if (b <= 1000000ul)
             b = b * 10 + (unsigned long)(*s - '0');
-    if (*s || a == 0 || b == 0 || a > DEMO_MAX_WIDTH || b > 16384)
+    if (*s || a == 0 || b == 0 || a > DEMO_MAX_WIDTH || b > FXRT_MAX_IMAGE_SIZE)
         return 0;
     *w = (uint32_t)a;
     *h = (uint32_t)b;

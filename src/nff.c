@@ -29,6 +29,7 @@
 #include "fxrt_nff.h"
 
 #include "fxrt_intersect.h"
+#include "fxrt_render.h" /* FXRT_MAX_IMAGE_SIZE */
 
 #define KEEP 24          /* characters of a token kept for messages */
 #define MAX_DIGITS 48    /* significant digits kept: all that rounding at 2^-34 can need */
@@ -831,9 +832,11 @@ static void view_part_done(reader *r)
         return;
     default: /* G_RESOLUTION */
         for (i = 0; i < 2; i++)
-            if (r->values[i].q < 1 || r->values[i].q > 32767) {
+            if (r->values[i].q < 1 || r->values[i].q > (int64_t)FXRT_MAX_IMAGE_SIZE) {
                 fail_slot(r, FXRT_NFF_OUT_OF_RANGE, i);
-                say(r, "the resolution must be from 1 to 32767 pixels");
+                say(r, "the resolution must be from 1 to ");
+                say_u64(r, FXRT_MAX_IMAGE_SIZE);
+                say(r, " pixels");
                 return;
             }
         r->width = (uint32_t)r->values[0].q;

@@ -43,7 +43,7 @@ void fxrt_encode_rgb(fx_vec3 color, int srgb, uint8_t rgb[3])
 FXRT_STATIC_ASSERT(sizeof(fxrt_shadow_cache) % FXRT__WORKSPACE_ALIGN == 0, cache_keeps_the_alignment);
 
 /* At FXRT_MAX_IMAGE_SIZE the largest workspace (double build: 24-byte vectors)
- * is about 1.7 MB, so the sizes below cannot wrap even in a 32-bit size_t. */
+ * is about 0.84 MB, so the sizes below cannot wrap even in a 32-bit size_t. */
 FXRT_STATIC_ASSERT(FXRT_RENDER_WORKSPACE(FXRT_MAX_IMAGE_SIZE) < 0x7FFFFFFFu, workspace_size_fits_32_bits);
 
 size_t fxrt_render_workspace_size(const fxrt_render_options *o)

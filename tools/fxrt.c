@@ -66,7 +66,8 @@ static void help(void)
                fxrt_builtin_at(i)->description);
     printf("  -o FILE             output file, '-' for standard output (default: NAME.ppm, NAME the\n"
            "                      scene's or the NFF file's name)\n"
-           "  --size WxH          image size (default: the scene's own, e.g. 320x240)\n"
+           "  --size WxH          image size, 1 to %u pixels a side, as for an NFF file's\n"
+           "                      resolution (default: the scene's own, e.g. 320x240)\n"
            "  --depth N           deepest level of the ray tree, the eye ray being 1 (1..%d)\n"
            "  --sampling MODE     center | corners | grid:N | adaptive (default: center)\n"
            "  --camera KIND       pinhole | ortho | fisheye | dome | panorama | cylinder\n"
@@ -97,7 +98,7 @@ static void help(void)
            "\n"
            "Exit status: 0 done, 1 runtime error (e.g. the scene file has an error, the image\n"
            "cannot be written), 2 usage error.\n",
-           FXRT_MAX_DEPTH);
+           (unsigned)FXRT_MAX_IMAGE_SIZE, FXRT_MAX_DEPTH);
     exit(0);
 }
 
@@ -370,8 +371,8 @@ int main(int argc, char **argv)
             if (!x)
                 usage_error("--size needs WxH, e.g. 320x240, not '%s'", value);
             *x = 0;
-            width = parse_whole(value, "--size width", 1, 16384);
-            height = parse_whole(x + 1, "--size height", 1, 16384);
+            width = parse_whole(value, "--size width", 1, (long)FXRT_MAX_IMAGE_SIZE);
+            height = parse_whole(x + 1, "--size height", 1, (long)FXRT_MAX_IMAGE_SIZE);
         } else if (strcmp(a, "--depth") == 0) {
             NEEDS_VALUE;
             depth = parse_whole(value, a, 1, FXRT_MAX_DEPTH);
@@ -409,8 +410,8 @@ int main(int argc, char **argv)
             if (!colon)
                 usage_error("--rows needs A:B, e.g. 0:120, not '%s'", value);
             *colon = 0;
-            row_a = parse_whole(value, "--rows start", 0, 16383);
-            row_b = parse_whole(colon + 1, "--rows end", 1, 16384);
+            row_a = parse_whole(value, "--rows start", 0, (long)FXRT_MAX_IMAGE_SIZE - 1);
+            row_b = parse_whole(colon + 1, "--rows end", 1, (long)FXRT_MAX_IMAGE_SIZE);
         } else if (strcmp(a, "--ray-tree") == 0) {
             char *comma;
             NEEDS_VALUE;
@@ -418,8 +419,8 @@ int main(int argc, char **argv)
             if (!comma)
                 usage_error("--ray-tree needs X,Y, e.g. 160,120, not '%s'", value);
             *comma = 0;
-            tree_x = parse_whole(value, "--ray-tree X", 0, 16383);
-            tree_y = parse_whole(comma + 1, "--ray-tree Y", 0, 16383);
+            tree_x = parse_whole(value, "--ray-tree X", 0, (long)FXRT_MAX_IMAGE_SIZE - 1);
+            tree_y = parse_whole(comma + 1, "--ray-tree Y", 0, (long)FXRT_MAX_IMAGE_SIZE - 1);
         } else if (strcmp(a, "--ray-tree-svg") == 0) {
             NEEDS_VALUE;
             tree_svg = value;
