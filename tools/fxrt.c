@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -140,6 +141,8 @@ typedef struct job {
     uint32_t image_row;
     uint8_t *pixels;             /* the current band's rows of the output */
     uint32_t first_row;          /* the current band's first row */
+    void *workspace;             /* fxrt_render's, allocated with the image */
+    size_t workspace_size;
     fxrt_stats stats;
     fxrt_status status;
     struct progress *progress;
@@ -196,14 +199,8 @@ static int keep_row(void *context, uint32_t row, const uint8_t *rgb, uint32_t wi
 static void *render_bands(void *arg)
 {
     job *j = (job *)arg;
-    size_t size = fxrt_render_workspace_size(&j->options);
-    void *workspace = malloc(size);
     fxrt_row_output output;
     uint32_t a, b;
-    if (!workspace) {
-        j->status = FXRT_ERR_OUTPUT;
-        return NULL;
-    }
     output.sink = keep_row;
     output.context = j;
     while (j->status == FXRT_OK && take_band(j->progress, &a, &b)) {
@@ -211,9 +208,8 @@ static void *render_bands(void *arg)
         j->options.row_end = b;
         j->first_row = a;
         j->pixels = j->image + (size_t)(a - j->image_row) * 3u * j->options.width;
-        j->status = fxrt_render(j->scene, &j->options, workspace, size, &output, &j->stats);
+        j->status = fxrt_render(j->scene, &j->options, j->workspace, j->workspace_size, &output, &j->stats);
     }
-    free(workspace);
     return NULL;
 }
 
@@ -245,8 +241,35 @@ static int save(const char *path, const uint8_t *pixels, uint32_t width, uint32_
     return output_file_close(&out, program, write_image(out.stream, pixels, width, height, text));
 }
 
-/* --ray-tree: the tree of one pixel, traced again with a recorder (the same
- * colour as in the image), printed, and drawn if asked.  0, or 1 with a message. */
+/* ---- memory ---- */
+
+/* The most memory this process can have, in bytes, and in *what where that
+ * limit comes from: the machine's physical memory, or less when an address
+ * space or data size limit (ulimit -v, ulimit -d) says so; 0 when none is
+ * known.  More than the machine has would be swapped for hours or ended by
+ * the kernel half-way, so it counts as more than there is. */
+static uint64_t memory_limit(const char **what)
+{
+    uint64_t limit = 0;
+    struct rlimit r;
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0) {
+        limit = (uint64_t)pages * (uint64_t)page;
+        *what = "the machine's memory";
+    }
+#endif
+    if (getrlimit(RLIMIT_AS, &r) == 0 && r.rlim_cur != RLIM_INFINITY && (!limit || (uint64_t)r.rlim_cur < limit)) {
+        limit = (uint64_t)r.rlim_cur;
+        *what = "the address space limit (ulimit -v)";
+    }
+    if (getrlimit(RLIMIT_DATA, &r) == 0 && r.rlim_cur != RLIM_INFINITY && (!limit || (uint64_t)r.rlim_cur < limit)) {
+        limit = (uint64_t)r.rlim_cur;
+        *what = "the data size limit (ulimit -d)";
+    }
+    return limit;
+}
+
 /* "center", "corners", "grid:4", "adaptive": the sampling the options say, as
  * --sampling spells it (a scene's own, when none was given). */
 static const char *sampling_name(const fxrt_render_options *options, char *text, size_t size)
@@ -259,44 +282,49 @@ static const char *sampling_name(const fxrt_render_options *options, char *text,
     return options->sampling < 4 ? names[options->sampling] : "?";
 }
 
-static int show_ray_tree(const fxrt_scene *scene, const fxrt_render_options *options, const char *sampling,
-                         const ray_tree_picture *picture, const char *svg, const char *obj)
+/* --ray-tree: the tree of pixel (x, y), traced with a recorder (the same colour
+ * as in the image).  It is traced before the image is rendered, so that a tree
+ * that needs more memory than there is fails at once, not after the render.
+ * 0 with the records in *records (the caller frees them), or 1 with a message. */
+static int trace_ray_tree(const fxrt_scene *scene, const fxrt_render_options *options, uint32_t x, uint32_t y,
+                          fxrt_ray_record **records, fxrt_ray_tree *tree, fx_vec3 *color)
 {
     uint32_t capacity = 4096;
-    fxrt_ray_record *records = NULL;
-    fxrt_ray_tree tree;
-    fx_vec3 color;
     fxrt_status status;
-    int failed = 0;
     for (;;) { /* once, or twice when the tree needs more room than the first guess */
-        free(records);
-        records = malloc((size_t)capacity * sizeof *records);
-        if (!records) {
+        free(*records);
+        *records = malloc((size_t)capacity * sizeof **records);
+        if (!*records) {
             fprintf(stderr, "%s: out of memory for %u ray records\n", program, capacity);
             return 1;
         }
-        fxrt_ray_tree_init(&tree, records, capacity);
-        status = fxrt_trace_pixel(scene, options, picture->x, picture->y, &tree, &color);
-        if (status != FXRT_ERR_CAPACITY || tree.needed == capacity || tree.needed > (1u << 24))
+        fxrt_ray_tree_init(tree, *records, capacity);
+        status = fxrt_trace_pixel(scene, options, x, y, tree, color);
+        if (status != FXRT_ERR_CAPACITY || tree->needed == capacity || tree->needed > (1u << 24))
             break;
-        capacity = tree.needed;
+        capacity = tree->needed;
     }
     if (status != FXRT_OK) {
-        fprintf(stderr, "%s: cannot trace pixel %u,%u: %s\n", program, picture->x, picture->y,
-                fxrt_status_text(status));
-        free(records);
+        fprintf(stderr, "%s: cannot trace pixel %u,%u: %s\n", program, x, y, fxrt_status_text(status));
         return 1;
     }
-    ray_tree_print(stdout, &tree, picture->x, picture->y, color, sampling);
+    return 0;
+}
+
+/* The traced tree printed, and drawn if asked.  0, or 1 with a message. */
+static int show_ray_tree(const fxrt_ray_tree *tree, fx_vec3 color, const char *sampling,
+                         const ray_tree_picture *picture, const char *svg, const char *obj)
+{
+    int failed = 0;
+    ray_tree_print(stdout, tree, picture->x, picture->y, color, sampling);
     if (fflush(stdout) != 0 || ferror(stdout)) {
         fprintf(stderr, "%s: cannot write standard output: %s\n", program, strerror(errno));
         failed = 1;
     }
     if (!failed && svg)
-        failed = ray_tree_svg(program, svg, &tree, picture);
+        failed = ray_tree_svg(program, svg, tree, picture);
     if (!failed && obj)
-        failed = ray_tree_obj(program, obj, &tree, 0);
-    free(records);
+        failed = ray_tree_obj(program, obj, tree, 0);
     return failed;
 }
 
@@ -334,6 +362,10 @@ int main(int argc, char **argv)
     double start;
     long tree_x = -1, tree_y = -1;
     const char *tree_svg = NULL, *tree_obj = NULL;
+    fxrt_ray_record *records = NULL;
+    fxrt_ray_tree ray_tree;
+    fx_vec3 tree_color;
+    size_t workspace_size;
 
     nff_file_flags_init(&nff_flags);
     for (i = 1; i < argc; i++) {
@@ -463,13 +495,6 @@ int main(int argc, char **argv)
         }
         setup_seconds = now() - start;
     }
-    if (use_bvh) {
-        double bvh_start = now();
-        if (heap_bvh_build(&tree, program, &scene))
-            goto done;
-        scene.bvh = &tree.bvh;
-        setup_seconds += now() - bvh_start;
-    }
     if (width) {
         options.width = (uint32_t)width;
         options.height = (uint32_t)height;
@@ -535,10 +560,42 @@ int main(int argc, char **argv)
     rows = options.row_end - options.row_begin;
     if ((uint32_t)threads > rows)
         threads = (long)rows;
+    workspace_size = fxrt_render_workspace_size(&options);
+    {
+        /* Everything the render allocates, checked before any of it is: the
+         * image (3 bytes a pixel of the rows rendered), a workspace and a job per
+         * thread, the BVH's arrays, the ray tree's first records.  All of it is
+         * allocated before the first ray, so a failed allocation too stops the
+         * program before any work is done. */
+        const char *what = "";
+        uint64_t limit = memory_limit(&what);
+        uint64_t need = (uint64_t)rows * options.width * 3u +
+                        (uint64_t)threads * (workspace_size + sizeof *jobs + sizeof *workers) +
+                        (use_bvh ? heap_bvh_bytes(&scene) : 0) + (tree_x >= 0 ? 4096u * sizeof(fxrt_ray_record) : 0);
+        if (limit && need > limit) {
+            fprintf(stderr, "%s: a %ux%u image needs %llu MiB of memory, more than %s of %llu MiB\n", program,
+                    options.width, rows, (unsigned long long)((need + 0xFFFFFu) >> 20), what,
+                    (unsigned long long)(limit >> 20));
+            goto done;
+        }
+    }
+    if (use_bvh) {
+        double bvh_start = now();
+        if (heap_bvh_build(&tree, program, &scene))
+            goto done;
+        scene.bvh = &tree.bvh;
+        setup_seconds += now() - bvh_start;
+    }
+    if (tree_x >= 0 && trace_ray_tree(&scene, &options, (uint32_t)tree_x, (uint32_t)tree_y, &records, &ray_tree,
+                                      &tree_color))
+        goto done;
     pixels = malloc((size_t)rows * 3u * options.width);
     jobs = calloc((size_t)threads, sizeof *jobs);
     workers = calloc((size_t)threads, sizeof *workers);
-    if (!pixels || !jobs || !workers) {
+    for (t = 0; jobs && t < (uint32_t)threads; t++)
+        if (!(jobs[t].workspace = malloc(workspace_size)))
+            break;
+    if (!pixels || !jobs || !workers || t < (uint32_t)threads) {
         fprintf(stderr, "%s: out of memory for a %ux%u image\n", program, options.width, rows);
         goto done;
     }
@@ -556,6 +613,7 @@ int main(int argc, char **argv)
         j->options = options;
         j->image = pixels;
         j->image_row = options.row_begin;
+        j->workspace_size = workspace_size;
         j->status = FXRT_OK;
         j->progress = &prog;
         if (pthread_create(&workers[t], NULL, render_bands, j) != 0) {
@@ -641,7 +699,7 @@ int main(int argc, char **argv)
         picture.x = (uint32_t)tree_x;
         picture.y = (uint32_t)tree_y;
         char name[16];
-        result = show_ray_tree(&scene, &options, sampling_name(&options, name, sizeof name), &picture, tree_svg,
+        result = show_ray_tree(&ray_tree, tree_color, sampling_name(&options, name, sizeof name), &picture, tree_svg,
                                tree_obj);
     }
 done:
@@ -649,7 +707,10 @@ done:
      * (the usage errors exit() with all of it still referenced from here) */
     free(pixels);
     heap_bvh_free(&tree);
+    for (t = 0; jobs && t < (uint32_t)threads; t++)
+        free(jobs[t].workspace);
     free(jobs);
+    free(records);
     free(workers);
     if (scene_path)
         nff_file_free(&nff_arrays);

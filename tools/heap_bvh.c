@@ -37,6 +37,14 @@ int heap_bvh_build(heap_bvh *tree, const char *program, const fxrt_scene *scene)
     return status != FXRT_OK;
 }
 
+uint64_t heap_bvh_bytes(const fxrt_scene *scene)
+{
+    uint32_t n = fxrt_bvh_primitive_count(scene);
+    if (n > FXRT_BVH_MAX_PRIMITIVES)
+        return 0;
+    return (uint64_t)FXRT_BVH_NODE_CAPACITY(n) * sizeof(fxrt_bvh_node) + (uint64_t)(n ? n : 1) * sizeof(fxrt_bvh_ref);
+}
+
 void heap_bvh_free(heap_bvh *tree)
 {
     free(tree->nodes);

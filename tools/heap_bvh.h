@@ -16,6 +16,9 @@ typedef struct heap_bvh {
  * nodes, n references).  0, or 1 with a message on stderr (prefixed by
  * program); heap_bvh_free releases it either way. */
 int heap_bvh_build(heap_bvh *tree, const char *program, const fxrt_scene *scene);
+/* The bytes of the arrays heap_bvh_build allocates for the scene's tree (0 for
+ * a scene it refuses before allocating: more than FXRT_BVH_MAX_PRIMITIVES). */
+uint64_t heap_bvh_bytes(const fxrt_scene *scene);
 void heap_bvh_free(heap_bvh *tree);
 
 #endif

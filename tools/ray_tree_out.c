@@ -123,18 +123,38 @@ static int project(const fxrt_view *view, v3 p, double *px, double *py)
     }
 }
 
-static void put_base64(FILE *out, const uint8_t *bytes, size_t n)
+/* Bytes as base64, written as they come: three bytes make four digits. */
+typedef struct base64 {
+    FILE *out;
+    uint32_t bits; /* the bytes of the group not yet written */
+    int held;      /* how many */
+} base64;
+
+static void base64_digits(base64 *b, int count)
 {
     static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    size_t i;
-    for (i = 0; i < n; i += 3) {
-        uint32_t v = (uint32_t)bytes[i] << 16 | (i + 1 < n ? (uint32_t)bytes[i + 1] << 8 : 0) |
-                     (i + 2 < n ? bytes[i + 2] : 0);
-        fputc(digits[v >> 18 & 63], out);
-        fputc(digits[v >> 12 & 63], out);
-        fputc(i + 1 < n ? digits[v >> 6 & 63] : '=', out);
-        fputc(i + 2 < n ? digits[v & 63] : '=', out);
+    int k;
+    for (k = 0; k < 4; k++)
+        fputc(k < count ? digits[b->bits >> (18 - 6 * k) & 63] : '=', b->out);
+}
+
+static void base64_byte(base64 *b, uint8_t byte)
+{
+    b->bits = b->bits << 8 | byte;
+    if (++b->held == 3) {
+        base64_digits(b, 4);
+        b->bits = 0;
+        b->held = 0;
     }
+}
+
+/* The last group, padded with '=' to four digits. */
+static void base64_end(base64 *b)
+{
+    if (b->held == 0)
+        return;
+    b->bits <<= 8 * (3 - b->held);
+    base64_digits(b, b->held + 1);
 }
 
 static void le32(uint8_t *p, uint32_t v)
@@ -145,36 +165,38 @@ static void le32(uint8_t *p, uint32_t v)
     p[3] = (uint8_t)(v >> 24);
 }
 
-/* The image as a 24-bit BMP (rows bottom-up, BGR, padded to 4 bytes), base64. */
-static int put_bmp(FILE *out, const uint8_t *rgb, uint32_t width, uint32_t rows)
+/* The image as a 24-bit BMP (rows bottom-up, BGR, padded to 4 bytes), base64,
+ * encoded as it is written: no second copy of the image in memory.  The BMP of
+ * the largest image, 54 + 49152 x 16384 bytes, fits its 32-bit sizes. */
+static void put_bmp(FILE *out, const uint8_t *rgb, uint32_t width, uint32_t rows)
 {
-    uint32_t stride = (3u * width + 3u) & ~3u, y, x;
-    size_t size = 54u + (size_t)stride * rows;
-    uint8_t *bmp = calloc(1, size);
-    if (!bmp)
-        return 1;
-    bmp[0] = 'B';
-    bmp[1] = 'M';
-    le32(bmp + 2, (uint32_t)size);
-    le32(bmp + 10, 54);
-    le32(bmp + 14, 40);
-    le32(bmp + 18, width);
-    le32(bmp + 22, rows);
-    bmp[26] = 1;  /* planes */
-    bmp[28] = 24; /* bits per pixel */
-    le32(bmp + 34, (uint32_t)(size - 54));
-    for (y = 0; y < rows; y++) {
-        uint8_t *row = bmp + 54 + (size_t)(rows - 1 - y) * stride;
+    uint32_t stride = (3u * width + 3u) & ~3u, size = 54u + stride * rows, y, x, i;
+    uint8_t header[54] = {'B', 'M'};
+    base64 b;
+    le32(header + 2, size);
+    le32(header + 10, 54);
+    le32(header + 14, 40);
+    le32(header + 18, width);
+    le32(header + 22, rows);
+    header[26] = 1;  /* planes */
+    header[28] = 24; /* bits per pixel */
+    le32(header + 34, size - 54u);
+    b.out = out;
+    b.bits = 0;
+    b.held = 0;
+    for (i = 0; i < 54u; i++)
+        base64_byte(&b, header[i]);
+    for (y = rows; y-- > 0;) {
         const uint8_t *src = rgb + (size_t)y * 3u * width;
         for (x = 0; x < width; x++) {
-            row[3 * x] = src[3 * x + 2];
-            row[3 * x + 1] = src[3 * x + 1];
-            row[3 * x + 2] = src[3 * x];
+            base64_byte(&b, src[3 * x + 2]);
+            base64_byte(&b, src[3 * x + 1]);
+            base64_byte(&b, src[3 * x]);
         }
+        for (x = 3u * width; x < stride; x++)
+            base64_byte(&b, 0);
     }
-    put_base64(out, bmp, size);
-    free(bmp);
-    return 0;
+    base64_end(&b);
 }
 
 static const char *kind_color(const fxrt_ray_record *r)
@@ -238,7 +260,6 @@ int ray_tree_svg(const char *program, const char *path, const fxrt_ray_tree *tre
     FILE *out;
     uint32_t i;
     double zoom = p->width < 640 ? 640.0 / p->width : 1.0, stroke = 1.6 / zoom, reach = miss_reach(tree);
-    int failed = 0;
     if (output_file_open(&file, program, path))
         return 1;
     out = file.stream;
@@ -250,7 +271,7 @@ int ray_tree_svg(const char *program, const char *path, const fxrt_ray_tree *tre
             "preserveAspectRatio=\"none\" href=\"data:image/bmp;base64,",
             p->width * zoom, p->height * zoom, p->width, p->height, p->x, p->y, p->width, p->height, p->first,
             p->width, p->rows);
-    failed |= put_bmp(out, p->pixels, p->width, p->rows);
+    put_bmp(out, p->pixels, p->width, p->rows);
     fputs("\"/>\n<g stroke-linejoin=\"round\" stroke-linecap=\"round\" opacity=\"0.9\">\n", out);
     /* deepest first, so that the primary ray is drawn on top */
     for (i = tree->count; i-- > 0;)
@@ -284,9 +305,7 @@ int ray_tree_svg(const char *program, const char *path, const fxrt_ray_tree *tre
                 size * 0.6, size * 8.9, stroke * 1.5, p->x, p->y, tree->needed);
     }
     fputs("</svg>\n", out);
-    if (failed)
-        fprintf(stderr, "%s: out of memory for the image of %s\n", program, path);
-    return output_file_close(&file, program, failed || ferror(out));
+    return output_file_close(&file, program, ferror(out) != 0);
 }
 
 /* ---- OBJ ---- */
