@@ -75,7 +75,7 @@ $(foreach t,fixed float double,$(eval $(call HOST_LIB,$(t))))
 
 NFF2C := $(B)/nff2c
 $(NFF2C): $(NFF2C_SRCS:%.c=$(B)/lib-fixed/%.o) $(LIB_fixed)
-	$(CC) $(HOST_OPT) $^ -o $@ -lm
+	$(CC) $(HOST_OPT) $^ -o $@ -pthread -lm
 
 libs: $(LIB_fixed) $(LIB_float) $(LIB_double)
 tools: $(TOOL_fixed) $(TOOL_float) $(TOOL_double) $(NFF2C)
@@ -263,7 +263,7 @@ $(ASAN_B)/libfxrt.a: $(LIB_SRCS:%.c=$(ASAN_B)/lib-fixed/%.o)
 	@rm -f $@
 	$(AR) rcs $@ $^
 $(ASAN_B)/nff2c: $(NFF2C_SRCS:%.c=$(ASAN_B)/lib-fixed/%.o) $(ASAN_B)/libfxrt.a
-	$(CC) $(ASAN_FLAGS) $^ -o $@ -lm
+	$(CC) $(ASAN_FLAGS) $^ -o $@ -pthread -lm
 asan-tools: $(ASAN_TOOLS) $(ASAN_B)/nff2c $(ASAN_B)/libfxrt.a
 print-asan-flags:
 	@echo $(ASAN_FLAGS)

@@ -475,6 +475,25 @@ int main(int argc, char **argv)
         usage_error("--ray-tree-svg and --ray-tree-obj draw the tree of --ray-tree X,Y");
     if (!scene_path && nff_file_flags_given(&nff_flags))
         usage_error("--spd, --two-sided, --strict, --scale and --lighting are for NFF scene files");
+    if (!output && scene_path) { /* the file's name without its folder and .nff */
+        char name[51];
+        nff_file_name(scene_path, name, sizeof name);
+        snprintf(default_output, sizeof default_output, "%s.ppm", name);
+        output = default_output;
+    } else if (!output) {
+        snprintf(default_output, sizeof default_output, "%s.ppm", builtin->name);
+        output = default_output;
+    }
+    if (tree_x >= 0 && strcmp(output, "-") == 0)
+        usage_error("--ray-tree prints the tree on standard output: give the image a file (-o FILE)");
+    if (scene_path) { /* before the file is read: no output may replace it */
+        const char *const names[] = {"-o", "--ray-tree-svg", "--ray-tree-obj"};
+        const char *const paths[] = {output, tree_svg, tree_obj};
+        int k;
+        for (k = 0; k < 3; k++)
+            if (paths[k] && output_file_is(paths[k], scene_path))
+                usage_error("%s %s is the scene file %s: it would be overwritten", names[k], paths[k], scene_path);
+    }
     start = now();
     if (scene_path) {
         fxrt_nff_options nff;
@@ -545,17 +564,6 @@ int main(int argc, char **argv)
     if (tree_x >= (long)options.width || tree_y >= (long)options.height)
         usage_error("--ray-tree %ld,%ld is not within the %ux%u image", tree_x, tree_y, options.width,
                     options.height);
-    if (!output && scene_path) { /* the file's name without its folder and .nff */
-        char name[51];
-        nff_file_name(scene_path, name, sizeof name);
-        snprintf(default_output, sizeof default_output, "%s.ppm", name);
-        output = default_output;
-    } else if (!output) {
-        snprintf(default_output, sizeof default_output, "%s.ppm", builtin->name);
-        output = default_output;
-    }
-    if (tree_x >= 0 && strcmp(output, "-") == 0)
-        usage_error("--ray-tree prints the tree on standard output: give the image a file (-o FILE)");
 
     rows = options.row_end - options.row_begin;
     if ((uint32_t)threads > rows)

@@ -381,6 +381,8 @@ int main(int argc, char **argv)
     }
     if (!path)
         usage_error("no scene file");
+    if (output && output_file_is(output, path)) /* before the file is read */
+        usage_error("-o %s is the scene file %s: it would be overwritten", output, path);
     base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
     if (!name) {
         nff_file_name(path, default_name, sizeof default_name);
