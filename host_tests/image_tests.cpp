@@ -9,6 +9,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -116,6 +117,14 @@ bool exists(const std::string &path)
 {
     struct stat st;
     return stat(path.c_str(), &st) == 0;
+}
+
+std::string read_whole(const std::string &path)
+{
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
 }
 
 // ---- a straightforward double-precision implementation of the 1987 card rules ----
@@ -418,6 +427,143 @@ TEST(Output, FailedWriteLeavesTheOldFileAndNoTemporary)
         if (e->d_name[0] != '.') names.push_back(e->d_name);
     closedir(d);
     EXPECT_EQ(names, std::vector<std::string>{"out.ppm"});
+}
+
+namespace {
+// The names in a folder, without "." and "..", sorted.
+std::vector<std::string> names_in(const std::string &dir)
+{
+    std::vector<std::string> names;
+    if (DIR *d = opendir(dir.c_str())) {
+        while (dirent *e = readdir(d))
+            if (std::string(e->d_name) != "." && std::string(e->d_name) != "..") names.push_back(e->d_name);
+        closedir(d);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string link_text(const std::string &path)
+{
+    char text[4096];
+    ssize_t n = readlink(path.c_str(), text, sizeof text);
+    return n < 0 ? std::string() : std::string(text, (size_t)n);
+}
+
+bool is_link(const std::string &path)
+{
+    struct stat st;
+    return lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode);
+}
+
+void write_text(const std::string &path, const std::string &text)
+{
+    std::ofstream f(path, std::ios::binary);
+    f << text;
+}
+} // namespace
+
+// -o naming a symbolic link keeps the link and writes the file it leads to:
+// a relative link (from the link's folder, not the working one), a chain of
+// links, an absolute one; a dangling link gets its target created; a loop of
+// links is an error.  The target keeps its mode; no temporary file is left.
+TEST(Output, SymbolicLinksStayLinksAndTheirTargetIsWritten)
+{
+    std::string dir = temp_dir() + "/links", sub = dir + "/sub";
+    ASSERT_EQ(mkdir(dir.c_str(), 0755), 0);
+    ASSERT_EQ(mkdir(sub.c_str(), 0755), 0);
+    struct Case {
+        std::string link, text, target; // the link, what it says, the file it leads to
+    };
+    const std::vector<Case> cases = {{dir + "/relative.ppm", "sub/a.ppm", sub + "/a.ppm"},
+                                     {dir + "/chain.ppm", "relative2.ppm", sub + "/b.ppm"},
+                                     {dir + "/absolute.ppm", sub + "/c.ppm", sub + "/c.ppm"},
+                                     {dir + "/dangling.ppm", "sub/new.ppm", sub + "/new.ppm"}};
+    ASSERT_EQ(symlink("sub/b.ppm", (dir + "/relative2.ppm").c_str()), 0);
+    for (const Case &c : cases) {
+        if (c.target != sub + "/new.ppm") {
+            write_text(c.target, "old\n");
+            ASSERT_EQ(chmod(c.target.c_str(), 0640), 0);
+        }
+        ASSERT_EQ(symlink(c.text.c_str(), c.link.c_str()), 0) << c.link;
+    }
+    for (const Case &c : cases) {
+        Outcome r = run("fxrt", "--builtin gallery --size 16x12 -o " + c.link);
+        ASSERT_EQ(r.status, 0) << c.link << ": " << r.err;
+        EXPECT_TRUE(is_link(c.link)) << c.link << ": replaced by a file";
+        EXPECT_EQ(link_text(c.link), c.text) << c.link;
+        EXPECT_EQ(pixels(load(c.target)).size(), 16u * 12u * 3u) << c.target;
+        struct stat st;
+        ASSERT_EQ(stat(c.target.c_str(), &st), 0);
+        if (c.target != sub + "/new.ppm") {
+            EXPECT_EQ(st.st_mode & 0777, 0640u) << c.target;
+        }
+    }
+    EXPECT_TRUE(is_link(dir + "/relative2.ppm"));
+    EXPECT_EQ(names_in(sub), (std::vector<std::string>{"a.ppm", "b.ppm", "c.ppm", "new.ppm"}));
+    EXPECT_EQ(names_in(dir), (std::vector<std::string>{"absolute.ppm", "chain.ppm", "dangling.ppm", "relative.ppm",
+                                                       "relative2.ppm", "sub"}));
+    // nff2c's C file the same way
+    write_text(sub + "/scene.c", "old\n");
+    ASSERT_EQ(symlink("sub/scene.c", (dir + "/scene.c").c_str()), 0);
+    std::string nff = dir + "/one.nff";
+    write_text(nff, "s 0 0 0 1\n");
+    Outcome c = run("nff2c", nff + " -o " + dir + "/scene.c");
+    ASSERT_EQ(c.status, 0) << c.err;
+    EXPECT_EQ(link_text(dir + "/scene.c"), "sub/scene.c");
+    std::ifstream written(sub + "/scene.c");
+    std::string first;
+    std::getline(written, first);
+    EXPECT_EQ(first.rfind("/* one.c - the NFF scene one.nff", 0), 0u) << first;
+    // a loop of links leads to no file: an error, and nothing created
+    ASSERT_EQ(symlink("loop.ppm", (dir + "/loop.ppm").c_str()), 0);
+    std::vector<std::string> before = names_in(dir);
+    Outcome loop = run("fxrt", "--size 16x12 -o " + dir + "/loop.ppm");
+    EXPECT_EQ(loop.status, 1);
+    EXPECT_NE(loop.err.find("fxrt: cannot write " + dir + "/loop.ppm: "), std::string::npos) << loop.err;
+    EXPECT_EQ(names_in(dir), before);
+    // a dangling link into a folder that is not there: the message names both
+    ASSERT_EQ(symlink("nowhere/x.ppm", (dir + "/nowhere.ppm").c_str()), 0);
+    Outcome nowhere = run("fxrt", "--size 16x12 -o " + dir + "/nowhere.ppm");
+    EXPECT_EQ(nowhere.status, 1);
+    EXPECT_NE(nowhere.err.find("cannot create " + dir + "/nowhere.ppm (the file its link leads to, " + dir +
+                               "/nowhere/x.ppm): No such file or directory"),
+              std::string::npos)
+        << nowhere.err;
+}
+
+// An output that would replace the scene file, by its name, another path, a
+// symbolic or a hard link, is refused with exit 2 before anything is read or
+// written, by fxrt (-o, --ray-tree-svg, --ray-tree-obj) and by nff2c; the file
+// stays as it was.
+TEST(CommandLine, OutputNamingTheSceneFileIsRefused)
+{
+    std::string dir = temp_dir() + "/same";
+    ASSERT_EQ(mkdir(dir.c_str(), 0755), 0);
+    std::string scene = dir + "/scene.nff";
+    const std::string text = "v\nfrom 0 -5 1\nat 0 0 0\nup 0 0 1\nangle 40\nresolution 8 6\nl 3 -4 5\ns 0 0 0 1\n";
+    write_text(scene, text);
+    ASSERT_EQ(symlink("scene.nff", (dir + "/symbolic.nff").c_str()), 0);
+    ASSERT_EQ(link(scene.c_str(), (dir + "/hard.nff").c_str()), 0);
+    for (const std::string &input : {scene, dir + "/symbolic.nff"})
+        for (const std::string &output : {scene, dir + "/./scene.nff", dir + "/symbolic.nff", dir + "/hard.nff"}) {
+            std::vector<std::pair<std::string, std::string>> runs = {
+                {"fxrt", input + " -o " + output},
+                {"fxrt", input + " -o " + dir + "/image.ppm --ray-tree 1,1 --ray-tree-svg " + output},
+                {"fxrt", input + " -o " + dir + "/image.ppm --ray-tree 1,1 --ray-tree-obj " + output},
+                {"nff2c", input + " -o " + output}};
+            for (const auto &p : runs) {
+                Outcome r = run(p.first, p.second);
+                EXPECT_EQ(r.status, 2) << p.first << " " << p.second << ": " << r.err;
+                EXPECT_NE(r.err.find(output + " is the scene file " + input + ": it would be overwritten"),
+                          std::string::npos)
+                    << p.first << " " << p.second << ": " << r.err;
+                EXPECT_EQ(read_whole(scene), text) << p.first << " " << p.second;
+                EXPECT_TRUE(is_link(dir + "/symbolic.nff"));
+                EXPECT_EQ(names_in(dir), (std::vector<std::string>{"hard.nff", "scene.nff", "symbolic.nff"}))
+                    << p.first << " " << p.second;
+            }
+        }
 }
 
 TEST(CommandLine, StatsCountRaysByKind)
