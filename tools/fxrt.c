@@ -4,10 +4,12 @@
  * Worker threads take bands of rows from a shared queue, large ones first and
  * smaller ones toward the end so that they finish together (rows differ a lot
  * in cost); every pixel depends only on the scene and its position, so the
- * bytes are the same for any number of threads.  The image
- * is written to a temporary file next to the requested one and renamed into
- * place only when every byte was written, so a failed run leaves nothing that
- * looks valid.  Exit status: 0 done, 1 runtime error, 2 usage error.
+ * bytes are the same for any number of threads.  What the render needs is
+ * checked against the memory there is, and allocated, before the first ray.
+ * The image is written to a temporary file next to the file it replaces (a
+ * link's target) and renamed into place only when every byte was written, so a
+ * failed or interrupted run leaves nothing that looks valid (output_file.h).
+ * Exit status: 0 done, 1 runtime error, 2 usage error.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -66,7 +68,8 @@ static void help(void)
         printf("                        %-8s %s\n", fxrt_builtin_at(i)->name,
                fxrt_builtin_at(i)->description);
     printf("  -o FILE             output file, '-' for standard output (default: NAME.ppm, NAME the\n"
-           "                      scene's or the NFF file's name)\n"
+           "                      scene's or the NFF file's name); a symbolic link stays a link,\n"
+           "                      the file it leads to is written; never the scene file\n"
            "  --size WxH          image size, 1 to %u pixels a side, as for an NFF file's\n"
            "                      resolution (default: the scene's own, e.g. 320x240)\n"
            "  --depth N           deepest level of the ray tree, the eye ray being 1 (1..%d)\n"

@@ -12,7 +12,8 @@
  * the same options.  The render settings are the desktop's for an NFF file:
  * the file's resolution (or 512x512) and the library's defaults, or with --spd
  * the SPD procedure's.  Exit status 0, 1 on an error of the file, 2 on a usage
- * error; the output is written under a temporary name and renamed when complete.
+ * error; the output is written under a temporary name and renamed when complete
+ * (output_file.h: links, signals).
  *
  * The tables also hold the BVH that fxrt_bvh_build makes of the scene (unless
  * --no-bvh), so a board traverses the tree from flash instead of testing every
@@ -64,7 +65,9 @@ static void help(void)
            "\n"
            "  --name NAME         the scene's name, a C identifier (default: the file's\n"
            "                      name without folder and .nff, e.g. balls_2)\n"
-           "  -o FILE             the C file to write, '-' for standard output (the default)\n"
+           "  -o FILE             the C file to write, '-' for standard output (the default);\n"
+           "                      a symbolic link stays a link, the file it leads to is\n"
+           "                      written; never the scene file\n"
            "  --spd               the SPD procedure: 512x512, one-sided opaque surfaces,\n"
            "                      corner sampling, depth 5, no adaptive cut-off (as fxrt --spd)\n"
            "  --two-sided         opaque surfaces seen from both sides also with --spd\n"
