@@ -17,8 +17,10 @@
 - --ray-tree-svg holds no second copy of the image: the peak memory stays
   below one and a half images.
 
-FXRT_BIN_DIR names the folder of fxrt and nff2c (default build).  Not for the
-sanitized programs: ASan's shadow memory cannot start under a memory limit.
+FXRT_BIN_DIR names the folder of fxrt and nff2c (default build).  With
+--no-memory only the signals and the link (for the sanitized programs of make
+asan-tools: ASan's shadow memory cannot be set up under a memory limit, and it
+makes the peak memory larger).
 """
 import os
 import random
@@ -267,12 +269,14 @@ def main():
         check_signals(tmp, "nff2c", lambda out: [f"{BIN}/nff2c", spheres, "-o", out], "spheres.c")
         check_ignored_sigint(tmp, fxrt, 2048, 2048)
         check_link_into_another_folder(tmp, fxrt)
-        check_memory(tmp)
-        check_svg_memory(tmp, nff)
+        if "--no-memory" not in sys.argv[1:]:
+            check_memory(tmp)
+            check_svg_memory(tmp, nff)
     if failures:
         print(f"check_outputs: {len(failures)} failed")
         return 1
-    print("check_outputs: signals while writing, ignored SIGINT, -o through a link, memory limits: all as they should be")
+    print(f"check_outputs: {BIN}: signals while writing, ignored SIGINT, -o through a link"
+          f"{'' if '--no-memory' in sys.argv[1:] else ', memory limits'}: all as they should be")
     return 0
 
 

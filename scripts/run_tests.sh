@@ -103,6 +103,8 @@ gtest_binary "image tests under ASan/UBSan" "$B/image-tests/fxrt_image_tests" "$
 check "check: nff2c under ASan/UBSan: the same tables, rendered as fxrt does" \
     env "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan FXRT_NFF2C_SAME_AS=$B \
     FXRT_RENDER_FLAGS="$(make --no-print-directory -s print-asan-flags)" scripts/check_nff2c.sh
+check "check: output files under ASan/UBSan: signals while writing, -o through links" \
+    env "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan scripts/check_outputs.py --no-memory
 
 echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
 check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries
