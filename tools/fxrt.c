@@ -576,8 +576,8 @@ int main(int argc, char **argv)
         /* Everything the render allocates, checked before any of it is: the
          * image (3 bytes a pixel of the rows rendered), a workspace and a job per
          * thread, the BVH's arrays, the ray tree's first records.  All of it is
-         * allocated before the first ray, so a failed allocation too stops the
-         * program before any work is done. */
+         * allocated before the render's first ray, so a failed allocation too
+         * stops the program before the work, with nothing written. */
         const char *what = "";
         uint64_t limit = memory_limit(&what);
         uint64_t need = (uint64_t)rows * options.width * 3u +
