@@ -83,6 +83,7 @@ echo "== the programs, as a user runs them (images read with OpenImageIO)"
 check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
 gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
 check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
+check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
 check "check: gcc and clang at -O0/-O2/-Os render the built-ins to the same bytes" scripts/check_determinism.sh
 check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
 
@@ -102,6 +103,8 @@ gtest_binary "image tests under ASan/UBSan" "$B/image-tests/fxrt_image_tests" "$
 check "check: nff2c under ASan/UBSan: the same tables, rendered as fxrt does" \
     env "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan FXRT_NFF2C_SAME_AS=$B \
     FXRT_RENDER_FLAGS="$(make --no-print-directory -s print-asan-flags)" scripts/check_nff2c.sh
+check "check: output files under ASan/UBSan: signals while writing, -o through links" \
+    env "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan scripts/check_outputs.py --no-memory
 
 echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
 check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries
