@@ -149,3 +149,55 @@ TEST(Render, ShadowCacheChangesNothing)
         EXPECT_EQ(with.shadow_hits, without.shadow_hits);
     }
 }
+
+// A narrow view of a wide image puts the pin-hole's image plane farther than
+// the number type holds in pixels (8192 / tan(5 deg) = 93,600 at 16384 pixels
+// and 10 degrees): the eye rays must still point where the angle says, across
+// the whole width, for the pin-hole and the cylinder, and a view too narrow to
+// resolve the image is refused.
+TEST(Camera, NarrowViewOfAWideImage)
+{
+    const long double pi = 3.14159265358979323846264338327950288L;
+    for (uint8_t kind : {(uint8_t)FXRT_CAMERA_PINHOLE, (uint8_t)FXRT_CAMERA_CYLINDER}) {
+        for (double fov : {60.0, 10.0, 1.0, 0.1, 0.01}) {
+            fxrt_camera camera = {};
+            camera.at = fx_vec3_make(0, 0, fx_from_int(-1));
+            camera.up = fx_vec3_make(0, FX_ONE, 0);
+            camera.fov = from_ld(fov);
+            camera.kind = kind;
+            const uint32_t width = FXRT_MAX_IMAGE_SIZE, height = FXRT_MAX_IMAGE_SIZE;
+            fxrt_view view;
+            ASSERT_EQ(fxrt_view_setup(&camera, width, height, &view), FXRT_OK) << fov;
+            long double focal = (kind == FXRT_CAMERA_PINHOLE ? width : height) / 2.0L /
+                                std::tan(to_ld(camera.fov) * pi / 360.0L);
+            for (uint32_t x : {0u, 1u, width / 4, width / 2 + 1, width - 1}) {
+                for (uint32_t y : {0u, height / 3, height - 1}) {
+                    fxrt_ray ray;
+                    ASSERT_TRUE(fxrt_view_ray(&view, fx_from_int((int32_t)x), fx_from_int((int32_t)y), &ray));
+                    long double dx = x - width / 2.0L, dy = height / 2.0L - y, want[3];
+                    if (kind == FXRT_CAMERA_PINHOLE) {
+                        want[0] = dx, want[1] = dy, want[2] = -focal;
+                    } else { // around the up axis by dx / (width / 2) x 180 degrees
+                        long double lon = dx / (width / 2.0L) * pi;
+                        want[0] = focal * std::sin(lon), want[1] = dy, want[2] = -focal * std::cos(lon);
+                    }
+                    long double norm = std::sqrt(want[0] * want[0] + want[1] * want[1] + want[2] * want[2]);
+                    long double got[3] = {to_ld(ray.direction.x), to_ld(ray.direction.y), to_ld(ray.direction.z)};
+                    long double off = 0;
+                    for (int i = 0; i < 3; i++) off = std::max(off, std::fabs(got[i] - want[i] / norm));
+                    // a unit vector in Q16.16 is good to a few 2^-16; the
+                    // cylinder's longitude goes through fx_sin and fx_cos
+                    EXPECT_LT(off, 8.0L / 65536) << "kind " << int(kind) << " fov " << fov << " pixel " << x << ","
+                                                 << y;
+                }
+            }
+        }
+        fxrt_camera camera = {};
+        camera.at = fx_vec3_make(0, 0, fx_from_int(-1));
+        camera.up = fx_vec3_make(0, FX_ONE, 0);
+        camera.fov = from_ld(0.0005);
+        camera.kind = kind;
+        fxrt_view view;
+        EXPECT_EQ(fxrt_view_setup(&camera, FXRT_MAX_IMAGE_SIZE, FXRT_MAX_IMAGE_SIZE, &view), FXRT_ERR_ARGUMENT);
+    }
+}

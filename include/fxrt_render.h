@@ -94,6 +94,9 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 typedef struct fxrt_view {
     fx_vec3 from, forward, right, up; /* an orthonormal frame */
     fx_real scale;   /* per kind: image-plane units or radians per pixel */
+    fx_real pixel;   /* the pin-hole's and cylinder's pixel in the units of scale: 1,
+                      * or 2^-k for a narrow view of a wide image, whose distance
+                      * of the image plane in pixels the number type cannot hold */
     fx_real center_x, center_y; /* the image centre, in pixels */
     fx_real hither;
     fx_real lens_radius, focus; /* the thin lens (pin-hole only; radius 0: none) */
@@ -101,7 +104,10 @@ typedef struct fxrt_view {
 } fxrt_view;
 
 /* The camera's frame for an image of width x height pixels.  FXRT_ERR_ARGUMENT
- * when from == at, the up vector is parallel to the view, or the size is 0. */
+ * when from == at, the up vector is parallel to the view, the size is 0 or above
+ * FXRT_MAX_IMAGE_SIZE, the field of view is outside its kind's range, or a
+ * pin-hole's or cylinder's view is too narrow for the image's width to be
+ * resolved (below about 0.001 degrees at 16384 pixels). */
 fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t height,
                             fxrt_view *view);
 /* The eye ray through the image point (x, y), in pixels from the top-left corner.

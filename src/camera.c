@@ -10,6 +10,25 @@ static fx_real radians(fx_real degrees)
     return fx_div(fx_mul(degrees, PI_Q), fx_from_int(180));
 }
 
+/* The pin-hole's and cylinder's image plane: its distance in pixels, center /
+ * tan_half, kept below 2^14 (in pixels of 2^-k, view->pixel, when a narrow view
+ * of a wide image puts it farther), so that the direction of an eye ray,
+ * forward x scale + right x dx + up x dy, no longer than
+ * sqrt(scale^2 + dx^2 + dy^2) < 2^15 with dx and dy at most
+ * FXRT_MAX_IMAGE_SIZE / 2 = 2^13, fits Q16.16 in every component.  Pixels of
+ * 2^-16 are the finest: a view narrower still is refused. */
+static fxrt_status image_plane(fxrt_view *view, fx_real center, fx_real tan_half)
+{
+    int32_t k;
+    for (k = 0; k <= 16; k++) {
+        view->pixel = fx_div(FX_ONE, fx_from_int((int32_t)1 << k)); /* exact in every type */
+        view->scale = fx_div(fx_mul(center, view->pixel), tan_half);
+        if (view->scale < fx_from_int(16384))
+            return FXRT_OK;
+    }
+    return FXRT_ERR_ARGUMENT;
+}
+
 fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t height,
                             fxrt_view *view)
 {
@@ -31,6 +50,7 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
     view->hither = camera->hither;
     view->lens_radius = camera->kind == FXRT_CAMERA_PINHOLE ? camera->lens_radius : 0;
     view->focus = camera->focus > 0 ? camera->focus : fx_vec3_length(fx_vec3_sub(camera->at, camera->from));
+    view->pixel = FX_ONE;
     w = fx_from_int((int32_t)width);
     h = fx_from_int((int32_t)height);
     view->center_x = fx_mul(w, FX_HALF);
@@ -44,9 +64,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
     case FXRT_CAMERA_CYLINDER:
         if (camera->fov <= 0 || camera->fov >= fx_from_int(180))
             return FXRT_ERR_ARGUMENT;
-        view->scale = fx_div(camera->kind == FXRT_CAMERA_PINHOLE ? view->center_x : view->center_y,
-                             fx_tan(radians(half)));
-        break;
+        return image_plane(view, camera->kind == FXRT_CAMERA_PINHOLE ? view->center_x : view->center_y,
+                           fx_tan(radians(half)));
     case FXRT_CAMERA_ORTHO: /* half the width of the view, in scene units */
         if (camera->fov <= 0)
             return FXRT_ERR_ARGUMENT;
@@ -90,6 +109,10 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
     switch (view->kind) {
     case FXRT_CAMERA_PINHOLE:
         /* exact in pixel units until the one normalisation */
+        if (view->pixel != FX_ONE) {
+            dx = fx_mul(dx, view->pixel);
+            dy = fx_mul(dy, view->pixel);
+        }
         ray->direction = fx_vec3_normalize(fx_vec3_add(
             fx_vec3_scale(view->forward, view->scale),
             fx_vec3_add(fx_vec3_scale(view->right, dx), fx_vec3_scale(view->up, dy))));
@@ -123,6 +146,8 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
     }
     default: { /* cylinder: around like the panorama, up like the pin-hole */
         fx_real lon = ratio_of(dx, PI_Q, view->center_x);
+        if (view->pixel != FX_ONE)
+            dy = fx_mul(dy, view->pixel);
         fx_vec3 level = fx_vec3_add(fx_vec3_scale(view->forward, fx_cos(lon)),
                                     fx_vec3_scale(view->right, fx_sin(lon)));
         ray->direction = fx_vec3_normalize(

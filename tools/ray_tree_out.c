@@ -78,7 +78,7 @@ static int project(const fxrt_view *view, v3 p, double *px, double *py)
 {
     v3 from = v3_of(view->from), f = v3_of(view->forward), r = v3_of(view->right), u = v3_of(view->up);
     v3 rel = {p.x - from.x, p.y - from.y, p.z - from.z};
-    double cx = real_of(view->center_x), cy = real_of(view->center_y), scale = real_of(view->scale);
+    double cx = real_of(view->center_x), cy = real_of(view->center_y), scale = real_of(view->scale) / real_of(view->pixel);
     double zf = dot(rel, f), xr = dot(rel, r), yu = dot(rel, u), len = sqrt(dot(rel, rel));
     const double pi = 3.14159265358979323846;
     switch (view->kind) {
