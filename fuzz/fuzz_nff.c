@@ -3,9 +3,10 @@
  * Every input is read twice: from a buffer in memory and through the chunked
  * byte source, whose chunk sizes come from the input's own first byte (1 to 64
  * bytes a call, so tokens and lines split at every place).  Both must give the
- * same status, error code, line and column and the same counts, spheres and
- * what the #fxrt directives set (gloss, Abbe numbers, area lights, the lens); a
- * crash, sanitizer report or disagreement is a finding (abort).
+ * same status, error code, line and column, the same scale and the token that
+ * set it, the same warnings and the same counts, spheres and what the #fxrt
+ * directives set (gloss, Abbe numbers, area lights, the lens); a crash,
+ * sanitizer report or disagreement is a finding (abort).
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -100,6 +101,20 @@ static int same_distribution(const fxrt_scene *a, const fxrt_scene *b)
     return a->camera.lens_radius == b->camera.lens_radius && a->camera.focus == b->camera.focus;
 }
 
+static int same_warnings(const fxrt_nff_info *a, const fxrt_nff_info *b)
+{
+    uint32_t i;
+    if (a->warning_count != b->warning_count || a->dropped != b->dropped)
+        return 0;
+    for (i = 0; i < FXRT_NFF_WARNINGS; i++) {
+        const fxrt_nff_warning *v = &a->warnings[i], *w = &b->warnings[i];
+        if (v->code != w->code || v->kind != w->kind || v->line != w->line || v->column != w->column ||
+            v->value != w->value)
+            return 0;
+    }
+    return 1;
+}
+
 static int same_counts(const fxrt_nff_counts *a, const fxrt_nff_counts *b)
 {
     return a->materials == b->materials && a->spheres == b->spheres && a->polygons == b->polygons &&
@@ -125,6 +140,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         options.two_sided = (uint8_t)(data[0] & 1);
         options.drop_degenerate = (uint8_t)((data[0] >> 1) & 1);
         options.lighting = (uint8_t)((data[0] >> 2) % 3);
+        options.small_is_error = (uint8_t)(data[0] >> 7);
     }
     c.text = text;
     c.length = size;
@@ -138,7 +154,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     sb = fxrt_nff_load(&source, &options, &b, &scene_b, &info_b);
     if (sa != sb || info_a.error.code != info_b.error.code || info_a.error.line != info_b.error.line ||
         info_a.error.column != info_b.error.column || !same_counts(&info_a.needed, &info_b.needed) ||
-        info_a.scale_log2 != info_b.scale_log2)
+        info_a.scale_log2 != info_b.scale_log2 || info_a.scale_line != info_b.scale_line ||
+        info_a.scale_column != info_b.scale_column || !same_warnings(&info_a, &info_b))
         abort(); /* the two ways of reading disagree */
     if (sa == FXRT_OK && (scene_a.sphere_count != scene_b.sphere_count ||
                           scene_a.polygon_count != scene_b.polygon_count ||

@@ -542,6 +542,60 @@ TEST(CommandLine, NffFilesAndErrors)
     EXPECT_NE(missing.err.find("cannot open"), std::string::npos) << missing.err;
 }
 
+namespace {
+void write_file(const std::string &path, const std::string &text)
+{
+    std::ofstream f(path, std::ios::binary);
+    f << text;
+}
+// a lit sphere in view
+const char *const kSphereInView = "v from 0 -5 0 at 0 0 0 up 0 0 1 angle 40\nl 2 -4 3\nf 1 0.5 0.2 0.8 0.2 20 0 1\n"
+                                  "s 0 0 0 1\n";
+} // namespace
+
+// What the reader warns of reaches the user: every build and nff2c print the
+// same FILE:LINE:COLUMN: warning: lines (a few, then a count) and go on;
+// --strict makes a small primitive an error; polygons left out are each named.
+TEST(CommandLine, NffWarnings)
+{
+    // a light of radius 1e8 lowers the scale to 2^-14: the spheres are 8 ulps across
+    const std::string small = temp_dir() + "/small_spheres.nff";
+    write_file(small, "v from 0 -5 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt light sphere 1e8 4\nl 2 -4 3\n"
+                      "s 0 0 0 1\ns 0.5 0 0 1\ns 0 0.5 0 1\ns 0 0 0.5 1\ns 0.5 0.5 0 1\ns 0 0.5 0.5 1\n");
+    for (const char *program : {"fxrt", "fxrt-float", "fxrt-double", "nff2c"}) {
+        bool tables = std::string(program) == "nff2c";
+        std::string out = temp_dir() + "/small-" + program + (tables ? ".c" : ".ppm");
+        Outcome r = run(program, small + (tables ? "" : " --size 16x12") + " -o " + out);
+        EXPECT_EQ(r.status, 0) << program << ": " << r.err;
+        EXPECT_TRUE(exists(out)) << program;
+        for (int line = 4; line <= 7; line++) {
+            std::string want = small + ":" + std::to_string(line) +
+                               ":1: warning: the sphere is 8 ulps across at the scale 2^-14 set by " + small +
+                               ":2:20, under 64";
+            EXPECT_NE(r.err.find(want), std::string::npos) << program << ": no '" << want << "' in\n" << r.err;
+        }
+        EXPECT_EQ(r.err.find(small + ":8:1:"), std::string::npos) << program << ": only the first four\n" << r.err;
+        EXPECT_NE(r.err.find(small + ": warning: ... and 2 more warnings"), std::string::npos) << program << r.err;
+        Outcome strict = run(program, small + " --strict -o " + temp_dir() + "/never.out");
+        EXPECT_EQ(strict.status, 1) << program << ": " << strict.err;
+        EXPECT_NE(strict.err.find(small + ":4:1: degenerate geometry: the sphere is 8 ulps across at the scale 2^-14 "
+                                          "(set by 2:20), under 64"),
+                  std::string::npos)
+            << program << ": " << strict.err;
+        EXPECT_FALSE(exists(temp_dir() + "/never.out")) << program;
+    }
+    // polygons without area, left out: each named, then the summary
+    const std::string flat = temp_dir() + "/flat.nff";
+    write_file(flat, std::string(kSphereInView) + "p 3\n0 0 0\n1 1 1\n2 2 2\npp 3\n0 0 0 0 0 1\n0 0 0 0 0 1\n1 0 0 0 0 1\n");
+    Outcome f = run("fxrt", flat + " --size 16x12 -o " + temp_dir() + "/flat.ppm");
+    EXPECT_EQ(f.status, 0) << f.err;
+    EXPECT_NE(f.err.find(flat + ":5:1: warning: a polygon without area left out"), std::string::npos) << f.err;
+    EXPECT_NE(f.err.find(flat + ":9:1: warning: 1 triangle of this pp without area left out"), std::string::npos)
+        << f.err;
+    EXPECT_NE(f.err.find("left out 2 polygons without area (--strict makes this an error)"), std::string::npos)
+        << f.err;
+}
+
 // NFF.md's published statistics of tetra_6 under the SPD procedure (512x512,
 // corner rays): 263,169 eye rays, about 49,800 hits, about 46,100 shadow rays,
 // no secondary rays.  One thread: bands would trace their top corner rows twice.

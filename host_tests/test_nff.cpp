@@ -92,6 +92,16 @@ void expect_same_scene(const Loaded &a, const Loaded &b, const std::string &what
     EXPECT_EQ(a.info.error.line, b.info.error.line) << what;
     EXPECT_EQ(a.info.error.column, b.info.error.column) << what;
     EXPECT_STREQ(a.info.error.message, b.info.error.message) << what;
+    EXPECT_EQ(a.info.scale_line, b.info.scale_line) << what;
+    EXPECT_EQ(a.info.scale_column, b.info.scale_column) << what;
+    EXPECT_EQ(a.info.dropped, b.info.dropped) << what;
+    ASSERT_EQ(a.info.warning_count, b.info.warning_count) << what;
+    for (uint32_t i = 0; i < FXRT_NFF_WARNINGS; i++) {
+        const fxrt_nff_warning &w = a.info.warnings[i], &v = b.info.warnings[i];
+        EXPECT_TRUE(w.code == v.code && w.kind == v.kind && w.line == v.line && w.column == v.column &&
+                    w.value == v.value)
+            << what << " warning " << i;
+    }
     ASSERT_EQ(s.material_count, t.material_count) << what;
     ASSERT_EQ(s.sphere_count, t.sphere_count) << what;
     ASSERT_EQ(s.polygon_count, t.polygon_count) << what;
@@ -191,6 +201,27 @@ pp 4
 1 0 3 0 0 1
 1 1 3 0 0 1
 0 1 3 0 0 1
+)";
+
+// A light of radius 1e8 lowers the scale to 2^-14 (it must lie within 8192):
+// each primitive of about 1 is then a few ulps across.
+const char *const small_primitives = R"(v from 0 -5 0 at 0 0 0 up 0 0 1 angle 40
+#fxrt light sphere 1e8 16
+l 2 -4 3
+s 0 0 0 1
+c 0 0 0 1
+  0 0 1 1
+p 3
+0 0 0
+1 0 0
+0 1 0
+pp 3
+0 0 0 0 0 1
+3 0 0 0 0 1
+0 3 0 0 0 1
+s 1 1 1 0.5
+s 1 1 1 8
+s 2 2 2 0.25
 )";
 
 } // namespace
@@ -350,6 +381,12 @@ TEST(Nff, TextDetails)
     EXPECT_EQ(e.status, FXRT_OK);
     EXPECT_EQ(e.scene.material_count + e.scene.sphere_count + e.scene.light_count, 0u);
     EXPECT_EQ(e.info.scale_log2, FXRT_NFF_SCALE_MAX);
+    // a sphere far smaller than the scale's limit: the largest scale
+    Loaded t(1);
+    load_text(t, "s 0 0 0 0.001\n", defaults());
+    ASSERT_EQ(t.status, FXRT_OK) << t.info.error.message;
+    EXPECT_EQ(t.info.scale_log2, FXRT_NFF_SCALE_MAX);
+    EXPECT_EQ(t.info.scale_line, 0u) << "no token set it: the scale can go no higher";
 }
 
 // Every coordinate is the decimal value times 2^k rounded once to nearest, ties
@@ -476,6 +513,7 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
                             "unknown_keyword_directive_empty.nff"})
         texts.push_back(read_file(std::string("host_tests/nff_bad/") + bad));
     texts.push_back(read_file("host_tests/nff_distribution.nff")); // every #fxrt directive
+    texts.push_back(small_primitives);                                // warnings
     for (const std::string &text : texts) {
         Loaded buffer(16);
         load_text(buffer, text, defaults());
@@ -504,6 +542,8 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
     load_chunked(once, c, o, false);
     expect_same_scene(buffer, once, "fixed scale, one pass");
     load_text(twice, every_keyword, defaults());
+    EXPECT_EQ(twice.info.scale_line, 3u) << "the auto scale names the token that set it: from's";
+    twice.info.scale_line = twice.info.scale_column = 0;
     expect_same_scene(buffer, twice, "the auto scale picks 6 too");
     // the auto scale needs rewind
     Chunked n;
@@ -699,6 +739,12 @@ TEST(NffSpd, EveryFileLoads)
         EXPECT_EQ(l.info.has_view, 1);
         EXPECT_GE(l.info.scale_log2, 3) << c.name << ": SPD scenes are small, so they scale up";
         EXPECT_EQ(l.info.dropped, std::string(c.name) == "teapot_1" ? 4u : 0u) << c.name;
+        // no primitive is small at the scale: the only warnings are teapot_1's four triangles
+        EXPECT_EQ(l.info.warning_count, std::string(c.name) == "teapot_1" ? 4u : 0u) << c.name;
+        for (uint32_t i = 0; i < l.info.warning_count && i < FXRT_NFF_WARNINGS; i++) {
+            EXPECT_EQ(l.info.warnings[i].code, FXRT_NFF_WARNING_LEFT_OUT) << c.name;
+            EXPECT_EQ(l.info.warnings[i].line, 163u + 4 * i) << c.name;
+        }
         if (text.size() < 40000) { // and through a byte source, 7 bytes at a time
             Chunked src;
             src.text = text;
@@ -977,36 +1023,64 @@ TEST(NffDirectives, SameSceneAsWithoutThemButForTheirFields)
     EXPECT_GT(a.shadow_rays, 2 * b.shadow_rays) << "3x3 and 2x2 rays instead of 1 and 1";
 }
 
-// The lengths of directives count for the auto scale, and a scale given must
-// hold them: an area light or a lens beyond 16384 is an error, not a wrap.
-TEST(NffDirectives, LengthsCountForTheScale)
+// The lengths of directives are no positions of geometry: an area light's and
+// the lens's reach count for the auto scale only as far as they must fit
+// (within 8192), the focus distance not at all (one beyond the range is read as
+// 16383); info names the token that set the scale; a scale given must hold the
+// reaches: an area light or a lens beyond 16384 is an error, not a wrap.
+TEST(NffDirectives, LengthsCountOnlyAsFarAsTheyMust)
 {
     struct Case {
         const char *text;
         int scale;
+        uint32_t line, column; // of the token that set the scale
     } cases[] = {
-        {"s 0 0 0 1\nl 1 0 0\n", 9}, // the largest is 1 (and the rounding: 1024 is out)
-        {"s 0 0 0 1\n#fxrt light sphere 100 1\nl 1 0 0\n", 3},      // 101
-        {"s 0 0 0 1\n#fxrt light rect 30 0 0 0 -40 0 1\nl 1 0 0\n", 4}, // |u| + |v| per axis: 40
-        {"v from 0 -10 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 100\ns 0 0 0 1\n", 3}, // 10 + 100
-        {"#fxrt lens 100\nv from 0 -10 0 at 0 0 0 up 0 0 1 angle 40\ns 0 0 0 1\n", 3},
-        {"#fxrt lens 1 500\ns 0 0 0 1\n", 1},                        // the focus: 500
+        {"s 0 0 0 1\nl 1 0 0\n", 9, 1, 3}, // the largest is 1 (and the rounding: 1024 is out)
+        {"s 0 0 0 1\n#fxrt light sphere 100 1\nl 1 0 0\n", 6, 2, 20},          // 101 x 64 <= 8192
+        {"s 0 0 0 1\n#fxrt light rect 30 0 0 0 -40 0 1\nl 1 0 0\n", 7, 2, 18}, // |u| + |v| per axis: 40
+        {"s 0 0 0 1\n#fxrt light sphere 4 1\nl 1 0 0\n", 9, 1, 3},             // 5 x 512 fits: no change
+        {"v from 0 -10 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 100\ns 0 0 0 1\n", 6, 1, 8}, // 110 x 64 fits
+        {"#fxrt lens 100\nv from 0 -10 0 at 0 0 0 up 0 0 1 angle 40\ns 0 0 0 1\n", 6, 2, 8},
+        {"#fxrt lens 1000\nv from 0 -10 0 at 0 0 0 up 0 0 1 angle 40\ns 0 0 0 1\n", 3, 1, 12}, // 1010 x 8
+        {"#fxrt lens 1 500\ns 0 0 0 1\n", 9, 2, 3},                              // the focus does not count
+        // the issue's files: a far focus leaves the scale alone; a huge light lowers it only as far as it must
+        {"v from 0 -5 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 0.1 1e7\ns 0 0 0 1\nl 2 -4 3\n", 7, 1, 8},
+        {"v from 0 -5 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt light sphere 1e7 16\nl 2 -4 3\ns 0 0 0 1\n", -11, 2, 20},
     };
     for (const Case &c : cases) {
         Loaded l(4);
         load_text(l, c.text, defaults());
         ASSERT_EQ(l.status, FXRT_OK) << c.text << l.info.error.message;
         EXPECT_EQ(l.info.scale_log2, c.scale) << c.text;
+        EXPECT_EQ(l.info.scale_line, c.line) << c.text;
+        EXPECT_EQ(l.info.scale_column, c.column) << c.text;
+        EXPECT_EQ(l.info.warning_count, 0u) << c.text;
+        fxrt_scene_fault fault;
+        EXPECT_EQ(fxrt_scene_check(&l.scene, &fault), FXRT_OK) << c.text;
     }
+    // a focus beyond the range is the largest whole number in it, at the auto
+    // scale and at one given, in every build
+    for (int given : {0, 1}) {
+        Loaded l(4);
+        load_text(l, "#fxrt lens 1 500\ns 0 0 0 1\n", given ? scale_given(10) : defaults());
+        ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+        EXPECT_EQ(l.scene.camera.focus, fx_from_int(16383)) << given;
+        EXPECT_EQ(l.info.scale_line, given ? 0u : 2u) << "a scale given: no token set it";
+    }
+    Loaded near(4);
+    load_text(near, "#fxrt lens 1 15.5\ns 0 0 0 1\n", scale_given(10));
+    ASSERT_EQ(near.status, FXRT_OK) << near.info.error.message;
+    EXPECT_NEAR((double)unscaled(near.scene.camera.focus, 10), 15.5, 1e-9) << "one within the range is kept";
     struct Bad {
         const char *text;
         uint32_t line, column;
         const char *says;
     } bad[] = {
         {"s 0 0 0 1\n#fxrt light sphere 10 1\nl 10 0 0\n", 3, 1, "the area light reaches 16384 or more at the scale 2^10"},
-        {"#fxrt light rect 0 0 6 0 0 -6 1\nl 0 0 5\n", 2, 1, "the area light reaches 16384 or more"},
-        {"v from 10 0 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 6.5\n", 2, 12, "the lens reaches 16384 or more around 'from'"},
-        {"#fxrt lens 1 16\n", 1, 14, "is too large for the scale 2^10 (16384 or more)"},
+        {"#fxrt light rect 0 0 6 0 0 -6 1\nl 0 0 5\ns 0 0 0 1\n", 2, 1, "the area light reaches 16384 or more"},
+        {"v from 10 0 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 6.5\ns 0 0 0 1\n", 2, 12,
+         "the lens reaches 16384 or more around 'from'"},
+        {"#fxrt lens 16\ns 0 0 0 1\n", 1, 12, "is too large for the scale 2^10 (16384 or more)"},
     };
     for (const Bad &b : bad) {
         Loaded l(4);
@@ -1036,6 +1110,161 @@ TEST(NffDirectives, ValuesAtTheResolutionAgreeInEveryBuild)
     EXPECT_EQ(l.scene.materials[0].abbe, FXRT_MIN_ABBE);
     EXPECT_EQ(l.scene.materials[1].abbe, 0);
     EXPECT_EQ(l.scene.camera.lens_radius, 0);
+}
+
+// ---- warnings ----
+
+// A primitive under 64 ulps across at the scale is warned of, with its keyword's
+// position, its size and the token that set the scale; the first four are kept
+// and all counted; the sizes are the exact integers', so every build warns alike.
+TEST(NffWarnings, SmallPrimitivesAtTheScale)
+{
+    Loaded l(16);
+    load_text(l, small_primitives, defaults());
+    ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+    EXPECT_EQ(l.info.scale_log2, -14);
+    EXPECT_EQ(l.info.scale_line, 2u) << "the light's radius set it";
+    EXPECT_EQ(l.info.scale_column, 20u);
+    EXPECT_EQ(l.info.warning_count, 6u) << "all but the sphere of radius 8 (256 ulps across)";
+    struct Want {
+        uint16_t kind;
+        uint32_t line, value;
+    } want[FXRT_NFF_WARNINGS] = {{FXRT_KIND_SPHERE, 4, 8},   // a diameter of 2: 2 x 2^16 x 2^-14
+                                 {FXRT_KIND_CONE, 5, 4},     // its length, 1, is less than its diameter
+                                 {FXRT_KIND_POLYGON, 7, 4},  // the box around its vertices: 1
+                                 {FXRT_KIND_PATCH, 11, 12}}; // 3
+    for (uint32_t i = 0; i < FXRT_NFF_WARNINGS; i++) {
+        const fxrt_nff_warning &w = l.info.warnings[i];
+        EXPECT_EQ(w.code, FXRT_NFF_WARNING_SMALL) << i;
+        EXPECT_EQ(w.kind, want[i].kind) << i;
+        EXPECT_EQ(w.line, want[i].line) << i;
+        EXPECT_EQ(w.column, 1u) << i;
+        EXPECT_EQ(w.value, want[i].value) << i;
+    }
+    EXPECT_EQ(l.scene.sphere_count, 4u) << "warned of, and kept";
+    // under small_is_error the first is an error, which names the scale's token
+    fxrt_nff_options strict = defaults();
+    strict.small_is_error = 1;
+    Loaded e(16);
+    load_text(e, small_primitives, strict);
+    EXPECT_EQ(e.status, FXRT_ERR_SCENE);
+    EXPECT_EQ(e.info.error.code, (uint32_t)FXRT_NFF_DEGENERATE);
+    EXPECT_EQ(e.info.error.line, 4u);
+    EXPECT_EQ(e.info.error.column, 1u);
+    EXPECT_STREQ(e.info.error.message, "the sphere is 8 ulps across at the scale 2^-14 (set by 2:20), under 64");
+    EXPECT_EQ(e.info.warning_count, 0u) << "an error leaves no warnings";
+    EXPECT_EQ(e.scene.sphere_count, 0u);
+}
+
+// The bounds, at the scale 2^0 (an ulp is 2^-16): 64 ulps across is not small,
+// 63 is; a cone's length is exact (a diagonal of 40, 40: 56.57, so 56).
+TEST(NffWarnings, SmallMeansUnder64Ulps)
+{
+    const double u = 1.0 / 65536;
+    struct Case {
+        std::string text;
+        uint32_t warnings, value;
+    } cases[] = {
+        {"s 0 0 0 " + std::to_string(32 * u) + "\n", 0, 0},
+        {"s 0 0 0 " + std::to_string(31.5 * u) + "\n", 0, 0}, // rounds to 32 (ties to even)
+        {"s 0 0 0 " + std::to_string(31 * u) + "\n", 1, 62},
+        {"c 0 0 0 1 0 0 " + std::to_string(64 * u) + " 1\n", 0, 0},
+        {"c 0 0 0 1 0 0 " + std::to_string(63 * u) + " 1\n", 1, 63},
+        {"c 0 0 0 1 " + std::to_string(40 * u) + " " + std::to_string(40 * u) + " 0 1\n", 1, 56},
+        {"c 0 0 0 1 " + std::to_string(46 * u) + " " + std::to_string(46 * u) + " 0 1\n", 0, 0}, // 65.05
+        {"c 0 0 0 " + std::to_string(31 * u) + " 0 0 1 0\n", 1, 62}, // its larger diameter
+        {"p 3 0 0 0 " + std::to_string(64 * u) + " 0 0 0 " + std::to_string(10 * u) + " 0\n", 0, 0},
+        {"p 3 0 0 0 " + std::to_string(63 * u) + " 0 0 0 " + std::to_string(10 * u) + " 0\n", 1, 63},
+    };
+    for (const Case &c : cases) {
+        Loaded l(4);
+        load_text(l, c.text, scale_given(0));
+        ASSERT_EQ(l.status, FXRT_OK) << c.text << l.info.error.message;
+        EXPECT_EQ(l.info.warning_count, c.warnings) << c.text;
+        if (c.warnings) {
+            EXPECT_EQ(l.info.warnings[0].value, c.value) << c.text;
+        }
+    }
+}
+
+// Polygons and pp triangles without area, left out (drop_degenerate), are
+// each named at its keyword, with how many triangles; info->dropped counts them.
+TEST(NffWarnings, PolygonsLeftOutAreNamed)
+{
+    const std::string text = "s 0 0 0 1\n"
+                             "p 3 0 0 0 1 1 1 2 2 2\n"                           // line 2: collinear
+                             "pp 3 0 0 0 0 0 1 0 0 0 0 0 1 1 0 0 0 0 1\n"        // 3: a repeated vertex
+                             "pp 4 0 0 0 0 0 1 1 0 0 0 0 1 2 0 0 0 0 1 0 1 0 0 0 1\n" // 4: one fan triangle
+                             "p 4 0 0 0 1 0 0 1 1 0 0 1 0\n"                     // 5: a good one
+                             "p 3 5 5 5 5 5 5 5 5 5\n"                           // 6
+                             "  p 3 1 1 1 2 2 2 3 3 3\n";                        // 7, column 3
+    Loaded l(16);
+    load_text(l, text, defaults(1));
+    ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+    EXPECT_EQ(l.scene.polygon_count, 1u);
+    EXPECT_EQ(l.scene.patch_count, 1u) << "the pp of 4 keeps its other triangle";
+    EXPECT_EQ(l.info.dropped, 5u);
+    EXPECT_EQ(l.info.warning_count, 5u);
+    struct Want {
+        uint16_t kind;
+        uint32_t line, column, value;
+    } want[FXRT_NFF_WARNINGS] = {{FXRT_KIND_POLYGON, 2, 1, 1}, {FXRT_KIND_PATCH, 3, 1, 1},
+                                 {FXRT_KIND_PATCH, 4, 1, 1}, {FXRT_KIND_POLYGON, 6, 1, 1}};
+    for (uint32_t i = 0; i < FXRT_NFF_WARNINGS; i++) {
+        const fxrt_nff_warning &w = l.info.warnings[i];
+        EXPECT_EQ(w.code, FXRT_NFF_WARNING_LEFT_OUT) << i;
+        EXPECT_EQ(w.kind, want[i].kind) << i;
+        EXPECT_EQ(w.line, want[i].line) << i;
+        EXPECT_EQ(w.column, want[i].column) << i;
+        EXPECT_EQ(w.value, want[i].value) << i;
+    }
+    // without drop_degenerate the first is an error
+    Loaded e(16);
+    load_text(e, text, defaults(0));
+    EXPECT_EQ(e.status, FXRT_ERR_SCENE);
+    EXPECT_EQ(e.info.error.line, 2u);
+    EXPECT_EQ(e.info.warning_count, 0u);
+}
+
+// What the scale makes degenerate names the scale and the token that set it.
+TEST(NffWarnings, ScaleErrorsNameTheTokenThatSetIt)
+{
+    struct Case {
+        const char *text;
+        uint32_t line, column;
+        const char *says;
+    } cases[] = {
+        {"c 0 0 0 1 0 0 0.00001 1\ns 100000 0 0 1\n", 1, 1,
+         "the cone's base and apex are the same point at the scale 2^-7 (set by 2:3)"},
+        {"c 0 0 0 1 0 0 0 1\n", 1, 1, "the cone's base and apex are the same point"},
+        {"v from 0 0 0.00001 at 0 0 0 up 0 1 0 angle 40\ns 100000 0 0 1\n", 1, 1,
+         "'from' and 'at' are the same point at the scale 2^-7 (set by 2:3)"},
+    };
+    for (const Case &c : cases) {
+        Loaded l(4);
+        load_text(l, c.text, defaults());
+        EXPECT_EQ(l.status, FXRT_ERR_SCENE) << c.text;
+        EXPECT_EQ(l.info.error.line, c.line) << c.text;
+        EXPECT_EQ(l.info.error.column, c.column) << c.text;
+        EXPECT_NE(std::string(l.info.error.message).find(c.says), std::string::npos) << l.info.error.message;
+    }
+    Loaded exact(4); // the same point in the file, exactly: no scale to blame
+    load_text(exact, "c 0 0 0 1 0 0 0 1\ns 100000 0 0 1\n", defaults());
+    EXPECT_STREQ(exact.info.error.message, "the cone's base and apex are the same point");
+    // a polygon's area is checked in the number type (src/nff.c): its vertices
+    // are one point in the fixed build only; elsewhere it is a polygon 0 ulps across
+    Loaded p(4);
+    load_text(p, "p 3 0 0 0 0.00001 0 0 0 0.00001 0\ns 100000 0 0 1\n", defaults());
+    if (kFixed) {
+        EXPECT_EQ(p.status, FXRT_ERR_SCENE);
+        EXPECT_EQ(p.info.error.line, 1u);
+        EXPECT_STREQ(p.info.error.message, "the triangle has no area at the scale 2^-7 (set by 2:3)");
+    } else {
+        ASSERT_EQ(p.status, FXRT_OK) << p.info.error.message;
+        ASSERT_EQ(p.info.warning_count, 1u);
+        EXPECT_EQ(p.info.warnings[0].code, FXRT_NFF_WARNING_SMALL);
+        EXPECT_EQ(p.info.warnings[0].value, 0u);
+    }
 }
 
 // Memory per primitive kind, for the README (the fixed build on any target).

@@ -23,29 +23,56 @@
  *                            anywhere in the file
  * gloss and abbe (both may precede one f) and light apply to the next f or l
  * only, whatever comes between; lengths (R, U, V, F) are scaled as coordinates
- * are, and count for the scale (a sphere light's position plus R, a rectangle's
- * plus |U| + |V|, `from` plus the lens radius).  An area light is a light
+ * are (see Scale for how far they count for it).  An area light is a light
  * like any other for the lighting convention (its colour is weighted alike),
- * its N x N rays sharing it.  A # after the numbers starts a comment.  Errors: a directive amid an entity's numbers, a second one of a
- * kind before its f or l (or a second lens), one without its f or l at the end
- * of the text, and bad, missing or extra words and numbers.
+ * its N x N rays sharing it.  A # after the numbers starts a comment.  Errors:
+ * a directive amid an entity's numbers, a second one of a kind before its f or
+ * l (or a second lens), one without its f or l at the end of the text, and
+ * bad, missing or extra words and numbers.
  *
  * Scale.  Q16.16 has a range of about +-32767 and a resolution of 2^-16, so the
  * reader scales every coordinate of the file by one power of two, 2^scale_log2,
- * chosen so that the largest lands in (512, 1024] (well within FXRT_COORD_LIMIT,
- * the range the intersection routines need, and where the float build still
- * resolves FXRT_SURFACE_OFFSET): small scenes gain precision, large ones become
- * representable.  Lighting is unchanged by the
- * scale (directions and weights do not scale; there is no distance falloff).
- * Choosing the scale takes a first pass over the text, so a byte source then
- * needs `rewind`; without it, give the scale in the options (one pass).  The
- * same scale is chosen in every number type, so their images compare.
+ * chosen so that the largest position lands in (512, 1024] (well within
+ * FXRT_COORD_LIMIT, the range the intersection routines need, and where the
+ * float build still resolves FXRT_SURFACE_OFFSET): small scenes gain precision,
+ * large ones become representable.  The positions are those of the geometry
+ * (a sphere's centre plus its radius, a cone's ends plus theirs, the vertices),
+ * of the view (from, at, and hither) and of the lights.  The lengths of
+ * directives are no positions of geometry, and they count only as far as they
+ * must: an area light (its position plus R, or plus |U| + |V| on each axis,
+ * the bound fxrt_scene_check takes) and the lens (from plus R) must lie within
+ * 8192 at the scale (half FXRT_COORD_LIMIT: a margin for the rounding of their
+ * terms): one that reaches up to 8 times the largest position leaves the scale
+ * alone, one that reaches further lowers it only as far as it must to fit.
+ * The focus distance F never counts: it only aims the lens rays, so one beyond
+ * the range is read as 16383, the largest whole number below FXRT_COORD_LIMIT
+ * (at a scale given, too).
+ * info->scale_line and scale_column name the token that set the scale (the
+ * largest position, or the light's or lens's first length); the errors the
+ * scale causes (a radius that rounds to 0, a view whose from and at become one
+ * point, a polygon without area) and the warnings below name it as well.
+ * Lighting is unchanged by the scale (directions and weights do not scale;
+ * there is no distance falloff).  Choosing the scale takes a first pass over
+ * the text, so a byte source then needs `rewind`; without it, give the scale
+ * in the options (one pass).  The same scale is chosen in every number type,
+ * so their images compare.
+ *
+ * Warnings.  What the reader accepts but the caller should hear of (the
+ * library prints nothing): a polygon or pp triangle without area left out
+ * (drop_degenerate), and a primitive less than FXRT_NFF_SMALL_ULPS ulps (units
+ * of 2^-16 at the scale, the fixed-point resolution) across, which the fixed
+ * build renders blocky: a sphere's diameter, a cone's length or its larger
+ * diameter, the largest side of the box around a polygon's (p or pp) vertices.
+ * The sizes are those of the exact integers the reader rounds, so every number
+ * type warns alike.  info->warning_count counts them all; the first
+ * FXRT_NFF_WARNINGS are kept, in the order of the text.
  *
  * Errors.  On any error the scene is empty (no primitives, lights or
- * materials; a default camera) and info->error says what, where (line and
- * column of the token at fault, from 1) and why, in one line.  Errors of syntax
- * and of counts (p n) are found in the first pass; when an array is too small,
- * info->needed holds what the whole file needs, for every array.
+ * materials; a default camera), info has no warnings, and info->error says
+ * what, where (line and column of the token at fault, from 1) and why, in one
+ * line.  Errors of syntax and of counts (p n) are found in the first pass;
+ * when an array is too small, info->needed holds what the whole file needs,
+ * for every array.
  */
 #ifndef FXRT_NFF_H
 #define FXRT_NFF_H
@@ -125,23 +152,49 @@ typedef struct fxrt_nff_options {
                           * front only (the SPD rule).  Transmitting ones always are. */
     uint8_t lighting;    /* enum fxrt_nff_lighting */
     uint8_t drop_degenerate; /* 1: polygons (p) and triangles of patches (pp) without
-                              * area are left out and counted in info->dropped
-                              * (tessellated data has them: the SPD's teapot_1);
-                              * 0: they are errors.  Other degenerate entities
-                              * (spheres, cones, the view) are always errors. */
+                              * area are left out, counted in info->dropped and
+                              * warned of (tessellated data has them: the SPD's
+                              * teapot_1); 0: they are errors.  Other degenerate
+                              * entities (spheres, cones, the view) are always errors. */
+    uint8_t small_is_error;  /* 1: a primitive less than FXRT_NFF_SMALL_ULPS across
+                              * at the scale is an error (degenerate); 0: a warning */
 } fxrt_nff_options;
 
 /* Defaults: auto scale, two-sided, FXRT_NFF_LIGHTING_SPD, degenerate
- * polygons are errors. */
+ * polygons are errors, small primitives warnings. */
 void fxrt_nff_defaults(fxrt_nff_options *options);
+
+/* What a warning is of (fxrt_nff_warning.code). */
+enum fxrt_nff_warning_code {
+    FXRT_NFF_WARNING_LEFT_OUT = 1, /* a polygon (p) or triangles of a pp without area, left out */
+    FXRT_NFF_WARNING_SMALL = 2     /* a primitive less than FXRT_NFF_SMALL_ULPS across */
+};
+
+/* The size below which a primitive is warned of, in ulps (2^-16) at the scale:
+ * a sphere in light 32, 64 and 2048 ulps across renders 37, 41 and 70 dB from
+ * the double build's image (PSNR, 128x128). */
+#define FXRT_NFF_SMALL_ULPS 64
+/* The warnings info keeps (all are counted). */
+#define FXRT_NFF_WARNINGS 4
+
+typedef struct fxrt_nff_warning {
+    uint16_t code;         /* enum fxrt_nff_warning_code */
+    uint16_t kind;         /* the primitive: FXRT_KIND_SPHERE, _POLYGON (p), _PATCH (pp), _CONE */
+    uint32_t line, column; /* of its keyword */
+    uint32_t value;        /* LEFT_OUT: the triangles left out (a p: 1); SMALL: its size across in ulps */
+} fxrt_nff_warning;
 
 typedef struct fxrt_nff_info {
     int32_t scale_log2;    /* scene coordinates = file coordinates x 2^scale_log2 */
+    uint32_t scale_line, scale_column; /* of the token that set the auto scale; 0 when none
+                                        * did (a scale given, or the largest, FXRT_NFF_SCALE_MAX) */
     uint32_t width, height; /* the file's resolution; 0 when it gives none */
     uint8_t has_view;      /* the file has a v; otherwise the camera is a default one */
     fxrt_nff_counts needed; /* what the file needs (all of it, also when an array is too small) */
     uint32_t dropped;      /* polygons and patch triangles left out (drop_degenerate) */
     uint32_t lines;        /* lines read */
+    uint32_t warning_count; /* all warnings; the first FXRT_NFF_WARNINGS are in warnings */
+    fxrt_nff_warning warnings[FXRT_NFF_WARNINGS];
     fxrt_nff_error error;
 } fxrt_nff_info;
 

@@ -24,7 +24,9 @@
  * and not in the float and double ones.
  *
  * With the auto scale, a first pass reads the structure and the magnitudes of
- * the coordinates only; the second converts, checks and stores.
+ * the positions and of the directives' reaches only; the second converts,
+ * checks, stores and warns (of polygons left out, of primitives under
+ * FXRT_NFF_SMALL_ULPS across), on the same exact integers in every build.
  */
 #include "fxrt_nff.h"
 
@@ -46,6 +48,14 @@
  * surfaces (rings_1: 7.8 dB at 8192, 76 dB at 1024, float against double). */
 #define TARGET ((uint64_t)1024 << 16)
 #define LIMIT ((uint64_t)16384 << 16) /* FXRT_COORD_LIMIT: no coordinate may reach it */
+/* Where the reach of an area light or the lens must lie (fxrt_nff.h): half
+ * LIMIT, so that the rounding of its two or three terms at the scale, a few
+ * ulps, cannot carry it to LIMIT. */
+#define REACH_TARGET ((uint64_t)8192 << 16)
+/* A focus distance beyond LIMIT at the scale is read as this: the largest
+ * whole number below it, the same in every number type. */
+#define FOCUS_LARGEST 16383
+#define SMALL ((uint64_t)FXRT_NFF_SMALL_ULPS)
 #define MAGNITUDE_LIMIT ((uint64_t)1 << 62)      /* larger than anything that can be scaled */
 #define BIG_SHINE ((uint64_t)32767 << 16)
 
@@ -291,7 +301,7 @@ static const uint8_t group_size[] = {0, 3, 3, 3, 1, 1, 2, 3, 3, 3, 8, 8, 4, 1, 3
 FXRT_STATIC_ASSERT(sizeof group_size == G_PATCH_VERTEX + 1, a_size_for_every_group);
 
 /* how a number is converted */
-enum role { R_COORD, R_RADIUS, R_DISTANCE, R_PLAIN, R_SHINE, R_DIRECTION, R_WHOLE };
+enum role { R_COORD, R_RADIUS, R_DISTANCE, R_FOCUS, R_PLAIN, R_SHINE, R_DIRECTION, R_WHOLE };
 
 enum array { A_MATERIALS, A_SPHERES, A_POLYGONS, A_VERTICES, A_PATCHES, A_CONES, A_LIGHTS };
 static const char *const array_names[] = {"materials", "spheres", "polygons", "polygon vertices",
@@ -316,6 +326,7 @@ typedef struct slot {
     fx_real value; /* the number in the number type (second pass) */
     uint32_t line, column;
     uint8_t nonzero; /* the text's value is not 0 */
+    uint8_t rounded; /* a coordinate of the second pass: q is not the text's value exactly */
 } slot;
 
 typedef struct reader {
@@ -324,6 +335,7 @@ typedef struct reader {
     uint8_t measuring; /* the first pass: structure and magnitudes only */
     uint8_t failed;
     int32_t scale;     /* of the second pass */
+    uint32_t scale_line, scale_column; /* of the token that set the auto scale; 0: none did */
     fxrt_nff_error error;
     uint32_t message_length;
 
@@ -340,6 +352,8 @@ typedef struct reader {
     slot values[MAX_VALUES];
     uint32_t vertex_total, vertex_index, polygon_first;
     uint8_t store_polygon, has_a, spans;
+    uint8_t polygon_rounded, view_rounded; /* a vertex, or from or at, was rounded */
+    int32_t low[3], high[3];          /* the box around the polygon's vertices (q, below LIMIT) */
     fx_vec3 v0, va, vprev, n0, nprev; /* for the collinearity test and the pp fan */
     uint32_t fan_dropped;             /* triangles of the pp left out: no area */
 
@@ -348,8 +362,12 @@ typedef struct reader {
     uint32_t polygons_stored, patches_stored, dropped;
     uint8_t overflow;  /* 1 + the first array that overflowed, or 0 */
     uint32_t overflow_line, overflow_column;
-    uint64_t extent;   /* largest coordinate magnitude seen (first pass), Q16 */
+    uint64_t extent;   /* largest position magnitude seen (first pass), Q16 */
     uint32_t extent_line, extent_column;
+    uint64_t reach;    /* largest reach of an area light or the lens (first pass), Q16 */
+    uint32_t reach_line, reach_column;
+    uint32_t warning_count;
+    fxrt_nff_warning warnings[FXRT_NFF_WARNINGS];
     uint16_t material;
     uint8_t has_material, light_stored, has_view;
     int64_t from_q[3], at_q[3];
@@ -438,6 +456,27 @@ static void say_int(reader *r, int32_t v)
         say_u64(r, (uint64_t)(-(int64_t)v));
     } else {
         say_u64(r, (uint64_t)v);
+    }
+}
+
+/* "LINE:COLUMN" */
+static void say_position(reader *r, uint32_t line, uint32_t column)
+{
+    say_u64(r, line);
+    say_char(r, ':');
+    say_u64(r, column);
+}
+
+/* " at the scale 2^K", and " (set by LINE:COLUMN)" when a token set the auto
+ * scale: for what the scale makes of the geometry */
+static void say_scale(reader *r)
+{
+    say(r, " at the scale 2^");
+    say_int(r, r->scale);
+    if (r->scale_line) {
+        say(r, " (set by ");
+        say_position(r, r->scale_line, r->scale_column);
+        say_char(r, ')');
     }
 }
 
@@ -542,8 +581,9 @@ static void convert(reader *r, slot *s, uint8_t role)
 {
     const decimal *d = &r->number;
     uint64_t m = 0;
-    int exact, fits;
+    int exact = 1, fits;
     s->nonzero = d->count != 0;
+    s->rounded = 0;
     s->value = 0;
     switch (role) {
     case R_WHOLE:
@@ -567,10 +607,23 @@ static void convert(reader *r, slot *s, uint8_t role)
             say(r, " (16384 or more)");
             return;
         }
+        s->rounded = (uint8_t)!exact;
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
         s->value = d->negative ? -(fx_real)m : (fx_real)m;
 #else
         s->value = to_real(d, r->scale);
+#endif
+        break;
+    case R_FOCUS: /* it only aims the lens rays: one beyond the range is the largest it holds */
+        if (r->measuring)
+            return;
+        fits = to_scaled(d, 16 + r->scale, &m, &exact) && m <= (uint64_t)FOCUS_LARGEST << 16;
+        if (!fits)
+            m = (uint64_t)FOCUS_LARGEST << 16;
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+        s->value = d->negative ? -(fx_real)m : (fx_real)m;
+#else
+        s->value = fits ? to_real(d, r->scale) : (fx_real)(d->negative ? -FOCUS_LARGEST : FOCUS_LARGEST);
 #endif
         break;
     case R_PLAIN:
@@ -697,8 +750,18 @@ static void extent_one(reader *r, uint32_t index)
     extent_value(r, magnitude(r->values[index].q), r->values[index].line, r->values[index].column);
 }
 
-/* The largest k with the extent times 2^k within TARGET; 0 when none is. */
-static int choose_scale(uint64_t extent, int32_t *scale)
+/* how far an area light or the lens reaches, found at that place (its first length) */
+static void reach_value(reader *r, uint64_t m, uint32_t line, uint32_t column)
+{
+    if (r->measuring && m > r->reach) {
+        r->reach = m;
+        r->reach_line = line;
+        r->reach_column = column;
+    }
+}
+
+/* The largest k with the extent times 2^k within target; 0 when none is. */
+static int choose_scale(uint64_t extent, uint64_t target, int32_t *scale)
 {
     uint64_t e = extent + 1; /* the magnitudes were rounded */
     int32_t k;
@@ -706,7 +769,7 @@ static int choose_scale(uint64_t extent, int32_t *scale)
         return 0;
     for (k = FXRT_NFF_SCALE_MAX; k >= FXRT_NFF_SCALE_MIN; k--) {
         uint64_t scaled = k >= 0 ? e : (e + ((uint64_t)1 << -k) - 1) >> -k;
-        if (k >= 0 ? scaled <= (TARGET >> k) : scaled <= TARGET) {
+        if (k >= 0 ? scaled <= (target >> k) : scaled <= target) {
             *scale = k;
             return 1;
         }
@@ -733,6 +796,44 @@ static int not_collinear(const fx_vec3 *o, const fx_vec3 *a, const fx_vec3 *b)
 static int same_point(const fx_vec3 *a, const fx_vec3 *b)
 {
     return a->x == b->x && a->y == b->y && a->z == b->z;
+}
+
+/* ---- warnings ---- */
+
+/* A warning about the current entity: counted, and kept while there is room. */
+static void warn(reader *r, uint16_t code, uint16_t kind, uint32_t value)
+{
+    if (r->warning_count < FXRT_NFF_WARNINGS) {
+        fxrt_nff_warning *w = &r->warnings[r->warning_count];
+        w->code = code;
+        w->kind = kind;
+        w->line = r->entity_line;
+        w->column = r->entity_column;
+        w->value = value;
+    }
+    if (r->warning_count < UINT32_MAX)
+        r->warning_count++;
+}
+
+/* A primitive `across` ulps across at the scale (fxrt_nff.h): under SMALL, a
+ * warning, or the error that small_is_error asks for. */
+static void small_primitive(reader *r, uint16_t kind, uint64_t across)
+{
+    static const char *const names[] = {"the sphere", "", "the polygon", "the polygon", "the cone"};
+    if (across >= SMALL)
+        return;
+    if (!r->options->small_is_error) {
+        warn(r, FXRT_NFF_WARNING_SMALL, kind, (uint32_t)across);
+        return;
+    }
+    fail(r, FXRT_NFF_DEGENERATE, r->entity_line, r->entity_column);
+    say(r, names[kind <= FXRT_KIND_CONE ? kind : 0]);
+    say(r, " is ");
+    say_u64(r, across);
+    say(r, " ulps across");
+    say_scale(r);
+    say(r, ", under ");
+    say_u64(r, SMALL);
 }
 
 /* ---- entities ---- */
@@ -803,8 +904,10 @@ static void view_part_done(reader *r)
     case G_FROM:
     case G_AT:
         extent_of(r, 0, -1);
-        for (i = 0; i < 3; i++)
+        for (i = 0; i < 3; i++) {
             (r->group == G_FROM ? r->from_q : r->at_q)[i] = r->values[i].q;
+            r->view_rounded = (uint8_t)(r->view_rounded | r->values[i].rounded);
+        }
         if (r->group == G_FROM)
             r->camera.from = slot_vec(r, 0);
         else
@@ -863,6 +966,8 @@ static void view_done(reader *r)
     if (r->from_q[0] == r->at_q[0] && r->from_q[1] == r->at_q[1] && r->from_q[2] == r->at_q[2]) {
         fail_entity(r, FXRT_NFF_DEGENERATE);
         say(r, "'from' and 'at' are the same point");
+        if (r->view_rounded) /* the scale made them one, or they are one in the file too */
+            say_scale(r);
         return;
     }
     {
@@ -871,6 +976,8 @@ static void view_done(reader *r)
         if (right.x == 0 && right.y == 0 && right.z == 0) {
             fail_entity(r, FXRT_NFF_DEGENERATE);
             say(r, "'up' is parallel to the view direction");
+            if (r->view_rounded)
+                say_scale(r);
         }
     }
 }
@@ -889,19 +996,18 @@ static uint64_t light_reach(const reader *r, int axis)
 
 static void light_done(reader *r)
 {
-    uint64_t reach = 0, position = 0, most = 0;
+    uint64_t reach = 0;
     int axis, area = r->light.set;
-    /* the light's point and all it reaches must be in range, like a sphere's */
+    /* the light's point is a position; all an area light reaches must be in
+     * range too, like a sphere's, and it is the directive's length that makes
+     * it reach further */
+    extent_of(r, 0, -1);
     for (axis = 0; axis < 3; axis++) {
-        uint64_t p = magnitude(r->values[axis].q), m = light_reach(r, axis);
-        reach = add_magnitudes(p, m) > reach ? add_magnitudes(p, m) : reach;
-        position = p > position ? p : position;
-        most = m > most ? m : most;
+        uint64_t m = add_magnitudes(magnitude(r->values[axis].q), light_reach(r, axis));
+        reach = m > reach ? m : reach;
     }
-    if (position >= most) /* blame the position, or the directive's length that makes it too large */
-        extent_value(r, reach, r->values[0].line, r->values[0].column);
-    else
-        extent_value(r, reach, r->light_line, r->light_column);
+    if (area)
+        reach_value(r, reach, r->light_line, r->light_column);
     r->light.set = 0; /* the directive was for this l */
     if (!r->measuring && reach >= LIMIT) { /* only with a scale given: the auto one fits it */
         fail_entity(r, FXRT_NFF_OUT_OF_RANGE);
@@ -988,8 +1094,8 @@ static void radius_error(reader *r, uint32_t index, const char *what)
     fail_slot(r, FXRT_NFF_DEGENERATE, index);
     say(r, what);
     if (r->values[index].q == 0 && r->values[index].nonzero && r->values[index].q >= 0) {
-        say(r, " rounds to 0 at the scale 2^");
-        say_int(r, r->scale);
+        say(r, " rounds to 0");
+        say_scale(r);
     } else {
         say(r, " must be above 0");
     }
@@ -1006,12 +1112,31 @@ static void sphere_done(reader *r)
         radius_error(r, 3, "the sphere's radius");
         return;
     }
-    if (stored) {
+    small_primitive(r, FXRT_KIND_SPHERE, 2 * (uint64_t)r->values[3].q);
+    if (stored && !r->failed) {
         fxrt_sphere *s = &r->arrays->spheres[r->needed.spheres - 1];
         s->center = slot_vec(r, 0);
         s->radius = r->values[3].value;
         s->material = material;
     }
+}
+
+/* A cone's size across in ulps: its length or its larger diameter, the less;
+ * the length exact while it is below SMALL. */
+static uint64_t cone_across(const reader *r)
+{
+    uint64_t rb = magnitude(r->values[3].q), ra = magnitude(r->values[7].q);
+    uint64_t diameter = 2 * (rb > ra ? rb : ra), length2 = 0, length = 0;
+    uint32_t i;
+    for (i = 0; i < 3; i++) {
+        uint64_t d = magnitude(r->values[4 + i].q - r->values[i].q);
+        if (d >= SMALL)
+            return diameter; /* the length is no less than SMALL */
+        length2 += d * d;
+    }
+    while ((length + 1) * (length + 1) <= length2)
+        length++;
+    return length < diameter ? length : diameter;
 }
 
 static void cone_done(reader *r)
@@ -1032,14 +1157,24 @@ static void cone_done(reader *r)
     }
     if (rb == 0 && ra == 0) {
         fail_slot(r, FXRT_NFF_DEGENERATE, 3);
-        say(r, r->values[3].nonzero || r->values[7].nonzero ? "the cone's radii round to 0"
-                                                            : "the cone's radii are both 0");
+        if (r->values[3].nonzero || r->values[7].nonzero) {
+            say(r, "the cone's radii round to 0");
+            say_scale(r);
+        } else {
+            say(r, "the cone's radii are both 0");
+        }
         return;
     }
     if (r->values[0].q == r->values[4].q && r->values[1].q == r->values[5].q &&
         r->values[2].q == r->values[6].q) {
+        uint32_t i;
+        int rounded = 0;
+        for (i = 0; i < 8; i++)
+            rounded |= r->values[i].rounded;
         fail_entity(r, FXRT_NFF_DEGENERATE);
         say(r, "the cone's base and apex are the same point");
+        if (rounded)
+            say_scale(r);
         return;
     }
     /* negative radii (NFF: only the inside is seen) are drawn as positive ones */
@@ -1051,9 +1186,11 @@ static void cone_done(reader *r)
     if (!fxrt_fit_cone(&cone, &fit)) {
         fail_entity(r, FXRT_NFF_DEGENERATE);
         say(r, "the cone is too short to have an axis");
+        say_scale(r);
         return;
     }
-    if (stored)
+    small_primitive(r, FXRT_KIND_CONE, cone_across(r));
+    if (stored && !r->failed)
         r->arrays->cones[r->needed.cones - 1] = cone;
 }
 
@@ -1092,6 +1229,7 @@ static void count_done(reader *r)
     r->has_a = 0;
     r->spans = 0;
     r->fan_dropped = 0;
+    r->polygon_rounded = 0;
     if (patches) {
         r->store_polygon = (uint8_t)room(r, A_PATCHES, (uint32_t)n - 2);
     } else {
@@ -1105,10 +1243,16 @@ static void count_done(reader *r)
 static void vertex_done(reader *r)
 {
     fx_vec3 v = slot_vec(r, 0), n = fx_vec3_make(0, 0, 0);
-    uint32_t i = r->vertex_index++;
+    uint32_t i = r->vertex_index++, axis;
     extent_of(r, 0, -1);
     if (r->measuring)
         return;
+    for (axis = 0; axis < 3; axis++) {
+        int32_t q = (int32_t)r->values[axis].q; /* a coordinate converted: below LIMIT, 2^30 */
+        r->low[axis] = i == 0 || q < r->low[axis] ? q : r->low[axis];
+        r->high[axis] = i == 0 || q > r->high[axis] ? q : r->high[axis];
+        r->polygon_rounded = (uint8_t)(r->polygon_rounded | r->values[axis].rounded);
+    }
     if (r->group == G_PATCH_VERTEX && !direction(r, 3, &n)) {
         fail_slot(r, FXRT_NFF_ZERO_NORMAL, 3);
         say(r, "the vertex normal has zero length");
@@ -1150,45 +1294,74 @@ static void vertex_done(reader *r)
     r->nprev = n;
 }
 
-/* A polygon without area: an error, or left out and counted (drop_degenerate). */
-static int degenerate_polygon(reader *r, const char *why, uint32_t left_out)
+/* Triangles or a polygon left out (drop_degenerate): counted and warned of. */
+static void left_out(reader *r, uint32_t count)
+{
+    r->dropped += count;
+    warn(r, FXRT_NFF_WARNING_LEFT_OUT, r->entity == K_PP ? FXRT_KIND_PATCH : FXRT_KIND_POLYGON, count);
+}
+
+/* A polygon without area: an error, or left out (drop_degenerate).  When its
+ * vertices span a plane in the number type (`spans`: it is the resolution that
+ * leaves no area) or were rounded, the error names the scale. */
+static void degenerate_polygon(reader *r, int spans, uint32_t count)
 {
     if (r->options->drop_degenerate) {
-        r->dropped += left_out;
-        return 1;
+        left_out(r, count);
+        return;
     }
     fail_entity(r, FXRT_NFF_DEGENERATE);
-    say(r, why);
-    return 0;
+    if (spans || r->polygon_rounded) {
+        say(r, r->vertex_total == 3 ? "the triangle has no area" : "the polygon has no area");
+        say_scale(r);
+    } else {
+        say(r, "the polygon's vertices are collinear or fewer than 3 are distinct");
+    }
+}
+
+/* The largest side of the box around the polygon's vertices, in ulps. */
+static uint64_t polygon_across(const reader *r)
+{
+    uint64_t most = 0;
+    uint32_t axis;
+    for (axis = 0; axis < 3; axis++)
+        if ((uint64_t)((int64_t)r->high[axis] - r->low[axis]) > most)
+            most = (uint64_t)((int64_t)r->high[axis] - r->low[axis]);
+    return most;
 }
 
 static void polygon_done(reader *r)
 {
     fxrt_plane_fit fit;
+    uint16_t kind = r->entity == K_PP ? FXRT_KIND_PATCH : FXRT_KIND_POLYGON;
     if (r->measuring)
         return;
+    if (!r->spans) {
+        /* a pp: every triangle of its fan is without area */
+        degenerate_polygon(r, 0, r->entity == K_PP ? r->fan_dropped : 1);
+        return;
+    }
     if (r->entity == K_PP) {
         /* the fan's triangles without area are left out: a larger polygon may
          * have some, a triangle is then degenerate itself */
-        if (!r->spans)
-            (void)degenerate_polygon(r, "the polygon's vertices are collinear or fewer than 3 are distinct",
-                                     r->fan_dropped);
-        else if (r->vertex_total == 3 && r->fan_dropped)
-            (void)degenerate_polygon(r, "the triangle has no area at this scale", 1);
-        else
-            r->dropped += r->fan_dropped;
-        return;
-    }
-    if (!r->spans) {
-        (void)degenerate_polygon(r, "the polygon's vertices are collinear or fewer than 3 are distinct", 1);
+        if (r->vertex_total == 3 && r->fan_dropped) {
+            degenerate_polygon(r, 1, 1);
+            return;
+        }
+        if (r->fan_dropped)
+            left_out(r, r->fan_dropped);
+        small_primitive(r, kind, polygon_across(r));
         return;
     }
     if (r->store_polygon) {
         fxrt_polygon *p = &r->arrays->polygons[r->polygons_stored];
         if (!fxrt_fit_polygon(r->arrays->vertices + r->polygon_first, r->vertex_total, &fit)) {
-            (void)degenerate_polygon(r, "the polygon has no area", 1);
+            degenerate_polygon(r, 1, 1);
             return;
         }
+        small_primitive(r, kind, polygon_across(r));
+        if (r->failed)
+            return;
         p->first = r->polygon_first;
         p->count = (uint16_t)r->vertex_total;
         p->material = r->material;
@@ -1274,7 +1447,7 @@ static void begin_entity(reader *r, uint8_t k)
     r->have = 0;
     r->can_end = 0;
     switch (k) {
-    case K_V: r->group = G_NONE; r->view_parts = 0; break;
+    case K_V: r->group = G_NONE; r->view_parts = 0; r->view_rounded = 0; break;
     case K_B: r->group = G_BACKGROUND; break;
     case K_L: r->group = G_LIGHT; break;
     case K_F: r->group = G_FILL; break;
@@ -1424,7 +1597,7 @@ static uint8_t directive_role(const reader *r, uint32_t index)
         if (index + 1 == directive_most(r))
             return R_WHOLE; /* the samples */
         return r->directive_shape == FXRT_LIGHT_RECT ? R_COORD : R_RADIUS;
-    case D_LENS: return index == 0 ? R_RADIUS : R_DISTANCE;
+    case D_LENS: return index == 0 ? R_RADIUS : R_FOCUS;
     default: return R_PLAIN; /* gloss, abbe: exponents and ratios do not scale */
     }
 }
@@ -1501,12 +1674,10 @@ static void directive_value(reader *r, const slot *s, uint32_t index)
         }
         return;
     default: /* D_LENS */
-        if (index == 0) {
+        if (index == 0) { /* its reach is measured at the end (end_directives); the focus never counts */
             r->lens_q = s->q;
             r->lens_line = s->line;
             r->lens_column = s->column;
-        } else {
-            extent_value(r, magnitude(s->q), s->line, s->column);
         }
         if (r->measuring)
             return;
@@ -1662,7 +1833,7 @@ static void end_directive(reader *r)
 
 /* At the end of the text: a gloss, abbe or light directive without its f or l
  * (the earliest is named); and the lens around `from` in range (the first pass
- * measures it, the second checks it, which only a scale given can fail). */
+ * measures its reach, the second checks it, which only a scale given can fail). */
 static void end_directives(reader *r)
 {
     static const uint8_t waiting[] = {D_GLOSS, D_ABBE, D_LIGHT};
@@ -1689,7 +1860,7 @@ static void end_directives(reader *r)
             if (magnitude(r->from_q[i]) > m)
                 m = magnitude(r->from_q[i]);
         m = add_magnitudes(m, magnitude(r->lens_q));
-        extent_value(r, m, r->lens_line, r->lens_column);
+        reach_value(r, m, r->lens_line, r->lens_column);
         if (!r->measuring && m >= LIMIT) {
             fail(r, FXRT_NFF_OUT_OF_RANGE, r->lens_line, r->lens_column);
             say(r, "the lens reaches 16384 or more around 'from' at the scale 2^");
@@ -2010,7 +2181,8 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
     reader r;
     fxrt_nff_options defaults;
     const char *problem = NULL;
-    int32_t scale = 0;
+    int32_t scale = 0, reach_scale = 0;
+    uint32_t scale_line = 0, scale_column = 0, i;
     fxrt_status status;
 
     if (!options) {
@@ -2036,11 +2208,27 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         run(&r, in);
         if (!r.failed)
             check_capacity(&r);
-        if (!r.failed && !choose_scale(r.extent, &scale)) {
+        if (!r.failed && !choose_scale(r.extent, TARGET, &scale)) {
             fail(&r, FXRT_NFF_OUT_OF_RANGE, r.extent_line, r.extent_column);
             say(&r, "the scene is too large for fixed point: a coordinate of ");
             say_u64(&r, r.extent >> 16);
             say(&r, r.extent >= MAGNITUDE_LIMIT ? " or more" : "");
+        } else if (!r.failed && !choose_scale(r.reach, REACH_TARGET, &reach_scale)) {
+            fail(&r, FXRT_NFF_OUT_OF_RANGE, r.reach_line, r.reach_column);
+            say(&r, "the scene is too large for fixed point: a light or lens reaching ");
+            say_u64(&r, r.reach >> 16);
+            say(&r, r.reach >= MAGNITUDE_LIMIT ? " or more" : "");
+        } else if (!r.failed) {
+            /* the token that set the scale: the one that keeps it from the next
+             * larger, the lengths of directives only when they do */
+            if (reach_scale < scale) {
+                scale = reach_scale;
+                scale_line = r.reach_line;
+                scale_column = r.reach_column;
+            } else if (scale < FXRT_NFF_SCALE_MAX) {
+                scale_line = r.extent_line;
+                scale_column = r.extent_column;
+            }
         }
         if (!r.failed && in->source && in->source->rewind(in->source->context) != 0) {
             fail(&r, FXRT_NFF_READ_FAILED, 0, 0);
@@ -2051,6 +2239,8 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
     }
     if (!r.failed) {
         reader_init(&r, options, arrays, 0, scale);
+        r.scale_line = scale_line;
+        r.scale_column = scale_column;
         run(&r, in);
         if (!r.failed)
             check_capacity(&r);
@@ -2062,12 +2252,19 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         empty_scene(scene, arrays);
     if (info) {
         info->scale_log2 = r.failed ? 0 : r.scale;
+        info->scale_line = r.failed ? 0 : r.scale_line;
+        info->scale_column = r.failed ? 0 : r.scale_column;
         info->width = r.failed ? 0 : r.width;
         info->height = r.failed ? 0 : r.height;
         info->has_view = r.failed ? 0 : r.has_view;
         info->needed = r.needed;
         info->dropped = r.failed ? 0 : r.dropped;
         info->lines = r.column > 1 ? r.line : r.line - 1;
+        info->warning_count = r.failed ? 0 : r.warning_count;
+        for (i = 0; i < FXRT_NFF_WARNINGS; i++) {
+            fxrt_nff_warning none = {0, 0, 0, 0, 0};
+            info->warnings[i] = !r.failed && i < r.warning_count ? r.warnings[i] : none;
+        }
         info->error = r.error;
         if (!r.failed) {
             info->error.code = FXRT_NFF_OK;
@@ -2084,6 +2281,7 @@ void fxrt_nff_defaults(fxrt_nff_options *options)
     options->scale_log2 = 0;
     options->two_sided = 1;
     options->drop_degenerate = 0;
+    options->small_is_error = 0;
     options->lighting = FXRT_NFF_LIGHTING_SPD;
 }
 

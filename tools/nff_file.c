@@ -107,6 +107,41 @@ void nff_file_free(nff_file_arrays *arrays)
     memset(a, 0, sizeof *a);
 }
 
+/* " at the scale 2^K set by PATH:LINE:COLUMN" (or "given", or "the largest") */
+static void print_scale(const char *path, const fxrt_nff_options *options, const fxrt_nff_info *info)
+{
+    fprintf(stderr, " at the scale 2^%d", (int)info->scale_log2);
+    if (info->scale_line)
+        fprintf(stderr, " set by %s:%u:%u", path, info->scale_line, info->scale_column);
+    else
+        fprintf(stderr, options->auto_scale ? " (the largest)" : " (given)");
+}
+
+/* The reader's warnings, PATH:LINE:COLUMN: warning: ..., the first few and a count. */
+static void print_warnings(const char *path, const fxrt_nff_options *options, const fxrt_nff_info *info)
+{
+    static const char *const kinds[] = {"sphere", "plane", "polygon", "polygon (pp)", "cone"};
+    uint32_t i, kept = info->warning_count < FXRT_NFF_WARNINGS ? info->warning_count : FXRT_NFF_WARNINGS;
+    for (i = 0; i < kept; i++) {
+        const fxrt_nff_warning *w = &info->warnings[i];
+        const char *kind = w->kind <= FXRT_KIND_CONE ? kinds[w->kind] : "primitive";
+        fprintf(stderr, "%s:%u:%u: warning: ", path, w->line, w->column);
+        if (w->code == FXRT_NFF_WARNING_SMALL) {
+            fprintf(stderr, "the %s is %u ulps across", kind, w->value);
+            print_scale(path, options, info);
+            fprintf(stderr, ", under %d: it renders blocky%s\n", FXRT_NFF_SMALL_ULPS,
+                    options->small_is_error ? "" : " (--strict makes this an error)");
+        } else if (w->kind == FXRT_KIND_PATCH) {
+            fprintf(stderr, "%u triangle%s of this pp without area left out\n", w->value, w->value == 1 ? "" : "s");
+        } else {
+            fprintf(stderr, "a polygon without area left out\n");
+        }
+    }
+    if (info->warning_count > kept)
+        fprintf(stderr, "%s: warning: ... and %u more warning%s\n", path, info->warning_count - kept,
+                info->warning_count - kept == 1 ? "" : "s");
+}
+
 int nff_file_load(const char *program, const char *path, const fxrt_nff_options *options,
                   nff_file_arrays *arrays, fxrt_scene *scene, fxrt_nff_info *info)
 {
@@ -143,9 +178,10 @@ int nff_file_load(const char *program, const char *path, const fxrt_nff_options 
         nff_file_free(arrays);
         return 1;
     }
-    if (info->dropped)
-        fprintf(stderr, "%s: %s: left out %u polygon%s without area (--strict makes this an error)\n",
-                program, path, info->dropped, info->dropped == 1 ? "" : "s");
+    print_warnings(path, options, info);
+    if (info->dropped) /* under --strict: triangles of a pp's fan that the rest of it covers */
+        fprintf(stderr, "%s: %s: left out %u polygon%s without area%s\n", program, path, info->dropped,
+                info->dropped == 1 ? "" : "s", options->drop_degenerate ? " (--strict makes this an error)" : "");
     return 0;
 }
 
@@ -223,6 +259,7 @@ void nff_file_options(const nff_file_flags *flags, fxrt_nff_options *options)
     options->two_sided = (uint8_t)(!flags->spd || flags->two_sided);
     options->lighting = (uint8_t)flags->lighting;
     options->drop_degenerate = (uint8_t)!flags->strict;
+    options->small_is_error = (uint8_t)flags->strict;
     if (flags->have_scale) {
         options->auto_scale = 0;
         options->scale_log2 = (int8_t)flags->scale;
