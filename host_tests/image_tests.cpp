@@ -596,6 +596,27 @@ TEST(CommandLine, NffWarnings)
         << f.err;
 }
 
+// A file with nothing to render is refused by both programs (status 1, no
+// output); a UTF-8 byte-order mark at its start is skipped.
+TEST(CommandLine, NffWithoutGeometryOrWithByteOrderMark)
+{
+    const std::string empty = temp_dir() + "/nothing.nff";
+    write_file(empty, "# only a comment\nv from 0 -5 0 at 0 0 0 up 0 0 1 angle 40\nl 1 2 3\n");
+    for (const char *program : {"fxrt", "nff2c"}) {
+        Outcome r = run(program, empty + " -o " + temp_dir() + "/never.out");
+        EXPECT_EQ(r.status, 1) << program << ": " << r.err;
+        EXPECT_NE(r.err.find(empty + ": empty scene: the file has no geometry"), std::string::npos)
+            << program << ": " << r.err;
+        EXPECT_FALSE(exists(temp_dir() + "/never.out")) << program;
+    }
+    const std::string plain = temp_dir() + "/plain.nff", marked = temp_dir() + "/marked.nff";
+    write_file(plain, kSphereInView);
+    write_file(marked, std::string("\xEF\xBB\xBF") + kSphereInView);
+    std::string a = render("fxrt", plain + " --size 16x12", "plain.ppm");
+    std::string b = render("fxrt", marked + " --size 16x12", "marked.ppm");
+    EXPECT_EQ(pixels(load(a)), pixels(load(b))) << "the same image as without the mark";
+}
+
 // NFF.md's published statistics of tetra_6 under the SPD procedure (512x512,
 // corner rays): 263,169 eye rays, about 49,800 hits, about 46,100 shadow rays,
 // no secondary rays.  One thread: bands would trace their top corner rows twice.

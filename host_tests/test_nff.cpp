@@ -375,12 +375,6 @@ TEST(Nff, TextDetails)
     ASSERT_EQ(c.status, FXRT_OK) << c.info.error.message;
     EXPECT_GT(c.scene.cones[0].base_radius, 0);
     EXPECT_GT(c.scene.cones[0].apex_radius, 0);
-    // an empty file is an empty scene
-    Loaded e(1);
-    load_text(e, "", defaults());
-    EXPECT_EQ(e.status, FXRT_OK);
-    EXPECT_EQ(e.scene.material_count + e.scene.sphere_count + e.scene.light_count, 0u);
-    EXPECT_EQ(e.info.scale_log2, FXRT_NFF_SCALE_MAX);
     // a sphere far smaller than the scale's limit: the largest scale
     Loaded t(1);
     load_text(t, "s 0 0 0 0.001\n", defaults());
@@ -428,11 +422,15 @@ TEST(Nff, ExactConversionAtEveryScale)
             d.insert(d.size() - point, ".");
             exact.push_back((negative ? "-" : "") + d);
         }
+        // and one sphere at the origin, so that no case is without geometry
+        char last[64];
+        std::snprintf(last, sizeof last, "s 0 0 0 %g\n", std::atof(c.anchor) / 4);
+        text += last;
         Loaded l(400);
         load_text(l, text, defaults());
         ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
         ASSERT_EQ(l.info.scale_log2, c.scale) << c.anchor;
-        ASSERT_EQ(l.scene.sphere_count, exact.size());
+        ASSERT_EQ(l.scene.sphere_count, exact.size() + 1);
         for (size_t i = 0; i < exact.size(); i++) {
             fx_real want;
             ASSERT_EQ(fx_parse(exact[i].data(), exact[i].size(), &want, nullptr), FXRT_OK) << exact[i];
@@ -514,6 +512,8 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
         texts.push_back(read_file(std::string("host_tests/nff_bad/") + bad));
     texts.push_back(read_file("host_tests/nff_distribution.nff")); // every #fxrt directive
     texts.push_back(small_primitives);                                // warnings
+    texts.push_back("\xEF\xBB\xBF#fxrt gloss 5\nf 1 1 1 1 0 0 0 1\ns 0 0 0 1\n"); // a byte-order mark
+    texts.push_back("\xEF\xBBs 0 0 0 1\n");                          // part of one: text
     for (const std::string &text : texts) {
         Loaded buffer(16);
         load_text(buffer, text, defaults());
@@ -657,13 +657,13 @@ TEST(Nff, CorpusOfBadFiles)
         {"extra_numbers", FXRT_NFF_EXTRA_NUMBERS},     {"malformed_number", FXRT_NFF_MALFORMED_NUMBER},
         {"out_of_range", FXRT_NFF_OUT_OF_RANGE},       {"capacity", FXRT_NFF_CAPACITY},
         {"degenerate", FXRT_NFF_DEGENERATE},           {"zero_normal", FXRT_NFF_ZERO_NORMAL},
-        {"end_of_file", FXRT_NFF_END_OF_FILE}};
+        {"end_of_file", FXRT_NFF_END_OF_FILE},         {"empty_scene", FXRT_NFF_EMPTY_SCENE}};
     const std::map<uint32_t, fxrt_status> statuses = {
         {FXRT_NFF_UNKNOWN_KEYWORD, FXRT_ERR_SYNTAX}, {FXRT_NFF_MISSING_NUMBERS, FXRT_ERR_SYNTAX},
         {FXRT_NFF_EXTRA_NUMBERS, FXRT_ERR_SYNTAX},   {FXRT_NFF_MALFORMED_NUMBER, FXRT_ERR_SYNTAX},
         {FXRT_NFF_OUT_OF_RANGE, FXRT_ERR_RANGE},     {FXRT_NFF_CAPACITY, FXRT_ERR_CAPACITY},
         {FXRT_NFF_DEGENERATE, FXRT_ERR_SCENE},       {FXRT_NFF_ZERO_NORMAL, FXRT_ERR_SCENE},
-        {FXRT_NFF_END_OF_FILE, FXRT_ERR_SYNTAX}};
+        {FXRT_NFF_END_OF_FILE, FXRT_ERR_SYNTAX},     {FXRT_NFF_EMPTY_SCENE, FXRT_ERR_SCENE}};
     std::vector<Expectation> all = corpus();
     ASSERT_GE(all.size(), 40u) << "run the tests from the project's root (host_tests/nff_bad)";
     std::map<uint32_t, int> per_class;
@@ -913,8 +913,9 @@ TEST(NffDirectives, EachSetsItsFields)
         EXPECT_EQ(fxrt_scene_check(&s, &fault), FXRT_OK);
     }
     // a lens without focus; before the v (anywhere); without any v
-    for (const char *text : {"v from 0 -4 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 0.5\n",
-                             "#fxrt lens 0.5 0\nv from 0 -4 0 at 0 0 0 up 0 0 1 angle 40\n", "#fxrt lens 0.5\n"}) {
+    for (const char *text : {"v from 0 -4 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt lens 0.5\ns 0 0 0 1\n",
+                             "#fxrt lens 0.5 0\nv from 0 -4 0 at 0 0 0 up 0 0 1 angle 40\ns 0 0 0 1\n",
+                             "s 0 0 0 1\n#fxrt lens 0.5\n"}) {
         Loaded l(4);
         load_text(l, text, defaults());
         ASSERT_EQ(l.status, FXRT_OK) << text << ": " << l.info.error.message;
@@ -966,7 +967,7 @@ TEST(NffDirectives, PlainCommentsStayComments)
     EXPECT_EQ(a.info.lines, 9u);
     // and a directive may end in a comment, or at the end of the text
     Loaded c(4);
-    load_text(c, "#fxrt gloss 7 # seven\nf 1 1 1 0.5 0.5 10 0 1\n#fxrt lens 2", defaults());
+    load_text(c, "#fxrt gloss 7 # seven\nf 1 1 1 0.5 0.5 10 0 1\ns 0 0 0 1\n#fxrt lens 2", defaults());
     ASSERT_EQ(c.status, FXRT_OK) << c.info.error.message;
     EXPECT_NEAR((double)ld(c.scene.materials[0].gloss), 7, 1e-9);
     EXPECT_NEAR((double)unscaled(c.scene.camera.lens_radius, c.info.scale_log2), 2, 1e-9);
@@ -1103,7 +1104,7 @@ TEST(NffDirectives, ValuesAtTheResolutionAgreeInEveryBuild)
 {
     Loaded l(4);
     load_text(l, "#fxrt gloss 0.000000001\n#fxrt abbe 3.9999999999\nf 1 1 1 0.5 0.5 10 0.5 1.5\n"
-                 "#fxrt abbe 0.000000001\nf 1 1 1 0.5 0.5 10 0.5 1.5\n#fxrt lens 0.0000000000001\n",
+                 "#fxrt abbe 0.000000001\nf 1 1 1 0.5 0.5 10 0.5 1.5\n#fxrt lens 0.0000000000001\ns 0 0 0 1\n",
               scale_given(0));
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
     EXPECT_EQ(l.scene.materials[0].gloss, 0);
@@ -1112,7 +1113,7 @@ TEST(NffDirectives, ValuesAtTheResolutionAgreeInEveryBuild)
     EXPECT_EQ(l.scene.camera.lens_radius, 0);
 }
 
-// ---- warnings ----
+// ---- warnings, scenes without geometry, the byte-order mark ----
 
 // A primitive under 64 ulps across at the scale is warned of, with its keyword's
 // position, its size and the token that set the scale; the first four are kept
@@ -1264,6 +1265,60 @@ TEST(NffWarnings, ScaleErrorsNameTheTokenThatSetIt)
         ASSERT_EQ(p.info.warning_count, 1u);
         EXPECT_EQ(p.info.warnings[0].code, FXRT_NFF_WARNING_SMALL);
         EXPECT_EQ(p.info.warnings[0].value, 0u);
+    }
+}
+
+// A file with nothing to render is refused: empty, comments only, a view and
+// lights only, or every polygon left out.
+TEST(Nff, NoGeometryIsAnError)
+{
+    for (const char *text : {"", "# a comment\n\n", "\xEF\xBB\xBF", "v from 0 0 5 at 0 0 0 up 0 1 0 angle 40\nl 1 2 3\n",
+                             "f 1 1 1 1 0 0 0 1\n#fxrt lens 1\n"}) {
+        Loaded l(4);
+        load_text(l, text, defaults());
+        EXPECT_EQ(l.status, FXRT_ERR_SCENE) << text;
+        EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_EMPTY_SCENE) << text;
+        EXPECT_EQ(l.info.error.line, 0u) << text;
+        EXPECT_STREQ(l.info.error.message, "the file has no geometry: no s, c, p or pp") << text;
+        EXPECT_EQ(l.scene.material_count + l.scene.light_count, 0u) << text;
+    }
+    Loaded dropped(8);
+    load_text(dropped, "p 3 0 0 0 1 1 1 2 2 2\np 3 0 0 0 0 0 0 1 0 0\n", defaults(1));
+    EXPECT_EQ(dropped.status, FXRT_ERR_SCENE);
+    EXPECT_STREQ(dropped.info.error.message, "the file has no geometry left: 2 polygons without area were left out");
+    EXPECT_STREQ(fxrt_nff_error_name(FXRT_NFF_EMPTY_SCENE), "empty scene");
+}
+
+// A UTF-8 byte-order mark at the start is skipped, taking no column; its bytes
+// anywhere else, or only some of them, are text.
+TEST(Nff, ByteOrderMark)
+{
+    const std::string mark = "\xEF\xBB\xBF", plain = "#fxrt gloss 5\nf 1 1 1 1 0 0 0 1\ns 0 0 0 1\n";
+    Loaded a(4), b(4);
+    load_text(a, mark + plain, defaults());
+    load_text(b, plain, defaults());
+    ASSERT_EQ(a.status, FXRT_OK) << a.info.error.message;
+    expect_same_scene(a, b, "with a byte-order mark");
+    EXPECT_NEAR((double)ld(a.scene.materials[0].gloss), 5, 1e-9) << "the directive on its line is one";
+    struct Bad {
+        std::string text;
+        uint32_t line, column;
+    } bad[] = {{mark + "s 0 0 0 1\nsphere\n", 2, 1}, {mark + "  sphere\n", 1, 3},
+               {"\xEF\xBBs 0 0 0 1\n", 1, 1}, {"s 0 0 0 1\n" + mark + "\n", 2, 1}, {"\xEF", 1, 1}};
+    for (const Bad &x : bad) {
+        Loaded l(4);
+        load_text(l, x.text, defaults());
+        EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_UNKNOWN_KEYWORD) << x.text;
+        EXPECT_EQ(l.info.error.line, x.line) << x.text;
+        EXPECT_EQ(l.info.error.column, x.column) << x.text;
+        for (size_t chunk : {1, 2, 4}) { // the mark split between reads
+            Chunked c;
+            c.text = x.text;
+            c.chunk = chunk;
+            Loaded m(4);
+            load_chunked(m, c, defaults());
+            expect_same_scene(l, m, x.text + " in chunks of " + std::to_string(chunk));
+        }
     }
 }
 

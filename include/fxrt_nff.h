@@ -72,7 +72,9 @@
  * what, where (line and column of the token at fault, from 1) and why, in one
  * line.  Errors of syntax and of counts (p n) are found in the first pass;
  * when an array is too small, info->needed holds what the whole file needs,
- * for every array.
+ * for every array.  A file with no primitive (s, c, p or pp; empty, comments
+ * only, a view and lights only, or every polygon left out) is an error.  A
+ * UTF-8 byte-order mark at the start of the text is skipped.
  */
 #ifndef FXRT_NFF_H
 #define FXRT_NFF_H
@@ -96,7 +98,8 @@ enum fxrt_nff_error_code {
     FXRT_NFF_ZERO_NORMAL = 8,      /* a vertex normal of zero length */
     FXRT_NFF_END_OF_FILE = 9,      /* the text ends inside an entity, or before the f or l of a directive */
     FXRT_NFF_READ_FAILED = 10,     /* the byte source reported an error */
-    FXRT_NFF_BAD_ARGUMENT = 11     /* a missing pointer, an array without room, a bad option */
+    FXRT_NFF_BAD_ARGUMENT = 11,    /* a missing pointer, an array without room, a bad option */
+    FXRT_NFF_EMPTY_SCENE = 12      /* no primitive to render (no line: the whole file) */
 };
 
 #define FXRT_NFF_MESSAGE_SIZE 96

@@ -94,14 +94,21 @@ n=$((n + 1))
 # the render program with clang's strict warnings too (the loop builds it with gcc)
 [ -n "$same_as" ] ||
     clang $warnings -Iinclude -DNFF2C_SCENE=fxrt_builtin_balls_1 -c host_tests/nff2c_render.c -o "$tmp/render-clang.o"
-# scenes with empty tables: no lights, no materials (ISO C has no empty initialiser)
+# a scene with empty tables: no lights, no planes (ISO C has no empty initialiser)
 printf 's 0 0 0 1\n' >"$tmp/no_lights.nff"
-printf 'v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\n' >"$tmp/view_only.nff"
-for name in no_lights view_only; do
+for name in no_lights; do
     "$bin/nff2c" "$tmp/$name.nff" -o - >"$tmp/$name.c"
     compiles "$tmp/$name.c" "$name" gcc "$tmp/$name.nff"
     n=$((n + 1))
 done
+# a file without geometry (a view only) is refused, as fxrt refuses it
+printf 'v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\n' >"$tmp/view_only.nff"
+set +e
+"$bin/nff2c" "$tmp/view_only.nff" -o "$tmp/view_only.c" 2>"$tmp/err"; rc=$?
+set -e
+[ $rc -eq 1 ] && grep -q "view_only.nff: empty scene: the file has no geometry" "$tmp/err" ||
+    { echo "check_nff2c: a file without geometry gave exit $rc: $(cat "$tmp/err")"; exit 1; }
+[ ! -e "$tmp/view_only.c" ] || { echo "check_nff2c: a file without geometry left output"; exit 1; }
 set +e
 "$bin/nff2c" host_tests/nff_bad/unknown_keyword.nff -o "$tmp/bad.c" 2>"$tmp/err"; rc=$?
 set -e

@@ -5,7 +5,8 @@
  * a token that starts with a digit, a sign or a point is a number, scanned into
  * its decimal digits as it arrives; any other is a keyword.  Each number joins
  * the group its entity is reading (s: 4 numbers, f: 8, a polygon vertex: 3...),
- * and each complete group is checked and stored.
+ * and each complete group is checked and stored.  A UTF-8 byte-order mark at
+ * the very start is skipped.
  *
  * A comment line that starts with the word #fxrt is a directive instead (its
  * words go through the same tokens): fxrt's extensions for distribution ray
@@ -342,6 +343,7 @@ typedef struct reader {
     /* the text */
     uint32_t line, column; /* of the next byte */
     uint32_t token_line, token_column;
+    uint8_t mark; /* the bytes of a byte-order mark at the start so far, or MARK_DONE */
     uint8_t in_token, in_comment, token_is_number, text_length, text_cut;
     char text[KEEP + 1];
     decimal number;
@@ -1906,66 +1908,98 @@ static void advance(reader *r, char c)
     }
 }
 
+/* One byte of the text. */
+static void feed_char(reader *r, char c)
+{
+    if (r->in_comment) {
+        if (r->hash_match == DIRECTIVE_LENGTH && (blank(c) || c == '\n')) {
+            begin_directive(r); /* c separates its first word */
+        } else {
+            r->hash_match = (uint8_t)(r->hash_match > 0 && r->hash_match < DIRECTIVE_LENGTH &&
+                                              c == DIRECTIVE_WORD[r->hash_match]
+                                          ? r->hash_match + 1
+                                          : 0);
+            if (c == '\n')
+                r->in_comment = 0;
+            advance(r, c);
+            return;
+        }
+    }
+    if (blank(c) || c == '\n' || c == '#') {
+        if (r->in_token)
+            end_token(r);
+        if (c == '#') {
+            if (r->in_directive)
+                end_directive(r); /* the rest of its line is a comment */
+            r->in_comment = 1;
+            r->hash_match = r->line_blank; /* a directive is the first word of its line */
+            r->line_blank = 0;
+            r->hash_line = r->line;
+            r->hash_column = r->column;
+        }
+        if (c == '\n' && r->in_directive)
+            end_directive(r);
+        advance(r, c);
+        return;
+    }
+    r->line_blank = 0;
+    if (!r->in_token) {
+        r->in_token = 1;
+        r->token_line = r->line;
+        r->token_column = r->column;
+        r->text_length = 0;
+        r->text_cut = 0;
+        r->token_is_number = (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.';
+        if (r->token_is_number)
+            decimal_reset(&r->number);
+    }
+    if (r->text_length < KEEP)
+        r->text[r->text_length++] = c;
+    else
+        r->text_cut = 1;
+    if (r->token_is_number)
+        number_char(&r->number, c);
+    r->column++;
+}
+
+/* A UTF-8 byte-order mark, which editors may put at the start of a text file:
+ * skipped there (it takes no column); its bytes anywhere else are text. */
+static const unsigned char byte_order_mark[3] = {0xEFu, 0xBBu, 0xBFu};
+#define MARK_DONE 3
+
+/* The text did not start with the whole mark: the bytes of it seen are text. */
+static void no_mark(reader *r)
+{
+    uint8_t i, seen = r->mark;
+    r->mark = MARK_DONE;
+    for (i = 0; i < seen && !r->failed; i++)
+        feed_char(r, (char)byte_order_mark[i]);
+}
+
 static void feed(reader *r, const char *bytes, size_t n)
 {
     size_t i;
     for (i = 0; i < n && !r->failed; i++) {
-        char c = bytes[i];
-        if (r->in_comment) {
-            if (r->hash_match == DIRECTIVE_LENGTH && (blank(c) || c == '\n')) {
-                begin_directive(r); /* c separates its first word */
-            } else {
-                r->hash_match = (uint8_t)(r->hash_match > 0 && r->hash_match < DIRECTIVE_LENGTH &&
-                                                  c == DIRECTIVE_WORD[r->hash_match]
-                                              ? r->hash_match + 1
-                                              : 0);
-                if (c == '\n')
-                    r->in_comment = 0;
-                advance(r, c);
+        if (r->mark < MARK_DONE) {
+            if ((unsigned char)bytes[i] == byte_order_mark[r->mark]) {
+                r->mark++;
                 continue;
             }
+            no_mark(r);
+            if (r->failed)
+                return;
         }
-        if (blank(c) || c == '\n' || c == '#') {
-            if (r->in_token)
-                end_token(r);
-            if (c == '#') {
-                if (r->in_directive)
-                    end_directive(r); /* the rest of its line is a comment */
-                r->in_comment = 1;
-                r->hash_match = r->line_blank; /* a directive is the first word of its line */
-                r->line_blank = 0;
-                r->hash_line = r->line;
-                r->hash_column = r->column;
-            }
-            if (c == '\n' && r->in_directive)
-                end_directive(r);
-            advance(r, c);
-            continue;
-        }
-        r->line_blank = 0;
-        if (!r->in_token) {
-            r->in_token = 1;
-            r->token_line = r->line;
-            r->token_column = r->column;
-            r->text_length = 0;
-            r->text_cut = 0;
-            r->token_is_number = (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.';
-            if (r->token_is_number)
-                decimal_reset(&r->number);
-        }
-        if (r->text_length < KEEP)
-            r->text[r->text_length++] = c;
-        else
-            r->text_cut = 1;
-        if (r->token_is_number)
-            number_char(&r->number, c);
-        r->column++;
+        feed_char(r, bytes[i]);
     }
 }
 
 /* The end of the text. */
 static void finish(reader *r)
 {
+    if (r->mark < MARK_DONE)
+        no_mark(r); /* a text of fewer bytes than the mark, or of its first ones */
+    if (r->failed)
+        return;
     if (r->in_comment && r->hash_match == DIRECTIVE_LENGTH)
         begin_directive(r); /* "#fxrt" at the very end: a directive without a word */
     if (r->in_token && !r->failed)
@@ -2066,6 +2100,22 @@ static void check_capacity(reader *r)
     }
 }
 
+/* After the second pass: a scene with no primitive is an error (a file with
+ * nothing to render is more likely a wrong file than a wanted black image). */
+static void check_geometry(reader *r)
+{
+    if (r->needed.spheres || r->needed.cones || r->polygons_stored || r->patches_stored)
+        return;
+    fail(r, FXRT_NFF_EMPTY_SCENE, 0, 0);
+    if (r->dropped) {
+        say(r, "the file has no geometry left: ");
+        say_u64(r, r->dropped);
+        say(r, r->dropped == 1 ? " polygon without area was left out" : " polygons without area were left out");
+    } else {
+        say(r, "the file has no geometry: no s, c, p or pp");
+    }
+}
+
 static void empty_scene(fxrt_scene *scene, const fxrt_nff_arrays *arrays)
 {
     scene->materials = arrays ? arrays->materials : NULL;
@@ -2153,7 +2203,8 @@ static fxrt_status status_of(uint32_t code)
     case FXRT_NFF_OUT_OF_RANGE: return FXRT_ERR_RANGE;
     case FXRT_NFF_CAPACITY: return FXRT_ERR_CAPACITY;
     case FXRT_NFF_DEGENERATE:
-    case FXRT_NFF_ZERO_NORMAL: return FXRT_ERR_SCENE;
+    case FXRT_NFF_ZERO_NORMAL:
+    case FXRT_NFF_EMPTY_SCENE: return FXRT_ERR_SCENE;
     case FXRT_NFF_READ_FAILED: return FXRT_ERR_INPUT;
     case FXRT_NFF_BAD_ARGUMENT: return FXRT_ERR_ARGUMENT;
     default: return FXRT_ERR_SYNTAX;
@@ -2245,6 +2296,8 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         if (!r.failed)
             check_capacity(&r);
         if (!r.failed)
+            check_geometry(&r);
+        if (!r.failed)
             build_scene(&r, scene);
     }
     status = status_of(r.failed ? r.error.code : FXRT_NFF_OK);
@@ -2314,6 +2367,6 @@ const char *fxrt_nff_error_name(uint32_t code)
     static const char *const names[] = {
         "ok", "unknown keyword", "missing numbers", "extra numbers", "malformed number",
         "value out of range", "capacity exceeded", "degenerate geometry", "zero-length normal",
-        "end of file inside an entity", "read failed", "bad argument"};
+        "end of file inside an entity", "read failed", "bad argument", "empty scene"};
     return code < sizeof names / sizeof names[0] ? names[code] : "unknown error";
 }
