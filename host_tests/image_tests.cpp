@@ -617,6 +617,22 @@ TEST(CommandLine, NffWithoutGeometryOrWithByteOrderMark)
     EXPECT_EQ(pixels(load(a)), pixels(load(b))) << "the same image as without the mark";
 }
 
+// A light colour beyond the fixed build's range is an error at that number,
+// not a line-less "degenerate once prepared".
+TEST(CommandLine, NffLightColourRange)
+{
+    const std::string bright = temp_dir() + "/bright.nff";
+    write_file(bright, "s 0 0 0 1\nl 1 2 3 16384 1 1\n");
+    for (const char *program : {"fxrt", "fxrt-double"}) {
+        Outcome c = run(program, bright + " -o " + temp_dir() + "/never.out");
+        EXPECT_EQ(c.status, 1) << program << ": " << c.err;
+        EXPECT_NE(c.err.find(bright + ":2:9: value out of range: a light colour must be below 16384"),
+                  std::string::npos)
+            << program << ": " << c.err;
+        EXPECT_FALSE(exists(temp_dir() + "/never.out")) << program;
+    }
+}
+
 // NFF.md's published statistics of tetra_6 under the SPD procedure (512x512,
 // corner rays): 263,169 eye rays, about 49,800 hits, about 46,100 shadow rays,
 // no secondary rays.  One thread: bands would trace their top corner rows twice.

@@ -1268,6 +1268,24 @@ TEST(NffWarnings, ScaleErrorsNameTheTokenThatSetIt)
     }
 }
 
+// A light colour of 16384 or more is a range error at that number, in every
+// build (fxrt_scene_check's bound in the fixed build); just below is accepted.
+TEST(Nff, LightColourRange)
+{
+    Loaded big(4), below(4);
+    load_text(big, "s 0 0 0 1\nl 1 2 3 1 16384 1\n", defaults());
+    EXPECT_EQ(big.status, FXRT_ERR_RANGE);
+    EXPECT_EQ(big.info.error.line, 2u);
+    EXPECT_EQ(big.info.error.column, 11u);
+    EXPECT_STREQ(big.info.error.message, "a light colour must be below 16384");
+    fxrt_nff_options raw = defaults();
+    raw.lighting = FXRT_NFF_LIGHTING_RAW; // the colour as the file gives it
+    load_text(below, "s 0 0 0 1\nl 1 2 3 1 16383.99998 1\n", raw);
+    ASSERT_EQ(below.status, FXRT_OK) << below.info.error.message;
+    fxrt_scene_fault fault;
+    EXPECT_EQ(fxrt_scene_check(&below.scene, &fault), FXRT_OK);
+}
+
 // A file with nothing to render is refused: empty, comments only, a view and
 // lights only, or every polygon left out.
 TEST(Nff, NoGeometryIsAnError)

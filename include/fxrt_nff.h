@@ -6,7 +6,9 @@
  * byte source that hands it FXRT_NFF_CHUNK bytes at a time (flash, a serial
  * line, a file), and understands every NFF keyword: v (from, at, up, angle,
  * hither, resolution), b, l (with an optional colour), f, c (on one line or
- * three: it reads tokens), s, p, pp and # comments.
+ * three: it reads tokens), s, p, pp and # comments.  A light's colour is below
+ * 16384 in each component: fxrt_scene_check's bound of a light's colour in the
+ * fixed build (FXRT_COORD_LIMIT), which the reader checks in every build.
  *
  * Directives.  fxrt's distribution effects are written in comments, so that
  * other NFF readers skip them: a line whose first word is #fxrt (the '#' the

@@ -1042,8 +1042,15 @@ static void light_done(reader *r)
 
 static void light_color_done(reader *r)
 {
+    uint32_t i;
     if (r->measuring || !not_negative(r, 0, 3, "a light colour"))
         return;
+    for (i = 0; i < 3; i++)
+        if ((uint64_t)r->values[i].q >= LIMIT) { /* fxrt_scene_check's bound */
+            fail_slot(r, FXRT_NFF_OUT_OF_RANGE, i);
+            say(r, "a light colour must be below 16384");
+            return;
+        }
     if (r->light_stored)
         r->arrays->lights[r->needed.lights - 1].color = slot_vec(r, 0);
 }
