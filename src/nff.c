@@ -351,6 +351,7 @@ typedef struct reader {
     /* the entity being read */
     uint8_t entity, group, have, can_end, last_keyword, view_parts;
     uint32_t entity_line, entity_column;
+    uint32_t part_line, part_column; /* of the view's part being read (from, at, ...) */
     slot values[MAX_VALUES];
     uint32_t vertex_total, vertex_index, polygon_first;
     uint8_t store_polygon, has_a, spans;
@@ -1427,6 +1428,8 @@ static void say_progress(reader *r)
         say_u64(r, r->vertex_index + 1u);
         say(r, " of ");
         say_u64(r, r->vertex_total);
+    } else if (r->group == G_LIGHT_COLOR) { /* l: its position, then its colour */
+        say_numbers_read(r, group_size[G_LIGHT] + r->have, group_size[G_LIGHT] + group_size[G_LIGHT_COLOR]);
     } else {
         say_numbers_read(r, r->have, group_size[r->group]);
     }
@@ -1436,6 +1439,33 @@ static uint8_t group_keyword(const reader *r)
 {
     return r->group >= G_FROM && r->group <= G_RESOLUTION ? (uint8_t)(K_FROM + (r->group - G_FROM))
                                                           : r->entity;
+}
+
+/* The current group's numbers end short: `found` (the current word, or the
+ * directive word) came at line:column instead.  The error is where the group
+ * starts: a polygon's vertex at its first number, a view's part at its word,
+ * any other group at its entity's keyword. */
+static void short_numbers(reader *r, int directive, uint32_t line, uint32_t column)
+{
+    uint8_t keyword = group_keyword(r);
+    uint32_t at_line = r->entity_line, at_column = r->entity_column;
+    if ((r->group == G_VERTEX || r->group == G_PATCH_VERTEX) && r->have > 0) {
+        at_line = r->values[0].line;
+        at_column = r->values[0].column;
+    } else if (r->entity == K_V) {
+        at_line = r->part_line;
+        at_column = r->part_column;
+    }
+    fail(r, FXRT_NFF_MISSING_NUMBERS, at_line, at_column);
+    say_keyword(r, keyword);
+    say(r, " lacks numbers: found ");
+    if (directive)
+        say(r, "'" DIRECTIVE_WORD "'");
+    else
+        say_token(r);
+    say(r, " at ");
+    say_position(r, line, column);
+    say_progress(r);
 }
 
 static void end_entity(reader *r)
@@ -1499,15 +1529,13 @@ static void on_word(reader *r)
         if (r->entity == K_V && r->group == G_NONE && k >= K_FROM && k <= K_RESOLUTION) {
             r->group = (uint8_t)(G_FROM + (k - K_FROM));
             r->have = 0;
+            r->part_line = r->token_line;
+            r->part_column = r->token_column;
             r->view_parts = (uint8_t)(r->view_parts | (1u << k));
             return;
         }
         if (r->group != G_NONE && !r->can_end) {
-            fail(r, FXRT_NFF_MISSING_NUMBERS, r->token_line, r->token_column);
-            say_keyword(r, group_keyword(r));
-            say(r, " lacks numbers: found ");
-            say_token(r);
-            say_progress(r);
+            short_numbers(r, 0, r->token_line, r->token_column);
             return;
         }
         end_entity(r);
@@ -1713,10 +1741,7 @@ static void begin_directive(reader *r)
     if (r->group != G_NONE && !r->can_end) {
         /* amid an entity's numbers, whether it is for this f or l or for the
          * next would be a guess: an error, as a keyword there is */
-        fail(r, FXRT_NFF_MISSING_NUMBERS, r->hash_line, r->hash_column);
-        say_keyword(r, group_keyword(r));
-        say(r, " lacks numbers: found '" DIRECTIVE_WORD "'");
-        say_progress(r);
+        short_numbers(r, 1, r->hash_line, r->hash_column);
     }
 }
 
