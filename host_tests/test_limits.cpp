@@ -590,8 +590,8 @@ TEST(Limits, NffResolutionIsTheImageLimit)
 {
     const std::string limit = std::to_string(FXRT_MAX_IMAGE_SIZE), over = std::to_string(FXRT_MAX_IMAGE_SIZE + 1);
     const std::string view = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\n";
-    ExactArrays fits(fxrt_nff_counts{1, 0, 0, 0, 0, 0, 0});
-    ASSERT_EQ(fits.load(view + "resolution " + limit + " " + limit + "\n"), FXRT_OK) << fits.info.error.message;
+    ExactArrays fits(fxrt_nff_counts{1, 1, 0, 0, 0, 0, 0});
+    ASSERT_EQ(fits.load(view + "resolution " + limit + " " + limit + "\ns 0 0 0 1\n"), FXRT_OK) << fits.info.error.message;
     EXPECT_EQ(fits.info.width, FXRT_MAX_IMAGE_SIZE);
     EXPECT_EQ(fits.info.height, FXRT_MAX_IMAGE_SIZE);
     fxrt_view v;
@@ -599,8 +599,8 @@ TEST(Limits, NffResolutionIsTheImageLimit)
     EXPECT_EQ(fxrt_view_setup(&fits.scene.camera, fits.info.width + 1, fits.info.height, &v), FXRT_ERR_ARGUMENT);
     for (int which = 0; which < 2; which++) {
         std::string line = "resolution " + (which ? limit + " " + over : over + " " + limit);
-        ExactArrays l(fxrt_nff_counts{1, 0, 0, 0, 0, 0, 0});
-        EXPECT_EQ(l.load(view + line + "\n"), FXRT_ERR_RANGE) << line;
+        ExactArrays l(fxrt_nff_counts{1, 1, 0, 0, 0, 0, 0});
+        EXPECT_EQ(l.load(view + line + "\ns 0 0 0 1\n"), FXRT_ERR_RANGE) << line;
         EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_OUT_OF_RANGE) << line;
         EXPECT_EQ(l.info.error.line, 6u) << line;
         EXPECT_EQ(l.info.error.column, which ? 12u + limit.size() + 1u : 12u) << line;
