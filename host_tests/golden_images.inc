@@ -1,4 +1,4 @@
-    {"--builtin card", UINT64_C(0xA6A747A51580E2BD)},
+    {"--builtin card", UINT64_C(0xB0D43493E2649FF9)},
     {"--builtin whitted --size 160x120", UINT64_C(0x25FD03CA0FC7AE78)},
     {"--builtin gallery --size 160x120", UINT64_C(0xF0DB8BDA1B09809C)},
     {"--builtin whitted --size 96x72 --sampling corners", UINT64_C(0xCD424123667A4796)},

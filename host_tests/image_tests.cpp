@@ -142,7 +142,9 @@ const CardSphere card_spheres[] = {
     {{-3, -3, 12}, {0.8, 1, 1}, 5, 0, 0, 0, 0.5, 1.5},
 };
 
-// the nearest sphere with t > 1e-7, or -1
+// the nearest sphere with t >= 1e-7, or -1: the smaller root when it is beyond
+// 1e-7, else the larger (a ray from a sphere's surface or inside it); a ray
+// that only touches a sphere misses it
 int card_hit(V p, V d, double *t)
 {
     int best = -1;
@@ -150,9 +152,9 @@ int card_hit(V p, V d, double *t)
     for (int i = 0; i < 5; i++) {
         V l = card_spheres[i].center - p;
         double b = dot(l, d), disc = b * b - dot(l, l) + card_spheres[i].radius * card_spheres[i].radius;
-        if (disc < 0) continue;
+        if (disc <= 0) continue;
         double s = std::sqrt(disc), u = b - s > 1e-7 ? b - s : b + s;
-        if (u > 1e-7 && u < *t) {
+        if (u >= 1e-7 && u < *t) {
             *t = u;
             best = i;
         }
@@ -160,16 +162,21 @@ int card_hit(V p, V d, double *t)
     return best;
 }
 
+// The 1987 program's trace: its normal at a hit points into the sphere, so
+// d = -D.N is negative when the ray enters; it then turns the normal to face
+// the ray and refracts with eta = 1 / ir (and with eta = ir when the ray
+// leaves): an index of refraction of ir.  `level` rays are left, the eye ray
+// counting as the first.
 V card_trace(int level, V p, V d)
 {
     const V ambient = {0.02, 0.02, 0.02};
     double t;
-    int i = card_hit(p, d, &t);
     if (level == 0) return {0, 0, 0};
+    int i = card_hit(p, d, &t);
     if (i < 0) return ambient;
     const CardSphere &s = card_spheres[i];
     p = p + t * d;
-    V n = unit(p - s.center);
+    V n = unit(s.center - p);
     double e = -dot(d, n), eta = s.ir;
     if (e < 0) {
         n = -1 * n;
@@ -206,19 +213,35 @@ std::vector<uint8_t> card_reference()
 
 } // namespace
 
+// The pixels of two RGB images (of one size) with a channel more than `levels` apart.
+int pixels_over(const std::vector<uint8_t> &a, const std::vector<uint8_t> &b, int levels)
+{
+    int n = 0;
+    for (size_t i = 0; i + 2 < a.size() && i + 2 < b.size(); i += 3) {
+        bool over = false;
+        for (size_t c = i; c < i + 3; c++) over = over || std::abs(a[c] - b[c]) > levels;
+        n += over;
+    }
+    return n;
+}
+
 TEST(Card, MatchesThe1987RulesAndTheDoubleBuild)
 {
     std::vector<uint8_t> fixed = pixels(load(render("fxrt", "--builtin card", "card-fixed.ppm")));
     std::vector<uint8_t> dbl = pixels(load(render("fxrt-double", "--builtin card", "card-double.ppm")));
     std::vector<uint8_t> reference = card_reference();
     ASSERT_EQ(fixed.size(), 32u * 32u * 3u);
+    ASSERT_EQ(dbl.size(), fixed.size());
     int vs_reference = max_level_difference(fixed, reference);
     int vs_double = max_level_difference(fixed, dbl);
-    std::printf("card: fixed vs 1987 rules in double: %d levels; fixed vs double build: %d levels;"
-                " double build vs rules: %d levels\n",
-                vs_reference, vs_double, max_level_difference(dbl, reference));
-    EXPECT_LE(vs_reference, 10);
-    EXPECT_LE(vs_double, 2);
+    int double_vs_reference = max_level_difference(dbl, reference);
+    std::printf("card: fixed vs 1987 rules in double: %d levels (%d pixels over 1); fixed vs double build:"
+                " %d levels; double build vs rules: %d levels (%d pixels over 1)\n",
+                vs_reference, pixels_over(fixed, reference, 1), vs_double, double_vs_reference,
+                pixels_over(dbl, reference, 1));
+    EXPECT_LE(vs_reference, 1);
+    EXPECT_LE(double_vs_reference, 1);
+    EXPECT_LE(vs_double, 1);
 }
 
 TEST(FixedAgainstDouble, BuiltinScenesAt320x240)

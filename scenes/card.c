@@ -7,8 +7,10 @@
  * through pixel corners (sample offset 0).  The card's own mapping of its
  * coefficients: kd weights the ambient and the light from luminous spheres (both
  * filtered by the colour), ks the mirror ray, kt the refracted ray, kl the
- * sphere's own glow; its refraction uses eta = ir when entering, which in the
- * physical convention (eta = n1/n2) is an index of 1/ir.
+ * sphere's own glow.  Its normal at a hit points into the sphere, so -D.N is
+ * negative when a ray enters; it then turns the normal to face the ray and
+ * refracts with eta = 1/ir, and with eta = ir when the ray leaves: in the
+ * physical convention (eta = n1/n2) an index of refraction of ir.
  */
 #include "fxrt_builtin.h"
 
@@ -19,7 +21,7 @@
 /* colour, kd, ks, kt, kl, ir -> an fxrt material */
 #define CARD(r, g, b, kd, ks, kt, kl, ir)                                                          \
     {RGB(r, g, b), ZERO, 0, FX_CONST(kd), FX_CONST(kd), 0, 0, FX_CONST(ks), FX_CONST(kt),           \
-     FX_CONST(1.0 / (ir)), ZERO, RGB((kl) * (r), (kl) * (g), (kl) * (b)), 0, FXRT_FRESNEL_OFF,      \
+     FX_CONST(ir), ZERO, RGB((kl) * (r), (kl) * (g), (kl) * (b)), 0, FXRT_FRESNEL_OFF,      \
      FXRT_PATTERN_NONE, 0, 0}
 
 static const fxrt_material materials[] = {
