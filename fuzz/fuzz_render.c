@@ -11,7 +11,8 @@
  * pixel whose tree is recorded, the third and fourth the distribution effects
  * laid over the scene (a lens, gloss, dispersion, area lights: see
  * distribution_effects), so that they are fuzzed whether or not the input
- * spells them out in #fxrt directives.
+ * spells them out in #fxrt directives; the fifth's lowest bit the SPD's ray
+ * tree (fxrt_trace_options.spd).
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -161,6 +162,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         options.sampling = (uint8_t)((data[0] >> 1) % 4);
         options.trace.depth = 1u + (uint32_t)((data[0] >> 3) % 5);
     }
+    if (size > 4)
+        options.trace.spd = (uint8_t)(data[4] & 1);
     if (fxrt_nff_load_buffer((const char *)data, size, &nff, &arrays, &scene, &info) != FXRT_OK)
         return 0; /* bad input: the reader's target checks its errors */
     if (size > 3) {

@@ -475,24 +475,27 @@ TEST(Dispersion, VioletBendsMoreThanRed)
 
 TEST(Dispersion, StackStaysWithinItsBound)
 {
-    // full trees (no cut-off) of the built-in scenes: the deepest stack is within
+    // full trees (no cut-off) of the built-in scenes, and the SPD's trees (every
+    // child, a mirror ray at every transmitter): the deepest stack is within
     // FXRT_TRACE_STACK - 1, and with dispersion it needs more than Whitted's
-    for (const fxrt_builtin *b : {&fxrt_builtin_prism, &fxrt_builtin_soft, &fxrt_builtin_gallery}) {
-        BuiltinScene l(b);
-        l.options.width = 48;
-        l.options.height = 36;
-        l.options.sampling = FXRT_SAMPLING_CENTER;
-        l.options.trace.min_weight = 0;
-        fxrt_stats stats{};
-        Image image;
-        ASSERT_EQ(render(l.scene, l.options, &image, &stats), FXRT_OK);
-        EXPECT_LE(stats.deepest_stack, (uint32_t)FXRT_TRACE_STACK - 1) << b->name;
-        if (b == &fxrt_builtin_prism && FXRT_DISPERSION) {
-            EXPECT_GT(stats.deepest_stack, (uint32_t)FXRT_MAX_DEPTH) << "the bands' room is used";
+    for (const fxrt_builtin *b : {&fxrt_builtin_prism, &fxrt_builtin_soft, &fxrt_builtin_gallery})
+        for (uint8_t spd = 0; spd <= 1; spd++) {
+            BuiltinScene l(b);
+            l.options.width = 48;
+            l.options.height = 36;
+            l.options.sampling = FXRT_SAMPLING_CENTER;
+            l.options.trace.min_weight = 0;
+            l.options.trace.spd = spd;
+            fxrt_stats stats{};
+            Image image;
+            ASSERT_EQ(render(l.scene, l.options, &image, &stats), FXRT_OK);
+            EXPECT_LE(stats.deepest_stack, (uint32_t)FXRT_TRACE_STACK - 1) << b->name;
+            if (b == &fxrt_builtin_prism && FXRT_DISPERSION) {
+                EXPECT_GT(stats.deepest_stack, (uint32_t)FXRT_MAX_DEPTH) << "the bands' room is used";
+            }
+            std::printf("%s 48x36, %s: deepest trace stack %u of %d\n", b->name,
+                        spd ? "the SPD's trees" : "full trees", stats.deepest_stack, FXRT_TRACE_STACK);
         }
-        std::printf("%s 48x36, full trees: deepest trace stack %u of %d\n", b->name, stats.deepest_stack,
-                    FXRT_TRACE_STACK);
-    }
 }
 
 TEST(Distribution, RowBandsAndRepeatsGiveTheSameBytes)

@@ -303,7 +303,7 @@ struct Shells : VectorScene {
         for (int i = 1; i <= count; i++) spheres.push_back({fx_vec3_make(0, 0, 0), fx_from_int(i), 0});
     }
 };
-fxrt_trace_options full_tree(uint32_t depth) { return fxrt_trace_options{depth, 0, 0}; }
+fxrt_trace_options full_tree(uint32_t depth) { return fxrt_trace_options{depth, 0, 0, 0}; }
 } // namespace
 
 // A full ray tree of FXRT_MAX_DEPTH levels: 2^(D-1) - 1 reflected and as many

@@ -325,6 +325,201 @@ TEST(RayTree, ShadowRayTowardEachLightFaced)
     }
 }
 
+namespace {
+
+// The SPD's test procedure on a small scene: a glass ball with no mirror weight
+// and no Fresnel terms (as the SPD's transmitting gears: Ks 0, T 0.8), a faint
+// mirror ball, a dispersive glass ball (when compiled in), a diffuse floor, one
+// light.
+struct SpdScene : VectorScene {
+    enum { DIFFUSE, GLASS, FAINT, PRISM };
+    static constexpr long double kIor = 1.5L;
+    SpdScene()
+    {
+        fxrt_material glass = plain_material();
+        glass.diffuse = from_ld(0.2L);
+        glass.transmit = from_ld(0.8L);
+        glass.ior = from_ld(kIor);
+        fxrt_material faint = plain_material();
+        faint.reflect = from_ld(0.001L);
+        fxrt_material prism = glass;
+        prism.abbe = fx_from_int(20);
+        materials = {plain_material(), glass, faint, prism};
+        spheres = {{vec(0, 0, -4), FX_ONE, GLASS}, {vec(1.6L, 0.6L, -5), FX_HALF, FAINT},
+                   {vec(-1.7L, 0.2L, -5), from_ld(0.7L), PRISM}};
+        planes = {{fx_vec3_make(0, FX_ONE, 0), from_ld(-1.2L), DIFFUSE}};
+        lights = {point_light(vec(2, 6, 1), vec(1, 1, 1))};
+    }
+};
+
+struct Children {
+    int reflected = 0, refracted = 0, shadows = 0;
+    bool reflected_carries_nothing = true;
+};
+
+// The children of every record of a tree.
+std::vector<Children> children_of(const Tree &t)
+{
+    std::vector<Children> c(t.tree.count);
+    for (uint32_t i = 1; i < t.tree.count; i++) {
+        const fxrt_ray_record &r = t[i];
+        Children &p = c[r.parent];
+        if (r.kind == FXRT_RAY_REFLECTED) {
+            p.reflected++;
+            p.reflected_carries_nothing = p.reflected_carries_nothing && r.weight.x == 0 && r.weight.y == 0 &&
+                                          r.weight.z == 0;
+        }
+        p.refracted += r.kind == FXRT_RAY_REFRACTED;
+        p.shadows += r.kind == FXRT_RAY_SHADOW;
+    }
+    return c;
+}
+
+double dbl(fx_real v) { return (double)to_ld(v); }
+
+} // namespace
+
+// The SPD's rules 8 to 10 (fxrt_trace_options.spd): below the depth limit every
+// hit on a reflective or transmitting surface has a mirror ray, also where it
+// carries nothing (the glass ball without mirror weight) and where it carries
+// less than min_weight (the faint mirror), and on total internal reflection; a
+// transmitting one also a refracted ray exactly where Snell's law lets light
+// through; a shadow ray only toward a light the surface faces from the ray's
+// side, also on the glass.  Without spd, rays that carry nothing (or less than
+// min_weight) are not traced.  With min_weight 0 both give the same colour.
+TEST(RayTree, SpdTreeHasAMirrorRayAtEveryReflectiveOrTransmittingHit)
+{
+    SpdScene s;
+    ASSERT_EQ(s.prepare(), FXRT_OK);
+    const uint32_t depth = FXRT_MAX_DEPTH;
+    int glass_hits[2] = {0, 0}, leaving = 0, totally_reflected = 0, inside_unlit = 0, faint_hits = 0, prism_hits = 0;
+    Tree t;
+    for (int y = -12; y <= 12; y++)
+        for (int x = -16; x <= 16; x++) {
+            fxrt_ray eye = {fx_vec3_make(0, 0, 0), fx_vec3_normalize(vec(x / 12.0L, y / 12.0L, -3)), 0};
+            const std::string where = "eye ray " + std::to_string(x) + "," + std::to_string(y);
+            fx_vec3 colour[2];
+            bool split = false; // into wavelength bands
+            for (uint8_t spd = 0; spd <= 1; spd++) {
+                fxrt_trace_options o{depth, 0, 0, spd};
+                fxrt_ray_tree_init(&t.tree, t.records.data(), (uint32_t)t.records.size());
+                fxrt_stats st{};
+                colour[spd] = fxrt_trace(&s.scene, &eye, &o, nullptr, &st, &t.tree);
+                ASSERT_EQ(t.tree.count, t.tree.needed) << where;
+                check_shape(s.scene, t, where);
+                std::vector<Children> c = children_of(t);
+                uint64_t reflected = 0, refracted = 0;
+                for (uint32_t i = 0; i < t.tree.count; i++) {
+                    const fxrt_ray_record &r = t[i];
+                    reflected += r.kind == FXRT_RAY_REFLECTED;
+                    refracted += r.kind == FXRT_RAY_REFRACTED;
+                    split = split || r.band != 0;
+                    if (r.kind == FXRT_RAY_SHADOW || !r.hit) continue;
+                    const std::string rec = where + (spd ? " spd" : "") + " record " + std::to_string(i);
+                    const bool below = r.depth < depth;
+                    if (r.material == SpdScene::DIFFUSE) {
+                        EXPECT_EQ(c[i].reflected + c[i].refracted, 0) << rec;
+                        continue;
+                    }
+                    const fxrt_sphere &sp = s.scene.spheres[r.primitive];
+                    fx_vec3 p = fxrt_ray_at(&r.ray, r.t);
+                    double nx = dbl(p.x) - dbl(sp.center.x), ny = dbl(p.y) - dbl(sp.center.y),
+                           nz = dbl(p.z) - dbl(sp.center.z);
+                    double nl = std::sqrt(nx * nx + ny * ny + nz * nz);
+                    double side = (nx * dbl(r.ray.direction.x) + ny * dbl(r.ray.direction.y) +
+                                   nz * dbl(r.ray.direction.z)) / nl; // > 0: leaving
+                    // rule 10: a shadow ray exactly when the surface faces the light from the ray's side
+                    const fx_vec3 &q = s.scene.lights[0].position;
+                    double lx = dbl(q.x) - dbl(p.x), ly = dbl(q.y) - dbl(p.y), lz = dbl(q.z) - dbl(p.z);
+                    double facing = (nx * lx + ny * ly + nz * lz) * (side > 0 ? -1 : 1) /
+                                    (nl * std::sqrt(lx * lx + ly * ly + lz * lz));
+                    if (std::fabs(facing) > 1e-3) {
+                        EXPECT_EQ(c[i].shadows, facing > 0 ? 1 : 0) << rec;
+                        inside_unlit += spd && side > 0 && facing < 0;
+                    }
+                    if (r.material == SpdScene::FAINT) {
+                        // min_weight 0: both modes trace it; the min_weight case is below
+                        EXPECT_EQ(c[i].reflected, below ? 1 : 0) << rec;
+                        faint_hits += spd;
+                        continue;
+                    }
+                    // the glass balls
+                    EXPECT_EQ(c[i].reflected, spd && below ? 1 : 0) << rec << ": the mirror ray at a transmitter";
+                    if (c[i].reflected) {
+                        EXPECT_TRUE(c[i].reflected_carries_nothing) << rec << ": no mirror weight, no Fresnel terms";
+                    }
+                    if (r.material == SpdScene::PRISM) {
+                        prism_hits += spd && below;
+                        if (below && side < 0) {
+                            EXPECT_GE(c[i].refracted, 1) << rec << ": entering, light always gets in";
+                        }
+                        continue;
+                    }
+                    glass_hits[spd] += below;
+                    const double n = (double)SpdScene::kIor;
+                    const double sin2_t = (side > 0 ? n * n : 1 / (n * n)) * (1 - side * side);
+                    if (!below || std::fabs(sin2_t - 1) < 1e-3) continue; // no children, or at the critical angle
+                    EXPECT_EQ(c[i].refracted, sin2_t < 1 ? 1 : 0) << rec << ": Snell's law";
+                    if (spd && side > 0) {
+                        leaving++;
+                        totally_reflected += sin2_t > 1;
+                    }
+                }
+                EXPECT_EQ(st.reflected_rays, reflected) << where;
+                EXPECT_EQ(st.refracted_rays, refracted) << where;
+            }
+            // the same bits, but where a split's bands are added in another order
+            // (without a mirror ray the last band takes its slot): float and
+            // double round their sums by the order, Q16.16 adds exactly
+            if (kFixed || !split) {
+                EXPECT_EQ(std::memcmp(&colour[0], &colour[1], sizeof colour[0]), 0)
+                    << where << ": the rays spd adds carry nothing";
+            } else {
+                EXPECT_NEAR((double)to_ld(colour[0].x), (double)to_ld(colour[1].x), 1e-6) << where;
+                EXPECT_NEAR((double)to_ld(colour[0].y), (double)to_ld(colour[1].y), 1e-6) << where;
+                EXPECT_NEAR((double)to_ld(colour[0].z), (double)to_ld(colour[1].z), 1e-6) << where;
+            }
+        }
+    std::printf("spd tree: %d glass hits below the depth limit, %d leaving it (%d totally reflected), %d hits on the"
+                " inside facing away from the light, %d on the faint mirror, %d on the dispersive ball\n",
+                glass_hits[1], leaving, totally_reflected, inside_unlit, faint_hits, prism_hits);
+    EXPECT_GT(glass_hits[1], glass_hits[0]) << "the mirror rays inside the ball meet it again";
+    EXPECT_GT(glass_hits[1], 300);
+    EXPECT_GT(leaving, 100);
+    EXPECT_EQ(totally_reflected, 0) << "light that got into a ball meets it below the critical angle";
+    EXPECT_GT(inside_unlit, 10);
+    EXPECT_GT(faint_hits, 10);
+    if (FXRT_DISPERSION) {
+        EXPECT_GT(prism_hits, 10);
+    }
+
+    // From inside the glass ball, square to the radius at 0.9 of it: every bounce
+    // is beyond the critical angle (sin i = 0.9 > 1 / 1.5).  The SPD's tree is a
+    // chain of mirror rays of weight 0; without spd there is no child at all.
+    const fxrt_sphere &ball = s.scene.spheres[0];
+    fxrt_ray inside = {fx_vec3_add(ball.center, fx_vec3_make(0, fx_mul(ball.radius, from_ld(0.9L)), 0)),
+                       fx_vec3_make(FX_ONE, 0, 0), 0};
+    for (uint8_t spd = 0; spd <= 1; spd++) {
+        fxrt_trace_options o{depth, 0, 0, spd};
+        fxrt_stats st{};
+        fxrt_trace(&s.scene, &inside, &o, nullptr, &st, nullptr);
+        EXPECT_EQ(st.reflected_rays, spd ? depth - 1 : 0u) << "spd " << (int)spd << ": one mirror ray per level";
+        EXPECT_EQ(st.refracted_rays, 0u) << "spd " << (int)spd << ": total internal reflection all the way";
+    }
+
+    // min_weight: the faint mirror's rays carry 0.001, less than 0.01; spd traces
+    // them all the same.
+    fxrt_ray at_faint = {fx_vec3_make(0, 0, 0), fx_vec3_normalize(fx_vec3_sub(s.scene.spheres[1].center, vec(0, 0, 0))),
+                         0};
+    for (uint8_t spd = 0; spd <= 1; spd++) {
+        fxrt_trace_options o{depth, from_ld(0.01L), 0, spd};
+        fxrt_stats st{};
+        fxrt_trace(&s.scene, &at_faint, &o, nullptr, &st, nullptr);
+        EXPECT_EQ(st.primary_hits, 1u);
+        EXPECT_EQ(st.reflected_rays, spd ? 1u : 0u) << "spd " << (int)spd;
+    }
+}
+
 // A full array: the records that fit are kept (the first ones, as in a tree
 // with room), the rest are counted; the colour is the same.
 TEST(RayTree, FullArrayIsReportedNotOverrun)

@@ -25,6 +25,7 @@ typedef struct fxrt_builtin {
     fx_real min_weight;
     uint8_t prepared;        /* 1: the scene comes with its fits, checked when they were made */
     uint8_t grid;            /* rays per side for FXRT_SAMPLING_GRID */
+    uint8_t spd;             /* 1: the SPD test procedure's ray tree (fxrt_trace_options.spd) */
 } fxrt_builtin;
 
 /* The built-in scene of that name, or NULL. */

@@ -45,10 +45,22 @@ typedef struct fxrt_stats {
 
 typedef struct fxrt_trace_options {
     uint32_t depth;     /* the deepest level of the tree, the eye ray being 1 */
-    fx_real min_weight; /* rays that would carry less are not traced; 0: all */
+    fx_real min_weight; /* rays that would carry less are not traced; 0: all that
+                         * carry any light */
     uint32_t seed;      /* the eye ray's random numbers (area lights, gloss): any
                          * value; fxrt_render sets it for each eye ray from its pixel
                          * and sample (fxrt_random.h) */
+    uint8_t spd;        /* 0: a ray is traced when it carries light (min_weight).
+                         * 1: the tree of the SPD's test procedure, whose rays its
+                         * statistics count: below the depth limit, every hit on a
+                         * reflective or transmitting surface spawns a mirror ray,
+                         * also on total internal reflection, and on a transmitting
+                         * one a refracted ray unless the light is totally
+                         * reflected, whatever their weights (min_weight is not
+                         * looked at).  With min_weight 0 the colour is the same,
+                         * as the rays added carry nothing (in the float and double
+                         * builds up to rounding: the bands of a dispersive split
+                         * may be added in another order). */
 } fxrt_trace_options;
 
 /* The shadow cache (fxrt_scene_blocked) the tracer keeps from one eye ray to the
@@ -135,8 +147,8 @@ typedef struct fxrt_render_options {
  * squares. */
 #define FXRT_ADAPTIVE_MAX_LEVELS 4
 
-/* Defaults: 160x120, all rows, depth 5, cut-off below what 8-bit output shows,
- * centre sampling, linear output. */
+/* Defaults: 160x120, all rows, depth 5, cut-off below what 8-bit output shows
+ * (not the SPD's tree), centre sampling, linear output. */
 void fxrt_render_defaults(fxrt_render_options *options);
 
 /* Receives row `row` of the image: width RGB triples.  Returns 0 to go on,

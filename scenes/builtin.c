@@ -31,6 +31,7 @@ fxrt_status fxrt_builtin_load(const fxrt_builtin *builtin, fxrt_scene *scene,
     options->height = builtin->height;
     options->trace.depth = builtin->depth;
     options->trace.min_weight = builtin->min_weight;
+    options->trace.spd = builtin->spd;
     options->sampling = builtin->sampling;
     options->sample_offset = builtin->sample_offset;
     options->grid = builtin->grid;

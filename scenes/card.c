@@ -57,5 +57,5 @@ static const fxrt_scene card = {
 
 const fxrt_builtin fxrt_builtin_card = {
     "card", "Heckbert's 1987 business-card scene: five spheres, two of them luminous",
-    &card, 32, 32, 3, FXRT_SAMPLING_CENTER, 0, 0, 0, 2,
+    &card, 32, 32, 3, FXRT_SAMPLING_CENTER, 0, 0, 0, 2, 0,
 };

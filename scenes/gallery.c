@@ -84,5 +84,5 @@ static const fxrt_scene gallery = {
 
 const fxrt_builtin fxrt_builtin_gallery = {
     "gallery", "every primitive and effect: plane, concave polygon, patches, cones, mirror, glass",
-    &gallery, 320, 240, 5, FXRT_SAMPLING_CENTER, FX_HALF, FX_CONST(0.5 / 255.0), 0, 2,
+    &gallery, 320, 240, 5, FXRT_SAMPLING_CENTER, FX_HALF, FX_CONST(0.5 / 255.0), 0, 2, 0,
 };

@@ -60,5 +60,5 @@ static const fxrt_scene prism = {
 
 const fxrt_builtin fxrt_builtin_prism = {
     "prism", "dispersion: a glass prism and ball split a striped wall's edges into rainbows",
-    &prism, 320, 240, 5, FXRT_SAMPLING_GRID, FX_HALF, FX_CONST(0.5 / 255.0), 0, 2,
+    &prism, 320, 240, 5, FXRT_SAMPLING_GRID, FX_HALF, FX_CONST(0.5 / 255.0), 0, 2, 0,
 };

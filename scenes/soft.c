@@ -53,5 +53,5 @@ static const fxrt_scene soft = {
 
 const fxrt_builtin fxrt_builtin_soft = {
     "soft", "distribution effects: soft shadows of area lights, glossy balls, depth of field",
-    &soft, 320, 240, 5, FXRT_SAMPLING_GRID, FX_HALF, FX_CONST(0.5 / 255.0), 0, 4,
+    &soft, 320, 240, 5, FXRT_SAMPLING_GRID, FX_HALF, FX_CONST(0.5 / 255.0), 0, 4, 0,
 };

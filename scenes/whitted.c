@@ -42,5 +42,5 @@ static const fxrt_scene whitted = {
 
 const fxrt_builtin fxrt_builtin_whitted = {
     "whitted", "after Whitted's 1980 image: checkered floor, glass and mirror spheres, blue sky",
-    &whitted, 320, 240, 5, FXRT_SAMPLING_CENTER, FX_HALF, FX_CONST(0.5 / 255.0), 0, 2,
+    &whitted, 320, 240, 5, FXRT_SAMPLING_CENTER, FX_HALF, FX_CONST(0.5 / 255.0), 0, 2, 0,
 };

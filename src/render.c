@@ -10,6 +10,8 @@ void fxrt_render_defaults(fxrt_render_options *o)
     o->row_end = 0;
     o->trace.depth = FXRT_MAX_DEPTH;
     o->trace.min_weight = FX_CONST(0.5 / 255.0); /* below half an 8-bit step */
+    o->trace.seed = 0;
+    o->trace.spd = 0;
     o->sampling = FXRT_SAMPLING_CENTER;
     o->grid = 2;
     o->adaptive_levels = 2;

@@ -10,6 +10,11 @@
  *         push the refracted ray, unless total internal reflection (weight x kt)
  *         push the reflected ray                (weight x kr)
  *
+ * A child that would carry less than options->min_weight, or nothing, is not
+ * pushed.  The SPD's test procedure (options->spd) pushes every child whatever
+ * its weight, and a mirror ray at every transmitting surface too, of weight 0
+ * where it carries nothing (no Fresnel terms): the tree its statistics count.
+ *
  * A ray's weight is the product of the coefficients on its path, so the pixel is
  * the sum of weight x local colour over the tree, which is what the recursion
  * computes.  Given a tree (fxrt_ray_tree.h), each ray is recorded as it is taken
@@ -36,7 +41,10 @@
  * (d - 1) + FXRT_BANDS + 1 (it splits): d + FXRT_BANDS rays, with d < depth,
  * so at most depth - 1 + FXRT_BANDS <= FXRT_MAX_DEPTH + FXRT_BANDS - 1 (and
  * depth without dispersion): one less than FXRT_TRACE_STACK.  depth is clamped
- * to FXRT_MAX_DEPTH below, and that clamp is what bounds every write.
+ * to FXRT_MAX_DEPTH below, and that clamp is what bounds every write.  The
+ * bound counts every child a ray can have; the weights (or the SPD's tree,
+ * which ignores them) only decide which of them are pushed, so it holds in both
+ * modes.
  */
 #include "shade.h"
 
@@ -77,6 +85,7 @@ typedef struct tree_walk {
     unsigned pending;
     fx_real min_weight;
     int recording;
+    uint8_t spd; /* every child, whatever its weight (options->spd) */
 } tree_walk;
 
 /* What a ray found where it hit, for its children. */
@@ -120,11 +129,11 @@ FX_INLINE pending_ray *child_at(tree_walk *w, unsigned i, const pending_ray *r, 
 }
 
 /* The next slot of the stack as such a child; NULL when it would carry too
- * little to be worth tracing. */
+ * little to be worth tracing (never in the SPD's tree). */
 FX_INLINE pending_ray *push_child(tree_walk *w, const pending_ray *r, const surface *s, fx_vec3 weight,
                                   uint32_t branch)
 {
-    if (!worth_tracing(weight, w->min_weight))
+    if (!worth_tracing(weight, w->min_weight) && !w->spd)
         return 0;
     return child_at(w, w->pending++, r, s, weight, branch);
 }
@@ -207,7 +216,7 @@ static void split_into_bands(tree_walk *w, const pending_ray *r, const surface *
             fill_refracted(c, s, direction, band);
     }
     kr = fx_vec3_mul(r->weight, kr);
-    if (worth_tracing(kr, w->min_weight)) {
+    if (worth_tracing(kr, w->min_weight) || w->spd) {
         fill_reflected(child_at(w, mirror, r, s, kr, 0), r, s);
     } else { /* no mirror ray: the last band takes its slot */
         w->pending--;
@@ -299,6 +308,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 #endif
     w.min_weight = options->min_weight;
     w.recording = tree != 0;
+    w.spd = options->spd;
     w.stack[0].ray = *eye;
     w.stack[0].weight = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
     w.seed[0] = options->seed;
@@ -373,7 +383,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
                         fill_refracted(c, &s, refracted, band);
                 }
             }
-            if (kr > 0) {
+            if (kr > 0 || (kt > 0 && w.spd)) { /* the SPD's tree: at every transmitter */
                 pending_ray *c = push_child(&w, &r, &s, fx_vec3_scale(r.weight, kr), 0);
                 if (c)
                     fill_reflected(c, &r, &s);
