@@ -4,7 +4,9 @@
  *
  *     nff2c_render WIDTH HEIGHT center|corners|grid OUT.ppm
  *
- * (grid: the tables' own grid, fxrt_builtin.grid, rays per side.)
+ * (grid: the tables' own grid, fxrt_builtin.grid, rays per side.)  Prints the
+ * render's ray counts on standard output as fxrt --stats names them
+ * (primary_rays, primary_hits, shadow_rays, reflected_rays, refracted_rays).
  *
  * Built with the tables (-DNFF2C_SCENE=fxrt_builtin_NAME) and a library.  The
  * tree check rebuilds the BVH of the tables' scene with fxrt_bvh_build and
@@ -93,6 +95,7 @@ int main(int argc, char **argv)
     fxrt_ppm ppm;
     fxrt_row_output rows;
     fxrt_status status;
+    fxrt_stats stats;
     void *workspace;
     size_t size;
     FILE *out;
@@ -127,10 +130,15 @@ int main(int argc, char **argv)
     rows.sink = fxrt_ppm_row;
     rows.context = &ppm;
     status = fxrt_ppm_begin(&ppm, file_sink, out, options.width, options.height, 0);
+    memset(&stats, 0, sizeof stats);
     if (status == FXRT_OK)
-        status = fxrt_render(&scene, &options, workspace, size, &rows, NULL);
+        status = fxrt_render(&scene, &options, workspace, size, &rows, &stats);
     free(workspace);
     if (fclose(out) != 0 || status != FXRT_OK)
         return fail(status != FXRT_OK ? fxrt_status_text(status) : "cannot write the output file");
+    printf("primary_rays: %llu\nprimary_hits: %llu\nshadow_rays: %llu\nreflected_rays: %llu\nrefracted_rays: %llu\n",
+           (unsigned long long)stats.primary_rays, (unsigned long long)stats.primary_hits,
+           (unsigned long long)stats.shadow_rays, (unsigned long long)stats.reflected_rays,
+           (unsigned long long)stats.refracted_rays);
     return 0;
 }

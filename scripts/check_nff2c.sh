@@ -6,7 +6,8 @@
 # tree in the tables is the one fxrt builds at run time (host_tests/nff2c_render.c);
 # host_tests/nff_distribution.nff (every #fxrt directive: gloss, dispersion, area
 # lights, a thin lens) the same way, also with grid sampling at the tables' own
-# grid (fxrt_builtin.grid);
+# grid (fxrt_builtin.grid); gears_1 with --spd, whose tables' render also counts
+# the rays fxrt --spd counts (the SPD's ray tree: fxrt_builtin.spd);
 # a bad file or a bad option is refused (exit 1 / 2) and leaves no output file;
 # an output that cannot be created is exit 1.
 # (The board test renders nff2c's balls_2 on every board, byte for byte as the
@@ -65,7 +66,7 @@ for f in "$spd"/*_1.nff; do
     for tables in "$name" "$name-nobvh"; do
         gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$tables.c" "$bin/libfxrt.a" \
             -o "$tmp/$tables-render" -lm
-        "$tmp/$tables-render" ${size%x*} ${size#*x} center "$tmp/$tables.ppm" 2>"$tmp/err" ||
+        "$tmp/$tables-render" ${size%x*} ${size#*x} center "$tmp/$tables.ppm" >/dev/null 2>"$tmp/err" ||
             { echo "check_nff2c: $tables: $(cat "$tmp/err")"; exit 1; }
         cmp -s "$tmp/$name-desktop.ppm" "$tmp/$tables.ppm" ||
             { echo "check_nff2c: $tables: the image from the tables differs from fxrt's"; exit 1; }
@@ -85,10 +86,34 @@ gcc $warnings $render_flags -Iinclude -DNFF2C_SCENE="fxrt_builtin_$name" -c host
 gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$name.c" "$bin/libfxrt.a" -o "$tmp/$name-render" -lm
 for sampling in center grid; do
     "$bin/fxrt" "$f" --size $size --sampling "$sampling$([ $sampling = grid ] && echo :2)" -o "$tmp/$name-desktop.ppm"
-    "$tmp/$name-render" ${size%x*} ${size#*x} $sampling "$tmp/$name.ppm" 2>"$tmp/err" ||
+    "$tmp/$name-render" ${size%x*} ${size#*x} $sampling "$tmp/$name.ppm" >/dev/null 2>"$tmp/err" ||
         { echo "check_nff2c: $name: $(cat "$tmp/err")"; exit 1; }
     cmp -s "$tmp/$name-desktop.ppm" "$tmp/$name.ppm" ||
         { echo "check_nff2c: $name: the image from the tables differs from fxrt's ($sampling sampling)"; exit 1; }
+done
+n=$((n + 1))
+# --spd: the tables carry the SPD's ray tree (fxrt_builtin.spd), so the board
+# traces the rays fxrt --spd counts: gears_1's transmitters have no mirror
+# weight, and their mirror rays (which carry nothing, so the image is the same
+# without them) show only in the counts
+f="$spd/gears_1.nff"
+name=gears_1_spd
+"$bin/nff2c" --spd --name "$name" "$f" -o "$tmp/$name.c"
+compiles "$tmp/$name.c" "$name" gcc --spd --name "$name" "$f"
+gcc $warnings $render_flags -Iinclude -DNFF2C_SCENE="fxrt_builtin_$name" -c host_tests/nff2c_render.c \
+    -o "$tmp/$name-render.o"
+gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$name.c" "$bin/libfxrt.a" -o "$tmp/$name-render" -lm
+"$bin/fxrt" "$f" --spd --size $size --stats -o "$tmp/$name-desktop.ppm" 2>"$tmp/$name-desktop.stats"
+"$tmp/$name-render" ${size%x*} ${size#*x} corners "$tmp/$name.ppm" >"$tmp/$name.stats" 2>"$tmp/err" ||
+    { echo "check_nff2c: $name: $(cat "$tmp/err")"; exit 1; }
+cmp -s "$tmp/$name-desktop.ppm" "$tmp/$name.ppm" ||
+    { echo "check_nff2c: $name: the image from the tables differs from fxrt --spd's"; exit 1; }
+grep -q "^reflected_rays: [1-9]" "$tmp/$name.stats" ||
+    { echo "check_nff2c: $name: no reflected rays in the tables' --spd render"; exit 1; }
+for count in primary_rays primary_hits shadow_rays reflected_rays refracted_rays; do
+    [ "$(grep "^$count: " "$tmp/$name.stats")" = "$(grep "^$count: " "$tmp/$name-desktop.stats")" ] ||
+        { echo "check_nff2c: $name: $count of the tables' render differs from fxrt --spd's:" \
+               "$(grep "^$count: " "$tmp/$name.stats") against $(grep "^$count: " "$tmp/$name-desktop.stats")"; exit 1; }
 done
 n=$((n + 1))
 # the render program with clang's strict warnings too (the loop builds it with gcc)

@@ -66,7 +66,8 @@ static void help(void)
            "                      name without folder and .nff, e.g. balls_2)\n"
            "  -o FILE             the C file to write, '-' for standard output (the default)\n"
            "  --spd               the SPD procedure: 512x512, one-sided opaque surfaces,\n"
-           "                      corner sampling, depth 5, no adaptive cut-off (as fxrt --spd)\n"
+           "                      corner sampling, depth 5, no adaptive cut-off, a reflection\n"
+           "                      ray at every reflective or transmitting hit (as fxrt --spd)\n"
            "  --two-sided         opaque surfaces seen from both sides also with --spd\n"
            "  --lighting KIND     spd (default), notes or raw (as fxrt --lighting)\n"
            "  --scale K           coordinates times 2^K (%d..%d) instead of the reader's choice\n"
@@ -321,7 +322,7 @@ static void write_scene(FILE *out, const fxrt_scene *s, const char *name, const 
     fprintf(out, "    \"%s\", \"from %s by nff2c\", &scene, %u, %u, %u, %u,\n    ", name, source,
             o->width, o->height, o->trace.depth, o->sampling);
     real(out, o->sample_offset), fputs(", ", out), real(out, o->trace.min_weight);
-    fprintf(out, ", 1, %u,\n};\n", o->grid);
+    fprintf(out, ", 1, %u, %u,\n};\n", o->grid, o->trace.spd);
 }
 
 static int valid_identifier(const char *s)

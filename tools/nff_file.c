@@ -159,6 +159,7 @@ void nff_file_render_options(const fxrt_nff_info *info, int spd, fxrt_render_opt
         options->sampling = FXRT_SAMPLING_CORNERS;
         options->trace.depth = 5;
         options->trace.min_weight = 0;
+        options->trace.spd = 1;
     }
 }
 

@@ -23,7 +23,8 @@ int nff_file_load(const char *program, const char *path, const fxrt_nff_options 
 
 /* The render settings of an NFF scene: the file's resolution (512x512 when it
  * gives none) and the library's defaults; with spd, the SPD test procedure
- * (NFF.md: 512x512, rays through pixel corners, depth 5, no adaptive cut-off). */
+ * (NFF.md: 512x512, rays through pixel corners, depth 5, no adaptive cut-off,
+ * a mirror ray at every reflective or transmitting hit: fxrt_trace_options.spd). */
 void nff_file_render_options(const fxrt_nff_info *info, int spd, fxrt_render_options *options);
 
 void nff_file_free(nff_file_arrays *arrays);
