@@ -1,16 +1,17 @@
 /* card.c - the scene of Paul Heckbert's 1987 business-card ray tracer.
  *
- * Five spheres, two of them luminous, lit only by those; ambient 0.02 grey, which
- * is also what a ray that hits nothing returns; 32x32 pixels, depth 3, the eye at
- * the origin looking along +y with z up, column x and row y seen along
- * (x - 16, 16 / tan(12.5 deg), 16 - y): a pin-hole of 25 degrees with the rays
- * through pixel corners (sample offset 0).  The card's own mapping of its
- * coefficients: kd weights the ambient and the light from luminous spheres (both
- * filtered by the colour), ks the mirror ray, kt the refracted ray, kl the
- * sphere's own glow.  Its normal at a hit points into the sphere, so -D.N is
- * negative when a ray enters; it then turns the normal to face the ray and
- * refracts with eta = 1/ir, and with eta = ir when the ray leaves: in the
- * physical convention (eta = n1/n2) an index of refraction of ir.
+ * Five spheres, three of them luminous (the orange one faintly, kl 0.05), lit
+ * only by those; ambient 0.02 grey, which is also what a ray that hits nothing
+ * returns; 32x32 pixels, depth 3, the eye at the origin looking along +y with z
+ * up, column x and row y seen along (x - 16, 16 / tan(12.5 deg), 16 - y): a
+ * pin-hole of 25 degrees with the rays through pixel corners (sample offset 0).
+ * The card's own mapping of its coefficients: kd weights the ambient and the
+ * light from luminous spheres (both filtered by the colour), ks the mirror ray,
+ * kt the refracted ray, kl the sphere's own glow.  Its normal at a hit points
+ * into the sphere, so -D.N is negative when a ray enters; it then turns the
+ * normal to face the ray and refracts with eta = 1/ir, and with eta = ir when
+ * the ray leaves: in the physical convention (eta = n1/n2) an index of
+ * refraction of ir.
  */
 #include "fxrt_builtin.h"
 
@@ -56,6 +57,6 @@ static const fxrt_scene card = {
 };
 
 const fxrt_builtin fxrt_builtin_card = {
-    "card", "Heckbert's 1987 business-card scene: five spheres, two of them luminous",
+    "card", "Heckbert's 1987 business-card scene: five spheres, three of them luminous",
     &card, 32, 32, 3, FXRT_SAMPLING_CENTER, 0, 0, 0, 2, 0,
 };
