@@ -1,14 +1,17 @@
 /* card.c - the scene of Paul Heckbert's 1987 business-card ray tracer.
  *
- * Five spheres, two of them luminous, lit only by those; ambient 0.02 grey, which
- * is also what a ray that hits nothing returns; 32x32 pixels, depth 3, the eye at
- * the origin looking along +y with z up, column x and row y seen along
- * (x - 16, 16 / tan(12.5 deg), 16 - y): a pin-hole of 25 degrees with the rays
- * through pixel corners (sample offset 0).  The card's own mapping of its
- * coefficients: kd weights the ambient and the light from luminous spheres (both
- * filtered by the colour), ks the mirror ray, kt the refracted ray, kl the
- * sphere's own glow; its refraction uses eta = ir when entering, which in the
- * physical convention (eta = n1/n2) is an index of 1/ir.
+ * Five spheres, three of them luminous (the orange one faintly, kl 0.05), lit
+ * only by those; ambient 0.02 grey, which is also what a ray that hits nothing
+ * returns; 32x32 pixels, depth 3, the eye at the origin looking along +y with z
+ * up, column x and row y seen along (x - 16, 16 / tan(12.5 deg), 16 - y): a
+ * pin-hole of 25 degrees with the rays through pixel corners (sample offset 0).
+ * The card's own mapping of its coefficients: kd weights the ambient and the
+ * light from luminous spheres (both filtered by the colour), ks the mirror ray,
+ * kt the refracted ray, kl the sphere's own glow.  Its normal at a hit points
+ * into the sphere, so -D.N is negative when a ray enters; it then turns the
+ * normal to face the ray and refracts with eta = 1/ir, and with eta = ir when
+ * the ray leaves: in the physical convention (eta = n1/n2) an index of
+ * refraction of ir.
  */
 #include "fxrt_builtin.h"
 
@@ -19,7 +22,7 @@
 /* colour, kd, ks, kt, kl, ir -> an fxrt material */
 #define CARD(r, g, b, kd, ks, kt, kl, ir)                                                          \
     {RGB(r, g, b), ZERO, 0, FX_CONST(kd), FX_CONST(kd), 0, 0, FX_CONST(ks), FX_CONST(kt),           \
-     FX_CONST(1.0 / (ir)), ZERO, RGB((kl) * (r), (kl) * (g), (kl) * (b)), 0, FXRT_FRESNEL_OFF,      \
+     FX_CONST(ir), ZERO, RGB((kl) * (r), (kl) * (g), (kl) * (b)), 0, FXRT_FRESNEL_OFF,      \
      FXRT_PATTERN_NONE, 0, 0}
 
 static const fxrt_material materials[] = {
@@ -54,6 +57,6 @@ static const fxrt_scene card = {
 };
 
 const fxrt_builtin fxrt_builtin_card = {
-    "card", "Heckbert's 1987 business-card scene: five spheres, two of them luminous",
-    &card, 32, 32, 3, FXRT_SAMPLING_CENTER, 0, 0, 0, 2,
+    "card", "Heckbert's 1987 business-card scene: five spheres, three of them luminous",
+    &card, 32, 32, 3, FXRT_SAMPLING_CENTER, 0, 0, 0, 2, 0,
 };
