@@ -245,7 +245,8 @@ def check_svg_memory(tmp, nff):
     else:
         print(f"ok   --ray-tree-svg at {w}x{h}: peak memory {peak / 2**20:.1f} MiB for a {image / 2**20:.0f} MiB image")
     for f in (out, svg):
-        os.unlink(f)
+        if os.path.exists(f):
+            os.unlink(f)
 
 
 def main():
@@ -254,9 +255,10 @@ def main():
             print(f"check_outputs: no {BIN}/{program} (make tools)")
             return 1
     with tempfile.TemporaryDirectory(prefix="fxrt-outputs-") as tmp:
-        nff = os.path.join(tmp, "empty.nff")  # only a background: fast to render, large to write
+        # a background and a sphere behind the camera: fast to render, large to write
+        nff = os.path.join(tmp, "background.nff")
         with open(nff, "w") as f:
-            f.write("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\nb 0.2 0.3 0.4\n")
+            f.write("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\nb 0.2 0.3 0.4\ns 0 0 50 1\n")
         # many spheres: nff2c writes their tables and tree for a while
         spheres = os.path.join(tmp, "spheres.nff")
         r = random.Random(1)
