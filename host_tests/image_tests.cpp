@@ -509,6 +509,35 @@ TEST(NffScenes, StressSceneStaysSane)
     }
 }
 
+// Flared cones (host_tests/flared_cones.nff: radius changing faster than height,
+// from slope 2 to -10000, seen from both sides and, with --spd, from the front
+// only), and the plain scene of the fixed build's old defect: a funnel from
+// radius 1 to 500 (and to 16000) over a length of 1, which it left out of the
+// image (21 and 18 dB against the double build).
+TEST(NffScenes, FlaredConesFixedAgainstDouble)
+{
+    struct Case {
+        std::string args, name;
+        double min_psnr;
+    };
+    std::vector<Case> cases = {{"host_tests/flared_cones.nff", "flared", 58.0},
+                               {"host_tests/flared_cones.nff --spd --size 320x240", "flared-spd", 65.5}};
+    for (const char *apex : {"500", "16000"}) {
+        std::string path = temp_dir() + "/funnel-" + apex + ".nff";
+        std::ofstream f(path);
+        f << "v\nfrom 0 0 -10\nat 0 0 0\nup 0 1 0\nangle 45\nhither 0.01\nresolution 320 240\n"
+             "b 0.2 0.3 0.5\nl 5 5 -5\nf 0.8 0.3 0.2 0.7 0.2 10 0 1\ns 1 1 0 0.5\n"
+             "f 0.3 0.8 0.3 0.7 0.2 10 0 1\nc 0 -3 0 1 0 -2 0 "
+          << apex << "\n";
+        cases.push_back({path, std::string("funnel-") + apex, std::string(apex) == "500" ? 77.0 : 59.0});
+    }
+    for (const Case &c : cases) {
+        double p = psnr(render("fxrt", c.args, c.name + "-fixed.ppm"), render("fxrt-double", c.args, c.name + "-double.ppm"));
+        std::printf("%s: fixed vs double PSNR %.2f dB\n", c.args.c_str(), p);
+        EXPECT_GE(p, c.min_psnr) << c.args;
+    }
+}
+
 TEST(CommandLine, NffFilesAndErrors)
 {
     // the file's resolution is the default size; the output is named after it

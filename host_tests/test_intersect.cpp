@@ -333,6 +333,192 @@ TEST(Intersect, ConeAgainstOracle)
     report("cone", e, kFixed ? 25 : 1, kFixed ? 25 : 1, kFixed ? 8e-3L : 2e-4L);
 }
 
+// Flared cones (|slope| > 1: lampshades, funnels, annuli nearly flat) of slopes up
+// to 30,000 and radii up to 8,000 against the long double quadratic, from
+// random rays at all angles and distances.  The oracle takes the cone as the
+// fixed build holds it, the axis and length of its fit: a Q16.16 unit axis
+// tilts a cone of radius R by up to R 2^-16.5 along it, as a polygon's fitted
+// normal tilts its plane (README, "Precision of the intersection routines").
+// Hit and miss must agree unless the oracle's answer changes when the wall moves
+// by a few ulps of its height or radius (the rounding of h is k times that in
+// the radius): a ray that touches the cone, or meets it at a rim.
+namespace {
+struct FlaredOracle {
+    D base, w, o, d;
+    ld length, r0, r1;
+    bool two_sided;
+    // the nearest hit with the wall moved outward by `shift` (radius units)
+    bool hit(ld shift, ld *t_hit) const
+    {
+        ld k = (r1 - r0) / length, a0 = r0 + shift, lo = std::min(r0, r1) + shift, hi = std::max(r0, r1) + shift;
+        // from near the cone, where the roots are not lost to cancellation (two
+        // of them a few ulps apart ten thousand units away would be): where the
+        // ray crosses the plane halfway up, or passes the axis closest
+        ld dw = dot(d, w), t0;
+        D dp = d - dw * w;
+        if (std::fabs(dw) > 0.1L)
+            t0 = (length / 2 - dot(o - base, w)) / dw;
+        else
+            t0 = -dot(o - base, dp) / dot(dp, dp);
+        D q = o + t0 * d - base;
+        ld hq = dot(q, w);
+        D qp = q - hq * w;
+        ld rq = a0 + k * hq;
+        ld qa = dot(dp, dp) - k * k * dw * dw, qb = dot(qp, dp) - k * rq * dw, qc = dot(qp, qp) - rq * rq;
+        ld disc = qb * qb - qa * qc;
+        if (disc < 0 || qa == 0) return false;
+        ld s = std::sqrt(disc), roots[2] = {(-qb - s) / qa, (-qb + s) / qa};
+        if (roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+        for (ld root : roots) {
+            D qq = q + root * d;
+            ld h = dot(qq, w), rho = len(qq - h * w);
+            root += t0;
+            if (root <= 0 || a0 + k * h < 0 || rho < lo || rho > hi) continue; // behind, the other nappe, off the rims
+            if (!two_sided && dot(unit(qq - h * w) - k * w, d) > 0) continue; // the inside, one-sided
+            *t_hit = root;
+            return true;
+        }
+        return false;
+    }
+};
+} // namespace
+
+TEST(Intersect, FlaredConeAgainstOracle)
+{
+    std::mt19937_64 gen(20270116); // its own stream: the other tests' inputs stay as they are
+    auto u = [&](ld lo, ld hi) { return lo + (hi - lo) * (ld)(gen() >> 11) / (ld)(1ull << 53); };
+    auto unit_vector = [&]() {
+        for (;;) {
+            D d = {u(-1, 1), u(-1, 1), u(-1, 1)};
+            if (dot(d, d) > 0.01 && dot(d, d) <= 1) return unit(d);
+        }
+    };
+    Errors e;
+    long cases = 0, two_sided_hits = 0;
+    for (int i = 0; i < 200000; i++) {
+        ld k = std::pow((ld)10, u(0.001L, 4.5L)) * (i % 2 ? 1 : -1);
+        ld small = i % 5 == 0 ? 0 : std::pow((ld)10, u(-2, 3)), length = std::pow((ld)10, u(-2, 1));
+        if (small + std::fabs(k) * length > 8000) length = (8000 - small) / std::fabs(k) * u(0.01L, 1);
+        ld big = small + std::fabs(k) * length;
+        D base = {u(-500, 500), u(-500, 500), u(-500, 500)}, axis = unit_vector();
+        fxrt_cone c;
+        c.base = v_of(base);
+        c.apex = v_of(base + length * axis);
+        c.base_radius = from_ld(k > 0 ? small : big);
+        c.apex_radius = from_ld(k > 0 ? big : small);
+        c.material = 0;
+        fxrt_cone_fit fit;
+        if (!fxrt_fit_cone(&c, &fit)) continue;
+        FlaredOracle x;
+        x.base = d_of(c.base);
+        x.w = unit(d_of(fit.axis));
+        x.length = to_ld(fit.length);
+        x.r0 = to_ld(c.base_radius);
+        x.r1 = to_ld(c.apex_radius);
+        ld kk = (x.r1 - x.r0) / x.length, lo = std::min(x.r0, x.r1), hi = std::max(x.r0, x.r1);
+        if (std::fabs(kk) <= 1.0001L) continue; // the other cone test's regime
+        cases++;
+        // a target on the wall or around its rims, then a ray toward it from near or far
+        ld rho_t = u(lo - 0.1L * (hi - lo) - 0.01L, hi + 0.1L * (hi - lo) + 0.01L);
+        D radial = unit(cross(x.w, unit_vector()));
+        D target = x.base + ((rho_t - x.r0) / kk) * x.w + std::max((ld)0, rho_t) * radial;
+        D origin = target + (i % 3 ? u(1, 60) : u(1, 2 * hi + 10)) * unit_vector();
+        fxrt_ray ray = make_ray(origin, target - origin);
+        x.o = d_of(ray.origin);
+        x.d = d_of(ray.direction);
+        x.two_sided = i % 4 == 0;
+        ld t_exact = 0, t_moved;
+        bool want = x.hit(0, &t_exact);
+        ld slack = (4 + 4 * std::fabs(kk)) * kUlp; // the wall's rounding, in radius
+        bool ambiguous = x.hit(slack, &t_moved) != want || x.hit(-slack, &t_moved) != want;
+        fx_real t;
+        bool got = (t = FX_MAX, fxrt_hit_cone(&c, &fit, x.two_sided, &ray, &t));
+        if (got != want) {
+            ASSERT_TRUE(ambiguous) << "case " << i << " got " << got << " k " << (double)kk << " L "
+                                   << (double)x.length << " r0 " << (double)x.r0 << " r1 " << (double)x.r1
+                                   << " t " << (double)t_exact;
+            e.grazing_disagreements++;
+            continue;
+        }
+        if (!got) {
+            e.misses++;
+            continue;
+        }
+        e.hits++;
+        two_sided_hits += x.two_sided;
+        D p = d_of(fxrt_ray_at(&ray, t)), qq = p - x.base;
+        ld h = dot(qq, x.w);
+        D exact_n = unit(unit(qq - h * x.w) - kk * x.w);
+        ld cosine = std::fabs(dot(exact_n, x.d));
+        if (ambiguous || cosine < 0.02) continue; // within about a degree of the wall
+        ld nerr = len(d_of(fxrt_cone_normal(&c, &fit, v_of(p))) - exact_n);
+        ld serr = std::fabs(len(qq - h * x.w) - (x.r0 + kk * h)) / std::sqrt(1 + kk * kk) / kUlp;
+        e.surface = std::max(e.surface, serr);
+        e.t = std::max(e.t, std::fabs(to_ld(t) - t_exact) / kUlp * cosine);
+        // a normal 655 ulps from the axis or less is the direction of a vector
+        // that short (its error grows as 1 / rho): left out of the bound
+        if (len(qq - h * x.w) >= 0.01L) e.normal = std::max(e.normal, nerr);
+    }
+    std::printf("flared cones: %ld cases, %ld hits on two-sided ones\n", cases, two_sided_hits);
+    EXPECT_LT(e.grazing_disagreements, cases / 1000);
+    report("flared cone", e, kFixed ? 3 : 1, kFixed ? 3 : 1, kFixed ? 1e-3L : 1e-6L);
+}
+
+// The funnel of the fixed build's old defect (radius 1 to 500 over a length of 1,
+// slope 499), with rays along its axis: each meets the wall where the radius is
+// the ray's distance from the axis, at height (rho - 1) / 499.
+TEST(Intersect, FlaredConeHandPicked)
+{
+    fxrt_cone c;
+    c.base = fx_vec3_make(0, 0, 0);
+    c.apex = fx_vec3_make(0, FX_ONE, 0);
+    c.base_radius = FX_ONE;
+    c.apex_radius = fx_from_int(500);
+    c.material = 0;
+    fxrt_cone_fit fit;
+    ASSERT_TRUE(fxrt_fit_cone(&c, &fit));
+    fxrt_ray ray;
+    ray.t_min = 0;
+    fx_real t;
+    const ld tol = kFixed ? 2 * kUlp : 1e-12L;
+    for (int rho : {2, 100, 499}) {
+        ld h = (ld)(rho - 1) / 499;
+        // from below, seen from outside: hit by a one-sided cone
+        ray.origin = fx_vec3_make(fx_from_int(rho), fx_from_int(-10), 0);
+        ray.direction = fx_vec3_make(0, FX_ONE, 0);
+        ASSERT_TRUE((t = FX_MAX, fxrt_hit_cone(&c, &fit, 0, &ray, &t))) << rho;
+        EXPECT_NEAR((double)to_ld(t), (double)(10 + h), (double)tol) << rho;
+        fx_real first = t;
+        EXPECT_TRUE((t = first + 1, fxrt_hit_cone(&c, &fit, 0, &ray, &t))); // the same hit just
+        EXPECT_EQ(t, first);                                                 // within t_max
+        EXPECT_FALSE((t = first, fxrt_hit_cone(&c, &fit, 0, &ray, &t)));
+        // from above, looking into the funnel: its inside, seen by a two-sided cone only
+        ray.origin = fx_vec3_make(fx_from_int(rho), fx_from_int(10), 0);
+        ray.direction = fx_vec3_make(0, -FX_ONE, 0);
+        EXPECT_FALSE((t = FX_MAX, fxrt_hit_cone(&c, &fit, 0, &ray, &t))) << rho;
+        ASSERT_TRUE((t = FX_MAX, fxrt_hit_cone(&c, &fit, 1, &ray, &t))) << rho;
+        EXPECT_NEAR((double)to_ld(t), (double)(10 - h), (double)tol) << rho;
+        // the normal faces down and out, tilted by 1/499 from the axis
+        fx_vec3 n = fxrt_cone_normal(&c, &fit, fxrt_ray_at(&ray, t));
+        EXPECT_NEAR((double)to_ld(n.y), -499 / std::sqrt(499.0 * 499 + 1), 1e-4);
+        EXPECT_NEAR((double)to_ld(n.x), 1 / std::sqrt(499.0 * 499 + 1), 1e-4);
+    }
+    // through the hole and beyond the rim: no hit
+    for (ld x : {0.5L, 0.0L, 500.5L, 2000.0L}) {
+        ray.origin = fx_vec3_make(from_ld(x), fx_from_int(-10), 0);
+        ray.direction = fx_vec3_make(0, FX_ONE, 0);
+        EXPECT_FALSE((t = FX_MAX, fxrt_hit_cone(&c, &fit, 1, &ray, &t))) << (double)x;
+    }
+    // a ray across the funnel halfway up meets its wall first from outside, where
+    // the radius is 250.5, for a one-sided cone as for a two-sided one
+    ray.origin = fx_vec3_make(fx_from_int(-1000), FX_CONST(0.5), 0);
+    ray.direction = fx_vec3_make(FX_ONE, 0, 0);
+    ASSERT_TRUE((t = FX_MAX, fxrt_hit_cone(&c, &fit, 0, &ray, &t)));
+    EXPECT_NEAR((double)to_ld(t), (double)(1000 - (1 + 0.5L * 499)), (double)(kFixed ? 16 * kUlp : 1e-9L));
+    ASSERT_TRUE((t = FX_MAX, fxrt_hit_cone(&c, &fit, 1, &ray, &t)));
+    EXPECT_NEAR((double)to_ld(t), (double)(1000 - (1 + 0.5L * 499)), (double)(kFixed ? 16 * kUlp : 1e-9L));
+}
+
 TEST(Intersect, HandPickedCases)
 {
     fxrt_sphere s;

@@ -106,7 +106,9 @@ typedef struct fxrt_plane_fit { /* the supporting plane of a polygon or patch */
 typedef struct fxrt_cone_fit {
     fx_vec3 axis;     /* unit, base to apex */
     fx_real length;   /* base to apex */
-    fx_real slope;    /* (apex_radius - base_radius) / length */
+    fx_real slope;    /* (apex_radius - base_radius) / length (fixed build: saturated
+                       * beyond the range; above 1 in size, a flared cone, the hit
+                       * is found without it) */
     uint8_t valid;
 } fxrt_cone_fit;
 

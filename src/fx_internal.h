@@ -7,6 +7,15 @@
 
 #include "fxrt_real.h"
 
+/* A function kept out of line (gcc and clang; elsewhere the compiler decides):
+ * for one of two alternatives a caller takes, so that the caller's frame holds
+ * neither and the deepest stack is that of the deeper one, not of both. */
+#if defined(__GNUC__) || defined(__clang__)
+#define FX__NOINLINE __attribute__((noinline))
+#else
+#define FX__NOINLINE
+#endif
+
 /* |a| as an unsigned number; exact for INT32_MIN too. */
 FX_INLINE uint32_t fx__magnitude(int32_t a)
 {

@@ -5,7 +5,8 @@
  * distances overflow beyond 181 units.  So squared lengths are summed exactly in
  * 64 bits, 2D edge tests use exact 64-bit cross products, and the cone, whose
  * quadratic has no such form, is solved from a start close to it, in units
- * scaled by a power of two when it is larger than 64.
+ * scaled by a power of two when it is larger than 64; a flared cone (slope
+ * above 1) by Newton steps on its distance from the wall, in 64 bits.
  */
 #include "fxrt_intersect.h"
 
@@ -503,15 +504,275 @@ static int on_wall(const fxrt_cone *cone, const fxrt_cone_fit *fit, const fxrt_r
     return off <= slack && h >= fx_neg(slack) && h <= fx_add(fit->length, slack);
 }
 
-int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
-                  const fxrt_ray *ray, fx_real *t)
+/* ---- the flared cone: radius changing faster than height ------------------ */
+
+/* A cone whose slope k is steeper than 1 (a lampshade, a funnel, an annulus
+ * nearly flat) is a height over the radius rather than a radius over the
+ * height.  Its quadratic, solved as below, takes k^2, which leaves the Q16.16
+ * range beyond k = 181, and an end check on the height would misplace the rim
+ * by k times the height's rounding.  So it is solved as the root of
+ *
+ *   G(t) = L rho(t) - dr h(t) - L r0,
+ *
+ * L the length, dr = apex radius - base radius, r0 the base radius, h the height
+ * above the base and rho the distance from the axis of the point at t: L times
+ * the distance from the wall in radius (no slope in it, so no limit on the
+ * slope), zero on the cone, positive outside it.  rho is convex along the ray,
+ * so G is: Newton steps from a point where G > 0 approach the nearest root on
+ * that side without passing it (but for rounding), quadratically near it, and
+ * a step that would go uphill means there is no root that way.  From where the
+ * ray enters the sphere that holds the cone they find the entering root; from
+ * where it leaves it, the leaving one (the inside facing the ray).  G is
+ * evaluated in 64 bits from the Q16.16 point, to about an ulp of the height
+ * and the radius; the rims are checked on the radius, and the roots depend on
+ * the ray and the cone only, not on t_max. */
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+typedef int64_t flare_wide; /* Q16 coordinates beyond 32 bits, G and G' in Q32 */
+#define FLARE_CONVERGED(step, scale) ((step) <= 16) /* ulps: the step after is far below one */
+#else
+typedef fx_real flare_wide;
+#if FXRT_NUMBER == FXRT_NUMBER_FLOAT
+#define FLARE_CONVERGED(step, scale) ((step) <= (scale) * (fx_real)(4 * FLT_EPSILON))
+#else
+#define FLARE_CONVERGED(step, scale) ((step) <= (scale) * (fx_real)(64 * DBL_EPSILON))
+#endif
+#endif
+#define FLARE_STEPS 24 /* a simple root takes 3 to 6; only a grazing ray goes on */
+
+typedef struct flare {
+    flare_wide o[3];   /* the ray's origin relative to the base */
+    fx_real d[3], w[3]; /* the ray's direction, the axis */
+    fx_real dw;        /* d . w */
+    fx_real length, dr, r0;
+    fx_real lo, hi;    /* the part of the ray in the bounding sphere, after t_min */
+    fx_real scale;     /* the size of the numbers, for the float builds' convergence test */
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    int32_t e;         /* |w|^2 - 1 in Q32: the rounded axis is unit only to ~2^-16 */
+#endif
+} flare;
+
+typedef struct flare_value {
+    flare_wide g, slope; /* G(t) and G'(t) */
+    flare_wide rho;      /* the distance from the axis (fixed: Q16) */
+} flare_value;
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+static int64_t round_q32(int64_t v) { return (v + 0x8000) >> 16; }
+static uint64_t magnitude64(int64_t v) { return v < 0 ? 0u - (uint64_t)v : (uint64_t)v; }
+
+/* G and G' at t.  |o + t d| stays within the padded bounding sphere, below
+ * 2^31.01 (flare_setup), L and the radii below 2^30: the squares sum below 2^64,
+ * the products stay below 2^62.  The height and the offset from the axis are
+ * taken along the unit vector of w: h = q . w / |w| and q - (q . w / |w|^2) w,
+ * to first order in e (which 10 units up would be 8 ulps). */
+static void flare_at(const flare *f, fx_real t, flare_value *v)
+{
+    int64_t q[3], s, h, p, along = 0;
+    fx_real rho_rate;
+    uint64_t rho2 = 0;
+    int i;
+    for (i = 0; i < 3; i++)
+        q[i] = f->o[i] + round_q32(fx__mul_s64(f->d[i], t));
+    s = round_q32(q[0] * f->w[0] + q[1] * f->w[1] + q[2] * f->w[2]); /* q . w */
+    h = s - ((s * f->e + ((int64_t)1 << 32)) >> 33);
+    s -= (s * f->e + ((int64_t)1 << 31)) >> 32;
+    for (i = 0; i < 3; i++) {
+        p = q[i] - round_q32(s * f->w[i]);
+        rho2 += magnitude64(p) * magnitude64(p);
+        along += p * f->d[i];
+    }
+    v->rho = (int64_t)fx__sqrt_u64(rho2);
+    /* rho' = p . d / rho, within [-1, 1] up to the rounding of d; 0 on the axis,
+     * where any value between is a slope of the kink */
+    rho_rate = v->rho > 0 ? (fx_real)(along / v->rho) : 0;
+    v->g = f->length * v->rho - f->dr * h - fx__mul_s64(f->length, f->r0);
+    v->slope = fx__mul_s64(f->length, rho_rate) - fx__mul_s64(f->dr, f->dw);
+}
+
+/* |num / den| in Q16 (num and den of one scale, den != 0), FX_MAX beyond the
+ * range.  |den| < 2^47.01 (flare_at's G'). */
+static fx_real flare_quotient(flare_wide num, flare_wide den)
+{
+    uint64_t n = magnitude64(num), d = magnitude64(den), whole = n / d, rest = n - whole * d;
+    if (whole >= (1u << 15) - 1)
+        return FX_MAX;
+    /* rest < d: shifted by 16 it stays below 2^64 */
+    return (fx_real)((whole << 16) + ((rest << 16) + d / 2) / d);
+}
+#else
+static void flare_at(const flare *f, fx_real t, flare_value *v)
+{
+    fx_vec3 d = fx_vec3_make(f->d[0], f->d[1], f->d[2]), w = fx_vec3_make(f->w[0], f->w[1], f->w[2]);
+    fx_vec3 q = fx_vec3_make(f->o[0] + t * d.x, f->o[1] + t * d.y, f->o[2] + t * d.z);
+    fx_real h = fx_vec3_dot(q, w);
+    fx_vec3 p = fx_vec3_sub(q, fx_vec3_scale(w, h));
+    v->rho = fx_vec3_length(p);
+    v->g = f->length * v->rho - f->dr * h - f->length * f->r0;
+    v->slope = f->length * (v->rho > 0 ? fx_vec3_dot(p, d) / v->rho : 0) - f->dr * f->dw;
+}
+
+static fx_real flare_quotient(flare_wide num, flare_wide den)
+{
+    fx_real q = fx_abs(num / den);
+    return q < FX_MAX ? q : FX_MAX; /* also for NaN */
+}
+#endif
+
+/* The frame of the search; 0 when the ray misses the bounding sphere (of radius
+ * L + the larger radius around the base, padded by 2^-12 for the rounding of
+ * the direction) after t_min. */
+static int flare_setup(const fxrt_cone *cone, const fxrt_cone_fit *fit, const fxrt_ray *ray, flare *f)
+{
+    fx_real wider = fx_max(cone->base_radius, cone->apex_radius);
+    f->d[0] = ray->direction.x, f->d[1] = ray->direction.y, f->d[2] = ray->direction.z;
+    f->w[0] = fit->axis.x, f->w[1] = fit->axis.y, f->w[2] = fit->axis.z;
+    f->dw = fx_vec3_dot(ray->direction, fit->axis);
+    f->length = fit->length;
+    f->dr = fx_sub(cone->apex_radius, cone->base_radius);
+    f->r0 = cone->base_radius;
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    {
+        int64_t o[3], b, v, bound, t_lo, t_hi;
+        uint64_t dist2 = 0, r2;
+        int32_t i;
+        /* within FXRT_COORD_LIMIT radii and length are below 2^14 units and
+         * differences of coordinates below 2^15; a unit direction */
+        if (f->length >= (1 << 30) || wider >= (1 << 30) || bits_beyond_two(ray->direction) ||
+            bits_beyond_two(fit->axis))
+            return 0;
+        /* d and w of unit length to 2^-10 (fxrt_fit_cone's axis is to 2^-15,
+         * the tracer's directions to 2^-12): the bounds above hold */
+        f->e = low_word(fit->axis);
+        i = low_word(ray->direction);
+        if (f->e > (1 << 22) || f->e < -(1 << 22) || i > (1 << 22) || i < -(1 << 22))
+            return 0;
+        o[0] = (int64_t)ray->origin.x - cone->base.x;
+        o[1] = (int64_t)ray->origin.y - cone->base.y;
+        o[2] = (int64_t)ray->origin.z - cone->base.z;
+        b = round_q32(o[0] * f->d[0] + o[1] * f->d[1] + o[2] * f->d[2]); /* -(the closest approach) */
+        for (i = 0; i < 3; i++) {
+            if (magnitude64(o[i]) >= ((uint64_t)1 << 31))
+                return 0;
+            f->o[i] = o[i];
+            v = o[i] - round_q32(b * f->d[i]); /* the base's offset from the ray, < 2^32 */
+            dist2 += (magnitude64(v) >> 1) * (magnitude64(v) >> 1); /* Q30, rounded down */
+        }
+        bound = (int64_t)f->length + wider;
+        bound += (bound >> 12) + 16;
+        r2 = (uint64_t)((bound + 1) >> 1) * (uint64_t)((bound + 1) >> 1); /* Q30, rounded up */
+        if (dist2 >= r2)
+            return 0;
+        v = 2 * (int64_t)fx__sqrt_u64(r2 - dist2) + 2; /* the half chord, Q16, rounded up */
+        t_lo = -b - v;
+        t_hi = -b + v;
+        f->scale = 0;
+        if (t_lo < ray->t_min)
+            t_lo = ray->t_min;
+        if (t_hi > FX_MAX)
+            t_hi = FX_MAX;
+        if (t_lo > t_hi)
+            return 0;
+        f->lo = (fx_real)t_lo;
+        f->hi = (fx_real)t_hi;
+    }
+#else
+    {
+        fx_vec3 o = fx_vec3_sub(ray->origin, cone->base);
+        fx_real b = fx_vec3_dot(o, ray->direction), bound = (f->length + wider) * (1 + FX_CONST(1.0 / 4096)), half;
+        fx_vec3 v = fx_vec3_sub(o, fx_vec3_scale(ray->direction, b));
+        fx_real dist2 = fx_vec3_dot(v, v);
+        if (!(dist2 < bound * bound))
+            return 0;
+        half = fx_sqrt(bound * bound - dist2);
+        f->o[0] = o.x, f->o[1] = o.y, f->o[2] = o.z;
+        f->lo = fx_max(-b - half, ray->t_min);
+        f->hi = -b + half;
+        f->scale = fx_abs(b) + bound;
+        if (!(f->lo <= f->hi))
+            return 0;
+    }
+#endif
+    return 1;
+}
+
+/* The root of G nearest to `from` (where G > 0) in the direction `up` (1) or
+ * down (0), within [f->lo, f->hi], into *t and *v; 0 when there is none.  The
+ * rounding of G' (of d . w above all) can carry a long first step past the
+ * root by about 2^-16 of its length; the steps from there come back. */
+static int flare_root(const flare *f, fx_real from, int up, fx_real *t, flare_value *v)
+{
+    fx_real step;
+    int i, toward;
+    *t = from;
+    flare_at(f, from, v);
+    if (v->g <= 0)
+        return 0;
+    for (i = 0; i < FLARE_STEPS; i++) {
+        /* The step heads for the root sought, before it (G > 0) or just
+         * past it (G < 0), when G falls toward it: G' < 0 for the entering
+         * root, > 0 for the leaving one. */
+        toward = up ? v->slope < 0 : v->slope > 0;
+        if (!toward)
+            return v->g <= 0; /* G > 0: it grows that way and has no root there;
+                               * G <= 0: past both roots of a ray that touches the cone */
+        /* a step too long for the number type is cut short: from any point
+         * before the root the steps go on toward it */
+        step = flare_quotient(v->g, v->slope);
+        if ((v->g > 0) == up ? step > fx_sub(f->hi, *t) : step > fx_sub(*t, f->lo))
+            return 0; /* the root lies beyond the sphere */
+        *t = (v->g > 0) == up ? fx_add(*t, step) : fx_sub(*t, step);
+        flare_at(f, *t, v);
+        if (FLARE_CONVERGED(step, f->scale))
+            return 1; /* the step after would be far below the rounding */
+    }
+    return 1; /* a ray that touches the cone: as close as it gets */
+}
+
+/* Whether a root is a hit: in (t_min, t_max) and on the cone between its rims. */
+static int flare_hit(const fxrt_cone *cone, const fxrt_ray *ray, fx_real t, fx_real t_max, flare_wide rho)
+{
+    return t > ray->t_min && t < t_max && rho >= fx_min(cone->base_radius, cone->apex_radius) &&
+           rho <= fx_max(cone->base_radius, cone->apex_radius);
+}
+
+/* fxrt_hit_cone for |slope| > 1 */
+static FX__NOINLINE int hit_flared_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
+                                        const fxrt_ray *ray, fx_real *t)
+{
+    flare f;
+    flare_value v;
+    fx_real root;
+    if (passes_wide_of_axis(cone, fit, ray, fx_add(fit->length, fx_max(cone->base_radius, cone->apex_radius))) ||
+        !flare_setup(cone, fit, ray, &f))
+        return 0;
+    if (flare_root(&f, f.lo, 1, &root, &v)) {
+        /* entering, the outside facing the ray: the nearest hit if on the cone */
+        if (flare_hit(cone, ray, root, *t, v.rho)) {
+            *t = root;
+            return 1;
+        }
+        if (root >= *t)
+            return 0; /* the other root is farther still */
+        f.lo = root;
+    } else if (v.g > 0) {
+        return 0; /* G > 0 from the start on: the ray misses the cone */
+    }
+    /* leaving, the inside facing the ray */
+    if (!two_sided || !flare_root(&f, f.hi, 0, &root, &v) || !flare_hit(cone, ray, root, *t, v.rho))
+        return 0;
+    *t = root;
+    return 1;
+}
+
+/* fxrt_hit_cone for |slope| <= 1 */
+static FX__NOINLINE int hit_cone_quadratic(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
+                                           const fxrt_ray *ray, fx_real *t)
 {
     fx_real t_min = ray->t_min, t_max = *t, bound, start, hq, dw, rq, a, b, c, h, roots[2], k = fit->slope;
     fx_vec3 q, qp, dp;
     unsigned shift = 0;
     int i, found;
-    if (!fit->valid)
-        return 0;
     /* Start the ray at the sphere around the base that holds the cone: no hit
      * lies before it, and what follows is small numbers only. */
     bound = fx_add(fit->length, fx_max(cone->base_radius, cone->apex_radius));
@@ -601,6 +862,17 @@ int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided
         found = 1;
     }
     return found;
+}
+
+int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
+                  const fxrt_ray *ray, fx_real *t)
+{
+    if (!fit->valid)
+        return 0;
+    /* one or the other, each out of line: the stack holds the frame of one */
+    if (fx_abs(fit->slope) > FX_ONE)
+        return hit_flared_cone(cone, fit, two_sided, ray, t);
+    return hit_cone_quadratic(cone, fit, two_sided, ray, t);
 }
 
 fx_vec3 fxrt_cone_normal(const fxrt_cone *cone, const fxrt_cone_fit *fit, fx_vec3 point)
