@@ -3,13 +3,16 @@
 // built-in scenes, the nearest hit (t, kind, index) and the shadow answer are the
 // same with and without the tree, and with and without a shadow cache; the build
 // stays within its node capacity and its depth bound, and every primitive is in
-// exactly one leaf.
+// one leaf, or is a copy of one that is.
 #include "test_support.h"
 #include "nff_support.h"
 #include <memory>
 
+#include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -38,13 +41,48 @@ struct Tree {
     }
 };
 
-// Every primitive once in the leaves, children after their parents, depth and
-// node count within bounds.
-void check_structure(const fxrt_scene &scene, const fxrt_bvh &bvh, const std::string &what)
+// What makes primitives copies to the tree: kind, the bits of their numbers,
+// and the sides they are seen from.
+std::vector<uint64_t> shape_key(const fxrt_scene &scene, uint8_t kind, uint32_t index)
+{
+    std::vector<uint64_t> key{kind};
+    auto add = [&](fx_real v) {
+        uint64_t bits = 0;
+        std::memcpy(&bits, &v, sizeof v);
+        key.push_back(bits);
+    };
+    auto add_vec = [&](fx_vec3 v) { add(v.x), add(v.y), add(v.z); };
+    uint16_t material = 0;
+    if (kind == FXRT_KIND_SPHERE) {
+        const fxrt_sphere &x = scene.spheres[index];
+        add_vec(x.center), add(x.radius), material = x.material;
+    } else if (kind == FXRT_KIND_POLYGON) {
+        const fxrt_polygon &x = scene.polygons[index];
+        key.push_back(x.count);
+        for (uint32_t i = 0; i < x.count; i++) add_vec(scene.vertices[x.first + i]);
+        material = x.material;
+    } else if (kind == FXRT_KIND_PATCH) {
+        const fxrt_patch &x = scene.patches[index];
+        for (int k = 0; k < 3; k++) add_vec(x.vertex[k]), add_vec(x.normal[k]);
+        material = x.material;
+    } else {
+        const fxrt_cone &x = scene.cones[index];
+        add_vec(x.base), add_vec(x.apex), add(x.base_radius), add(x.apex_radius), material = x.material;
+    }
+    const fxrt_material &m = scene.materials[material];
+    key.push_back(m.two_sided || m.transmit > 0);
+    return key;
+}
+
+// Every primitive at most once in the leaves, and one that is in none a copy of
+// one of lower index that is (two of them, for a sphere: a shadow feeler may
+// skip one); children after their parents, depth and node count within bounds.
+// Returns how many primitives the leaves hold.
+uint32_t check_structure(const fxrt_scene &scene, const fxrt_bvh &bvh, const std::string &what)
 {
     uint32_t n = fxrt_bvh_primitive_count(&scene);
-    ASSERT_EQ(bvh.ref_count, n) << what;
-    if (n == 0) return;
+    EXPECT_EQ(bvh.ref_count, n) << what;
+    if (n == 0 || bvh.ref_count != n) return 0;
     EXPECT_LE(bvh.node_count, 2 * n - 1) << what;
     EXPECT_LE(bvh.depth, (uint32_t)FXRT_BVH_MAX_DEPTH) << what;
     std::set<std::pair<int, uint32_t>> seen;
@@ -53,24 +91,42 @@ void check_structure(const fxrt_scene &scene, const fxrt_bvh &bvh, const std::st
     while (!todo.empty()) {
         auto [i, d] = todo.back();
         todo.pop_back();
-        ASSERT_LT(i, bvh.node_count) << what;
+        EXPECT_LT(i, bvh.node_count) << what;
+        if (i >= bvh.node_count) return 0;
         const fxrt_bvh_node &node = bvh.nodes[i];
         deepest = std::max(deepest, d);
         if (node.count == 0) {
-            ASSERT_GT(node.index, i) << what;
-            ASSERT_LT(node.index + 1, bvh.node_count) << what;
+            EXPECT_GT(node.index, i) << what;
+            EXPECT_LT(node.index + 1, bvh.node_count) << what;
+            if (node.index <= i || node.index + 1 >= bvh.node_count) return 0;
             todo.push_back({node.index, d + 1});
             todo.push_back({node.index + 1, d + 1});
         } else {
-            ASSERT_LE(node.index + node.count, bvh.ref_count) << what;
+            EXPECT_LE(node.index + node.count, bvh.ref_count) << what;
+            if (node.index + node.count > bvh.ref_count) return 0;
             for (uint32_t k = node.index; k < node.index + node.count; k++)
                 seen.insert({bvh.refs[k].kind, bvh.refs[k].index});
             leaf_refs += node.count;
         }
     }
     EXPECT_EQ(deepest, bvh.depth) << what;
-    EXPECT_EQ(leaf_refs, n) << what;
-    EXPECT_EQ(seen.size(), (size_t)n) << what;
+    EXPECT_EQ(seen.size(), (size_t)leaf_refs) << what << ": a primitive in two leaves";
+    if (leaf_refs == n) return leaf_refs;
+    // the ones left out: copies of ones in the leaves
+    std::map<std::vector<uint64_t>, std::vector<uint32_t>> in_leaves; // indices, ascending
+    for (const auto &p : seen) in_leaves[shape_key(scene, (uint8_t)p.first, p.second)].push_back(p.second);
+    std::set<std::pair<int, uint32_t>> all;
+    for (uint32_t k = 0; k < bvh.ref_count; k++) all.insert({bvh.refs[k].kind, bvh.refs[k].index});
+    EXPECT_EQ(all.size(), (size_t)n) << what << ": the references name every primitive once";
+    for (const auto &p : all) {
+        if (seen.count(p)) continue;
+        const std::vector<uint32_t> &copies = in_leaves[shape_key(scene, (uint8_t)p.first, p.second)];
+        size_t lower = (size_t)(std::lower_bound(copies.begin(), copies.end(), p.second) - copies.begin());
+        EXPECT_GE(lower, p.first == FXRT_KIND_SPHERE ? 2u : 1u)
+            << what << ": kind " << p.first << " index " << p.second << " is in no leaf, with " << lower
+            << " copies of lower index in one";
+    }
+    return leaf_refs;
 }
 
 long double lerp(long double a, long double b, long double u) { return a + (b - a) * u; }
@@ -331,6 +387,100 @@ struct Spheres {
         scene.sphere_count = (uint32_t)spheres.size();
     }
 };
+
+// Copies of a primitive that no box can tell apart, of every kind, one- and
+// two-sided, among concentric spheres (boxes about one centre, of every size)
+// and distinct ones: the same hits and shadows as brute force, the skipped
+// sphere of a shadow feeler among them, and the copies' references in no leaf
+// but the lowest (two for spheres).
+TEST(BvhCopies, SameHitsAsBruteForce)
+{
+    VectorScene v;
+    fxrt_material two_sided = plain_material();
+    two_sided.two_sided = 1;
+    v.materials.push_back(two_sided);
+    std::mt19937 rng(16);
+    fx_vec3 tri[3] = {vec(-1, 0, -4), vec(1, 0.2L, -4.5L), vec(0, 1.5L, -4)};
+    for (int i = 0; i < 300; i++) {
+        uint16_t m = (uint16_t)(i % 3 == 0);
+        v.spheres.push_back({vec(0.5L, 0.5L, -5), FX_HALF, m});
+        v.polygons.push_back({(uint32_t)v.vertices.size(), 3, m});
+        v.vertices.insert(v.vertices.end(), tri, tri + 3);
+        fxrt_patch p{};
+        for (int k = 0; k < 3; k++) p.vertex[k] = fx_vec3_add(tri[k], vec(0, -1, 0)), p.normal[k] = vec(0, 0, 1);
+        p.normal[1] = fx_vec3_normalize(vec(0.3L, 0, 1));
+        p.material = m;
+        v.patches.push_back(p);
+        v.cones.push_back({vec(-1, -1, -5), vec(-1, 0, -5.5L), FX_CONST(0.4), FX_CONST(0.1), m});
+        v.spheres.push_back({vec(1, -1, -6), from_ld(0.01L + i / 400.0L), m}); // concentric
+    }
+    for (int i = 0; i < 50; i++)
+        v.spheres.push_back({vec((long double)(rng() % 400) / 100 - 2, (long double)(rng() % 400) / 100 - 2, -4 - (long double)(rng() % 300) / 100),
+                             FX_CONST(0.1), (uint16_t)(rng() % 2)});
+    ASSERT_EQ(v.prepare(), FXRT_OK);
+    Tree tree;
+    ASSERT_EQ(tree.build(v.scene), FXRT_OK);
+    uint32_t in_leaves = check_structure(v.scene, tree.bvh, "copies");
+    std::printf("copies: %u of %u primitives in the leaves, %u nodes, depth %u\n", in_leaves,
+                fxrt_bvh_primitive_count(&v.scene), tree.bvh.node_count, tree.bvh.depth);
+    EXPECT_LT(in_leaves, 1000u) << "the copies should be left out";
+    Counts counts;
+    compare(v.scene, "copies", 4000, &counts);
+    EXPECT_GT(counts.hits, counts.rays / 10);
+    EXPECT_GT(counts.blocked, counts.rays / 10);
+}
+
+// 20,000 copies of one sphere (the case was 500,000, taking 0.74 s per 64
+// rays: every ray visited every node) cost a ray no more node visits and tests
+// than 20,000 distinct spheres in a box of the same size (the goal: at most 10
+// times as many), and render the brute-force image at 8x8.
+TEST(BvhCopies, CostNoMoreThanDistinctSpheres)
+{
+    const int n = 20000;
+    auto render = [](const fxrt_scene &scene, fxrt_stats *stats) {
+        fxrt_render_options r;
+        fxrt_render_defaults(&r);
+        r.width = r.height = 8;
+        std::vector<uint8_t> image, workspace(fxrt_render_workspace_size(&r));
+        fxrt_row_output out = {[](void *c, uint32_t, const uint8_t *rgb, uint32_t w) {
+                                   auto *v = static_cast<std::vector<uint8_t> *>(c);
+                                   v->insert(v->end(), rgb, rgb + 3 * w);
+                                   return 0;
+                               },
+                               &image};
+        EXPECT_EQ(fxrt_render(&scene, &r, workspace.data(), workspace.size(), &out, stats), FXRT_OK);
+        return image;
+    };
+    double per_ray[2][2]; // [copies, distinct][node visits, tests]
+    std::mt19937 rng(500000);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int distinct = 0; distinct < 2; distinct++) {
+        VectorScene v;
+        v.materials[0].specular = FX_CONST(0.3); // mirror rays too
+        v.materials[0].reflect = FX_CONST(0.3);
+        v.lights.push_back(point_light(vec(3, 4, 0), vec(1, 1, 1)));
+        for (int i = 0; i < n; i++)
+            v.spheres.push_back(distinct ? fxrt_sphere{vec(u(rng), u(rng), -5 + u(rng)), FX_CONST(0.01), 0}
+                                         : fxrt_sphere{vec(0, 0, -5), FX_ONE, 0});
+        ASSERT_EQ(v.prepare(), FXRT_OK);
+        Tree tree;
+        ASSERT_EQ(tree.build(v.scene), FXRT_OK);
+        fxrt_scene fast = v.scene;
+        fast.bvh = &tree.bvh;
+        fxrt_stats stats{};
+        std::vector<uint8_t> image = render(fast, &stats);
+        double rays = (double)(stats.primary_rays + stats.shadow_rays + stats.reflected_rays + stats.refracted_rays);
+        per_ray[distinct][0] = (double)stats.node_visits / rays;
+        per_ray[distinct][1] = (double)stats.tests[FXRT_KIND_SPHERE] / rays;
+        std::printf("%d %s spheres: %u nodes, %.0f rays, per ray %.2f node visits, %.2f sphere tests\n", n,
+                    distinct ? "distinct" : "identical", tree.bvh.node_count, rays, per_ray[distinct][0],
+                    per_ray[distinct][1]);
+        EXPECT_EQ(image, render(v.scene, nullptr)) << (distinct ? "distinct" : "identical")
+                                                   << ": the tree changed the image";
+    }
+    EXPECT_LE(per_ray[0][0], 10 * per_ray[1][0]);
+    EXPECT_LE(per_ray[0][1], 10 * per_ray[1][1]);
+}
 
 TEST(Bvh, CapacityAndDepthBound)
 {

@@ -7,8 +7,16 @@
  * is binned SAH (FXRT_BVH_BINS bins) with an explicit stack; below depth
  * FXRT_BVH_SAH_DEPTH it splits at the object median instead, so no node lies
  * deeper than FXRT_BVH_MAX_DEPTH and traversal needs a stack of fixed size.
+ * Primitives whose boxes share one centre are split by the size of their boxes,
+ * and primitives whose boxes are all the same, which no split can tell apart,
+ * make one leaf.  In it copies (the same kind, the same numbers, seen from the
+ * same sides) count once: the leaf holds the copy of lowest index, which every
+ * ray meets where the others would and which wins the tie, and for spheres the
+ * next one too (a shadow feeler may skip one sphere); the other copies'
+ * references follow in refs, in no leaf.  500,000 copies of a sphere so cost a
+ * ray what one does.
  * Boxes are rounded outward and the slab test only ever widens the interval, so
- * the tree never hides a primitive that the brute-force search would hit: with
+ * the tree never hides a hit that the brute-force search would find: with
  * scene->bvh set, fxrt_scene_hit and fxrt_scene_blocked give the same answers
  * as without (ties in t go to the lower kind, then the lower index, as in the
  * brute-force order).
@@ -23,7 +31,8 @@ extern "C" {
 #endif
 
 #define FXRT_BVH_BINS 12
-#define FXRT_BVH_LEAF_SIZE 2       /* a node of this many references or fewer is a leaf */
+#define FXRT_BVH_LEAF_SIZE 2       /* a node of this many references or fewer is a leaf
+                                    * (a leaf of boxes all alike may hold more) */
 #define FXRT_BVH_SAH_DEPTH 24      /* deeper nodes are split at the median */
 #define FXRT_BVH_MAX_DEPTH 56      /* FXRT_BVH_SAH_DEPTH + 32: the median halves */
 #define FXRT_BVH_MAX_PRIMITIVES (1u << 28) /* keeps the integer SAH costs within 63 bits */

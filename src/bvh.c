@@ -13,6 +13,10 @@
 #include "fxrt_bvh.h"
 #include "primitive.h"
 
+#if FXRT_NUMBER != FXRT_NUMBER_FIXED
+#include <string.h>
+#endif
+
 typedef struct bvh_box {
     fx_real lo[3], hi[3];
 } bvh_box;
@@ -154,10 +158,15 @@ FX_INLINE bvh_key box_key(const bvh_box *b, int axis)
     return (bvh_key)b->lo[axis] + (bvh_key)b->hi[axis];
 }
 
+#define SIZE_KEY 3 /* for ref_key: not an axis but the sum of the box's three extents */
+
 static bvh_key ref_key(const fxrt_scene *scene, const fxrt_bvh_ref *ref, int axis)
 {
     bvh_box b;
     primitive_box(scene, ref, &b);
+    if (axis == SIZE_KEY)
+        return ((bvh_key)b.hi[0] - (bvh_key)b.lo[0]) + ((bvh_key)b.hi[1] - (bvh_key)b.lo[1]) +
+               ((bvh_key)b.hi[2] - (bvh_key)b.lo[2]);
     return box_key(&b, axis);
 }
 
@@ -224,6 +233,145 @@ static void swap_refs(fxrt_bvh_ref *a, fxrt_bvh_ref *b)
     fxrt_bvh_ref t = *a;
     *a = *b;
     *b = t;
+}
+
+static int same_box(const bvh_box *a, const bvh_box *b)
+{
+    int k;
+    for (k = 0; k < 3; k++)
+        if (a->lo[k] != b->lo[k] || a->hi[k] != b->hi[k])
+            return 0;
+    return 1;
+}
+
+/* ---- copies: primitives no box can tell apart ---- */
+
+/* An order of numbers as stored, with 0 exactly for the same bits: for two
+ * primitives of the same numbers every routine computes the same. */
+static int order_real(fx_real a, fx_real b)
+{
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    return (a > b) - (a < b);
+#else
+    return memcmp(&a, &b, sizeof a); /* -0 and 0 apart, as a sum may keep them */
+#endif
+}
+
+static int order_vec(fx_vec3 a, fx_vec3 b)
+{
+    int c = order_real(a.x, b.x);
+    if (c == 0)
+        c = order_real(a.y, b.y);
+    return c != 0 ? c : order_real(a.z, b.z);
+}
+
+/* Seen from both sides (1), the front only (0), or a material beyond the array (2). */
+static int sides(const fxrt_scene *scene, uint16_t material)
+{
+    return material < scene->material_count && scene->materials ? fxrt__two_sided(scene, material) : 2;
+}
+
+/* An order of primitives by kind, numbers and sides, 0 for copies: the same
+ * kind, the same numbers and the same sides, which every ray meets at the same
+ * t or not at all (the material aside, which goes with the lower index). */
+static int order_shape(const fxrt_scene *scene, const fxrt_bvh_ref *a, const fxrt_bvh_ref *b)
+{
+    int c = (a->kind > b->kind) - (a->kind < b->kind), k;
+    uint16_t ma, mb;
+    if (c != 0)
+        return c;
+    switch (a->kind) {
+    case FXRT_KIND_SPHERE: {
+        const fxrt_sphere *x = &scene->spheres[a->index], *y = &scene->spheres[b->index];
+        c = order_vec(x->center, y->center);
+        if (c == 0)
+            c = order_real(x->radius, y->radius);
+        ma = x->material, mb = y->material;
+        break;
+    }
+    case FXRT_KIND_POLYGON: {
+        const fxrt_polygon *x = &scene->polygons[a->index], *y = &scene->polygons[b->index];
+        uint32_t i;
+        c = (x->count > y->count) - (x->count < y->count);
+        for (i = 0; c == 0 && i < x->count; i++)
+            c = order_vec(scene->vertices[x->first + i], scene->vertices[y->first + i]);
+        ma = x->material, mb = y->material;
+        break;
+    }
+    case FXRT_KIND_PATCH: {
+        const fxrt_patch *x = &scene->patches[a->index], *y = &scene->patches[b->index];
+        for (k = 0; c == 0 && k < 3; k++) {
+            c = order_vec(x->vertex[k], y->vertex[k]);
+            if (c == 0)
+                c = order_vec(x->normal[k], y->normal[k]);
+        }
+        ma = x->material, mb = y->material;
+        break;
+    }
+    default: {
+        const fxrt_cone *x = &scene->cones[a->index], *y = &scene->cones[b->index];
+        c = order_vec(x->base, y->base);
+        if (c == 0)
+            c = order_vec(x->apex, y->apex);
+        if (c == 0)
+            c = order_real(x->base_radius, y->base_radius);
+        if (c == 0)
+            c = order_real(x->apex_radius, y->apex_radius);
+        ma = x->material, mb = y->material;
+        break;
+    }
+    }
+    return c != 0 ? c : sides(scene, ma) - sides(scene, mb);
+}
+
+/* order_shape, then the index */
+static int order_ref(const fxrt_scene *scene, const fxrt_bvh_ref *a, const fxrt_bvh_ref *b)
+{
+    int c = order_shape(scene, a, b);
+    return c != 0 ? c : (a->index > b->index) - (a->index < b->index);
+}
+
+static void sift_down(const fxrt_scene *scene, fxrt_bvh_ref *r, uint32_t root, uint32_t end)
+{
+    for (;;) {
+        uint32_t child = 2 * root + 1; /* end <= 2^28: no overflow */
+        if (child >= end)
+            return;
+        if (child + 1 < end && order_ref(scene, &r[child], &r[child + 1]) < 0)
+            child++;
+        if (order_ref(scene, &r[root], &r[child]) >= 0)
+            return;
+        swap_refs(&r[root], &r[child]);
+        root = child;
+    }
+}
+
+/* Sorts refs[0, count) whose boxes are all alike (heapsort: in place, no
+ * recursion) and moves to the front what a ray can tell apart: of each set of
+ * copies the first, the lowest index, which wins every tie with the others in
+ * the brute-force order, and of spheres the second too, for the shadow feeler
+ * that skips one sphere (its light's).  The rest go to the back, in no leaf:
+ * a ray that would hit one of them hits the one kept at the same t.  Returns
+ * how many are kept. */
+static uint32_t keep_distinct(const fxrt_scene *scene, fxrt_bvh_ref *r, uint32_t count)
+{
+    fxrt_bvh_ref prev, cur;
+    uint32_t i, kept = 0, run = 0;
+    for (i = count / 2; i-- > 0;)
+        sift_down(scene, r, i, count);
+    for (i = count; i-- > 1;) {
+        swap_refs(&r[0], &r[i]);
+        sift_down(scene, r, 0, i);
+    }
+    prev = r[0];
+    for (i = 0; i < count; i++) {
+        cur = r[i];
+        run = i > 0 && order_shape(scene, &prev, &cur) == 0 ? run + 1 : 0;
+        prev = cur;
+        if (run == 0 || (run == 1 && cur.kind == FXRT_KIND_SPHERE))
+            swap_refs(&r[kept++], &r[i]);
+    }
+    return kept;
 }
 
 /* Reorders refs[0, count) so that the first count/2 have keys no larger than
@@ -418,10 +566,11 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
         bvh_box box, pb;
         bvh_key kmin[3], kmax[3], range[2];
         uint32_t mid = 0;
-        int a, axis = 0;
+        int a, axis = 0, alike = 1;
         box_empty(&box);
         for (i = 0; i < it.count; i++) {
             primitive_box(scene, &r[i], &pb);
+            alike = alike && (i == 0 || same_box(&pb, &box));
             box_union(&box, &pb);
             for (a = 0; a < 3; a++) {
                 bvh_key k = box_key(&pb, a);
@@ -449,8 +598,18 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
                 axis = a;
         range[0] = kmin[axis];
         range[1] = kmax[axis];
+        if (!(range[0] < range[1]) && alike) {
+            /* every box the same: no split would tell them apart, and a leaf of
+             * the ones a ray can tell apart is all the tree can do */
+            node.index = it.first;
+            node.count = keep_distinct(scene, r, it.count);
+            if (it.node < node_capacity)
+                nodes[it.node] = node;
+            continue;
+        }
         if (!(range[0] < range[1]))
-            mid = it.count / 2; /* every centre in one place: any halves will do */
+            mid = split_median(scene, r, it.count, SIZE_KEY); /* every centre in one place: the
+                                                               * smaller boxes apart from the larger */
         else {
             if (it.depth < FXRT_BVH_SAH_DEPTH)
                 mid = split_sah(scene, r, it.count, kmin, kmax, area_shift(&box));
