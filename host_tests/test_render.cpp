@@ -5,6 +5,7 @@
 // rows of the whole image, and that a sink's failure stops the render.
 #include "test_support.h"
 
+#include <cmath>
 #include <vector>
 
 #include "fxrt_builtin.h"
@@ -93,6 +94,49 @@ TEST(Render, RowBandsAndSinkFailure)
     fxrt_row_output out = {keep_row, &none};
     EXPECT_EQ(fxrt_render(&l.scene, &l.options, tiny.data(), tiny.size(), &out, nullptr), FXRT_ERR_CAPACITY);
     EXPECT_EQ(none.rows, 0u);
+}
+
+// sample_offset, where the centre ray crosses its pixel, from 0 (the pixel's
+// corner, as the card scene's rays) to 1 (the next corner); beyond, the ray
+// would belong to another pixel or leave the image: refused by fxrt_render and
+// fxrt_trace_pixel, also where the sampling mode does not use it.
+TEST(Render, SampleOffsetWithinThePixel)
+{
+    BuiltinScene l(&fxrt_builtin_whitted);
+    l.options.width = 16;
+    l.options.height = 12;
+    for (fx_real offset : {(fx_real)0, FX_EPSILON, FX_HALF, FX_ONE - FX_EPSILON, FX_ONE}) {
+        fxrt_render_options o = l.options;
+        o.sample_offset = offset;
+        Image image;
+        EXPECT_EQ(render(l.scene, o, &image), FXRT_OK) << (double)to_ld(offset);
+        EXPECT_EQ(image.rows, 12u);
+    }
+    fxrt_render_options o = l.options;
+    o.sample_offset = 0;
+    Image corner, next;
+    ASSERT_EQ(render(l.scene, o, &corner), FXRT_OK);
+    o.sample_offset = FX_ONE;
+    ASSERT_EQ(render(l.scene, o, &next), FXRT_OK);
+    EXPECT_NE(corner.rgb, next.rgb) << "0 and 1 are the pixel's opposite corners";
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    const fx_real above_one = FX_ONE + FX_EPSILON;
+#else
+    const fx_real above_one = std::nextafter(FX_ONE, (fx_real)2);
+#endif
+    for (fx_real offset : {-FX_EPSILON, above_one, (fx_real)-30000 * FX_ONE, fx_from_int(2)}) {
+        for (uint8_t sampling : {(uint8_t)FXRT_SAMPLING_CENTER, (uint8_t)FXRT_SAMPLING_GRID}) {
+            fxrt_render_options bad = l.options;
+            bad.sample_offset = offset;
+            bad.sampling = sampling;
+            Image none;
+            EXPECT_EQ(render(l.scene, bad, &none), FXRT_ERR_ARGUMENT) << (double)to_ld(offset);
+            EXPECT_EQ(none.rows, 0u);
+            fx_vec3 color;
+            EXPECT_EQ(fxrt_trace_pixel(&l.scene, &bad, 0, 0, nullptr, &color), FXRT_ERR_ARGUMENT)
+                << (double)to_ld(offset);
+        }
+    }
 }
 
 // The workspace may start at any address (a byte array on a board), and the

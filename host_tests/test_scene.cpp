@@ -1,8 +1,9 @@
 // test_scene.cpp - fxrt_scene_check and fxrt_scene_prepare on scenes built by
 // hand: a scene with one of everything passes; each broken promise (an index
 // beyond its array, a point at the coordinate limit, a negative radius, a plane
-// normal that is not unit, ...) gives its status and says which part and which
-// entry, and prepare refuses the scene with the same status.
+// normal that is not unit, an enum value beyond its enum, ...) gives its status
+// and says which part and which entry, and prepare refuses the scene with the
+// same status; the edge values the check accepts pass.
 #include "test_support.h"
 
 #include <cmath>
@@ -168,6 +169,33 @@ TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
         {"negative lens radius", [](Small &s) { s.scene.camera.lens_radius = -FX_HALF; }, FXRT_ERR_SCENE,
          FXRT_PART_CAMERA, 0},
         {"negative focus", [](Small &s) { s.scene.camera.focus = -FX_ONE; }, FXRT_ERR_SCENE, FXRT_PART_CAMERA, 0},
+        // what a render would get wrong, or cannot render at all
+        {"unknown camera kind", [](Small &s) { s.scene.camera.kind = FXRT_CAMERA_CYLINDER + 1; }, FXRT_ERR_SCENE,
+         FXRT_PART_CAMERA, 0},
+        {"camera kind 200", [](Small &s) { s.scene.camera.kind = 200; }, FXRT_ERR_SCENE, FXRT_PART_CAMERA, 0},
+        {"negative hither", [](Small &s) { s.scene.camera.hither = -FX_EPSILON; }, FXRT_ERR_SCENE,
+         FXRT_PART_CAMERA, 0},
+        {"unknown Fresnel mode", [](Small &s) { s.materials[1].fresnel = FXRT_FRESNEL_EXACT + 1; }, FXRT_ERR_SCENE,
+         FXRT_PART_MATERIAL, 1},
+        {"Fresnel mode 200", [](Small &s) { s.materials[0].fresnel = 200; }, FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 0},
+        {"unknown pattern", [](Small &s) { s.materials[1].pattern = FXRT_PATTERN_CHECKER + 1; }, FXRT_ERR_SCENE,
+         FXRT_PART_MATERIAL, 1},
+        {"pattern 200", [](Small &s) { s.materials[0].pattern = 200; }, FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 0},
+        {"checker of size 0", [](Small &s) { s.materials[0].pattern = FXRT_PATTERN_CHECKER; }, FXRT_ERR_SCENE,
+         FXRT_PART_MATERIAL, 0},
+        {"checker of negative size",
+         [](Small &s) {
+             s.materials[1].pattern = FXRT_PATTERN_CHECKER;
+             s.materials[1].pattern_scale = -FX_ONE;
+         },
+         FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 1},
+        {"negative shine", [](Small &s) { s.materials[1].shine = -FX_EPSILON; }, FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 1},
+        {"negative absorption, red", [](Small &s) { s.materials[1].absorption.x = -FX_EPSILON; }, FXRT_ERR_SCENE,
+         FXRT_PART_MATERIAL, 1},
+        {"negative absorption, green", [](Small &s) { s.materials[0].absorption.y = -FX_ONE; }, FXRT_ERR_SCENE,
+         FXRT_PART_MATERIAL, 0},
+        {"negative absorption, blue", [](Small &s) { s.materials[1].absorption.z = -FX_HALF; }, FXRT_ERR_SCENE,
+         FXRT_PART_MATERIAL, 1},
     };
     if (fixed) {
         std::vector<Case> range = {
@@ -219,6 +247,17 @@ TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
             {"NaN centre", [](Small &s) { s.spheres[1].center.z = not_a_number(); }, FXRT_ERR_RANGE, FXRT_PART_SPHERE, 1},
             {"infinite vertex", [](Small &s) { s.vertices[0].x = -infinity(); }, FXRT_ERR_RANGE, FXRT_PART_VERTEX, 0},
             {"NaN camera", [](Small &s) { s.scene.camera.at.x = not_a_number(); }, FXRT_ERR_RANGE, FXRT_PART_CAMERA, 0},
+            {"NaN hither", [](Small &s) { s.scene.camera.hither = not_a_number(); }, FXRT_ERR_RANGE,
+             FXRT_PART_CAMERA, 0},
+            {"infinite fov", [](Small &s) { s.scene.camera.fov = infinity(); }, FXRT_ERR_RANGE, FXRT_PART_CAMERA, 0},
+            {"NaN shine", [](Small &s) { s.materials[1].shine = not_a_number(); }, FXRT_ERR_RANGE,
+             FXRT_PART_MATERIAL, 1},
+            {"NaN checker size",
+             [](Small &s) {
+                 s.materials[0].pattern = FXRT_PATTERN_CHECKER;
+                 s.materials[0].pattern_scale = not_a_number();
+             },
+             FXRT_ERR_RANGE, FXRT_PART_MATERIAL, 0},
         };
         cases.insert(cases.end(), range.begin(), range.end());
     }
@@ -233,6 +272,41 @@ TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
         if (scene) {
             EXPECT_EQ(s.prepare(), c.status) << c.what << ": prepare checks first";
         }
+    }
+}
+
+// The edges of what the check accepts: every camera kind and every value of the
+// enums, a hither, shine and absorption of 0, the smallest checker, a pattern
+// size of any value where there is no pattern.
+TEST(SceneCheck, EdgeValuesPass)
+{
+    std::vector<std::pair<const char *, std::function<void(Small &)>>> cases = {
+        {"hither 0, shine 0, absorption 0", [](Small &) {}},
+        {"the smallest hither, shine and absorption",
+         [](Small &s) {
+             s.scene.camera.hither = FX_EPSILON;
+             s.materials[0].shine = FX_EPSILON;
+             s.materials[1].absorption = fx_vec3_make(FX_EPSILON, FX_EPSILON, FX_EPSILON);
+         }},
+        {"the smallest checker",
+         [](Small &s) {
+             s.materials[0].pattern = FXRT_PATTERN_CHECKER;
+             s.materials[0].pattern_scale = FX_EPSILON;
+         }},
+        {"a pattern size without a pattern", [](Small &s) { s.materials[1].pattern_scale = -FX_ONE; }},
+        {"exact Fresnel", [](Small &s) { s.materials[1].fresnel = FXRT_FRESNEL_EXACT; }},
+        {"Schlick", [](Small &s) { s.materials[1].fresnel = FXRT_FRESNEL_SCHLICK; }},
+        {"a large hither", [](Small &s) { s.scene.camera.hither = fx_from_int(1000); }},
+    };
+    for (uint8_t kind = FXRT_CAMERA_PINHOLE; kind <= FXRT_CAMERA_CYLINDER; kind++)
+        cases.push_back({"camera kind", [kind](Small &s) { s.scene.camera.kind = kind; }});
+    for (auto &c : cases) {
+        Small s;
+        c.second(s);
+        fxrt_scene_fault fault{};
+        EXPECT_EQ(fxrt_scene_check(&s.scene, &fault), FXRT_OK)
+            << c.first << ": " << fxrt_scene_part_name(fault.part) << " " << fault.index;
+        EXPECT_EQ(s.prepare(), FXRT_OK) << c.first;
     }
 }
 

@@ -23,14 +23,20 @@ typedef struct fxrt_ppm {
     fxrt_byte_sink sink;
     void *context;
     uint32_t width, height;
-    uint8_t text; /* 1: P3 */
+    uint32_t rows; /* written so far */
+    uint8_t text;  /* 1: P3 */
 } fxrt_ppm;
 
 /* Writes the header.  FXRT_ERR_ARGUMENT for a zero size, FXRT_ERR_OUTPUT when the
  * sink fails. */
 fxrt_status fxrt_ppm_begin(fxrt_ppm *ppm, fxrt_byte_sink sink, void *context, uint32_t width,
                            uint32_t height, int text);
-/* Writes one row of width RGB triples; `ppm` is an fxrt_ppm.  Returns 0 on success. */
+/* Writes the next row of the image, width RGB triples; `ppm` is an fxrt_ppm.
+ * Rows go top to bottom: `row` must be the number of rows written so far (0,
+ * then 1, ... up to height - 1), as fxrt_render hands out the rows of a whole
+ * image.  Returns 0 on success; nonzero, writing nothing, for a row out of
+ * turn or beyond the height, a width other than the image's, or when the sink
+ * fails. */
 int fxrt_ppm_row(void *ppm, uint32_t row, const uint8_t *rgb, uint32_t width);
 
 #ifdef __cplusplus

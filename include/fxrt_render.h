@@ -128,7 +128,8 @@ typedef struct fxrt_render_options {
                               * (FXRT_ADAPTIVE_MAX_LEVELS; 0: the corners only) */
     uint8_t srgb;            /* 1: encode output with the sRGB curve; 0: linear */
     fx_real adaptive_threshold; /* corner difference that triggers subdivision */
-    fx_real sample_offset;   /* where the centre ray crosses its pixel; 0.5: centre */
+    fx_real sample_offset;   /* where the centre ray crosses its pixel, 0 to 1 from its
+                              * top-left corner along both sides; 0.5: centre */
 } fxrt_render_options;
 
 /* The deepest adaptive subdivision: the sampler's stack holds 3 x levels + 1
@@ -154,8 +155,9 @@ typedef struct fxrt_row_output {
 size_t fxrt_render_workspace_size(const fxrt_render_options *options);
 
 /* Renders the rows asked for, top to bottom.  FXRT_ERR_ARGUMENT for bad options
- * (image sides 1..FXRT_MAX_IMAGE_SIZE, depth 1..FXRT_MAX_DEPTH, grid 1..16,
- * adaptive_levels 0..FXRT_ADAPTIVE_MAX_LEVELS, rows within the image);
+ * (image sides 1..FXRT_MAX_IMAGE_SIZE, depth 1..FXRT_MAX_DEPTH, a sampling mode
+ * of enum fxrt_sampling, grid 1..16, adaptive_levels 0..FXRT_ADAPTIVE_MAX_LEVELS,
+ * sample_offset 0..1, rows within the image);
  * FXRT_ERR_CAPACITY when workspace_size is below fxrt_render_workspace_size
  * (the workspace is its only array: nothing is written then);
  * FXRT_ERR_OUTPUT when the sink asked to stop. */

@@ -208,25 +208,37 @@ typedef struct fxrt_scene_fault {
     uint8_t part;   /* enum fxrt_scene_part */
 } fxrt_scene_fault;
 
-/* Whether a scene built by hand keeps the promises the tracer relies on; the
- * first fault found goes to *fault (may be NULL):
+/* Whether a scene built by hand keeps the promises the tracer relies on, so
+ * that no render gets it wrong; the first fault found goes to *fault (may be
+ * NULL):
  *   FXRT_ERR_ARGUMENT  a missing array; a material, sphere (of a light) or
  *                      vertex index beyond its array
  *   FXRT_ERR_RANGE     fixed build: a point of a primitive (a sphere's centre
  *                      +- its radius, a cone's ends +- its radii, a vertex), a
- *                      plane's offset, a light or the camera at or beyond
- *                      +-FXRT_COORD_LIMIT, where differences and products no
- *                      longer fit
- *                      (float and double builds: a value that is not finite)
+ *                      plane's offset, a light or the camera (its from, at, up
+ *                      and focus) at or beyond +-FXRT_COORD_LIMIT, where
+ *                      differences and products no longer fit
+ *                      (float and double builds: any of those values, or of a
+ *                      material's, the camera's hither or fov, not finite)
  *   FXRT_ERR_SCENE     a negative radius, a plane normal not of unit length
- *                      (|n|^2 off 1 by more than 2^-10), a transmitting
- *                      material without a positive index of refraction; a
- *                      negative gloss or Abbe number, or an Abbe number below
- *                      FXRT_MIN_ABBE; an area light of an unknown shape, with
- *                      samples outside 1..FXRT_MAX_LIGHT_SAMPLES, a negative
- *                      radius or on a luminous sphere; a negative lens radius
- *                      or focus
- * The NFF reader's scenes pass by construction (it scales them into range). */
+ *                      (|n|^2 off 1 by more than 2^-10); a material that
+ *                      transmits without a positive index of refraction, with a
+ *                      negative shine, gloss, Abbe number or absorption (in any
+ *                      channel), an Abbe number below FXRT_MIN_ABBE, a fresnel
+ *                      or pattern beyond its enum, or a checker pattern whose
+ *                      pattern_scale is not above 0; an area light of an
+ *                      unknown shape, with samples outside
+ *                      1..FXRT_MAX_LIGHT_SAMPLES, a negative radius or on a
+ *                      luminous sphere; a camera kind beyond enum
+ *                      fxrt_camera_kind, a negative hither, lens radius or focus
+ * Not checked here: colours, weights and emission, which may be any finite
+ * value (negative ones take light away, like a negative light colour); the
+ * view's frame and field of view (from = at, up along the view, a fov its
+ * camera kind cannot take), which fxrt_view_setup, and so fxrt_render, refuse
+ * with FXRT_ERR_ARGUMENT; degenerate primitives (a polygon without area, a
+ * cone without length or radius), which fxrt_scene_prepare marks never hit
+ * and counts.  The NFF reader's scenes pass by construction (it scales them
+ * into range). */
 fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault);
 
 /* "sphere", "vertex", ...: the name of an enum fxrt_scene_part, for messages. */

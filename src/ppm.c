@@ -26,6 +26,7 @@ fxrt_status fxrt_ppm_begin(fxrt_ppm *ppm, fxrt_byte_sink sink, void *context, ui
     ppm->context = context;
     ppm->width = width;
     ppm->height = height;
+    ppm->rows = 0;
     ppm->text = (uint8_t)(text != 0);
     header[n++] = 'P';
     header[n++] = text ? '3' : '6';
@@ -41,16 +42,11 @@ fxrt_status fxrt_ppm_begin(fxrt_ppm *ppm, fxrt_byte_sink sink, void *context, ui
     return sink(context, header, n) == 0 ? FXRT_OK : FXRT_ERR_OUTPUT;
 }
 
-int fxrt_ppm_row(void *writer, uint32_t row, const uint8_t *rgb, uint32_t width)
+/* The row's bytes through the sink: 0 when they were all written. */
+static int put_row(const fxrt_ppm *ppm, const uint8_t *rgb, uint32_t width)
 {
-    const fxrt_ppm *ppm = (const fxrt_ppm *)writer;
     uint8_t line[72]; /* P3 lines stay within the format's 70 characters */
     size_t n = 0, i;
-    (void)row;
-    /* width 0 (a writer not set up by fxrt_ppm_begin) would end an empty line
-     * at line[-1] */
-    if (width != ppm->width || width == 0)
-        return 1;
     if (!ppm->text)
         return ppm->sink(ppm->context, rgb, 3u * (size_t)width);
     for (i = 0; i < 3u * (size_t)width; i++) {
@@ -65,4 +61,18 @@ int fxrt_ppm_row(void *writer, uint32_t row, const uint8_t *rgb, uint32_t width)
     }
     line[n - 1] = '\n';
     return ppm->sink(ppm->context, line, n);
+}
+
+int fxrt_ppm_row(void *writer, uint32_t row, const uint8_t *rgb, uint32_t width)
+{
+    fxrt_ppm *ppm = (fxrt_ppm *)writer;
+    /* a row out of turn would land at another place than its own, one beyond
+     * the height after the image's end; width 0 (a writer not set up by
+     * fxrt_ppm_begin) would end an empty line at line[-1] */
+    if (row != ppm->rows || row >= ppm->height || width != ppm->width || width == 0)
+        return 1;
+    if (put_row(ppm, rgb, width) != 0)
+        return 1;
+    ppm->rows++;
+    return 0;
 }

@@ -204,12 +204,13 @@ static void corner_row(const render_state *s, uint32_t y, fx_vec3 *corners)
         corners[x] = sample(s, fx_from_int((int32_t)x), fx_from_int((int32_t)y), CORNER_SEED(x, y));
 }
 
-/* The options fxrt_render and fxrt_trace_pixel take. */
+/* The options fxrt_render and fxrt_trace_pixel take (a sample_offset outside
+ * [0, 1] would put the centre ray in another pixel, or beyond the image). */
 static int options_valid(const fxrt_render_options *o)
 {
     return o && o->width > 0 && o->height > 0 && o->width <= FXRT_MAX_IMAGE_SIZE &&
            o->height <= FXRT_MAX_IMAGE_SIZE && o->trace.depth >= 1 && o->trace.depth <= FXRT_MAX_DEPTH &&
-           o->sampling <= FXRT_SAMPLING_ADAPTIVE &&
+           o->sampling <= FXRT_SAMPLING_ADAPTIVE && o->sample_offset >= 0 && o->sample_offset <= FX_ONE &&
            !(o->sampling == FXRT_SAMPLING_GRID && (o->grid < 1 || o->grid > 16)) &&
            !(o->sampling == FXRT_SAMPLING_ADAPTIVE && o->adaptive_levels > FXRT_ADAPTIVE_MAX_LEVELS);
 }

@@ -68,8 +68,11 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
         return fault_at(fault, FXRT_PART_SCENE, 0, FXRT_ERR_ARGUMENT);
     for (i = 0; i < scene->material_count; i++) {
         const fxrt_material *m = &scene->materials[i];
+        /* (each test false for a NaN, which the range test below refuses) */
         if ((m->transmit > 0 && m->ior <= 0) || m->gloss < 0 || m->abbe < 0 ||
-            (m->abbe > 0 && m->abbe < FXRT_MIN_ABBE))
+            (m->abbe > 0 && m->abbe < FXRT_MIN_ABBE) || m->shine < 0 || m->absorption.x < 0 ||
+            m->absorption.y < 0 || m->absorption.z < 0 || m->fresnel > FXRT_FRESNEL_EXACT ||
+            m->pattern > FXRT_PATTERN_CHECKER || (m->pattern == FXRT_PATTERN_CHECKER && m->pattern_scale <= 0))
             return fault_at(fault, FXRT_PART_MATERIAL, i, FXRT_ERR_SCENE);
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
         /* every Q16.16 value is finite; a float may not be */
@@ -141,7 +144,12 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
     if (!point_within(scene->camera.from, scene->camera.lens_radius) || !point_within(scene->camera.at, 0) ||
         !point_within(scene->camera.up, 0) || !within(scene->camera.focus, 0))
         return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_RANGE);
-    if (scene->camera.lens_radius < 0 || scene->camera.focus < 0)
+#if FXRT_NUMBER != FXRT_NUMBER_FIXED
+    if (!within(scene->camera.hither, scene->camera.fov)) /* finite, as every Q16.16 value is */
+        return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_RANGE);
+#endif
+    if (scene->camera.lens_radius < 0 || scene->camera.focus < 0 || scene->camera.hither < 0 ||
+        scene->camera.kind > FXRT_CAMERA_CYLINDER)
         return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_SCENE);
     return FXRT_OK;
 }
