@@ -388,8 +388,8 @@ struct Spheres {
     }
 };
 
-// Copies of a primitive that no box can tell apart, of every kind, one- and
-// two-sided, among concentric spheres (boxes about one centre, of every size)
+// Copies of a primitive that no box can tell apart, of every kind (a flared cone
+// too), one- and two-sided, among concentric spheres (boxes about one centre, of every size)
 // and distinct ones: the same hits and shadows as brute force, the skipped
 // sphere of a shadow feeler among them, and the copies' references in no leaf
 // but the lowest (two for spheres).
@@ -412,6 +412,7 @@ TEST(BvhCopies, SameHitsAsBruteForce)
         p.material = m;
         v.patches.push_back(p);
         v.cones.push_back({vec(-1, -1, -5), vec(-1, 0, -5.5L), FX_CONST(0.4), FX_CONST(0.1), m});
+        v.cones.push_back({vec(1, 1, -5), vec(1, 1.05L, -5), FX_CONST(0.1), FX_CONST(0.9), m}); // flared: slope 16
         v.spheres.push_back({vec(1, -1, -6), from_ld(0.01L + i / 400.0L), m}); // concentric
     }
     for (int i = 0; i < 50; i++)
@@ -423,7 +424,9 @@ TEST(BvhCopies, SameHitsAsBruteForce)
     uint32_t in_leaves = check_structure(v.scene, tree.bvh, "copies");
     std::printf("copies: %u of %u primitives in the leaves, %u nodes, depth %u\n", in_leaves,
                 fxrt_bvh_primitive_count(&v.scene), tree.bvh.node_count, tree.bvh.depth);
-    EXPECT_LT(in_leaves, 1000u) << "the copies should be left out";
+    // of each set of copies, one- and two-sided, the lowest (of spheres two), the
+    // concentric and the distinct spheres all
+    EXPECT_EQ(in_leaves, 2u * 2 + 2 * 4 + 300 + 50) << "the copies should be left out";
     Counts counts;
     compare(v.scene, "copies", 4000, &counts);
     EXPECT_GT(counts.hits, counts.rays / 10);
