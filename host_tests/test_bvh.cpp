@@ -462,9 +462,11 @@ TEST(BvhCopies, CostNoMoreThanDistinctSpheres)
         v.materials[0].specular = FX_CONST(0.3); // mirror rays too
         v.materials[0].reflect = FX_CONST(0.3);
         v.lights.push_back(point_light(vec(3, 4, 0), vec(1, 1, 1)));
-        for (int i = 0; i < n; i++)
-            v.spheres.push_back(distinct ? fxrt_sphere{vec(u(rng), u(rng), -5 + u(rng)), FX_CONST(0.01), 0}
+        for (int i = 0; i < n; i++) {
+            double x = u(rng), y = u(rng), z = u(rng); // in turn (the order of arguments is open)
+            v.spheres.push_back(distinct ? fxrt_sphere{vec(x, y, -5 + z), FX_CONST(0.01), 0}
                                          : fxrt_sphere{vec(0, 0, -5), FX_ONE, 0});
+        }
         ASSERT_EQ(v.prepare(), FXRT_OK);
         Tree tree;
         ASSERT_EQ(tree.build(v.scene), FXRT_OK);
