@@ -415,9 +415,11 @@ TEST(BvhCopies, SameHitsAsBruteForce)
         v.cones.push_back({vec(1, 1, -5), vec(1, 1.05L, -5), FX_CONST(0.1), FX_CONST(0.9), m}); // flared: slope 16
         v.spheres.push_back({vec(1, -1, -6), from_ld(0.01L + i / 400.0L), m}); // concentric
     }
-    for (int i = 0; i < 50; i++)
-        v.spheres.push_back({vec((long double)(rng() % 400) / 100 - 2, (long double)(rng() % 400) / 100 - 2, -4 - (long double)(rng() % 300) / 100),
-                             FX_CONST(0.1), (uint16_t)(rng() % 2)});
+    for (int i = 0; i < 50; i++) {
+        long double x = (long double)(rng() % 400) / 100 - 2, y = (long double)(rng() % 400) / 100 - 2;
+        long double z = -4 - (long double)(rng() % 300) / 100;
+        v.spheres.push_back({vec(x, y, z), FX_CONST(0.1), (uint16_t)(rng() % 2)});
+    }
     ASSERT_EQ(v.prepare(), FXRT_OK);
     Tree tree;
     ASSERT_EQ(tree.build(v.scene), FXRT_OK);
