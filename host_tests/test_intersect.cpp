@@ -443,6 +443,14 @@ TEST(Intersect, FlaredConeAgainstOracle)
                          (want && (std::fabs(t_out - t_exact) > 0.01L || std::fabs(t_in - t_exact) > 0.01L));
         fx_real t;
         bool got = (t = FX_MAX, fxrt_hit_cone(&c, &fit, x.two_sided, &ray, &t));
+        // and a ray within a third of a degree of the wall where it meets it: one
+        // that touches the cone there is a hit, one a hair off misses
+        auto grazing_at = [&](ld t_at) {
+            D qq = x.o + t_at * x.d - x.base;
+            ld h = dot(qq, x.w);
+            return std::fabs(dot(unit(unit(qq - h * x.w) - kk * x.w), x.d)) < 0.005L;
+        };
+        ambiguous = ambiguous || (want && grazing_at(t_exact)) || (got && grazing_at(to_ld(t)));
         if (got != want) {
             ASSERT_TRUE(ambiguous) << "case " << i << " got " << got << " k " << (double)kk << " L "
                                    << (double)x.length << " r0 " << (double)x.r0 << " r1 " << (double)x.r1
@@ -472,8 +480,11 @@ TEST(Intersect, FlaredConeAgainstOracle)
     std::printf("flared cones: %ld cases, %ld hits on two-sided ones\n", cases, two_sided_hits);
     EXPECT_LT(e.grazing_disagreements, cases / 1000);
     // (limits: over 60 seeds, 12 million rays, the worst were 2.4 ulps in t, 2.5 off
-    // the surface, 3.6e-3 rad in the normal)
-    report("flared cone", e, kFixed ? 3 : 1, kFixed ? 3 : 1, kFixed ? 5e-3L : 1e-6L);
+    // the surface, 3.6e-3 rad in the normal; a float's 24 bits are 31 ulps of
+    // Q16.16 at the radius of 8,000, and it measures 73)
+    const bool is_float = FXRT_NUMBER == FXRT_NUMBER_FLOAT;
+    report("flared cone", e, kFixed ? 3 : is_float ? 160 : 1, kFixed ? 3 : is_float ? 160 : 1,
+           kFixed ? 5e-3L : is_float ? 1e-4L : 1e-6L);
 }
 
 // The funnel of the fixed build's old defect (radius 1 to 500 over a length of 1,
@@ -492,7 +503,7 @@ TEST(Intersect, FlaredConeHandPicked)
     fxrt_ray ray;
     ray.t_min = 0;
     fx_real t;
-    const ld tol = kFixed ? 2 * kUlp : 1e-12L;
+    const ld tol = kFixed ? 2 * kUlp : FXRT_NUMBER == FXRT_NUMBER_FLOAT ? 4e-6L : 1e-12L; // 4 ulps of a float at 10
     for (int rho : {2, 100, 499}) {
         ld h = (ld)(rho - 1) / 499;
         // from below, seen from outside: hit by a one-sided cone
@@ -525,10 +536,11 @@ TEST(Intersect, FlaredConeHandPicked)
     // the radius is 250.5, for a one-sided cone as for a two-sided one
     ray.origin = fx_vec3_make(fx_from_int(-1000), FX_CONST(0.5), 0);
     ray.direction = fx_vec3_make(FX_ONE, 0, 0);
+    const ld across = kFixed ? 16 * kUlp : FXRT_NUMBER == FXRT_NUMBER_FLOAT ? 4e-4L : 1e-9L;
     ASSERT_TRUE((t = FX_MAX, fxrt_hit_cone(&c, &fit, 0, &ray, &t)));
-    EXPECT_NEAR((double)to_ld(t), (double)(1000 - (1 + 0.5L * 499)), (double)(kFixed ? 16 * kUlp : 1e-9L));
+    EXPECT_NEAR((double)to_ld(t), (double)(1000 - (1 + 0.5L * 499)), (double)across);
     ASSERT_TRUE((t = FX_MAX, fxrt_hit_cone(&c, &fit, 1, &ray, &t)));
-    EXPECT_NEAR((double)to_ld(t), (double)(1000 - (1 + 0.5L * 499)), (double)(kFixed ? 16 * kUlp : 1e-9L));
+    EXPECT_NEAR((double)to_ld(t), (double)(1000 - (1 + 0.5L * 499)), (double)across);
 }
 
 TEST(Intersect, HandPickedCases)
