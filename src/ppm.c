@@ -66,8 +66,8 @@ static int put_row(const fxrt_ppm *ppm, const uint8_t *rgb, uint32_t width)
 int fxrt_ppm_row(void *writer, uint32_t row, const uint8_t *rgb, uint32_t width)
 {
     fxrt_ppm *ppm = (fxrt_ppm *)writer;
-    /* a row out of turn would land at another place than its own, one beyond
-     * the height after the image's end; width 0 (a writer not set up by
+    /* a row out of turn would land in another row's place, a row beyond the
+     * height after the image's end; width 0 (a writer not set up by
      * fxrt_ppm_begin) would end an empty line at line[-1] */
     if (row != ppm->rows || row >= ppm->height || width != ppm->width || width == 0)
         return 1;
