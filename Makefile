@@ -102,18 +102,21 @@ cross: cross-objects
 # kernel call.  Adding a board: ports/NAME/board.mk (see ports/ports.mk).
 
 BOARD_INCLUDES = -Iinclude -Isrc -Ihost_tests -Iports
-# board, program, its sources, number type
+# board, program, its sources, number type (fixed or float), more flags for them.
+# The library is the board CPU's cross objects of that number type: the same
+# flags, compiled once for every program of the CPU.
 define BOARD_PROGRAM
-$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h mk/cross.mk \
-		$(wildcard include/*.h src/*.h host_tests/*.h)
+$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS:%.c=$(B)/cross/$(BOARD_CPU_$(1))-$(4)/%.o) \
+		ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h mk/cross.mk $(wildcard include/*.h src/*.h host_tests/*.h)
 	@mkdir -p $$(@D)
-	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT_$(BOARD_CPU_$(1))) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) $(4) \
-		-DBOARD_NS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u $(BOARD_INCLUDES) \
-		$(3) $(LIB_SRCS) ports/$(BOARD_ARCH_$(1))/counter.c $(call BOARD_LDFLAGS,$(1)) -o $$@
+	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT_$(BOARD_CPU_$(1))) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) \
+		$(NUMBER_$(4)) $(5) -DBOARD_NS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u $(BOARD_INCLUDES) \
+		$(3) $(LIB_SRCS:%.c=$(B)/cross/$(BOARD_CPU_$(1))-$(4)/%.o) ports/$(BOARD_ARCH_$(1))/counter.c \
+		$(call BOARD_LDFLAGS,$(1)) -o $$@
 BOARD_ELFS += $(B)/board/$(1)/$(2).elf
 endef
-$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-fixed,ports/demo.c,$(NUMBER_fixed))))
-$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-float,ports/demo.c,$(NUMBER_float))))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-fixed,ports/demo.c,fixed,)))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-float,ports/demo.c,float,)))
 # The demo with an SPD scene from flash: nff2c's tables of BOARD_NFF_SCENE, with
 # its BVH (when the SPD files are there: FXRT_SPD_DIR, default ../shared/spd).
 SPD_DIR := $(or $(FXRT_SPD_DIR),../shared/spd)
@@ -122,10 +125,10 @@ ifneq ($(wildcard $(SPD_DIR)/$(BOARD_NFF_SCENE).nff),)
 $(B)/scenes/$(BOARD_NFF_SCENE).c: $(SPD_DIR)/$(BOARD_NFF_SCENE).nff $(NFF2C)
 	@mkdir -p $(@D)
 	$(NFF2C) $< -o $@
-$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-nff-fixed,ports/demo.c $(B)/scenes/$(BOARD_NFF_SCENE).c,$(NUMBER_fixed) -DDEMO_NFF_SCENE=fxrt_builtin_$(BOARD_NFF_SCENE))))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-nff-fixed,ports/demo.c $(B)/scenes/$(BOARD_NFF_SCENE).c,fixed,-DDEMO_NFF_SCENE=fxrt_builtin_$(BOARD_NFF_SCENE))))
 endif
-$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),board_digest,host_tests/board_digest.c host_tests/kernel_digest.c,)))
-$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),kernel_cost,bench/kernel_cost.c,)))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),board_digest,host_tests/board_digest.c host_tests/kernel_digest.c,fixed,)))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),kernel_cost,bench/kernel_cost.c,fixed,)))
 
 boards board-programs: $(BOARD_ELFS)
 
@@ -198,6 +201,15 @@ TC_fixed-narrow-asan := $(CC) $(CXX) $(SANITIZE) $(NARROW)
 TC_float-asan := $(CC) $(CXX) $(SANITIZE) $(NUMBER_float)
 TC_double-asan := $(CC) $(CXX) $(SANITIZE) $(NUMBER_double)
 
+# The tests' own code is compiled one level lower than the library they test
+# (-O2 to -O1, -O1 to -O0: the number type, options and sanitizers stay): it is
+# most of a configuration's build time, a third less at -O1 and half under the
+# sanitizers at -O0.  The tests whose own loops are most of their run time
+# (exhaustive kernel checks against references, brute-force BVH comparisons)
+# keep the library's level.  (test file stem, flags)
+TEST_CODE_AT_LIBRARY_LEVEL := test_arith test_sqrt test_exp test_bvh test_intersect
+TEST_CODE_FLAGS = $(if $(filter $(1),$(TEST_CODE_AT_LIBRARY_LEVEL)),$(2),$(patsubst -O2,-O1,$(patsubst -O1,-O0,$(2))))
+
 define TEST_CONFIG
 $(1)_CC := $(word 1,$(TC_$(1)))
 $(1)_CXX := $(word 2,$(TC_$(1)))
@@ -207,7 +219,7 @@ $(B)/test-$(1)/lib/%.o: %.c
 	$$($(1)_CC) $(WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
 $(B)/test-$(1)/%.o: host_tests/%.cpp
 	@mkdir -p $$(@D)
-	$$($(1)_CXX) $(CXX_WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Isrc -Ihost_tests \
+	$$($(1)_CXX) $(CXX_WARNINGS) $$(call TEST_CODE_FLAGS,$$*,$$($(1)_FLAGS)) $(DEPFLAGS) -Iinclude -Isrc -Ihost_tests \
 		-DFXRT_TEST_CONFIG='"$(1)"' -c $$< -o $$@
 $(B)/test-$(1)/c/%.o: host_tests/%.c
 	@mkdir -p $$(@D)

@@ -108,7 +108,7 @@ TEST(Intersect, SphereAgainstOracle)
         s.material = 0;
         fxrt_ray ray = make_ray(o, d);
         D oo = d_of(ray.origin), dd = d_of(ray.direction), cc = d_of(s.center);
-        ld rr = to_ld(s.radius), t_exact, grazing;
+        ld rr = to_ld(s.radius), t_exact = 0, grazing = 0; // set by oracle_sphere
         bool want = oracle_sphere(oo, dd, cc, rr, &t_exact, &grazing);
         fx_real t;
         bool got = (t = FX_MAX, fxrt_hit_sphere(&s, 0, &ray, &t));
