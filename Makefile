@@ -186,8 +186,8 @@ NARROW := -DFXRT_CONFIG_FILE='"configs/fxrt_config_narrow.h"' -Ihost_tests
 # on the Cortex-M0 board; float-asan's in double-asan; fixed-asan's tests run
 # under the sanitizers in fixed-narrow-asan, and its wide arithmetic in both fuzz
 # targets and the sanitized programs' image tests), and build them with
-# `make build/test-NAME/fxrt_tests`.  Each configuration takes about 1.5 minutes
-# of make test's 15.
+# `make build/test-NAME/fxrt_tests`.  A configuration takes from 36 s (float) to
+# 99 s (fixed-narrow-asan) to build and run, of make test's eleven minutes.
 TEST_CONFIGS := fixed float double fixed-clang fixed-narrow-asan double-asan
 MORE_TEST_CONFIGS := fixed-narrow float-asan fixed-asan
 
