@@ -2261,6 +2261,16 @@ static const char *arguments_problem(const fxrt_nff_options *o, const fxrt_nff_a
     return NULL;
 }
 
+/* No scale brings `magnitude` (Q16, the largest of its kind, found at line:column) into range. */
+static void too_large(reader *r, const char *what, uint64_t magnitude, uint32_t line, uint32_t column)
+{
+    fail(r, FXRT_NFF_OUT_OF_RANGE, line, column);
+    say(r, "the scene is too large for fixed point: ");
+    say(r, what);
+    say_u64(r, magnitude >> 16);
+    say(r, magnitude >= MAGNITUDE_LIMIT ? " or more" : "");
+}
+
 static fxrt_status load(const input *in, const fxrt_nff_options *options, const fxrt_nff_arrays *arrays,
                         fxrt_scene *scene, fxrt_nff_info *info)
 {
@@ -2295,15 +2305,9 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         if (!r.failed)
             check_capacity(&r);
         if (!r.failed && !choose_scale(r.extent, TARGET, &scale)) {
-            fail(&r, FXRT_NFF_OUT_OF_RANGE, r.extent_line, r.extent_column);
-            say(&r, "the scene is too large for fixed point: a coordinate of ");
-            say_u64(&r, r.extent >> 16);
-            say(&r, r.extent >= MAGNITUDE_LIMIT ? " or more" : "");
+            too_large(&r, "a coordinate of ", r.extent, r.extent_line, r.extent_column);
         } else if (!r.failed && !choose_scale(r.reach, REACH_TARGET, &reach_scale)) {
-            fail(&r, FXRT_NFF_OUT_OF_RANGE, r.reach_line, r.reach_column);
-            say(&r, "the scene is too large for fixed point: a light or lens reaching ");
-            say_u64(&r, r.reach >> 16);
-            say(&r, r.reach >= MAGNITUDE_LIMIT ? " or more" : "");
+            too_large(&r, "a light or lens reaching ", r.reach, r.reach_line, r.reach_column);
         } else if (!r.failed) {
             /* the token that set the scale: the one that keeps it from the next
              * larger, the lengths of directives only when they do */
