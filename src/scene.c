@@ -145,7 +145,7 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
         !point_within(scene->camera.up, 0) || !within(scene->camera.focus, 0))
         return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_RANGE);
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
-    if (!within(scene->camera.hither, scene->camera.fov)) /* finite, as every Q16.16 value is */
+    if (!within(scene->camera.hither, 0) || !within(scene->camera.fov, 0)) /* finite, as Q16.16 values are */
         return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_RANGE);
 #endif
     if (scene->camera.lens_radius < 0 || scene->camera.focus < 0 || scene->camera.hither < 0 ||
