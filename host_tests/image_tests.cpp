@@ -846,7 +846,7 @@ TEST(CommandLine, NffLightColourRange)
 }
 
 // NFF.md's published statistics of tetra_6 under the SPD procedure (512x512,
-// corner rays): 263,169 eye rays, about 49,800 hits, about 46,100 shadow rays,
+// corner rays): 263,169 eye rays, 49,788 hits and 46,112 shadow rays (within 1%),
 // no secondary rays.  One thread: bands would trace their top corner rows twice.
 // About 15 s without an acceleration structure (4096 triangles).
 TEST(Spd, TetraStatistics)
@@ -860,11 +860,11 @@ TEST(Spd, TetraStatistics)
         return at == std::string::npos ? -1.0 : std::atof(r.err.c_str() + at + name.size() + 2);
     };
     double eye = stat("primary_rays"), hits = stat("primary_hits"), shadows = stat("shadow_rays");
-    std::printf("tetra_6 --spd: %.0f eye rays, %.0f hits (%+.2f%% of 49,800), %.0f shadow rays (%+.2f%% of 46,100)\n",
-                eye, hits, 100 * (hits / 49800 - 1), shadows, 100 * (shadows / 46100 - 1));
+    std::printf("tetra_6 --spd: %.0f eye rays, %.0f hits (%+.2f%% of 49,788), %.0f shadow rays (%+.2f%% of 46,112)\n",
+                eye, hits, 100 * (hits / 49788 - 1), shadows, 100 * (shadows / 46112 - 1));
     EXPECT_EQ(eye, 263169);
-    EXPECT_NEAR(hits, 49800, 498);
-    EXPECT_NEAR(shadows, 46100, 461);
+    EXPECT_NEAR(hits, 49788, 498);
+    EXPECT_NEAR(shadows, 46112, 461);
     EXPECT_EQ(stat("reflected_rays") + stat("refracted_rays"), 0);
 }
 
