@@ -96,13 +96,10 @@
  * usage gives it (scripts/stack_report.sh --check, run by make test, fails
  * beyond it, and on any recursion or dynamic stack frame).  A budget for the
  * library, not an option of it: a board's stack must hold this plus its own.
- * 4,096 until distribution ray tracing (a4de1fe) took the render path from
- * 3,776 / 3,632 / 3,872 bytes on Cortex-M0 / M3 / RV32 to 4,360 / 4,160 /
- * 4,400 (at a6f0db2): fxrt_trace's frame +360 to +384 (the trace stack's 5
- * more pending rays for the wavelength bands, 240 bytes with their parent
- * numbers), fxrt_shade_local +104 to +184 (the area lights' sampling), the
- * sampler's frames (fxrt_render, adaptive_pixel, sample) +40 to +48 together.
- * 4,608 leaves 208 bytes of headroom on RV32, the deepest, and 248 on M0. */
+ * The deepest frames are fxrt_trace's (its explicit stack of pending rays,
+ * including one per wavelength band of dispersion), the local shading's (the
+ * area lights' sampling) and the sampler's; docs/BOARDS.md gives each CPU's
+ * figure.  The budget leaves about 200 bytes of headroom on the deepest, M0. */
 #if !defined(FXRT_STACK_BUDGET)
 #define FXRT_STACK_BUDGET 4608
 #endif
