@@ -103,7 +103,7 @@ static void distribution_effects(fxrt_scene *scene, fxrt_material *materials, fx
     }
     for (i = 0; i < scene->light_count && (a & 0x40); i++) {
         fxrt_light *l = &lights[i];
-        if (l->sphere >= 0)
+        if (l->shape == FXRT_LIGHT_ON_SPHERE)
             continue;
         l->shape = (a & 0x80) ? FXRT_LIGHT_RECT : FXRT_LIGHT_SPHERE;
         l->samples = (uint8_t)(1 + b % 3);

@@ -257,7 +257,7 @@ TEST(Nff, EveryKeyword)
     EXPECT_NEAR((double)ld(s.lights[0].color.x), 1 / std::sqrt(2.0), 2e-5);
     EXPECT_NEAR((double)ld(s.lights[1].color.y), 0.25 / std::sqrt(2.0), 2e-5);
     EXPECT_NEAR((double)unscaled(s.lights[1].position.x, k), -4, 1e-9);
-    EXPECT_EQ(s.lights[0].sphere, -1);
+    EXPECT_EQ(s.lights[0].shape, FXRT_LIGHT_POINT);
     // materials: the default one (white, Kd 1) first
     EXPECT_EQ(s.spheres[0].material, 0);
     EXPECT_EQ(s.materials[0].diffuse, FX_ONE);
@@ -887,7 +887,6 @@ TEST(NffDirectives, EachSetsItsFields)
         const fxrt_light &sphere = s.lights[0], &point = s.lights[1], &rect = s.lights[2], &thin = s.lights[3];
         EXPECT_EQ(sphere.shape, FXRT_LIGHT_SPHERE);
         EXPECT_EQ(sphere.samples, 5);
-        EXPECT_EQ(sphere.sphere, -1);
         EXPECT_NEAR((double)unscaled(sphere.radius, k), 0.75, 1e-9);
         EXPECT_NEAR((double)unscaled(sphere.position.z, k), 3, 1e-9);
         EXPECT_EQ(point.shape, FXRT_LIGHT_POINT) << "the directive was for the l before";

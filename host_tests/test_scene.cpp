@@ -57,7 +57,6 @@ struct Small {
         cones[0].apex_radius = 0;
         lights[0].position = fx_vec3_make(FX_CONST(10.0), FX_CONST(10.0), FX_CONST(10.0));
         lights[0].color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
-        lights[0].sphere = -1;
         scene.materials = materials;
         scene.material_count = 2;
         scene.spheres = spheres;
@@ -145,14 +144,18 @@ TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
         {"patch material", [](Small &s) { s.patches[0].material = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_PATCH, 0},
         {"cone material", [](Small &s) { s.cones[0].material = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_CONE, 0},
         {"cone radius", [](Small &s) { s.cones[0].apex_radius = -FX_HALF; }, FXRT_ERR_SCENE, FXRT_PART_CONE, 0},
-        {"light's sphere", [](Small &s) { s.lights[0].sphere = 2; }, FXRT_ERR_ARGUMENT, FXRT_PART_LIGHT, 0},
-        {"light's sphere below -1", [](Small &s) { s.lights[0].sphere = -2; }, FXRT_ERR_ARGUMENT, FXRT_PART_LIGHT, 0},
+        {"light's sphere",
+         [](Small &s) { s.lights[0].shape = FXRT_LIGHT_ON_SPHERE; s.lights[0].sphere = 2; }, FXRT_ERR_ARGUMENT,
+         FXRT_PART_LIGHT, 0},
+        {"light's sphere beyond int32_t",
+         [](Small &s) { s.lights[0].shape = FXRT_LIGHT_ON_SPHERE; s.lights[0].sphere = UINT32_C(0x80000000); },
+         FXRT_ERR_ARGUMENT, FXRT_PART_LIGHT, 0},
         // distribution effects
         {"negative gloss", [](Small &s) { s.materials[1].gloss = -FX_ONE; }, FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 1},
         {"negative Abbe number", [](Small &s) { s.materials[0].abbe = -FX_ONE; }, FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 0},
         {"Abbe number below the least", [](Small &s) { s.materials[1].abbe = FXRT_MIN_ABBE - FX_ONE / 64; },
          FXRT_ERR_SCENE, FXRT_PART_MATERIAL, 1},
-        {"unknown light shape", [](Small &s) { s.lights[0].shape = FXRT_LIGHT_RECT + 1; }, FXRT_ERR_SCENE,
+        {"unknown light shape", [](Small &s) { s.lights[0].shape = FXRT_LIGHT_ON_SPHERE + 1; }, FXRT_ERR_SCENE,
          FXRT_PART_LIGHT, 0},
         {"area light without samples",
          [](Small &s) { s.lights[0].shape = FXRT_LIGHT_SPHERE; s.lights[0].samples = 0; }, FXRT_ERR_SCENE,
@@ -162,9 +165,6 @@ TEST(SceneCheck, EachFaultNamesItsPartAndEntry)
          FXRT_ERR_SCENE, FXRT_PART_LIGHT, 0},
         {"area light of negative radius",
          [](Small &s) { s.lights[0].shape = FXRT_LIGHT_SPHERE; s.lights[0].samples = 2; s.lights[0].radius = -FX_HALF; },
-         FXRT_ERR_SCENE, FXRT_PART_LIGHT, 0},
-        {"area light on a luminous sphere",
-         [](Small &s) { s.lights[0].shape = FXRT_LIGHT_SPHERE; s.lights[0].samples = 2; s.lights[0].sphere = 0; },
          FXRT_ERR_SCENE, FXRT_PART_LIGHT, 0},
         {"negative lens radius", [](Small &s) { s.scene.camera.lens_radius = -FX_HALF; }, FXRT_ERR_SCENE,
          FXRT_PART_CAMERA, 0},

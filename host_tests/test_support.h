@@ -91,13 +91,12 @@ inline int32_t random_q16()
     if (m > (uint32_t)INT32_MAX) m = INT32_MAX;
     return (r & (1ull << 6)) ? -(int32_t)m : (int32_t)m;
 }
-// A point light (or, with sphere >= 0, a luminous sphere) at p of colour c.
-inline fxrt_light point_light(fx_vec3 p, fx_vec3 c, int32_t sphere = -1)
+// A point light at p of colour c.
+inline fxrt_light point_light(fx_vec3 p, fx_vec3 c)
 {
     fxrt_light l{};
     l.position = p;
     l.color = c;
-    l.sphere = sphere;
     l.shape = FXRT_LIGHT_POINT;
     l.samples = 1;
     return l;

@@ -16,6 +16,15 @@
 extern "C" {
 #endif
 
+/* Initialisers for scenes written by hand in static arrays, constant expressions
+ * in C99 and in C++ alike (the struct initialisers below name every field, in
+ * order, so that -Wmissing-field-initializers stays quiet): the number of entries of an array (not of a pointer),
+ * as the scene's counts take it, and an fx_vec3 of three numbers (a point, a
+ * direction or a linear RGB colour). */
+#define FXRT_COUNT(array) ((uint32_t)(sizeof(array) / sizeof((array)[0])))
+#define FXRT_VEC3(x, y, z) {FX_CONST(x), FX_CONST(y), FX_CONST(z)}
+#define FXRT_RGB(r, g, b) FXRT_VEC3(r, g, b)
+
 enum fxrt_fresnel {
     FXRT_FRESNEL_OFF = 0,     /* reflected and transmitted weights as given */
     FXRT_FRESNEL_SCHLICK = 1, /* rho0 + (1 - rho0)(1 - cos)^5 */
@@ -34,6 +43,12 @@ enum fxrt_pattern {
 #define FXRT_BANDS 6
 #define FXRT_MIN_ABBE FX_CONST(4)
 
+/* A surface.  A zeroed material is valid and does nothing but block: black
+ * (colour 0), no ambient or diffuse weight, no highlight, opaque (transmit 0, so
+ * its ior of 0 is not looked at), no mirror, no pattern, no Fresnel terms, no
+ * dispersion, no emission, seen from the front only.  A colour alone does not
+ * make it visible: the weights are 0 too.  FXRT_MATERIAL_DIFFUSE(colour) below
+ * is the plain diffuse surface; set the other fields by name (.reflect = ...). */
 typedef struct fxrt_material {
     fx_vec3 color;        /* surface colour: ambient and diffuse light are filtered by it */
     fx_vec3 color2;       /* the second colour of a pattern */
@@ -58,6 +73,14 @@ typedef struct fxrt_material {
                            * wavelength, and light refracted into or out of it splits into
                            * FXRT_BANDS wavelength bands; 0: no dispersion */
 } fxrt_material;
+
+/* A plain diffuse (Lambert) surface of `color`, an fx_vec3 initialiser such as
+ * FXRT_RGB(0.8, 0.2, 0.1): diffuse 1 and ambient 1 (the scene's ambient light
+ * filtered by the colour, as the NFF reader's default surface has it), nothing
+ * else. */
+#define FXRT_MATERIAL_DIFFUSE(color)                                                                \
+    {color, {0, 0, 0}, 0, FX_ONE, FX_ONE, 0, 0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}, 0, FXRT_FRESNEL_OFF,    \
+     FXRT_PATTERN_NONE, 0, 0}
 
 typedef struct fxrt_sphere {
     fx_vec3 center;
@@ -113,30 +136,39 @@ typedef struct fxrt_cone_fit {
 } fxrt_cone_fit;
 
 enum fxrt_light_shape {
-    FXRT_LIGHT_POINT = 0,  /* all light from `position` */
-    FXRT_LIGHT_SPHERE = 1, /* a ball of `radius` around it: soft shadows */
-    FXRT_LIGHT_RECT = 2    /* the parallelogram position +- edge_u / 2 +- edge_v / 2 */
+    FXRT_LIGHT_POINT = 0,     /* all light from `position` */
+    FXRT_LIGHT_SPHERE = 1,    /* a ball of `radius` around it: soft shadows */
+    FXRT_LIGHT_RECT = 2,      /* the parallelogram position +- edge_u / 2 +- edge_v / 2 */
+    FXRT_LIGHT_ON_SPHERE = 3  /* a point light at the centre of luminous sphere `sphere` */
 };
 
 /* The most shadow rays per side of an area light's stratified grid. */
 #define FXRT_MAX_LIGHT_SAMPLES 16
 
-/* A point light; or, with sphere >= 0, the luminous sphere of that index: the
- * light comes from its centre, and only when that sphere is the first thing hit
- * on the way there (the 1987 business-card rule).  An area light (shape sphere
- * or rect, with sphere < 0) sends the same light in all from its surface: a point
- * it shades sends samples x samples shadow rays to stratified random points of it,
- * each carrying 1 / samples^2 of the colour, so its shadows have soft edges.  An
- * area light is not seen by eye rays (put a luminous primitive where it is). */
+/* A light.  A zeroed one is a black point light at the origin: shape
+ * FXRT_LIGHT_POINT, whose `sphere`, `samples`, edges and radius are not looked
+ * at (FXRT_POINT_LIGHT below gives it a position and a colour).
+ * FXRT_LIGHT_ON_SPHERE is the luminous sphere of index `sphere`, whose centre
+ * `position` must be: the light comes from there, and only when that sphere is
+ * the first thing hit on the way (the 1987 business-card rule); the sphere
+ * itself casts no shadow of its light.  An area light (shape sphere or rect)
+ * sends the same light in all from its surface: a point it shades sends
+ * samples x samples shadow rays to stratified random points of it, each
+ * carrying 1 / samples^2 of the colour, so its shadows have soft edges.  An area
+ * light is not seen by eye rays (put a luminous primitive where it is). */
 typedef struct fxrt_light {
     fx_vec3 position;
     fx_vec3 color;
-    int32_t sphere;
+    uint32_t sphere;        /* FXRT_LIGHT_ON_SPHERE: the index of its sphere */
     fx_vec3 edge_u, edge_v; /* a rectangle's sides */
     fx_real radius;         /* a sphere's */
     uint8_t shape;          /* enum fxrt_light_shape */
     uint8_t samples;        /* an area light's shadow rays per side, 1..FXRT_MAX_LIGHT_SAMPLES */
 } fxrt_light;
+
+/* A point light at `position` of `color`, both fx_vec3 initialisers
+ * (FXRT_VEC3(4, 9, -6), FXRT_RGB(1, 1, 1)). */
+#define FXRT_POINT_LIGHT(position, color) {position, color, 0, {0, 0, 0}, {0, 0, 0}, 0, FXRT_LIGHT_POINT, 0}
 
 enum fxrt_camera_kind {
     FXRT_CAMERA_PINHOLE = 0,  /* perspective, fov is the full horizontal angle */
@@ -226,20 +258,59 @@ typedef struct fxrt_scene_fault {
  *                      negative shine, gloss, Abbe number or absorption (in any
  *                      channel), an Abbe number below FXRT_MIN_ABBE, a fresnel
  *                      or pattern beyond its enum, or a checker pattern whose
- *                      pattern_scale is not above 0; an area light of an
- *                      unknown shape, with samples outside
- *                      1..FXRT_MAX_LIGHT_SAMPLES, a negative radius or on a
- *                      luminous sphere; a camera kind beyond enum
- *                      fxrt_camera_kind, a negative hither, lens radius or focus
+ *                      pattern_scale is not above 0; a light of an unknown
+ *                      shape, an area light with samples outside
+ *                      1..FXRT_MAX_LIGHT_SAMPLES or a negative radius; a camera
+ *                      kind beyond enum fxrt_camera_kind, a negative hither,
+ *                      lens radius or focus, and a view fxrt_view_setup refuses:
+ *                      from = at (so a zeroed camera), an up vector of 0 or
+ *                      along the view, a fov its kind cannot take (pin-hole and
+ *                      cylinder: 0 < fov < 180 degrees, ortho: a width above 0,
+ *                      fish-eye: 0 < fov <= 360; the dome and panorama do not
+ *                      look at it) or too narrow for any image
  * Not checked here: colours, weights and emission, which may be any finite
- * value (negative ones take light away, like a negative light colour); the
- * view's frame and field of view (from = at, up along the view, a fov its
- * camera kind cannot take), which fxrt_view_setup, and so fxrt_render, refuse
- * with FXRT_ERR_ARGUMENT; degenerate primitives (a polygon without area, a
- * cone without length or radius), which fxrt_scene_prepare marks never hit
- * and counts.  The NFF reader's scenes pass by construction (it scales them
- * into range). */
+ * value (negative ones take light away, like a negative light colour); a view
+ * too narrow for the image's width, which fxrt_view_setup, and so fxrt_render,
+ * refuse with FXRT_ERR_ARGUMENT for that width; degenerate primitives (a
+ * polygon without area, a cone without length or radius), which
+ * fxrt_scene_prepare marks never hit and counts.  The NFF reader's scenes pass
+ * by construction (it scales them into range).  Zeroed materials and lights
+ * pass (a black surface, a black point light at the origin). */
 fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault);
+
+/* What a scene needs of the tracer, one bit each: a build that leaves a feature
+ * out can refuse the scenes that need it (fxrt_scene_features tells which
+ * those are; nothing refuses a scene by it yet).  Bits, not an enum, since an
+ * int may have 16 bits. */
+#define FXRT_FEATURE_SPHERE (UINT32_C(1) << FXRT_KIND_SPHERE)   /* a primitive of each kind */
+#define FXRT_FEATURE_PLANE (UINT32_C(1) << FXRT_KIND_PLANE)
+#define FXRT_FEATURE_POLYGON (UINT32_C(1) << FXRT_KIND_POLYGON)
+#define FXRT_FEATURE_PATCH (UINT32_C(1) << FXRT_KIND_PATCH)
+#define FXRT_FEATURE_CONE (UINT32_C(1) << FXRT_KIND_CONE)
+#define FXRT_FEATURE_BVH (UINT32_C(1) << 5)             /* scene->bvh */
+#define FXRT_FEATURE_LIGHT_SPHERE (UINT32_C(1) << 6)    /* a light of each shape but the point */
+#define FXRT_FEATURE_LIGHT_RECT (UINT32_C(1) << 7)
+#define FXRT_FEATURE_LIGHT_ON_SPHERE (UINT32_C(1) << 8)
+#define FXRT_FEATURE_REFLECT (UINT32_C(1) << 9)         /* a material's reflect above 0: mirror rays */
+#define FXRT_FEATURE_TRANSMIT (UINT32_C(1) << 10)       /* transmit above 0: refracted rays */
+#define FXRT_FEATURE_GLOSS (UINT32_C(1) << 11)          /* gloss above 0 */
+#define FXRT_FEATURE_DISPERSION (UINT32_C(1) << 12)     /* abbe above 0 */
+#define FXRT_FEATURE_FRESNEL_SCHLICK (UINT32_C(1) << 13)
+#define FXRT_FEATURE_FRESNEL_EXACT (UINT32_C(1) << 14)
+#define FXRT_FEATURE_ABSORPTION (UINT32_C(1) << 15)     /* Lambert-Beer: absorption above 0 */
+#define FXRT_FEATURE_CHECKER (UINT32_C(1) << 16)        /* the checker pattern */
+#define FXRT_FEATURE_EMISSION (UINT32_C(1) << 17)       /* emission not 0 */
+#define FXRT_FEATURE_HIGHLIGHT (UINT32_C(1) << 18)      /* specular above 0: the Phong highlight */
+#define FXRT_FEATURE_LENS (UINT32_C(1) << 19)           /* a pin-hole's lens_radius above 0 */
+#define FXRT_FEATURE_CAMERA(kind) (UINT32_C(1) << (24 + (kind))) /* the camera's enum fxrt_camera_kind */
+
+/* The FXRT_FEATURE_* bits the scene needs, from its data: the kinds of
+ * primitive it has, a BVH, the shapes of its lights, what any of its materials
+ * asks for (every material in the array counts, whether a primitive uses it or
+ * not, and a field counts even where another makes it moot, such as a Fresnel
+ * mode on an opaque surface), a lens and the camera's kind (none for a kind
+ * beyond the enum, which fxrt_scene_check refuses).  0 for NULL. */
+uint32_t fxrt_scene_features(const fxrt_scene *scene);
 
 /* "sphere", "vertex", ...: the name of an enum fxrt_scene_part, for messages. */
 const char *fxrt_scene_part_name(uint8_t part);

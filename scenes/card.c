@@ -15,15 +15,12 @@
  */
 #include "fxrt_builtin.h"
 
-#define GREY(v) {FX_CONST(v), FX_CONST(v), FX_CONST(v)}
-#define RGB(r, g, b) {FX_CONST(r), FX_CONST(g), FX_CONST(b)}
-#define ZERO {0, 0, 0}
+#define GREY(v) FXRT_RGB(v, v, v)
 
 /* colour, kd, ks, kt, kl, ir -> an fxrt material */
 #define CARD(r, g, b, kd, ks, kt, kl, ir)                                                          \
-    {RGB(r, g, b), ZERO, 0, FX_CONST(kd), FX_CONST(kd), 0, 0, FX_CONST(ks), FX_CONST(kt),           \
-     FX_CONST(ir), ZERO, RGB((kl) * (r), (kl) * (g), (kl) * (b)), 0, FXRT_FRESNEL_OFF,      \
-     FXRT_PATTERN_NONE, 0, 0}
+    {.color = FXRT_RGB(r, g, b), .ambient = FX_CONST(kd), .diffuse = FX_CONST(kd), .reflect = FX_CONST(ks),   \
+     .transmit = FX_CONST(kt), .ior = FX_CONST(ir), .emission = FXRT_RGB((kl) * (r), (kl) * (g), (kl) * (b))}
 
 static const fxrt_material materials[] = {
     CARD(1, 1, 1, 0.05, 0.2, 0.85, 0, 1.7),
@@ -34,26 +31,31 @@ static const fxrt_material materials[] = {
 };
 
 static const fxrt_sphere spheres[] = {
-    {RGB(0, 6, 0.5), FX_CONST(0.9), 0},
-    {RGB(-1, 8, -0.5), FX_CONST(1), 1},
-    {RGB(1, 8, -0.5), FX_CONST(1), 2},
-    {RGB(3, -6, 15), FX_CONST(7), 3},
-    {RGB(-3, -3, 12), FX_CONST(5), 4},
+    {.center = FXRT_VEC3(0, 6, 0.5), .radius = FX_CONST(0.9), .material = 0},
+    {.center = FXRT_VEC3(-1, 8, -0.5), .radius = FX_CONST(1), .material = 1},
+    {.center = FXRT_VEC3(1, 8, -0.5), .radius = FX_CONST(1), .material = 2},
+    {.center = FXRT_VEC3(3, -6, 15), .radius = FX_CONST(7), .material = 3},
+    {.center = FXRT_VEC3(-3, -3, 12), .radius = FX_CONST(5), .material = 4},
 };
 
 /* every sphere with kl > 0 is a light of colour kl * colour at its centre */
 static const fxrt_light lights[] = {
-    {RGB(-1, 8, -0.5), RGB(0.05 * 1, 0.05 * 0.5, 0.05 * 0.2), 1, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
-    {RGB(3, -6, 15), RGB(0.6 * 1, 0.6 * 0.8, 0.6 * 1), 3, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
-    {RGB(-3, -3, 12), RGB(0.5 * 0.8, 0.5 * 1, 0.5 * 1), 4, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
+    {.shape = FXRT_LIGHT_ON_SPHERE, .sphere = 1, .position = FXRT_VEC3(-1, 8, -0.5),
+     .color = FXRT_RGB(0.05 * 1, 0.05 * 0.5, 0.05 * 0.2)},
+    {.shape = FXRT_LIGHT_ON_SPHERE, .sphere = 3, .position = FXRT_VEC3(3, -6, 15),
+     .color = FXRT_RGB(0.6 * 1, 0.6 * 0.8, 0.6 * 1)},
+    {.shape = FXRT_LIGHT_ON_SPHERE, .sphere = 4, .position = FXRT_VEC3(-3, -3, 12),
+     .color = FXRT_RGB(0.5 * 0.8, 0.5 * 1, 0.5 * 1)},
 };
 
 static const fxrt_scene card = {
-    materials, spheres, NULL, NULL, NULL, NULL, NULL, lights, NULL, NULL, NULL,
-    5, 5, 0, 0, 0, 0, 0, 3,
-    GREY(0.02), GREY(0.02),
-    {ZERO, RGB(0, 1, 0), RGB(0, 0, 1), FX_CONST(25), FX_EPSILON, FXRT_CAMERA_PINHOLE, 0, 0},
-    NULL,
+    .materials = materials, .material_count = FXRT_COUNT(materials),
+    .spheres = spheres, .sphere_count = FXRT_COUNT(spheres),
+    .lights = lights, .light_count = FXRT_COUNT(lights),
+    .background = GREY(0.02),
+    .ambient = GREY(0.02),
+    .camera = {.from = FXRT_VEC3(0, 0, 0), .at = FXRT_VEC3(0, 1, 0), .up = FXRT_VEC3(0, 0, 1),
+               .fov = FX_CONST(25), .hither = FX_EPSILON, .kind = FXRT_CAMERA_PINHOLE},
 };
 
 const fxrt_builtin fxrt_builtin_card = {

@@ -5,57 +5,61 @@
  * through them the stripes' edges split into rainbows. */
 #include "fxrt_builtin.h"
 
-#define RGB(r, g, b) {FX_CONST(r), FX_CONST(g), FX_CONST(b)}
-#define ZERO {0, 0, 0}
-
 static const fxrt_material materials[] = {
     /* 0: the floor: grey and white squares of half a unit */
-    {RGB(0.25, 0.25, 0.28), RGB(0.85, 0.85, 0.82), FX_CONST(0.5), FX_CONST(0.3), FX_CONST(0.75), 0, 0, 0, 0,
-     FX_ONE, ZERO, ZERO, 0, FXRT_FRESNEL_OFF, FXRT_PATTERN_CHECKER, 0, 0},
+    {.color = FXRT_RGB(0.25, 0.25, 0.28), .color2 = FXRT_RGB(0.85, 0.85, 0.82), .pattern = FXRT_PATTERN_CHECKER,
+     .pattern_scale = FX_CONST(0.5), .ambient = FX_CONST(0.3), .diffuse = FX_CONST(0.75)},
     /* 1: the wall: stripes of a quarter unit (the checker on a plane of constant z) */
-    {RGB(0.04, 0.04, 0.05), RGB(0.95, 0.95, 0.95), FX_CONST(0.25), FX_CONST(0.35), FX_CONST(0.7), 0, 0, 0, 0,
-     FX_ONE, ZERO, ZERO, 0, FXRT_FRESNEL_OFF, FXRT_PATTERN_CHECKER, 0, 0},
+    {.color = FXRT_RGB(0.04, 0.04, 0.05), .color2 = FXRT_RGB(0.95, 0.95, 0.95), .pattern = FXRT_PATTERN_CHECKER,
+     .pattern_scale = FX_CONST(0.25), .ambient = FX_CONST(0.35), .diffuse = FX_CONST(0.7)},
     /* 2: the prism: clear dispersive glass, n_d 1.55, V 6, exact Fresnel terms */
-    {RGB(1, 1, 1), ZERO, 0, 0, 0, FX_CONST(0.5), FX_CONST(80), 0, FX_CONST(1), FX_CONST(1.55), ZERO, ZERO, 1,
-     FXRT_FRESNEL_EXACT, FXRT_PATTERN_NONE, 0, FX_CONST(14)},
+    {.color = FXRT_RGB(1, 1, 1), .specular = FX_CONST(0.5), .shine = FX_CONST(80), .transmit = FX_CONST(1),
+     .ior = FX_CONST(1.55), .two_sided = 1, .fresnel = FXRT_FRESNEL_EXACT, .abbe = FX_CONST(14)},
     /* 3: the ball: n_d 1.5, V 5 */
-    {RGB(1, 1, 1), ZERO, 0, 0, 0, FX_CONST(0.5), FX_CONST(80), 0, FX_CONST(1), FX_CONST(1.5), ZERO, ZERO, 1,
-     FXRT_FRESNEL_EXACT, FXRT_PATTERN_NONE, 0, FX_CONST(10)},
+    {.color = FXRT_RGB(1, 1, 1), .specular = FX_CONST(0.5), .shine = FX_CONST(80), .transmit = FX_CONST(1),
+     .ior = FX_CONST(1.5), .two_sided = 1, .fresnel = FXRT_FRESNEL_EXACT, .abbe = FX_CONST(10)},
 };
 
 static const fxrt_sphere spheres[] = {
-    {RGB(-1.75, 0.62, -0.2), FX_CONST(0.62), 3},
+    {.center = FXRT_VEC3(-1.75, 0.62, -0.2), .radius = FX_CONST(0.62), .material = 3},
 };
 
 /* the prism: an equilateral triangle of circumradius 0.75 around (0, 0.2) in x-z,
  * its edge toward the camera, from y = 0.01 to 1.7; every face counter-clockwise
  * seen from outside; then the floor and the wall */
 static const fx_vec3 vertices[] = {
-    RGB(0, 0.01, -0.55),        RGB(0.6495, 0.01, 0.575),   RGB(-0.6495, 0.01, 0.575),
-    RGB(-0.6495, 1.7, 0.575),   RGB(0.6495, 1.7, 0.575),    RGB(0, 1.7, -0.55),
-    RGB(0, 1.7, -0.55),         RGB(0.6495, 1.7, 0.575),    RGB(0.6495, 0.01, 0.575),
-    RGB(0, 0.01, -0.55),        RGB(0.6495, 1.7, 0.575),    RGB(-0.6495, 1.7, 0.575),
-    RGB(-0.6495, 0.01, 0.575),  RGB(0.6495, 0.01, 0.575),   RGB(-0.6495, 1.7, 0.575),
-    RGB(0, 1.7, -0.55),         RGB(0, 0.01, -0.55),        RGB(-0.6495, 0.01, 0.575),
-    RGB(-6, 0, -7),             RGB(-6, 0, 3.125),          RGB(6, 0, 3.125),
-    RGB(6, 0, -7),              RGB(-6, 0, 3.125),          RGB(-6, 5, 3.125),
-    RGB(6, 5, 3.125),           RGB(6, 0, 3.125),
+    FXRT_VEC3(0, 0.01, -0.55),        FXRT_VEC3(0.6495, 0.01, 0.575),   FXRT_VEC3(-0.6495, 0.01, 0.575),
+    FXRT_VEC3(-0.6495, 1.7, 0.575),   FXRT_VEC3(0.6495, 1.7, 0.575),    FXRT_VEC3(0, 1.7, -0.55),
+    FXRT_VEC3(0, 1.7, -0.55),         FXRT_VEC3(0.6495, 1.7, 0.575),    FXRT_VEC3(0.6495, 0.01, 0.575),
+    FXRT_VEC3(0, 0.01, -0.55),        FXRT_VEC3(0.6495, 1.7, 0.575),    FXRT_VEC3(-0.6495, 1.7, 0.575),
+    FXRT_VEC3(-0.6495, 0.01, 0.575),  FXRT_VEC3(0.6495, 0.01, 0.575),   FXRT_VEC3(-0.6495, 1.7, 0.575),
+    FXRT_VEC3(0, 1.7, -0.55),         FXRT_VEC3(0, 0.01, -0.55),        FXRT_VEC3(-0.6495, 0.01, 0.575),
+    FXRT_VEC3(-6, 0, -7),             FXRT_VEC3(-6, 0, 3.125),          FXRT_VEC3(6, 0, 3.125),
+    FXRT_VEC3(6, 0, -7),              FXRT_VEC3(-6, 0, 3.125),          FXRT_VEC3(-6, 5, 3.125),
+    FXRT_VEC3(6, 5, 3.125),           FXRT_VEC3(6, 0, 3.125),
 };
 static const fxrt_polygon polygons[] = {
-    {0, 3, 2}, {3, 3, 2}, {6, 4, 2}, {10, 4, 2}, {14, 4, 2}, {18, 4, 0}, {22, 4, 1},
+    {.first = 0, .count = 3, .material = 2},  {.first = 3, .count = 3, .material = 2},
+    {.first = 6, .count = 4, .material = 2},  {.first = 10, .count = 4, .material = 2},
+    {.first = 14, .count = 4, .material = 2}, {.first = 18, .count = 4, .material = 0},
+    {.first = 22, .count = 4, .material = 1},
 };
 
 static const fxrt_light lights[] = {
-    {RGB(3, 6, -7), RGB(0.85, 0.85, 0.85), -1, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
-    {RGB(-4, 4, -2), RGB(0.3, 0.3, 0.3), -1, ZERO, ZERO, 0, FXRT_LIGHT_POINT, 1},
+    FXRT_POINT_LIGHT(FXRT_VEC3(3, 6, -7), FXRT_RGB(0.85, 0.85, 0.85)),
+    FXRT_POINT_LIGHT(FXRT_VEC3(-4, 4, -2), FXRT_RGB(0.3, 0.3, 0.3)),
 };
 
 static const fxrt_scene prism = {
-    materials, spheres, NULL, polygons, vertices, NULL, NULL, lights, NULL, NULL, NULL,
-    4, 1, 0, 7, 26, 0, 0, 2,
-    RGB(0.1, 0.1, 0.12), RGB(0.25, 0.25, 0.25),
-    {RGB(-0.3, 1.3, -5), RGB(-0.45, 0.8, 1), RGB(0, 1, 0), FX_CONST(40), FX_EPSILON, FXRT_CAMERA_PINHOLE, 0, 0},
-    NULL,
+    .materials = materials, .material_count = FXRT_COUNT(materials),
+    .spheres = spheres, .sphere_count = FXRT_COUNT(spheres),
+    .polygons = polygons, .polygon_count = FXRT_COUNT(polygons),
+    .vertices = vertices, .vertex_count = FXRT_COUNT(vertices),
+    .lights = lights, .light_count = FXRT_COUNT(lights),
+    .background = FXRT_RGB(0.1, 0.1, 0.12),
+    .ambient = FXRT_RGB(0.25, 0.25, 0.25),
+    .camera = {.from = FXRT_VEC3(-0.3, 1.3, -5), .at = FXRT_VEC3(-0.45, 0.8, 1), .up = FXRT_VEC3(0, 1, 0),
+               .fov = FX_CONST(40), .hither = FX_EPSILON, .kind = FXRT_CAMERA_PINHOLE},
 };
 
 const fxrt_builtin fxrt_builtin_prism = {

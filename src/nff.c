@@ -1026,7 +1026,7 @@ static void light_done(reader *r)
         fxrt_light *l = &r->arrays->lights[r->needed.lights - 1];
         l->position = slot_vec(r, 0);
         l->color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
-        l->sphere = -1;
+        l->sphere = 0; /* not a luminous sphere's: its shape says so */
         l->edge_u = l->edge_v = fx_vec3_make(0, 0, 0);
         l->radius = 0;
         l->shape = FXRT_LIGHT_POINT;

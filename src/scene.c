@@ -3,6 +3,7 @@
  * primitive is tested in turn, or, when the scene has a BVH (fxrt_bvh.h), the
  * infinite planes in turn and the rest through the tree. */
 #include "fxrt_bvh.h"
+#include "fxrt_render.h"
 #include "fx_internal.h"
 #include "primitive.h"
 
@@ -59,6 +60,7 @@ static fxrt_status fault_at(fxrt_scene_fault *fault, uint8_t part, uint32_t inde
 
 fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
 {
+    fxrt_view view;
     uint32_t i, k;
     if (!scene || scene->material_count == 0 || !scene->materials ||
         (scene->sphere_count && !scene->spheres) || (scene->plane_count && !scene->planes) ||
@@ -130,11 +132,12 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
     }
     for (i = 0; i < scene->light_count; i++) {
         const fxrt_light *l = &scene->lights[i];
-        if (l->sphere < -1 || l->sphere >= (int32_t)scene->sphere_count)
+        /* the tracer names the sphere to skip as an int32_t */
+        if (l->shape == FXRT_LIGHT_ON_SPHERE && (l->sphere >= scene->sphere_count || l->sphere > INT32_MAX))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_ARGUMENT);
-        if (l->shape > FXRT_LIGHT_RECT ||
-            (l->shape != FXRT_LIGHT_POINT &&
-             (l->samples < 1 || l->samples > FXRT_MAX_LIGHT_SAMPLES || l->radius < 0 || l->sphere >= 0)))
+        if (l->shape > FXRT_LIGHT_ON_SPHERE ||
+            ((l->shape == FXRT_LIGHT_SPHERE || l->shape == FXRT_LIGHT_RECT) &&
+             (l->samples < 1 || l->samples > FXRT_MAX_LIGHT_SAMPLES || l->radius < 0)))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_SCENE);
         if (!point_within(l->position, l->shape == FXRT_LIGHT_SPHERE ? l->radius : 0) ||
             !point_within(l->color, 0) || !point_within(l->edge_u, 0) || !point_within(l->edge_v, 0) ||
@@ -151,7 +154,48 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
     if (scene->camera.lens_radius < 0 || scene->camera.focus < 0 || scene->camera.hither < 0 ||
         scene->camera.kind > FXRT_CAMERA_CYLINDER)
         return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_SCENE);
+    /* the view's frame and field of view, as a render sets them up: the image
+     * of 1 x 1 pixels is the one any camera the kind can take resolves */
+    if (fxrt_view_setup(&scene->camera, 1, 1, &view) != FXRT_OK)
+        return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_SCENE);
     return FXRT_OK;
+}
+
+uint32_t fxrt_scene_features(const fxrt_scene *scene)
+{
+    uint32_t f = 0, i;
+    if (!scene)
+        return 0;
+    f |= scene->sphere_count ? FXRT_FEATURE_SPHERE : 0;
+    f |= scene->plane_count ? FXRT_FEATURE_PLANE : 0;
+    f |= scene->polygon_count ? FXRT_FEATURE_POLYGON : 0;
+    f |= scene->patch_count ? FXRT_FEATURE_PATCH : 0;
+    f |= scene->cone_count ? FXRT_FEATURE_CONE : 0;
+    f |= scene->bvh ? FXRT_FEATURE_BVH : 0;
+    for (i = 0; scene->materials && i < scene->material_count; i++) {
+        const fxrt_material *m = &scene->materials[i];
+        /* the tests the tracer makes: a weight counts above 0 */
+        f |= m->specular > 0 ? FXRT_FEATURE_HIGHLIGHT : 0;
+        f |= m->reflect > 0 ? FXRT_FEATURE_REFLECT : 0;
+        f |= m->transmit > 0 ? FXRT_FEATURE_TRANSMIT : 0;
+        f |= m->gloss > 0 ? FXRT_FEATURE_GLOSS : 0;
+        f |= m->abbe > 0 ? FXRT_FEATURE_DISPERSION : 0;
+        f |= m->fresnel == FXRT_FRESNEL_SCHLICK ? FXRT_FEATURE_FRESNEL_SCHLICK : 0;
+        f |= m->fresnel == FXRT_FRESNEL_EXACT ? FXRT_FEATURE_FRESNEL_EXACT : 0;
+        f |= m->absorption.x > 0 || m->absorption.y > 0 || m->absorption.z > 0 ? FXRT_FEATURE_ABSORPTION : 0;
+        f |= m->pattern == FXRT_PATTERN_CHECKER ? FXRT_FEATURE_CHECKER : 0;
+        f |= m->emission.x != 0 || m->emission.y != 0 || m->emission.z != 0 ? FXRT_FEATURE_EMISSION : 0;
+    }
+    for (i = 0; scene->lights && i < scene->light_count; i++) {
+        uint8_t shape = scene->lights[i].shape;
+        f |= shape == FXRT_LIGHT_SPHERE ? FXRT_FEATURE_LIGHT_SPHERE : 0;
+        f |= shape == FXRT_LIGHT_RECT ? FXRT_FEATURE_LIGHT_RECT : 0;
+        f |= shape == FXRT_LIGHT_ON_SPHERE ? FXRT_FEATURE_LIGHT_ON_SPHERE : 0;
+    }
+    /* (the lens of a pin-hole only: the other kinds have none) */
+    f |= scene->camera.kind == FXRT_CAMERA_PINHOLE && scene->camera.lens_radius > 0 ? FXRT_FEATURE_LENS : 0;
+    f |= scene->camera.kind <= FXRT_CAMERA_CYLINDER ? FXRT_FEATURE_CAMERA(scene->camera.kind) : 0;
+    return f;
 }
 
 const char *fxrt_scene_part_name(uint8_t part)

@@ -123,13 +123,15 @@ FX_INLINE int light_visible(const fxrt_scene *scene, const fxrt_light *light, co
                          fx_real distance, fxrt_occluder *last, const fxrt__tally *tally)
 {
     fx_real limit = distance;
+    int32_t skip = -1; /* no sphere */
     int blocked;
-    if (light->sphere >= 0) {
+    if (light->shape == FXRT_LIGHT_ON_SPHERE) {
         limit = FX_MAX;
         if (!fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, &limit))
             return 0; /* cannot happen for a feeler aimed at the centre from outside */
+        skip = (int32_t)light->sphere; /* at most INT32_MAX (fxrt_scene_check) */
     }
-    blocked = fxrt_scene_blocked(scene, feeler, limit, light->sphere, last, tally->counts);
+    blocked = fxrt_scene_blocked(scene, feeler, limit, skip, last, tally->counts);
 #if FXRT_STATS
     if (tally->stats) {
         tally->stats->shadow_rays++;
@@ -171,7 +173,7 @@ static void record_feeler(const fxrt_scene *scene, uint32_t i, const fxrt_ray *f
         rec->hit_kind = (uint8_t)fxrt__occluder_kind(blocker);
         rec->primitive = fxrt__occluder_index(blocker);
         (void)fxrt__hit_primitive(scene, rec->hit_kind, rec->primitive, 1, feeler, &t, &normal);
-    } else if (blocker == FXRT_NO_OCCLUDER && light->sphere >= 0) {
+    } else if (blocker == FXRT_NO_OCCLUDER && light->shape == FXRT_LIGHT_ON_SPHERE) {
         t = FX_MAX; /* where it enters the luminous sphere */
         (void)fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, &t);
     }
@@ -286,7 +288,7 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
             spare = FXRT_NO_OCCLUDER;
             last = &spare;
         }
-        result = fx_vec3_add(result, light->shape == FXRT_LIGHT_POINT
+        result = fx_vec3_add(result, light->shape == FXRT_LIGHT_POINT || light->shape == FXRT_LIGHT_ON_SPHERE
                                          ? feeler_light(&c, i, light->position, last, FX_ONE)
                                          : area_light(&c, i, last));
     }

@@ -211,13 +211,15 @@ static void write_geometry(FILE *out, const fxrt_scene *s)
     }
     fprintf(out, "static const fxrt_light lights[%u] = {\n", s->light_count ? s->light_count : 1);
     if (!s->light_count) /* ISO C has no empty initialiser: one unused entry */
-        fputs("    {.sphere = -1},\n", out);
+        fputs("    {.shape = FXRT_LIGHT_POINT},\n", out);
     for (i = 0; i < s->light_count; i++) {
         const fxrt_light *l = &s->lights[i];
-        fputs("    {", out), vec(out, l->position), fputs(", ", out);
-        vec(out, l->color), fprintf(out, ", %d,\n     ", (int)l->sphere);
-        vec(out, l->edge_u), fputs(", ", out), vec(out, l->edge_v), fputs(", ", out);
-        real(out, l->radius), fprintf(out, ", %u, %u},\n", l->shape, l->samples);
+        fputs("    {.position = ", out), vec(out, l->position);
+        fputs(", .color = ", out), vec(out, l->color);
+        fprintf(out, ", .sphere = %lu,\n     .edge_u = ", (unsigned long)l->sphere), vec(out, l->edge_u);
+        fputs(", .edge_v = ", out), vec(out, l->edge_v);
+        fputs(", .radius = ", out), real(out, l->radius);
+        fprintf(out, ", .shape = %u, .samples = %u},\n", l->shape, l->samples);
     }
     fputs("};\n\n", out);
 }
