@@ -7,8 +7,10 @@
 #include "test_support.h"
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 #include "fxrt_builtin.h"
@@ -329,4 +331,272 @@ TEST(SceneCheck, PartNames)
     EXPECT_STREQ(fxrt_scene_part_name(FXRT_PART_VERTEX), "vertex");
     EXPECT_STREQ(fxrt_scene_part_name(FXRT_PART_CAMERA), "camera");
     EXPECT_STREQ(fxrt_scene_part_name(200), "unknown part");
+}
+
+// ---- zeroed parts, the initialisers, and the features a scene needs ----
+
+namespace {
+
+extern "C" {
+#include "hand_scene.h"
+}
+
+// The RGB bytes of a render of `scene` at 48 x 32, centre sampling.
+std::vector<uint8_t> render_rgb(const fxrt_scene &scene)
+{
+    struct Rows {
+        static int keep(void *context, uint32_t, const uint8_t *rgb, uint32_t width)
+        {
+            auto *v = static_cast<std::vector<uint8_t> *>(context);
+            v->insert(v->end(), rgb, rgb + 3 * width);
+            return 0;
+        }
+    };
+    fxrt_render_options options;
+    fxrt_render_defaults(&options);
+    options.width = 48;
+    options.height = 32;
+    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&options)), rgb;
+    fxrt_row_output out = {Rows::keep, &rgb};
+    EXPECT_EQ(fxrt_render(&scene, &options, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
+    return rgb;
+}
+
+// hand_scene lit by `light` instead of its own.
+std::vector<uint8_t> render_with(const fxrt_light &light)
+{
+    fxrt_scene scene = hand_scene;
+    scene.lights = &light;
+    fxrt_scene_fault fault{};
+    EXPECT_EQ(fxrt_scene_check(&scene, &fault), FXRT_OK)
+        << fxrt_scene_part_name(fault.part) << " " << fault.index;
+    return render_rgb(scene);
+}
+
+// The initialisers in C++ too, as constant expressions at namespace scope.
+const fx_vec3 kCorners[] = {FXRT_VEC3(0, 0, 0), FXRT_VEC3(1, 0, 0), FXRT_VEC3(0, 1, 0)};
+static_assert(FXRT_COUNT(kCorners) == 3, "FXRT_COUNT is a constant expression in C++");
+const fxrt_light kLight = FXRT_POINT_LIGHT(FXRT_VEC3(1, 2, 3), FXRT_RGB(0.5, 0.25, 1));
+const fxrt_material kDiffuse = FXRT_MATERIAL_DIFFUSE(FXRT_RGB(0.8, 0.2, 0.1));
+
+bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+} // namespace
+
+// A light zeroed with = {0} (in C), memset or {} is a point light at the origin
+// (shape 0, sphere 0, samples 0): with a colour it renders exactly as
+// FXRT_POINT_LIGHT at the origin, not as the luminous-sphere light of sphere 0,
+// whose image differs (the floor in the ball's shadow is lit).
+TEST(SceneDefaults, ZeroedLightIsAPointLight)
+{
+    const fx_vec3 white = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
+    fxrt_light braces = hand_zero_light(), cleared, value{};
+    std::memset(static_cast<void *>(&cleared), 0, sizeof cleared);
+    EXPECT_EQ(braces.shape, FXRT_LIGHT_POINT);
+    EXPECT_EQ(braces.sphere, 0u);
+    EXPECT_EQ(braces.samples, 0);
+    braces.color = cleared.color = value.color = white;
+
+    fxrt_light on_sphere = hand_point_light;
+    on_sphere.shape = FXRT_LIGHT_ON_SPHERE;
+    on_sphere.sphere = 0;
+    const std::vector<uint8_t> point = render_with(hand_point_light), luminous = render_with(on_sphere);
+    EXPECT_NE(point, luminous) << "the scene tells a point light from a luminous sphere";
+    EXPECT_EQ(render_with(braces), point) << "= {0}";
+    EXPECT_EQ(render_with(cleared), point) << "memset";
+    EXPECT_EQ(render_with(value), point) << "{}";
+    EXPECT_EQ(fxrt_scene_features(&hand_scene) & FXRT_FEATURE_LIGHT_ON_SPHERE, 0u);
+}
+
+// FXRT_POINT_LIGHT and FXRT_MATERIAL_DIFFUSE set what they say and zero the rest.
+TEST(SceneDefaults, Initialisers)
+{
+    EXPECT_TRUE(same(kLight.position, fx_vec3_make(FX_ONE, FX_CONST(2.0), FX_CONST(3.0))));
+    EXPECT_TRUE(same(kLight.color, fx_vec3_make(FX_HALF, FX_CONST(0.25), FX_ONE)));
+    EXPECT_EQ(kLight.shape, FXRT_LIGHT_POINT);
+    EXPECT_EQ(kLight.radius, 0);
+    EXPECT_TRUE(same(hand_point_light.position, fx_vec3_make(0, 0, 0)));
+
+    // a zeroed material but colour, ambient and diffuse
+    const fxrt_material &m = kDiffuse;
+    EXPECT_TRUE(same(m.color, fx_vec3_make(FX_CONST(0.8), FX_CONST(0.2), FX_CONST(0.1))));
+    EXPECT_EQ(m.ambient, FX_ONE);
+    EXPECT_EQ(m.diffuse, FX_ONE);
+    const fx_vec3 zero = fx_vec3_make(0, 0, 0);
+    EXPECT_TRUE(same(m.color2, zero) && same(m.absorption, zero) && same(m.emission, zero));
+    EXPECT_TRUE(m.pattern_scale == 0 && m.specular == 0 && m.shine == 0 && m.reflect == 0 && m.transmit == 0 &&
+                m.ior == 0 && m.gloss == 0 && m.abbe == 0);
+    EXPECT_TRUE(m.two_sided == 0 && m.fresnel == FXRT_FRESNEL_OFF && m.pattern == FXRT_PATTERN_NONE);
+    EXPECT_TRUE(same(hand_diffuse.color, fx_vec3_make(FX_CONST(0.8), FX_CONST(0.8), FX_CONST(0.8))));
+    EXPECT_EQ(hand_diffuse.diffuse, FX_ONE);
+    EXPECT_EQ(hand_material_count, 2u);
+    EXPECT_EQ(hand_scene.material_count, 2u);
+}
+
+// A zeroed material passes the check and is black: opaque, no mirror, no
+// pattern, no Fresnel; the ball it covers shows as black against the sky.
+TEST(SceneDefaults, ZeroedMaterialIsValidAndBlack)
+{
+    fxrt_material materials[2] = {hand_diffuse, hand_zero_material()};
+    fxrt_scene scene = hand_scene;
+    scene.materials = materials;
+    fxrt_scene_fault fault{};
+    EXPECT_EQ(fxrt_scene_check(&scene, &fault), FXRT_OK) << fxrt_scene_part_name(fault.part);
+    EXPECT_EQ(fxrt_scene_features(&scene) & ~(FXRT_FEATURE_SPHERE | FXRT_FEATURE_PLANE |
+                                              FXRT_FEATURE_CAMERA(FXRT_CAMERA_PINHOLE)), 0u)
+        << "a zeroed material asks for nothing";
+    // the ball (material 1) fills the middle of the image: black there
+    std::vector<uint8_t> rgb = render_rgb(scene);
+    size_t middle = 3 * (16 * 48 + 24);
+    EXPECT_EQ(rgb[middle] + rgb[middle + 1] + rgb[middle + 2], 0);
+    materials[1] = kDiffuse;
+    rgb = render_rgb(scene);
+    EXPECT_GT(rgb[middle], 0) << "with FXRT_MATERIAL_DIFFUSE, the ambient light at least";
+}
+
+// A zeroed camera, and every view a render would refuse, is refused by the
+// check as a fault of the camera; the NFF reader's and built-in cameras pass
+// (SceneCheck.EveryBuiltInSceneAndItsCopyPass).
+TEST(SceneCheck, ViewsARenderRefuses)
+{
+    std::vector<std::pair<const char *, std::function<void(fxrt_camera &)>>> cases = {
+        {"zeroed camera", [](fxrt_camera &c) { c = hand_zero_camera(); }},
+        {"from = at", [](fxrt_camera &c) { c.at = c.from; }},
+        {"up 0", [](fxrt_camera &c) { c.up = fx_vec3_make(0, 0, 0); }},
+        // (parallel as the render sees it: the cross product of the unit view and up is 0)
+        {"up along the view",
+         [](fxrt_camera &c) {
+             c.from = fx_vec3_make(0, FX_ONE, -FX_CONST(8.0)), c.at = fx_vec3_make(0, FX_ONE, 0);
+             c.up = fx_vec3_make(0, 0, FX_CONST(3.0));
+         }},
+        {"up against the view",
+         [](fxrt_camera &c) {
+             c.from = fx_vec3_make(FX_CONST(5.0), 0, 0), c.at = fx_vec3_make(-FX_ONE, 0, 0);
+             c.up = fx_vec3_make(FX_EPSILON, 0, 0);
+         }},
+        {"pin-hole fov 0", [](fxrt_camera &c) { c.fov = 0; }},
+        {"pin-hole fov 180", [](fxrt_camera &c) { c.fov = fx_from_int(180); }},
+        {"pin-hole fov negative", [](fxrt_camera &c) { c.fov = -FX_ONE; }},
+        {"cylinder fov 180", [](fxrt_camera &c) { c.kind = FXRT_CAMERA_CYLINDER, c.fov = fx_from_int(180); }},
+        {"ortho width 0", [](fxrt_camera &c) { c.kind = FXRT_CAMERA_ORTHO, c.fov = 0; }},
+        {"fish-eye beyond 360", [](fxrt_camera &c) { c.kind = FXRT_CAMERA_FISHEYE, c.fov = fx_from_int(361); }},
+    };
+    for (auto &c : cases) {
+        Small s;
+        c.second(s.scene.camera);
+        fxrt_scene_fault fault = {99, 99};
+        EXPECT_EQ(fxrt_scene_check(&s.scene, &fault), FXRT_ERR_SCENE) << c.first;
+        EXPECT_EQ(fault.part, FXRT_PART_CAMERA) << c.first;
+        EXPECT_EQ(fault.index, 0u) << c.first;
+        EXPECT_EQ(s.prepare(), FXRT_ERR_SCENE) << c.first;
+        fxrt_view view;
+        EXPECT_EQ(fxrt_view_setup(&s.scene.camera, 16, 16, &view), FXRT_ERR_ARGUMENT)
+            << c.first << ": what the render would say";
+    }
+    // and the edges the kinds take
+    std::vector<std::pair<const char *, std::function<void(fxrt_camera &)>>> edges = {
+        {"fish-eye 360", [](fxrt_camera &c) { c.kind = FXRT_CAMERA_FISHEYE, c.fov = fx_from_int(360); }},
+        {"dome of any fov", [](fxrt_camera &c) { c.kind = FXRT_CAMERA_DOME, c.fov = 0; }},
+        {"panorama of any fov", [](fxrt_camera &c) { c.kind = FXRT_CAMERA_PANORAMA, c.fov = -FX_ONE; }},
+        {"pin-hole just below 180", [](fxrt_camera &c) { c.fov = fx_from_int(179); }},
+        {"ortho of a small width", [](fxrt_camera &c) { c.kind = FXRT_CAMERA_ORTHO, c.fov = FX_CONST(0.01); }},
+    };
+    for (auto &c : edges) {
+        Small s;
+        c.second(s.scene.camera);
+        EXPECT_EQ(fxrt_scene_check(&s.scene, nullptr), FXRT_OK) << c.first;
+    }
+}
+
+// The features of the built-in scenes, as their tables say.
+TEST(SceneFeatures, BuiltIns)
+{
+    const uint32_t pinhole = FXRT_FEATURE_CAMERA(FXRT_CAMERA_PINHOLE);
+    struct Expect {
+        const fxrt_builtin *b;
+        uint32_t features;
+    } expect[] = {
+        {&fxrt_builtin_whitted, FXRT_FEATURE_SPHERE | FXRT_FEATURE_POLYGON | FXRT_FEATURE_CHECKER |
+                                    FXRT_FEATURE_FRESNEL_EXACT | FXRT_FEATURE_ABSORPTION | FXRT_FEATURE_REFLECT |
+                                    FXRT_FEATURE_TRANSMIT | FXRT_FEATURE_HIGHLIGHT | pinhole},
+        {&fxrt_builtin_card, FXRT_FEATURE_SPHERE | FXRT_FEATURE_LIGHT_ON_SPHERE | FXRT_FEATURE_REFLECT |
+                                 FXRT_FEATURE_TRANSMIT | FXRT_FEATURE_EMISSION | pinhole},
+        {&fxrt_builtin_gallery, FXRT_FEATURE_SPHERE | FXRT_FEATURE_PLANE | FXRT_FEATURE_POLYGON |
+                                    FXRT_FEATURE_PATCH | FXRT_FEATURE_CONE | FXRT_FEATURE_REFLECT |
+                                    FXRT_FEATURE_TRANSMIT | FXRT_FEATURE_FRESNEL_SCHLICK |
+                                    FXRT_FEATURE_FRESNEL_EXACT | FXRT_FEATURE_ABSORPTION | FXRT_FEATURE_CHECKER |
+                                    FXRT_FEATURE_HIGHLIGHT | pinhole},
+        {&fxrt_builtin_soft, FXRT_FEATURE_SPHERE | FXRT_FEATURE_POLYGON | FXRT_FEATURE_LIGHT_RECT |
+                                 FXRT_FEATURE_LIGHT_SPHERE | FXRT_FEATURE_GLOSS | FXRT_FEATURE_REFLECT |
+                                 FXRT_FEATURE_CHECKER | FXRT_FEATURE_HIGHLIGHT | FXRT_FEATURE_LENS | pinhole},
+        {&fxrt_builtin_prism, FXRT_FEATURE_SPHERE | FXRT_FEATURE_POLYGON | FXRT_FEATURE_TRANSMIT |
+                                  FXRT_FEATURE_DISPERSION | FXRT_FEATURE_FRESNEL_EXACT | FXRT_FEATURE_CHECKER |
+                                  FXRT_FEATURE_HIGHLIGHT | pinhole},
+    };
+    uint32_t i = 0;
+    for (const Expect &e : expect) {
+        EXPECT_EQ(fxrt_builtin_at(i++), e.b) << "every built-in, in order";
+        EXPECT_EQ(fxrt_scene_features(e.b->scene), e.features) << e.b->name << std::hex << ": 0x"
+                                                               << fxrt_scene_features(e.b->scene);
+    }
+    EXPECT_EQ(fxrt_builtin_at(i), nullptr);
+    EXPECT_EQ(fxrt_scene_features(fxrt_builtin_whitted.scene) & FXRT_FEATURE_CONE, 0u);
+}
+
+// Each bit comes from its field, and from nothing else.
+TEST(SceneFeatures, EachFromItsField)
+{
+    const uint32_t base = FXRT_FEATURE_SPHERE | FXRT_FEATURE_PLANE | FXRT_FEATURE_POLYGON | FXRT_FEATURE_PATCH |
+                          FXRT_FEATURE_CONE | FXRT_FEATURE_TRANSMIT | FXRT_FEATURE_CAMERA(FXRT_CAMERA_PINHOLE);
+    EXPECT_EQ(fxrt_scene_features(nullptr), 0u);
+    {
+        Small s;
+        EXPECT_EQ(fxrt_scene_features(&s.scene), base) << "Small: one of every primitive, a glass";
+    }
+    std::vector<std::tuple<const char *, std::function<void(Small &)>, uint32_t>> cases = {
+        {"no spheres", [](Small &s) { s.scene.sphere_count = 0; }, 0},
+        {"no planes", [](Small &s) { s.scene.plane_count = 0; }, 0},
+        {"no polygons", [](Small &s) { s.scene.polygon_count = 0; }, 0},
+        {"no patches", [](Small &s) { s.scene.patch_count = 0; }, 0},
+        {"no cones", [](Small &s) { s.scene.cone_count = 0; }, 0},
+        {"opaque", [](Small &s) { s.materials[1].transmit = 0; }, 0},
+        {"a BVH", [](Small &s) { s.scene.bvh = reinterpret_cast<const fxrt_bvh *>(&s); }, FXRT_FEATURE_BVH},
+        {"a ball light", [](Small &s) { s.lights[0].shape = FXRT_LIGHT_SPHERE; }, FXRT_FEATURE_LIGHT_SPHERE},
+        {"a rectangle light", [](Small &s) { s.lights[0].shape = FXRT_LIGHT_RECT; }, FXRT_FEATURE_LIGHT_RECT},
+        {"a luminous sphere", [](Small &s) { s.lights[0].shape = FXRT_LIGHT_ON_SPHERE; },
+         FXRT_FEATURE_LIGHT_ON_SPHERE},
+        {"a mirror", [](Small &s) { s.materials[0].reflect = FX_HALF; }, FXRT_FEATURE_REFLECT},
+        {"a negative mirror weight", [](Small &s) { s.materials[0].reflect = -FX_HALF; }, 0},
+        {"gloss", [](Small &s) { s.materials[0].gloss = FX_ONE; }, FXRT_FEATURE_GLOSS},
+        {"dispersion", [](Small &s) { s.materials[1].abbe = FXRT_MIN_ABBE; }, FXRT_FEATURE_DISPERSION},
+        {"Schlick", [](Small &s) { s.materials[1].fresnel = FXRT_FRESNEL_SCHLICK; }, FXRT_FEATURE_FRESNEL_SCHLICK},
+        {"exact Fresnel", [](Small &s) { s.materials[0].fresnel = FXRT_FRESNEL_EXACT; }, FXRT_FEATURE_FRESNEL_EXACT},
+        {"absorption, blue", [](Small &s) { s.materials[1].absorption.z = FX_EPSILON; }, FXRT_FEATURE_ABSORPTION},
+        {"a checker", [](Small &s) { s.materials[0].pattern = FXRT_PATTERN_CHECKER; }, FXRT_FEATURE_CHECKER},
+        {"negative emission, green", [](Small &s) { s.materials[0].emission.y = -FX_EPSILON; },
+         FXRT_FEATURE_EMISSION},
+        {"a highlight", [](Small &s) { s.materials[1].specular = FX_HALF; }, FXRT_FEATURE_HIGHLIGHT},
+        {"a lens", [](Small &s) { s.scene.camera.lens_radius = FX_EPSILON; }, FXRT_FEATURE_LENS},
+        {"a lens on an ortho camera",
+         [](Small &s) { s.scene.camera.kind = FXRT_CAMERA_ORTHO, s.scene.camera.lens_radius = FX_ONE; }, 0},
+        {"no materials there", [](Small &s) { s.scene.materials = nullptr, s.materials[1].transmit = 0; }, 0},
+    };
+    const uint32_t removed[] = {FXRT_FEATURE_SPHERE, FXRT_FEATURE_PLANE, FXRT_FEATURE_POLYGON,
+                                FXRT_FEATURE_PATCH, FXRT_FEATURE_CONE, FXRT_FEATURE_TRANSMIT};
+    for (size_t i = 0; i < cases.size(); i++) {
+        Small s;
+        std::get<1>(cases[i])(s);
+        uint32_t want = (base | std::get<2>(cases[i])) & ~(i < 6 ? removed[i] : 0u);
+        if (s.scene.camera.kind != FXRT_CAMERA_PINHOLE)
+            want = (want & ~FXRT_FEATURE_CAMERA(FXRT_CAMERA_PINHOLE)) | FXRT_FEATURE_CAMERA(s.scene.camera.kind);
+        if (!s.scene.materials) want &= ~FXRT_FEATURE_TRANSMIT;
+        EXPECT_EQ(fxrt_scene_features(&s.scene), want) << std::get<0>(cases[i]);
+    }
+    for (uint8_t kind = FXRT_CAMERA_PINHOLE; kind <= FXRT_CAMERA_CYLINDER + 1; kind++) {
+        Small s;
+        s.scene.camera.kind = kind;
+        uint32_t camera = kind <= FXRT_CAMERA_CYLINDER ? FXRT_FEATURE_CAMERA(kind) : 0;
+        EXPECT_EQ(fxrt_scene_features(&s.scene), (base & ~FXRT_FEATURE_CAMERA(FXRT_CAMERA_PINHOLE)) | camera)
+            << "camera kind " << int(kind);
+    }
 }

@@ -56,4 +56,5 @@ TEST_SRCS := \
 
 # Test helpers in plain C99 (board programs can use them too).
 TEST_C_SRCS := \
-	host_tests/kernel_digest.c
+	host_tests/kernel_digest.c \
+	host_tests/hand_scene.c
