@@ -127,7 +127,8 @@ done
 
 echo "== documentation and promises"
 check "check: README accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
-check "check: README example is examples/minimal.c, builds, runs" scripts/check_readme_example.sh
+check "check: README's examples are the files, build, run" scripts/check_readme_example.sh
+check "check: examples static_scene.c, test_intersection.c build, run, test" scripts/check_examples.sh
 check "check: README's fxrt --ray-tree example is what it prints" scripts/check_readme_ray_tree.sh
 check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
     scripts/stack_report.sh --check
