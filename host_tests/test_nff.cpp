@@ -1354,3 +1354,28 @@ TEST(Nff, MemoryPerPrimitive)
         EXPECT_EQ(sizeof(fxrt_cone), 36u);
     }
 }
+
+// An angle too narrow for any view (in Q16.16, below about 0.0002 degrees, its
+// tangent rounds to 0) is refused where it is written, as out of range, and not
+// after the whole file as a degenerate primitive (fxrt_scene_check, which the
+// reader's scene passes, refuses such a view); the float builds resolve it.
+TEST(Nff, AngleTooNarrowForAnyView)
+{
+    for (const char *angle : {"0.0001", "0.1"}) {
+        std::string text = std::string("v\nfrom 0 -5 1\nat 0 0 0\nup 0 0 1\nangle ") + angle +
+                           "\nhither 0\nresolution 16 16\nl 1 1 1\nf 1 1 1 1 0 0 0 0\ns 0 0 0 1\n";
+        Loaded l(16);
+        load_text(l, text.c_str(), defaults());
+        if (kFixed && std::string(angle) == "0.0001") {
+            EXPECT_EQ(l.status, FXRT_ERR_RANGE) << angle;
+            EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_OUT_OF_RANGE) << angle;
+            EXPECT_EQ(l.info.error.line, 5u) << angle;
+            EXPECT_EQ(l.info.error.column, 7u) << angle;
+            EXPECT_STREQ(l.info.error.message, "the angle is too narrow for any view (its tangent rounds to 0)");
+        } else {
+            EXPECT_EQ(l.status, FXRT_OK) << angle << ": " << l.info.error.message;
+            fxrt_scene_fault fault{};
+            EXPECT_EQ(fxrt_scene_check(&l.scene, &fault), FXRT_OK) << angle;
+        }
+    }
+}

@@ -901,6 +901,24 @@ static int not_negative(reader *r, uint32_t first, uint32_t count, const char *w
     return 1;
 }
 
+/* Whether a pin-hole of angle `fov` (0 < fov < 180) can be set up at all, as
+ * fxrt_scene_check tries it (fxrt_view_setup at 1 x 1 pixels): in Q16.16 the
+ * tangent of half an angle below about 0.0002 degrees is 0. */
+static int angle_resolves(fx_real fov)
+{
+    fxrt_camera c;
+    fxrt_view view;
+    c.from = fx_vec3_make(0, 0, 0);
+    c.at = fx_vec3_make(0, 0, FX_ONE);
+    c.up = fx_vec3_make(0, FX_ONE, 0);
+    c.fov = fov;
+    c.hither = 0;
+    c.kind = FXRT_CAMERA_PINHOLE;
+    c.lens_radius = 0;
+    c.focus = 0;
+    return fxrt_view_setup(&c, 1, 1, &view) == FXRT_OK;
+}
+
 static void view_part_done(reader *r)
 {
     uint32_t i;
@@ -927,6 +945,9 @@ static void view_part_done(reader *r)
         if (!r->measuring && (r->values[0].q <= 0 || r->values[0].q >= (int64_t)180 << 16)) {
             fail_slot(r, FXRT_NFF_OUT_OF_RANGE, 0);
             say(r, "the angle must be above 0 and below 180 degrees");
+        } else if (!r->measuring && !angle_resolves(r->values[0].value)) {
+            fail_slot(r, FXRT_NFF_OUT_OF_RANGE, 0);
+            say(r, "the angle is too narrow for any view (its tangent rounds to 0)");
         }
         r->camera.fov = r->values[0].value;
         return;
@@ -1026,7 +1047,7 @@ static void light_done(reader *r)
         fxrt_light *l = &r->arrays->lights[r->needed.lights - 1];
         l->position = slot_vec(r, 0);
         l->color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
-        l->sphere = 0; /* not a luminous sphere's: its shape says so */
+        l->sphere = 0; /* (looked at for FXRT_LIGHT_ON_SPHERE only) */
         l->edge_u = l->edge_v = fx_vec3_make(0, 0, 0);
         l->radius = 0;
         l->shape = FXRT_LIGHT_POINT;
