@@ -416,6 +416,7 @@ TEST(SceneDefaults, Initialisers)
     EXPECT_EQ(kLight.shape, FXRT_LIGHT_POINT);
     EXPECT_EQ(kLight.radius, 0);
     EXPECT_TRUE(same(hand_point_light.position, fx_vec3_make(0, 0, 0)));
+    EXPECT_TRUE(same(kCorners[1], fx_vec3_make(FX_ONE, 0, 0)));
 
     // a zeroed material but colour, ambient and diffuse
     const fxrt_material &m = kDiffuse;
