@@ -17,10 +17,11 @@ extern "C" {
 #endif
 
 /* Initialisers for scenes written by hand in static arrays, constant expressions
- * in C99 and in C++ alike (the struct initialisers below name every field, in
- * order, so that -Wmissing-field-initializers stays quiet): the number of entries of an array (not of a pointer),
+ * in C99 and in C++ alike: the number of entries of an array (not of a pointer),
  * as the scene's counts take it, and an fx_vec3 of three numbers (a point, a
- * direction or a linear RGB colour). */
+ * direction or a linear RGB colour).  The struct initialisers further down
+ * (FXRT_MATERIAL_DIFFUSE, FXRT_POINT_LIGHT) give every field, in order, so that
+ * -Wmissing-field-initializers stays quiet and C++ takes them too. */
 #define FXRT_COUNT(array) ((uint32_t)(sizeof(array) / sizeof((array)[0])))
 #define FXRT_VEC3(x, y, z) {FX_CONST(x), FX_CONST(y), FX_CONST(z)}
 #define FXRT_RGB(r, g, b) FXRT_VEC3(r, g, b)
