@@ -76,9 +76,10 @@ typedef struct fxrt_material {
 } fxrt_material;
 
 /* A plain diffuse (Lambert) surface of `color`, an fx_vec3 initialiser such as
- * FXRT_RGB(0.8, 0.2, 0.1): diffuse 1 and ambient 1 (the scene's ambient light
- * filtered by the colour, as the NFF reader's default surface has it), nothing
- * else. */
+ * FXRT_RGB(0.8, 0.2, 0.1): diffuse 1 and ambient 1, so that the scene's
+ * `ambient` says how much ambient light there is (filtered by the colour), as
+ * with the NFF reader's surfaces in its notes and raw lighting conventions;
+ * nothing else. */
 #define FXRT_MATERIAL_DIFFUSE(color)                                                                \
     {color, {0, 0, 0}, 0, FX_ONE, FX_ONE, 0, 0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}, 0, FXRT_FRESNEL_OFF,    \
      FXRT_PATTERN_NONE, 0, 0}
