@@ -147,6 +147,14 @@ enum fxrt_nff_lighting {
     /* lights as the file gives them, no ambient light */
     FXRT_NFF_LIGHTING_RAW = 2
 };
+#define FXRT_NFF_LIGHTINGS 3 /* the kinds above: 0 to FXRT_NFF_LIGHTINGS - 1 */
+
+/* "spd", "notes", "raw": the name of an enum fxrt_nff_lighting; "unknown" for a
+ * value beyond it. */
+const char *fxrt_nff_lighting_name(uint8_t lighting);
+/* The lighting of that name in *lighting: FXRT_OK; FXRT_ERR_SYNTAX for a name
+ * of none (*lighting untouched), FXRT_ERR_ARGUMENT for a null pointer. */
+fxrt_status fxrt_nff_lighting_from_name(const char *name, uint8_t *lighting);
 
 /* The range of scale_log2. */
 #define FXRT_NFF_SCALE_MIN (-24)

@@ -13,6 +13,7 @@ extern "C" {
 #endif
 
 enum fxrt_ray_kind { FXRT_RAY_PRIMARY, FXRT_RAY_REFLECTED, FXRT_RAY_REFRACTED, FXRT_RAY_SHADOW };
+#define FXRT_RAY_KINDS 4 /* the kinds above: 0 to FXRT_RAY_KINDS - 1 */
 
 #define FXRT_RECORD_NONE 0xFFFFFFFFu /* no parent (a primary ray), no primitive (a miss) */
 
@@ -60,8 +61,12 @@ typedef struct fxrt_ray_tree {
 /* An empty tree over records[capacity]. */
 void fxrt_ray_tree_init(fxrt_ray_tree *tree, fxrt_ray_record *records, uint32_t capacity);
 
-/* "primary", "reflected", "refracted", "shadow" */
+/* "primary", "reflected", "refracted", "shadow": the name of an enum
+ * fxrt_ray_kind; "unknown" for a value beyond it. */
 const char *fxrt_ray_kind_name(uint8_t kind);
+/* The kind of that name in *kind: FXRT_OK; FXRT_ERR_SYNTAX for a name of none
+ * (*kind untouched), FXRT_ERR_ARGUMENT for a null pointer. */
+fxrt_status fxrt_ray_kind_from_name(const char *name, uint8_t *kind);
 
 /* Record i of the tree as one line of text, NUL-terminated, without a newline:
  * its number, its kind indented two spaces per level (shadow rays under their

@@ -139,6 +139,14 @@ enum fxrt_sampling {
     FXRT_SAMPLING_GRID = 2,    /* grid x grid stratified rays per pixel */
     FXRT_SAMPLING_ADAPTIVE = 3 /* Whitted: corners, then subdivide where they differ */
 };
+#define FXRT_SAMPLINGS 4 /* the modes above: 0 to FXRT_SAMPLINGS - 1 */
+
+/* "center", "corners", "grid", "adaptive": the name of an enum fxrt_sampling
+ * (the grid's size is not part of it); "unknown" for a value beyond it. */
+const char *fxrt_sampling_name(uint8_t sampling);
+/* The mode of that name in *sampling: FXRT_OK; FXRT_ERR_SYNTAX for a name of
+ * none (*sampling untouched), FXRT_ERR_ARGUMENT for a null pointer. */
+fxrt_status fxrt_sampling_from_name(const char *name, uint8_t *sampling);
 
 typedef struct fxrt_render_options {
     uint32_t width, height;

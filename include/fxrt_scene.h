@@ -146,6 +146,14 @@ enum fxrt_camera_kind {
     FXRT_CAMERA_PANORAMA = 4, /* equirectangular, 360 x 180 degrees */
     FXRT_CAMERA_CYLINDER = 5  /* 360 degrees around, perspective vertically (fov) */
 };
+#define FXRT_CAMERA_KINDS 6 /* the kinds above: 0 to FXRT_CAMERA_KINDS - 1 */
+
+/* "pinhole", "ortho", "fisheye", "dome", "panorama", "cylinder": the name of an
+ * enum fxrt_camera_kind; "unknown" for a value beyond it. */
+const char *fxrt_camera_kind_name(uint8_t kind);
+/* The kind of that name in *kind: FXRT_OK; FXRT_ERR_SYNTAX for a name of none
+ * (*kind untouched), FXRT_ERR_ARGUMENT for a null pointer. */
+fxrt_status fxrt_camera_kind_from_name(const char *name, uint8_t *kind);
 
 typedef struct fxrt_camera {
     fx_vec3 from, at, up;
@@ -255,6 +263,14 @@ fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
 /* ---- questions asked of a prepared scene ---- */
 
 enum fxrt_kind { FXRT_KIND_SPHERE, FXRT_KIND_PLANE, FXRT_KIND_POLYGON, FXRT_KIND_PATCH, FXRT_KIND_CONE };
+#define FXRT_KINDS 5 /* the kinds of primitive: 0 to FXRT_KINDS - 1 */
+
+/* "sphere", "plane", "polygon", "patch", "cone": the name of an enum fxrt_kind;
+ * "unknown" for a value beyond it. */
+const char *fxrt_kind_name(uint8_t kind);
+/* The kind of that name in *kind: FXRT_OK; FXRT_ERR_SYNTAX for a name of none
+ * (*kind untouched), FXRT_ERR_ARGUMENT for a null pointer. */
+fxrt_status fxrt_kind_from_name(const char *name, uint8_t *kind);
 
 typedef struct fxrt_hit {
     fx_real t;

@@ -19,6 +19,10 @@ typedef enum fxrt_status {
 
 /* A short constant English name for a status, e.g. "value out of range". */
 const char *fxrt_status_text(fxrt_status status);
+/* The status whose fxrt_status_text is `text`, in *status: FXRT_OK;
+ * FXRT_ERR_SYNTAX for a text of none (*status untouched), FXRT_ERR_ARGUMENT for
+ * a null pointer. */
+fxrt_status fxrt_status_from_text(const char *text, fxrt_status *status);
 
 #ifdef __cplusplus
 }

@@ -2,6 +2,7 @@
 LIB_SRCS := \
 	src/status.c \
 	src/version.c \
+	src/names.c \
 	src/fx_mul.c \
 	src/fx_div.c \
 	src/fx_sqrt.c \
@@ -43,6 +44,7 @@ TEST_SRCS := \
 	host_tests/test_parse.cpp \
 	host_tests/test_vec.cpp \
 	host_tests/test_options.cpp \
+	host_tests/test_names.cpp \
 	host_tests/test_digest.cpp \
 	host_tests/test_intersect.cpp \
 	host_tests/test_render.cpp \

@@ -125,18 +125,6 @@ static void put_vec(line *l, fx_vec3 v, size_t width)
     put_real(l, v.z, width + 1);
 }
 
-const char *fxrt_ray_kind_name(uint8_t kind)
-{
-    static const char *const names[] = {"primary", "reflected", "refracted", "shadow"};
-    return kind < sizeof names / sizeof names[0] ? names[kind] : "?";
-}
-
-static const char *primitive_name(uint8_t kind)
-{
-    static const char *const names[] = {"sphere", "plane", "polygon", "patch", "cone"};
-    return kind < sizeof names / sizeof names[0] ? names[kind] : "?";
-}
-
 /* The columns: where each starts. */
 enum { COL_TREE = 6, COL_T = 32, COL_HIT = 43, COL_WEIGHT = 64, COL_COLOR = 84, COL_ORIGIN = 104,
        COL_DIRECTION = 135 };
@@ -205,14 +193,14 @@ size_t fxrt_ray_tree_line(const fxrt_ray_tree *tree, uint32_t i, char *text, siz
         put_text(&l, r->hit ? "blocked" : "lit");
         if (r->hit && r->primitive != FXRT_RECORD_NONE) {
             put_text(&l, ": ");
-            put_text(&l, primitive_name(r->hit_kind));
+            put_text(&l, fxrt_kind_name(r->hit_kind));
             put_char(&l, ' ');
             put_uint(&l, r->primitive);
         }
     } else if (!r->hit) {
         put_text(&l, "miss");
     } else {
-        put_text(&l, primitive_name(r->hit_kind));
+        put_text(&l, fxrt_kind_name(r->hit_kind));
         put_char(&l, ' ');
         put_uint(&l, r->primitive);
         put_text(&l, " m");

@@ -1,4 +1,6 @@
 /* status.c - human-readable names of fxrt_status values. */
+#include <string.h>
+
 #include "fxrt_status.h"
 
 const char *fxrt_status_text(fxrt_status status)
@@ -14,4 +16,17 @@ const char *fxrt_status_text(fxrt_status status)
     case FXRT_ERR_INPUT: return "input failed";
     default: return "unknown status";
     }
+}
+
+fxrt_status fxrt_status_from_text(const char *text, fxrt_status *status)
+{
+    int value;
+    if (!text || !status)
+        return FXRT_ERR_ARGUMENT;
+    for (value = FXRT_OK; value >= FXRT_ERR_INPUT; value--) /* every status, down to the last */
+        if (strcmp(text, fxrt_status_text((fxrt_status)value)) == 0) {
+            *status = (fxrt_status)value;
+            return FXRT_OK;
+        }
+    return FXRT_ERR_SYNTAX;
 }
