@@ -100,10 +100,11 @@ int main(int argc, char **argv)
     size_t size;
     FILE *out;
     long w, h;
+    uint8_t sampling = 0;
 
     if (argc != 5 || (w = strtol(argv[1], NULL, 10)) < 1 || (h = strtol(argv[2], NULL, 10)) < 1 ||
         w > (long)FXRT_MAX_IMAGE_SIZE || h > (long)FXRT_MAX_IMAGE_SIZE ||
-        (strcmp(argv[3], "center") != 0 && strcmp(argv[3], "corners") != 0 && strcmp(argv[3], "grid") != 0)) {
+        fxrt_sampling_from_name(argv[3], &sampling) != FXRT_OK || sampling == FXRT_SAMPLING_ADAPTIVE) {
         fprintf(stderr, "usage: nff2c_render WIDTH HEIGHT center|corners|grid OUT.ppm\n");
         return 1;
     }
@@ -115,9 +116,7 @@ int main(int argc, char **argv)
     options.height = (uint32_t)h;
     options.row_begin = 0;
     options.row_end = options.height;
-    options.sampling = strcmp(argv[3], "center") == 0   ? FXRT_SAMPLING_CENTER
-                       : strcmp(argv[3], "corners") == 0 ? FXRT_SAMPLING_CORNERS
-                                                         : FXRT_SAMPLING_GRID;
+    options.sampling = sampling;
     size = fxrt_render_workspace_size(&options);
     workspace = malloc(size);
     if (!workspace)

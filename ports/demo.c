@@ -214,20 +214,20 @@ __attribute__((noinline)) static uint64_t print_sampling(const fxrt_render_optio
     char b[24];
     switch (options->sampling) {
     case FXRT_SAMPLING_CENTER:
-        printf("sampling: center\nrays_per_pixel: 1\n");
+        printf("sampling: %s\nrays_per_pixel: 1\n", fxrt_sampling_name(options->sampling));
         return pixels;
     case FXRT_SAMPLING_GRID:
-        printf("sampling: grid:%u\nrays_per_pixel: %u\n", (unsigned)options->grid,
-               (unsigned)options->grid * options->grid);
+        printf("sampling: %s:%u\nrays_per_pixel: %u\n", fxrt_sampling_name(options->sampling),
+               (unsigned)options->grid, (unsigned)options->grid * options->grid);
         return pixels * options->grid * options->grid;
     case FXRT_SAMPLING_CORNERS: /* shared between neighbours: (W+1) x (H+1) */
         rays = (uint64_t)(options->width + 1u) * (options->height + 1u);
         hundredths = (rays * 100u + pixels / 2) / pixels;
-        printf("sampling: corners\nrays_per_pixel: %s.%02u\n", decimal(hundredths / 100u, b),
-               (unsigned)(hundredths % 100u));
+        printf("sampling: %s\nrays_per_pixel: %s.%02u\n", fxrt_sampling_name(options->sampling),
+               decimal(hundredths / 100u, b), (unsigned)(hundredths % 100u));
         return rays;
     default:
-        printf("sampling: adaptive\n");
+        printf("sampling: %s\n", fxrt_sampling_name(options->sampling));
         return 0;
     }
 }
@@ -266,10 +266,10 @@ int main(int argc, char **argv)
                 return fail("--size needs WxH, at most 320 wide");
             i++;
         } else if (strcmp(a, "--sampling") == 0 && v) {
-            if (strcmp(v, "center") == 0)
-                sampling = FXRT_SAMPLING_CENTER;
-            else if (strcmp(v, "corners") == 0)
-                sampling = FXRT_SAMPLING_CORNERS;
+            uint8_t mode;
+            if (fxrt_sampling_from_name(v, &mode) == FXRT_OK &&
+                (mode == FXRT_SAMPLING_CENTER || mode == FXRT_SAMPLING_CORNERS))
+                sampling = mode;
             else if ((grid = parse_grid(v)) != 0)
                 sampling = FXRT_SAMPLING_GRID;
             else

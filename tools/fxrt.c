@@ -24,6 +24,7 @@
 
 #include "fxrt.h"
 #include "fxrt_builtin.h"
+#include "cli.h"
 #include "heap_bvh.h"
 #include "fxrt_nff.h"
 #include "fxrt_ppm.h"
@@ -42,6 +43,8 @@
 
 static const char *program = "fxrt";
 
+#define MAX_SIZE ((long)FXRT_MAX_IMAGE_SIZE) /* pixels a side, for --size and an NFF file alike */
+
 static void usage_error(const char *format, ...)
 {
     va_list args;
@@ -53,13 +56,20 @@ static void usage_error(const char *format, ...)
     exit(2);
 }
 
+static const char *sampling_choice(uint8_t mode);
+
 static void help(void)
 {
     uint32_t i;
+    char cameras[80], samplings[80], lightings[40];
+    cli_names(cameras, sizeof cameras, fxrt_camera_kind_name, FXRT_CAMERA_KINDS);
+    cli_names(samplings, sizeof samplings, sampling_choice, FXRT_SAMPLINGS);
+    cli_names(lightings, sizeof lightings, fxrt_nff_lighting_name, FXRT_NFF_LIGHTINGS);
     printf("usage: %s [options] [SCENE.nff]\n"
            "Renders an NFF scene file or a built-in scene with the Whitted ray tracer fxrt\n"
            "(%s build) to a PPM image.  An NFF file brings its view, background and\n"
-           "resolution; the options below override them.\n"
+           "resolution; the options below override them.  An option's value follows it\n"
+           "as the next argument or after '=': --size 64x48 or --size=64x48.\n"
            "\n"
            "  SCENE.nff           an NFF file (Eric Haines' Standard Procedural Databases)\n"
            "  --builtin NAME      a built-in scene (default: whitted); one of:\n",
@@ -73,14 +83,23 @@ static void help(void)
            "  --size WxH          image size, 1 to %u pixels a side, as for an NFF file's\n"
            "                      resolution (default: the scene's own, e.g. 320x240)\n"
            "  --depth N           deepest level of the ray tree, the eye ray being 1 (1..%d)\n"
-           "  --sampling MODE     center | corners | grid:N | adaptive (default: center)\n"
-           "  --camera KIND       pinhole | ortho | fisheye | dome | panorama | cylinder\n"
-           "  --fov DEG           field of view in degrees (ortho: view width in scene units)\n"
+           "  --sampling MODE     %s (default: the scene's;\n"
+           "                      grid:N is N x N rays a pixel, N 1..16)\n"
+           "  --camera KIND       %s\n"
+           "  --fov F             the camera's field of view: pinhole and cylinder above 0 and\n"
+           "                      below 180 degrees, fisheye above 0 and at most 360 degrees,\n"
+           "                      ortho the view's width in scene units (above 0); dome and\n"
+           "                      panorama have none (an error)\n"
            "  --format p6|p3      binary or text PPM (default: p6)\n"
            "  --gamma             encode the output with the sRGB curve (default: linear)\n"
            "  --stats             ray counts, intersection tests per kind, setup and trace\n"
            "                      seconds on standard error\n"
-           "  --threads N         render bands of rows on N threads (default: 1; the same bytes)\n"
+           "  --progress          a progress bar on standard error: the rows done, the time\n"
+           "                      left at the rate so far, at the end the whole time (default:\n"
+           "                      when standard error is a terminal)\n"
+           "  --no-progress       no progress bar\n"
+           "  --threads N         render bands of rows on N threads, 1..256 (default: 1; the\n"
+           "                      same bytes for any N)\n"
            "  --rows A:B          render only rows A to B-1 (an image B-A rows high)\n"
            "  --no-bvh            test every primitive for every ray (default: a BVH, built\n"
            "                      in the setup time)\n"
@@ -88,23 +107,25 @@ static void help(void)
            "                      kind, t, what it hit, weight, colour, origin, direction\n"
            "  --ray-tree-svg FILE draw that tree over the image, projected by the camera\n"
            "  --ray-tree-obj FILE write that tree's rays as OBJ lines (for a 3D viewer)\n"
-           "  --help, --version\n"
+           "  --help, -h          this text\n"
+           "  --version           the version and the number type of this build\n"
            "For NFF files:\n"
            "  --spd               the SPD test procedure: 512x512 (unless --size), rays through\n"
            "                      pixel corners, depth 5, no adaptive cut-off, a reflection ray\n"
            "                      at every reflective or transmitting hit (also on total\n"
            "                      internal reflection), opaque surfaces seen from the front only\n"
            "  --two-sided         opaque surfaces seen from both sides also with --spd (teapot)\n"
-           "  --lighting KIND     spd (default: as the SPD's reference renders: each light\n"
-           "                      1/sqrt(n), ambient max(0, 1-Kd-Ks-T)) | notes (lights and\n"
-           "                      ambient sqrt(n)/2n) | raw (as given, no ambient)\n"
+           "  --lighting KIND     %s: spd (the default) as the SPD's reference renders,\n"
+           "                      each light 1/sqrt(n), ambient max(0, 1-Kd-Ks-T); notes:\n"
+           "                      lights and ambient sqrt(n)/2n; raw: as given, no ambient\n"
            "  --strict            polygons without area and primitives under 64 ulps across are\n"
            "                      errors (default: left out, or kept, with a warning)\n"
-           "  --scale K           coordinates times 2^K (-24..16) instead of the reader's choice\n"
+           "  --scale K           coordinates times 2^K (%d..%d) instead of the reader's choice\n"
            "\n"
            "Exit status: 0 done, 1 runtime error (e.g. the scene file has an error, the image\n"
            "cannot be written), 2 usage error.\n",
-           (unsigned)FXRT_MAX_IMAGE_SIZE, FXRT_MAX_DEPTH);
+           (unsigned)FXRT_MAX_IMAGE_SIZE, FXRT_MAX_DEPTH, samplings, cameras, lightings, FXRT_NFF_SCALE_MIN,
+           FXRT_NFF_SCALE_MAX);
     exit(0);
 }
 
@@ -129,6 +150,25 @@ static fx_real parse_real(const char *text, const char *option)
     return v;
 }
 
+/* Two whole numbers separated by `sep` ("320x240", "0:120", "160,120"): the
+ * first, named name_a, in [lo_a, hi_a], the second, name_b, in [lo_b, hi_b]; or
+ * a usage error that shows the form. */
+static void parse_pair(const char *text, char sep, const char *option, const char *form, const char *name_a,
+                       long lo_a, long hi_a, const char *name_b, long lo_b, long hi_b, long *a, long *b)
+{
+    char part[32], name[48];
+    const char *at = strchr(text, sep);
+    size_t n = at ? (size_t)(at - text) : 0;
+    if (!at || n >= sizeof part)
+        usage_error("%s needs %s, not '%s'", option, form, text);
+    memcpy(part, text, n);
+    part[n] = '\0';
+    snprintf(name, sizeof name, "%s %s", option, name_a);
+    *a = parse_whole(part, name, lo_a, hi_a);
+    snprintf(name, sizeof name, "%s %s", option, name_b);
+    *b = parse_whole(at + 1, name, lo_b, hi_b);
+}
+
 /* ---- the image, rendered in bands ---- */
 
 typedef struct progress {
@@ -136,7 +176,7 @@ typedef struct progress {
     uint32_t next_row, end_row, threads; /* the queue: rows not yet taken */
     uint32_t done, total;
     int show;
-    double start;
+    double start, drawn; /* when the render began, when the bar was last drawn */
 } progress;
 
 typedef struct job {
@@ -160,17 +200,30 @@ static double now(void)
     return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
 }
 
+/* The bar on standard error, redrawn at most 10 times a second: the share of
+ * rows done and the time the rest will take at the rate rows were finished so
+ * far (measured: rows differ in cost, and threads finish several at once);
+ * when the last row is done, the whole time and a newline. */
 static void progress_step(progress *p)
 {
     pthread_mutex_lock(&p->lock);
     p->done++;
-    if (p->show && (p->done == p->total || p->done % 4 == 0)) {
-        double elapsed = now() - p->start, eta = p->done ? elapsed * (p->total - p->done) / p->done : 0;
-        int filled = (int)(30.0 * p->done / p->total);
-        fprintf(stderr, "\r[%-30.*s] %3u%%  ETA %5.1fs ", filled, "##############################",
-                (unsigned)(100.0 * p->done / p->total), eta);
-        if (p->done == p->total)
-            fputc('\n', stderr);
+    if (p->show) {
+        double t = now(), elapsed = t - p->start;
+        if (p->done == p->total || t - p->drawn >= 0.1) {
+            char tail[40];
+            int filled = (int)(30.0 * p->done / p->total);
+            if (p->done == p->total)
+                snprintf(tail, sizeof tail, "done in %.2f s", elapsed);
+            else
+                snprintf(tail, sizeof tail, "%.1f s left", elapsed / p->done * (p->total - p->done));
+            fprintf(stderr, "\r[%-30.*s] %3u%%  %-20s", filled, "##############################",
+                    (unsigned)(100.0 * p->done / p->total), tail);
+            if (p->done == p->total)
+                fputc('\n', stderr);
+            fflush(stderr);
+            p->drawn = t;
+        }
     }
     pthread_mutex_unlock(&p->lock);
 }
@@ -279,12 +332,49 @@ static uint64_t memory_limit(const char **what)
  * --sampling spells it (a scene's own, when none was given). */
 static const char *sampling_name(const fxrt_render_options *options, char *text, size_t size)
 {
-    static const char *const names[] = {"center", "corners", "grid", "adaptive"};
     if (options->sampling == FXRT_SAMPLING_GRID) {
         snprintf(text, size, "grid:%u", (unsigned)options->grid);
         return text;
     }
-    return options->sampling < 4 ? names[options->sampling] : "?";
+    return fxrt_sampling_name(options->sampling);
+}
+
+/* --sampling's choices: the library's modes, grid with its size */
+static const char *sampling_choice(uint8_t mode)
+{
+    return mode == FXRT_SAMPLING_GRID ? "grid:N" : fxrt_sampling_name(mode);
+}
+
+/* --fov for a camera of this kind: a usage error when the kind has no field of
+ * view to set (the dome and the panorama show fixed angles) or the value is
+ * outside what fxrt_view_setup takes for it. */
+static void check_fov(uint8_t kind, fx_real fov, const char *text)
+{
+    const char *name = fxrt_camera_kind_name(kind);
+    switch (kind) {
+    case FXRT_CAMERA_PINHOLE:
+    case FXRT_CAMERA_CYLINDER:
+        if (fov <= 0 || fov >= fx_from_int(180))
+            usage_error("--fov for the %s camera is above 0 and below 180 degrees, not '%s'", name, text);
+        break;
+    case FXRT_CAMERA_FISHEYE:
+        if (fov <= 0 || fov > fx_from_int(360))
+            usage_error("--fov for the %s camera is above 0 and at most 360 degrees, not '%s'", name, text);
+        break;
+    case FXRT_CAMERA_ORTHO:
+        if (fov <= 0)
+            usage_error("--fov for the %s camera is the view's width in scene units, above 0, not '%s'", name,
+                        text);
+        break;
+    case FXRT_CAMERA_DOME:
+        usage_error("--fov is not for the %s camera: it always shows the 180-degree hemisphere", name);
+        break;
+    case FXRT_CAMERA_PANORAMA:
+        usage_error("--fov is not for the %s camera: it always shows 360 x 180 degrees", name);
+        break;
+    default:
+        usage_error("--fov: the scene's camera is of no kind fxrt knows (%u)", (unsigned)kind);
+    }
 }
 
 /* --ray-tree: the tree of pixel (x, y), traced with a recorder (the same colour
@@ -339,15 +429,16 @@ int main(int argc, char **argv)
     const char *output = NULL, *sampling = NULL, *camera = NULL, *scene_path = NULL;
     int have_builtin = 0;
     nff_file_flags nff_flags;
-    char reason[160];
     fxrt_nff_info nff_info;
     nff_file_arrays nff_arrays;
     double setup_seconds = 0;
     size_t nff_bytes = 0;
     long width = 0, height = 0, depth = 0, threads = 1, row_a = -1, row_b = -1;
-    int text = 0, srgb = 0, stats = 0, use_bvh = 1, i;
+    int text = 0, srgb = 0, stats = 0, use_bvh = 1, show_progress = -1; /* -1: when stderr is a terminal */
+    cli args;
     heap_bvh tree = {{0}, NULL, NULL};
     fx_real fov = 0;
+    const char *fov_text = "";
     int have_fov = 0;
     fxrt_scene scene;
     fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
@@ -373,105 +464,72 @@ int main(int argc, char **argv)
     size_t workspace_size;
 
     nff_file_flags_init(&nff_flags);
-    for (i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *value = i + 1 < argc ? argv[i + 1] : NULL;
-#define NEEDS_VALUE                                                                                \
-    do {                                                                                           \
-        if (!value)                                                                                \
-            usage_error("%s needs a value", a);                                                    \
-        i++;                                                                                       \
-    } while (0)
-        int taken = nff_file_flag(argc, argv, &i, &nff_flags, reason, sizeof reason);
-        if (taken < 0)
-            usage_error("%s", reason);
-        if (taken > 0) {
+    cli_init(&args, argc, argv, usage_error);
+    while (cli_next(&args)) {
+        const char *a = args.option, *value;
+        if (nff_file_flag(&args, &nff_flags)) {
             continue;
-        } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+        } else if (cli_flag(&args, "--help") || cli_flag(&args, "-h")) {
             help();
-        } else if (strcmp(a, "--version") == 0) {
-            printf("fxrt %s (%s)\n", fxrt_version(), NUMBER_NAME);
+        } else if (cli_flag(&args, "--version")) {
+            printf("%s %s (%s)\n", program, fxrt_version(), NUMBER_NAME);
             return 0;
-        } else if (strcmp(a, "--builtin") == 0) {
-            NEEDS_VALUE;
+        } else if ((value = cli_value(&args, "--builtin")) != NULL) {
             builtin = fxrt_builtin_find(value);
             if (!builtin)
                 usage_error("no built-in scene '%s' (see --help)", value);
             have_builtin = 1;
-        } else if (strcmp(a, "-o") == 0) {
-            NEEDS_VALUE;
+        } else if ((value = cli_value(&args, "-o")) != NULL) {
             output = value;
-        } else if (strcmp(a, "--size") == 0) {
-            char *x;
-            NEEDS_VALUE;
-            x = strchr(value, 'x');
-            if (!x)
-                usage_error("--size needs WxH, e.g. 320x240, not '%s'", value);
-            *x = 0;
-            width = parse_whole(value, "--size width", 1, (long)FXRT_MAX_IMAGE_SIZE);
-            height = parse_whole(x + 1, "--size height", 1, (long)FXRT_MAX_IMAGE_SIZE);
-        } else if (strcmp(a, "--depth") == 0) {
-            NEEDS_VALUE;
+        } else if ((value = cli_value(&args, "--size")) != NULL) {
+            /* the limit of an NFF file's resolution, too */
+            parse_pair(value, 'x', a, "WxH, e.g. 320x240", "width", 1, MAX_SIZE, "height", 1, MAX_SIZE, &width,
+                       &height);
+        } else if ((value = cli_value(&args, "--depth")) != NULL) {
             depth = parse_whole(value, a, 1, FXRT_MAX_DEPTH);
-        } else if (strcmp(a, "--sampling") == 0) {
-            NEEDS_VALUE;
+        } else if ((value = cli_value(&args, "--sampling")) != NULL) {
             sampling = value;
-        } else if (strcmp(a, "--camera") == 0) {
-            NEEDS_VALUE;
+        } else if ((value = cli_value(&args, "--camera")) != NULL) {
             camera = value;
-        } else if (strcmp(a, "--fov") == 0) {
-            NEEDS_VALUE;
+        } else if ((value = cli_value(&args, "--fov")) != NULL) {
             fov = parse_real(value, a);
+            fov_text = value;
             have_fov = 1;
-        } else if (strcmp(a, "--format") == 0) {
-            NEEDS_VALUE;
+        } else if ((value = cli_value(&args, "--format")) != NULL) {
             if (strcmp(value, "p6") == 0 || strcmp(value, "P6") == 0)
                 text = 0;
             else if (strcmp(value, "p3") == 0 || strcmp(value, "P3") == 0)
                 text = 1;
             else
                 usage_error("--format is p6 or p3, not '%s'", value);
-        } else if (strcmp(a, "--gamma") == 0) {
+        } else if (cli_flag(&args, "--gamma")) {
             srgb = 1;
-        } else if (strcmp(a, "--stats") == 0) {
+        } else if (cli_flag(&args, "--stats")) {
             stats = 1;
-        } else if (strcmp(a, "--no-bvh") == 0) {
+        } else if (cli_flag(&args, "--no-bvh")) {
             use_bvh = 0;
-        } else if (strcmp(a, "--threads") == 0) {
-            NEEDS_VALUE;
+        } else if (cli_flag(&args, "--progress")) {
+            show_progress = 1;
+        } else if (cli_flag(&args, "--no-progress")) {
+            show_progress = 0;
+        } else if ((value = cli_value(&args, "--threads")) != NULL) {
             threads = parse_whole(value, a, 1, 256);
-        } else if (strcmp(a, "--rows") == 0) {
-            char *colon;
-            NEEDS_VALUE;
-            colon = strchr(value, ':');
-            if (!colon)
-                usage_error("--rows needs A:B, e.g. 0:120, not '%s'", value);
-            *colon = 0;
-            row_a = parse_whole(value, "--rows start", 0, (long)FXRT_MAX_IMAGE_SIZE - 1);
-            row_b = parse_whole(colon + 1, "--rows end", 1, (long)FXRT_MAX_IMAGE_SIZE);
-        } else if (strcmp(a, "--ray-tree") == 0) {
-            char *comma;
-            NEEDS_VALUE;
-            comma = strchr(value, ',');
-            if (!comma)
-                usage_error("--ray-tree needs X,Y, e.g. 160,120, not '%s'", value);
-            *comma = 0;
-            tree_x = parse_whole(value, "--ray-tree X", 0, (long)FXRT_MAX_IMAGE_SIZE - 1);
-            tree_y = parse_whole(comma + 1, "--ray-tree Y", 0, (long)FXRT_MAX_IMAGE_SIZE - 1);
-        } else if (strcmp(a, "--ray-tree-svg") == 0) {
-            NEEDS_VALUE;
+        } else if ((value = cli_value(&args, "--rows")) != NULL) {
+            parse_pair(value, ':', a, "A:B, e.g. 0:120", "start", 0, MAX_SIZE - 1, "end", 1, MAX_SIZE, &row_a, &row_b);
+        } else if ((value = cli_value(&args, "--ray-tree")) != NULL) {
+            parse_pair(value, ',', a, "X,Y, e.g. 160,120", "X", 0, MAX_SIZE - 1, "Y", 0, MAX_SIZE - 1, &tree_x,
+                       &tree_y);
+        } else if ((value = cli_value(&args, "--ray-tree-svg")) != NULL) {
             tree_svg = value;
-        } else if (strcmp(a, "--ray-tree-obj") == 0) {
-            NEEDS_VALUE;
+        } else if ((value = cli_value(&args, "--ray-tree-obj")) != NULL) {
             tree_obj = value;
         } else if (a[0] == '-') {
-            usage_error("unknown option '%s'", a);
+            usage_error("unknown option '%s'", argv[args.i]);
         } else if (scene_path) {
             usage_error("one scene file at a time ('%s' and '%s')", scene_path, a);
         } else {
             scene_path = a;
         }
-#undef NEEDS_VALUE
     }
 
     if (scene_path && have_builtin)
@@ -527,25 +585,25 @@ int main(int argc, char **argv)
         options.trace.depth = (uint32_t)depth;
     options.srgb = (uint8_t)srgb;
     if (sampling) {
-        if (strcmp(sampling, "center") == 0)
-            options.sampling = FXRT_SAMPLING_CENTER;
-        else if (strcmp(sampling, "corners") == 0)
-            options.sampling = FXRT_SAMPLING_CORNERS;
-        else if (strcmp(sampling, "adaptive") == 0)
-            options.sampling = FXRT_SAMPLING_ADAPTIVE;
-        else if (strncmp(sampling, "grid:", 5) == 0) {
+        uint8_t mode;
+        if (strncmp(sampling, "grid:", 5) == 0) {
             options.sampling = FXRT_SAMPLING_GRID;
             options.grid = (uint8_t)parse_whole(sampling + 5, "--sampling grid:N", 1, 16);
-        } else
-            usage_error("--sampling is center, corners, grid:N or adaptive, not '%s'", sampling);
+        } else if (fxrt_sampling_from_name(sampling, &mode) == FXRT_OK && mode != FXRT_SAMPLING_GRID) {
+            options.sampling = mode;
+        } else {
+            char names[80];
+            cli_names(names, sizeof names, sampling_choice, FXRT_SAMPLINGS);
+            usage_error("--sampling is %s, not '%s'", names, sampling);
+        }
     }
     if (camera) {
-        static const char *const kinds[] = {"pinhole", "ortho", "fisheye", "dome", "panorama", "cylinder"};
         uint8_t k;
-        for (k = 0; k < 6 && strcmp(camera, kinds[k]) != 0; k++)
-            ;
-        if (k == 6)
-            usage_error("--camera is pinhole, ortho, fisheye, dome, panorama or cylinder, not '%s'", camera);
+        if (fxrt_camera_kind_from_name(camera, &k) != FXRT_OK) {
+            char names[80];
+            cli_names(names, sizeof names, fxrt_camera_kind_name, FXRT_CAMERA_KINDS);
+            usage_error("--camera is %s, not '%s'", names, camera);
+        }
         if (k == FXRT_CAMERA_ORTHO && !have_fov) /* as wide as the pin-hole's view at the target */
             scene.camera.fov = fx_mul(fx_mul(fx_from_int(2), fx_vec3_length(fx_vec3_sub(scene.camera.at, scene.camera.from))),
                                       fx_tan(fx_div(fx_mul(scene.camera.fov, FX_CONST(3.14159265358979)), fx_from_int(360))));
@@ -553,8 +611,10 @@ int main(int argc, char **argv)
             scene.camera.fov = fx_from_int(180);
         scene.camera.kind = k;
     }
-    if (have_fov)
+    if (have_fov) { /* for the camera of --camera, or the scene's own */
+        check_fov(scene.camera.kind, fov, fov_text);
         scene.camera.fov = fov;
+    }
     if (row_a >= 0) {
         if (row_b <= row_a || row_b > (long)options.height)
             usage_error("--rows %ld:%ld is not within the image's %u rows", row_a, row_b, options.height);
@@ -618,8 +678,9 @@ int main(int argc, char **argv)
     prog.threads = (uint32_t)threads;
     prog.done = 0;
     prog.total = rows;
-    prog.show = isatty(2);
+    prog.show = show_progress >= 0 ? show_progress : isatty(2);
     prog.start = now();
+    prog.drawn = prog.start;
     for (t = 0; t < (uint32_t)threads; t++) {
         job *j = &jobs[t];
         j->scene = &scene;

@@ -82,7 +82,9 @@ static void help(void)
            "                      FXRT_NUMBER float or double the same file compiles\n"
            "                      without it, as its fixed boxes are not shown to bound\n"
            "                      the float geometry)\n"
-           "  --help              this text\n"
+           "  --help, -h          this text\n"
+           "  --version           the version of fxrt that writes the tables\n"
+           "An option's value may also follow it after '=', e.g. --name=balls.\n"
            "\n"
            "Exit status: 0 done, 1 the file has an error or the output cannot be written\n"
            "(nothing is left half-written), 2 usage error.\n",
@@ -344,9 +346,9 @@ int main(int argc, char **argv)
 {
     const char *path = NULL, *output = NULL, *name = NULL, *base;
     char default_name[64], shown[64];
-    int i, use_bvh = 1;
+    int use_bvh = 1;
     nff_file_flags flags;
-    char reason[160];
+    cli args;
     fxrt_nff_options nff;
     fxrt_nff_info info;
     fxrt_render_options options;
@@ -357,27 +359,25 @@ int main(int argc, char **argv)
     FILE *out;
 
     nff_file_flags_init(&flags);
-    for (i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        int taken = nff_file_flag(argc, argv, &i, &flags, reason, sizeof reason);
-        if (taken < 0)
-            usage_error("%s", reason);
-        if (taken > 0) {
+    cli_init(&args, argc, argv, usage_error);
+    while (cli_next(&args)) {
+        const char *a = args.option, *value;
+        if (nff_file_flag(&args, &flags)) {
             continue;
-        } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+        } else if (cli_flag(&args, "--help") || cli_flag(&args, "-h")) {
             help();
             return 0;
-        } else if (strcmp(a, "--no-bvh") == 0) {
+        } else if (cli_flag(&args, "--version")) {
+            printf("%s %s (fixed Q16.16)\n", program, fxrt_version());
+            return 0;
+        } else if (cli_flag(&args, "--no-bvh")) {
             use_bvh = 0;
-        } else if (strcmp(a, "--name") == 0 || strcmp(a, "-o") == 0) {
-            if (i + 1 >= argc)
-                usage_error("%s needs a value", a);
-            if (strcmp(a, "-o") == 0)
-                output = argv[++i];
-            else
-                name = argv[++i];
+        } else if ((value = cli_value(&args, "-o")) != NULL) {
+            output = value;
+        } else if ((value = cli_value(&args, "--name")) != NULL) {
+            name = value;
         } else if (a[0] == '-' && a[1]) {
-            usage_error("unknown option '%s'", a);
+            usage_error("unknown option '%s'", argv[args.i]);
         } else if (path) {
             usage_error("one scene file only ('%s' and '%s')", path, a);
         } else {

@@ -120,11 +120,10 @@ static void print_scale(const char *path, const fxrt_nff_options *options, const
 /* The reader's warnings, PATH:LINE:COLUMN: warning: ..., the first few and a count. */
 static void print_warnings(const char *path, const fxrt_nff_options *options, const fxrt_nff_info *info)
 {
-    static const char *const kinds[] = {"sphere", "plane", "polygon", "polygon (pp)", "cone"};
     uint32_t i, kept = info->warning_count < FXRT_NFF_WARNINGS ? info->warning_count : FXRT_NFF_WARNINGS;
     for (i = 0; i < kept; i++) {
         const fxrt_nff_warning *w = &info->warnings[i];
-        const char *kind = w->kind <= FXRT_KIND_CONE ? kinds[w->kind] : "primitive";
+        const char *kind = w->kind < FXRT_KINDS ? fxrt_kind_name((uint8_t)w->kind) : "primitive";
         fprintf(stderr, "%s:%u:%u: warning: ", path, w->line, w->column);
         if (w->code == FXRT_NFF_WARNING_SMALL) {
             fprintf(stderr, "the %s is %u ulps across", kind, w->value);
@@ -169,12 +168,16 @@ int nff_file_load(const char *program, const char *path, const fxrt_nff_options 
     arrays->seconds = seconds_now() - start;
     free(text);
     if (status != FXRT_OK) {
+        /* the class once: "unknown keyword 'sphere'", not "unknown keyword:
+         * unknown keyword 'sphere'", when the message begins with it */
+        const char *name = fxrt_nff_error_name(info->error.code);
+        const char *message = info->error.message;
+        int named = strncmp(message, name, strlen(name)) == 0;
         if (info->error.line)
-            fprintf(stderr, "%s:%u:%u: %s: %s\n", path, info->error.line, info->error.column,
-                    fxrt_nff_error_name(info->error.code), info->error.message);
+            fprintf(stderr, "%s:%u:%u: ", path, info->error.line, info->error.column);
         else
-            fprintf(stderr, "%s: %s: %s\n", path, fxrt_nff_error_name(info->error.code),
-                    info->error.message);
+            fprintf(stderr, "%s: ", path);
+        fprintf(stderr, "%s%s%s\n", named ? "" : name, named ? "" : ": ", message);
         nff_file_free(arrays);
         return 1;
     }
@@ -205,47 +208,38 @@ void nff_file_flags_init(nff_file_flags *flags)
     flags->lighting = FXRT_NFF_LIGHTING_SPD;
 }
 
-int nff_file_flag(int argc, char **argv, int *i, nff_file_flags *flags, char *error, size_t size)
+int nff_file_flag(cli *c, nff_file_flags *flags)
 {
-    const char *a = argv[*i], *value = *i + 1 < argc ? argv[*i + 1] : NULL;
+    const char *value;
     char *end;
     long k;
-    if (strcmp(a, "--spd") == 0)
+    if (cli_flag(c, "--spd"))
         return flags->spd = 1;
-    if (strcmp(a, "--two-sided") == 0)
+    if (cli_flag(c, "--two-sided"))
         return flags->two_sided = 1;
-    if (strcmp(a, "--strict") == 0)
+    if (cli_flag(c, "--strict"))
         return flags->strict = 1;
-    if (strcmp(a, "--scale") != 0 && strcmp(a, "--lighting") != 0)
-        return 0;
-    if (!value) {
-        snprintf(error, size, "%s needs a value", a);
-        return -1;
-    }
-    ++*i;
-    if (strcmp(a, "--scale") == 0) {
+    if ((value = cli_value(c, "--scale")) != NULL) {
         errno = 0;
         k = strtol(value, &end, 10);
-        if (errno || end == value || *end || k < FXRT_NFF_SCALE_MIN || k > FXRT_NFF_SCALE_MAX) {
-            snprintf(error, size, "--scale needs a whole number from %d to %d, not '%s'",
-                     FXRT_NFF_SCALE_MIN, FXRT_NFF_SCALE_MAX, value);
-            return -1;
-        }
+        if (errno || end == value || *end || k < FXRT_NFF_SCALE_MIN || k > FXRT_NFF_SCALE_MAX)
+            c->fail("--scale needs a whole number from %d to %d, not '%s'", FXRT_NFF_SCALE_MIN, FXRT_NFF_SCALE_MAX,
+                    value);
         flags->scale = (int)k;
         flags->have_scale = 1;
         return 1;
     }
-    if (strcmp(value, "spd") == 0)
-        flags->lighting = FXRT_NFF_LIGHTING_SPD;
-    else if (strcmp(value, "notes") == 0)
-        flags->lighting = FXRT_NFF_LIGHTING_NOTES;
-    else if (strcmp(value, "raw") == 0)
-        flags->lighting = FXRT_NFF_LIGHTING_RAW;
-    else {
-        snprintf(error, size, "--lighting is spd, notes or raw, not '%s'", value);
-        return -1;
+    if ((value = cli_value(c, "--lighting")) != NULL) {
+        uint8_t lighting;
+        if (fxrt_nff_lighting_from_name(value, &lighting) != FXRT_OK) {
+            char names[64];
+            cli_names(names, sizeof names, fxrt_nff_lighting_name, FXRT_NFF_LIGHTINGS);
+            c->fail("--lighting is %s, not '%s'", names, value);
+        }
+        flags->lighting = lighting;
+        return 1;
     }
-    return 1;
+    return 0;
 }
 
 int nff_file_flags_given(const nff_file_flags *flags)

@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "cli.h"
 #include "fxrt_nff.h"
 #include "fxrt_render.h"
 
@@ -36,10 +37,10 @@ typedef struct nff_file_flags {
 } nff_file_flags;
 
 void nff_file_flags_init(nff_file_flags *flags);
-/* 1 when argv[*i] is one of those options, taken with its value (*i moves past
- * it); 0 when it is not; -1 with a one-line reason in `error` when its value is
- * missing or bad. */
-int nff_file_flag(int argc, char **argv, int *i, nff_file_flags *flags, char *error, size_t size);
+/* 1 when the command line's argument is one of those options, taken with its
+ * value; 0 when it is not.  A missing or bad value is the command line's usage
+ * error (c->fail). */
+int nff_file_flag(cli *c, nff_file_flags *flags);
 /* Whether any of them differs from its default. */
 int nff_file_flags_given(const nff_file_flags *flags);
 /* The reader's options they ask for. */

@@ -284,7 +284,8 @@ int ray_tree_svg(const char *program, const char *path, const fxrt_ray_tree *tre
             p->x, p->y, stroke / 2, p->x + 0.5, p->y + 0.5, 6 / zoom, stroke);
     /* the legend */
     {
-        static const char *const names[] = {"primary", "reflected", "refracted", "shadow, lit", "shadow, blocked"};
+        /* the ray kinds, shadow rays twice: lit and blocked */
+        static const char *const shadow[] = {"lit", "blocked"};
         static const char *const colors[] = {"#ffffff", "#00e5ff", "#7cff4f", "#ffd60a", "#ff3b30"};
         double size = 11 / zoom;
         int k;
@@ -294,10 +295,11 @@ int ray_tree_svg(const char *program, const char *path, const fxrt_ray_tree *tre
             fprintf(out,
                     "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"%.3f\"%s/>"
                     "<text x=\"%.2f\" y=\"%.2f\" fill=\"%s\" stroke=\"#000000\" stroke-width=\"%.3f\" "
-                    "paint-order=\"stroke\">%s</text>\n",
+                    "paint-order=\"stroke\">%s%s%s</text>\n",
                     size * 0.6, ly - size * 0.35, size * 2.4, ly - size * 0.35, colors[k], stroke,
                     k >= 3 ? " stroke-dasharray=\"2 1.5\"" : "", size * 2.9, ly, colors[k], stroke * 1.5,
-                    names[k]);
+                    fxrt_ray_kind_name((uint8_t)(k < FXRT_RAY_SHADOW ? k : FXRT_RAY_SHADOW)), k >= 3 ? ", " : "",
+                    k >= 3 ? shadow[k - 3] : "");
         }
         fprintf(out,
                 "<text x=\"%.2f\" y=\"%.2f\" fill=\"#ff00ff\" stroke=\"#000000\" stroke-width=\"%.3f\" "
@@ -316,7 +318,6 @@ int ray_tree_obj(const char *program, const char *path, const fxrt_ray_tree *tre
     FILE *out;
     uint32_t i;
     int kind;
-    static const char *const groups[] = {"primary", "reflected", "refracted", "shadow"};
     if (reach <= 0)
         reach = miss_reach(tree);
     if (output_file_open(&file, program, path))
@@ -329,8 +330,8 @@ int ray_tree_obj(const char *program, const char *path, const fxrt_ray_tree *tre
         v3 o = v3_of(r->ray.origin), e = along(o, v3_of(r->ray.direction), r->t == FX_MAX ? reach : real_of(r->t));
         fprintf(out, "v %.6f %.6f %.6f\nv %.6f %.6f %.6f\n", o.x, o.y, o.z, e.x, e.y, e.z);
     }
-    for (kind = 0; kind < 4; kind++) {
-        fprintf(out, "g %s\n", groups[kind]);
+    for (kind = 0; kind < FXRT_RAY_KINDS; kind++) {
+        fprintf(out, "g %s\n", fxrt_ray_kind_name((uint8_t)kind));
         for (i = 0; i < tree->count; i++)
             if (tree->records[i].kind == kind)
                 fprintf(out, "l %u %u\n", 2 * i + 1, 2 * i + 2);
