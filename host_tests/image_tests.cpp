@@ -726,7 +726,7 @@ TEST(CommandLine, NffFilesAndErrors)
     for (const char *name : {"primary_rays: 81", "nff_scale_log2: ", "setup_seconds: ", "trace_seconds: ",
                              "sphere_tests: "})
         EXPECT_NE(stats.err.find(name), std::string::npos) << name << " in\n" << stats.err;
-    // a bad file: status 1, FILE:LINE:COLUMN: class: message, no image
+    // a bad file: status 1, FILE:LINE:COLUMN: message (with its class, once), no image
     std::string bad = temp_dir() + "/bad.nff";
     {
         std::ofstream f(bad);
@@ -734,7 +734,7 @@ TEST(CommandLine, NffFilesAndErrors)
     }
     Outcome r = run("fxrt", bad + " -o " + temp_dir() + "/never.ppm");
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find(bad + ":3:3: unknown keyword: unknown keyword 'sphere'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(bad + ":3:3: unknown keyword 'sphere'\n"), std::string::npos) << r.err;
     EXPECT_FALSE(exists(temp_dir() + "/never.ppm"));
     // the command line's size limit is the file's: a resolution beyond it is an
     // error at that number, before anything is rendered
@@ -978,4 +978,246 @@ TEST(RayTree, TextSvgAndObjOfAPixel)
     mode_t mask = umask(0);
     umask(mask);
     EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask);
+}
+
+namespace {
+std::string output_of(const std::string &program, const std::string &args)
+{
+    std::string out = temp_dir() + "/stdout.txt";
+    Outcome r = run(program, args + " >" + out);
+    EXPECT_EQ(r.status, 0) << program << " " << args << ": " << r.err;
+    return slurp(out);
+}
+
+// The options a program's parser accepts: every name its source hands to
+// cli_flag or cli_value (tools/cli.h), the one way the programs read options.
+std::vector<std::string> accepted_options(const std::vector<std::string> &sources)
+{
+    std::vector<std::string> names;
+    for (const std::string &file : sources) {
+        std::string text = slurp(file);
+        for (const char *call : {"cli_flag(", "cli_value("}) {
+            for (size_t at = text.find(call); at != std::string::npos; at = text.find(call, at + 1)) {
+                size_t open = text.find('"', at), close = open == std::string::npos ? open : text.find('"', open + 1);
+                size_t end = text.find(')', at);
+                if (open == std::string::npos || close == std::string::npos || open > end) continue; // the definitions
+                names.push_back(text.substr(open + 1, close - open - 1));
+            }
+        }
+    }
+    return names;
+}
+
+// `name` as a word of the text: after a space and before a space, comma or end of line.
+bool mentions(const std::string &text, const std::string &name)
+{
+    for (size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1)) {
+        char before = at ? text[at - 1] : '\n', after = at + name.size() < text.size() ? text[at + name.size()] : '\n';
+        if ((before == ' ' || before == '\n') && (after == ' ' || after == ',' || after == '\n')) return true;
+    }
+    return false;
+}
+} // namespace
+
+// --help names every option the parser takes, so the two cannot drift apart;
+// and no option is read around cli_flag / cli_value.
+TEST(CommandLine, HelpNamesEveryOption)
+{
+    struct Program {
+        const char *name;
+        std::vector<std::string> sources;
+        size_t at_least;
+    };
+    for (const Program &p : {Program{"fxrt", {"tools/fxrt.c", "tools/nff_file.c"}, 26},
+                             Program{"nff2c", {"tools/nff2c.c", "tools/nff_file.c"}, 11}}) {
+        std::vector<std::string> names = accepted_options(p.sources);
+        EXPECT_GE(names.size(), p.at_least) << p.name << ": run from the project's root (tools/)";
+        std::string help = output_of(p.name, "--help");
+        for (const std::string &name : names) EXPECT_TRUE(mentions(help, name)) << p.name << " --help lacks " << name;
+        EXPECT_EQ(slurp(p.sources[0]).find("strcmp(a, \"-"), std::string::npos) << p.sources[0];
+    }
+}
+
+// Every option with a value takes it after '=' as well: the same image; an
+// option without a value refuses one.
+TEST(CommandLine, OptionEqualsValue)
+{
+    for (const std::string &args : {std::string("--size %64x48"), std::string("--builtin %card --size 40x30"),
+                                    std::string("--size 40x30 --sampling %grid:2 --depth %2 --camera %fisheye --fov %270"),
+                                    std::string("--size 40x30 --rows %5:20 --threads %2 --format %p3")}) {
+        std::string spaced = args, joined = args;
+        for (size_t at; (at = spaced.find('%')) != std::string::npos;) spaced.erase(at, 1);
+        for (size_t at; (at = joined.find(" %")) != std::string::npos;) joined.replace(at, 2, "=");
+        std::string a = render("fxrt", spaced, "spaced.ppm"), b = render("fxrt", joined, "joined.ppm");
+        EXPECT_EQ(slurp(a), slurp(b)) << spaced << " against " << joined;
+        EXPECT_FALSE(slurp(a).empty()) << spaced;
+    }
+    std::string nff = temp_dir() + "/equals.nff";
+    write_file(nff, kSphereInView);
+    std::string a = render("fxrt", nff + " --lighting notes --scale -2 --size 24x16", "spaced-nff.ppm");
+    std::string b = render("fxrt", nff + " --lighting=notes --scale=-2 --size=24x16", "joined-nff.ppm");
+    EXPECT_EQ(slurp(a), slurp(b));
+    Outcome c1 = run("nff2c", nff + " --name sphere_scene -o " + temp_dir() + "/spaced.c");
+    Outcome c2 = run("nff2c", nff + " --name=sphere_scene -o " + temp_dir() + "/joined.c");
+    EXPECT_EQ(c1.status, 0) << c1.err;
+    EXPECT_EQ(c2.status, 0) << c2.err;
+    EXPECT_EQ(slurp(temp_dir() + "/spaced.c"), slurp(temp_dir() + "/joined.c"));
+    EXPECT_NE(slurp(temp_dir() + "/joined.c").find("fxrt_builtin_sphere_scene"), std::string::npos);
+    for (const char *program : {"fxrt", "nff2c"}) {
+        Outcome r = run(program, nff + " --no-bvh=1 -o " + temp_dir() + "/never.out");
+        EXPECT_EQ(r.status, 2) << program << ": " << r.err;
+        EXPECT_NE(r.err.find("--no-bvh takes no value, not '--no-bvh=1'"), std::string::npos) << program << r.err;
+        EXPECT_FALSE(exists(temp_dir() + "/never.out")) << program;
+    }
+    Outcome empty = run("fxrt", "--size= -o " + temp_dir() + "/never.out");
+    EXPECT_EQ(empty.status, 2);
+    EXPECT_NE(empty.err.find("--size needs WxH, e.g. 320x240, not ''"), std::string::npos) << empty.err;
+}
+
+// One size limit, FXRT_MAX_IMAGE_SIZE (16384), for --size and an NFF file's
+// resolution: both take 16384 and refuse 16385 with the same range.
+TEST(CommandLine, OneImageSizeLimit)
+{
+    std::string wide = render("fxrt", "--size 16384x1", "wide.ppm");
+    EXPECT_EQ(load(wide).spec().width, 16384);
+    Outcome r = run("fxrt", "--size=16385x1 -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--size width needs a whole number from 1 to 16384, not '16385'"), std::string::npos) << r.err;
+    r = run("fxrt", "--size 1x16385 -o " + temp_dir() + "/never.ppm");
+    EXPECT_NE(r.err.find("--size height needs a whole number from 1 to 16384, not '16385'"), std::string::npos) << r.err;
+    std::string nff = temp_dir() + "/wide.nff";
+    const std::string view = "v from 0 -5 0 at 0 0 0 up 0 0 1 angle 40 resolution ", scene = "\nl 2 -4 3\ns 0 0 0 1\n";
+    write_file(nff, view + "16384 1" + scene);
+    EXPECT_EQ(load(render("fxrt", nff, "wide-nff.ppm")).spec().width, 16384);
+    write_file(nff, view + "16385 1" + scene);
+    r = run("fxrt", nff + " -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("the resolution must be from 1 to 16384 pixels"), std::string::npos) << r.err;
+    EXPECT_FALSE(exists(temp_dir() + "/never.ppm"));
+}
+
+// --fov: each camera's range in its error; refused for the cameras that have no
+// field of view to set (dome, panorama), also when it is the scene's own.
+TEST(CommandLine, FovRangePerCamera)
+{
+    struct Bad {
+        const char *args, *says;
+    };
+    for (const Bad &b : {Bad{"--fov 180", "--fov for the pinhole camera is above 0 and below 180 degrees, not '180'"},
+                         Bad{"--fov=0", "--fov for the pinhole camera is above 0 and below 180 degrees, not '0'"},
+                         Bad{"--camera cylinder --fov -5",
+                             "--fov for the cylinder camera is above 0 and below 180 degrees, not '-5'"},
+                         Bad{"--camera fisheye --fov 361",
+                             "--fov for the fisheye camera is above 0 and at most 360 degrees, not '361'"},
+                         Bad{"--camera ortho --fov 0",
+                             "--fov for the ortho camera is the view's width in scene units, above 0, not '0'"},
+                         Bad{"--camera dome --fov 90",
+                             "--fov is not for the dome camera: it always shows the 180-degree hemisphere"},
+                         Bad{"--camera panorama --fov=90",
+                             "--fov is not for the panorama camera: it always shows 360 x 180 degrees"},
+                         Bad{"--fov wide", "--fov needs a number, not 'wide'"}}) {
+        for (const char *program : {"fxrt", "fxrt-float", "fxrt-double"}) {
+            Outcome r = run(program, std::string(b.args) + " --size 16x12 -o " + temp_dir() + "/never.ppm");
+            EXPECT_EQ(r.status, 2) << program << " " << b.args;
+            EXPECT_NE(r.err.find(std::string("fxrt: ") + b.says + "\n"), std::string::npos)
+                << program << " " << b.args << ": " << r.err;
+            EXPECT_FALSE(exists(temp_dir() + "/never.ppm")) << b.args;
+        }
+    }
+    for (const char *good : {"--fov 179", "--camera cylinder --fov 120", "--camera fisheye --fov 360",
+                             "--camera ortho --fov 3", "--camera dome", "--camera panorama"})
+        render("fxrt", std::string(good) + " --size 16x12", "fov.ppm");
+}
+
+// An NFF error's class is printed once: "FILE:4:1: unknown keyword 'sphere'"
+// when the message begins with it, "FILE:3:9: degenerate geometry: the
+// sphere's radius ..." when it does not; for every file of host_tests/nff_bad.
+TEST(CommandLine, NffErrorClassOnce)
+{
+    DIR *d = opendir("host_tests/nff_bad");
+    ASSERT_NE(d, nullptr) << "run from the project's root";
+    int failing = 0;
+    while (dirent *e = readdir(d)) {
+        std::string name = e->d_name;
+        if (name.size() < 5 || name.substr(name.size() - 4) != ".nff") continue;
+        std::string file = "host_tests/nff_bad/" + name;
+        Outcome r = run("fxrt", file + " --size 8x8 -o " + temp_dir() + "/never.ppm");
+        if (r.status == 0) continue; // a capacity file: fxrt gives the arrays the room they need
+        failing++;
+        EXPECT_EQ(r.status, 1) << file << ": " << r.err;
+        ASSERT_EQ(r.err.rfind(file + ":", 0), 0u) << r.err;
+        std::string rest = r.err.substr(file.size() + 1);
+        size_t position = rest.find_first_not_of("0123456789:"); // LINE:COLUMN: (none for the whole file)
+        rest = rest.substr(position == std::string::npos ? 0 : position);
+        if (rest[0] == ' ') rest = rest.substr(1);
+        size_t colon = rest.find(": ");
+        if (colon != std::string::npos) {
+            std::string head = rest.substr(0, colon);
+            EXPECT_NE(rest.compare(colon + 2, head.size(), head), 0) << "the class twice: " << r.err;
+        }
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    }
+    closedir(d);
+    EXPECT_GE(failing, 60);
+    Outcome k = run("fxrt", "host_tests/nff_bad/unknown_keyword.nff -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(k.err, "host_tests/nff_bad/unknown_keyword.nff:4:1: unknown keyword 'sphere'\n");
+    Outcome m = run("fxrt", "host_tests/nff_bad/malformed_number.nff -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(m.err, "host_tests/nff_bad/malformed_number.nff:3:7: malformed number '1.2.3'\n");
+    Outcome g = run("fxrt", "host_tests/nff_bad/degenerate_sphere.nff -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(g.err, "host_tests/nff_bad/degenerate_sphere.nff:3:9: degenerate geometry: the sphere's radius must be "
+                     "above 0\n");
+}
+
+// --progress draws the bar also when standard error is no terminal (here a
+// file) and ends it with a newline and the whole time; --no-progress (the last
+// of the two wins) and the default off a terminal write nothing.
+TEST(CommandLine, ProgressBar)
+{
+    for (const char *threads : {"1", "2"}) {
+        Outcome r = run("fxrt", std::string("--progress --threads ") + threads + " --size 64x48 -o " + temp_dir() +
+                                    "/progress.ppm");
+        EXPECT_EQ(r.status, 0) << r.err;
+        ASSERT_FALSE(r.err.empty());
+        EXPECT_EQ(r.err.back(), '\n') << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        std::string last = r.err.substr(r.err.rfind('\r') + 1);
+        EXPECT_EQ(last.rfind("[##############################] 100%  done in ", 0), 0u) << last;
+        double seconds = -1;
+        EXPECT_EQ(std::sscanf(last.c_str(), "[##############################] 100%%  done in %lf s", &seconds), 1)
+            << last;
+        EXPECT_GE(seconds, 0.0) << last;
+        EXPECT_LT(seconds, 60.0) << last;
+    }
+    for (const char *quiet : {"--no-progress", "--progress --no-progress", ""}) {
+        Outcome r = run("fxrt", std::string(quiet) + " --size 64x48 -o " + temp_dir() + "/quiet.ppm");
+        EXPECT_EQ(r.status, 0) << quiet;
+        EXPECT_EQ(r.err, "") << quiet;
+    }
+    Outcome last = run("fxrt", "--no-progress --progress --size 64x48 -o " + temp_dir() + "/loud.ppm");
+    EXPECT_NE(last.err.find("done in "), std::string::npos) << last.err;
+}
+
+// --version: the version and the build's number type, the same version in
+// every program.
+TEST(CommandLine, VersionNamesTheNumberType)
+{
+    std::string version;
+    struct Case {
+        const char *program, *type;
+    };
+    for (const Case &c : {Case{"fxrt", "fixed Q16.16"}, Case{"fxrt-float", "float"}, Case{"fxrt-double", "double"},
+                          Case{"nff2c", "fixed Q16.16"}}) {
+        std::string out = output_of(c.program, "--version");
+        std::string name = std::string(c.program).rfind("nff2c", 0) == 0 ? "nff2c " : "fxrt ";
+        ASSERT_EQ(out.rfind(name, 0), 0u) << out;
+        size_t space = out.find(' ', name.size());
+        ASSERT_NE(space, std::string::npos) << out;
+        std::string v = out.substr(name.size(), space - name.size());
+        unsigned major, minor, patch;
+        char end;
+        EXPECT_EQ(std::sscanf(v.c_str(), "%u.%u.%u%c", &major, &minor, &patch, &end), 3) << out;
+        EXPECT_EQ(out.substr(space), std::string(" (") + c.type + ")\n") << out;
+        if (version.empty()) version = v;
+        EXPECT_EQ(v, version) << c.program;
+    }
 }
