@@ -1,21 +1,40 @@
 # fxrt - a Whitted ray tracer in portable C99 with fixed-point arithmetic only.
 #
-#   make                 the library in three number types (build/libfxrt.a fixed,
-#                        build/libfxrt-float.a, build/libfxrt-double.a) and the
-#                        programs build/fxrt, build/fxrt-float, build/fxrt-double
+#   make, make all       the library in three number types (build/libfxrt.a fixed,
+#                        build/libfxrt-float.a, build/libfxrt-double.a) and every
+#                        program: build/fxrt, build/fxrt-float, build/fxrt-double
+#                        (the renderer in each number type) and build/nff2c (an
+#                        NFF file as C tables, for a board)
+#   make libs            the three libraries only
+#   make tools           the four programs only
 #   make run             renders the default scene to out/whitted.ppm
 #   make test            installs what is missing (apt-get, as root), builds
 #                        everything, runs every test; ends with "N passed, N failed"
-#   make cross           the library for Cortex-M0, M3, M4F and RV32, -Werror
-#   make boards          the board demo for every QEMU board (ports/), fixed and float
+#   make test-binaries   the GoogleTest binaries of every configuration
+#                        (build/test-NAME/fxrt_tests), without running them
+#   make image-tests     the programs and build/image-tests/fxrt_image_tests,
+#                        which runs them as a user does
+#   make asan-tools      the four programs under ASan and UBSan, in build/asan
+#   make cross           the library for Cortex-M0, M3, M4F and RV32, -Werror, and
+#                        the check that the M0's fixed build has no float or heap
+#   make cross-objects   the library's objects for those CPUs, without the check
+#   make boards          the board demo for every QEMU board (ports/), fixed and
+#                        float; make board-programs is the same
 #   make board-test      every board renders the test scenes as the desktop does
+#   make board-run-BOARD PROGRAM=demo-fixed ARGS="--builtin card": one board
+#                        program (build/board/BOARD/PROGRAM.elf) on BOARD
 #   make bench-boards    instructions per pixel, size, stack and RAM on every board
 #   make bench-kernels   instructions per kernel call on every board
 #   make bench-nff       the NFF reader's speed (MB/s) on the SPD files
 #   make bench           fxrt against POV-Ray on the seven SPD scenes, one thread;
 #                        RUNS=5 rounds by default, SCENES="tetra_6" for a subset
 #   make fuzz            the libFuzzer targets (fuzz/), FUZZ_SECONDS each (default 600)
+#   make fuzz-binaries   the libFuzzer targets, without running them
 #   make accuracy-table  re-measures the accuracy table and writes it into README.md
+#   make print-boards    the boards' names; make print-qemu-BOARD a board's QEMU
+#   make print-warnings  the C compiler's warning flags; make print-asan-flags
+#                        the sanitizers' flags (for scripts)
+#   make help            this list
 #   make clean
 #
 # CC and CXX choose the host compilers (gcc/g++ by default; the tests also build
@@ -44,8 +63,10 @@ DEPFLAGS = -MMD -MP
 
 all: libs tools
 
+# The comment at the top of this file, up to its first empty comment line:
+# the one list of targets (scripts/check_make_help.sh checks it has each).
 help:
-	@sed -n '3,19p' Makefile | sed 's/^# \{0,1\}//'
+	@sed -n '3,/^#$$/p' Makefile | sed -e '$$d' -e 's/^# \{0,1\}//'
 
 # ---- the host libraries, one per number type --------------------------------
 

@@ -70,6 +70,7 @@ check "build: host libraries (fixed, float, double)" make --no-print-directory -
 check "build: cross objects, M0/M3/M4F/RV32 (-Werror)" make --no-print-directory -j"$jobs" cross-objects
 check "check: Cortex-M0 fixed build has no float/heap" \
     scripts/check_fixed_objects.sh $(find $B/cross/cortex-m0-fixed -name "*.o")
+check "check: make help names every target; make builds the four programs" scripts/check_make_help.sh
 check "check: options header refuses bad values (gcc)" env CC=gcc scripts/check_options.sh
 check "check: options header refuses bad values (clang)" env CC=clang scripts/check_options.sh
 for cfg in "$@"; do
