@@ -1221,3 +1221,19 @@ TEST(CommandLine, VersionNamesTheNumberType)
         EXPECT_EQ(v, version) << c.program;
     }
 }
+
+// A small pp is "the patch" (the library's name of the kind, fxrt_kind_name)
+// in the warning and in the --strict error alike.
+TEST(CommandLine, SmallPatchNamedAlikeInWarningAndError)
+{
+    const std::string pp = temp_dir() + "/small_patch.nff";
+    write_file(pp, "v from 0 -5 0 at 0 0 0 up 0 0 1 angle 40\n#fxrt light sphere 1e8 4\nl 2 -4 3\n"
+                   "pp 3\n0 0 0 0 0 1\n0.5 0 0 0 0 1\n0 0.5 0 0 0 1\ns 0 0 0 1\n");
+    Outcome warned = run("fxrt", pp + " --size 8x8 -o " + temp_dir() + "/small_patch.ppm");
+    EXPECT_EQ(warned.status, 0) << warned.err;
+    EXPECT_NE(warned.err.find(pp + ":4:1: warning: the patch is 2 ulps across"), std::string::npos) << warned.err;
+    Outcome strict = run("fxrt", pp + " --strict --size 8x8 -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(strict.status, 1) << strict.err;
+    EXPECT_NE(strict.err.find(pp + ":4:1: degenerate geometry: the patch is 2 ulps across"), std::string::npos)
+        << strict.err;
+}

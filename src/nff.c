@@ -823,7 +823,6 @@ static void warn(reader *r, uint16_t code, uint16_t kind, uint32_t value)
  * warning, or the error that small_is_error asks for. */
 static void small_primitive(reader *r, uint16_t kind, uint64_t across)
 {
-    static const char *const names[] = {"the sphere", "", "the polygon", "the polygon", "the cone"};
     if (across >= SMALL)
         return;
     if (!r->options->small_is_error) {
@@ -831,7 +830,8 @@ static void small_primitive(reader *r, uint16_t kind, uint64_t across)
         return;
     }
     fail(r, FXRT_NFF_DEGENERATE, r->entity_line, r->entity_column);
-    say(r, names[kind <= FXRT_KIND_CONE ? kind : 0]);
+    say(r, "the ");
+    say(r, fxrt_kind_name((uint8_t)kind)); /* a pp is a patch, as in the warning */
     say(r, " is ");
     say_u64(r, across);
     say(r, " ulps across");
