@@ -172,7 +172,8 @@ int nff_file_load(const char *program, const char *path, const fxrt_nff_options 
          * unknown keyword 'sphere'", when the message begins with it */
         const char *name = fxrt_nff_error_name(info->error.code);
         const char *message = info->error.message;
-        int named = strncmp(message, name, strlen(name)) == 0;
+        size_t n = strlen(name);
+        int named = strncmp(message, name, n) == 0 && (message[n] == ' ' || message[n] == ':' || !message[n]);
         if (info->error.line)
             fprintf(stderr, "%s:%u:%u: ", path, info->error.line, info->error.column);
         else
