@@ -15,7 +15,7 @@
 #   make bench           fxrt against POV-Ray on the seven SPD scenes, one thread;
 #                        RUNS=5 rounds by default, SCENES="tetra_6" for a subset
 #   make fuzz            the libFuzzer targets (fuzz/), FUZZ_SECONDS each (default 600)
-#   make accuracy-table  re-measures the accuracy table and writes it into README.md
+#   make accuracy-table  re-measures the accuracy table and writes it into docs/ACCURACY.md
 #   make clean
 #
 # CC and CXX choose the host compilers (gcc/g++ by default; the tests also build
@@ -151,7 +151,7 @@ board-test: boards $(TOOL_fixed)
 bench-kernels: board-programs
 	@scripts/bench_kernels.sh $(foreach b,$(BOARDS),"$(b)=$(call BOARD_RUN,$(b)) $(B)/board/$(b)/kernel_cost.elf")
 
-# Instructions per pixel, fixed against float, size, stack, RAM: the README table.
+# Instructions per pixel, fixed against float, size, stack, RAM: docs/BOARDS.md's table.
 bench-boards: boards cross-objects
 	@BOARD_NFF_SCENE=$(BOARD_NFF_SCENE) scripts/bench_boards.sh $(BOARDS)
 

@@ -613,7 +613,7 @@ bool have_spd() { return exists(spd_dir() + "/balls_1.nff"); }
 TEST(Spd, SizeOneFilesFixedAgainstDouble)
 {
     if (!have_spd()) GTEST_SKIP() << "the SPD files are not in " << spd_dir() << " (set FXRT_SPD_DIR)";
-    // the lower limits are what was measured at 256x256 (README), rounded down
+    // the lower limits are what was measured at 256x256 (docs/NFF.md), rounded down
     // by about a dB; the goal is 40 dB, which teapot_1's coarse patches just meet
     const std::map<std::string, double> min_psnr = {
         {"balls", 55}, {"gears", 51.5}, {"mount", 50.5}, {"rings", 48},

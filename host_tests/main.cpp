@@ -1,5 +1,5 @@
 // main.cpp - runs every test; when FXRT_ACCURACY_TABLE names a file, writes the
-// accuracy table the fixed-point tests measured into it (README.md shows it).
+// accuracy table the fixed-point tests measured into it (docs/ACCURACY.md shows it).
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>

@@ -320,7 +320,7 @@ TEST(Intersect, ConeAgainstOracle)
         ld h = dot(qq, w);
         // within 10 degrees of the wall the quadratic's a = |d_perp|^2 - k^2 (d.w)^2
         // is small and, rounded to Q16.16, limits the hit to ~1e-3 units: a known
-        // limit of the fixed build (see README), left out of the bound
+        // limit of the fixed build (see docs/ACCURACY.md), left out of the bound
         if (std::fabs(dot(unit(unit(qq - h * w) - k * w), dd)) < 0.17) continue;
         ld surf = std::fabs(len(qq - h * w) - (r0 + k * h)) / std::sqrt(1 + k * k) / kUlp;
         if (surf > e.surface && std::getenv("FXRT_DEBUG_CONE"))
@@ -340,7 +340,7 @@ TEST(Intersect, ConeAgainstOracle)
 // random rays at all angles and distances.  The oracle takes the cone as the
 // fixed build holds it, the axis and length of its fit: a Q16.16 unit axis
 // tilts a cone of radius R by up to R 2^-16.5 along it, as a polygon's fitted
-// normal tilts its plane (README, "Precision of the intersection routines").
+// normal tilts its plane (docs/ACCURACY.md, "The intersection routines").
 // Hit and miss must agree unless the oracle's answer changes when the wall moves
 // by a few ulps of its height or radius (the rounding of h is k times that in
 // the radius): a ray that touches the cone, or meets it at a rim.

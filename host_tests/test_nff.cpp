@@ -1340,7 +1340,7 @@ TEST(Nff, ByteOrderMark)
     }
 }
 
-// Memory per primitive kind, for the README (the fixed build on any target).
+// Memory per primitive kind, for docs/NFF.md (the fixed build on any target).
 TEST(Nff, MemoryPerPrimitive)
 {
     std::printf("bytes per entry [%s]: material %zu, sphere %zu, polygon %zu + %zu per vertex + fit %zu, "

@@ -70,7 +70,7 @@ struct MaxError {
     }
 };
 
-// One row of the accuracy table (README.md): written by main.cpp at exit.
+// One row of the accuracy table (docs/ACCURACY.md): written by main.cpp at exit.
 void record_accuracy(const std::string &function, const std::string &domain, long samples,
                      const std::string &max_error, const std::string &where,
                      const std::string &goal, bool met);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's picture of a ray tree: fxrt --ray-tree draws one pixel's tree
+# docs/RAY_TREE.md's picture of a ray tree: fxrt --ray-tree draws one pixel's tree
 # over the whitted scene as SVG, and headless Chromium (Debian's chromium,
 # installed if missing) shows that SVG and takes its screenshot, as a browser
 # renders it.  Usage: ray_tree_picture.sh [X,Y] [OUT.png]

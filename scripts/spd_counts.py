@@ -9,9 +9,9 @@ SPD's Readme (512x512, 513x513 corner rays, depth 5).  Prints the two side by
 side as a markdown table.
 
     spd_counts.py check   fails when a file is missing, a count is off by more
-                          than its tolerance (2%), or README.md's table (between
+                          than its tolerance (2%), or docs/NFF.md's table (between
                           its marker lines) is not the one measured
-    spd_counts.py write   puts the measured table into README.md
+    spd_counts.py write   puts the measured table into docs/NFF.md
     spd_counts.py print   prints it only
 
 FXRT_BIN_DIR names the folder of fxrt (default build), FXRT_SPD_DIR the SPD files'
@@ -24,6 +24,7 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DOC = os.path.join("docs", "NFF.md")  # the document that shows the table
 BEGIN = "<!-- spd-counts:begin (scripts/spd_counts.py write) -->"
 END = "<!-- spd-counts:end -->"
 
@@ -46,8 +47,8 @@ PUBLISHED = {
 
 TOLERANCE = 2.0  # per cent, every count but the one below
 # gears_4's refract rays: fxrt traces 3.2% fewer, all of them total internal
-# reflection that the tracer behind the Readme's table did not find (README.md,
-# Benchmarks: what was measured).
+# reflection that the tracer behind the Readme's table did not find (docs/NFF.md,
+# The SPD test procedure, gives the measurement).
 EXCEPTIONS = {("gears_4", "refract rays"): 3.5}
 
 
@@ -92,7 +93,7 @@ def table(rows):
     return "\n".join(out)
 
 
-def readme_table(text):
+def doc_table(text):
     m = re.search(re.escape(BEGIN) + r"\n(.*?)\n?" + re.escape(END), text, re.S)
     return m.group(1) if m else None
 
@@ -115,25 +116,25 @@ def main():
             if abs(o) > limit:
                 bad.append("%s %s: %d, %+.2f%% of the SPD's %d (more than %g%%)"
                            % (scene, column, measured[k], o, PUBLISHED[scene][k], limit))
-    readme_path = os.path.join(ROOT, "README.md")
-    with open(readme_path) as f:
-        readme = f.read()
-    shown = readme_table(readme)
+    doc_path = os.path.join(ROOT, DOC)
+    with open(doc_path) as f:
+        doc = f.read()
+    shown = doc_table(doc)
     if shown is None:
-        sys.exit("spd_counts: README.md has no %s ... %s lines" % (BEGIN, END))
+        sys.exit("spd_counts: %s has no %s ... %s lines" % (DOC, BEGIN, END))
     if mode == "write":
-        start = readme.index(BEGIN) + len(BEGIN)
-        with open(readme_path, "w") as f:
-            f.write(readme[:start] + "\n" + text + "\n" + readme[readme.index(END, start):])
-        print("spd_counts: README.md's table written")
+        start = doc.index(BEGIN) + len(BEGIN)
+        with open(doc_path, "w") as f:
+            f.write(doc[:start] + "\n" + text + "\n" + doc[doc.index(END, start):])
+        print("spd_counts: %s's table written" % DOC)
     elif mode == "check" and shown != text:
-        bad.append("README.md's table is not the one measured (scripts/spd_counts.py write puts it there)")
+        bad.append("%s's table is not the one measured (scripts/spd_counts.py write puts it there)" % DOC)
     for b in bad:
         print("spd_counts: " + b, file=sys.stderr)
     if bad:
         sys.exit(1)
     if mode == "check":
-        print("spd_counts: every count within its tolerance; README.md shows them")
+        print("spd_counts: every count within its tolerance; %s shows them" % DOC)
 
 
 if __name__ == "__main__":
