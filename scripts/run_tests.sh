@@ -126,9 +126,10 @@ done
     echo "note  the SPD files are not in ${FXRT_SPD_DIR:-../shared/spd}: no board renders an SPD scene"
 
 echo "== documentation and promises"
-check "check: README accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
-check "check: README example is examples/minimal.c, builds, runs" scripts/check_readme_example.sh
-check "check: README's fxrt --ray-tree example is what it prints" scripts/check_readme_ray_tree.sh
+check "check: docs/ACCURACY.md's accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
+check "check: README's example is the file it names, builds, runs" scripts/check_readme_example.sh
+check "check: docs/RAY_TREE.md's --ray-tree example is what fxrt prints" scripts/check_readme_ray_tree.sh
+check "check: README and docs: length, links, no commit hashes, options, CLI" scripts/check_docs.sh
 check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
     scripts/stack_report.sh --check
 if [ -x ../shared/tools/audit ]; then
