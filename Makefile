@@ -30,7 +30,7 @@
 #                        RUNS=5 rounds by default, SCENES="tetra_6" for a subset
 #   make fuzz            the libFuzzer targets (fuzz/), FUZZ_SECONDS each (default 600)
 #   make fuzz-binaries   the libFuzzer targets, without running them
-#   make accuracy-table  re-measures the accuracy table and writes it into README.md
+#   make accuracy-table  re-measures the accuracy table and writes it into docs/ACCURACY.md
 #   make print-boards    the boards' names; make print-qemu-BOARD a board's QEMU
 #   make print-warnings  the C compiler's warning flags; make print-asan-flags
 #                        the sanitizers' flags (for scripts)
@@ -172,7 +172,7 @@ board-test: boards $(TOOL_fixed)
 bench-kernels: board-programs
 	@scripts/bench_kernels.sh $(foreach b,$(BOARDS),"$(b)=$(call BOARD_RUN,$(b)) $(B)/board/$(b)/kernel_cost.elf")
 
-# Instructions per pixel, fixed against float, size, stack, RAM: the README table.
+# Instructions per pixel, fixed against float, size, stack, RAM: docs/BOARDS.md's table.
 bench-boards: boards cross-objects
 	@BOARD_NFF_SCENE=$(BOARD_NFF_SCENE) scripts/bench_boards.sh $(BOARDS)
 

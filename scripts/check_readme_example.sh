@@ -1,54 +1,34 @@
 #!/usr/bin/env bash
-# The C examples README.md shows are the files they stand for:
-# - a ```c block after a line <!-- example: PATH --> is the whole of file PATH,
-#   which builds with the strict warnings and runs (exit 0);
-# - in a README without such lines, the first ```c block is examples/minimal.c
-#   without its header comment and main (other blocks are not looked at).
-# examples/minimal.c builds with the strict warnings (but -Wmissing-prototypes)
-# and runs in any case.
+# README.md shows, in the ```c block right under each marker line
+# `<!-- example: examples/NAME.c -->`, that file as it is (without its leading
+# comment lines), and each example builds with the strict warnings and runs.
 set -eu
 cd "$(dirname "$0")/.."
-warnings=$(make --no-print-directory -s print-warnings)
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-# each block into $tmp/N.c, and $tmp/N.path the file it stands for (none: unmarked)
-awk -v dir="$tmp" '
-    /^<!-- example: [^ ]+ -->$/ { marked = $3; next }
-    /^```c$/ { n++; inside = 1; if (marked != "") print marked > (dir "/" n ".path"); marked = ""; next }
-    /^```$/ && inside { inside = 0; next }
-    inside { print > (dir "/" n ".c"); next }
-    NF { marked = "" }
-' README.md
-unmarked_seen=0 # 1 once the first block is taken, or when there are markers
-grep -q '^<!-- example: ' README.md && unmarked_seen=1
-for ((i = 1; ; i++)); do
-    n=$tmp/$i block=$tmp/$i.c
-    [ -f "$block" ] || break
-    if [ -f "$n.path" ]; then
-        path=$(cat "$n.path")
-        [ -f "$path" ] || { echo "README.md shows $path, which does not exist" >&2; exit 1; }
-        if ! cmp -s "$block" "$path"; then
-            echo "README.md's copy of $path differs from the file:" >&2
-            diff "$block" "$path" >&2 || true
-            exit 1
-        fi
-        # shellcheck disable=SC2086
-        gcc $warnings -Iinclude "$path" build/libfxrt.a -o "$tmp/example"
-        "$tmp/example" || { echo "$path exits $?" >&2; exit 1; }
-        echo "README.md shows $path as it is; it builds and runs"
-    elif [ "$unmarked_seen" = 0 ]; then
-        unmarked_seen=1
-        file=$(sed -e '1,2d' -e '/^int main(void)/d' examples/minimal.c)
-        if [ "$(cat "$block")" != "$(printf '%s\n' "$file" | sed -e :a -e '/^\n*$/{$d;N;ba' -e '}')" ]; then
-            echo "README.md's example differs from examples/minimal.c:" >&2
-            diff "$block" <(echo "$file") >&2 || true
-            exit 1
-        fi
-        echo "README.md's first example is examples/minimal.c"
+files=$(sed -n 's/^<!-- example: \(examples\/[A-Za-z0-9_]*\.c\) -->$/\1/p' README.md)
+[ -n "$files" ] || { echo "README.md has no '<!-- example: examples/NAME.c -->' line" >&2; exit 1; }
+for file in $files; do
+    [ -f "$file" ] || { echo "README.md shows $file, which does not exist" >&2; exit 1; }
+    # the block: blank lines may stand between the marker and its ```c line
+    shown=$(awk -v m="<!-- example: $file -->" '
+        $0 == m {state = 1; next}
+        state == 1 && /^```c$/ {state = 2; next}
+        state == 1 && !/^$/ {exit}
+        state == 2 && /^```$/ {exit}
+        state == 2 {print}' README.md)
+    # the file without its leading comment: a /* ... */ block or // lines, and the blank lines after
+    body=$(awk '
+        started {print; next}
+        incomment {if (index($0, "*/")) incomment = 0; next}
+        /^\/\*/ {if (!index(substr($0, 3), "*/")) incomment = 1; next}
+        /^\/\// || /^$/ {next}
+        {started = 1; print}' "$file")
+    if [ -z "$shown" ] || [ "$shown" != "$body" ]; then
+        echo "README.md's example under '<!-- example: $file -->' differs from $file:" >&2
+        diff <(echo "$shown") <(echo "$body") >&2 || true
+        exit 1
     fi
+    exe=build/$(basename "$file" .c)
+    gcc -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion -Wshadow -Iinclude "$file" build/libfxrt.a -o "$exe"
+    "$exe"
+    echo "$file matches the README, builds and runs"
 done
-# (minimal.c has a function without a prototype, as the README shows it)
-gcc -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion -Wshadow -Iinclude examples/minimal.c build/libfxrt.a \
-    -o build/minimal
-build/minimal
-echo "examples/minimal.c builds and runs"
