@@ -1,8 +1,9 @@
 /* prism.c - dispersion: a triangular glass prism stands on a checkered floor in
  * front of a wall of black and white stripes, with a glass ball beside it.  The
- * glass's index of refraction depends on the wavelength (Abbe numbers of 6 and
- * 5, five times a dense flint's dispersion, so that it shows at this size): seen
- * through them the stripes' edges split into rainbows. */
+ * glass's index of refraction depends on the wavelength (Abbe numbers of 14 and
+ * 10, 1.4 and 2 times the dispersion of the densest flint glass, V about 20, so
+ * that it shows at this size): seen through them the stripes' edges split into
+ * rainbows. */
 #include "fxrt_builtin.h"
 
 static const fxrt_material materials[] = {
@@ -12,10 +13,10 @@ static const fxrt_material materials[] = {
     /* 1: the wall: stripes of a quarter unit (the checker on a plane of constant z) */
     {.color = FXRT_RGB(0.04, 0.04, 0.05), .color2 = FXRT_RGB(0.95, 0.95, 0.95), .pattern = FXRT_PATTERN_CHECKER,
      .pattern_scale = FX_CONST(0.25), .ambient = FX_CONST(0.35), .diffuse = FX_CONST(0.7)},
-    /* 2: the prism: clear dispersive glass, n_d 1.55, V 6, exact Fresnel terms */
+    /* 2: the prism: clear dispersive glass, n_d 1.55, V 14, exact Fresnel terms */
     {.color = FXRT_RGB(1, 1, 1), .specular = FX_CONST(0.5), .shine = FX_CONST(80), .transmit = FX_CONST(1),
      .ior = FX_CONST(1.55), .two_sided = 1, .fresnel = FXRT_FRESNEL_EXACT, .abbe = FX_CONST(14)},
-    /* 3: the ball: n_d 1.5, V 5 */
+    /* 3: the ball: n_d 1.5, V 10 */
     {.color = FXRT_RGB(1, 1, 1), .specular = FX_CONST(0.5), .shine = FX_CONST(80), .transmit = FX_CONST(1),
      .ior = FX_CONST(1.5), .two_sided = 1, .fresnel = FXRT_FRESNEL_EXACT, .abbe = FX_CONST(10)},
 };
