@@ -12,7 +12,7 @@
 #include <set>
 #include <vector>
 
-#include "fxrt_random.h"
+#include "random.h"
 #include "fxrt_render.h"
 #include "shade.h"
 
@@ -114,11 +114,11 @@ fxrt_light light(fx_vec3 position, uint8_t shape, uint8_t samples)
 TEST(Random, UnitAndStrataHoldWhatTheyPromise)
 {
     for (uint32_t k = 0; k < 100000; k++) {
-        uint32_t bits = fxrt_random(12345u, k);
-        long double u = to_ld(fxrt_unit(bits));
+        uint32_t bits = fxrt__random(12345u, k);
+        long double u = to_ld(fxrt__unit(bits));
         ASSERT_EQ(u, (long double)(bits & 0xFFFFu) / 65536) << "exact in every number type";
         uint32_t n = 1 + k % 16, i = (k / 16) % n;
-        long double s = to_ld(fxrt_stratum(i, n, bits));
+        long double s = to_ld(fxrt__stratum(i, n, bits));
         ASSERT_GE(s, (long double)i / n - kUlp) << i << " of " << n << " (its edge rounded down)";
         ASSERT_LT(s, (long double)(i + 1) / n) << i << " of " << n;
     }
@@ -133,7 +133,7 @@ TEST(Random, NumbersAreUniformAndSeedsDistinct)
     const long n = 64 * 4096;
     for (uint32_t seed = 0; seed < 64; seed++)
         for (uint32_t k = 0; k < 4096; k++) {
-            uint32_t bits = fxrt_random(fxrt_sample_seed(seed, 7, 0), k);
+            uint32_t bits = fxrt__random(fxrt_sample_seed(seed, 7, 0), k);
             bins[(bits & 0xFFFFu) >> 12]++;
             sum += (long double)(bits >> 16) / 65536;
         }
@@ -257,7 +257,7 @@ TEST(Gloss, LobeHasTheMeanAngleOfCosToTheGloss)
         long double sum = 0;
         const int count = 20000;
         for (int k = 0; k < count; k++) {
-            fx_vec3 d = fxrt_glossy(mirror, n, from_ld(g), fxrt_random(99u, (uint32_t)k));
+            fx_vec3 d = fxrt__glossy(mirror, n, from_ld(g), fxrt__random(99u, (uint32_t)k));
             ASSERT_NEAR(length(d), 1, 1e-3L);
             ASSERT_GE(dot(d, n), 0);
             sum += dot(d, mirror);
@@ -271,7 +271,7 @@ TEST(Gloss, LobeHasTheMeanAngleOfCosToTheGloss)
     }
     fx_vec3 mirror = fx_vec3_normalize(vec(-0.5L, 1, 0.1L));
     for (int k = 0; k < 1000; k++) {
-        fx_vec3 d = fxrt_glossy(mirror, n, from_ld(30000), fxrt_random(5u, (uint32_t)k));
+        fx_vec3 d = fxrt__glossy(mirror, n, from_ld(30000), fxrt__random(5u, (uint32_t)k));
         EXPECT_GT(dot(d, mirror), 0.999L) << "a very high exponent is a mirror";
     }
 }
@@ -339,9 +339,9 @@ TEST(Lens, RaysMeetInThePlaneOfFocus)
                                      to_ld(pin.origin.z) + to_ld(pin.direction.z) * tp};
             long double widest = 0;
             for (uint32_t k = 0; k < 200; k++) {
-                uint32_t bits = fxrt_random(k, FXRT_RANDOM_LENS);
-                ASSERT_TRUE(fxrt_view_lens_ray(&view, from_ld(px), from_ld(20.5L), fxrt_unit(bits),
-                                               fxrt_unit(bits >> 16), &lens));
+                uint32_t bits = fxrt__random(k, FXRT__RANDOM_LENS);
+                ASSERT_TRUE(fxrt_view_lens_ray(&view, from_ld(px), from_ld(20.5L), fxrt__unit(bits),
+                                               fxrt__unit(bits >> 16), &lens));
                 fx_vec3 off = fx_vec3_sub(lens.origin, camera.from);
                 EXPECT_NEAR(dot(off, view.forward), 0, 1e-3L) << "on the lens";
                 EXPECT_LE(length(off), 0.25L + 1e-3L) << "within its radius";

@@ -39,3 +39,16 @@ TEST(Options, StatusTexts)
     EXPECT_STREQ(fxrt_status_text((fxrt_status)-99), "unknown status");
     EXPECT_STREQ(fxrt_version(), FXRT_VERSION);
 }
+
+// The version macros are plain integers (usable in #if), FXRT_VERSION is
+// "MAJOR.MINOR.PATCH" of them, and the library was built as that version.
+#if !(FXRT_VERSION_MAJOR >= 0 && FXRT_VERSION_MINOR >= 0 && FXRT_VERSION_PATCH >= 0)
+#error "the FXRT_VERSION_* macros must be non-negative integers"
+#endif
+TEST(Version, StringIsTheMacrosAndTheLibrarysOwn)
+{
+    std::string parts = std::to_string(FXRT_VERSION_MAJOR) + "." + std::to_string(FXRT_VERSION_MINOR) +
+                        "." + std::to_string(FXRT_VERSION_PATCH);
+    EXPECT_EQ(std::string(FXRT_VERSION), parts);
+    EXPECT_STREQ(fxrt_version(), FXRT_VERSION);
+}

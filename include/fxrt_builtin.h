@@ -1,5 +1,9 @@
 /* fxrt_builtin.h - the built-in scenes: const tables (in flash on a board), each
- * with the render settings it is meant to be seen with. */
+ * with the render settings it is meant to be seen with.
+ *
+ * A part of its own (scenes/), built on the library's API as any scene of a
+ * program is; fxrt.h does not include this header, a program that uses the
+ * scenes does. */
 #ifndef FXRT_BUILTIN_H
 #define FXRT_BUILTIN_H
 

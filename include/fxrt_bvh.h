@@ -84,24 +84,6 @@ uint32_t fxrt_bvh_primitive_count(const fxrt_scene *scene);
 fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node *nodes,
                            uint32_t node_capacity, fxrt_bvh_ref *refs, uint32_t ref_capacity);
 
-/* For scene.c: the nearest bounded primitive along the ray that beats the hit
- * already in the query (when found != 0) - nearer, or as near and earlier in
- * the brute-force order.  Returns whether it changed. */
-struct fxrt_ray;
-typedef struct fxrt__bvh_query {
-    fx_real t;            /* the nearest hit so far, or t_max */
-    uint32_t index;       /* of the nearest hit so far */
-    uint8_t kind;
-    uint8_t found;
-    fx_vec3 patch_normal; /* of a patch hit */
-    fxrt_counts *counts;  /* NULL, or what to add the work to */
-} fxrt__bvh_query;
-int fxrt__bvh_nearest(const fxrt_scene *scene, const struct fxrt_ray *ray, fxrt__bvh_query *query);
-/* Whether a bounded primitive other than sphere skip_sphere lies along the ray
- * with ray->t_min < t < t_max; *found gets the first one found. */
-int fxrt__bvh_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
-                      int32_t skip_sphere, fxrt_occluder *found, fxrt_counts *counts);
-
 #ifdef __cplusplus
 }
 #endif

@@ -1,4 +1,4 @@
-/* fxrt_intersect.h - ray-primitive intersection routines.
+/* fxrt_intersect.h - a ray against one primitive, or against a prepared scene.
  *
  * Each fxrt_hit_* takes in *t the distance beyond which hits do not count; it
  * returns 1 and stores in *t the nearest distance t, ray->t_min < t < *t, at
@@ -9,10 +9,13 @@
  * normal faces the ray (for a sphere or cone, from outside).  Directions are of
  * unit length.  In the fixed build every coordinate must lie within
  * +-FXRT_COORD_LIMIT, so that differences and products of two of them fit.
+ * fxrt_scene_hit and fxrt_scene_blocked ask the same of every primitive of a
+ * prepared scene (through its BVH, when it has one: fxrt_bvh.h).
  */
 #ifndef FXRT_INTERSECT_H
 #define FXRT_INTERSECT_H
 
+#include "fxrt_ray.h"
 #include "fxrt_scene.h"
 
 #ifdef __cplusplus
@@ -21,17 +24,6 @@ extern "C" {
 
 /* The range of coordinates the fixed build accepts (scenes are scaled into it). */
 #define FXRT_COORD_LIMIT FX_CONST(16384.0)
-
-typedef struct fxrt_ray {
-    fx_vec3 origin;
-    fx_vec3 direction; /* unit length */
-    fx_real t_min;     /* hits at or before this distance do not count */
-} fxrt_ray;
-
-static inline fx_vec3 fxrt_ray_at(const fxrt_ray *ray, fx_real t)
-{
-    return fx_vec3_add(ray->origin, fx_vec3_scale(ray->direction, t));
-}
 
 int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real *t);
 int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, fx_real *t);
@@ -51,6 +43,45 @@ fx_vec3 fxrt_cone_normal(const fxrt_cone *cone, const fxrt_cone_fit *fit, fx_vec
 /* Derived data (what fxrt_scene_prepare stores): 1 when the primitive is valid. */
 int fxrt_fit_polygon(const fx_vec3 *vertices, uint32_t count, fxrt_plane_fit *fit);
 int fxrt_fit_cone(const fxrt_cone *cone, fxrt_cone_fit *fit);
+
+/* ---- a ray against a prepared scene ---- */
+
+typedef struct fxrt_hit {
+    fx_real t;
+    fx_vec3 point;
+    fx_vec3 normal; /* unit, on the front (outward) side of the surface */
+    uint32_t index; /* of the primitive in the array of its kind */
+    uint16_t material;
+    uint8_t kind;   /* enum fxrt_kind */
+} fxrt_hit;
+
+/* What the searches did, for statistics: intersection tests per enum fxrt_kind,
+ * and in a BVH the boxes tested and the nodes visited (entered: their children's
+ * boxes or their primitives tested). */
+typedef struct fxrt_counts {
+    uint32_t tests[5];
+    uint32_t box_tests;
+    uint32_t node_visits;
+} fxrt_counts;
+
+/* A primitive that blocked a shadow feeler: (kind + 1) << 28 | index, or
+ * FXRT_NO_OCCLUDER.  Primitives of index 2^28 or more are not remembered. */
+typedef uint32_t fxrt_occluder;
+#define FXRT_NO_OCCLUDER 0u
+
+/* The nearest hit along the ray with ray->t_min < t < t_max; 0 when there is
+ * none.  `counts`, when not NULL, adds up the work done. */
+int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
+                   fxrt_hit *hit, fxrt_counts *counts);
+/* Whether anything lies along the ray with ray->t_min < t < t_max: stops at the
+ * first occluder.  The sphere of index `skip_sphere` (or none, when negative) is
+ * ignored.  `last` (may be NULL) is a shadow cache: the occluder it names is
+ * tested first, and it is set to what blocks the ray, or to FXRT_NO_OCCLUDER when
+ * nothing does.  Neighbouring feelers toward one light are mostly blocked by the
+ * same object, so a shadowed run usually ends after one test, and a lit run
+ * costs no extra test; the answer is the same with or without it. */
+int fxrt_scene_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
+                       int32_t skip_sphere, fxrt_occluder *last, fxrt_counts *counts);
 
 #ifdef __cplusplus
 }

@@ -100,7 +100,7 @@
  * 3,776 / 3,632 / 3,872 bytes on Cortex-M0 / M3 / RV32 to 4,360 / 4,160 /
  * 4,400 (at a6f0db2): fxrt_trace's frame +360 to +384 (the trace stack's 5
  * more pending rays for the wavelength bands, 240 bytes with their parent
- * numbers), fxrt_shade_local +104 to +184 (the area lights' sampling), the
+ * numbers), local shading (shade.c) +104 to +184 (the area lights' sampling), the
  * sampler's frames (fxrt_render, adaptive_pixel, sample) +40 to +48 together.
  * 4,608 leaves 208 bytes of headroom on RV32, the deepest, and 248 on M0. */
 #if !defined(FXRT_STACK_BUDGET)
@@ -176,9 +176,5 @@
 #else
 #define FX_INLINE static inline
 #endif
-
-/* C99 static assertion (negative array size on failure); _Static_assert would warn
- * under -std=c99 -pedantic. */
-#define FXRT_STATIC_ASSERT(cond, name) typedef char fxrt_static_assert_##name[(cond) ? 1 : -1]
 
 #endif /* FXRT_OPTIONS_H */

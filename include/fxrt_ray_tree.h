@@ -6,7 +6,7 @@
 #ifndef FXRT_RAY_TREE_H
 #define FXRT_RAY_TREE_H
 
-#include "fxrt_intersect.h"
+#include "fxrt_ray.h"
 
 #ifdef __cplusplus
 extern "C" {

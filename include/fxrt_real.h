@@ -32,13 +32,6 @@
 extern "C" {
 #endif
 
-/* Converts text to the number type: optional sign, digits with an optional
- * decimal point, optional exponent (1e-3, 2.5E+2).  Reads at most `length` bytes
- * and stores the number of bytes it used in *consumed (may be NULL).  The fixed
- * build rounds the exact decimal value to nearest, ties to even.
- * Returns FXRT_ERR_SYNTAX when no number starts the text, FXRT_ERR_RANGE when it
- * is too large for the type; *value is then left unchanged. */
-
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
 typedef int32_t fx_real;
@@ -53,21 +46,12 @@ typedef int32_t fx_real;
  * only (tables, initialisers): the compiler folds it, no floating point remains. */
 #define FX_CONST(c) ((fx_real)((c) >= 0 ? (c)*65536.0 + 0.5 : (c)*65536.0 - 0.5))
 
+/* ---- implementation of the inline functions below: not part of the API, may change ---- */
+
 FX_INLINE fx_real fx__saturate(int64_t v)
 {
     return v > INT32_MAX ? FX_MAX : v < -INT32_MAX ? FX_MIN : (fx_real)v;
 }
-
-FX_INLINE fx_real fx_from_int(int32_t i)
-{
-    return fx__saturate((int64_t)i * 65536);
-}
-/* Nearest integer, ties toward +infinity. */
-FX_INLINE int32_t fx_round_int(fx_real a)
-{
-    return (int32_t)(((int64_t)a + 0x8000) >> 16);
-}
-FX_INLINE int32_t fx_floor_int(fx_real a) { return a >> 16; }
 
 #if defined(__GNUC__) || defined(__clang__)
 /* The same saturation, from the overflow flag: two instructions where the
@@ -91,48 +75,14 @@ FX_INLINE fx_real fx__sub(fx_real a, fx_real b)
 FX_INLINE fx_real fx__add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
 FX_INLINE fx_real fx__sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a - b); }
 #endif
-#if FXRT_FORCE_INLINE
-FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return fx__add(a, b); }
-FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__sub(a, b); }
-#else
-/* Out of line anyway without forced inlining (Cortex-M0): one copy (fx_mul.c),
- * not one per source file. */
-fx_real fx_add(fx_real a, fx_real b);
-fx_real fx_sub(fx_real a, fx_real b);
-#endif
-FX_INLINE fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
-FX_INLINE fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
 
-/* Exact 32x32->64-bit products.  Cortex-M0 (FXRT_MUL_SPLIT) has only a 32x32->32
- * multiply, and a 64-bit product in C calls libgcc's __aeabi_lmul (~44
- * instructions plus the widening of both factors); four 16x16->32 products and
- * their carries are about half that.  Elsewhere they are the plain C product. */
-FX_INLINE uint64_t fx__mul_u64_split(uint32_t a, uint32_t b)
-{
-    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
-    uint32_t lo = al * bl, hi = ah * bh, m1 = al * bh, m2 = ah * bl;
-    uint32_t mid = m1 + m2; /* a carry out of it is worth 2^48 */
-    hi += ((uint32_t)(mid < m1) << 16) + (mid >> 16);
-    mid <<= 16;
-    lo += mid;
-    hi += (uint32_t)(lo < mid);
-    return ((uint64_t)hi << 32) | lo;
-}
-/* a^2 from three 16x16 products: the two cross terms are one. */
-FX_INLINE uint64_t fx__sqr_u64_split(int32_t a)
-{
-    uint32_t m = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
-    uint32_t al = m & 0xFFFFu, ah = m >> 16;
-    uint32_t lo = al * al, hi = ah * ah, mid = al * ah; /* 2 mid 2^16 = mid 2^17 */
-    hi += mid >> 15;
-    mid <<= 17;
-    lo += mid;
-    hi += (uint32_t)(lo < mid);
-    return ((uint64_t)hi << 32) | lo;
-}
-/* The signed product from signed high halves (ah = a >> 16) and unsigned low
- * ones: a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, each cross term fits
- * an int32_t and is added with its carry into the high word. */
+/* The exact 32x32->64-bit signed product.  Cortex-M0 (FXRT_MUL_SPLIT) has only
+ * a 32x32->32 multiply, and a 64-bit product in C calls libgcc's __aeabi_lmul
+ * (~44 instructions plus the widening of both factors); four 16x16->32 products
+ * and their carries are about half that.  Elsewhere the plain C product.  The
+ * split one takes signed high halves (ah = a >> 16) and unsigned low ones:
+ * a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, each cross term fits an
+ * int32_t and is added with its carry into the high word. */
 FX_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
 {
     int32_t ah = a >> 16, bh = b >> 16;
@@ -148,24 +98,13 @@ FX_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
     /* to int64_t modulo 2^64, as gcc and clang define the conversion */
     return (int64_t)(((uint64_t)hi << 32) | lo);
 }
-#if FXRT_MUL_SPLIT && !FXRT_FORCE_INLINE
-/* Out of line anyway without forced inlining: one copy of the unsigned product
- * (fx_mul.c) instead of one per source file saves 150 bytes; the signed one
- * stays per file, where gcc inlines it into the hottest callers. */
-uint64_t fx__mul_u64(uint32_t a, uint32_t b);
-FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return fx__mul_s64_split(a, b); }
-FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return fx__sqr_u64_split(a); }
-#elif FXRT_MUL_SPLIT
-FX_INLINE uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return fx__mul_u64_split(a, b); }
-FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return fx__sqr_u64_split(a); }
+#if FXRT_MUL_SPLIT
 FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return fx__mul_s64_split(a, b); }
 #else
-FX_INLINE uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return (uint64_t)a * b; }
-FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return (uint64_t)((int64_t)a * a); }
 FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return (int64_t)a * b; }
 #endif
 
-/* Multiply, rounded to nearest (ties toward +infinity), saturating. */
+/* fx_mul from the 64-bit product. */
 FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
 {
     /* p = a b + 2^15 fits after >> 16 exactly when its high word is in
@@ -188,6 +127,33 @@ FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
 #endif
 }
 fx_real fx__mul_split(fx_real a, fx_real b); /* same result, 16x16-bit products only */
+
+/* ---- end of the implementation ---- */
+
+FX_INLINE fx_real fx_from_int(int32_t i)
+{
+    return fx__saturate((int64_t)i * 65536);
+}
+/* Nearest integer, ties toward +infinity. */
+FX_INLINE int32_t fx_round_int(fx_real a)
+{
+    return (int32_t)(((int64_t)a + 0x8000) >> 16);
+}
+FX_INLINE int32_t fx_floor_int(fx_real a) { return a >> 16; }
+
+#if FXRT_FORCE_INLINE
+FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return fx__add(a, b); }
+FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__sub(a, b); }
+#else
+/* Out of line anyway without forced inlining (Cortex-M0): one copy (fx_mul.c),
+ * not one per source file. */
+fx_real fx_add(fx_real a, fx_real b);
+fx_real fx_sub(fx_real a, fx_real b);
+#endif
+FX_INLINE fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
+FX_INLINE fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
+
+/* Multiply, rounded to nearest (ties toward +infinity), saturating. */
 FX_INLINE fx_real fx_mul(fx_real a, fx_real b)
 {
 #if FXRT_MUL_SPLIT
@@ -201,8 +167,6 @@ FX_INLINE fx_real fx_mul_int(fx_real a, int32_t n) { return fx__saturate(fx__mul
 
 /* a / b rounded to nearest (ties toward +infinity), saturating; see the contracts. */
 fx_real fx_div(fx_real a, fx_real b);
-fx_real fx__div_wide(fx_real a, fx_real b);   /* the 64-bit '/' path */
-fx_real fx__div_narrow(fx_real a, fx_real b); /* the 32-bit long-division path */
 /* num / den of two plain integers, e.g. fx_ratio(1, 3). */
 FX_INLINE fx_real fx_ratio(int32_t num, int32_t den) { return fx_div(num, den); }
 FX_INLINE fx_real fx_recip(fx_real a) { return fx_div(FX_ONE, a); }
@@ -218,12 +182,6 @@ fx_real fx_tan(fx_real x);
 fx_real fx_atan2(fx_real y, fx_real x);
 fx_real fx_acos(fx_real x);
 
-fxrt_status fx_parse(const char *text, size_t length, fx_real *value, size_t *consumed);
-
-/* Rounded unsigned square root of a 64-bit integer, saturating at UINT32_MAX;
- * shared by fx_sqrt and the vector length. */
-uint32_t fx__sqrt_u64(uint64_t n);
-
 #else /* float and double */
 
 #include <float.h>
@@ -233,12 +191,10 @@ uint32_t fx__sqrt_u64(uint64_t n);
 typedef float fx_real;
 #define FX_MAX FLT_MAX
 #define FX_EPSILON FLT_MIN
-#define FX__M(fn) fn##f /* the float version of a <math.h> function */
 #else
 typedef double fx_real;
 #define FX_MAX DBL_MAX
 #define FX_EPSILON DBL_MIN
-#define FX__M(fn) fn
 #endif
 
 #define FX_ONE ((fx_real)1)
@@ -246,12 +202,23 @@ typedef double fx_real;
 #define FX_MIN (-FX_MAX)
 #define FX_CONST(c) ((fx_real)(c))
 
-FX_INLINE fx_real fx_from_int(int32_t i) { return (fx_real)i; }
+/* ---- implementation of the inline functions below: not part of the API, may change ---- */
+
+#if FXRT_NUMBER == FXRT_NUMBER_FLOAT
+#define FX__M(fn) fn##f /* the float version of a <math.h> function */
+#else
+#define FX__M(fn) fn
+#endif
+
 /* Clamped to the int32_t range first: converting a float beyond it is undefined. */
 FX_INLINE int32_t fx__to_int32(fx_real a)
 {
     return a >= (fx_real)2147483520.0 ? INT32_MAX : a <= (fx_real)-2147483520.0 ? -INT32_MAX : (int32_t)a;
 }
+
+/* ---- end of the implementation ---- */
+
+FX_INLINE fx_real fx_from_int(int32_t i) { return (fx_real)i; }
 FX_INLINE int32_t fx_round_int(fx_real a) { return fx__to_int32(FX__M(floor)(a + FX_HALF)); }
 FX_INLINE int32_t fx_floor_int(fx_real a) { return fx__to_int32(FX__M(floor)(a)); }
 FX_INLINE fx_real fx_add(fx_real a, fx_real b) { return a + b; }
@@ -292,9 +259,15 @@ FX_INLINE fx_real fx_acos(fx_real x)
     return FX__M(acos)(x > FX_ONE ? FX_ONE : x < -FX_ONE ? -FX_ONE : x);
 }
 
-fxrt_status fx_parse(const char *text, size_t length, fx_real *value, size_t *consumed);
-
 #endif /* number type */
+
+/* Converts text to the number type: optional sign, digits with an optional
+ * decimal point, optional exponent (1e-3, 2.5E+2).  Reads at most `length` bytes
+ * and stores the number of bytes it used in *consumed (may be NULL).  The fixed
+ * build rounds the exact decimal value to nearest, ties to even.
+ * Returns FXRT_ERR_SYNTAX when no number starts the text, FXRT_ERR_RANGE when it
+ * is too large for the type; *value is then left unchanged. */
+fxrt_status fx_parse(const char *text, size_t length, fx_real *value, size_t *consumed);
 
 /* Helpers that read the same in every number type. */
 FX_INLINE fx_real fx_min(fx_real a, fx_real b) { return a < b ? a : b; }

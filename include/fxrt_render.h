@@ -1,4 +1,4 @@
-/* fxrt_render.h - cameras, the ray tree, and rendering an image a row at a time.
+/* fxrt_render.h - rendering an image a row at a time.
  *
  * fxrt_render traces every pixel of the rows asked for and hands each finished
  * row of RGB888 bytes to a callback with a context pointer: the library never
@@ -10,128 +10,23 @@
 #ifndef FXRT_RENDER_H
 #define FXRT_RENDER_H
 
-#include "fxrt_intersect.h"
-#include "fxrt_ray_tree.h"
+#include "fxrt_camera.h"
 #include "fxrt_scene.h"
+#include "fxrt_trace.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* The distance a secondary ray starts off its surface, along the normal.  The
- * geometry tests bound the distance of a fixed-point hit point from the true
- * surface (a few ulps, in every direction of approach); this is a safe multiple
- * of that bound, and the same in every number type so their images compare. */
-#define FXRT_SURFACE_OFFSET FX_CONST(16.0 / 65536.0)
-
-/* Room for pending rays in fxrt_trace's explicit stack: one more than it can
- * hold at most (the bound is proved in trace.c), FXRT_MAX_DEPTH without
- * dispersion, FXRT_BANDS - 1 more with it. */
-#if FXRT_DISPERSION
-#define FXRT_TRACE_STACK (FXRT_MAX_DEPTH + FXRT_BANDS)
-#else
-#define FXRT_TRACE_STACK (FXRT_MAX_DEPTH + 1)
-#endif
-
-typedef struct fxrt_stats {
-    uint64_t primary_rays, primary_hits;
-    uint64_t shadow_rays, shadow_hits; /* hits: feelers stopped by an occluder */
-    uint64_t reflected_rays, refracted_rays, secondary_hits;
-    uint64_t tests[5]; /* intersection tests, per enum fxrt_kind */
-    uint64_t box_tests, node_visits; /* of the BVH (fxrt_counts) */
-    uint32_t deepest_stack; /* the most rays the trace stack held at once (at most
-                             * FXRT_TRACE_STACK) */
-} fxrt_stats;
-
-typedef struct fxrt_trace_options {
-    uint32_t depth;     /* the deepest level of the tree, the eye ray being 1 */
-    fx_real min_weight; /* rays that would carry less are not traced; 0: all that
-                         * carry any light */
-    uint32_t seed;      /* the eye ray's random numbers (area lights, gloss): any
-                         * value; fxrt_render sets it for each eye ray from its pixel
-                         * and sample (fxrt_random.h) */
-    uint8_t spd;        /* 0: a ray is traced when it carries light (min_weight).
-                         * 1: the tree of the SPD's test procedure, whose rays its
-                         * statistics count: below the depth limit, every hit on a
-                         * reflective or transmitting surface spawns a mirror ray,
-                         * also on total internal reflection, and on a transmitting
-                         * one a refracted ray unless the light is totally
-                         * reflected, whatever their weights (min_weight is not
-                         * looked at).  With min_weight 0 the colour is the same,
-                         * as the rays added carry nothing (in the float and double
-                         * builds up to rounding: the bands of a dispersive split
-                         * may be added in another order). */
-} fxrt_trace_options;
-
-/* The shadow cache (fxrt_scene_blocked) the tracer keeps from one eye ray to the
- * next: the last occluder of each of the first FXRT_SHADOW_CACHE_LIGHTS lights at
- * each of the first FXRT_SHADOW_CACHE_LEVELS levels of the ray tree (a mirror's
- * feelers start elsewhere than the eye ray's).  Fixed sizes, not options, so
- * that library and program agree on the type.  Lights and levels beyond them
- * are traced without a cache entry (tested in full each time), which is why
- * they need none.  It changes no result, only the time: zero it (all
- * FXRT_NO_OCCLUDER) before the first ray. */
-#define FXRT_SHADOW_CACHE_LIGHTS 8
-#define FXRT_SHADOW_CACHE_LEVELS 4
-typedef struct fxrt_shadow_cache {
-    fxrt_occluder last[FXRT_SHADOW_CACHE_LEVELS][FXRT_SHADOW_CACHE_LIGHTS];
-} fxrt_shadow_cache;
-
-/* The largest image side fxrt_view_setup and fxrt_render take, and the one
- * limit of the whole project: an NFF `resolution` beyond it is a range error,
- * `fxrt --size` beyond it a usage error.  16384, so that the desktop program's
- * whole image at that size, 16384 x 16384 RGB pixels (768 MiB), fits a 32-bit
- * address space (32767 a side would be 3 GiB, asked for by a 70-byte file);
- * pixel coordinates up to it (corners included) are fx_real in Q16.16, and a
- * workspace for it fits a 32-bit size_t. */
-#define FXRT_MAX_IMAGE_SIZE 16384u
+/* The workspace may have any alignment: the shadow cache and the corners start
+ * at the next address that is a multiple of this. */
+#define FXRT_RENDER_WORKSPACE_ALIGN 8u
 
 /* The largest workspace fxrt_render_workspace_size gives for an image `width`
  * pixels wide (a constant expression for a constant width). */
 #define FXRT_RENDER_WORKSPACE(width)                                                               \
-    (3u * (size_t)(width) + (FXRT__WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache) +             \
+    (3u * (size_t)(width) + (FXRT_RENDER_WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache) +       \
      2u * ((size_t)(width) + 1u) * sizeof(fx_vec3))
-#define FXRT__WORKSPACE_ALIGN 8u /* the address the cache and corners start at is a multiple */
-
-/* The colour seen along an eye ray: the whole Whitted ray tree, traced as a loop
- * over an explicit stack of pending rays.  cache, stats and tree may be NULL;
- * with a tree, every ray of it is recorded there (fxrt_ray_record).  The stack
- * has room for FXRT_MAX_DEPTH levels: a deeper options->depth is traced as
- * FXRT_MAX_DEPTH (fxrt_render refuses it), and depth 0 as 1, the eye ray. */
-fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trace_options *options,
-                   fxrt_shadow_cache *cache, fxrt_stats *stats, fxrt_ray_tree *tree);
-
-/* ---- cameras ---- */
-
-typedef struct fxrt_view {
-    fx_vec3 from, forward, right, up; /* an orthonormal frame */
-    fx_real scale;   /* per kind: image-plane units or radians per pixel */
-    fx_real pixel;   /* the pin-hole's and cylinder's pixel in the units of scale: 1,
-                      * or 2^-k for a narrow view of a wide image, whose distance
-                      * of the image plane in pixels the number type cannot hold */
-    fx_real center_x, center_y; /* the image centre, in pixels */
-    fx_real hither;
-    fx_real lens_radius, focus; /* the thin lens (pin-hole only; radius 0: none) */
-    uint8_t kind;
-} fxrt_view;
-
-/* The camera's frame for an image of width x height pixels.  FXRT_ERR_ARGUMENT
- * when from == at, the up vector is parallel to the view, the size is 0 or above
- * FXRT_MAX_IMAGE_SIZE, the field of view is outside its kind's range, or a
- * pin-hole's or cylinder's view is too narrow for the image's width to be
- * resolved (below about 0.001 degrees at 16384 pixels). */
-fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t height,
-                            fxrt_view *view);
-/* The eye ray through the image point (x, y), in pixels from the top-left corner.
- * Returns 0 for points outside the image circle of the fish-eye and dome. */
-int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray);
-/* The same through the point of the thin lens that (u, v) in [0, 1)^2 picks
- * (radius R sqrt(u), angle 2 pi v; fxrt_render draws them from the eye ray's
- * seed): from there toward where the pin-hole ray meets the plane of focus.
- * Without a lens, fxrt_view_ray. */
-int fxrt_view_lens_ray(const fxrt_view *view, fx_real x, fx_real y, fx_real u, fx_real v, fxrt_ray *ray);
-
-/* ---- rendering ---- */
 
 enum fxrt_sampling {
     FXRT_SAMPLING_CENTER = 0,  /* one ray through each pixel (at sample_offset) */

@@ -252,48 +252,8 @@ const char *fxrt_scene_part_name(uint8_t part);
 fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
                                uint32_t *degenerate);
 
-/* ---- questions asked of a prepared scene ---- */
-
+/* The kinds of primitives, e.g. for saying what a ray hit (fxrt_intersect.h). */
 enum fxrt_kind { FXRT_KIND_SPHERE, FXRT_KIND_PLANE, FXRT_KIND_POLYGON, FXRT_KIND_PATCH, FXRT_KIND_CONE };
-
-typedef struct fxrt_hit {
-    fx_real t;
-    fx_vec3 point;
-    fx_vec3 normal; /* unit, on the front (outward) side of the surface */
-    uint32_t index; /* of the primitive in the array of its kind */
-    uint16_t material;
-    uint8_t kind;   /* enum fxrt_kind */
-} fxrt_hit;
-
-struct fxrt_ray;
-
-/* What the searches did, for statistics: intersection tests per enum fxrt_kind,
- * and in a BVH the boxes tested and the nodes visited (entered: their children's
- * boxes or their primitives tested). */
-typedef struct fxrt_counts {
-    uint32_t tests[5];
-    uint32_t box_tests;
-    uint32_t node_visits;
-} fxrt_counts;
-
-/* A primitive that blocked a shadow feeler: (kind + 1) << 28 | index, or
- * FXRT_NO_OCCLUDER.  Primitives of index 2^28 or more are not remembered. */
-typedef uint32_t fxrt_occluder;
-#define FXRT_NO_OCCLUDER 0u
-
-/* The nearest hit along the ray with ray->t_min < t < t_max; 0 when there is
- * none.   `counts`, when not NULL, adds up the work done. */
-int fxrt_scene_hit(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
-                   fxrt_hit *hit, fxrt_counts *counts);
-/* Whether anything lies along the ray with ray->t_min < t < t_max: stops at the
- * first occluder.  The sphere of index `skip_sphere` (or none, when negative) is
- * ignored.  `last` (may be NULL) is a shadow cache: the occluder it names is
- * tested first, and it is set to what blocks the ray, or to FXRT_NO_OCCLUDER when
- * nothing does.  Neighbouring feelers toward one light are mostly blocked by the
- * same object, so a shadowed run usually ends after one test, and a lit run
- * costs no extra test; the answer is the same with or without it. */
-int fxrt_scene_blocked(const fxrt_scene *scene, const struct fxrt_ray *ray, fx_real t_max,
-                       int32_t skip_sphere, fxrt_occluder *last, fxrt_counts *counts);
 
 #ifdef __cplusplus
 }

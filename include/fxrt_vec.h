@@ -50,6 +50,9 @@ FX_INLINE fx_vec3 fx_vec3_mul(fx_vec3 a, fx_vec3 b)
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
+/* ---- implementation of the inline functions below: not part of the API, may change ---- */
+
+/* fx_vec3_dot, rounded once. */
 FX_INLINE fx_real fx__vec3_dot(fx_vec3 a, fx_vec3 b)
 {
     /* Each product fits 63 bits, their sum may not: add the halves (floor) and
@@ -80,19 +83,21 @@ FX_INLINE fx_real fx__vec3_dot(fx_vec3 a, fx_vec3 b)
     return fx__saturate((halves + 0x4000 + (lows >> 1)) >> 15);
 }
 
-#if FXRT_FORCE_INLINE
-FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b) { return fx__vec3_dot(a, b); }
-#else
-/* Out of line anyway without forced inlining: one copy (vec.c). */
-fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b);
-#endif
-
 /* a*d - b*c rounded once; never overflows 64 bits since |INT32_MIN| = 2^31 is
  * the only factor of that size and it cannot occur on both sides. */
 FX_INLINE fx_real fx__cross_term(fx_real a, fx_real d, fx_real b, fx_real c)
 {
     return fx__saturate((fx__mul_s64(a, d) - fx__mul_s64(b, c) + 0x8000) >> 16);
 }
+
+/* ---- end of the implementation ---- */
+
+#if FXRT_FORCE_INLINE
+FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b) { return fx__vec3_dot(a, b); }
+#else
+/* Out of line anyway without forced inlining: one copy (vec.c). */
+fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b);
+#endif
 
 FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)
 {

@@ -10,7 +10,8 @@
  * reciprocal of the direction (to one ulp), widened by the reciprocal's error;
  * a direction component too small for a useful reciprocal is divided instead,
  * and a zero component only asks whether the origin is in the slab. */
-#include "fxrt_bvh.h"
+#include "bvh_internal.h"
+#include "fx_internal.h"
 #include "primitive.h"
 
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
@@ -672,7 +673,7 @@ typedef struct bvh_ray {
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 static size_t lo_offset(int a) { return offsetof(fxrt_bvh_node, lo) + (size_t)a * sizeof(fx_real); }
 static size_t hi_offset(int a) { return offsetof(fxrt_bvh_node, hi) + (size_t)a * sizeof(fx_real); }
-FXRT_STATIC_ASSERT(sizeof(fxrt_bvh_node) <= 255, node_offsets_fit_a_byte);
+FXRT__STATIC_ASSERT(sizeof(fxrt_bvh_node) <= 255, node_offsets_fit_a_byte);
 #endif
 
 /* 1 / d for the slab test.  Fixed: 2^32 / |d| truncated, by one 32-bit divide

@@ -1,6 +1,6 @@
 /* camera.c - eye rays for the pin-hole, orthographic, fish-eye, dome, panorama
  * and cylindrical cameras. */
-#include "fxrt_render.h"
+#include "fxrt_camera.h"
 
 #define PI_Q FX_CONST(3.14159265358979)
 

@@ -24,7 +24,7 @@ static const int32_t exp2_poly[6] = {
 #define LOG2E_Q40 INT64_C(1586259972792)
 #define LOG2E_Q40_HI 369u         /* LOG2E_Q40 >> 32 */
 #define LOG2E_Q40_LO 0x547652B8u  /* its low 32 bits */
-FXRT_STATIC_ASSERT((((uint64_t)LOG2E_Q40_HI << 32) | LOG2E_Q40_LO) == (uint64_t)LOG2E_Q40, log2e_q40_halves);
+FXRT__STATIC_ASSERT((((uint64_t)LOG2E_Q40_HI << 32) | LOG2E_Q40_LO) == (uint64_t)LOG2E_Q40, log2e_q40_halves);
 
 /* 2^(-f / 2^32) for f in [0, 2^32), in Q31: a value in (1/2, 1]. */
 static uint32_t exp2_neg_fraction(uint32_t f)

@@ -1,4 +1,5 @@
-/* fx_internal.h - integer helpers shared by the fixed-point kernels (not public). */
+/* fx_internal.h - integer helpers shared by the fixed-point kernels, and the
+ * static assertion of the library's sources (private). */
 #ifndef FX_INTERNAL_H
 #define FX_INTERNAL_H
 
@@ -6,6 +7,64 @@
 #include <stdint.h>
 
 #include "fxrt_real.h"
+
+/* C99 static assertion (negative array size on failure); _Static_assert would warn
+ * under -std=c99 -pedantic. */
+#define FXRT__STATIC_ASSERT(cond, name) typedef char fxrt__static_assert_##name[(cond) ? 1 : -1]
+
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+
+/* Exact unsigned 32x32->64-bit products and squares (the signed product
+ * fx__mul_s64 is fxrt_real.h's): on Cortex-M0 (FXRT_MUL_SPLIT) from 16x16->32
+ * products and their carries, as fx__mul_s64_split, about half of libgcc's
+ * __aeabi_lmul; elsewhere the plain C product. */
+FX_INLINE uint64_t fx__mul_u64_split(uint32_t a, uint32_t b)
+{
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint32_t lo = al * bl, hi = ah * bh, m1 = al * bh, m2 = ah * bl;
+    uint32_t mid = m1 + m2; /* a carry out of it is worth 2^48 */
+    hi += ((uint32_t)(mid < m1) << 16) + (mid >> 16);
+    mid <<= 16;
+    lo += mid;
+    hi += (uint32_t)(lo < mid);
+    return ((uint64_t)hi << 32) | lo;
+}
+/* a^2 from three 16x16 products: the two cross terms are one. */
+FX_INLINE uint64_t fx__sqr_u64_split(int32_t a)
+{
+    uint32_t m = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+    uint32_t al = m & 0xFFFFu, ah = m >> 16;
+    uint32_t lo = al * al, hi = ah * ah, mid = al * ah; /* 2 mid 2^16 = mid 2^17 */
+    hi += mid >> 15;
+    mid <<= 17;
+    lo += mid;
+    hi += (uint32_t)(lo < mid);
+    return ((uint64_t)hi << 32) | lo;
+}
+
+#if FXRT_MUL_SPLIT && !FXRT_FORCE_INLINE
+/* Out of line anyway without forced inlining: one copy of the unsigned product
+ * (fx_mul.c) instead of one per source file saves 150 bytes; the signed one
+ * stays per file, where gcc inlines it into the hottest callers. */
+uint64_t fx__mul_u64(uint32_t a, uint32_t b);
+FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return fx__sqr_u64_split(a); }
+#elif FXRT_MUL_SPLIT
+FX_INLINE uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return fx__mul_u64_split(a, b); }
+FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return fx__sqr_u64_split(a); }
+#else
+FX_INLINE uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return (uint64_t)a * b; }
+FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return (uint64_t)((int64_t)a * a); }
+#endif
+
+/* fx_div's two paths (FXRT_DIV_WIDE picks one; both are tested against each other). */
+fx_real fx__div_wide(fx_real a, fx_real b);   /* the 64-bit '/' path */
+fx_real fx__div_narrow(fx_real a, fx_real b); /* the 32-bit long-division path */
+
+/* Rounded unsigned square root of a 64-bit integer, saturating at UINT32_MAX;
+ * shared by fx_sqrt and the vector length. */
+uint32_t fx__sqrt_u64(uint64_t n);
+
+#endif /* FXRT_NUMBER_FIXED */
 
 /* A function kept out of line (gcc and clang; elsewhere the compiler decides):
  * for one of two alternatives a caller takes, so that the caller's frame holds

@@ -32,7 +32,9 @@
 #include "fxrt_nff.h"
 
 #include "fxrt_intersect.h"
-#include "fxrt_render.h" /* FXRT_MAX_IMAGE_SIZE */
+#include "fxrt_camera.h" /* FXRT_MAX_IMAGE_SIZE */
+#include "fxrt_trace.h"  /* FXRT_SURFACE_OFFSET */
+#include "fx_internal.h"
 
 #define KEEP 24          /* characters of a token kept for messages */
 #define MAX_DIGITS 48    /* significant digits kept: all that rounding at 2^-34 can need */
@@ -300,7 +302,7 @@ static const char *const keyword_names[K_COUNT] = {"", "v", "from", "at", "up", 
 enum group { G_NONE, G_FROM, G_AT, G_UP, G_ANGLE, G_HITHER, G_RESOLUTION, G_BACKGROUND, G_LIGHT,
              G_LIGHT_COLOR, G_FILL, G_CONE, G_SPHERE, G_COUNT, G_VERTEX, G_PATCH_VERTEX };
 static const uint8_t group_size[] = {0, 3, 3, 3, 1, 1, 2, 3, 3, 3, 8, 8, 4, 1, 3, 6};
-FXRT_STATIC_ASSERT(sizeof group_size == G_PATCH_VERTEX + 1, a_size_for_every_group);
+FXRT__STATIC_ASSERT(sizeof group_size == G_PATCH_VERTEX + 1, a_size_for_every_group);
 
 /* how a number is converted */
 enum role { R_COORD, R_RADIUS, R_DISTANCE, R_FOCUS, R_PLAIN, R_SHINE, R_DIRECTION, R_WHOLE };
@@ -412,7 +414,7 @@ static void fail(reader *r, uint32_t code, uint32_t line, uint32_t column)
 /* Appends to the message, within FXRT_NFF_MESSAGE_SIZE bytes with its NUL.  A
  * message that does not fit ends in "...", so a cut is never silent; the parts
  * that matter come first (the capacity message's counts end by its 81st byte). */
-FXRT_STATIC_ASSERT(FXRT_NFF_MESSAGE_SIZE >= 82, messages_keep_their_counts);
+FXRT__STATIC_ASSERT(FXRT_NFF_MESSAGE_SIZE >= 82, messages_keep_their_counts);
 static void say_char(reader *r, char c)
 {
     if (r->message_length + 1 < FXRT_NFF_MESSAGE_SIZE) {

@@ -1,6 +1,7 @@
 /* render.c - the pixel loop: sampling, a row at a time, to RGB888. */
-#include "fxrt_random.h"
 #include "fxrt_render.h"
+#include "fx_internal.h"
+#include "random.h"
 
 void fxrt_render_defaults(fxrt_render_options *o)
 {
@@ -42,18 +43,18 @@ void fxrt_encode_rgb(fx_vec3 color, int srgb, uint8_t rgb[3])
  * sampling) two rows of corners.  fxrt_render_workspace_size adds up exactly
  * these: 3 x width bytes, at most ALIGN - 1 of padding, the cache, and
  * 2 x (width + 1) corners (corner_row writes x = 0..width). */
-FXRT_STATIC_ASSERT(sizeof(fxrt_shadow_cache) % FXRT__WORKSPACE_ALIGN == 0, cache_keeps_the_alignment);
+FXRT__STATIC_ASSERT(sizeof(fxrt_shadow_cache) % FXRT_RENDER_WORKSPACE_ALIGN == 0, cache_keeps_the_alignment);
 
 /* At FXRT_MAX_IMAGE_SIZE the largest workspace (double build: 24-byte vectors)
  * is about 0.84 MB, so the sizes below cannot wrap even in a 32-bit size_t. */
-FXRT_STATIC_ASSERT(FXRT_RENDER_WORKSPACE(FXRT_MAX_IMAGE_SIZE) < 0x7FFFFFFFu, workspace_size_fits_32_bits);
+FXRT__STATIC_ASSERT(FXRT_RENDER_WORKSPACE(FXRT_MAX_IMAGE_SIZE) < 0x7FFFFFFFu, workspace_size_fits_32_bits);
 
 size_t fxrt_render_workspace_size(const fxrt_render_options *o)
 {
     size_t size;
     if (o->width == 0 || o->width > FXRT_MAX_IMAGE_SIZE)
         return 0; /* fxrt_render refuses it; and 3 x width could wrap a 32-bit size_t */
-    size = 3u * (size_t)o->width + (FXRT__WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache);
+    size = 3u * (size_t)o->width + (FXRT_RENDER_WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache);
     if (o->sampling == FXRT_SAMPLING_CORNERS || o->sampling == FXRT_SAMPLING_ADAPTIVE)
         size += 2u * ((size_t)o->width + 1u) * sizeof(fx_vec3);
     return size;
@@ -77,8 +78,8 @@ static fx_vec3 sample(const render_state *s, fx_real x, fx_real y, uint32_t seed
     int seen;
     trace.seed = seed;
     if (s->view.lens_radius > 0) {
-        uint32_t lens = fxrt_random(seed, FXRT_RANDOM_LENS);
-        seen = fxrt_view_lens_ray(&s->view, x, y, fxrt_unit(lens), fxrt_unit(lens >> 16), &ray);
+        uint32_t lens = fxrt__random(seed, FXRT__RANDOM_LENS);
+        seen = fxrt_view_lens_ray(&s->view, x, y, fxrt__unit(lens), fxrt__unit(lens >> 16), &ray);
     } else {
         seen = fxrt_view_ray(&s->view, x, y, &ray);
     }
@@ -253,7 +254,8 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     if (status != FXRT_OK)
         return status;
     aligned = rgb + 3u * (size_t)options->width;
-    aligned += (FXRT__WORKSPACE_ALIGN - (uintptr_t)aligned % FXRT__WORKSPACE_ALIGN) % FXRT__WORKSPACE_ALIGN;
+    aligned += (FXRT_RENDER_WORKSPACE_ALIGN - (uintptr_t)aligned % FXRT_RENDER_WORKSPACE_ALIGN) %
+               FXRT_RENDER_WORKSPACE_ALIGN;
     s.cache = (fxrt_shadow_cache *)(void *)aligned;
     for (x = 0; x < FXRT_SHADOW_CACHE_LEVELS * FXRT_SHADOW_CACHE_LIGHTS; x++)
         s.cache->last[x / FXRT_SHADOW_CACHE_LIGHTS][x % FXRT_SHADOW_CACHE_LIGHTS] = FXRT_NO_OCCLUDER;

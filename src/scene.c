@@ -2,7 +2,7 @@
  * nearest hit along a ray, and whether a shadow feeler is blocked.  Every
  * primitive is tested in turn, or, when the scene has a BVH (fxrt_bvh.h), the
  * infinite planes in turn and the rest through the tree. */
-#include "fxrt_bvh.h"
+#include "bvh_internal.h"
 #include "fx_internal.h"
 #include "primitive.h"
 

@@ -17,7 +17,7 @@ static int32_t checker_cell(fx_real coord, fx_real size)
 #endif
 }
 
-fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point)
+fx_vec3 fxrt__surface_color(const fxrt_material *m, fx_vec3 point)
 {
     if (m->pattern == FXRT_PATTERN_CHECKER && m->pattern_scale > 0) {
         /* squares of pattern_scale on the x-z plane, as on Whitted's floor */
@@ -29,13 +29,13 @@ fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point)
     return m->color;
 }
 
-fx_vec3 fxrt_reflect(fx_vec3 d, fx_vec3 n)
+fx_vec3 fxrt__reflect(fx_vec3 d, fx_vec3 n)
 {
     fx_real dn = fx_vec3_dot(d, n);
     return fx_vec3_sub(d, fx_vec3_scale(n, fx_add(dn, dn)));
 }
 
-int fxrt_refract(const fx_vec3 *incoming, const fx_vec3 *normal, fx_real eta, fx_vec3 *t, fx_real *cos_t)
+int fxrt__refract(const fx_vec3 *incoming, const fx_vec3 *normal, fx_real eta, fx_vec3 *t, fx_real *cos_t)
 {
     fx_vec3 d = *incoming, n = *normal;
     /* t = eta (d + n cos1) - n cos2, cos2^2 = 1 - eta^2 (1 - cos1^2) */
@@ -51,7 +51,7 @@ int fxrt_refract(const fx_vec3 *incoming, const fx_vec3 *normal, fx_real eta, fx
     return 1;
 }
 
-fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta)
+fx_real fxrt__fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta)
 {
     if (mode == FXRT_FRESNEL_SCHLICK) {
         /* rho0 + (1 - rho0)(1 - cos)^5, cos on the side of the thinner medium */
@@ -87,18 +87,19 @@ static fx_vec3 on_circle(const fx_vec3 *a, const fx_vec3 *b, fx_real angle)
     return fx_vec3_add(fx_vec3_scale(*a, fx_cos(angle)), fx_vec3_scale(*b, fx_sin(angle)));
 }
 
-fx_vec3 fxrt_glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits)
+fx_vec3 fxrt__glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits)
 {
     /* the lobe's density is proportional to cos^gloss of the angle to the mirror
      * direction: inverting its distribution, cos = u^(1 / (gloss + 1)) */
-    fx_real cos_t = fx_pow(fxrt_unit(bits), fx_div(FX_ONE, fx_add(gloss, FX_ONE)));
+    fx_real cos_t = fx_pow(fxrt__unit(bits), fx_div(FX_ONE, fx_add(gloss, FX_ONE)));
     fx_real sin_t = fx_sqrt(fx_sub(FX_ONE, fx_mul(cos_t, cos_t)));
     fx_vec3 a, b, dir;
     frame_around(mirror, &a, &b);
-    dir = fx_vec3_normalize(fx_vec3_add(fx_vec3_scale(mirror, cos_t),
-                                        fx_vec3_scale(on_circle(&a, &b, fx_mul(fxrt_unit(bits >> 16), TWO_PI)), sin_t)));
+    dir = fx_vec3_normalize(
+        fx_vec3_add(fx_vec3_scale(mirror, cos_t),
+                    fx_vec3_scale(on_circle(&a, &b, fx_mul(fxrt__unit(bits >> 16), TWO_PI)), sin_t)));
     if (fx_vec3_dot(dir, n) <= 0) /* below the surface: the mirror image above it */
-        dir = fxrt_reflect(dir, n);
+        dir = fxrt__reflect(dir, n);
     return dir;
 }
 
@@ -109,7 +110,7 @@ static fx_vec3 light_point(const fxrt_light *light, const fx_vec3 *a, const fx_v
                            uint32_t bits)
 {
     uint32_t n = light->samples;
-    fx_real u = fxrt_stratum(j % n, n, bits), v = fxrt_stratum(j / n, n, bits >> 16);
+    fx_real u = fxrt__stratum(j % n, n, bits), v = fxrt__stratum(j / n, n, bits >> 16);
     if (light->shape == FXRT_LIGHT_RECT)
         return fx_vec3_add(light->position, fx_vec3_add(fx_vec3_scale(light->edge_u, fx_sub(u, FX_HALF)),
                                                         fx_vec3_scale(light->edge_v, fx_sub(v, FX_HALF))));
@@ -225,7 +226,7 @@ FX_INLINE fx_vec3 feeler_light(shading *c, uint32_t i, fx_vec3 target, fxrt_occl
     if (m->specular > 0) {
         /* Phong: the light's mirror direction against the way to the viewer,
          * (2 (L.n) n - L) . (-d) = reflect(L, n) . d */
-        fx_real cos_theta = fx_vec3_dot(fxrt_reflect(c->feeler.direction, c->n), c->d);
+        fx_real cos_theta = fx_vec3_dot(fxrt__reflect(c->feeler.direction, c->n), c->d);
         if (cos_theta > 0) {
             fx_real highlight = fx_mul(m->specular, fx_pow(cos_theta, m->shine));
             term = fx_vec3_add(term, fx_vec3_make(highlight, highlight, highlight));
@@ -248,14 +249,14 @@ static fx_vec3 area_light(shading *c, uint32_t i, fxrt_occluder *last)
     if (light->shape == FXRT_LIGHT_SPHERE) /* the disc it shows the point */
         frame_around(fx_vec3_normalize(fx_vec3_sub(light->position, c->feeler.origin)), &a, &b);
     for (j = 0; j < count; j++) {
-        fx_vec3 target = light_point(light, &a, &b, j, fxrt_random(c->tally->seed, i << 8 | j));
+        fx_vec3 target = light_point(light, &a, &b, j, fxrt__random(c->tally->seed, i << 8 | j));
         sum = fx_vec3_add(sum, feeler_light(c, i, target, last, share));
     }
     return fx_vec3_scale(sum, share); /* once: n equal feelers give the point light's, exactly */
 }
 
-fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *normal,
-                         const fx_vec3 *incoming, fxrt_occluder *shadow_cache, const fxrt__tally *tally)
+fx_vec3 fxrt__shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *normal,
+                          const fx_vec3 *incoming, fxrt_occluder *shadow_cache, const fxrt__tally *tally)
 {
     shading c;
     fx_vec3 result;
@@ -266,7 +267,7 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
     c.tally = tally;
     c.n = *normal;
     c.d = *incoming;
-    c.color = fxrt_surface_color(c.m, hit->point);
+    c.color = fxrt__surface_color(c.m, hit->point);
     result = fx_vec3_add(c.m->emission, fx_vec3_scale(fx_vec3_mul(scene->ambient, c.color), c.m->ambient));
     c.side = c.n;
     if (hit->kind == FXRT_KIND_PATCH) {
@@ -277,7 +278,7 @@ fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_
         if (fx_vec3_dot(c.side, c.d) > 0)
             c.side = fx_vec3_neg(c.side);
     }
-    c.feeler.origin = fx_vec3_add(hit->point, fxrt_surface_offset(c.side));
+    c.feeler.origin = fx_vec3_add(hit->point, fxrt__surface_offset(c.side));
     c.feeler.t_min = 0;
     for (i = 0; i < scene->light_count; i++) {
         const fxrt_light *light = &scene->lights[i];

@@ -2,20 +2,20 @@
 #ifndef FXRT_SHADE_H
 #define FXRT_SHADE_H
 
-#include "fxrt_random.h"
-#include "fxrt_render.h"
+#include "random.h"
+#include "fxrt_trace.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 /* The surface colour at a point: the material's colour, or its pattern. */
-fx_vec3 fxrt_surface_color(const fxrt_material *m, fx_vec3 point);
+fx_vec3 fxrt__surface_color(const fxrt_material *m, fx_vec3 point);
 
 /* What shading counts for statistics, and records: feelers in stats, their work
  * in counts, each feeler in tree (any may be NULL) as a child of record number
  * `parent`, whose weight is `weight`.  One pointer: with one more argument gcc
- * gives the callers of fxrt_shade_local dynamic stack frames. */
+ * gives the callers of fxrt__shade_local dynamic stack frames. */
 typedef struct fxrt__tally {
     fxrt_stats *stats;
     fxrt_counts *counts;
@@ -34,14 +34,14 @@ fxrt_ray_record *fxrt__ray_tree_add(fxrt_ray_tree *tree, uint32_t *number);
  * the viewing ray's direction.  Shadow feelers go only where cos phi > 0.
  * shadow_cache (may be NULL) holds the last occluder of each of the first
  * FXRT_SHADOW_CACHE_LIGHTS lights. */
-fx_vec3 fxrt_shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *n,
-                         const fx_vec3 *d, fxrt_occluder *shadow_cache, const fxrt__tally *tally);
+fx_vec3 fxrt__shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx_vec3 *n,
+                          const fx_vec3 *d, fxrt_occluder *shadow_cache, const fxrt__tally *tally);
 
 /* n FXRT_SURFACE_OFFSET for a unit normal n (|n_i| <= 1 + a few ulps, as every
  * normal of the tracer is): how far a secondary ray starts off the surface.  In
  * the fixed build such a product cannot overflow, so it is fx_mul's rounding
  * without its saturation (a shift). */
-FX_INLINE fx_vec3 fxrt_surface_offset(fx_vec3 n)
+FX_INLINE fx_vec3 fxrt__surface_offset(fx_vec3 n)
 {
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
     return fx_vec3_make((n.x * FXRT_SURFACE_OFFSET + 0x8000) >> 16,
@@ -53,17 +53,17 @@ FX_INLINE fx_vec3 fxrt_surface_offset(fx_vec3 n)
 }
 
 /* r = d - 2 (d.n) n */
-fx_vec3 fxrt_reflect(fx_vec3 d, fx_vec3 n);
+fx_vec3 fxrt__reflect(fx_vec3 d, fx_vec3 n);
 /* Snell: eta = n1 / n2, n faces the incoming ray.  Returns 0 on total internal
  * reflection; else stores the refracted direction and cos of the refracted angle. */
-int fxrt_refract(const fx_vec3 *d, const fx_vec3 *n, fx_real eta, fx_vec3 *t, fx_real *cos_t);
+int fxrt__refract(const fx_vec3 *d, const fx_vec3 *n, fx_real eta, fx_vec3 *t, fx_real *cos_t);
 /* The reflected fraction of light at an interface, by enum fxrt_fresnel. */
-fx_real fxrt_fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta);
+fx_real fxrt__fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta);
 
 /* A direction of the Phong lobe cos^gloss around the unit mirror direction,
  * picked by the two 16-bit halves of `bits`, on the side of the surface n faces
  * (a direction below it is mirrored in the surface). */
-fx_vec3 fxrt_glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits);
+fx_vec3 fxrt__glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits);
 
 /* Dispersion (dispersion.c): the red, green and blue share of band 1..FXRT_BANDS,
  * and the index of refraction there of a glass of index ior at the d line and

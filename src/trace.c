@@ -46,6 +46,7 @@
  * which ignores them) only decide which of them are pushed, so it holds in both
  * modes.
  */
+#include "fx_internal.h"
 #include "shade.h"
 
 /* pending_ray.kind: an enum fxrt_ray_kind in the low two bits, the wavelength
@@ -66,10 +67,10 @@ typedef struct pending_ray {
     uint8_t kind;    /* enum fxrt_ray_kind | band << BAND_SHIFT | INSIDE */
 } pending_ray;
 
-FXRT_STATIC_ASSERT(FXRT_TRACE_STACK >= FXRT_MAX_DEPTH + (FXRT_DISPERSION ? FXRT_BANDS - 1 : 0),
-                   trace_stack_holds_the_deepest_tree);
-FXRT_STATIC_ASSERT(FXRT_MAX_DEPTH < 255, depth_fits_pending_ray_depth);
-FXRT_STATIC_ASSERT(FXRT_BANDS < 32 && (KIND_OF(0xFFu) | 0x1Fu << BAND_SHIFT) < INSIDE, kind_band_and_flag_fit);
+FXRT__STATIC_ASSERT(FXRT_TRACE_STACK >= FXRT_MAX_DEPTH + (FXRT_DISPERSION ? FXRT_BANDS - 1 : 0),
+                    trace_stack_holds_the_deepest_tree);
+FXRT__STATIC_ASSERT(FXRT_MAX_DEPTH < 255, depth_fits_pending_ray_depth);
+FXRT__STATIC_ASSERT(FXRT_BANDS < 32 && (KIND_OF(0xFFu) | 0x1Fu << BAND_SHIFT) < INSIDE, kind_band_and_flag_fit);
 
 /* The helpers below are inline (FX_INLINE): each is used by the ordinary step and
  * by split_into_bands, and as calls they cost Cortex-M3 5% of a Whitted render. */
@@ -122,7 +123,7 @@ FX_INLINE pending_ray *child_at(tree_walk *w, unsigned i, const pending_ray *r, 
     pending_ray *c = &w->stack[i];
     if (w->recording)
         w->parent[i] = s->number;
-    w->seed[i] = fxrt_random_child(s->seed, branch);
+    w->seed[i] = fxrt__random_child(s->seed, branch);
     c->weight = weight;
     c->depth = (uint8_t)(r->depth + 1);
     return c;
@@ -142,10 +143,11 @@ FX_INLINE pending_ray *push_child(tree_walk *w, const pending_ray *r, const surf
  * material a random one of its lobe around it. */
 FX_INLINE void fill_reflected(pending_ray *c, const pending_ray *r, const surface *s)
 {
-    fx_vec3 mirror = fxrt_reflect(*s->d, s->n);
-    c->ray.origin = fx_vec3_add(*s->point, fxrt_surface_offset(s->n));
-    c->ray.direction = s->m->gloss > 0 ? fxrt_glossy(mirror, s->n, s->m->gloss, fxrt_random(s->seed, FXRT_RANDOM_GLOSS))
-                                       : mirror;
+    fx_vec3 mirror = fxrt__reflect(*s->d, s->n);
+    c->ray.origin = fx_vec3_add(*s->point, fxrt__surface_offset(s->n));
+    c->ray.direction = s->m->gloss > 0
+                           ? fxrt__glossy(mirror, s->n, s->m->gloss, fxrt__random(s->seed, FXRT__RANDOM_GLOSS))
+                           : mirror;
     c->ray.t_min = 0;
     c->medium = r->medium;
     c->kind = (uint8_t)(FXRT_RAY_REFLECTED | (r->kind & ~0x3u)); /* its band and medium */
@@ -154,7 +156,7 @@ FX_INLINE void fill_reflected(pending_ray *c, const pending_ray *r, const surfac
 /* The refracted ray of r into slot c, of `band`, entering or leaving the object. */
 FX_INLINE void fill_refracted(pending_ray *c, const surface *s, fx_vec3 direction, uint32_t band)
 {
-    c->ray.origin = fx_vec3_sub(*s->point, fxrt_surface_offset(s->n));
+    c->ray.origin = fx_vec3_sub(*s->point, fxrt__surface_offset(s->n));
     c->ray.direction = direction;
     c->ray.t_min = 0;
     c->medium = s->material;
@@ -185,11 +187,11 @@ FX_INLINE fx_real reflected_share(const fxrt_material *m, fx_real t)
 FX_INLINE fx_real transmitted(const surface *s, fx_real eta, fx_vec3 *direction)
 {
     fx_real cos_t;
-    if (!fxrt_refract(s->d, &s->n, eta, direction, &cos_t))
+    if (!fxrt__refract(s->d, &s->n, eta, direction, &cos_t))
         return 0;
     if (s->m->fresnel == FXRT_FRESNEL_OFF)
         return FX_ONE;
-    return fx_sub(FX_ONE, fxrt_fresnel(s->m->fresnel, fx_neg(fx_vec3_dot(*s->d, s->n)), cos_t, eta));
+    return fx_sub(FX_ONE, fxrt__fresnel(s->m->fresnel, fx_neg(fx_vec3_dot(*s->d, s->n)), cos_t, eta));
 }
 
 /* Light refracted at a dispersive surface splits into FXRT_BANDS rays, one per
@@ -360,7 +362,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             tally.weight = r.weight; /* what its shadow rays' records say */
         s.seed = w.seed[w.pending];
         tally.seed = s.seed;
-        color = fx_vec3_mul(r.weight, fxrt_shade_local(scene, &hit, &s.n, s.d, shadow_cache, &tally));
+        color = fx_vec3_mul(r.weight, fxrt__shade_local(scene, &hit, &s.n, s.d, shadow_cache, &tally));
         pixel = fx_vec3_add(pixel, color);
         if (tree)
             record_hit(tree, tally.parent, &hit, 1, &r.weight, &color);

@@ -1,6 +1,6 @@
 /* version.c - what the library was built as, so a program can check it links
  * against a library built with its own options. */
-#include "fxrt.h"
+#include "fxrt_version.h"
 
 const char *fxrt_version(void) { return FXRT_VERSION; }
 
