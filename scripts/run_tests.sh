@@ -72,6 +72,9 @@ check "check: Cortex-M0 fixed build has no float/heap" \
     scripts/check_fixed_objects.sh $(find $B/cross/cortex-m0-fixed -name "*.o")
 check "check: options header refuses bad values (gcc)" env CC=gcc scripts/check_options.sh
 check "check: options header refuses bad values (clang)" env CC=clang scripts/check_options.sh
+check "check: public headers: no internals, each compiles alone (gcc, g++)" scripts/check_public_headers.sh
+check "check: public headers: no internals, each compiles alone (clang)" env CC=clang CXX=clang++ scripts/check_public_headers.sh
+check "check: the public-header check catches each kind of fault" scripts/check_public_headers.sh --self-test
 for cfg in "$@"; do
     check "build: host tests [$cfg]" make --no-print-directory -j"$jobs" "$B/test-$cfg/fxrt_tests"
 done
