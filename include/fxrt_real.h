@@ -18,6 +18,9 @@
  * Fixed-point accuracy (measured by host_tests, table in README.md): mul, div,
  * sqrt, rsqrt and exp(-x) are correctly rounded (<= 0.5 ulp); see the table for
  * the others.
+ * The fx__ and FX__ names of the marked implementation blocks are what the inline
+ * functions are made of, not part of the API (the library's other helpers are in
+ * src/fx_internal.h).
  */
 #ifndef FXRT_REAL_H
 #define FXRT_REAL_H
