@@ -174,8 +174,4 @@
 #define FX_INLINE static inline
 #endif
 
-/* C99 static assertion (negative array size on failure); _Static_assert would warn
- * under -std=c99 -pedantic. */
-#define FXRT_STATIC_ASSERT(cond, name) typedef char fxrt_static_assert_##name[(cond) ? 1 : -1]
-
 #endif /* FXRT_OPTIONS_H */

@@ -2,8 +2,8 @@
  * nearest hit along a ray, and whether a shadow feeler is blocked.  Every
  * primitive is tested in turn, or, when the scene has a BVH (fxrt_bvh.h), the
  * infinite planes in turn and the rest through the tree. */
-#include "fxrt_bvh.h"
-#include "fxrt_render.h"
+#include "bvh_internal.h"
+#include "fxrt_camera.h"
 #include "fx_internal.h"
 #include "primitive.h"
 
