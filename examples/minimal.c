@@ -2,7 +2,6 @@
  * through a byte sink, with no frame buffer and no allocation. */
 #include "fxrt.h"
 #include "fxrt_builtin.h"
-#include "fxrt_ppm.h"
 
 static int to_uart(void *context, const uint8_t *bytes, size_t count)
 {

@@ -3,7 +3,7 @@
  * an RGB565 line buffer, as an LCD driver takes it.  Nothing is allocated and
  * there is no frame buffer.  Exits 0 when every row came, in order, and the
  * picture is not all one colour. */
-#include "fxrt_render.h"
+#include "fxrt.h"
 
 #define WIDTH 96
 #define HEIGHT 64
