@@ -1,4 +1,4 @@
-/* minimal.c - the README's example: render the whitted scene a row at a time
+/* minimal.c - the smallest program: render the built-in whitted scene a row at a time
  * through a byte sink, with no frame buffer and no allocation. */
 #include "fxrt.h"
 #include "fxrt_builtin.h"
@@ -9,7 +9,7 @@ static int to_uart(void *context, const uint8_t *bytes, size_t count)
     return 0;
 }
 
-int render_whitted(void)
+static int render_whitted(void)
 {
     fxrt_scene scene;
     fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];

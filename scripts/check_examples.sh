@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# examples/static_scene.c and examples/test_intersection.c, each under 80 lines,
-# build with the strict warnings (gcc and clang) against build/libfxrt.a and run:
-# static_scene exits 0 (every row of its RGB565 render came, in order, and the
+# examples/minimal.c, static_scene.c and test_intersection.c, each under 80
+# lines, build with the strict warnings (gcc and clang) against build/libfxrt.a
+# and run: minimal renders a built-in scene through a byte sink, static_scene exits 0 (every row of its RGB565 render came, in order, and the
 # picture is not all one colour), test_intersection's asserts hold.  And
 # test_intersection tests something: built against sphere and polygon routines
 # that are each wrong in one way (a hit 1/100 farther, the sides or the far
@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 warnings=$(make --no-print-directory -s print-warnings)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for example in static_scene test_intersection; do
+for example in minimal static_scene test_intersection; do
     lines=$(wc -l <"examples/$example.c")
     [ "$lines" -lt 80 ] || { echo "examples/$example.c has $lines lines, not under 80" >&2; exit 1; }
     for cc in gcc clang; do
@@ -60,5 +60,5 @@ for routine in sphere polygon; do
         fi
     done
 done
-echo "examples/static_scene.c and examples/test_intersection.c build and run;" \
+echo "examples/minimal.c, static_scene.c and test_intersection.c build and run;" \
     "test_intersection.c fails with each of 6 wrong routines"

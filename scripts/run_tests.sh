@@ -132,7 +132,7 @@ done
 echo "== documentation and promises"
 check "check: docs/ACCURACY.md's accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
 check "check: README's example is the file it names, builds, runs" scripts/check_readme_example.sh
-check "check: examples static_scene.c, test_intersection.c build, run, test" scripts/check_examples.sh
+check "check: examples minimal.c, static_scene.c, test_intersection.c build, run, test" scripts/check_examples.sh
 check "check: docs/RAY_TREE.md's --ray-tree example is what fxrt prints" scripts/check_readme_ray_tree.sh
 check "check: README and docs: length, links, no commit hashes, options, CLI" scripts/check_docs.sh
 check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
