@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # fxrt - a Whitted ray tracer in portable C99 with fixed-point arithmetic only.
 #
 #   make, make all       the library in three number types (build/libfxrt.a fixed,
@@ -66,7 +68,7 @@ all: libs tools
 # The comment at the top of this file, up to its first empty comment line:
 # the one list of targets (scripts/check_make_help.sh checks it has each).
 help:
-	@sed -n '3,/^#$$/p' Makefile | sed -e '$$d' -e 's/^# \{0,1\}//'
+	@sed -n '/^#   make, make all/,/^#$$/p' Makefile | sed -e '$$d' -e 's/^# \{0,1\}//'
 
 # ---- the host libraries, one per number type --------------------------------
 

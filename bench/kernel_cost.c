@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* kernel_cost.c - executed instructions per call of each fixed-point kernel, on a
  * board under QEMU with -icount shift=0 (one instruction per nanosecond).
  *

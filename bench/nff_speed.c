@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* nff_speed.c - the NFF reader's speed on the desktop: each file is read into
  * memory, loaded once to learn what it needs, then loaded repeatedly (both
  * passes of the auto scale, and the fits) for at least a second; the fastest

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* minimal.c - the smallest program: render the built-in whitted scene a row at a time
  * through a byte sink, with no frame buffer and no allocation. */
 #include "fxrt.h"

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* static_scene.c - a scene written by hand in static arrays: a mirror ball and
  * a glass ball on a floor plane under one light, rendered a row at a time into
  * an RGB565 line buffer, as an LCD driver takes it.  Nothing is allocated and

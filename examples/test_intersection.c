@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* test_intersection.c - a unit test of fxrt's sphere and polygon routines with
  * plain assert(), as a user's own test would be: hits where the geometry puts
  * them, misses where it has none, the far limit and the sides respected.

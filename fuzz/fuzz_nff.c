@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fuzz_nff.c - libFuzzer target for the NFF reader (make fuzz).
  *
  * Every input is read twice: from a buffer in memory and through the chunked

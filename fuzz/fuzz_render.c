@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fuzz_render.c - libFuzzer target for the tracer (make fuzz): a fuzzed NFF
  * scene, read in the fixed build, rendered at 8x6 with its BVH and without.
  *

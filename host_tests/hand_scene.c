@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* hand_scene.c - a scene written by hand in static const arrays with designated
  * initialisers and fxrt_scene.h's initialisers, which must be constant
  * expressions in C99 for this to compile; and zeroed parts made with = {0}

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* hand_scene.h - a scene written by hand in plain C99, as a user writes one
  * (hand_scene.c), and zeroed parts made there with = {0}. */
 #ifndef HAND_SCENE_H

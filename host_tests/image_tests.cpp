@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // image_tests.cpp - the fxrt programs (fixed, float, double builds) as a user runs
 // them, their images read back with OpenImageIO: the fixed build against the
 // double build, the 1987 card scene against its own rules, golden pixel hashes,

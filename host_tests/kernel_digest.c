@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* kernel_digest.c - see kernel_digest.h. */
 #include "kernel_digest.h"
 

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* kernel_digest.h - a 64-bit digest of what each fixed-point kernel returns over
  * a fixed set of inputs: equal digests mean equal bits, on every compiler, path
  * and target.  Plain C99 so board programs can run it as well. */

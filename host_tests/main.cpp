@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // main.cpp - runs every test; when FXRT_ACCURACY_TABLE names a file, writes the
 // accuracy table the fixed-point tests measured into it (docs/ACCURACY.md shows it).
 #include <cstdio>

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* nff2c_render.c - renders the scene of nff2c's C tables on the host, for
  * scripts/check_nff2c.sh to compare with `fxrt SCENE.nff` byte for byte, and
  * checks that the tree in the tables is the one fxrt builds at run time.

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 // nff_support.h - what the NFF and BVH tests share: the caller's arrays for the
 // reader, and the SPD files (FXRT_SPD_DIR, default ../shared/spd).
 #ifndef FXRT_NFF_SUPPORT_H

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_arith.cpp - add, multiply, divide, conversions: exact oracles in 128-bit
 // integers, and the M0 multiply and 32-bit divide paths against the wide ones.
 #include "test_support.h"

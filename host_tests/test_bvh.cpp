@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_bvh.cpp - the BVH against brute force: for random rays in every SPD
 // scene (every size, from FXRT_SPD_DIR, default ../shared/spd) and in the
 // built-in scenes, the nearest hit (t, kind, index) and the shadow answer are the

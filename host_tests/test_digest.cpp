@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_digest.cpp - the fixed build gives the same bits on every path, compiler
 // and sanitizer configuration: digests of every kernel over 100,000 inputs each
 // must equal the golden ones below.  A change that alters results on purpose

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_distribution.cpp - distribution ray tracing: the random numbers, area
 // lights and their soft shadows, glossy reflection, the thin lens, dispersion and
 // the trace stack's bound with it.  Each test checks a property the physics or

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_exp.cpp - exp, log2 and pow against long double over dense sweeps.
 #include "test_support.h"
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_intersect.cpp - every ray-primitive routine against a long double oracle on
 // random and hand-picked rays: hit and miss agree except inside a grazing band,
 // and the errors of t, of the hit point's distance from the surface, and of the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_limits.cpp - every array the library writes stays within its capacity,
 // and one entry too few is an error that says which array and how much it
 // needs: the BVH's nodes and references, the render workspace, the NFF

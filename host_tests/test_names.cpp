@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_names.cpp - the names of the library's enums (camera kinds, primitive
 // kinds, sampling modes, ray kinds, NFF lighting, statuses) read back as the
 // values they name, and names of nothing are refused.

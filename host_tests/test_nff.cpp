@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_nff.cpp - the NFF reader: every keyword, exact conversion at every scale,
 // chunked sources against the buffer, capacities, the corpus of bad files in
 // host_tests/nff_bad (each names its expected error, line and column on its

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_options.cpp - the options header reaches both the library and its users,
 // and the number type is what the build asked for.
 #include "test_support.h"

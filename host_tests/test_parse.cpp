@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_parse.cpp - decimal text to the number type.  The fixed build is checked
 // against an exact rational oracle (128-bit integers), ties included.
 #include "test_support.h"

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_ray_tree.cpp - the recorded ray tree of a pixel (fxrt_trace_pixel):
 // its colour is the rendered pixel's in every scene, camera and sampling mode;
 // the colours of an eye ray's records add up to what the tracer returned; the

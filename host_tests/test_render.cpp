@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_render.cpp - every built-in scene through every camera and sampling mode,
 // rendered through the library API into memory.  In the sanitizer
 // configurations this runs the whole tracer under ASan and UBSan; in every

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_scene.cpp - fxrt_scene_check and fxrt_scene_prepare on scenes built by
 // hand: a scene with one of everything passes; each broken promise (an index
 // beyond its array, a point at the coordinate limit, a negative radius, a plane

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_sqrt.cpp - square root and reciprocal square root: every result checked
 // against the exact rounding condition in 128-bit integers, errors in ulps
 // against long double.

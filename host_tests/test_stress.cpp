@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_stress.cpp - the fixed build's intersection routines and BVH under hostile numbers:
 // coordinates up to the ends of the number range, primitives from a few ulps to
 // the whole range, zero, tiny and non-unit directions, rays starting on, inside

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 // test_support.h - what every host test shares: the library headers, conversions
 // between fx_real and long double, and the accuracy table the fixed tests fill.
 #pragma once

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_trig.cpp - sin, cos, tan, atan2, acos against long double.
 #include "test_support.h"
 

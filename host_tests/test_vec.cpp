@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_vec.cpp - 3-vectors: dot and cross against exact 128-bit sums, length and
 // normalisation against long double, over the whole fixed range.
 #include "test_support.h"

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt.h - the public API of fxrt, a Whitted ray tracer in portable C99 that
  * computes with fixed-point integers only: every public header of the library.
  *

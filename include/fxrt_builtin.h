@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_builtin.h - the built-in scenes: const tables (in flash on a board), each
  * with the render settings it is meant to be seen with.
  *

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_bvh.h - a bounding volume hierarchy over a scene's bounded primitives.
  *
  * Spheres, polygons, patches and cones go into the tree; infinite planes stay

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_camera.h - views: the camera of a scene (fxrt_camera, in fxrt_scene.h)
  * set up for an image, and the eye rays through its points.
  */

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_intersect.h - a ray against one primitive, or against a prepared scene.
  *
  * Each fxrt_hit_* takes in *t the distance beyond which hits do not count; it

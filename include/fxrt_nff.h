@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_nff.h - reading NFF scenes (Eric Haines' Neutral File Format, the format
  * of the Standard Procedural Databases) into a scene of the caller's arrays.
  *

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_options.h - every compile-time option of fxrt, with its default.
  *
  * To change an option, either pass -DNAME=VALUE or write a header of your own and

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_ppm.h - a PPM writer (P6 binary, P3 text) through a byte sink.
  *
  * The library includes no stdio: bytes go to a callback with a context pointer,

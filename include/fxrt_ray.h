@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_ray.h - a ray: where it starts, where it goes, from what distance on
  * hits count. */
 #ifndef FXRT_RAY_H

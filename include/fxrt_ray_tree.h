@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_ray_tree.h - the rays of one pixel as the tracer took them, recorded into
  * an array of the caller's (fxrt_trace, fxrt_trace_pixel), and each record as a
  * line of text with aligned columns.  Recording is off unless a tree is given;

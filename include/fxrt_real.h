@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_real.h - the number type of the tracer, chosen at compile time.
  *
  * All arithmetic of fxrt goes through the functions of this header, so the same

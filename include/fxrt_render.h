@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_render.h - rendering an image a row at a time.
  *
  * fxrt_render traces every pixel of the rows asked for and hands each finished

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_scene.h - what a scene is made of: materials, primitives, lights, camera.
  *
  * A scene is a set of arrays the caller owns (static, on the stack, or const in

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_status.h - errors are values: every fallible call returns an fxrt_status. */
 #ifndef FXRT_STATUS_H
 #define FXRT_STATUS_H

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_trace.h - the colour seen along one eye ray: the whole Whitted ray tree
  * (reflection, refraction, shadows; distribution effects), traced as a loop over
  * an explicit stack of pending rays, and what it counts.

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_vec.h - 3-vectors of the number type.
  *
  * In the fixed build, dot and cross products accumulate exact 64-bit products and

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt_version.h - the version of fxrt, and what the library was built as.
  *
  * A program compares the macros (what it was compiled against) with

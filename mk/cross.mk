@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Cross targets: the library built for each board CPU, as objects only (the
 # boards themselves come with ports/).  One line per CPU: compiler and flags.
 CROSS_CPUS := cortex-m0 cortex-m3 cortex-m4f rv32imac

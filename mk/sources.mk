@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # The library's sources: the one list every build (host, cross, tests) uses.
 LIB_SRCS := \
 	src/status.c \

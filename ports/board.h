@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* board.h - what a port gives the board programs: an instruction counter. */
 #ifndef FXRT_BOARD_H
 #define FXRT_BOARD_H

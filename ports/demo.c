@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* demo.c - the board demo: renders a built-in scene and streams the PPM a row at
  * a time through semihosting to a file on the host, with no frame buffer.
  *

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # The QEMU boards.  Each port is a folder with a board.mk (CPU, memory map, how
 # to run it); the architecture's counter.c comes from ports/arm or ports/riscv.
 # Programs link with picolibc's own script and semihosting crt0, print over

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* card.c - the scene of Paul Heckbert's 1987 business-card ray tracer.
  *
  * Five spheres, three of them luminous (the orange one faintly, kl 0.05), lit

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* gallery.c - every primitive and every effect fxrt has, in one picture: a
  * checkered plane, a concave polygon, a smooth-shaded patch surface, a cone and a
  * cylinder, a mirror sphere, clear glass with Fresnel, tinted glass (Lambert-Beer),

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* prism.c - dispersion: a triangular glass prism stands on a checkered floor in
  * front of a wall of black and white stripes, with a glass ball beside it.  The
  * glass's index of refraction depends on the wavelength (Abbe numbers of 14 and

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* soft.c - distribution ray tracing: three balls on a checkered floor under a
  * square area light and a small round one, so every shadow has a soft edge; the
  * middle ball is glossy gold, the far one glossy blue (their reflections blur

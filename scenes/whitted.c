@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* whitted.c - after the famous image of Turner Whitted's 1980 paper: a red and
  * yellow checkered floor seen slightly from above, a glass sphere in front, a
  * mirror sphere behind it to one side, a blue sky, one point light casting hard

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 """make bench: fxrt (fixed, float, double) against POV-Ray 3.7 on the SPD scenes.
 
 usage: scripts/bench.py [--runs N] [--scenes NAME...] [--scaling NAME...]

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # The board table: for each board and scene, executed instructions per pixel of
 # the fixed and of the float build of the same demo (qemu -icount shift=0: exact
 # and repeatable), their ratio, the fixed demo's .text/.data/.bss, the most stack

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Runs kernel_cost on each board and prints one table: executed instructions per
 # call of each fixed-point kernel (QEMU -icount shift=0: exact and repeatable).
 # Usage: bench_kernels.sh "BOARD=COMMAND ..."...

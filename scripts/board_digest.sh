@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Runs board_digest on one QEMU board and compares its kernel digests with the
 # golden ones of the host tests, line by line.  Usage: board_digest.sh BOARD
 set -u

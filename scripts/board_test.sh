@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Renders the test scenes on each QEMU board (fixed build) and compares the files
 # byte for byte with the desktop fixed build of the same scene, size and options.
 # One line per board and case; a difference names the board and the first pixel

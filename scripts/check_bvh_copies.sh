@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # The BVH over 500,000 copies of one sphere, in the program as a user runs it:
 # per ray (eye, shadow and mirror rays, from --stats) at most 10 times the node
 # visits and the sphere tests of 500,000 distinct random spheres in the same box,

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # The fixed build gives the same bytes whatever compiles it: fxrt built by gcc
 # and by clang at -O0, -O2 and -Os renders every built-in scene (centre and
 # corner sampling) to the same files as build/fxrt.  (The board test compares

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # The documentation keeps its promises:
 # - README.md is at most 250 lines;
 # - every relative link and picture in README.md, docs/*.md, scenes/README.md and

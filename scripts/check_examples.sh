@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # examples/minimal.c, static_scene.c and test_intersection.c, each under 80
 # lines, build with the strict warnings (gcc and clang) against build/libfxrt.a
 # and run: minimal renders a built-in scene through a byte sink, static_scene exits 0 (every row of its RGB565 render came, in order, and the

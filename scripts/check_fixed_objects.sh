@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Fails when Cortex-M0 objects of the fixed build need any floating-point helper
 # (soft-float ABI: __aeabi_f*, __aeabi_d*, __addsf3, ...) or math function, or
 # the heap.  Usage: check_fixed_objects.sh OBJ...

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # make help lists every target: each .PHONY target and each pattern rule's
 # (board-run-BOARD, print-qemu-BOARD) is named as "make TARGET" in its output,
 # the Makefile's top comment; and plain `make` (the default goal) builds every

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # tools/nff2c: the C tables of every size-1 SPD scene, with their BVH, compile
 # with the strict warnings for the host (gcc and clang) and for Cortex-M0 (fixed)
 # and the host float build; rendered on the host from the tables, with the BVH

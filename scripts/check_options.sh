@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # The options header refuses impossible values and misspelled options stop a
 # strict build: each case below must fail to compile, with the expected message.
 set -u

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 """The desktop programs' output files under signals, links and memory limits.
 
 - fxrt and nff2c caught while writing (stopped with SIGSTOP once the temporary

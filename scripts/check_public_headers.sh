@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # The public surface: include/ holds the API and nothing else.  Fails when
 #  - a name with the internal prefix fxrt__ (or FXRT__) appears in include/: the
 #    library's internals are declared in headers of src/;

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # README.md shows, in the ```c block right under each marker line
 # `<!-- example: examples/NAME.c -->`, that file as it is (without its leading
 # comment lines), and each example builds with the strict warnings and runs.

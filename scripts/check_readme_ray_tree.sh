@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # docs/RAY_TREE.md's example of fxrt --ray-tree is what the program prints today.
 set -eu
 cd "$(dirname "$0")/.."

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Runs the libFuzzer targets (fuzz/fuzz_*.c, built by make fuzz-binaries) for
 # SECONDS each, from a corpus seeded with the SPD size-1 files, scenes/, the
 # bad-input corpus, host_tests/nff_distribution.nff (every #fxrt directive) and

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 """Print the fixed-point constants of src/fx_exp.c and src/fx_trig.c.
 
 The kernels keep their constants as integer literals (the fixed build contains no

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 """Writes scenes/whitted.nff and scenes/gallery.nff, the NFF versions of the
 built-in scenes (scenes/whitted.c, scenes/gallery.c), as far as NFF can say it.
 Run from the project's root: scripts/gen_scene_nff.py"""

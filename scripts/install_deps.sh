@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Installs what `make test` (or, with the argument bench, `make bench`) needs and
 # this machine lacks, from Debian's packages.  Prints what it installs; needs
 # root (CI runs as root).  Does nothing when all is present.

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 """Per-function executed-instruction profile of a board program under QEMU.
 
 usage: scripts/qemu_profile.py BOARD [ARGS...]

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # docs/RAY_TREE.md's picture of a ray tree: fxrt --ray-tree draws one pixel's tree
 # over the whitted scene as SVG, and headless Chromium (Debian's chromium,
 # installed if missing) shows that SVG and takes its screenshot, as a browser

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # The accuracy table in docs/ACCURACY.md, between its two marker lines, is the
 # one the fixed-point tests measured (written by host_tests when
 # FXRT_ACCURACY_TABLE is set).

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Builds and runs every test of fxrt and ends with one line "N passed, N failed".
 # Usage: run_tests.sh CONFIG...   (the host test configurations of the Makefile)
 # Each GoogleTest case counts as one test; so does each build and each check.
@@ -135,6 +137,7 @@ check "check: README's example is the file it names, builds, runs" scripts/check
 check "check: examples minimal.c, static_scene.c, test_intersection.c build, run, test" scripts/check_examples.sh
 check "check: docs/RAY_TREE.md's --ray-tree example is what fxrt prints" scripts/check_readme_ray_tree.sh
 check "check: README and docs: length, links, no commit hashes, options, CLI" scripts/check_docs.sh
+check "check: every file carries the MIT licence (SPDX lines or REUSE.toml)" scripts/check_licence.sh
 check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
     scripts/stack_report.sh --check
 if [ -x ../shared/tools/audit ]; then

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 """The SPD's published ray counts against fxrt's.
 
 Renders the six SPD scenes at their default sizes that ../shared/spd holds

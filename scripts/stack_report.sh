@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Worst-case stack of the render path on each board CPU, from GCC's own call
 # graph with stack usage (-fcallgraph-info=su) and ../shared/tools/callgraph.py.
 # Excludes libgcc helpers.  With --check: exit 1 when fxrt_render's stack on any

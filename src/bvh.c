@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* bvh.c - a bounding volume hierarchy in caller memory: binned SAH build with an
  * explicit stack, and iterative traversal (nearest child first for the nearest
  * hit, any order for shadow feelers).

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* bvh_internal.h - the BVH's traversal, which fxrt_scene_hit and
  * fxrt_scene_blocked (scene.c) call for a scene with a tree (private). */
 #ifndef FXRT_BVH_INTERNAL_H

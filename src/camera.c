@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* camera.c - eye rays for the pin-hole, orthographic, fish-eye, dome, panorama
  * and cylindrical cameras. */
 #include "fxrt_camera.h"

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* dispersion.c - the wavelength bands of dispersion: what share of red, green and
  * blue each carries, and the index of refraction of a glass in each. */
 #include "shade.h"

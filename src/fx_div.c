@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fx_div.c - correctly rounded fixed-point division.
  *
  * a / b in Q16.16 is the integer quotient (|a| * 2^16) / |b|: a 48-bit dividend.

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fx_exp.c - exponential, base-2 logarithm and power in fixed point.
  *
  * All three meet in 2^-w: e^x = 2^-w with w = -x log2(e), and x^p = 2^-w with

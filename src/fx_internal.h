@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fx_internal.h - integer helpers shared by the fixed-point kernels, and the
  * static assertion of the library's sources (private). */
 #ifndef FX_INTERNAL_H

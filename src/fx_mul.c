@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fx_mul.c - the fixed multiply for cores without a 32x32->64-bit multiply.
  *
  * Cortex-M0 has only MULS (32x32->32).  A product through int64_t calls libgcc's

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fx_parse.c - decimal text to the number type, with no floating point in the
  * fixed build.
  *

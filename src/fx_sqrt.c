@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fx_sqrt.c - correctly rounded square root and reciprocal square root.
  *
  * Both start from fx__rsqrt_q30, a reciprocal square root of the top 32 bits

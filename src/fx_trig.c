@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fx_trig.c - sine, cosine, tangent, atan2 and acos in fixed point.
  *
  * sin/cos: the angle is turned into quarter turns with a 64-bit 2/pi (exact

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* intersect.c - where a ray meets a sphere, plane, polygon, patch or cone.
  *
  * Fixed point has absolute, not relative, precision: a product of two Q16.16

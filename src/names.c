@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* names.c - the names of the library's enums, as the programs spell them on
  * their command lines and in their output, and back: one table per enum, so
  * that no program carries its own.  A value beyond its enum is "unknown"

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* nff.c - the NFF reader: text to a scene in the caller's arrays.
  *
  * Bytes go through a small state machine one at a time, so a source may hand

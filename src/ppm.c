@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* ppm.c - PPM through a byte sink, with no stdio. */
 #include "fxrt_ppm.h"
 

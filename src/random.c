@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* random.c - the seeds of eye rays (random.h). */
 #include "random.h"
 

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* random.h - the random numbers of distribution ray tracing (area lights,
  * glossy reflection, the thin lens).
  *

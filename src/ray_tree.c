@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* ray_tree.c - the recorded ray tree of a pixel: keeping records within the
  * caller's array, and each record as one line of text with aligned columns (the
  * library prints nothing; the caller writes the lines where it likes). */

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* render.c - the pixel loop: sampling, a row at a time, to RGB888. */
 #include "fxrt_render.h"
 #include "fx_internal.h"

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* scene.c - preparing a scene, and the two questions the tracer asks of it: the
  * nearest hit along a ray, and whether a shadow feeler is blocked.  Every
  * primitive is tested in turn, or, when the scene has a BVH (fxrt_bvh.h), the

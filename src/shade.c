@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* shade.c - the local lighting model, shadow feelers, reflection, refraction and
  * the Fresnel terms. */
 #include "shade.h"

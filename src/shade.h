@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* shade.h - the local lighting model and the optics of the ray tree (private). */
 #ifndef FXRT_SHADE_H
 #define FXRT_SHADE_H

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* status.c - human-readable names of fxrt_status values. */
 #include <string.h>
 

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* trace.c - the Whitted ray tree as a loop over an explicit stack.
  *
  * The lecture's traceRay, without recursion:

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* vec.c - length and normalisation of fixed-point 3-vectors. */
 #include "fx_internal.h"
 #include "fxrt_vec.h"

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* version.c - what the library was built as, so a program can check it links
  * against a library built with its own options. */
 #include "fxrt_version.h"

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* cli.c - the command line of the desktop programs: options and their values. */
 #include "cli.h"
 

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* cli.h - reading the command line of the desktop programs (fxrt, nff2c): an
  * option's value follows it as the next argument or after '=' in the same one
  * (--size 64x48, --size=64x48), for every option that takes a value; an option

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt.c - the desktop program: renders a built-in scene or an NFF file to a
  * PPM file.
  *

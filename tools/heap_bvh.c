@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* heap_bvh.c - a scene's BVH in heap arrays (see heap_bvh.h). */
 #include "heap_bvh.h"
 

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* heap_bvh.h - a scene's BVH in heap arrays, for the desktop programs: fxrt
  * builds it at run time, nff2c writes it into its tables, and both build it
  * here, so both search the same tree. */

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* nff2c.c - turns an NFF file into C source: the scene as const tables, with its
  * derived data (the supporting planes and cone frames) already computed, as a
  * built-in scene (fxrt_builtin).  A board then renders the scene from flash: no

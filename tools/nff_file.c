@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* nff_file.c - an NFF file read into heap arrays, for the desktop programs. */
 #define _POSIX_C_SOURCE 200809L
 #include "nff_file.h"

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* nff_file.h - an NFF file read into heap arrays, for the desktop programs
  * (fxrt and nff2c).  The library allocates nothing; these tools size the arrays
  * by a first load with no room, which reports what the file needs. */

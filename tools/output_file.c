@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* output_file.c - a file written completely or not at all. */
 #define _POSIX_C_SOURCE 200809L
 #include "output_file.h"

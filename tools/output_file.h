@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* output_file.h - writing a file so that a failed run leaves nothing that looks
  * valid: into a temporary file beside it, renamed into place only when every
  * byte was written.  "-" is standard output; a target that exists and is not a

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* ray_tree_out.c - a recorded ray tree as text, SVG and OBJ.
  *
  * The SVG holds the rendered image (as an embedded BMP, which every browser

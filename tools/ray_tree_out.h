@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* ray_tree_out.h - a recorded ray tree (fxrt_ray_tree.h) as text, as an SVG
  * drawing over the rendered image, and as an OBJ polyline file (desktop only:
  * stdio, floating point for the drawing). */

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* A user configuration for the host tests: the paths a 32-bit core without a
  * long multiply takes (Cortex-M0), built and tested on the desktop.  Also shows
  * that FXRT_CONFIG_FILE reaches the library. */

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* counter.c (Arm Cortex-M) - SysTick as a count of executed instructions.
  *
  * Under qemu -icount shift=0 every instruction takes 1 ns of virtual time, and

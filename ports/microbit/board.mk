@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # BBC micro:bit v1: nRF51822, Cortex-M0, 256 KB flash, 16 KB RAM, 16 MHz.
 BOARDS += microbit
 BOARD_CPU_microbit := cortex-m0

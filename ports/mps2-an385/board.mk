@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Arm MPS2 with the AN385 image: Cortex-M3, 4 MB flash and RAM, 25 MHz.
 BOARDS += mps2-an385
 BOARD_CPU_mps2-an385 := cortex-m3

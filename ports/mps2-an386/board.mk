@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # Arm MPS2 with the AN386 image: Cortex-M4F (single-precision FPU), 25 MHz.
 BOARDS += mps2-an386
 BOARD_CPU_mps2-an386 := cortex-m4f

@@ -1,3 +1,5 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* counter.c (RISC-V) - minstret, the exact count of retired instructions
  * (low 32 bits; callers read it every row, so it never wraps twice between two
  * reads).  Zicsr is enabled for this one instruction only: -march=rv32imac_zicsr

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
 # QEMU's virt machine, 32-bit: RV32IMAC, 1 MB flash and RAM; minstret counts.
 BOARDS += virt-rv32
 BOARD_CPU_virt-rv32 := rv32imac
