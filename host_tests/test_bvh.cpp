@@ -437,8 +437,8 @@ TEST(BvhCopies, SameHitsAsBruteForce)
     EXPECT_GT(counts.blocked, counts.rays / 10);
 }
 
-// 20,000 copies of one sphere (the case was 500,000, taking 0.74 s per 64
-// rays: every ray visited every node) cost a ray no more node visits and tests
+// 20,000 copies of one sphere (a tree that kept one leaf of them all would make
+// every ray visit every node) cost a ray no more node visits and tests
 // than 20,000 distinct spheres in a box of the same size (the goal: at most 10
 // times as many), and render the brute-force image at 8x8.
 TEST(BvhCopies, CostNoMoreThanDistinctSpheres)

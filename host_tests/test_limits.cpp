@@ -681,7 +681,7 @@ TEST(Limits, NffMaterials)
 }
 
 // Each of n lights gives 1/sqrt(n) of its colour (the SPD convention) also
-// beyond 32767 lights, where n is no Q16.16 number (it was clamped there).
+// beyond 32767 lights, where n is no Q16.16 number (so it must not be clamped).
 TEST(Limits, NffWeightOfManyLights)
 {
     for (uint32_t n : {1u, 3u, 32767u, 32768u, 40000u, 200000u}) {
