@@ -231,7 +231,7 @@ def check_memory(tmp):
 
 def check_svg_memory(tmp, nff):
     """The SVG of the ray tree holds the image; encoded as it is written, it
-    needs no second copy: peak memory below 1.5 images (2 before)."""
+    needs no second copy: peak memory below 1.5 images (a copy would make it 2)."""
     w = h = 2048
     out, svg = os.path.join(tmp, "svg.ppm"), os.path.join(tmp, "svg.svg")
     p = subprocess.Popen([f"{BIN}/fxrt", nff, "--size", f"{w}x{h}", "--ray-tree", "1,1", "--ray-tree-svg", svg,
