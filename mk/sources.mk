@@ -14,7 +14,8 @@ LIB_SRCS := \
 	src/vec.c \
 	src/intersect.c \
 	src/scene.c \
-	src/bvh.c \
+	src/bvh_build.c \
+	src/bvh_traverse.c \
 	src/shade.c \
 	src/dispersion.c \
 	src/random.c \

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
-/* bvh_internal.h - the BVH's traversal, which fxrt_scene_hit and
+/* bvh_internal.h - the BVH's traversal (bvh_traverse.c), which fxrt_scene_hit and
  * fxrt_scene_blocked (scene.c) call for a scene with a tree (private). */
 #ifndef FXRT_BVH_INTERNAL_H
 #define FXRT_BVH_INTERNAL_H

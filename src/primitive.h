@@ -2,7 +2,7 @@
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* primitive.h - one intersection test of a primitive given by kind and index,
  * shared by the brute-force search and the shadow cache (scene.c) and the BVH's
- * leaves (bvh.c); inline, since it is the innermost call of both (private). */
+ * leaves (bvh_traverse.c); inline, since it is the innermost call of both (private). */
 #ifndef FXRT_PRIMITIVE_H
 #define FXRT_PRIMITIVE_H
 
