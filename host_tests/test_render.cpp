@@ -8,6 +8,8 @@
 #include "test_support.h"
 
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <vector>
 
 #include "fxrt_builtin.h"
@@ -193,6 +195,42 @@ TEST(Render, ShadowCacheChangesNothing)
             }
         EXPECT_EQ(with.shadow_rays, without.shadow_rays);
         EXPECT_EQ(with.shadow_hits, without.shadow_hits);
+    }
+}
+
+// fxrt_stats_add sums every count and keeps the deeper stack: each count of
+// the part and the total starts at a value of its own, so a count left out, or
+// added to another, shows.  The structured binding stops the build when the
+// struct gains a member, so that this test, and fxrt_stats_add, take it in.
+TEST(Render, StatsAddSumsEveryCount)
+{
+    static_assert(offsetof(fxrt_stats, deepest_stack) % sizeof(uint64_t) == 0, "the counts come first");
+    static_assert(sizeof(fxrt_stats) <= offsetof(fxrt_stats, deepest_stack) + sizeof(uint64_t),
+                  "deepest_stack comes last");
+    const size_t counts = offsetof(fxrt_stats, deepest_stack) / sizeof(uint64_t);
+    fxrt_stats total, part;
+    auto &[primary_rays, primary_hits, shadow_rays, shadow_hits, reflected_rays, refracted_rays, secondary_hits,
+           tests, box_tests, node_visits, deepest_stack] = part;
+    EXPECT_EQ(reinterpret_cast<char *>(&tests) - reinterpret_cast<char *>(&part), offsetof(fxrt_stats, tests));
+    EXPECT_EQ(counts, 7u + sizeof tests / sizeof tests[0] + 2u);
+    (void)primary_rays, (void)primary_hits, (void)shadow_rays, (void)shadow_hits, (void)reflected_rays;
+    (void)refracted_rays, (void)secondary_hits, (void)box_tests, (void)node_visits, (void)deepest_stack;
+    for (uint32_t deeper : {0u, 1u}) {
+        std::vector<uint64_t> t(counts), p(counts);
+        for (size_t i = 0; i < counts; i++) {
+            t[i] = UINT64_C(1000003) * (i + 1) + (UINT64_C(1) << 40);
+            p[i] = UINT64_C(7) << (2 * i);
+        }
+        t[0] = UINT64_MAX; // wraps to p[0] - 1
+        std::memcpy(&total, t.data(), counts * sizeof(uint64_t));
+        std::memcpy(&part, p.data(), counts * sizeof(uint64_t));
+        total.deepest_stack = 5;
+        part.deepest_stack = deeper ? 9u : 3u;
+        fxrt_stats_add(&total, &part);
+        std::vector<uint64_t> sum(counts);
+        std::memcpy(sum.data(), &total, counts * sizeof(uint64_t));
+        for (size_t i = 0; i < counts; i++) EXPECT_EQ(sum[i], t[i] + p[i]) << "count " << i;
+        EXPECT_EQ(total.deepest_stack, deeper ? 9u : 5u);
     }
 }
 

@@ -40,6 +40,11 @@ typedef struct fxrt_stats {
                              * FXRT_TRACE_STACK) */
 } fxrt_stats;
 
+/* Adds the counts of *part to *total (each modulo 2^64); deepest_stack becomes
+ * the larger of the two: the statistics of a render done in parts (bands,
+ * threads) as one. */
+void fxrt_stats_add(fxrt_stats *total, const fxrt_stats *part);
+
 typedef struct fxrt_trace_options {
     uint32_t depth;     /* the deepest level of the tree, the eye ray being 1 */
     fx_real min_weight; /* rays that would carry less are not traced; 0: all that

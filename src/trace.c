@@ -412,3 +412,21 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
 #endif
     return pixel;
 }
+
+void fxrt_stats_add(fxrt_stats *total, const fxrt_stats *part)
+{
+    int k;
+    total->primary_rays += part->primary_rays;
+    total->primary_hits += part->primary_hits;
+    total->shadow_rays += part->shadow_rays;
+    total->shadow_hits += part->shadow_hits;
+    total->reflected_rays += part->reflected_rays;
+    total->refracted_rays += part->refracted_rays;
+    total->secondary_hits += part->secondary_hits;
+    for (k = 0; k < 5; k++)
+        total->tests[k] += part->tests[k];
+    total->box_tests += part->box_tests;
+    total->node_visits += part->node_visits;
+    if (part->deepest_stack > total->deepest_stack)
+        total->deepest_stack = part->deepest_stack;
+}
