@@ -992,8 +992,11 @@ std::string output_of(const std::string &program, const std::string &args)
 }
 
 // The options a program's parser accepts: every name its source hands to
-// cli_flag or cli_value (tools/cli.h), the one way the programs read options.
-std::vector<std::string> accepted_options(const std::vector<std::string> &sources)
+// cli_flag or cli_value (tools/cli.h), the one way the programs read options,
+// and every name in a table of options (fxrt's option_table, which its parser
+// walks), with whether it takes a value (in *takes_value when not NULL).
+std::vector<std::string> accepted_options(const std::vector<std::string> &sources,
+                                          std::vector<bool> *takes_value = nullptr)
 {
     std::vector<std::string> names;
     for (const std::string &file : sources) {
@@ -1006,7 +1009,23 @@ std::vector<std::string> accepted_options(const std::vector<std::string> &source
                 names.push_back(text.substr(open + 1, close - open - 1));
             }
         }
+        // the table's rows: {"--name", "-alias" or NULL, "VALUE" or NULL, ...}
+        size_t table = text.find("option_table[] = {"), table_end = text.find("\n};", table);
+        if (table == std::string::npos) continue;
+        for (size_t at = text.find("{\"", table); at < table_end; at = text.find("{\"", at + 1)) {
+            std::vector<std::string> fields;
+            for (size_t from = at + 1; fields.size() < 3; from = text.find(", ", from) + 2) {
+                size_t close = text[from] == '"' ? text.find('"', from + 1) : std::string::npos;
+                fields.push_back(close == std::string::npos ? "" : text.substr(from + 1, close - from - 1));
+            }
+            for (size_t k = 0; k < 2; k++) {
+                if (fields[k].empty()) continue;
+                names.push_back(fields[k]);
+                if (takes_value) takes_value->resize(names.size(), !fields[2].empty());
+            }
+        }
     }
+    if (takes_value) takes_value->resize(names.size(), false);
     return names;
 }
 
@@ -1022,7 +1041,9 @@ bool mentions(const std::string &text, const std::string &name)
 } // namespace
 
 // --help names every option the parser takes, so the two cannot drift apart;
-// and no option is read around cli_flag / cli_value.
+// no option is read around cli_flag / cli_value and fxrt's table of options;
+// and fxrt knows every name in its table (an option of NFF files there is one
+// nff_file.c reads).
 TEST(CommandLine, HelpNamesEveryOption)
 {
     struct Program {
@@ -1030,13 +1051,26 @@ TEST(CommandLine, HelpNamesEveryOption)
         std::vector<std::string> sources;
         size_t at_least;
     };
-    for (const Program &p : {Program{"fxrt", {"tools/fxrt.c", "tools/nff_file.c"}, 26},
+    for (const Program &p : {Program{"fxrt", {"tools/fxrt_args.c", "tools/nff_file.c"}, 26},
                              Program{"nff2c", {"tools/nff2c.c", "tools/nff_file.c"}, 11}}) {
         std::vector<std::string> names = accepted_options(p.sources);
         EXPECT_GE(names.size(), p.at_least) << p.name << ": run from the project's root (tools/)";
         std::string help = output_of(p.name, "--help");
         for (const std::string &name : names) EXPECT_TRUE(mentions(help, name)) << p.name << " --help lacks " << name;
         EXPECT_EQ(slurp(p.sources[0]).find("strcmp(a, \"-"), std::string::npos) << p.sources[0];
+    }
+    for (const char *other : {"tools/fxrt.c", "tools/bands.c"})
+        for (const char *call : {"cli_flag(", "cli_value(", "strcmp(a, \"-"})
+            EXPECT_EQ(slurp(other).find(call), std::string::npos) << other << " reads an option: " << call;
+    std::vector<bool> takes_value;
+    std::vector<std::string> table = accepted_options({"tools/fxrt_args.c"}, &takes_value);
+    EXPECT_GE(table.size(), 26u);
+    for (size_t i = 0; i < table.size(); i++) {
+        std::string args = table[i] + (takes_value[i] ? " x" : "") + " --not-an-option -o " + temp_dir() + "/never.ppm";
+        Outcome r = run("fxrt", args + " >/dev/null");
+        EXPECT_EQ(r.err.find("unknown option '" + table[i]), std::string::npos) << args << ": " << r.err;
+        EXPECT_EQ(r.err.find("needs a value"), std::string::npos) << args << ": " << r.err;
+        EXPECT_FALSE(exists(temp_dir() + "/never.ppm")) << args;
     }
 }
 

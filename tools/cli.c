@@ -4,7 +4,16 @@
 #include "cli.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+void cli_usage_exit(const char *program, const char *format, va_list args)
+{
+    fprintf(stderr, "%s: ", program);
+    vfprintf(stderr, format, args);
+    fprintf(stderr, "\n(try '%s --help')\n", program);
+    exit(2);
+}
 
 void cli_init(cli *c, int argc, char **argv, cli_fail fail)
 {

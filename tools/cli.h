@@ -8,10 +8,15 @@
 #ifndef CLI_H
 #define CLI_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 
 typedef void (*cli_fail)(const char *format, ...);
+
+/* What a program's cli_fail does: prints "PROGRAM: " and the message to
+ * standard error with a hint at PROGRAM --help, and exits with status 2. */
+void cli_usage_exit(const char *program, const char *format, va_list args);
 
 typedef struct cli {
     int argc;
