@@ -117,11 +117,11 @@ static uint64_t memory_limit(const char **what)
  * BVH's arrays, the ray tree's first records.  All of it is allocated before
  * the render's first ray, so a failed allocation too stops the program before
  * the work, with nothing written.  0, or 1 with a message. */
-static int check_memory(const fxrt_args *a, const run *r, uint32_t rows, size_t workspace_size)
+static int check_memory(const fxrt_args *a, const run *r, uint32_t rows, uint32_t threads, size_t workspace_size)
 {
     const char *what = "";
     uint64_t limit = memory_limit(&what);
-    uint64_t need = (uint64_t)rows * r->options.width * 3u + r->bands.threads * bands_thread_bytes(workspace_size) +
+    uint64_t need = (uint64_t)rows * r->options.width * 3u + threads * bands_thread_bytes(workspace_size) +
                     (a->use_bvh ? heap_bvh_bytes(&r->scene) : 0) +
                     (a->tree_x >= 0 ? 4096u * sizeof(fxrt_ray_record) : 0);
     if (limit && need > limit) {
@@ -187,9 +187,9 @@ static int show_ray_tree(const fxrt_ray_tree *tree, fx_vec3 color, const char *s
 static int render(const fxrt_args *a, run *r)
 {
     uint32_t rows = r->options.row_end - r->options.row_begin;
+    uint32_t threads = (uint32_t)a->threads > rows ? rows : (uint32_t)a->threads;
     size_t workspace_size = fxrt_render_workspace_size(&r->options);
-    r->bands.threads = (uint32_t)a->threads > rows ? rows : (uint32_t)a->threads;
-    if (check_memory(a, r, rows, workspace_size))
+    if (check_memory(a, r, rows, threads, workspace_size))
         return 1;
     if (a->use_bvh) {
         double bvh_start = bands_clock();
@@ -201,10 +201,10 @@ static int render(const fxrt_args *a, run *r)
     if (a->tree_x >= 0 && trace_ray_tree(&r->scene, &r->options, (uint32_t)a->tree_x, (uint32_t)a->tree_y,
                                          &r->records, &r->ray_tree, &r->tree_color))
         return 1;
-    if (bands_alloc(&r->bands, program, &r->options, r->bands.threads, workspace_size))
+    if (bands_alloc(&r->bands, program, &r->options, threads, workspace_size))
         return 1;
-    return bands_render(&r->bands, program, &r->scene, &r->options, a->show_progress >= 0 ? a->show_progress : isatty(2),
-                        &r->stats, &r->trace_seconds);
+    return bands_render(&r->bands, program, &r->scene, &r->options,
+                        a->show_progress >= 0 ? a->show_progress : isatty(2), &r->stats, &r->trace_seconds);
 }
 
 /* ---- writing ---- */

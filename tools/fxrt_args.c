@@ -188,7 +188,7 @@ static void help_cameras(void) { help_names(fxrt_camera_kind_name, FXRT_CAMERA_K
 static void help_lightings(void) { help_names(fxrt_nff_lighting_name, FXRT_NFF_LIGHTINGS); }
 
 enum option_kind {
-    TAKE, /* take() reads the value */
+    TAKE, /* take() checks the value and keeps it in the arguments */
     TEXT, /* the value, as given, into the field (a const char *) */
     SET,  /* a flag: the field (an int) set to `set` */
     NFF   /* an option of NFF files, which nff_file_flag reads (nff_file.h) */
