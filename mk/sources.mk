@@ -12,7 +12,9 @@ LIB_SRCS := \
 	src/fx_trig.c \
 	src/fx_parse.c \
 	src/vec.c \
-	src/intersect.c \
+	src/intersect_sphere_plane.c \
+	src/intersect_polygon.c \
+	src/intersect_cone.c \
 	src/scene.c \
 	src/bvh_build.c \
 	src/bvh_traverse.c \
