@@ -17,6 +17,7 @@ LIB_SRCS := \
 	src/intersect_cone.c \
 	src/scene.c \
 	src/bvh_build.c \
+	src/bvh_copies.c \
 	src/bvh_traverse.c \
 	src/shade.c \
 	src/dispersion.c \
