@@ -1074,6 +1074,35 @@ TEST(CommandLine, HelpNamesEveryOption)
     }
 }
 
+// A usage error of nff2c is the one fxrt prints (cli_usage_exit, tools/cli.c):
+// "nff2c: " and the message, then the hint at --help on a line of its own, and
+// nothing else, with status 2; nff2c.c prints no usage error of its own.
+TEST(CommandLine, Nff2cUsageErrorsAsFxrts)
+{
+    const std::string nff = temp_dir() + "/usage.nff";
+    write_file(nff, kSphereInView);
+    struct Case {
+        std::string args, message;
+    };
+    for (const Case &c : {Case{"--bogus " + nff, "unknown option '--bogus'"},
+                          Case{nff + " " + nff, "one scene file only ('" + nff + "' and '" + nff + "')"},
+                          Case{"", "no scene file"},
+                          Case{nff + " -o " + nff,
+                               "-o " + nff + " is the scene file " + nff + ": it would be overwritten"},
+                          Case{nff + " --name 9lives",
+                               "the scene's name must be a C identifier, not '9lives' (use --name)"},
+                          Case{nff + " -o", "-o needs a value"}}) {
+        Outcome r = run("nff2c", c.args + " >/dev/null");
+        EXPECT_EQ(r.status, 2) << c.args;
+        EXPECT_EQ(r.err, "nff2c: " + c.message + "\n(try 'nff2c --help')\n") << c.args;
+    }
+    Outcome f = run("fxrt", "--bogus >/dev/null");
+    EXPECT_EQ(f.err, "fxrt: unknown option '--bogus'\n(try 'fxrt --help')\n");
+    std::string source = slurp("tools/nff2c.c");
+    EXPECT_NE(source.find("cli_usage_exit("), std::string::npos) << "run from the project's root";
+    EXPECT_EQ(source.find("vfprintf("), std::string::npos) << "nff2c.c prints a usage error of its own";
+}
+
 // Every option with a value takes it after '=' as well: the same image; an
 // option without a value refuses one.
 TEST(CommandLine, OptionEqualsValue)

@@ -50,12 +50,9 @@ static const char *program = "nff2c";
 static void usage_error(const char *format, ...)
 {
     va_list args;
-    fprintf(stderr, "%s: ", program);
     va_start(args, format);
-    vfprintf(stderr, format, args);
-    va_end(args);
-    fprintf(stderr, "\n(try '%s --help')\n", program);
-    exit(2);
+    cli_usage_exit(program, format, args);
+    va_end(args); /* not reached: cli_usage_exit exits */
 }
 
 static void help(void)
