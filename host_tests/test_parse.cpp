@@ -164,3 +164,112 @@ TEST(ParseDouble, RangeAndPrecision)
     EXPECT_DOUBLE_EQ(parse("123456.789e-3").value, 123.456789);
 }
 #endif
+
+// The converter under fx_parse and the NFF reader (src/fx_decimal.h), in every
+// build: exact rounding at any binary scale against a 128-bit oracle.
+#include "fx_decimal.h"
+
+namespace {
+typedef unsigned __int128 u128;
+
+// Scans the text as the NFF reader does; *complete: whether it is one number.
+fx__decimal scan_decimal(const std::string &text, bool *complete)
+{
+    fx__decimal d;
+    fx__decimal_reset(&d);
+    for (char c : text) fx__decimal_char(&d, c);
+    *complete = fx__decimal_end(&d) != 0;
+    return d;
+}
+} // namespace
+
+TEST(Decimal, CharactersOfANumber)
+{
+    for (const char *good : {"0", "-0", "+1", "1.", ".5", "1e5", "1.5E-3", "-.5e+2", "007"}) {
+        bool complete = false;
+        scan_decimal(good, &complete);
+        EXPECT_TRUE(complete) << good;
+    }
+    for (const char *bad : {"", "-", ".", "1e", "1e+", "1.5e-", "e5", "1x", "1..2", "1e5.", "+-1", ".e1"}) {
+        bool complete = true;
+        scan_decimal(bad, &complete);
+        EXPECT_FALSE(complete) << bad;
+    }
+    // the first character that cannot continue a number is refused, and the
+    // number read so far is kept
+    fx__decimal d;
+    fx__decimal_reset(&d);
+    EXPECT_EQ(fx__decimal_char(&d, '2'), 1);
+    EXPECT_EQ(fx__decimal_char(&d, 'e'), 1);
+    EXPECT_EQ(fx__decimal_complete(&d), 0);
+    EXPECT_EQ(fx__decimal_char(&d, 'x'), 0);
+    fx__decimal_end(&d);
+    uint64_t m = 0;
+    int exact = 0;
+    ASSERT_EQ(fx__decimal_scaled(&d, 16, &m, &exact), 1);
+    EXPECT_EQ(m, (uint64_t)2 << 16);
+    EXPECT_EQ(exact, 1);
+}
+
+TEST(Decimal, RoundsExactlyAtAnyScale)
+{
+    for (int i = 0; i < 200000; i++) {
+        // N with up to 20 digits and the point k digits from its end, at 2^bits
+        int digits = 1 + (int)(rng()() % 20), k = (int)(rng()() % 31);
+        int bits = (int)(rng()() % 61) - 20;
+        std::string ds;
+        for (int j = 0; j < digits; j++) ds += (char)('0' + rng()() % 10);
+        u128 n = 0, p = 1;
+        for (char c : ds) n = n * 10 + (u128)(c - '0');
+        for (int j = 0; j < k; j++) p *= 10;
+        // n 2^bits / p: n < 2^67, so n 2^40 fits; 10^30 2^20 < 2^120
+        u128 num = bits >= 0 ? n << bits : n, den = bits >= 0 ? p : p << -bits;
+        u128 q = num / den, r = num % den;
+        bool tie_up = 2 * r > den || (2 * r == den && (q & 1));
+        u128 want = q + (tie_up ? 1 : 0);
+        std::string text = (rng()() & 1 ? "-" : "") + ds + "e-" + std::to_string(k);
+        bool complete = false;
+        fx__decimal d = scan_decimal(text, &complete);
+        ASSERT_TRUE(complete) << text;
+        uint64_t m = 12345;
+        int exact = 7;
+        int fits = fx__decimal_scaled(&d, bits, &m, &exact);
+        u128 ten19 = 10000000000000000000u;
+        if (want >= ((u128)1 << 62) || n / p >= ten19) {
+            ASSERT_EQ(fits, 0) << text << " at 2^" << bits;
+            continue;
+        }
+        if (want >= ((u128)1 << 61) && !fits)
+            continue; // refused: allowed from 2^61
+        ASSERT_EQ(fits, 1) << text << " at 2^" << bits;
+        ASSERT_EQ((u128)m, want) << text << " at 2^" << bits;
+        ASSERT_EQ(exact, r == 0 ? 1 : 0) << text << " at 2^" << bits;
+    }
+}
+
+TEST(Decimal, DigitsBeyondThoseKeptDecideTies)
+{
+    const std::string zeros(60, '0');
+    struct Case {
+        std::string text;
+        int bits;
+        uint64_t want;
+        int exact;
+    } cases[] = {
+        {"0.5" + zeros, 0, 0, 0},         // a tie, to even
+        {"0.5" + zeros + "1", 0, 1, 0},   // just above it, 62 digits in
+        {"1.5" + zeros, 0, 2, 0},
+        {"2" + zeros + "e-60", 1, 4, 1},  // zeros dropped: still exact
+        {"3" + zeros + "1e-61", 0, 3, 0}, // 3.000...01: rounded down, not exact
+    };
+    for (const Case &c : cases) {
+        bool complete = false;
+        fx__decimal d = scan_decimal(c.text, &complete);
+        ASSERT_TRUE(complete) << c.text;
+        uint64_t m = 0;
+        int exact = -1;
+        ASSERT_EQ(fx__decimal_scaled(&d, c.bits, &m, &exact), 1) << c.text;
+        EXPECT_EQ(m, c.want) << c.text;
+        EXPECT_EQ(exact, c.exact) << c.text;
+    }
+}

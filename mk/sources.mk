@@ -10,6 +10,7 @@ LIB_SRCS := \
 	src/fx_sqrt.c \
 	src/fx_exp.c \
 	src/fx_trig.c \
+	src/fx_decimal.c \
 	src/fx_parse.c \
 	src/vec.c \
 	src/intersect.c \
