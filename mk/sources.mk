@@ -26,6 +26,14 @@ LIB_SRCS := \
 	src/render.c \
 	src/ppm.c \
 	src/nff.c \
+	src/nff_lexer.c \
+	src/nff_number.c \
+	src/nff_entities.c \
+	src/nff_shapes.c \
+	src/nff_directives.c \
+	src/nff_scale.c \
+	src/nff_scene.c \
+	src/nff_message.c \
 	scenes/builtin.c \
 	scenes/whitted.c \
 	scenes/card.c \
