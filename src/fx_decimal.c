@@ -14,71 +14,20 @@
 #define FRACTION_LIMBS 4 /* 36 fraction digits converted exactly; later ones only say "more" */
 #define LIMB 1000000000u
 
-/* the states of the scan, in this order: fx__decimal_char compares them */
-enum number_state { N_START, N_SIGN, N_INT, N_DOT, N_FRAC, N_E, N_ESIGN, N_EXP, N_BAD };
-
 void fx__decimal_reset(fx__decimal *d)
 {
     d->count = 0;
     d->negative = 0;
     d->sticky = 0;
-    d->state = N_START;
+    d->state = FX__N_START;
     d->exponent_negative = 0;
     d->point = 0;
     d->exponent = 0;
 }
 
-static void mantissa_digit(fx__decimal *d, int value, int after_point)
-{
-    if (d->count == 0 && value == 0) { /* a leading zero */
-        if (after_point && d->point > -FX__DECIMAL_POINT_LIMIT)
-            d->point--;
-        return;
-    }
-    if (d->count < FX__DECIMAL_DIGITS)
-        d->digit[d->count++] = (uint8_t)value;
-    else if (value != 0)
-        d->sticky = 1;
-    if (!after_point && d->point < FX__DECIMAL_POINT_LIMIT)
-        d->point++;
-}
-
-int fx__decimal_char(fx__decimal *d, char c)
-{
-    uint8_t s = d->state;
-    if (c >= '0' && c <= '9') {
-        if (s <= N_INT) { /* N_START, N_SIGN, N_INT */
-            mantissa_digit(d, c - '0', 0);
-            d->state = N_INT;
-        } else if (s <= N_FRAC) { /* N_DOT, N_FRAC */
-            mantissa_digit(d, c - '0', 1);
-            d->state = N_FRAC;
-        } else if (s != N_BAD) { /* N_E, N_ESIGN, N_EXP */
-            if (d->exponent < FX__DECIMAL_POINT_LIMIT)
-                d->exponent = d->exponent * 10 + (c - '0');
-            d->state = N_EXP;
-        }
-    } else if (c == '+' || c == '-') { /* a sign starts the mantissa or the exponent */
-        if (s == N_START) {
-            d->negative = c == '-';
-            d->state = N_SIGN;
-        } else if (s == N_E) {
-            d->exponent_negative = c == '-';
-            d->state = N_ESIGN;
-        } else {
-            d->state = N_BAD;
-        }
-    } else if (c == '.') {
-        d->state = s <= N_SIGN ? N_DOT : s == N_INT ? N_FRAC : N_BAD;
-    } else {
-        d->state = (c == 'e' || c == 'E') && (s == N_INT || s == N_FRAC) ? N_E : N_BAD;
-    }
-    return d->state != N_BAD;
-}
-
 int fx__decimal_complete(const fx__decimal *d)
 {
-    return d->state == N_INT || d->state == N_FRAC || d->state == N_EXP;
+    return d->state == FX__N_INT || d->state == FX__N_FRAC || d->state == FX__N_EXP;
 }
 
 int fx__decimal_end(fx__decimal *d)

@@ -427,6 +427,25 @@ void fxrt__nff_on_word(reader *r)
     begin_entity(r, k);
 }
 
+/* How number `index` of a group is converted. */
+static uint8_t role_of(uint8_t group, uint32_t index)
+{
+    switch (group) {
+    case G_UP: return R_DIRECTION;
+    case G_ANGLE:
+    case G_BACKGROUND:
+    case G_LIGHT_COLOR: return R_PLAIN;
+    case G_HITHER: return R_DISTANCE;
+    case G_RESOLUTION:
+    case G_COUNT: return R_WHOLE;
+    case G_FILL: return index == 5 ? R_SHINE : R_PLAIN;
+    case G_CONE: return index == 3 || index == 7 ? R_RADIUS : R_COORD;
+    case G_SPHERE: return index == 3 ? R_RADIUS : R_COORD;
+    case G_PATCH_VERTEX: return index >= 3 ? R_DIRECTION : R_COORD;
+    default: return R_COORD; /* from, at, light, vertex */
+    }
+}
+
 void fxrt__nff_on_number(reader *r)
 {
     slot *s;
@@ -462,7 +481,7 @@ void fxrt__nff_on_number(reader *r)
     s = &r->values[r->have];
     s->line = r->lex.token_line;
     s->column = r->lex.token_column;
-    fxrt__nff_convert(r, s, fxrt__nff_role_of(r->group, r->have));
+    fxrt__nff_convert(r, s, role_of(r->group, r->have));
     if (r->failed)
         return;
     if (++r->have == group_size[r->group]) {

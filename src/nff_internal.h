@@ -143,6 +143,25 @@ typedef struct input {
     size_t length;
 } input;
 
+/* Small helpers of every file, inline: they run for every number. */
+/* the vector of three slots' values */
+FX_INLINE fx_vec3 fxrt__nff_slot_vec(const reader *r, uint32_t first)
+{
+    return fx_vec3_make(r->values[first].value, r->values[first + 1].value, r->values[first + 2].value);
+}
+
+/* |q| */
+FX_INLINE uint64_t fxrt__nff_magnitude(int64_t q)
+{
+    return q < 0 ? (uint64_t)-q : (uint64_t)q;
+}
+
+/* a sum of magnitudes, at most MAGNITUDE_LIMIT */
+FX_INLINE uint64_t fxrt__nff_add_magnitudes(uint64_t a, uint64_t b)
+{
+    return a + b >= MAGNITUDE_LIMIT ? MAGNITUDE_LIMIT : a + b;
+}
+
 /* nff_message.c: errors and warnings */
 void fxrt__nff_fail(reader *r, uint32_t code, uint32_t line, uint32_t column);
 void fxrt__nff_say_char(reader *r, char c);
@@ -178,14 +197,10 @@ void fxrt__nff_empty_scene(fxrt_scene *scene, const fxrt_nff_arrays *arrays);
 void fxrt__nff_build_scene(reader *r, fxrt_scene *scene);
 
 /* nff_number.c */
-fx_vec3 fxrt__nff_slot_vec(const reader *r, uint32_t first);
-uint64_t fxrt__nff_magnitude(int64_t q);
 void fxrt__nff_convert(reader *r, slot *s, uint8_t role);
-uint8_t fxrt__nff_role_of(uint8_t group, uint32_t index);
 int fxrt__nff_direction(const reader *r, uint32_t first, fx_vec3 *out);
 
 /* nff_scale.c */
-uint64_t fxrt__nff_add_magnitudes(uint64_t a, uint64_t b);
 void fxrt__nff_extent_of(reader *r, uint32_t first, int radius);
 void fxrt__nff_extent_one(reader *r, uint32_t index);
 void fxrt__nff_reach_value(reader *r, uint64_t m, uint32_t line, uint32_t column);

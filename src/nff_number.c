@@ -14,16 +14,6 @@ static fx_real to_real(const fx__decimal *d, int bits)
 }
 #endif
 
-fx_vec3 fxrt__nff_slot_vec(const reader *r, uint32_t first)
-{
-    return fx_vec3_make(r->values[first].value, r->values[first + 1].value, r->values[first + 2].value);
-}
-
-uint64_t fxrt__nff_magnitude(int64_t q)
-{
-    return q < 0 ? (uint64_t)-q : (uint64_t)q;
-}
-
 /* Converts the number just read into a slot, as its role asks. */
 void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
 {
@@ -104,24 +94,6 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
         break;
     }
     s->q = d->negative ? -(int64_t)m : (int64_t)m;
-}
-
-uint8_t fxrt__nff_role_of(uint8_t group, uint32_t index)
-{
-    switch (group) {
-    case G_UP: return R_DIRECTION;
-    case G_ANGLE:
-    case G_BACKGROUND:
-    case G_LIGHT_COLOR: return R_PLAIN;
-    case G_HITHER: return R_DISTANCE;
-    case G_RESOLUTION:
-    case G_COUNT: return R_WHOLE;
-    case G_FILL: return index == 5 ? R_SHINE : R_PLAIN;
-    case G_CONE: return index == 3 || index == 7 ? R_RADIUS : R_COORD;
-    case G_SPHERE: return index == 3 ? R_RADIUS : R_COORD;
-    case G_PATCH_VERTEX: return index >= 3 ? R_DIRECTION : R_COORD;
-    default: return R_COORD; /* from, at, light, vertex */
-    }
 }
 
 /* The unit vector of three R_DIRECTION slots; 0 when it has no length. */

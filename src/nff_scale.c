@@ -18,11 +18,6 @@
  * ulps, cannot carry it to LIMIT. */
 #define REACH_TARGET ((uint64_t)8192 << 16)
 
-uint64_t fxrt__nff_add_magnitudes(uint64_t a, uint64_t b)
-{
-    return a + b >= MAGNITUDE_LIMIT ? MAGNITUDE_LIMIT : a + b;
-}
-
 /* a point of three coordinate slots, grown by a radius (a slot, or none) */
 void fxrt__nff_extent_of(reader *r, uint32_t first, int radius)
 {
