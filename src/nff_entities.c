@@ -31,24 +31,6 @@ static int not_negative(reader *r, uint32_t first, uint32_t count, const char *w
     return 1;
 }
 
-/* Whether a pin-hole of angle `fov` (0 < fov < 180) can be set up at all, as
- * fxrt_scene_check tries it (fxrt_view_setup at 1 x 1 pixels): in Q16.16 the
- * tangent of half an angle below about 0.0002 degrees is 0. */
-static int angle_resolves(fx_real fov)
-{
-    fxrt_camera c;
-    fxrt_view view;
-    c.from = fx_vec3_make(0, 0, 0);
-    c.at = fx_vec3_make(0, 0, FX_ONE);
-    c.up = fx_vec3_make(0, FX_ONE, 0);
-    c.fov = fov;
-    c.hither = 0;
-    c.kind = FXRT_CAMERA_PINHOLE;
-    c.lens_radius = 0;
-    c.focus = 0;
-    return fxrt_view_setup(&c, 1, 1, &view) == FXRT_OK;
-}
-
 static void view_part_done(reader *r)
 {
     uint32_t i;
@@ -75,7 +57,7 @@ static void view_part_done(reader *r)
         if (!r->measuring && (r->values[0].q <= 0 || r->values[0].q >= (int64_t)180 << 16)) {
             fxrt__nff_fail_slot(r, FXRT_NFF_OUT_OF_RANGE, 0);
             fxrt__nff_say(r, "the angle must be above 0 and below 180 degrees");
-        } else if (!r->measuring && !angle_resolves(r->values[0].value)) {
+        } else if (!r->measuring && !fxrt__nff_angle_resolves(r->values[0].value)) {
             fxrt__nff_fail_slot(r, FXRT_NFF_OUT_OF_RANGE, 0);
             fxrt__nff_say(r, "the angle is too narrow for any view (its tangent rounds to 0)");
         }

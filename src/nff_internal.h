@@ -189,6 +189,7 @@ void fxrt__nff_on_number(reader *r);
 /* nff_scene.c */
 int fxrt__nff_room(reader *r, int which, uint32_t add);
 void fxrt__nff_default_camera(fxrt_camera *c);
+int fxrt__nff_angle_resolves(fx_real fov);
 void fxrt__nff_default_material(fxrt_material *m, const fxrt_nff_options *options);
 uint16_t fxrt__nff_object_material(reader *r);
 void fxrt__nff_check_capacity(reader *r);

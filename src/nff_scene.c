@@ -63,6 +63,25 @@ void fxrt__nff_default_camera(fxrt_camera *c)
     c->focus = 0;
 }
 
+/* Whether a pin-hole of angle `fov` (0 < fov < 180) can be set up at all, as
+ * fxrt_scene_check tries it (fxrt_view_setup at 1 x 1 pixels): in Q16.16 the
+ * tangent of half an angle below about 0.0002 degrees is 0.  (A call of its
+ * own: its camera and view stay off the stack of the reader's other calls.) */
+int fxrt__nff_angle_resolves(fx_real fov)
+{
+    fxrt_camera c;
+    fxrt_view view;
+    c.from = fx_vec3_make(0, 0, 0);
+    c.at = fx_vec3_make(0, 0, FX_ONE);
+    c.up = fx_vec3_make(0, FX_ONE, 0);
+    c.fov = fov;
+    c.hither = 0;
+    c.kind = FXRT_CAMERA_PINHOLE;
+    c.lens_radius = 0;
+    c.focus = 0;
+    return fxrt_view_setup(&c, 1, 1, &view) == FXRT_OK;
+}
+
 void fxrt__nff_default_material(fxrt_material *m, const fxrt_nff_options *options)
 {
     m->color = fx_vec3_make(FX_ONE, FX_ONE, FX_ONE);
