@@ -83,10 +83,10 @@ echo "| board | scene | sampling | rays/pixel | fixed instr/pixel | fixed instr/
 echo "|---|---|---|---:|---:|---:|---:|---:|"
 printf '%s' "$samples"
 echo
-lib=$(find build/cross/cortex-m0-fixed -name '*.o' -path '*src/*' ! -name nff.o | sort)
-nff=build/cross/cortex-m0-fixed/src/nff.o
+lib=$(find build/cross/cortex-m0-fixed -name '*.o' -path '*src/*' ! -name 'nff*.o' | sort)
+nff=$(find build/cross/cortex-m0-fixed -name 'nff*.o' -path '*src/*' | sort)
 bvh="build/cross/cortex-m0-fixed/src/bvh_build.o build/cross/cortex-m0-fixed/src/bvh_traverse.o"
-echo "The library alone on Cortex-M0 (fixed, -Os, every object of src/ but the NFF reader): $(arm-none-eabi-size -t $lib | tail -n 1 | awk '{print $1}') bytes of .text, $(arm-none-eabi-size -t $bvh | tail -n 1 | awk '{print $1}') of them the BVH (src/bvh_build.c, src/bvh_traverse.c); the NFF reader (src/nff.c) $(arm-none-eabi-size $nff | tail -n 1 | awk '{print $1}') more."
+echo "The library alone on Cortex-M0 (fixed, -Os, every object of src/ but the NFF reader): $(arm-none-eabi-size -t $lib | tail -n 1 | awk '{print $1}') bytes of .text, $(arm-none-eabi-size -t $bvh | tail -n 1 | awk '{print $1}') of them the BVH (src/bvh_build.c, src/bvh_traverse.c); the NFF reader (src/nff*.c) $(arm-none-eabi-size -t $nff | tail -n 1 | awk '{print $1}') more."
 if [ -f "build/board/${1:-}/demo-nff-fixed.elf" ]; then
     echo "$nff_scene: nff2c's tables in flash with their BVH (tools/nff2c.c: for the fixed build only, so no float column); its .text and .data are those of demo-nff-fixed, which holds the tables."
 fi
