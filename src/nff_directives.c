@@ -104,10 +104,15 @@ static void directive_value(reader *r, const slot *s, uint32_t index)
         return;
     case D_LIGHT:
         if (index + 1 == directive_most(r)) {
-            if (!r->measuring &&
-                !directive_out_of_range(r, s, s->q < 1 || s->q > FXRT_MAX_LIGHT_SAMPLES,
-                                        "the light's samples must be from 1 to 16 (per side)"))
+            if (r->measuring)
+                return;
+            if (directive_out_of_range(r, s, s->q < 1 || s->q > FXRT_MAX_LIGHT_SAMPLES,
+                                       "the light's samples must be from 1 to ")) {
+                fxrt__nff_say_u64(r, FXRT_MAX_LIGHT_SAMPLES);
+                fxrt__nff_say(r, " (per side)");
+            } else {
                 r->light_samples = (uint8_t)s->q;
+            }
             return;
         }
         r->light_q[index] = s->q;
@@ -312,7 +317,9 @@ void fxrt__nff_end_directives(reader *r)
         fxrt__nff_reach_value(r, m, r->lens_line, r->lens_column);
         if (!r->measuring && m >= LIMIT) {
             fxrt__nff_fail(r, FXRT_NFF_OUT_OF_RANGE, r->lens_line, r->lens_column);
-            fxrt__nff_say(r, "the lens reaches 16384 or more around 'from' at the scale 2^");
+            fxrt__nff_say(r, "the lens reaches ");
+            fxrt__nff_say_u64(r, LIMIT >> 16);
+            fxrt__nff_say(r, " or more around 'from' at the scale 2^");
             fxrt__nff_say_int(r, r->scale);
         }
     }

@@ -151,7 +151,9 @@ static void light_done(reader *r)
     r->light.set = 0; /* the directive was for this l */
     if (!r->measuring && reach >= LIMIT) { /* only with a scale given: the auto one fits it */
         fxrt__nff_fail_entity(r, FXRT_NFF_OUT_OF_RANGE);
-        fxrt__nff_say(r, "the area light reaches 16384 or more at the scale 2^");
+        fxrt__nff_say(r, "the area light reaches ");
+        fxrt__nff_say_u64(r, LIMIT >> 16);
+        fxrt__nff_say(r, " or more at the scale 2^");
         fxrt__nff_say_int(r, r->scale);
         return;
     }
@@ -186,7 +188,8 @@ static void light_color_done(reader *r)
     for (i = 0; i < 3; i++)
         if ((uint64_t)r->values[i].q >= LIMIT) { /* fxrt_scene_check's bound */
             fxrt__nff_fail_slot(r, FXRT_NFF_OUT_OF_RANGE, i);
-            fxrt__nff_say(r, "a light colour must be below 16384");
+            fxrt__nff_say(r, "a light colour must be below ");
+            fxrt__nff_say_u64(r, LIMIT >> 16);
             return;
         }
     if (r->light_stored)

@@ -42,7 +42,9 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
         if (!fx__decimal_scaled(d, 16 + r->scale, &m, &exact) || m >= LIMIT) {
             fxrt__nff_out_of_range(r, " is too large for the scale 2^");
             fxrt__nff_say_int(r, r->scale);
-            fxrt__nff_say(r, " (16384 or more)");
+            fxrt__nff_say(r, " (");
+            fxrt__nff_say_u64(r, LIMIT >> 16);
+            fxrt__nff_say(r, " or more)");
             return;
         }
         s->rounded = (uint8_t)!exact;

@@ -16,7 +16,7 @@
 /* Where the reach of an area light or the lens must lie (fxrt_nff.h): half
  * LIMIT, so that the rounding of its two or three terms at the scale, a few
  * ulps, cannot carry it to LIMIT. */
-#define REACH_TARGET ((uint64_t)8192 << 16)
+#define REACH_TARGET (LIMIT / 2)
 
 /* a point of three coordinate slots, grown by a radius (a slot, or none) */
 void fxrt__nff_extent_of(reader *r, uint32_t first, int radius)
