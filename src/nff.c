@@ -16,8 +16,9 @@
  * abbe and light leave values for the next f or l; lens sets the camera's.
  *
  * Numbers are converted exactly, with integers only (fx_decimal.h): rounded
- * once, to nearest with ties to even, at the binary scale the value needs (2^-16 for Q16.16, 2^-(16+k) for a
- * coordinate scaled by 2^k, 2^-30 for a direction).  The checks of numbers
+ * once, to nearest with ties to even, at the binary scale the value needs
+ * (2^-16 for Q16.16, 2^-(16+k) for a coordinate scaled by 2^k, 2^-30 for a
+ * direction).  The checks of numbers
  * (syntax, range) are made on these integers in every number type, so every
  * build finds the same such errors; the checks of geometry (collinear polygon
  * vertices, coincident cone ends, the view's frame) use the number type, so a

@@ -20,18 +20,18 @@ static int word_is(const reader *r, const char *name)
 static pending *pending_of(reader *r, uint8_t directive)
 {
     switch (directive) {
-    case D_GLOSS: return &r->gloss;
-    case D_ABBE: return &r->abbe;
-    case D_LIGHT: return &r->light;
-    default: return &r->lens;
+    case D_GLOSS: return &r->dir.gloss;
+    case D_ABBE: return &r->dir.abbe;
+    case D_LIGHT: return &r->dir.light;
+    default: return &r->dir.lens;
     }
 }
 
 /* the numbers the directive takes: at most, and at least (lens: its focus may be left out) */
 static uint32_t directive_most(const reader *r)
 {
-    switch (r->directive) {
-    case D_LIGHT: return r->directive_shape == FXRT_LIGHT_RECT ? 7u : 2u;
+    switch (r->dir.directive) {
+    case D_LIGHT: return r->dir.directive_shape == FXRT_LIGHT_RECT ? 7u : 2u;
     case D_LENS: return 2u;
     default: return 1u;
     }
@@ -39,16 +39,16 @@ static uint32_t directive_most(const reader *r)
 
 static uint32_t directive_least(const reader *r)
 {
-    return r->directive == D_LENS ? 1u : directive_most(r);
+    return r->dir.directive == D_LENS ? 1u : directive_most(r);
 }
 
 static uint8_t directive_role(const reader *r, uint32_t index)
 {
-    switch (r->directive) {
+    switch (r->dir.directive) {
     case D_LIGHT:
         if (index + 1 == directive_most(r))
             return R_WHOLE; /* the samples */
-        return r->directive_shape == FXRT_LIGHT_RECT ? R_COORD : R_RADIUS;
+        return r->dir.directive_shape == FXRT_LIGHT_RECT ? R_COORD : R_RADIUS;
     case D_LENS: return index == 0 ? R_RADIUS : R_FOCUS;
     default: return R_PLAIN; /* gloss, abbe: exponents and ratios do not scale */
     }
@@ -58,9 +58,9 @@ static uint8_t directive_role(const reader *r, uint32_t index)
 static void say_directive(reader *r)
 {
     fxrt__nff_say(r, "'" DIRECTIVE_WORD " ");
-    fxrt__nff_say(r, directive_names[r->directive < D_COUNT ? r->directive : 0]);
-    if (r->directive == D_LIGHT && r->directive_shape != FXRT_LIGHT_POINT)
-        fxrt__nff_say(r, r->directive_shape == FXRT_LIGHT_RECT ? " rect" : " sphere");
+    fxrt__nff_say(r, directive_names[r->dir.directive < D_COUNT ? r->dir.directive : 0]);
+    if (r->dir.directive == D_LIGHT && r->dir.directive_shape != FXRT_LIGHT_POINT)
+        fxrt__nff_say(r, r->dir.directive_shape == FXRT_LIGHT_RECT ? " rect" : " sphere");
     fxrt__nff_say_char(r, '\'');
 }
 
@@ -86,12 +86,12 @@ static int directive_out_of_range(reader *r, const slot *s, int bad, const char 
  * as the numbers of entities are) and kept for what it is for. */
 static void directive_value(reader *r, const slot *s, uint32_t index)
 {
-    switch (r->directive) {
+    switch (r->dir.directive) {
     case D_GLOSS:
         if (r->measuring)
             return;
         if (!directive_out_of_range(r, s, s->q < 0, "the gloss must not be negative"))
-            r->gloss_value = checked_value(s);
+            r->dir.gloss_value = checked_value(s);
         return;
     case D_ABBE:
         if (r->measuring)
@@ -100,7 +100,7 @@ static void directive_value(reader *r, const slot *s, uint32_t index)
          * builds get the same answer from the same integer */
         if (!directive_out_of_range(r, s, s->q != 0 && s->q < (int64_t)4 << 16,
                                     "the Abbe number must be 0 (no dispersion) or at least 4"))
-            r->abbe_value = s->q == 0 ? 0 : fx_max(s->value, FXRT_MIN_ABBE);
+            r->dir.abbe_value = s->q == 0 ? 0 : fx_max(s->value, FXRT_MIN_ABBE);
         return;
     case D_LIGHT:
         if (index + 1 == directive_most(r)) {
@@ -111,30 +111,30 @@ static void directive_value(reader *r, const slot *s, uint32_t index)
                 fxrt__nff_say_u64(r, FXRT_MAX_LIGHT_SAMPLES);
                 fxrt__nff_say(r, " (per side)");
             } else {
-                r->light_samples = (uint8_t)s->q;
+                r->dir.light_samples = (uint8_t)s->q;
             }
             return;
         }
-        r->light_q[index] = s->q;
+        r->dir.light_q[index] = s->q;
         if (index == 0) {
-            r->light_line = s->line;
-            r->light_column = s->column;
+            r->dir.light_line = s->line;
+            r->dir.light_column = s->column;
         }
         if (r->measuring)
             return;
-        if (r->directive_shape == FXRT_LIGHT_SPHERE) {
+        if (r->dir.directive_shape == FXRT_LIGHT_SPHERE) {
             if (!directive_out_of_range(r, s, s->q < 0, "the light's radius must not be negative"))
-                r->light_radius = checked_value(s);
+                r->dir.light_radius = checked_value(s);
         } else {
-            fx_vec3 *edge = index < 3 ? &r->light_u : &r->light_v;
+            fx_vec3 *edge = index < 3 ? &r->dir.light_u : &r->dir.light_v;
             *(index % 3 == 0 ? &edge->x : index % 3 == 1 ? &edge->y : &edge->z) = s->value;
         }
         return;
     default: /* D_LENS */
         if (index == 0) { /* its reach is measured at the end (end_directives); the focus never counts */
-            r->lens_q = s->q;
-            r->lens_line = s->line;
-            r->lens_column = s->column;
+            r->dir.lens_q = s->q;
+            r->dir.lens_line = s->line;
+            r->dir.lens_column = s->column;
         }
         if (r->measuring)
             return;
@@ -154,10 +154,10 @@ static void directive_value(reader *r, const slot *s, uint32_t index)
 void fxrt__nff_begin_directive(reader *r)
 {
     r->lex.in_comment = 0;
-    r->in_directive = 1;
-    r->directive = D_NONE;
-    r->directive_shape = FXRT_LIGHT_POINT;
-    r->directive_have = 0;
+    r->dir.in_directive = 1;
+    r->dir.directive = D_NONE;
+    r->dir.directive_shape = FXRT_LIGHT_POINT;
+    r->dir.directive_have = 0;
     if (r->group != G_NONE && !r->can_end) {
         /* amid an entity's numbers, whether it is for this f or l or for the
          * next would be a guess: an error, as a keyword there is */
@@ -168,7 +168,7 @@ void fxrt__nff_begin_directive(reader *r)
 void fxrt__nff_directive_word(reader *r)
 {
     uint8_t d;
-    if (r->directive == D_NONE) {
+    if (r->dir.directive == D_NONE) {
         for (d = D_COUNT - 1; d > D_NONE && !word_is(r, directive_names[d]); d--)
             ;
         if (d == D_NONE) {
@@ -189,15 +189,15 @@ void fxrt__nff_directive_word(reader *r)
             fxrt__nff_say_char(r, ')');
             return;
         }
-        r->directive = d;
-        r->directive_line = r->lex.token_line;
-        r->directive_column = r->lex.token_column;
+        r->dir.directive = d;
+        r->dir.directive_line = r->lex.token_line;
+        r->dir.directive_column = r->lex.token_column;
         return;
     }
-    if (r->directive == D_LIGHT && r->directive_shape == FXRT_LIGHT_POINT) {
-        r->directive_shape = word_is(r, "sphere") ? FXRT_LIGHT_SPHERE
+    if (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT) {
+        r->dir.directive_shape = word_is(r, "sphere") ? FXRT_LIGHT_SPHERE
                              : word_is(r, "rect") ? FXRT_LIGHT_RECT : FXRT_LIGHT_POINT;
-        if (r->directive_shape == FXRT_LIGHT_POINT) {
+        if (r->dir.directive_shape == FXRT_LIGHT_POINT) {
             fxrt__nff_fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->lex.token_line, r->lex.token_column);
             fxrt__nff_say(r, "unknown light shape ");
             fxrt__nff_say_token(r);
@@ -205,7 +205,7 @@ void fxrt__nff_directive_word(reader *r)
         }
         return;
     }
-    if (r->directive_have >= directive_least(r)) {
+    if (r->dir.directive_have >= directive_least(r)) {
         fxrt__nff_fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->lex.token_line, r->lex.token_column);
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, " after the numbers of ");
@@ -216,18 +216,18 @@ void fxrt__nff_directive_word(reader *r)
     say_directive(r);
     fxrt__nff_say(r, " lacks numbers: found ");
     fxrt__nff_say_token(r);
-    fxrt__nff_say_numbers_read(r, r->directive_have, directive_most(r));
+    fxrt__nff_say_numbers_read(r, r->dir.directive_have, directive_most(r));
 }
 
 void fxrt__nff_directive_number(reader *r)
 {
     slot s;
-    uint32_t index = r->directive_have;
-    if (r->directive == D_NONE || (r->directive == D_LIGHT && r->directive_shape == FXRT_LIGHT_POINT)) {
+    uint32_t index = r->dir.directive_have;
+    if (r->dir.directive == D_NONE || (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT)) {
         fxrt__nff_fail(r, FXRT_NFF_EXTRA_NUMBERS, r->lex.token_line, r->lex.token_column);
         fxrt__nff_say(r, "number ");
         fxrt__nff_say_token(r);
-        fxrt__nff_say(r, r->directive == D_NONE ? " where a directive belongs: gloss, abbe, light or lens"
+        fxrt__nff_say(r, r->dir.directive == D_NONE ? " where a directive belongs: gloss, abbe, light or lens"
                                       : " where the light's shape belongs: sphere or rect");
         return;
     }
@@ -238,7 +238,7 @@ void fxrt__nff_directive_number(reader *r)
         fxrt__nff_say(r, " after the numbers of ");
         say_directive(r);
         fxrt__nff_say(r, " (it takes ");
-        if (r->directive == D_LENS)
+        if (r->dir.directive == D_LENS)
             fxrt__nff_say(r, "1 or 2");
         else
             fxrt__nff_say_u64(r, directive_most(r));
@@ -251,38 +251,38 @@ void fxrt__nff_directive_number(reader *r)
     fxrt__nff_convert(r, &s, directive_role(r, index));
     if (r->failed)
         return;
-    r->directive_have++;
+    r->dir.directive_have++;
     directive_value(r, &s, index);
 }
 
 /* The end of the directive's line (or of the text, or a '#' after it). */
 void fxrt__nff_end_directive(reader *r)
 {
-    r->in_directive = 0;
+    r->dir.in_directive = 0;
     if (r->failed)
         return;
-    if (r->directive == D_NONE) {
+    if (r->dir.directive == D_NONE) {
         fxrt__nff_fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->lex.hash_line, r->lex.hash_column);
         fxrt__nff_say(r, "'" DIRECTIVE_WORD "' names no directive: gloss, abbe, light or lens");
         return;
     }
-    if (r->directive == D_LIGHT && r->directive_shape == FXRT_LIGHT_POINT) {
-        fxrt__nff_fail(r, FXRT_NFF_MISSING_NUMBERS, r->directive_line, r->directive_column);
+    if (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT) {
+        fxrt__nff_fail(r, FXRT_NFF_MISSING_NUMBERS, r->dir.directive_line, r->dir.directive_column);
         fxrt__nff_say(r, "'" DIRECTIVE_WORD " light' lacks its shape: sphere or rect");
         return;
     }
-    if (r->directive_have < directive_least(r)) {
-        fxrt__nff_fail(r, FXRT_NFF_MISSING_NUMBERS, r->directive_line, r->directive_column);
+    if (r->dir.directive_have < directive_least(r)) {
+        fxrt__nff_fail(r, FXRT_NFF_MISSING_NUMBERS, r->dir.directive_line, r->dir.directive_column);
         say_directive(r);
         fxrt__nff_say(r, " lacks numbers: the line ends");
-        fxrt__nff_say_numbers_read(r, r->directive_have, directive_most(r));
+        fxrt__nff_say_numbers_read(r, r->dir.directive_have, directive_most(r));
         return;
     }
-    pending_of(r, r->directive)->set = 1;
-    pending_of(r, r->directive)->line = r->directive_line;
-    pending_of(r, r->directive)->column = r->directive_column;
-    if (r->directive == D_LIGHT)
-        r->light_shape = r->directive_shape;
+    pending_of(r, r->dir.directive)->set = 1;
+    pending_of(r, r->dir.directive)->line = r->dir.directive_line;
+    pending_of(r, r->dir.directive)->column = r->dir.directive_column;
+    if (r->dir.directive == D_LIGHT)
+        r->dir.light_shape = r->dir.directive_shape;
 }
 
 /* At the end of the text: a gloss, abbe or light directive without its f or l
@@ -308,15 +308,15 @@ void fxrt__nff_end_directives(reader *r)
         fxrt__nff_say(r, which == D_LIGHT ? "' has no 'l' after it" : "' has no 'f' after it");
         return;
     }
-    if (r->lens.set) {
+    if (r->dir.lens.set) {
         uint64_t m = 0;
         for (i = 0; i < 3; i++)
             if (fxrt__nff_magnitude(r->from_q[i]) > m)
                 m = fxrt__nff_magnitude(r->from_q[i]);
-        m = fxrt__nff_add_magnitudes(m, fxrt__nff_magnitude(r->lens_q));
-        fxrt__nff_reach_value(r, m, r->lens_line, r->lens_column);
+        m = fxrt__nff_add_magnitudes(m, fxrt__nff_magnitude(r->dir.lens_q));
+        fxrt__nff_reach_value(r, m, r->dir.lens_line, r->dir.lens_column);
         if (!r->measuring && m >= LIMIT) {
-            fxrt__nff_fail(r, FXRT_NFF_OUT_OF_RANGE, r->lens_line, r->lens_column);
+            fxrt__nff_fail(r, FXRT_NFF_OUT_OF_RANGE, r->dir.lens_line, r->dir.lens_column);
             fxrt__nff_say(r, "the lens reaches ");
             fxrt__nff_say_u64(r, LIMIT >> 16);
             fxrt__nff_say(r, " or more around 'from' at the scale 2^");

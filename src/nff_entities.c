@@ -126,18 +126,18 @@ static void view_done(reader *r)
  * fxrt_scene_check takes, a margin over the corners at +-u/2 +-v/2). */
 static uint64_t light_reach(const reader *r, int axis)
 {
-    if (!r->light.set)
+    if (!r->dir.light.set)
         return 0;
-    if (r->light_shape == FXRT_LIGHT_SPHERE)
-        return fxrt__nff_magnitude(r->light_q[0]);
-    return fxrt__nff_add_magnitudes(fxrt__nff_magnitude(r->light_q[axis]),
-                                    fxrt__nff_magnitude(r->light_q[3 + axis]));
+    if (r->dir.light_shape == FXRT_LIGHT_SPHERE)
+        return fxrt__nff_magnitude(r->dir.light_q[0]);
+    return fxrt__nff_add_magnitudes(fxrt__nff_magnitude(r->dir.light_q[axis]),
+                                    fxrt__nff_magnitude(r->dir.light_q[3 + axis]));
 }
 
 static void light_done(reader *r)
 {
     uint64_t reach = 0;
-    int axis, area = r->light.set;
+    int axis, area = r->dir.light.set;
     /* the light's point is a position; all an area light reaches must be in
      * range too, like a sphere's, and it is the directive's length that makes
      * it reach further */
@@ -147,8 +147,8 @@ static void light_done(reader *r)
         reach = m > reach ? m : reach;
     }
     if (area)
-        fxrt__nff_reach_value(r, reach, r->light_line, r->light_column);
-    r->light.set = 0; /* the directive was for this l */
+        fxrt__nff_reach_value(r, reach, r->dir.light_line, r->dir.light_column);
+    r->dir.light.set = 0; /* the directive was for this l */
     if (!r->measuring && reach >= LIMIT) { /* only with a scale given: the auto one fits it */
         fxrt__nff_fail_entity(r, FXRT_NFF_OUT_OF_RANGE);
         fxrt__nff_say(r, "the area light reaches ");
@@ -168,13 +168,13 @@ static void light_done(reader *r)
         l->shape = FXRT_LIGHT_POINT;
         l->samples = 1;
         if (area) {
-            l->shape = r->light_shape;
-            l->samples = r->light_samples;
+            l->shape = r->dir.light_shape;
+            l->samples = r->dir.light_samples;
             if (l->shape == FXRT_LIGHT_SPHERE) {
-                l->radius = r->light_radius;
+                l->radius = r->dir.light_radius;
             } else {
-                l->edge_u = r->light_u;
-                l->edge_v = r->light_v;
+                l->edge_u = r->dir.light_u;
+                l->edge_v = r->dir.light_v;
             }
         }
     }
@@ -199,9 +199,9 @@ static void light_color_done(reader *r)
 static void fill_done(reader *r)
 {
     static const char *const names[8] = {"red", "green", "blue", "Kd", "Ks", "Shine", "T", "ior"};
-    int stored, glossy = r->gloss.set, dispersive = r->abbe.set;
+    int stored, glossy = r->dir.gloss.set, dispersive = r->dir.abbe.set;
     uint32_t i;
-    r->gloss.set = r->abbe.set = 0; /* the directives were for this f */
+    r->dir.gloss.set = r->dir.abbe.set = 0; /* the directives were for this f */
     stored = fxrt__nff_room(r, A_MATERIALS, 1);
     if (r->needed.materials > 65535) {
         fxrt__nff_fail_entity(r, FXRT_NFF_OUT_OF_RANGE);
@@ -233,9 +233,9 @@ static void fill_done(reader *r)
         if (r->options->lighting == FXRT_NFF_LIGHTING_SPD) /* 1 - Kd - Ks - T, from 0 */
             m->ambient = fx_max(0, fx_sub(fx_sub(fx_sub(FX_ONE, m->diffuse), m->specular), m->transmit));
         if (glossy)
-            m->gloss = r->gloss_value;
+            m->gloss = r->dir.gloss_value;
         if (dispersive)
-            m->abbe = r->abbe_value;
+            m->abbe = r->dir.abbe_value;
     }
 }
 

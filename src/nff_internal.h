@@ -80,6 +80,24 @@ typedef struct lexer {
     fx__decimal number; /* the token's, when it is a number */
 } lexer;
 
+/* The #fxrt directives: the one being read, and what they left for the next
+ * f, the next l, or (lens) the camera. */
+typedef struct directives {
+    /* what directives left */
+    int64_t light_q[6];  /* the q of the radius ([0]) or of u and v: how far the light reaches */
+    int64_t lens_q;      /* of the lens radius */
+    pending gloss, abbe, light, lens;
+    fx_real gloss_value, abbe_value;
+    fx_real light_radius;
+    fx_vec3 light_u, light_v;
+    uint32_t light_line, light_column; /* of its first length */
+    uint32_t lens_line, lens_column;
+    uint8_t light_shape, light_samples;
+    /* the one being read (the rest of its line) */
+    uint8_t in_directive, directive, directive_shape, directive_have;
+    uint32_t directive_line, directive_column; /* of its word */
+} directives;
+
 typedef struct reader {
     const fxrt_nff_options *options;
     const fxrt_nff_arrays *arrays;
@@ -90,7 +108,8 @@ typedef struct reader {
     fxrt_nff_error error;
     uint32_t message_length;
 
-    lexer lex;
+    lexer lex;      /* the bytes and the token */
+    directives dir; /* the #fxrt directives */
 
     /* the entity being read */
     uint8_t entity, group, have, can_end, last_keyword, view_parts;
@@ -121,20 +140,6 @@ typedef struct reader {
     fxrt_camera camera;
     fx_vec3 background;
     uint32_t width, height;
-
-    /* the #fxrt directive being read (the rest of its line) */
-    uint8_t in_directive, directive, directive_shape, directive_have;
-    uint32_t directive_line, directive_column; /* of its word */
-    /* what directives left */
-    pending gloss, abbe, light, lens;
-    fx_real gloss_value, abbe_value;
-    uint8_t light_shape, light_samples;
-    fx_real light_radius;
-    fx_vec3 light_u, light_v;
-    int64_t light_q[6];  /* the q of the radius ([0]) or of u and v: how far the light reaches */
-    uint32_t light_line, light_column; /* of its first length */
-    int64_t lens_q;      /* of the lens radius */
-    uint32_t lens_line, lens_column;
 } reader;
 
 typedef struct input {

@@ -9,7 +9,7 @@ static void end_token(reader *r)
     r->lex.in_token = 0;
     r->lex.text[r->lex.text_length] = 0;
     if (!r->lex.token_is_number) {
-        if (r->in_directive)
+        if (r->dir.in_directive)
             fxrt__nff_directive_word(r);
         else
             fxrt__nff_on_word(r);
@@ -17,7 +17,7 @@ static void end_token(reader *r)
         fxrt__nff_fail(r, FXRT_NFF_MALFORMED_NUMBER, r->lex.token_line, r->lex.token_column);
         fxrt__nff_say(r, "malformed number ");
         fxrt__nff_say_token(r);
-    } else if (r->in_directive) {
+    } else if (r->dir.in_directive) {
         fxrt__nff_directive_number(r);
     } else {
         fxrt__nff_on_number(r);
@@ -62,7 +62,7 @@ static void feed_char(reader *r, char c)
         if (r->lex.in_token)
             end_token(r);
         if (c == '#') {
-            if (r->in_directive)
+            if (r->dir.in_directive)
                 fxrt__nff_end_directive(r); /* the rest of its line is a comment */
             r->lex.in_comment = 1;
             r->lex.hash_match = r->lex.line_blank; /* a directive is the first word of its line */
@@ -70,7 +70,7 @@ static void feed_char(reader *r, char c)
             r->lex.hash_line = r->lex.line;
             r->lex.hash_column = r->lex.column;
         }
-        if (c == '\n' && r->in_directive)
+        if (c == '\n' && r->dir.in_directive)
             fxrt__nff_end_directive(r);
         advance(r, c);
         return;
@@ -137,7 +137,7 @@ static void finish(reader *r)
         fxrt__nff_begin_directive(r); /* "#fxrt" at the very end: a directive without a word */
     if (r->lex.in_token && !r->failed)
         end_token(r);
-    if (r->in_directive)
+    if (r->dir.in_directive)
         fxrt__nff_end_directive(r);
     if (r->failed)
         return;
