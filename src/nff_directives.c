@@ -223,7 +223,8 @@ void fxrt__nff_directive_number(reader *r)
 {
     slot s;
     uint32_t index = r->dir.directive_have;
-    if (r->dir.directive == D_NONE || (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT)) {
+    if (r->dir.directive == D_NONE ||
+        (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT)) {
         fxrt__nff_fail(r, FXRT_NFF_EXTRA_NUMBERS, r->lex.token_line, r->lex.token_column);
         fxrt__nff_say(r, "number ");
         fxrt__nff_say_token(r);
