@@ -10,6 +10,7 @@ LIB_SRCS := \
 	src/fx_sqrt.c \
 	src/fx_exp.c \
 	src/fx_trig.c \
+	src/fx_decimal.c \
 	src/fx_parse.c \
 	src/vec.c \
 	src/intersect_sphere_plane.c \
@@ -28,6 +29,14 @@ LIB_SRCS := \
 	src/render.c \
 	src/ppm.c \
 	src/nff.c \
+	src/nff_lexer.c \
+	src/nff_number.c \
+	src/nff_entities.c \
+	src/nff_shapes.c \
+	src/nff_directives.c \
+	src/nff_scale.c \
+	src/nff_scene.c \
+	src/nff_message.c \
 	scenes/builtin.c \
 	scenes/whitted.c \
 	scenes/card.c \
