@@ -3,15 +3,19 @@
 # fxrt - a Whitted ray tracer in portable C99 with fixed-point arithmetic only.
 #
 #   make, make all       the library in three number types (build/libfxrt.a fixed,
-#                        build/libfxrt-float.a, build/libfxrt-double.a) and every
-#                        program: build/fxrt, build/fxrt-float, build/fxrt-double
-#                        (the renderer in each number type) and build/nff2c (an
-#                        NFF file as C tables, for a board)
-#   make libs            the three libraries only
+#                        build/libfxrt-float.a, build/libfxrt-double.a), the
+#                        built-in scenes' archives (build/libfxrt_scenes.a,
+#                        -float, -double) and every program: build/fxrt,
+#                        build/fxrt-float, build/fxrt-double (the renderer in each
+#                        number type) and build/nff2c (an NFF file as C tables)
+#   make libs            the three libraries and the three scene archives only
 #   make tools           the four programs only
 #   make run             renders the default scene to out/whitted.ppm
 #   make test            installs what is missing (apt-get, as root), builds
 #                        everything, runs every test; ends with "N passed, N failed"
+#                        (and "N skipped": the SPD tests, without the SPD files)
+#   make check           the fast loop: the fixed and double unit tests and the
+#                        image tests only (no apt-get, QEMU, fuzzing, sanitizers)
 #   make test-binaries   the GoogleTest binaries of every configuration
 #                        (build/test-NAME/fxrt_tests), without running them
 #   make image-tests     the programs and build/image-tests/fxrt_image_tests,
@@ -36,6 +40,8 @@
 #   make print-boards    the boards' names; make print-qemu-BOARD a board's QEMU
 #   make print-warnings  the C compiler's warning flags; make print-asan-flags
 #                        the sanitizers' flags (for scripts)
+#   make print-VAR       a make variable's value, e.g. make print-LIB_SRCS,
+#                        print-SCENE_SRCS, print-TOOL_SRCS, print-SPD_DIR
 #   make help            this list
 #   make clean
 #
@@ -58,9 +64,12 @@ include ports/ports.mk
 
 B := build
 HOST_OPT := -O2
+# The SPD scenes (read-only test data, never copied into the project): the
+# tests, checks and benchmarks that need them skip, saying so, when absent.
+SPD_DIR := $(or $(FXRT_SPD_DIR),../shared/spd)
 DEPFLAGS = -MMD -MP
 
-.PHONY: print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
+.PHONY: check print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -80,6 +89,10 @@ LIB_fixed := $(B)/libfxrt.a
 LIB_float := $(B)/libfxrt-float.a
 LIB_double := $(B)/libfxrt-double.a
 
+SCENES_fixed := $(B)/libfxrt_scenes.a
+SCENES_float := $(B)/libfxrt_scenes-float.a
+SCENES_double := $(B)/libfxrt_scenes-double.a
+
 TOOL_fixed := $(B)/fxrt
 TOOL_float := $(B)/fxrt-float
 TOOL_double := $(B)/fxrt-double
@@ -91,16 +104,19 @@ $(B)/lib-$(1)/%.o: %.c
 $(LIB_$(1)): $(LIB_SRCS:%.c=$(B)/lib-$(1)/%.o)
 	@rm -f $$@
 	$(AR) rcs $$@ $$^
-$(TOOL_$(1)): $(TOOL_SRCS:%.c=$(B)/lib-$(1)/%.o) $(LIB_$(1))
+$(SCENES_$(1)): $(SCENE_SRCS:%.c=$(B)/lib-$(1)/%.o)
+	@rm -f $$@
+	$(AR) rcs $$@ $$^
+$(TOOL_$(1)): $(TOOL_SRCS:%.c=$(B)/lib-$(1)/%.o) $(SCENES_$(1)) $(LIB_$(1))
 	$(CC) $(HOST_OPT) $$^ -o $$@ -pthread -lm
 endef
 $(foreach t,fixed float double,$(eval $(call HOST_LIB,$(t))))
 
 NFF2C := $(B)/nff2c
-$(NFF2C): $(NFF2C_SRCS:%.c=$(B)/lib-fixed/%.o) $(LIB_fixed)
+$(NFF2C): $(NFF2C_SRCS:%.c=$(B)/lib-fixed/%.o) $(SCENES_fixed) $(LIB_fixed)
 	$(CC) $(HOST_OPT) $^ -o $@ -pthread -lm
 
-libs: $(LIB_fixed) $(LIB_float) $(LIB_double)
+libs: $(LIB_fixed) $(LIB_float) $(LIB_double) $(SCENES_fixed) $(SCENES_float) $(SCENES_double)
 tools: $(TOOL_fixed) $(TOOL_float) $(TOOL_double) $(NFF2C)
 
 # ---- cross objects: every CPU in the fixed and the float build --------------
@@ -110,7 +126,7 @@ $(B)/cross/$(1)-$(2)/%.o: %.c
 	@mkdir -p $$(@D)
 	$(CROSS_CC_$(1)) $(WARNINGS) $(CROSS_OPT_$(1)) $(CROSS_FLAGS_$(1)) $(NUMBER_$(2)) $(DEPFLAGS) \
 		-Iinclude -Isrc -c $$< -o $$@
-CROSS_OBJS += $(LIB_SRCS:%.c=$(B)/cross/$(1)-$(2)/%.o)
+CROSS_OBJS += $(LIB_SRCS:%.c=$(B)/cross/$(1)-$(2)/%.o) $(SCENE_SRCS:%.c=$(B)/cross/$(1)-$(2)/%.o)
 endef
 $(foreach c,$(CROSS_CPUS),$(foreach t,fixed float,$(eval $(call CROSS_BUILD,$(c),$(t)))))
 
@@ -128,21 +144,21 @@ BOARD_INCLUDES = -Iinclude -Isrc -Ihost_tests -Iports
 # board, program, its sources, number type (fixed or float), more flags for them.
 # The library is the board CPU's cross objects of that number type: the same
 # flags, compiled once for every program of the CPU.
+BOARD_LIB_OBJS = $(patsubst %.c,$(B)/cross/$(BOARD_CPU_$(1))-$(2)/%.o,$(LIB_SRCS) $(SCENE_SRCS))
 define BOARD_PROGRAM
-$(B)/board/$(1)/$(2).elf: $(3) $(LIB_SRCS:%.c=$(B)/cross/$(BOARD_CPU_$(1))-$(4)/%.o) \
+$(B)/board/$(1)/$(2).elf: $(3) $(call BOARD_LIB_OBJS,$(1),$(4)) \
 		ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h mk/cross.mk $(wildcard include/*.h src/*.h host_tests/*.h)
 	@mkdir -p $$(@D)
 	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT_$(BOARD_CPU_$(1))) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) \
 		$(NUMBER_$(4)) $(5) -DBOARD_NS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u $(BOARD_INCLUDES) \
-		$(3) $(LIB_SRCS:%.c=$(B)/cross/$(BOARD_CPU_$(1))-$(4)/%.o) ports/$(BOARD_ARCH_$(1))/counter.c \
+		$(3) $(call BOARD_LIB_OBJS,$(1),$(4)) ports/$(BOARD_ARCH_$(1))/counter.c \
 		$(call BOARD_LDFLAGS,$(1)) -o $$@
 BOARD_ELFS += $(B)/board/$(1)/$(2).elf
 endef
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-fixed,ports/demo.c,fixed,)))
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-float,ports/demo.c,float,)))
 # The demo with an SPD scene from flash: nff2c's tables of BOARD_NFF_SCENE, with
-# its BVH (when the SPD files are there: FXRT_SPD_DIR, default ../shared/spd).
-SPD_DIR := $(or $(FXRT_SPD_DIR),../shared/spd)
+# its BVH (when the SPD files are there).
 BOARD_NFF_SCENE := balls_2
 ifneq ($(wildcard $(SPD_DIR)/$(BOARD_NFF_SCENE).nff),)
 $(B)/scenes/$(BOARD_NFF_SCENE).c: $(SPD_DIR)/$(BOARD_NFF_SCENE).nff $(NFF2C)
@@ -157,6 +173,9 @@ boards board-programs: $(BOARD_ELFS)
 
 print-warnings:
 	@echo $(WARNINGS)
+# make print-VAR: the value of VAR, for scripts (make -s print-LIB_SRCS).
+print-%:
+	@echo $($*)
 
 print-boards:
 	@echo $(BOARDS)
@@ -178,13 +197,11 @@ bench-kernels: board-programs
 bench-boards: boards cross-objects
 	@BOARD_NFF_SCENE=$(BOARD_NFF_SCENE) scripts/bench_boards.sh $(BOARDS)
 
-# The NFF reader's speed on the desktop (fixed build): FXRT_SPD_DIR names the
-# SPD files (default ../shared/spd).
-FXRT_SPD_DIR ?= ../shared/spd
+# The NFF reader's speed on the desktop (fixed build), on the SPD files.
 $(B)/nff-speed: bench/nff_speed.c $(LIB_fixed)
 	$(CC) $(WARNINGS) $(HOST_OPT) -Iinclude $^ -o $@ -lm
 bench-nff: $(B)/nff-speed
-	$(B)/nff-speed $(sort $(wildcard $(FXRT_SPD_DIR)/*.nff)) scenes/*.nff
+	$(B)/nff-speed $(sort $(wildcard $(SPD_DIR)/*.nff)) scenes/*.nff
 
 # fxrt (fixed, float, double) against POV-Ray 3.7 on the SPD scenes, one thread,
 # the median of RUNS rounds (scripts/bench.py), after installing POV-Ray and GNU
@@ -231,12 +248,44 @@ TC_double-asan := $(CC) $(CXX) $(SANITIZE) $(NUMBER_double)
 # (exhaustive kernel checks against references, brute-force BVH comparisons)
 # keep the library's level.  (test file stem, flags)
 TEST_CODE_AT_LIBRARY_LEVEL := test_arith test_sqrt test_exp test_bvh test_intersect
-TEST_CODE_FLAGS = $(if $(filter $(1),$(TEST_CODE_AT_LIBRARY_LEVEL)),$(2),$(patsubst -O2,-O1,$(patsubst -O1,-O0,$(2))))
+TEST_CODE_FLAGS = $(if $(filter $(1),$(TEST_CODE_AT_LIBRARY_LEVEL) unity-lib),$(2),$(patsubst -O2,-O1,$(patsubst -O1,-O0,$(2))))
+
+# The test files are compiled a few to a translation unit (unity builds): the
+# GoogleTest headers, most of a small test file's compile time, are read once
+# per unit.  build/unity/lib.cpp includes the files of TEST_CODE_AT_LIBRARY_LEVEL,
+# build/unity/rest.cpp every other file of TEST_SRCS but those of TEST_OWN_UNIT,
+# which are compiled alone: their file-local helpers share names with other
+# files' (the compiler says so when two files in one unit collide).
+TEST_OWN_UNIT := test_nff test_distribution test_ray_tree
+TEST_STEMS := $(TEST_SRCS:host_tests/%.cpp=%)
+UNITY_lib := $(filter $(TEST_CODE_AT_LIBRARY_LEVEL),$(TEST_STEMS))
+UNITY_rest := $(filter-out $(TEST_CODE_AT_LIBRARY_LEVEL) $(TEST_OWN_UNIT),$(TEST_STEMS))
+TEST_UNITS := unity-lib unity-rest $(filter $(TEST_OWN_UNIT),$(TEST_STEMS))
+# (rewritten only when its list changes: the units are not recompiled for an
+# unrelated edit of the Makefile)
+# (static pattern rules: no chain of implicit rules reaches them)
+$(B)/unity/lib.cpp $(B)/unity/rest.cpp: $(B)/unity/%.cpp: Makefile mk/sources.mk
+	@mkdir -p $(@D)
+	@printf '#include "host_tests/%s.cpp"\n' $(UNITY_$*) >$@.new
+	@if cmp -s $@.new $@; then rm $@.new; else mv $@.new $@; fi
+
+# A configuration's library objects are those of build/lib-TYPE (fixed, float,
+# double) or build/asan/lib-TYPE (the sanitized ones) when its compiler and flags
+# are the same; it compiles its own otherwise (clang, the narrow options).
+ASAN_B := $(B)/asan
+ASAN_FLAGS := $(SANITIZE)
+TEST_LIB_fixed := $(B)/lib-fixed
+TEST_LIB_float := $(B)/lib-float
+TEST_LIB_double := $(B)/lib-double
+TEST_LIB_fixed-asan := $(ASAN_B)/lib-fixed
+TEST_LIB_float-asan := $(ASAN_B)/lib-float
+TEST_LIB_double-asan := $(ASAN_B)/lib-double
 
 define TEST_CONFIG
 $(1)_CC := $(word 1,$(TC_$(1)))
 $(1)_CXX := $(word 2,$(TC_$(1)))
 $(1)_FLAGS := $(wordlist 3,99,$(TC_$(1)))
+$(1)_LIB := $(or $(TEST_LIB_$(1)),$(B)/test-$(1)/lib)
 $(B)/test-$(1)/lib/%.o: %.c
 	@mkdir -p $$(@D)
 	$$($(1)_CC) $(WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
@@ -244,11 +293,15 @@ $(B)/test-$(1)/%.o: host_tests/%.cpp
 	@mkdir -p $$(@D)
 	$$($(1)_CXX) $(CXX_WARNINGS) $$(call TEST_CODE_FLAGS,$$*,$$($(1)_FLAGS)) $(DEPFLAGS) -Iinclude -Isrc -Ihost_tests \
 		-DFXRT_TEST_CONFIG='"$(1)"' -c $$< -o $$@
+$(B)/test-$(1)/unity-lib.o $(B)/test-$(1)/unity-rest.o: $(B)/test-$(1)/unity-%.o: $(B)/unity/%.cpp
+	@mkdir -p $$(@D)
+	$$($(1)_CXX) $(CXX_WARNINGS) $$(call TEST_CODE_FLAGS,unity-$$*,$$($(1)_FLAGS)) $(DEPFLAGS) -I. -Iinclude -Isrc -Ihost_tests \
+		-DFXRT_TEST_CONFIG='"$(1)"' -c $$< -o $$@
 $(B)/test-$(1)/c/%.o: host_tests/%.c
 	@mkdir -p $$(@D)
 	$$($(1)_CC) $(WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Ihost_tests -c $$< -o $$@
-$(B)/test-$(1)/fxrt_tests: $(LIB_SRCS:%.c=$(B)/test-$(1)/lib/%.o) \
-		$(TEST_SRCS:host_tests/%.cpp=$(B)/test-$(1)/%.o) \
+$(B)/test-$(1)/fxrt_tests: $$(patsubst %.c,$$($(1)_LIB)/%.o,$(LIB_SRCS) $(SCENE_SRCS)) \
+		$(TEST_UNITS:%=$(B)/test-$(1)/%.o) \
 		$(TEST_C_SRCS:host_tests/%.c=$(B)/test-$(1)/c/%.o)
 	$$($(1)_CXX) $$($(1)_FLAGS) $$^ -o $$@ -lgtest -pthread
 TEST_BINARIES += $(B)/test-$(1)/fxrt_tests
@@ -259,13 +312,18 @@ test-binaries: $(TEST_BINARIES)
 
 # Fuzzing with libFuzzer (clang): the NFF reader, and a fuzzed scene rendered in
 # the fixed build with and without its BVH, under ASan and UBSan.
-FUZZ_FLAGS := $(WARNINGS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+# The library's objects are compiled once for both targets, with libFuzzer's
+# coverage instrumentation (fuzzer-no-link); each target links libFuzzer itself.
+FUZZ_FLAGS := $(WARNINGS) -g -O1 -fsanitize=address,undefined -fno-sanitize-recover=all \
 	$(NUMBER_fixed) -Iinclude -Isrc
 FUZZ_BINARIES := $(B)/fuzz/fuzz_nff $(B)/fuzz/fuzz_render
 FUZZ_SECONDS ?= 600
-$(B)/fuzz/fuzz_%: fuzz/fuzz_%.c $(LIB_SRCS) $(wildcard include/*.h src/*.h)
+$(B)/fuzz/lib/%.o: %.c
 	@mkdir -p $(@D)
-	clang $(FUZZ_FLAGS) $< $(LIB_SRCS) -o $@
+	clang $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link $(DEPFLAGS) -c $< -o $@
+$(B)/fuzz/fuzz_%: fuzz/fuzz_%.c $(LIB_SRCS:%.c=$(B)/fuzz/lib/%.o) $(wildcard include/*.h src/*.h)
+	@mkdir -p $(@D)
+	clang $(FUZZ_FLAGS) -fsanitize=fuzzer $< $(LIB_SRCS:%.c=$(B)/fuzz/lib/%.o) -o $@
 fuzz-binaries: $(FUZZ_BINARIES)
 fuzz: fuzz-binaries
 	scripts/fuzz.sh $(FUZZ_SECONDS)
@@ -282,14 +340,12 @@ image-tests: $(B)/image-tests/fxrt_image_tests tools
 # names, the library objects in folders of their own, and the fixed library
 # build/asan/libfxrt.a for the render program check_nff2c.sh links with nff2c's
 # tables.  -g1: the reports need only file and line, and full debug information
-# took about a third longer to compile.
-ASAN_B := $(B)/asan
-ASAN_FLAGS := $(SANITIZE) -g1
+# took about a third longer to compile (SANITIZE has -g1).
 define ASAN_BUILD
 $(ASAN_B)/lib-$(1)/%.o: %.c
 	@mkdir -p $$(@D)
 	$(CC) $(WARNINGS) $(ASAN_FLAGS) $(NUMBER_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
-$(ASAN_B)/$(notdir $(TOOL_$(1))): $(TOOL_SRCS:%.c=$(ASAN_B)/lib-$(1)/%.o) $(LIB_SRCS:%.c=$(ASAN_B)/lib-$(1)/%.o)
+$(ASAN_B)/$(notdir $(TOOL_$(1))): $(patsubst %.c,$(ASAN_B)/lib-$(1)/%.o,$(TOOL_SRCS) $(SCENE_SRCS) $(LIB_SRCS))
 	$(CC) $(ASAN_FLAGS) $$^ -o $$@ -pthread -lm
 ASAN_TOOLS += $(ASAN_B)/$(notdir $(TOOL_$(1)))
 endef
@@ -297,9 +353,12 @@ $(foreach t,fixed float double,$(eval $(call ASAN_BUILD,$(t))))
 $(ASAN_B)/libfxrt.a: $(LIB_SRCS:%.c=$(ASAN_B)/lib-fixed/%.o)
 	@rm -f $@
 	$(AR) rcs $@ $^
-$(ASAN_B)/nff2c: $(NFF2C_SRCS:%.c=$(ASAN_B)/lib-fixed/%.o) $(ASAN_B)/libfxrt.a
+$(ASAN_B)/libfxrt_scenes.a: $(SCENE_SRCS:%.c=$(ASAN_B)/lib-fixed/%.o)
+	@rm -f $@
+	$(AR) rcs $@ $^
+$(ASAN_B)/nff2c: $(NFF2C_SRCS:%.c=$(ASAN_B)/lib-fixed/%.o) $(ASAN_B)/libfxrt_scenes.a $(ASAN_B)/libfxrt.a
 	$(CC) $(ASAN_FLAGS) $^ -o $@ -pthread -lm
-asan-tools: $(ASAN_TOOLS) $(ASAN_B)/nff2c $(ASAN_B)/libfxrt.a
+asan-tools: $(ASAN_TOOLS) $(ASAN_B)/nff2c $(ASAN_B)/libfxrt.a $(ASAN_B)/libfxrt_scenes.a
 print-asan-flags:
 	@echo $(ASAN_FLAGS)
 
@@ -307,6 +366,12 @@ print-asan-flags:
 test:
 	@scripts/install_deps.sh
 	@scripts/run_tests.sh $(TEST_CONFIGS)
+
+# The fast loop: the unit tests of CHECK_CONFIGS and the image tests, built and
+# run as make test does them; nothing installed, no QEMU, fuzzing or sanitizers.
+CHECK_CONFIGS := fixed double
+check:
+	@scripts/run_tests.sh --quick $(CHECK_CONFIGS)
 
 accuracy-table: $(B)/test-fixed/fxrt_tests
 	FXRT_ACCURACY_TABLE=$(B)/accuracy.md $(B)/test-fixed/fxrt_tests --gtest_brief=1

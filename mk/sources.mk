@@ -23,7 +23,11 @@ LIB_SRCS := \
 	src/camera.c \
 	src/render.c \
 	src/ppm.c \
-	src/nff.c \
+	src/nff.c
+
+# The built-in scenes: their own archive (build/libfxrt_scenes.a, -float,
+# -double), for the programs that use them; the library does not need them.
+SCENE_SRCS := \
 	scenes/builtin.c \
 	scenes/whitted.c \
 	scenes/card.c \

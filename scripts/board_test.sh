@@ -7,6 +7,8 @@
 # that differs.  A case is "SCENE WxH SAMPLING [X,Y]": SAMPLING is given to both
 # as --sampling (center, corners, grid:N), or `default` for none, the scene's own
 # (grid 4 for soft).  Usage: board_test.sh [--one BOARD CASE | --cases] BOARD...
+# The SPD scene's cases, without the SPD files: --one exits 77 (skipped, as
+# run_tests.sh counts it), the run of every case says so and goes on.
 set -u
 cd "$(dirname "$0")/.."
 out=build/board-test
@@ -22,7 +24,7 @@ cases+=("soft 40x30 grid:2" "prism 48x36 grid:2" "soft 20x15 default")
 # files are there; the desktop renders the NFF file itself.
 spd_dir=${SPD_DIR:-${FXRT_SPD_DIR:-../shared/spd}}
 nff_scene=${BOARD_NFF_SCENE:-balls_2}
-[ -f "$spd_dir/$nff_scene.nff" ] && cases+=("$nff_scene 64x64 center" "$nff_scene 64x64 corners")
+cases+=("$nff_scene 64x64 center" "$nff_scene 64x64 corners")
 # The ray tree of a pixel on the glass sphere, printed by the board over
 # semihosting: the same lines as the desktop's fxrt --ray-tree.
 cases+=("whitted 80x60 center 50,27")
@@ -78,6 +80,9 @@ run_case() { # board scene size sampling [pixel]: 0 when the board's file equals
     [ "$sampling" = default ] && sampling_args=()
     if [ "$scene" = "$nff_scene" ]; then
         program=demo-nff-fixed source=("$spd_dir/$scene.nff")
+        if [ ! -f "$spd_dir/$scene.nff" ]; then
+            echo "$board: $name: skipped, the SPD files are not in $spd_dir"; return 77
+        fi
     fi
     # rendered each time: a reference kept from an earlier build would test that one
     build/fxrt "${source[@]}" --size "$size" "${sampling_args[@]}" -o "$desk" || return 1
@@ -105,7 +110,9 @@ status=0
 for board in "$@"; do
     for c in "${cases[@]}"; do
         read -r scene size sampling pixel <<<"$c"
-        run_case "$board" "$scene" "$size" "$sampling" "$pixel" || status=1
+        run_case "$board" "$scene" "$size" "$sampling" "$pixel"
+        rc=$?
+        [ $rc = 0 ] || [ $rc = 77 ] || status=1
     done
 done
 exit $status

@@ -5,15 +5,23 @@
 # and by clang at -O0, -O2 and -Os renders every built-in scene (centre and
 # corner sampling) to the same files as build/fxrt.  (The board test compares
 # the boards with build/fxrt in the same way.)  Usage: check_determinism.sh
+# (after make libs tools: build/fxrt and the archives)
 set -eu
 cd "$(dirname "$0")/.."
-warnings=$(make --no-print-directory -s print-warnings)
-srcs=$(sed -n 's/^\t\(src\/[a-z_0-9]*\.c\|scenes\/[a-z_0-9]*\.c\).*/\1/p' mk/sources.mk)
-tools=$(sed -n 's/^TOOL_SRCS := //p' mk/sources.mk)
+mk() { make --no-print-directory -s "print-$1"; }
+warnings=$(mk warnings)
+srcs="$(mk LIB_SRCS) $(mk SCENE_SRCS)"
+tools=$(mk TOOL_SRCS)
 out=build/determinism
 mkdir -p "$out"
-scenes=$(build/fxrt --help | sed -n 's/^ \{24\}\([a-z]*\) .*/\1/p')
-[ -n "$scenes" ] || { echo "check_determinism: no built-in scenes in fxrt --help" >&2; exit 1; }
+# the built-in scenes' names, from the scene archive's own list (fxrt_builtin_at)
+printf '%s\n' '#include <stdio.h>' '#include "fxrt_builtin.h"' \
+    'int main(void) { uint32_t i; for (i = 0; fxrt_builtin_at(i); i++) puts(fxrt_builtin_at(i)->name); return 0; }' \
+    >"$out/names.c"
+# shellcheck disable=SC2086 # word lists
+gcc $warnings -Iinclude "$out/names.c" build/libfxrt_scenes.a build/libfxrt.a -o "$out/names" -lm
+scenes=$("$out/names")
+[ -n "$scenes" ] || { echo "check_determinism: no built-in scenes" >&2; exit 1; }
 render() { # program, directory: every scene and sampling mode into the directory
     mkdir -p "$2"
     for s in $scenes; do
@@ -24,12 +32,23 @@ render() { # program, directory: every scene and sampling mode into the director
 }
 render build/fxrt "$out/reference"
 status=0
+# the six builds, two at a time
 for cc in gcc clang; do
+    pids=()
     for opt in -O0 -O2 -Os; do
         dir=$out/$cc$opt
         mkdir -p "$dir"
         # shellcheck disable=SC2086 # word lists
-        $cc $warnings $opt -DFXRT_NUMBER=0 -Iinclude -Isrc $srcs $tools -o "$dir/fxrt" -pthread -lm
+        $cc $warnings $opt -DFXRT_NUMBER=0 -Iinclude -Isrc $srcs $tools -o "$dir/fxrt" -pthread -lm &
+        pids+=($!)
+        [ ${#pids[@]} -lt 2 ] || { wait "${pids[0]}" || status=1; pids=("${pids[@]:1}"); }
+    done
+    for p in "${pids[@]}"; do wait "$p" || status=1; done
+done
+[ $status = 0 ] || { echo "check_determinism: a build failed" >&2; exit 1; }
+for cc in gcc clang; do
+    for opt in -O0 -O2 -Os; do
+        dir=$out/$cc$opt
         render "$dir/fxrt" "$dir/images"
         for f in "$out"/reference/*.ppm; do
             if ! cmp -s "$f" "$dir/images/$(basename "$f")"; then

@@ -3,11 +3,13 @@
 # SPDX-FileCopyrightText: 2026 the fxrt authors
 # examples/minimal.c, static_scene.c and test_intersection.c, each under 80
 # lines, build with the strict warnings (gcc and clang) against build/libfxrt.a
-# and run: minimal renders a built-in scene through a byte sink, static_scene exits 0 (every row of its RGB565 render came, in order, and the
+# and the built-in scenes' build/libfxrt_scenes.a, and run: minimal renders a built-in scene through a byte sink, static_scene exits 0 (every row of its RGB565 render came, in order, and the
 # picture is not all one colour), test_intersection's asserts hold.  And
 # test_intersection tests something: built against sphere and polygon routines
 # that are each wrong in one way (a hit 1/100 farther, the sides or the far
-# limit ignored), it fails every time.  Needs make libs.
+# limit ignored), it fails every time.  And the scenes are in their own archive:
+# build/libfxrt.a defines no built-in scene, so minimal.c (which renders one)
+# does not link without build/libfxrt_scenes.a.  Needs make libs.
 set -eu
 cd "$(dirname "$0")/.."
 warnings=$(make --no-print-directory -s print-warnings)
@@ -18,10 +20,19 @@ for example in minimal static_scene test_intersection; do
     [ "$lines" -lt 80 ] || { echo "examples/$example.c has $lines lines, not under 80" >&2; exit 1; }
     for cc in gcc clang; do
         # shellcheck disable=SC2086
-        $cc $warnings -Iinclude "examples/$example.c" build/libfxrt.a -o "$tmp/$example-$cc"
+        $cc $warnings -Iinclude "examples/$example.c" build/libfxrt_scenes.a build/libfxrt.a -o "$tmp/$example-$cc"
         "$tmp/$example-$cc" || { echo "examples/$example.c built with $cc exits $?" >&2; exit 1; }
     done
 done
+if nm -g --defined-only build/libfxrt.a | grep -q ' fxrt_builtin_'; then
+    echo "build/libfxrt.a defines built-in scenes; they belong in build/libfxrt_scenes.a" >&2; exit 1
+fi
+# shellcheck disable=SC2086
+if gcc $warnings -Iinclude examples/minimal.c build/libfxrt.a -o "$tmp/minimal-no-scenes" 2>/dev/null; then
+    echo "examples/minimal.c links without build/libfxrt_scenes.a: the scenes are in build/libfxrt.a" >&2; exit 1
+fi
+nm -g --defined-only build/libfxrt_scenes.a | grep -q ' fxrt_builtin_at$' ||
+    { echo "build/libfxrt_scenes.a does not define fxrt_builtin_at" >&2; exit 1; }
 
 # the routines made wrong: MUTANT 0 adds 1/100 to the hit's distance, 1 makes
 # every surface two-sided, 2 ignores the far limit

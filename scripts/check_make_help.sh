@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 the fxrt authors
 # make help lists every target: each .PHONY target and each pattern rule's
-# (board-run-BOARD, print-qemu-BOARD) is named as "make TARGET" in its output,
+# (board-run-BOARD, print-qemu-BOARD, print-VAR: the part before % and a name
+# in capitals) is named as "make TARGET" in its output,
 # the Makefile's top comment; and plain `make` (the default goal) builds every
 # program: build/fxrt, build/fxrt-float, build/fxrt-double and build/nff2c.
 set -eu
@@ -10,11 +11,17 @@ cd "$(dirname "$0")/.."
 help=$(make --no-print-directory -s help)
 missing=0
 phony=$(sed -n 's/^\.PHONY:[[:space:]]*//p' Makefile mk/*.mk ports/ports.mk)
-patterns=$(sed -n 's/^\([a-z][a-z0-9-]*\)%:.*/\1BOARD/p' Makefile)
+patterns=$(sed -n 's/^\([a-z][a-z0-9-]*\)%:.*/\1/p' Makefile)
 [ -n "$phony" ] || { echo "check_make_help: no .PHONY line found"; exit 1; }
-for t in $phony $patterns; do
+for t in $phony; do
     if ! grep -Eq "make $t([^A-Za-z0-9-]|$)" <<<"$help"; then
         echo "check_make_help: make help does not name 'make $t'"
+        missing=1
+    fi
+done
+for t in $patterns; do
+    if ! grep -Eq "make $t[A-Z]+([^A-Za-z0-9-]|$)" <<<"$help"; then
+        echo "check_make_help: make help does not name 'make ${t}NAME'"
         missing=1
     fi
 done

@@ -15,6 +15,9 @@
 # (The board test renders nff2c's balls_2 on every board, byte for byte as the
 # desktop.)  Needs make libs tools.
 #
+# Without the SPD files (FXRT_SPD_DIR, default ../shared/spd) the rest runs and
+# the script then exits 77: skipped, as run_tests.sh counts it.
+#
 # FXRT_BIN_DIR names the folder of nff2c, fxrt and libfxrt.a (default build;
 # build/asan for the sanitized ones of make asan-tools), FXRT_RENDER_FLAGS the
 # flags nff2c_render is compiled and linked with (default -O2; the sanitizer
@@ -32,6 +35,11 @@ warnings=$(make --no-print-directory -s print-warnings)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 n=0
+have_spd=0
+[ -f "$spd/balls_1.nff" ] && [ -f "$spd/gears_1.nff" ] && have_spd=1
+# a valid scene for the error paths: an SPD one when there, or the directives' file
+valid=host_tests/nff_distribution.nff
+[ $have_spd = 0 ] || valid=$spd/balls_1.nff
 compiles() { # C file, its name, all|gcc, nff2c's arguments: compiles it with gcc,
              # and with all also with clang, for the host float build and for
              # Cortex-M0; or checks that DIR/nff2c writes the same file
@@ -52,7 +60,7 @@ compiles() { # C file, its name, all|gcc, nff2c's arguments: compiles it with gc
 }
 size=48x48 # small: the --no-bvh tables test every primitive for every ray
 for f in "$spd"/*_1.nff; do
-    [ -f "$f" ] || { echo "check_nff2c: no SPD files in $spd (set FXRT_SPD_DIR)"; exit 1; }
+    [ $have_spd = 1 ] || break
     name=$(basename "$f" .nff)
     "$bin/nff2c" "$f" -o "$tmp/$name.c"
     "$bin/nff2c" --no-bvh "$f" -o "$tmp/$name-nobvh.c"
@@ -66,7 +74,7 @@ for f in "$spd"/*_1.nff; do
     gcc $warnings $render_flags -Iinclude -DNFF2C_SCENE="fxrt_builtin_$name" -c host_tests/nff2c_render.c \
         -o "$tmp/$name-render.o"
     for tables in "$name" "$name-nobvh"; do
-        gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$tables.c" "$bin/libfxrt.a" \
+        gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$tables.c" "$bin/libfxrt_scenes.a" "$bin/libfxrt.a" \
             -o "$tmp/$tables-render" -lm
         "$tmp/$tables-render" ${size%x*} ${size#*x} center "$tmp/$tables.ppm" >/dev/null 2>"$tmp/err" ||
             { echo "check_nff2c: $tables: $(cat "$tmp/err")"; exit 1; }
@@ -85,7 +93,7 @@ grep -q "\.gloss = FX_CONST(40)" "$tmp/$name.c" && grep -q "\.abbe = FX_CONST(20
 compiles "$tmp/$name.c" "$name" all "$f"
 gcc $warnings $render_flags -Iinclude -DNFF2C_SCENE="fxrt_builtin_$name" -c host_tests/nff2c_render.c \
     -o "$tmp/$name-render.o"
-gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$name.c" "$bin/libfxrt.a" -o "$tmp/$name-render" -lm
+gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$name.c" "$bin/libfxrt_scenes.a" "$bin/libfxrt.a" -o "$tmp/$name-render" -lm
 for sampling in center grid; do
     "$bin/fxrt" "$f" --size $size --sampling "$sampling$([ $sampling = grid ] && echo :2)" -o "$tmp/$name-desktop.ppm"
     "$tmp/$name-render" ${size%x*} ${size#*x} $sampling "$tmp/$name.ppm" >/dev/null 2>"$tmp/err" ||
@@ -100,11 +108,12 @@ n=$((n + 1))
 # without them) show only in the counts
 f="$spd/gears_1.nff"
 name=gears_1_spd
+if [ $have_spd = 1 ]; then
 "$bin/nff2c" --spd --name "$name" "$f" -o "$tmp/$name.c"
 compiles "$tmp/$name.c" "$name" gcc --spd --name "$name" "$f"
 gcc $warnings $render_flags -Iinclude -DNFF2C_SCENE="fxrt_builtin_$name" -c host_tests/nff2c_render.c \
     -o "$tmp/$name-render.o"
-gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$name.c" "$bin/libfxrt.a" -o "$tmp/$name-render" -lm
+gcc $warnings $render_flags -Iinclude "$tmp/$name-render.o" "$tmp/$name.c" "$bin/libfxrt_scenes.a" "$bin/libfxrt.a" -o "$tmp/$name-render" -lm
 "$bin/fxrt" "$f" --spd --size $size --stats -o "$tmp/$name-desktop.ppm" 2>"$tmp/$name-desktop.stats"
 "$tmp/$name-render" ${size%x*} ${size#*x} corners "$tmp/$name.ppm" >"$tmp/$name.stats" 2>"$tmp/err" ||
     { echo "check_nff2c: $name: $(cat "$tmp/err")"; exit 1; }
@@ -118,6 +127,7 @@ for count in primary_rays primary_hits shadow_rays reflected_rays refracted_rays
                "$(grep "^$count: " "$tmp/$name.stats") against $(grep "^$count: " "$tmp/$name-desktop.stats")"; exit 1; }
 done
 n=$((n + 1))
+fi
 # the render program with clang's strict warnings too (the loop builds it with gcc)
 [ -n "$same_as" ] ||
     clang $warnings -Iinclude -DNFF2C_SCENE=fxrt_builtin_balls_1 -c host_tests/nff2c_render.c -o "$tmp/render-clang.o"
@@ -143,13 +153,13 @@ set -e
 grep -q "unknown_keyword.nff:[0-9]*:[0-9]*: " "$tmp/err" || { echo "check_nff2c: no line:column in: $(cat "$tmp/err")"; exit 1; }
 [ ! -e "$tmp/bad.c" ] && [ ! -e "$tmp/bad.c.tmp" ] || { echo "check_nff2c: a bad file left output"; exit 1; }
 set +e
-"$bin/nff2c" --name 9lives "$spd/balls_1.nff" >/dev/null 2>&1; rc=$?
+"$bin/nff2c" --name 9lives "$valid" >/dev/null 2>&1; rc=$?
 set -e
 [ $rc -eq 2 ] || { echo "check_nff2c: a bad --name gave exit $rc, not 2"; exit 1; }
 # an output that cannot be created, after the scene and its tree are loaded
 # (under LeakSanitizer: they must be freed on this path too)
 set +e
-"$bin/nff2c" "$spd/balls_1.nff" -o "$tmp/no-such-dir/balls_1.c" 2>"$tmp/err"; rc=$?
+"$bin/nff2c" "$valid" -o "$tmp/no-such-dir/balls_1.c" 2>"$tmp/err"; rc=$?
 set -e
 [ $rc -eq 1 ] && grep -q "cannot create" "$tmp/err" ||
     { echo "check_nff2c: an output that cannot be created gave exit $rc: $(cat "$tmp/err")"; exit 1; }
@@ -159,4 +169,8 @@ if [ -n "$same_as" ]; then
 else
     echo "check_nff2c: $n scenes compile (the SPD ones for host fixed, clang, float and Cortex-M0, and render"\
          "from the tables, with and without their BVH, as fxrt does at $size); errors refused"
+fi
+if [ $have_spd = 0 ]; then
+    echo "check_nff2c: skipped the SPD scenes: they are not in $spd (set FXRT_SPD_DIR)"
+    exit 77
 fi

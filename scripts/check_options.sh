@@ -40,7 +40,7 @@ else
 fi
 # every documented non-default value builds the library with the strict warnings
 warnings=$(make --no-print-directory -s print-warnings)
-srcs=$(sed -n 's/^\t\(src\/[a-z_0-9]*\.c\).*/\1/p' mk/sources.mk)
+srcs=$(make --no-print-directory -s print-LIB_SRCS)
 for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
     bad=0
     for f in $srcs; do

@@ -30,7 +30,7 @@ for file in $files; do
         exit 1
     fi
     exe=build/$(basename "$file" .c)
-    gcc -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion -Wshadow -Iinclude "$file" build/libfxrt.a -o "$exe"
+    gcc -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion -Wshadow -Iinclude "$file" build/libfxrt_scenes.a build/libfxrt.a -o "$exe"
     "$exe"
     echo "$file matches the README, builds and runs"
 done

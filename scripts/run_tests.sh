@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 the fxrt authors
-# Builds and runs every test of fxrt and ends with one line "N passed, N failed".
-# Usage: run_tests.sh CONFIG...   (the host test configurations of the Makefile)
+# Builds and runs every test of fxrt and ends with one line "N passed, N failed"
+# (", N skipped" when some were).
+# Usage: run_tests.sh [--quick] CONFIG...   (host test configurations of the Makefile)
 # Each GoogleTest case counts as one test; so does each build and each check.
+# --quick (make check): only the unit tests of CONFIG... and the image tests.
+# A test that needs the SPD files (FXRT_SPD_DIR, default ../shared/spd) skips
+# without them: a GoogleTest case by GTEST_SKIP, a check by exiting 77.
 set -u
 cd "$(dirname "$0")/.."
+quick=0
+[ "${1:-}" = --quick ] && { quick=1; shift; }
 B=build
 passed=0 failed=0 skipped=0
 failures=()
@@ -16,8 +22,13 @@ check() { # name, command...: one test that passes when the command does
     local log="$B/logs/${name//[^A-Za-z0-9_.-]/_}.log"
     mkdir -p "$B/logs"
     local t0=$SECONDS
-    if "$@" >"$log" 2>&1; then
+    "$@" >"$log" 2>&1
+    local rc=$?
+    if [ $rc -eq 0 ]; then
         passed=$((passed + 1)); printf 'ok    %-52s %3ds\n' "$name" $((SECONDS - t0))
+    elif [ $rc -eq 77 ]; then
+        skipped=$((skipped + 1))
+        printf 'skip  %-52s %3ds  %s\n' "$name" $((SECONDS - t0)) "$(tail -n 1 "$log")"
     else
         failed=$((failed + 1)); failures+=("$name")
         printf 'FAIL  %-52s %3ds  (log: %s)\n' "$name" $((SECONDS - t0)) "$log"
@@ -66,6 +77,33 @@ gtest_binary() { # name, binary, xml report[, config[, VAR=value...]]: runs it (
 gtest() { # config of the library tests
     gtest_binary "host tests [$1]" "$B/test-$1/fxrt_tests" "$B/test-$1/results.xml" "$1"
 }
+
+summary() {
+    echo
+    if [ ${#failures[@]} -gt 0 ]; then
+        echo "failed: ${failures[*]}"
+    fi
+    if [ "$skipped" -gt 0 ]; then
+        echo "$passed passed, $failed failed, $skipped skipped"
+    else
+        echo "$passed passed, $failed failed"
+    fi
+    [ "$failed" -eq 0 ]
+}
+
+if [ $quick = 1 ]; then
+    echo "== build"
+    for cfg in "$@"; do
+        check "build: host tests [$cfg]" make --no-print-directory -j"$jobs" "$B/test-$cfg/fxrt_tests"
+    done
+    echo "== host tests"
+    for cfg in "$@"; do gtest "$cfg"; done
+    echo "== the programs, as a user runs them (images read with OpenImageIO)"
+    check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
+    gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
+    summary
+    exit
+fi
 
 echo "== build"
 check "build: host libraries (fixed, float, double)" make --no-print-directory -j"$jobs" libs
@@ -128,8 +166,6 @@ for board in $(make --no-print-directory -s print-boards); do
         check "board: $board renders $c as the desktop does" scripts/board_test.sh --one "$board" "$c"
     done
 done
-[ -f "${FXRT_SPD_DIR:-../shared/spd}/balls_2.nff" ] ||
-    echo "note  the SPD files are not in ${FXRT_SPD_DIR:-../shared/spd}: no board renders an SPD scene"
 
 echo "== documentation and promises"
 check "check: docs/ACCURACY.md's accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
@@ -146,13 +182,4 @@ else
     echo "note  ../shared/tools/audit not found next to the project: audit not run"
 fi
 
-echo
-if [ ${#failures[@]} -gt 0 ]; then
-    echo "failed: ${failures[*]}"
-fi
-if [ "$skipped" -gt 0 ]; then
-    echo "$passed passed, $failed failed, $skipped skipped"
-else
-    echo "$passed passed, $failed failed"
-fi
-[ "$failed" -eq 0 ]
+summary

@@ -17,7 +17,8 @@ side as a markdown table.
     spd_counts.py print   prints it only
 
 FXRT_BIN_DIR names the folder of fxrt (default build), FXRT_SPD_DIR the SPD files'
-(default ../shared/spd).
+(default ../shared/spd).  Without any of the six files, check exits 77: skipped,
+as run_tests.sh counts it.
 """
 import concurrent.futures
 import os
@@ -106,6 +107,9 @@ def main():
         sys.exit("usage: spd_counts.py check|write|print")
     fxrt = os.path.join(os.environ.get("FXRT_BIN_DIR", os.path.join(ROOT, "build")), "fxrt")
     spd_dir = os.environ.get("FXRT_SPD_DIR", os.path.join(ROOT, "..", "shared", "spd"))
+    if mode == "check" and not any(os.path.isfile(os.path.join(spd_dir, s + ".nff")) for s in PUBLISHED):
+        print("spd_counts: skipped: the SPD files are not in %s (set FXRT_SPD_DIR)" % spd_dir)
+        sys.exit(77)
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:  # two renders at a time
         rows = list(zip(PUBLISHED, pool.map(lambda scene: measure(fxrt, spd_dir, scene), PUBLISHED)))
     text = table(rows)

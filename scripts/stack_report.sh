@@ -14,7 +14,7 @@ budget=$(printf '#include "fxrt_options.h"\nFXRT_STACK_BUDGET\n' | cpp -P -Iincl
 status=0
 tool=../shared/tools/callgraph.py
 [ -f "$tool" ] || { echo "stack_report: $tool not found" >&2; exit 1; }
-srcs=$(sed -n 's/^\t\(src\/[a-z_0-9]*\.c\|scenes\/[a-z_0-9]*\.c\).*/\1/p' mk/sources.mk)
+srcs="$(make --no-print-directory -s print-LIB_SRCS) $(make --no-print-directory -s print-SCENE_SRCS)"
 for cpu in "cortex-m0:-mthumb -mcpu=cortex-m0" "cortex-m3:-mthumb -mcpu=cortex-m3" \
            "rv32imac:-march=rv32imac -mabi=ilp32"; do
     name=${cpu%%:*} flags=${cpu#*:}
