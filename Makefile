@@ -248,23 +248,32 @@ TC_double-asan := $(CC) $(CXX) $(SANITIZE) $(NUMBER_double)
 # (exhaustive kernel checks against references, brute-force BVH comparisons)
 # keep the library's level.  (test file stem, flags)
 TEST_CODE_AT_LIBRARY_LEVEL := test_arith test_sqrt test_exp test_bvh test_intersect
-TEST_CODE_FLAGS = $(if $(filter $(1),$(TEST_CODE_AT_LIBRARY_LEVEL) unity-lib),$(2),$(patsubst -O2,-O1,$(patsubst -O1,-O0,$(2))))
+TEST_CODE_FLAGS = $(if $(filter $(1),$(TEST_CODE_AT_LIBRARY_LEVEL)),$(2),$(patsubst -O2,-O1,$(patsubst -O1,-O0,$(2))))
 
 # The test files are compiled a few to a translation unit (unity builds): the
-# GoogleTest headers, most of a small test file's compile time, are read once
-# per unit.  build/unity/lib.cpp includes the files of TEST_CODE_AT_LIBRARY_LEVEL,
-# build/unity/rest.cpp every other file of TEST_SRCS but those of TEST_OWN_UNIT,
-# which are compiled alone: their file-local helpers share names with other
-# files' (the compiler says so when two files in one unit collide).
-TEST_OWN_UNIT := test_nff test_distribution test_ray_tree
+# GoogleTest headers, most of a small test file's compile time, are read once per
+# unit.  A unit is a run of consecutive files of TEST_SRCS at one level, so the
+# cases register, and run, in the order of TEST_SRCS: the random inputs the
+# tests draw from one generator (rng() in test_support.h), and so the accuracy
+# table, stay those of a build of one file a unit.  A file of TEST_UNIT_BREAK
+# starts a unit: its file-local helpers share names with those of a file before
+# it in the run (the compiler says so when two files in one unit collide).
+# A unit is named by its first file: build/unity/STEM.cpp includes its files.
+TEST_UNIT_BREAK := test_ray_tree test_distribution test_nff
 TEST_STEMS := $(TEST_SRCS:host_tests/%.cpp=%)
-UNITY_lib := $(filter $(TEST_CODE_AT_LIBRARY_LEVEL),$(TEST_STEMS))
-UNITY_rest := $(filter-out $(TEST_CODE_AT_LIBRARY_LEVEL) $(TEST_OWN_UNIT),$(TEST_STEMS))
-TEST_UNITS := unity-lib unity-rest $(filter $(TEST_OWN_UNIT),$(TEST_STEMS))
+TEST_UNIT_LISTS := $(shell echo $(TEST_STEMS) | awk -v lib="$(TEST_CODE_AT_LIBRARY_LEVEL)" \
+	-v brk="$(TEST_UNIT_BREAK)" '{ split(lib, l, " "); for (i in l) atlib[l[i]] = 1; \
+	split(brk, b, " "); for (i in b) breaks[b[i]] = 1; unit = ""; \
+	for (i = 1; i <= NF; i++) { \
+		if (unit != "" && (atlib[$$i] != atlib[$$(i - 1)] || breaks[$$i])) { printf "%s ", unit; unit = "" } \
+		unit = unit == "" ? $$i : unit "+" $$i } print unit }')
+TEST_UNITS := $(foreach u,$(TEST_UNIT_LISTS),$(firstword $(subst +, ,$(u))))
+$(foreach u,$(TEST_UNIT_LISTS),$(eval UNITY_$(firstword $(subst +, ,$(u))) := $(subst +, ,$(u))))
+TEST_UNIT_SRCS := $(TEST_UNITS:%=$(B)/unity/%.cpp)
 # (rewritten only when its list changes: the units are not recompiled for an
-# unrelated edit of the Makefile)
-# (static pattern rules: no chain of implicit rules reaches them)
-$(B)/unity/lib.cpp $(B)/unity/rest.cpp: $(B)/unity/%.cpp: Makefile mk/sources.mk
+# unrelated edit of the Makefile; static pattern rules: no chain of implicit
+# rules reaches them)
+$(TEST_UNIT_SRCS): $(B)/unity/%.cpp: Makefile mk/sources.mk
 	@mkdir -p $(@D)
 	@printf '#include "host_tests/%s.cpp"\n' $(UNITY_$*) >$@.new
 	@if cmp -s $@.new $@; then rm $@.new; else mv $@.new $@; fi
@@ -293,15 +302,15 @@ $(B)/test-$(1)/%.o: host_tests/%.cpp
 	@mkdir -p $$(@D)
 	$$($(1)_CXX) $(CXX_WARNINGS) $$(call TEST_CODE_FLAGS,$$*,$$($(1)_FLAGS)) $(DEPFLAGS) -Iinclude -Isrc -Ihost_tests \
 		-DFXRT_TEST_CONFIG='"$(1)"' -c $$< -o $$@
-$(B)/test-$(1)/unity-lib.o $(B)/test-$(1)/unity-rest.o: $(B)/test-$(1)/unity-%.o: $(B)/unity/%.cpp
+$(TEST_UNITS:%=$(B)/test-$(1)/unity-%.o): $(B)/test-$(1)/unity-%.o: $(B)/unity/%.cpp
 	@mkdir -p $$(@D)
-	$$($(1)_CXX) $(CXX_WARNINGS) $$(call TEST_CODE_FLAGS,unity-$$*,$$($(1)_FLAGS)) $(DEPFLAGS) -I. -Iinclude -Isrc -Ihost_tests \
+	$$($(1)_CXX) $(CXX_WARNINGS) $$(call TEST_CODE_FLAGS,$$*,$$($(1)_FLAGS)) $(DEPFLAGS) -I. -Iinclude -Isrc -Ihost_tests \
 		-DFXRT_TEST_CONFIG='"$(1)"' -c $$< -o $$@
 $(B)/test-$(1)/c/%.o: host_tests/%.c
 	@mkdir -p $$(@D)
 	$$($(1)_CC) $(WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Ihost_tests -c $$< -o $$@
 $(B)/test-$(1)/fxrt_tests: $$(patsubst %.c,$$($(1)_LIB)/%.o,$(LIB_SRCS) $(SCENE_SRCS)) \
-		$(TEST_UNITS:%=$(B)/test-$(1)/%.o) \
+		$(TEST_UNITS:%=$(B)/test-$(1)/unity-%.o) \
 		$(TEST_C_SRCS:host_tests/%.c=$(B)/test-$(1)/c/%.o)
 	$$($(1)_CXX) $$($(1)_FLAGS) $$^ -o $$@ -lgtest -pthread
 TEST_BINARIES += $(B)/test-$(1)/fxrt_tests

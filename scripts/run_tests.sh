@@ -37,47 +37,31 @@ check() { # name, command...: one test that passes when the command does
 }
 
 gtest_binary() { # name, binary, xml report[, config[, VAR=value...]]: runs it (with
-                 # those variables), counts its cases from the report.  Its cases
-                 # run in two processes at once (GoogleTest's shards, a report
-                 # each), but for the fixed configuration: its accuracy table
-                 # (FXRT_ACCURACY_TABLE) is written from every case's results.
+                 # those variables), counts its cases from the report
     local name=$1 bin=$2 xml=$3 cfg=${4:-}
     shift $(($# < 4 ? $# : 4))
     local t0=$SECONDS log="$B/logs/${name//[^A-Za-z0-9_.-]/_}.log"
-    local shards=2 k pids=() rc=0 status
-    rm -f "${xml%.xml}"-[0-9].xml
+    rm -f "$xml"
     if [ ! -x "$bin" ]; then
         failed=$((failed + 1)); failures+=("$name (not built)")
         printf 'FAIL  %-52s (not built)\n' "$name"; return
     fi
     local env=()
-    [ "$cfg" = fixed ] && { env=(FXRT_ACCURACY_TABLE="$B/accuracy.md"); shards=1; }
+    [ "$cfg" = fixed ] && env=(FXRT_ACCURACY_TABLE="$B/accuracy.md")
     env+=("$@")
-    for ((k = 0; k < shards; k++)); do
-        env "${env[@]}" GTEST_TOTAL_SHARDS=$shards GTEST_SHARD_INDEX=$k timeout 900 "$bin" --gtest_brief=1 \
-            --gtest_output="xml:${xml%.xml}-$k.xml" >"$log.$k" 2>&1 &
-        pids+=($!)
-    done
-    for k in "${!pids[@]}"; do
-        wait "${pids[$k]}"; status=$?
-        [ $status -eq 0 ] || rc=$status
-    done
-    for ((k = 0; k < shards; k++)); do cat "$log.$k"; rm -f "$log.$k"; done >"$log"
-    local head n=0 f=0 e=0 s=0 missing=0
-    for ((k = 0; k < shards; k++)); do
-        local x="${xml%.xml}-$k.xml"
-        [ -f "$x" ] || { missing=1; continue; }
-        head=$(grep -m1 '<testsuites' "$x")
-        n=$((n + $(sed -n 's/.* tests="\([0-9]*\)".*/\1/p' <<<"$head")))
-        f=$((f + $(sed -n 's/.* failures="\([0-9]*\)".*/\1/p' <<<"$head")))
-        e=$((e + $(sed -n 's/.* errors="\([0-9]*\)".*/\1/p' <<<"$head")))
-        s=$((s + $(grep -c '<skipped' "$x")))
-    done
-    if [ $missing -eq 1 ]; then
+    env "${env[@]}" timeout 900 "$bin" --gtest_brief=1 --gtest_output="xml:$xml" >"$log" 2>&1
+    local rc=$?
+    if [ ! -f "$xml" ]; then
         failed=$((failed + 1)); failures+=("$name (crashed, exit $rc)")
         printf 'FAIL  %-52s exit %d, no report (log: %s)\n' "$name" $rc "$log"
         tail -n 30 "$log" | sed 's/^/      /'; return
     fi
+    local head n f e s
+    head=$(grep -m1 '<testsuites' "$xml")
+    n=$(sed -n 's/.* tests="\([0-9]*\)".*/\1/p' <<<"$head")
+    f=$(sed -n 's/.* failures="\([0-9]*\)".*/\1/p' <<<"$head")
+    e=$(sed -n 's/.* errors="\([0-9]*\)".*/\1/p' <<<"$head")
+    s=$(grep -c '<skipped' "$xml")
     f=$((f + e))
     passed=$((passed + n - f - s)); failed=$((failed + f)); skipped=$((skipped + s))
     if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then # exited badly after the cases passed
