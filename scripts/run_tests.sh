@@ -129,6 +129,12 @@ gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/res
 check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
 check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
 check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
+check "check: without the SPD files the SPD checks skip (exit 77), the rest runs" bash -c '
+    empty=$(mktemp -d); trap "rm -rf $empty" EXIT
+    FXRT_SPD_DIR=$empty scripts/check_nff2c.sh; [ $? -eq 77 ] || exit 1
+    FXRT_SPD_DIR=$empty scripts/spd_counts.py check; [ $? -eq 77 ] || exit 1
+    FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
+    FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
 check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh
 check "check: gcc and clang at -O0/-O2/-Os render the built-ins to the same bytes" scripts/check_determinism.sh
 check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
