@@ -36,7 +36,11 @@ LIB_SRCS := \
 	src/nff_directives.c \
 	src/nff_scale.c \
 	src/nff_scene.c \
-	src/nff_message.c \
+	src/nff_message.c
+
+# The built-in scenes: their own archive (build/libfxrt_scenes.a, -float,
+# -double), for the programs that use them; the library does not need them.
+SCENE_SRCS := \
 	scenes/builtin.c \
 	scenes/whitted.c \
 	scenes/card.c \

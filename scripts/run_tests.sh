@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 the fxrt authors
-# Builds and runs every test of fxrt and ends with one line "N passed, N failed".
-# Usage: run_tests.sh CONFIG...   (the host test configurations of the Makefile)
+# Builds and runs every test of fxrt and ends with one line "N passed, N failed"
+# (", N skipped" when some were).
+# Usage: run_tests.sh [--quick] CONFIG...   (host test configurations of the Makefile)
 # Each GoogleTest case counts as one test; so does each build and each check.
+# --quick (make check): only the unit tests of CONFIG... and the image tests.
+# A test that needs the SPD files (FXRT_SPD_DIR, default ../shared/spd) skips
+# without them: a GoogleTest case by GTEST_SKIP, a check by exiting 77.
 set -u
 cd "$(dirname "$0")/.."
+quick=0
+[ "${1:-}" = --quick ] && { quick=1; shift; }
 B=build
 passed=0 failed=0 skipped=0
 failures=()
@@ -16,8 +22,13 @@ check() { # name, command...: one test that passes when the command does
     local log="$B/logs/${name//[^A-Za-z0-9_.-]/_}.log"
     mkdir -p "$B/logs"
     local t0=$SECONDS
-    if "$@" >"$log" 2>&1; then
+    "$@" >"$log" 2>&1
+    local rc=$?
+    if [ $rc -eq 0 ]; then
         passed=$((passed + 1)); printf 'ok    %-52s %3ds\n' "$name" $((SECONDS - t0))
+    elif [ $rc -eq 77 ]; then
+        skipped=$((skipped + 1))
+        printf 'skip  %-52s %3ds  %s\n' "$name" $((SECONDS - t0)) "$(tail -n 1 "$log")"
     else
         failed=$((failed + 1)); failures+=("$name")
         printf 'FAIL  %-52s %3ds  (log: %s)\n' "$name" $((SECONDS - t0)) "$log"
@@ -67,6 +78,31 @@ gtest() { # config of the library tests
     gtest_binary "host tests [$1]" "$B/test-$1/fxrt_tests" "$B/test-$1/results.xml" "$1"
 }
 
+summary() {
+    echo
+    if [ ${#failures[@]} -gt 0 ]; then
+        echo "failed: ${failures[*]}"
+    fi
+    # the last line is always "N passed, N failed", which CI reads
+    [ "$skipped" -eq 0 ] || echo "$skipped skipped (they need the SPD files)"
+    echo "$passed passed, $failed failed"
+    [ "$failed" -eq 0 ]
+}
+
+if [ $quick = 1 ]; then
+    echo "== build"
+    for cfg in "$@"; do
+        check "build: host tests [$cfg]" make --no-print-directory -j"$jobs" "$B/test-$cfg/fxrt_tests"
+    done
+    echo "== host tests"
+    for cfg in "$@"; do gtest "$cfg"; done
+    echo "== the programs, as a user runs them (images read with OpenImageIO)"
+    check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
+    gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
+    summary
+    exit
+fi
+
 echo "== build"
 check "build: host libraries (fixed, float, double)" make --no-print-directory -j"$jobs" libs
 check "build: cross objects, M0/M3/M4F/RV32 (-Werror)" make --no-print-directory -j"$jobs" cross-objects
@@ -91,6 +127,12 @@ gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/res
 check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
 check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
 check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
+check "check: without the SPD files the SPD checks skip (exit 77), the rest runs" bash -c '
+    empty=$(mktemp -d); trap "rm -rf $empty" EXIT
+    FXRT_SPD_DIR=$empty scripts/check_nff2c.sh; [ $? -eq 77 ] || exit 1
+    FXRT_SPD_DIR=$empty scripts/spd_counts.py check; [ $? -eq 77 ] || exit 1
+    FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
+    FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
 check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh
 check "check: gcc and clang at -O0/-O2/-Os render the built-ins to the same bytes" scripts/check_determinism.sh
 check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
@@ -128,8 +170,6 @@ for board in $(make --no-print-directory -s print-boards); do
         check "board: $board renders $c as the desktop does" scripts/board_test.sh --one "$board" "$c"
     done
 done
-[ -f "${FXRT_SPD_DIR:-../shared/spd}/balls_2.nff" ] ||
-    echo "note  the SPD files are not in ${FXRT_SPD_DIR:-../shared/spd}: no board renders an SPD scene"
 
 echo "== documentation and promises"
 check "check: docs/ACCURACY.md's accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
@@ -146,13 +186,4 @@ else
     echo "note  ../shared/tools/audit not found next to the project: audit not run"
 fi
 
-echo
-if [ ${#failures[@]} -gt 0 ]; then
-    echo "failed: ${failures[*]}"
-fi
-if [ "$skipped" -gt 0 ]; then
-    echo "$passed passed, $failed failed, $skipped skipped"
-else
-    echo "$passed passed, $failed failed"
-fi
-[ "$failed" -eq 0 ]
+summary
