@@ -44,24 +44,26 @@ double bands_clock(void)
  * when the last row is done, the whole time and a newline. */
 static void progress_step(progress *p)
 {
+    double t, elapsed;
+    if (!p->show) /* set before the threads start: no row need take the lock */
+        return;
     pthread_mutex_lock(&p->lock);
     p->done++;
-    if (p->show) {
-        double t = bands_clock(), elapsed = t - p->start;
-        if (p->done == p->total || t - p->drawn >= 0.1) {
-            char tail[40];
-            int filled = (int)(30.0 * p->done / p->total);
-            if (p->done == p->total)
-                snprintf(tail, sizeof tail, "done in %.2f s", elapsed);
-            else
-                snprintf(tail, sizeof tail, "%.1f s left", elapsed / p->done * (p->total - p->done));
-            fprintf(stderr, "\r[%-30.*s] %3u%%  %-20s", filled, "##############################",
-                    (unsigned)(100.0 * p->done / p->total), tail);
-            if (p->done == p->total)
-                fputc('\n', stderr);
-            fflush(stderr);
-            p->drawn = t;
-        }
+    t = bands_clock();
+    elapsed = t - p->start;
+    if (p->done == p->total || t - p->drawn >= 0.1) {
+        char tail[40];
+        int filled = (int)(30.0 * p->done / p->total);
+        if (p->done == p->total)
+            snprintf(tail, sizeof tail, "done in %.2f s", elapsed);
+        else
+            snprintf(tail, sizeof tail, "%.1f s left", elapsed / p->done * (p->total - p->done));
+        fprintf(stderr, "\r[%-30.*s] %3u%%  %-20s", filled, "##############################",
+                (unsigned)(100.0 * p->done / p->total), tail);
+        if (p->done == p->total)
+            fputc('\n', stderr);
+        fflush(stderr);
+        p->drawn = t;
     }
     pthread_mutex_unlock(&p->lock);
 }
