@@ -89,16 +89,30 @@ summary() {
     [ "$failed" -eq 0 ]
 }
 
-if [ $quick = 1 ]; then
-    echo "== build"
+# The steps make check and make test share: building the unit tests of the
+# configurations named, running them, and the image tests.
+build_unit_tests() {
+    local cfg
     for cfg in "$@"; do
         check "build: host tests [$cfg]" make --no-print-directory -j"$jobs" "$B/test-$cfg/fxrt_tests"
     done
+}
+run_unit_tests() {
+    local cfg
     echo "== host tests"
     for cfg in "$@"; do gtest "$cfg"; done
+}
+image_tests() {
     echo "== the programs, as a user runs them (images read with OpenImageIO)"
     check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
     gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
+}
+
+if [ $quick = 1 ]; then
+    echo "== build"
+    build_unit_tests "$@"
+    run_unit_tests "$@"
+    image_tests
     summary
     exit
 fi
@@ -114,16 +128,9 @@ check "check: options header refuses bad values (clang)" env CC=clang scripts/ch
 check "check: public headers: no internals, each compiles alone (gcc, g++)" scripts/check_public_headers.sh
 check "check: public headers: no internals, each compiles alone (clang)" env CC=clang CXX=clang++ scripts/check_public_headers.sh
 check "check: the public-header check catches each kind of fault" scripts/check_public_headers.sh --self-test
-for cfg in "$@"; do
-    check "build: host tests [$cfg]" make --no-print-directory -j"$jobs" "$B/test-$cfg/fxrt_tests"
-done
-
-echo "== host tests"
-for cfg in "$@"; do gtest "$cfg"; done
-
-echo "== the programs, as a user runs them (images read with OpenImageIO)"
-check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
-gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
+build_unit_tests "$@"
+run_unit_tests "$@"
+image_tests
 check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
 check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
 check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
