@@ -154,8 +154,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     sa = fxrt_nff_load_buffer(text, size, &options, &a, &scene_a, &info_a);
     sb = fxrt_nff_load(&source, &options, &b, &scene_b, &info_b);
-    if (sa != sb || info_a.error.code != info_b.error.code || info_a.error.line != info_b.error.line ||
-        info_a.error.column != info_b.error.column || !same_counts(&info_a.needed, &info_b.needed) ||
+    if (sa != sb || info_a.error.status != info_b.error.status || info_a.error.problem != info_b.error.problem ||
+        info_a.error.line != info_b.error.line || info_a.error.column != info_b.error.column ||
+        !same_counts(&info_a.needed, &info_b.needed) ||
         info_a.scale_log2 != info_b.scale_log2 || info_a.scale_line != info_b.scale_line ||
         info_a.scale_column != info_b.scale_column || !same_warnings(&info_a, &info_b))
         abort(); /* the two ways of reading disagree */
@@ -166,7 +167,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                           !same_spheres(one.spheres, two.spheres, scene_a.sphere_count) ||
                           !same_distribution(&scene_a, &scene_b)))
         abort();
-    if (sa != FXRT_OK && (info_a.error.code == FXRT_NFF_OK || info_a.error.message[0] == 0))
-        abort(); /* an error without its code or message */
+    if (info_a.error.status != sa || (sa != FXRT_OK && info_a.error.message[0] == 0))
+        abort(); /* an error without its status or message */
+    /* fxrt_nff.h: the problems up to END_OF_FILE are of FXRT_ERR_SYNTAX, the
+     * rest of FXRT_ERR_SCENE; the other statuses have none */
+    if (info_a.error.problem != FXRT_NFF_PROBLEM_NONE &&
+        (info_a.error.problem >= FXRT_NFF_PROBLEMS ||
+         sa != (info_a.error.problem > FXRT_NFF_PROBLEM_END_OF_FILE ? FXRT_ERR_SCENE : FXRT_ERR_SYNTAX)))
+        abort(); /* a problem outside its status */
     return 0;
 }

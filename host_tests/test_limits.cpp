@@ -586,7 +586,8 @@ TEST(Limits, NffArraysAtExactSize)
         (*field[which])--;
         ExactArrays l(c);
         EXPECT_EQ(l.load(kEveryArray), FXRT_ERR_CAPACITY) << names[which];
-        EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_CAPACITY);
+        EXPECT_EQ(l.info.error.status, FXRT_ERR_CAPACITY);
+        EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);
         std::string says = std::string("too many ") + names[which] + ": room for " + std::to_string(n - 1) +
                            ", the file needs " + std::to_string(n);
         EXPECT_EQ(std::string(l.info.error.message), says) << names[which];
@@ -632,7 +633,8 @@ TEST(Limits, NffResolutionIsTheImageLimit)
         std::string line = "resolution " + (which ? limit + " " + over : over + " " + limit);
         ExactArrays l(fxrt_nff_counts{1, 1, 0, 0, 0, 0, 0});
         EXPECT_EQ(l.load(view + line + "\ns 0 0 0 1\n"), FXRT_ERR_RANGE) << line;
-        EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_OUT_OF_RANGE) << line;
+        EXPECT_EQ(l.info.error.status, FXRT_ERR_RANGE) << line;
+        EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE) << line;
         EXPECT_EQ(l.info.error.line, 6u) << line;
         EXPECT_EQ(l.info.error.column, which ? 12u + limit.size() + 1u : 12u) << line;
         EXPECT_EQ(std::string(l.info.error.message), "the resolution must be from 1 to " + limit + " pixels") << line;

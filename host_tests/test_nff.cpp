@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -90,7 +91,8 @@ void expect_same_scene(const Loaded &a, const Loaded &b, const std::string &what
     const fxrt_scene &s = a.scene, &t = b.scene;
     ASSERT_EQ(a.status, b.status) << what;
     EXPECT_EQ(a.info.scale_log2, b.info.scale_log2) << what;
-    EXPECT_EQ(a.info.error.code, b.info.error.code) << what;
+    EXPECT_EQ(a.info.error.status, b.info.error.status) << what;
+    EXPECT_EQ(a.info.error.problem, b.info.error.problem) << what;
     EXPECT_EQ(a.info.error.line, b.info.error.line) << what;
     EXPECT_EQ(a.info.error.column, b.info.error.column) << what;
     EXPECT_STREQ(a.info.error.message, b.info.error.message) << what;
@@ -553,7 +555,8 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
     Loaded norewind(16);
     load_chunked(norewind, n, defaults(), false);
     EXPECT_EQ(norewind.status, FXRT_ERR_ARGUMENT);
-    EXPECT_EQ(norewind.info.error.code, (uint32_t)FXRT_NFF_BAD_ARGUMENT);
+    EXPECT_EQ(norewind.info.error.status, FXRT_ERR_ARGUMENT);
+    EXPECT_EQ(norewind.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);
     // a source that fails
     Chunked f;
     f.text = every_keyword;
@@ -562,7 +565,8 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
     Loaded failed(16);
     load_chunked(failed, f, defaults());
     EXPECT_EQ(failed.status, FXRT_ERR_INPUT);
-    EXPECT_EQ(failed.info.error.code, (uint32_t)FXRT_NFF_READ_FAILED);
+    EXPECT_EQ(failed.info.error.status, FXRT_ERR_INPUT);
+    EXPECT_EQ(failed.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);
     EXPECT_EQ(failed.info.error.line, 1u) << "where it stopped: after 48 bytes";
     EXPECT_EQ(failed.info.error.column, 49u);
     EXPECT_EQ(failed.scene.sphere_count + failed.scene.material_count, 0u);
@@ -573,7 +577,8 @@ TEST(Nff, Capacities)
     Loaded probe(0);
     load_text(probe, every_keyword, defaults());
     EXPECT_EQ(probe.status, FXRT_ERR_CAPACITY);
-    EXPECT_EQ(probe.info.error.code, (uint32_t)FXRT_NFF_CAPACITY);
+    EXPECT_EQ(probe.info.error.status, FXRT_ERR_CAPACITY);
+    EXPECT_EQ(probe.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);
     EXPECT_STREQ(probe.info.error.message, "too many lights: room for 0, the file needs 2 (and 6 more arrays are too small)");
     EXPECT_EQ(probe.info.error.line, 10u) << "the first entity that did not fit";
     const fxrt_nff_counts n = probe.info.needed;
@@ -615,13 +620,14 @@ TEST(Nff, Capacities)
     o.auto_scale = 0;
     o.scale_log2 = 17;
     EXPECT_EQ(fxrt_nff_load_buffer("", 0, &o, &bad.storage.arrays, &bad.scene, &bad.info), FXRT_ERR_ARGUMENT);
-    EXPECT_STREQ(fxrt_nff_error_name(FXRT_NFF_ZERO_NORMAL), "zero-length normal");
-    EXPECT_STREQ(fxrt_nff_error_name(99), "unknown error");
+    EXPECT_STREQ(fxrt_nff_problem_name(FXRT_NFF_PROBLEM_ZERO_NORMAL), "zero-length normal");
+    EXPECT_STREQ(fxrt_nff_problem_name(FXRT_NFF_PROBLEM_NONE), "");
+    EXPECT_STREQ(fxrt_nff_problem_name(FXRT_NFF_PROBLEMS), "unknown problem");
 }
 
 namespace {
 struct Expectation {
-    std::string file, code, says;
+    std::string file, code, says; // code: the class word of "# expect:"
     uint32_t line = 0, column = 0;
 };
 
@@ -650,35 +656,45 @@ std::vector<Expectation> corpus()
     std::sort(all.begin(), all.end(), [](const Expectation &a, const Expectation &b) { return a.file < b.file; });
     return all;
 }
+
+// What each class word of "# expect:" means: the status fxrt_nff_load returns
+// and the problem beside it (fxrt_nff.h: syntax and scene errors have one).
+struct Class {
+    fxrt_status status;
+    uint32_t problem;
+};
+
+std::map<std::string, Class> bad_file_classes()
+{
+    return {{"unknown_keyword", {FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD}},
+            {"missing_numbers", {FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS}},
+            {"extra_numbers", {FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS}},
+            {"malformed_number", {FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MALFORMED_NUMBER}},
+            {"end_of_file", {FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_END_OF_FILE}},
+            {"out_of_range", {FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE}},
+            {"capacity", {FXRT_ERR_CAPACITY, FXRT_NFF_PROBLEM_NONE}},
+            {"degenerate", {FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE}},
+            {"zero_normal", {FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_ZERO_NORMAL}},
+            {"empty_scene", {FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_EMPTY_SCENE}}};
+}
 } // namespace
 
 TEST(Nff, CorpusOfBadFiles)
 {
-    const std::map<std::string, uint32_t> codes = {
-        {"unknown_keyword", FXRT_NFF_UNKNOWN_KEYWORD}, {"missing_numbers", FXRT_NFF_MISSING_NUMBERS},
-        {"extra_numbers", FXRT_NFF_EXTRA_NUMBERS},     {"malformed_number", FXRT_NFF_MALFORMED_NUMBER},
-        {"out_of_range", FXRT_NFF_OUT_OF_RANGE},       {"capacity", FXRT_NFF_CAPACITY},
-        {"degenerate", FXRT_NFF_DEGENERATE},           {"zero_normal", FXRT_NFF_ZERO_NORMAL},
-        {"end_of_file", FXRT_NFF_END_OF_FILE},         {"empty_scene", FXRT_NFF_EMPTY_SCENE}};
-    const std::map<uint32_t, fxrt_status> statuses = {
-        {FXRT_NFF_UNKNOWN_KEYWORD, FXRT_ERR_SYNTAX}, {FXRT_NFF_MISSING_NUMBERS, FXRT_ERR_SYNTAX},
-        {FXRT_NFF_EXTRA_NUMBERS, FXRT_ERR_SYNTAX},   {FXRT_NFF_MALFORMED_NUMBER, FXRT_ERR_SYNTAX},
-        {FXRT_NFF_OUT_OF_RANGE, FXRT_ERR_RANGE},     {FXRT_NFF_CAPACITY, FXRT_ERR_CAPACITY},
-        {FXRT_NFF_DEGENERATE, FXRT_ERR_SCENE},       {FXRT_NFF_ZERO_NORMAL, FXRT_ERR_SCENE},
-        {FXRT_NFF_END_OF_FILE, FXRT_ERR_SYNTAX},     {FXRT_NFF_EMPTY_SCENE, FXRT_ERR_SCENE}};
+    const std::map<std::string, Class> classes = bad_file_classes();
     std::vector<Expectation> all = corpus();
     ASSERT_GE(all.size(), 40u) << "run the tests from the project's root (host_tests/nff_bad)";
-    std::map<uint32_t, int> per_class;
+    std::map<std::string, int> per_class;
     for (const Expectation &x : all) {
-        ASSERT_TRUE(codes.count(x.code)) << x.file << ": unknown class '" << x.code << "' on its first line";
-        uint32_t code = codes.at(x.code);
-        per_class[code]++;
+        ASSERT_TRUE(classes.count(x.code)) << x.file << ": unknown class '" << x.code << "' on its first line";
+        const Class want = classes.at(x.code);
+        per_class[x.code]++;
         Loaded l(16);
         std::string text = read_file(x.file);
         load_text(l, text, defaults());
-        EXPECT_EQ(l.status, statuses.at(code)) << x.file;
-        EXPECT_EQ(fxrt_nff_error_name(l.info.error.code), fxrt_nff_error_name(code))
-            << x.file << ": " << l.info.error.message;
+        EXPECT_EQ(l.status, want.status) << x.file;
+        EXPECT_EQ(l.info.error.status, want.status) << x.file;
+        EXPECT_EQ(l.info.error.problem, want.problem) << x.file << ": " << l.info.error.message;
         EXPECT_EQ(l.info.error.line, x.line) << x.file << ": " << l.info.error.message;
         EXPECT_EQ(l.info.error.column, x.column) << x.file << ": " << l.info.error.message;
         EXPECT_NE(std::string(l.info.error.message).find(x.says), std::string::npos)
@@ -701,8 +717,8 @@ TEST(Nff, CorpusOfBadFiles)
         fxrt_row_output out = {[](void *, uint32_t, const uint8_t *, uint32_t) { return 0; }, nullptr};
         EXPECT_EQ(fxrt_render(&s, &o, ws.data(), ws.size(), &out, nullptr), FXRT_OK) << x.file;
     }
-    for (const auto &c : codes)
-        EXPECT_GE(per_class[c.second], 1) << "no bad file of class " << c.first;
+    for (const auto &c : classes)
+        EXPECT_GE(per_class[c.first], 1) << "no bad file of class " << c.first;
 }
 
 
@@ -1088,7 +1104,8 @@ TEST(NffDirectives, LengthsCountOnlyAsFarAsTheyMust)
         Loaded l(4);
         load_text(l, b.text, scale_given(10));
         EXPECT_EQ(l.status, FXRT_ERR_RANGE) << b.text;
-        EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_OUT_OF_RANGE) << b.text;
+        EXPECT_EQ(l.info.error.status, FXRT_ERR_RANGE) << b.text;
+        EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE) << b.text;
         EXPECT_EQ(l.info.error.line, b.line) << b.text << l.info.error.message;
         EXPECT_EQ(l.info.error.column, b.column) << b.text << l.info.error.message;
         EXPECT_NE(std::string(l.info.error.message).find(b.says), std::string::npos) << l.info.error.message;
@@ -1150,7 +1167,8 @@ TEST(NffWarnings, SmallPrimitivesAtTheScale)
     Loaded e(16);
     load_text(e, small_primitives, strict);
     EXPECT_EQ(e.status, FXRT_ERR_SCENE);
-    EXPECT_EQ(e.info.error.code, (uint32_t)FXRT_NFF_DEGENERATE);
+    EXPECT_EQ(e.info.error.status, FXRT_ERR_SCENE);
+    EXPECT_EQ(e.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_DEGENERATE);
     EXPECT_EQ(e.info.error.line, 4u);
     EXPECT_EQ(e.info.error.column, 1u);
     EXPECT_STREQ(e.info.error.message, "the sphere is 8 ulps across at the scale 2^-14 (set by 2:20), under 64");
@@ -1296,7 +1314,8 @@ TEST(Nff, NoGeometryIsAnError)
         Loaded l(4);
         load_text(l, text, defaults());
         EXPECT_EQ(l.status, FXRT_ERR_SCENE) << text;
-        EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_EMPTY_SCENE) << text;
+        EXPECT_EQ(l.info.error.status, FXRT_ERR_SCENE) << text;
+        EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_EMPTY_SCENE) << text;
         EXPECT_EQ(l.info.error.line, 0u) << text;
         EXPECT_STREQ(l.info.error.message, "the file has no geometry: no s, c, p or pp") << text;
         EXPECT_EQ(l.scene.material_count + l.scene.light_count, 0u) << text;
@@ -1305,7 +1324,7 @@ TEST(Nff, NoGeometryIsAnError)
     load_text(dropped, "p 3 0 0 0 1 1 1 2 2 2\np 3 0 0 0 0 0 0 1 0 0\n", defaults(1));
     EXPECT_EQ(dropped.status, FXRT_ERR_SCENE);
     EXPECT_STREQ(dropped.info.error.message, "the file has no geometry left: 2 polygons without area were left out");
-    EXPECT_STREQ(fxrt_nff_error_name(FXRT_NFF_EMPTY_SCENE), "empty scene");
+    EXPECT_STREQ(fxrt_nff_problem_name(FXRT_NFF_PROBLEM_EMPTY_SCENE), "empty scene");
 }
 
 // A UTF-8 byte-order mark at the start is skipped, taking no column; its bytes
@@ -1327,7 +1346,8 @@ TEST(Nff, ByteOrderMark)
     for (const Bad &x : bad) {
         Loaded l(4);
         load_text(l, x.text, defaults());
-        EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_UNKNOWN_KEYWORD) << x.text;
+        EXPECT_EQ(l.info.error.status, FXRT_ERR_SYNTAX) << x.text;
+        EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD) << x.text;
         EXPECT_EQ(l.info.error.line, x.line) << x.text;
         EXPECT_EQ(l.info.error.column, x.column) << x.text;
         for (size_t chunk : {1, 2, 4}) { // the mark split between reads
@@ -1370,7 +1390,8 @@ TEST(Nff, AngleTooNarrowForAnyView)
         load_text(l, text.c_str(), defaults());
         if (kFixed && std::string(angle) == "0.0001") {
             EXPECT_EQ(l.status, FXRT_ERR_RANGE) << angle;
-            EXPECT_EQ(l.info.error.code, (uint32_t)FXRT_NFF_OUT_OF_RANGE) << angle;
+            EXPECT_EQ(l.info.error.status, FXRT_ERR_RANGE) << angle;
+            EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE) << angle;
             EXPECT_EQ(l.info.error.line, 5u) << angle;
             EXPECT_EQ(l.info.error.column, 7u) << angle;
             EXPECT_STREQ(l.info.error.message, "the angle is too narrow for any view (its tangent rounds to 0)");
@@ -1380,4 +1401,117 @@ TEST(Nff, AngleTooNarrowForAnyView)
             EXPECT_EQ(fxrt_scene_check(&l.scene, &fault), FXRT_OK) << angle;
         }
     }
+}
+
+// One status: on every error path the status in info->error is the one the
+// load returned, and its problem is one of that status's (fxrt_nff.h: syntax
+// and scene errors may have one, the other statuses none).  Every bad file, read
+// from a buffer and from a byte source, with the auto scale and a scale given;
+// the argument errors; a source that fails; and a success after an error.
+TEST(Nff, ErrorStatusIsTheReturnedOne)
+{
+    const std::map<uint32_t, fxrt_status> owner = {
+        {FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD, FXRT_ERR_SYNTAX}, {FXRT_NFF_PROBLEM_MISSING_NUMBERS, FXRT_ERR_SYNTAX},
+        {FXRT_NFF_PROBLEM_EXTRA_NUMBERS, FXRT_ERR_SYNTAX},   {FXRT_NFF_PROBLEM_MALFORMED_NUMBER, FXRT_ERR_SYNTAX},
+        {FXRT_NFF_PROBLEM_END_OF_FILE, FXRT_ERR_SYNTAX},     {FXRT_NFF_PROBLEM_DEGENERATE, FXRT_ERR_SCENE},
+        {FXRT_NFF_PROBLEM_ZERO_NORMAL, FXRT_ERR_SCENE},      {FXRT_NFF_PROBLEM_EMPTY_SCENE, FXRT_ERR_SCENE}};
+    EXPECT_EQ(owner.size(), (size_t)FXRT_NFF_PROBLEMS - 1) << "every problem but NONE has its status";
+    auto check = [&](fxrt_status returned, const fxrt_nff_info &info, const std::string &what) {
+        EXPECT_NE(returned, FXRT_OK) << what;
+        EXPECT_EQ(info.error.status, returned) << what << ": " << info.error.message;
+        EXPECT_NE(info.error.message[0], 0) << what;
+        if (info.error.problem == FXRT_NFF_PROBLEM_NONE) {
+            EXPECT_TRUE(returned != FXRT_ERR_SYNTAX && returned != FXRT_ERR_SCENE)
+                << what << ": a syntax or scene error names its problem";
+            EXPECT_STREQ(fxrt_nff_problem_name(info.error.problem), "") << what;
+        } else {
+            ASSERT_TRUE(owner.count(info.error.problem)) << what << ": problem " << info.error.problem;
+            EXPECT_EQ(owner.at(info.error.problem), returned) << what << ": " << info.error.message;
+            EXPECT_STRNE(fxrt_nff_problem_name(info.error.problem), "") << what;
+        }
+    };
+    std::vector<Expectation> all = corpus();
+    ASSERT_GE(all.size(), 40u) << "run the tests from the project's root (host_tests/nff_bad)";
+    std::set<uint32_t> seen;
+    for (const Expectation &x : all) {
+        const std::string text = read_file(x.file);
+        for (int given = 0; given < 2; given++) {
+            fxrt_nff_options o = defaults();
+            o.auto_scale = (uint8_t)!given;
+            Loaded buffer(16), chunked(16);
+            load_text(buffer, text, o);
+            if (buffer.status == FXRT_OK) { // a file whose error only its auto scale finds
+                EXPECT_EQ(given, 1) << x.file;
+                EXPECT_EQ(buffer.info.error.status, FXRT_OK) << x.file;
+                continue;
+            }
+            check(buffer.status, buffer.info, x.file + (given ? " (scale given)" : ""));
+            seen.insert(buffer.info.error.problem);
+            Chunked c;
+            c.text = text;
+            c.chunk = 7;
+            load_chunked(chunked, c, o);
+            check(chunked.status, chunked.info, x.file + " (byte source)");
+        }
+    }
+    EXPECT_EQ(seen.size(), (size_t)FXRT_NFF_PROBLEMS) << "the bad files show every problem, and NONE";
+    // argument errors, and a source that fails to read or to start again
+    Loaded l(1);
+    fxrt_nff_arrays no_spheres = l.storage.arrays;
+    no_spheres.spheres = nullptr;
+    fxrt_nff_options lighting = defaults(), scale = defaults();
+    lighting.lighting = FXRT_NFF_LIGHTINGS;
+    scale.auto_scale = 0;
+    scale.scale_log2 = FXRT_NFF_SCALE_MAX + 1;
+    const fxrt_nff_options d = defaults();
+    Chunked c;
+    c.text = "s 0 0 0 1\n";
+    fxrt_nff_source no_read = {nullptr, Chunked::rewind, &c}, no_rewind = {Chunked::read, nullptr, &c};
+    fxrt_nff_source stuck = {Chunked::read, [](void *) { return -1; }, &c};
+    struct Case {
+        const char *what;
+        std::function<fxrt_status()> load;
+        fxrt_status status;
+    } cases[] = {
+        {"arrays NULL", [&] { return fxrt_nff_load_buffer("s 0 0 0 1", 9, &d, nullptr, &l.scene, &l.info); },
+         FXRT_ERR_ARGUMENT},
+        {"scene NULL", [&] { return fxrt_nff_load_buffer("s 0 0 0 1", 9, &d, &l.storage.arrays, nullptr, &l.info); },
+         FXRT_ERR_ARGUMENT},
+        {"an array NULL", [&] { return fxrt_nff_load_buffer("s 0 0 0 1", 9, &d, &no_spheres, &l.scene, &l.info); },
+         FXRT_ERR_ARGUMENT},
+        {"text NULL", [&] { return fxrt_nff_load_buffer(nullptr, 9, &d, &l.storage.arrays, &l.scene, &l.info); },
+         FXRT_ERR_ARGUMENT},
+        {"bad lighting",
+         [&] { return fxrt_nff_load_buffer("s 0 0 0 1", 9, &lighting, &l.storage.arrays, &l.scene, &l.info); },
+         FXRT_ERR_ARGUMENT},
+        {"bad scale", [&] { return fxrt_nff_load_buffer("s 0 0 0 1", 9, &scale, &l.storage.arrays, &l.scene, &l.info); },
+         FXRT_ERR_ARGUMENT},
+        {"source NULL", [&] { return fxrt_nff_load(nullptr, &d, &l.storage.arrays, &l.scene, &l.info); },
+         FXRT_ERR_ARGUMENT},
+        {"no read", [&] { return fxrt_nff_load(&no_read, &d, &l.storage.arrays, &l.scene, &l.info); },
+         FXRT_ERR_ARGUMENT},
+        {"no rewind", [&] { return fxrt_nff_load(&no_rewind, &d, &l.storage.arrays, &l.scene, &l.info); },
+         FXRT_ERR_ARGUMENT},
+        {"rewind fails", [&] { return fxrt_nff_load(&stuck, &d, &l.storage.arrays, &l.scene, &l.info); },
+         FXRT_ERR_INPUT},
+    };
+    for (const Case &k : cases) {
+        c.at = 0;
+        fxrt_status s = k.load();
+        EXPECT_EQ(s, k.status) << k.what;
+        check(s, l.info, k.what);
+        EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE) << k.what;
+    }
+    Chunked failing;
+    failing.text = "s 0 0 0 1\n";
+    failing.fail_after = 0;
+    Loaded f(1);
+    load_chunked(f, failing, d);
+    EXPECT_EQ(f.status, FXRT_ERR_INPUT);
+    check(f.status, f.info, "a source that fails");
+    // a success after an error in the same info: FXRT_OK and no problem
+    load_text(l, "s 0 0 0 1\n", d);
+    ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
+    EXPECT_EQ(l.info.error.status, FXRT_OK);
+    EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);
 }

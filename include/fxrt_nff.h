@@ -73,8 +73,8 @@
  *
  * Errors.  On any error the scene is empty (no primitives, lights or
  * materials; a default camera), info has no warnings, and info->error says
- * what, where (line and column of the token at fault, from 1) and why, in one
- * line.  A short group of numbers is reported at its entity (its keyword; a
+ * what (the status returned, and its problem), where (line and column of the
+ * token at fault, from 1) and why, in one line.  A short group of numbers is reported at its entity (its keyword; a
  * polygon's vertex or a view's part: where that starts), naming what was found
  * where.  Errors of syntax and of counts (p n) are found in the first pass;
  * when an array is too small, info->needed holds what the whole file needs,
@@ -91,27 +91,31 @@
 extern "C" {
 #endif
 
-/* What went wrong (fxrt_nff_error.code). */
-enum fxrt_nff_error_code {
-    FXRT_NFF_OK = 0,
-    FXRT_NFF_UNKNOWN_KEYWORD = 1,  /* a word that is no NFF keyword or directive, or one out of place */
-    FXRT_NFF_MISSING_NUMBERS = 2,  /* a keyword where a number belongs; a v without from/at/up/angle */
-    FXRT_NFF_EXTRA_NUMBERS = 3,    /* a number where a keyword belongs */
-    FXRT_NFF_MALFORMED_NUMBER = 4, /* a token that starts like a number but is none, e.g. 1.2.3 */
-    FXRT_NFF_OUT_OF_RANGE = 5,     /* a value outside what it may be, or the scene too large */
-    FXRT_NFF_CAPACITY = 6,         /* an array of the caller's is too small */
-    FXRT_NFF_DEGENERATE = 7,       /* a primitive or view that has no shape or direction */
-    FXRT_NFF_ZERO_NORMAL = 8,      /* a vertex normal of zero length */
-    FXRT_NFF_END_OF_FILE = 9,      /* the text ends inside an entity, or before the f or l of a directive */
-    FXRT_NFF_READ_FAILED = 10,     /* the byte source reported an error */
-    FXRT_NFF_BAD_ARGUMENT = 11,    /* a missing pointer, an array without room, a bad option */
-    FXRT_NFF_EMPTY_SCENE = 12      /* no primitive to render (no line: the whole file) */
+/* What went wrong: fxrt_nff_error.status, the status fxrt_nff_load returned,
+ * says it; its problem says more for two statuses.  Within FXRT_ERR_SYNTAX: */
+enum fxrt_nff_problem {
+    FXRT_NFF_PROBLEM_NONE = 0,             /* the status says it all: FXRT_ERR_RANGE (a value outside
+                                            * what it may be, or the scene too large), FXRT_ERR_CAPACITY
+                                            * (an array of the caller's is too small), FXRT_ERR_INPUT
+                                            * (the byte source failed), FXRT_ERR_ARGUMENT (a missing
+                                            * pointer, an array without room, a bad option) */
+    FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD = 1,  /* a word that is no NFF keyword or directive, or one out of place */
+    FXRT_NFF_PROBLEM_MISSING_NUMBERS = 2,  /* a keyword where a number belongs; a v without from/at/up/angle */
+    FXRT_NFF_PROBLEM_EXTRA_NUMBERS = 3,    /* a number where a keyword belongs */
+    FXRT_NFF_PROBLEM_MALFORMED_NUMBER = 4, /* a token that starts like a number but is none, e.g. 1.2.3 */
+    FXRT_NFF_PROBLEM_END_OF_FILE = 5,      /* the text ends inside an entity, or before the f or l of a directive */
+    /* within FXRT_ERR_SCENE: */
+    FXRT_NFF_PROBLEM_DEGENERATE = 6,       /* a primitive or view that has no shape or direction */
+    FXRT_NFF_PROBLEM_ZERO_NORMAL = 7,      /* a vertex normal of zero length */
+    FXRT_NFF_PROBLEM_EMPTY_SCENE = 8       /* no primitive to render (no line: the whole file) */
 };
+#define FXRT_NFF_PROBLEMS 9 /* the problems above: 0 to FXRT_NFF_PROBLEMS - 1 */
 
 #define FXRT_NFF_MESSAGE_SIZE 96
 
 typedef struct fxrt_nff_error {
-    uint32_t code;         /* enum fxrt_nff_error_code */
+    fxrt_status status;    /* what fxrt_nff_load returned: FXRT_OK, or what went wrong */
+    uint32_t problem;      /* enum fxrt_nff_problem: FXRT_NFF_PROBLEM_NONE, or the detail of the status */
     uint32_t line, column; /* of the token at fault, from 1; 0 when there is none */
     char message[FXRT_NFF_MESSAGE_SIZE]; /* one line, without the position */
 } fxrt_nff_error;
@@ -227,8 +231,8 @@ typedef struct fxrt_nff_source {
 /* Reads NFF text from a byte source into the arrays and sets up *scene (its
  * fits prepared, ready to render).  info may be NULL.  Returns FXRT_OK;
  * FXRT_ERR_SYNTAX, FXRT_ERR_RANGE, FXRT_ERR_CAPACITY, FXRT_ERR_SCENE or
- * FXRT_ERR_INPUT with the details in info->error; FXRT_ERR_ARGUMENT for bad
- * arguments. */
+ * FXRT_ERR_INPUT; FXRT_ERR_ARGUMENT for bad arguments.  info->error.status is
+ * the same status (FXRT_OK on success), with the details beside it. */
 fxrt_status fxrt_nff_load(const fxrt_nff_source *source, const fxrt_nff_options *options,
                           const fxrt_nff_arrays *arrays, fxrt_scene *scene, fxrt_nff_info *info);
 
@@ -237,8 +241,10 @@ fxrt_status fxrt_nff_load_buffer(const char *text, size_t length, const fxrt_nff
                                  const fxrt_nff_arrays *arrays, fxrt_scene *scene,
                                  fxrt_nff_info *info);
 
-/* A short constant name of an error code, e.g. "unknown keyword". */
-const char *fxrt_nff_error_name(uint32_t code);
+/* A short constant name of a problem, e.g. "unknown keyword"; "" for
+ * FXRT_NFF_PROBLEM_NONE (print fxrt_status_text(status) then), "unknown
+ * problem" for a value beyond the enum. */
+const char *fxrt_nff_problem_name(uint32_t problem);
 
 #ifdef __cplusplus
 }

@@ -51,21 +51,6 @@ static void reader_init(reader *r, const fxrt_nff_options *options, const fxrt_n
     fxrt__nff_default_camera(&r->camera);
 }
 
-static fxrt_status status_of(uint32_t code)
-{
-    switch (code) {
-    case FXRT_NFF_OK: return FXRT_OK;
-    case FXRT_NFF_OUT_OF_RANGE: return FXRT_ERR_RANGE;
-    case FXRT_NFF_CAPACITY: return FXRT_ERR_CAPACITY;
-    case FXRT_NFF_DEGENERATE:
-    case FXRT_NFF_ZERO_NORMAL:
-    case FXRT_NFF_EMPTY_SCENE: return FXRT_ERR_SCENE;
-    case FXRT_NFF_READ_FAILED: return FXRT_ERR_INPUT;
-    case FXRT_NFF_BAD_ARGUMENT: return FXRT_ERR_ARGUMENT;
-    default: return FXRT_ERR_SYNTAX;
-    }
-}
-
 static const char *arguments_problem(const fxrt_nff_options *o, const fxrt_nff_arrays *a)
 {
     const fxrt_nff_counts *c = &a->capacity;
@@ -89,7 +74,6 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
     const char *problem = NULL;
     int32_t scale = 0;
     uint32_t scale_line = 0, scale_column = 0, i;
-    fxrt_status status;
 
     if (!options) {
         fxrt_nff_defaults(&defaults);
@@ -107,7 +91,7 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         problem = arguments_problem(options, arrays);
     reader_init(&r, options, arrays, 1, 0);
     if (problem) {
-        fxrt__nff_fail(&r, FXRT_NFF_BAD_ARGUMENT, 0, 0);
+        fxrt__nff_fail(&r, FXRT_ERR_ARGUMENT, FXRT_NFF_PROBLEM_NONE, 0, 0);
         fxrt__nff_say(&r, problem);
     }
     if (!r.failed && options->auto_scale) {
@@ -117,7 +101,7 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         if (!r.failed)
             fxrt__nff_auto_scale(&r, &scale, &scale_line, &scale_column);
         if (!r.failed && in->source && in->source->rewind(in->source->context) != 0) {
-            fxrt__nff_fail(&r, FXRT_NFF_READ_FAILED, 0, 0);
+            fxrt__nff_fail(&r, FXRT_ERR_INPUT, FXRT_NFF_PROBLEM_NONE, 0, 0);
             fxrt__nff_say(&r, "the byte source cannot start again");
         }
     } else {
@@ -135,7 +119,6 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         if (!r.failed)
             fxrt__nff_build_scene(&r, scene);
     }
-    status = status_of(r.failed ? r.error.code : FXRT_NFF_OK);
     if (r.failed && scene)
         fxrt__nff_empty_scene(scene, arrays);
     if (info) {
@@ -155,12 +138,13 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         }
         info->error = r.error;
         if (!r.failed) {
-            info->error.code = FXRT_NFF_OK;
+            info->error.status = FXRT_OK;
+            info->error.problem = FXRT_NFF_PROBLEM_NONE;
             info->error.line = info->error.column = 0;
             info->error.message[0] = 0;
         }
     }
-    return status;
+    return r.failed ? r.error.status : FXRT_OK;
 }
 
 void fxrt_nff_defaults(fxrt_nff_options *options)
@@ -197,11 +181,10 @@ fxrt_status fxrt_nff_load_buffer(const char *text, size_t length, const fxrt_nff
     return load(&in, options, arrays, scene, info);
 }
 
-const char *fxrt_nff_error_name(uint32_t code)
+const char *fxrt_nff_problem_name(uint32_t problem)
 {
-    static const char *const names[] = {
-        "ok", "unknown keyword", "missing numbers", "extra numbers", "malformed number",
-        "value out of range", "capacity exceeded", "degenerate geometry", "zero-length normal",
-        "end of file inside an entity", "read failed", "bad argument", "empty scene"};
-    return code < sizeof names / sizeof names[0] ? names[code] : "unknown error";
+    static const char *const names[FXRT_NFF_PROBLEMS] = {
+        "", "unknown keyword", "missing numbers", "extra numbers", "malformed number",
+        "end of file inside an entity", "degenerate geometry", "zero-length normal", "empty scene"};
+    return problem < FXRT_NFF_PROBLEMS ? names[problem] : "unknown problem";
 }

@@ -76,7 +76,7 @@ static fx_real checked_value(const slot *s)
 static int directive_out_of_range(reader *r, const slot *s, int bad, const char *what)
 {
     if (bad) {
-        fxrt__nff_fail(r, FXRT_NFF_OUT_OF_RANGE, s->line, s->column);
+        fxrt__nff_fail(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, s->line, s->column);
         fxrt__nff_say(r, what);
     }
     return bad;
@@ -172,7 +172,7 @@ void fxrt__nff_directive_word(reader *r)
         for (d = D_COUNT - 1; d > D_NONE && !word_is(r, directive_names[d]); d--)
             ;
         if (d == D_NONE) {
-            fxrt__nff_fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->lex.token_line, r->lex.token_column);
+            fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
             fxrt__nff_say(r, "unknown directive ");
             fxrt__nff_say_token(r);
             fxrt__nff_say(r, ": " DIRECTIVE_WORD " takes gloss, abbe, light or lens");
@@ -180,7 +180,7 @@ void fxrt__nff_directive_word(reader *r)
         }
         if (pending_of(r, d)->set) {
             /* the first would be lost (or, for the lens, overruled) without a word */
-            fxrt__nff_fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->lex.token_line, r->lex.token_column);
+            fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
             fxrt__nff_say(r, "a second '" DIRECTIVE_WORD " ");
             fxrt__nff_say(r, directive_names[d]);
             fxrt__nff_say(r, d == D_LENS ? "'" : d == D_LIGHT ? "' before its 'l'" : "' before its 'f'");
@@ -198,7 +198,7 @@ void fxrt__nff_directive_word(reader *r)
         r->dir.directive_shape = word_is(r, "sphere") ? FXRT_LIGHT_SPHERE
                              : word_is(r, "rect") ? FXRT_LIGHT_RECT : FXRT_LIGHT_POINT;
         if (r->dir.directive_shape == FXRT_LIGHT_POINT) {
-            fxrt__nff_fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->lex.token_line, r->lex.token_column);
+            fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
             fxrt__nff_say(r, "unknown light shape ");
             fxrt__nff_say_token(r);
             fxrt__nff_say(r, ": '" DIRECTIVE_WORD " light' takes sphere or rect");
@@ -206,13 +206,13 @@ void fxrt__nff_directive_word(reader *r)
         return;
     }
     if (r->dir.directive_have >= directive_least(r)) {
-        fxrt__nff_fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->lex.token_line, r->lex.token_column);
+        fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, " after the numbers of ");
         say_directive(r);
         return;
     }
-    fxrt__nff_fail(r, FXRT_NFF_MISSING_NUMBERS, r->lex.token_line, r->lex.token_column);
+    fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS);
     say_directive(r);
     fxrt__nff_say(r, " lacks numbers: found ");
     fxrt__nff_say_token(r);
@@ -225,7 +225,7 @@ void fxrt__nff_directive_number(reader *r)
     uint32_t index = r->dir.directive_have;
     if (r->dir.directive == D_NONE ||
         (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT)) {
-        fxrt__nff_fail(r, FXRT_NFF_EXTRA_NUMBERS, r->lex.token_line, r->lex.token_column);
+        fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS);
         fxrt__nff_say(r, "number ");
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, r->dir.directive == D_NONE ? " where a directive belongs: gloss, abbe, light or lens"
@@ -233,7 +233,7 @@ void fxrt__nff_directive_number(reader *r)
         return;
     }
     if (index == directive_most(r)) {
-        fxrt__nff_fail(r, FXRT_NFF_EXTRA_NUMBERS, r->lex.token_line, r->lex.token_column);
+        fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS);
         fxrt__nff_say(r, "number ");
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, " after the numbers of ");
@@ -263,17 +263,19 @@ void fxrt__nff_end_directive(reader *r)
     if (r->failed)
         return;
     if (r->dir.directive == D_NONE) {
-        fxrt__nff_fail(r, FXRT_NFF_UNKNOWN_KEYWORD, r->lex.hash_line, r->lex.hash_column);
+        fxrt__nff_fail(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD, r->lex.hash_line, r->lex.hash_column);
         fxrt__nff_say(r, "'" DIRECTIVE_WORD "' names no directive: gloss, abbe, light or lens");
         return;
     }
     if (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT) {
-        fxrt__nff_fail(r, FXRT_NFF_MISSING_NUMBERS, r->dir.directive_line, r->dir.directive_column);
+        fxrt__nff_fail(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS, r->dir.directive_line,
+                       r->dir.directive_column);
         fxrt__nff_say(r, "'" DIRECTIVE_WORD " light' lacks its shape: sphere or rect");
         return;
     }
     if (r->dir.directive_have < directive_least(r)) {
-        fxrt__nff_fail(r, FXRT_NFF_MISSING_NUMBERS, r->dir.directive_line, r->dir.directive_column);
+        fxrt__nff_fail(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS, r->dir.directive_line,
+                       r->dir.directive_column);
         say_directive(r);
         fxrt__nff_say(r, " lacks numbers: the line ends");
         fxrt__nff_say_numbers_read(r, r->dir.directive_have, directive_most(r));
@@ -303,7 +305,7 @@ void fxrt__nff_end_directives(reader *r)
         }
     }
     if (first) {
-        fxrt__nff_fail(r, FXRT_NFF_END_OF_FILE, first->line, first->column);
+        fxrt__nff_fail(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_END_OF_FILE, first->line, first->column);
         fxrt__nff_say(r, "'" DIRECTIVE_WORD " ");
         fxrt__nff_say(r, directive_names[which]);
         fxrt__nff_say(r, which == D_LIGHT ? "' has no 'l' after it" : "' has no 'f' after it");
@@ -317,7 +319,7 @@ void fxrt__nff_end_directives(reader *r)
         m = fxrt__nff_add_magnitudes(m, fxrt__nff_magnitude(r->dir.lens_q));
         fxrt__nff_reach_value(r, m, r->dir.lens_line, r->dir.lens_column);
         if (!r->measuring && m >= LIMIT) {
-            fxrt__nff_fail(r, FXRT_NFF_OUT_OF_RANGE, r->dir.lens_line, r->dir.lens_column);
+            fxrt__nff_fail(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, r->dir.lens_line, r->dir.lens_column);
             fxrt__nff_say(r, "the lens reaches ");
             fxrt__nff_say_u64(r, LIMIT >> 16);
             fxrt__nff_say(r, " or more around 'from' at the scale 2^");

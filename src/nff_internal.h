@@ -168,7 +168,7 @@ FX_INLINE uint64_t fxrt__nff_add_magnitudes(uint64_t a, uint64_t b)
 }
 
 /* nff_message.c: errors and warnings */
-void fxrt__nff_fail(reader *r, uint32_t code, uint32_t line, uint32_t column);
+void fxrt__nff_fail(reader *r, fxrt_status status, uint32_t problem, uint32_t line, uint32_t column);
 void fxrt__nff_say_char(reader *r, char c);
 void fxrt__nff_say(reader *r, const char *text);
 void fxrt__nff_say_u64(reader *r, uint64_t v);
@@ -177,8 +177,9 @@ void fxrt__nff_say_int(reader *r, int32_t v);
 void fxrt__nff_say_position(reader *r, uint32_t line, uint32_t column);
 void fxrt__nff_say_scale(reader *r);
 void fxrt__nff_say_token(reader *r);
-void fxrt__nff_fail_slot(reader *r, uint32_t code, uint32_t index);
-void fxrt__nff_fail_entity(reader *r, uint32_t code);
+void fxrt__nff_fail_slot(reader *r, fxrt_status status, uint32_t problem, uint32_t index);
+void fxrt__nff_fail_entity(reader *r, fxrt_status status, uint32_t problem);
+void fxrt__nff_fail_token(reader *r, fxrt_status status, uint32_t problem);
 void fxrt__nff_out_of_range(reader *r, const char *why);
 void fxrt__nff_warn(reader *r, uint16_t code, uint16_t kind, uint32_t value);
 

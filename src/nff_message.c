@@ -3,10 +3,13 @@
 /* nff_message.c - the NFF reader's error messages and warnings. */
 #include "nff_internal.h"
 
-void fxrt__nff_fail(reader *r, uint32_t code, uint32_t line, uint32_t column)
+/* The status is what the load returns; the problem, when there is one, belongs
+ * to it as fxrt_nff.h lists (FXRT_ERR_SYNTAX or FXRT_ERR_SCENE). */
+void fxrt__nff_fail(reader *r, fxrt_status status, uint32_t problem, uint32_t line, uint32_t column)
 {
     r->failed = 1;
-    r->error.code = code;
+    r->error.status = status;
+    r->error.problem = problem;
     r->error.line = line;
     r->error.column = column;
     r->error.message[0] = 0;
@@ -101,19 +104,25 @@ void fxrt__nff_say_token(reader *r)
 }
 
 /* fails at a slot of the current group */
-void fxrt__nff_fail_slot(reader *r, uint32_t code, uint32_t index)
+void fxrt__nff_fail_slot(reader *r, fxrt_status status, uint32_t problem, uint32_t index)
 {
-    fxrt__nff_fail(r, code, r->values[index].line, r->values[index].column);
+    fxrt__nff_fail(r, status, problem, r->values[index].line, r->values[index].column);
 }
 
-void fxrt__nff_fail_entity(reader *r, uint32_t code)
+void fxrt__nff_fail_entity(reader *r, fxrt_status status, uint32_t problem)
 {
-    fxrt__nff_fail(r, code, r->entity_line, r->entity_column);
+    fxrt__nff_fail(r, status, problem, r->entity_line, r->entity_column);
+}
+
+/* fails at the current token */
+void fxrt__nff_fail_token(reader *r, fxrt_status status, uint32_t problem)
+{
+    fxrt__nff_fail(r, status, problem, r->lex.token_line, r->lex.token_column);
 }
 
 void fxrt__nff_out_of_range(reader *r, const char *why)
 {
-    fxrt__nff_fail(r, FXRT_NFF_OUT_OF_RANGE, r->lex.token_line, r->lex.token_column);
+    fxrt__nff_fail_token(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE);
     fxrt__nff_say(r, "number ");
     fxrt__nff_say_token(r);
     fxrt__nff_say(r, why);

@@ -170,9 +170,11 @@ int nff_file_load(const char *program, const char *path, const fxrt_nff_options 
     arrays->seconds = seconds_now() - start;
     free(text);
     if (status != FXRT_OK) {
-        /* the class once: "unknown keyword 'sphere'", not "unknown keyword:
-         * unknown keyword 'sphere'", when the message begins with it */
-        const char *name = fxrt_nff_error_name(info->error.code);
+        /* the class (the problem, or the status when it has none) once:
+         * "unknown keyword 'sphere'", not "unknown keyword: unknown keyword
+         * 'sphere'", when the message begins with it */
+        const char *problem = fxrt_nff_problem_name(info->error.problem);
+        const char *name = problem[0] ? problem : fxrt_status_text(info->error.status);
         const char *message = info->error.message;
         size_t n = strlen(name);
         int named = strncmp(message, name, n) == 0 && (message[n] == ' ' || message[n] == ':' || !message[n]);
