@@ -74,9 +74,9 @@
  * Errors.  On any error the scene is empty (no primitives, lights or
  * materials; a default camera), info has no warnings, and info->error says
  * what (the status returned, and its problem), where (line and column of the
- * token at fault, from 1) and why, in one line.  A short group of numbers is reported at its entity (its keyword; a
- * polygon's vertex or a view's part: where that starts), naming what was found
- * where.  Errors of syntax and of counts (p n) are found in the first pass;
+ * token at fault, from 1) and why, in one line.  A short group of numbers is
+ * reported at its entity (its keyword; a polygon's vertex or a view's part:
+ * where that starts), naming what was found where.  Errors of syntax and of counts (p n) are found in the first pass;
  * when an array is too small, info->needed holds what the whole file needs,
  * for every array.  A file with no primitive (s, c, p or pp; empty, comments
  * only, a view and lights only, or every polygon left out) is an error.  A

@@ -18,10 +18,10 @@ extern "C" {
 /* Semantic versioning: a change of MAJOR (or, before 1.0, of MINOR) may break
  * programs written against the API. */
 #define FXRT_VERSION_MAJOR 0
-#define FXRT_VERSION_MINOR 2
+#define FXRT_VERSION_MINOR 3
 #define FXRT_VERSION_PATCH 0
 /* "MAJOR.MINOR.PATCH" of the three above (host_tests check that they agree). */
-#define FXRT_VERSION "0.2.0"
+#define FXRT_VERSION "0.3.0"
 
 /* The version the library was built as: FXRT_VERSION of its own sources. */
 const char *fxrt_version(void);
