@@ -32,12 +32,7 @@ FXRT__STATIC_ASSERT((((uint64_t)LOG2E_Q40_HI << 32) | LOG2E_Q40_LO) == (uint64_t
 static uint32_t exp2_neg_fraction(uint32_t f)
 {
     int32_t g = (int32_t)(f & 0x1FFFFFFFu); /* what remains after j/8, Q32, < 2^29 */
-    int32_t h = exp2_poly[5];
-    h = exp2_poly[4] + fx__mul_hi(h, g);
-    h = exp2_poly[3] + fx__mul_hi(h, g);
-    h = exp2_poly[2] + fx__mul_hi(h, g);
-    h = exp2_poly[1] + fx__mul_hi(h, g);
-    h = exp2_poly[0] + fx__mul_hi(h, g);
+    int32_t h = fx__horner(exp2_poly, 6, g);
     /* p = 1 + g h in Q31, in (0.91, 1]; then times 2^(-j/8) */
     return (uint32_t)((fx__mul_u64(exp2_table[f >> 29], (uint32_t)((INT64_C(1) << 31) + fx__mul_hi(h, g))) +
                        0x40000000u) >>
@@ -116,13 +111,7 @@ static int64_t log2_q32(uint32_t x)
     uint64_t scaled = (fx__mul_u64(m, log2_recip[j]) + 0x20000000u) >> 30;
     int32_t u = (int32_t)((int64_t)scaled - (INT64_C(1) << 32));
     int64_t tail;
-    int32_t h = log2_poly[6];
-    h = log2_poly[5] + fx__mul_hi(h, u);
-    h = log2_poly[4] + fx__mul_hi(h, u);
-    h = log2_poly[3] + fx__mul_hi(h, u);
-    h = log2_poly[2] + fx__mul_hi(h, u);
-    h = log2_poly[1] + fx__mul_hi(h, u);
-    h = log2_poly[0] + fx__mul_hi(h, u);
+    int32_t h = fx__horner(log2_poly, 7, u);
     tail = fx__mul_s64(h, u) >> 30; /* u h in Q32 */
     return (int64_t)(15 - (int32_t)lz) * (INT64_C(1) << 32) + log2_table[j] + tail;
 }

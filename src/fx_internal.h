@@ -136,6 +136,23 @@ FX_INLINE int32_t fx__mul_hi(int32_t h, int32_t u)
 #endif
 }
 
+/* p[0] + u (p[1] + u (p[2] + ... + u p[n-1])) by Horner's rule, for 1 <= n <= 7
+ * coefficients and u a fraction, each step an fx__mul_hi: the polynomial of
+ * every kernel, on its own reduced argument.  The steps are written out rather
+ * than looped: inlined with a constant n, the tests fold away and leave the
+ * straight chain, where a loop's count and branch would cost every call. */
+FX_INLINE int32_t fx__horner(const int32_t *p, unsigned n, int32_t u)
+{
+    int32_t h = p[n - 1];
+    if (n > 6) h = p[5] + fx__mul_hi(h, u);
+    if (n > 5) h = p[4] + fx__mul_hi(h, u);
+    if (n > 4) h = p[3] + fx__mul_hi(h, u);
+    if (n > 3) h = p[2] + fx__mul_hi(h, u);
+    if (n > 2) h = p[1] + fx__mul_hi(h, u);
+    if (n > 1) h = p[0] + fx__mul_hi(h, u);
+    return h;
+}
+
 /* fx__mul_u64 inlined, for the hot steps of the roots and the normalisation
  * (on Cortex-M0 fx__mul_u64 is one shared out-of-line copy). */
 FX_INLINE uint64_t fx__mul_u64_hot(uint32_t a, uint32_t b)

@@ -30,25 +30,13 @@ static const int32_t cos_poly[7] = {
 static int32_t sin_quarter(uint32_t t)
 {
     int32_t t2 = (int32_t)(fx__mul_u64(t, t) >> 32); /* at most 2^30 */
-    int32_t h = sin_poly[5];
-    h = sin_poly[4] + fx__mul_hi(h, t2);
-    h = sin_poly[3] + fx__mul_hi(h, t2);
-    h = sin_poly[2] + fx__mul_hi(h, t2);
-    h = sin_poly[1] + fx__mul_hi(h, t2);
-    h = sin_poly[0] + fx__mul_hi(h, t2);
+    int32_t h = fx__horner(sin_poly, 6, t2);
     return (int32_t)(((int64_t)h * t) >> 32); /* t may be 2^31: a wider step */
 }
 
 static int32_t cos_quarter(uint32_t t)
 {
-    int32_t t2 = (int32_t)(fx__mul_u64(t, t) >> 32);
-    int32_t h = cos_poly[6];
-    h = cos_poly[5] + fx__mul_hi(h, t2);
-    h = cos_poly[4] + fx__mul_hi(h, t2);
-    h = cos_poly[3] + fx__mul_hi(h, t2);
-    h = cos_poly[2] + fx__mul_hi(h, t2);
-    h = cos_poly[1] + fx__mul_hi(h, t2);
-    return cos_poly[0] + fx__mul_hi(h, t2);
+    return fx__horner(cos_poly, 7, (int32_t)(fx__mul_u64(t, t) >> 32));
 }
 
 /* sin(x) and cos(x) of a Q16.16 angle in radians, as Q30 values. */
@@ -123,7 +111,7 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
     uint64_t top_m = top < 0 ? (uint64_t)-top : (uint64_t)top;
     unsigned lz = fx__clz64(bottom);
     uint32_t u, rem;
-    int32_t u2, h;
+    int32_t h;
     int64_t tail;
 
     /* scale both to put bottom in [2^31, 2^32), then u = top / bottom in Q32 */
@@ -135,12 +123,7 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
         top_m >>= 32 - lz;
     }
     u = fx__udiv64(top_m << 32, (uint32_t)bottom, &rem);
-    u2 = (int32_t)(fx__mul_u64(u, u) >> 32);
-    h = atan_poly[4];
-    h = atan_poly[3] + fx__mul_hi(h, u2);
-    h = atan_poly[2] + fx__mul_hi(h, u2);
-    h = atan_poly[1] + fx__mul_hi(h, u2);
-    h = atan_poly[0] + fx__mul_hi(h, u2);
+    h = fx__horner(atan_poly, 5, (int32_t)(fx__mul_u64(u, u) >> 32));
     tail = fx__mul_s64(h, (int32_t)u) >> 30; /* u h in Q32; u <= 2^28 */
     return (uint32_t)(top < 0 ? atan_table[j] - tail : atan_table[j] + tail);
 }
