@@ -13,10 +13,27 @@
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
+/* One digit of the quotient in base 2^16: ((t << 16) | next) / d for a
+ * normalised d = d1 2^16 + d0 and a partial remainder t < d.  The estimate
+ * t / d1, at most 2 too large, is corrected by Knuth's step D3 (tested again
+ * while its remainder r stays below 2^16); both digits of the quotient take
+ * this step. */
+FX_INLINE uint32_t quotient_digit(uint32_t t, uint32_t next, uint32_t d1, uint32_t d0)
+{
+    uint32_t q = t / d1, r = t - q * d1;
+    while (q > 0xFFFFu || q * d0 > ((r << 16) | next)) {
+        q--;
+        r += d1;
+        if (r > 0xFFFFu)
+            break;
+    }
+    return q;
+}
+
 uint32_t fx__udiv64_narrow(uint64_t n, uint32_t d, uint32_t *rem)
 {
     uint32_t hi = (uint32_t)(n >> 32), lo = (uint32_t)n;
-    uint32_t d1, d0, l1, l0, q1, q0, r, mid;
+    uint32_t d1, d0, l1, l0, q1, q0, mid;
     unsigned s;
 
     if (hi == 0) {
@@ -24,7 +41,7 @@ uint32_t fx__udiv64_narrow(uint64_t n, uint32_t d, uint32_t *rem)
         return lo / d;
     }
     /* Normalise so the divisor's top bit is set: then each estimated quotient digit
-     * is at most 2 too large, and the loops below correct it. */
+     * is at most 2 too large, and quotient_digit corrects it. */
     s = fx__clz32(d);
     if (s) {
         d <<= s;
@@ -36,24 +53,9 @@ uint32_t fx__udiv64_narrow(uint64_t n, uint32_t d, uint32_t *rem)
     l1 = lo >> 16;
     l0 = lo & 0xFFFFu;
 
-    q1 = hi / d1;
-    r = hi - q1 * d1;
-    while (q1 > 0xFFFFu || q1 * d0 > ((r << 16) | l1)) {
-        q1--;
-        r += d1;
-        if (r > 0xFFFFu)
-            break;
-    }
+    q1 = quotient_digit(hi, l1, d1, d0);
     mid = ((hi << 16) | l1) - q1 * d; /* exact modulo 2^32: the true value is < d */
-
-    q0 = mid / d1;
-    r = mid - q0 * d1;
-    while (q0 > 0xFFFFu || q0 * d0 > ((r << 16) | l0)) {
-        q0--;
-        r += d1;
-        if (r > 0xFFFFu)
-            break;
-    }
+    q0 = quotient_digit(mid, l0, d1, d0);
     *rem = (((mid << 16) | l0) - q0 * d) >> s;
     return (q1 << 16) | q0;
 }

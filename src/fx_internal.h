@@ -129,11 +129,7 @@ FX_INLINE int32_t fx__mul_hi_split(int32_t h, int32_t u)
 
 FX_INLINE int32_t fx__mul_hi(int32_t h, int32_t u)
 {
-#if FXRT_MUL_SPLIT
-    return fx__mul_hi_split(h, u);
-#else
-    return fx__mul_hi_wide(h, u);
-#endif
+    return FXRT_MUL_SPLIT ? fx__mul_hi_split(h, u) : fx__mul_hi_wide(h, u);
 }
 
 /* p[0] + u (p[1] + u (p[2] + ... + u p[n-1])) by Horner's rule, for 1 <= n <= 7
