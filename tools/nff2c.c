@@ -129,129 +129,140 @@ static void vec(FILE *out, fx_vec3 v)
     fputc('}', out);
 }
 
-static void write_materials(FILE *out, const fxrt_scene *s)
+/* Writes entry i of one of the scene's arrays as a line of its table. */
+typedef void table_entry(FILE *out, const fxrt_scene *s, uint32_t i);
+
+/* "static const DECLARATION[count] = {", the count entries, "};".  With no
+ * entries, a table of the one line `empty` when given (ISO C has no empty
+ * initialiser, and the scene points at the table: one unused entry), else none. */
+static void write_table(FILE *out, const char *declaration, uint32_t count, table_entry *entry,
+                        const fxrt_scene *s, const char *empty)
 {
     uint32_t i;
-    fprintf(out, "static const fxrt_material materials[%u] = {\n", s->material_count ? s->material_count : 1);
-    if (!s->material_count) /* ISO C has no empty initialiser: one unused entry */
-        fputs("    {.diffuse = 0},\n", out);
-    for (i = 0; i < s->material_count; i++) {
-        const fxrt_material *m = &s->materials[i];
-        fputs("    {.color = ", out), vec(out, m->color);
-        fputs(", .color2 = ", out), vec(out, m->color2);
+    if (!count && !empty)
+        return;
+    fprintf(out, "static const %s[%u] = {\n", declaration, count ? count : 1);
+    if (!count)
+        fputs(empty, out);
+    for (i = 0; i < count; i++)
+        entry(out, s, i);
+    fputs("};\n\n", out);
+}
+
+static void material_entry(FILE *out, const fxrt_scene *s, uint32_t i)
+{
+    const fxrt_material *m = &s->materials[i];
+    /* one statement for each line of the entry */
+    fputs("    {.color = ", out), vec(out, m->color), fputs(", .color2 = ", out), vec(out, m->color2),
         fputs(", .pattern_scale = ", out), real(out, m->pattern_scale);
-        fputs(",\n     .ambient = ", out), real(out, m->ambient);
-        fputs(", .diffuse = ", out), real(out, m->diffuse);
-        fputs(", .specular = ", out), real(out, m->specular);
-        fputs(", .shine = ", out), real(out, m->shine);
-        fputs(",\n     .reflect = ", out), real(out, m->reflect);
-        fputs(", .transmit = ", out), real(out, m->transmit);
+    fputs(",\n     .ambient = ", out), real(out, m->ambient), fputs(", .diffuse = ", out), real(out, m->diffuse),
+        fputs(", .specular = ", out), real(out, m->specular), fputs(", .shine = ", out), real(out, m->shine);
+    fputs(",\n     .reflect = ", out), real(out, m->reflect), fputs(", .transmit = ", out), real(out, m->transmit),
         fputs(", .ior = ", out), real(out, m->ior);
-        fputs(",\n     .absorption = ", out), vec(out, m->absorption);
-        fputs(", .emission = ", out), vec(out, m->emission);
-        fprintf(out, ",\n     .two_sided = %u, .fresnel = %u, .pattern = %u", m->two_sided,
-                m->fresnel, m->pattern);
-        fputs(", .gloss = ", out), real(out, m->gloss), fputs(", .abbe = ", out), real(out, m->abbe);
+    fputs(",\n     .absorption = ", out), vec(out, m->absorption), fputs(", .emission = ", out),
+        vec(out, m->emission);
+    fprintf(out, ",\n     .two_sided = %u, .fresnel = %u, .pattern = %u", m->two_sided, m->fresnel, m->pattern),
+        fputs(", .gloss = ", out), real(out, m->gloss), fputs(", .abbe = ", out), real(out, m->abbe),
         fputs("},\n", out);
-    }
-    fputs("};\n\n", out);
 }
 
-static void write_geometry(FILE *out, const fxrt_scene *s)
+/* {v, r, material}: a sphere (centre, radius) and a plane (normal, offset) alike */
+static void point_size_entry(FILE *out, fx_vec3 v, fx_real r, unsigned material)
 {
-    uint32_t i;
+    fputs("    {", out), vec(out, v), fputs(", ", out);
+    real(out, r), fprintf(out, ", %u},\n", material);
+}
+
+static void sphere_entry(FILE *out, const fxrt_scene *s, uint32_t i)
+{
+    point_size_entry(out, s->spheres[i].center, s->spheres[i].radius, s->spheres[i].material);
+}
+
+static void plane_entry(FILE *out, const fxrt_scene *s, uint32_t i)
+{
+    point_size_entry(out, s->planes[i].normal, s->planes[i].offset, s->planes[i].material);
+}
+
+static void polygon_entry(FILE *out, const fxrt_scene *s, uint32_t i)
+{
+    const fxrt_polygon *p = &s->polygons[i];
+    fprintf(out, "    {%u, %u, %u},\n", p->first, p->count, p->material);
+}
+
+static void vertex_entry(FILE *out, const fxrt_scene *s, uint32_t i)
+{
+    fputs("    ", out), vec(out, s->vertices[i]), fputs(",\n", out);
+}
+
+static void patch_entry(FILE *out, const fxrt_scene *s, uint32_t i)
+{
+    const fxrt_patch *p = &s->patches[i];
     int k;
-    if (s->sphere_count) {
-        fprintf(out, "static const fxrt_sphere spheres[%u] = {\n", s->sphere_count);
-        for (i = 0; i < s->sphere_count; i++) {
-            fputs("    {", out), vec(out, s->spheres[i].center), fputs(", ", out);
-            real(out, s->spheres[i].radius), fprintf(out, ", %u},\n", s->spheres[i].material);
-        }
-        fputs("};\n\n", out);
-    }
-    if (s->plane_count) {
-        fprintf(out, "static const fxrt_plane planes[%u] = {\n", s->plane_count);
-        for (i = 0; i < s->plane_count; i++) {
-            fputs("    {", out), vec(out, s->planes[i].normal), fputs(", ", out);
-            real(out, s->planes[i].offset), fprintf(out, ", %u},\n", s->planes[i].material);
-        }
-        fputs("};\n\n", out);
-    }
-    if (s->polygon_count) {
-        fprintf(out, "static const fxrt_polygon polygons[%u] = {\n", s->polygon_count);
-        for (i = 0; i < s->polygon_count; i++)
-            fprintf(out, "    {%u, %u, %u},\n", s->polygons[i].first, s->polygons[i].count,
-                    s->polygons[i].material);
-        fputs("};\n\n", out);
-        fprintf(out, "static const fx_vec3 vertices[%u] = {\n", s->vertex_count);
-        for (i = 0; i < s->vertex_count; i++)
-            fputs("    ", out), vec(out, s->vertices[i]), fputs(",\n", out);
-        fputs("};\n\n", out);
-    }
-    if (s->patch_count) {
-        fprintf(out, "static const fxrt_patch patches[%u] = {\n", s->patch_count);
-        for (i = 0; i < s->patch_count; i++) {
-            fputs("    {{", out);
-            for (k = 0; k < 3; k++)
-                vec(out, s->patches[i].vertex[k]), fputs(k < 2 ? ", " : "}, {", out);
-            for (k = 0; k < 3; k++)
-                vec(out, s->patches[i].normal[k]), fputs(k < 2 ? ", " : "}, ", out);
-            fprintf(out, "%u},\n", s->patches[i].material);
-        }
-        fputs("};\n\n", out);
-    }
-    if (s->cone_count) {
-        fprintf(out, "static const fxrt_cone cones[%u] = {\n", s->cone_count);
-        for (i = 0; i < s->cone_count; i++) {
-            const fxrt_cone *c = &s->cones[i];
-            fputs("    {", out), vec(out, c->base), fputs(", ", out), vec(out, c->apex);
-            fputs(", ", out), real(out, c->base_radius), fputs(", ", out), real(out, c->apex_radius);
-            fprintf(out, ", %u},\n", c->material);
-        }
-        fputs("};\n\n", out);
-    }
-    fprintf(out, "static const fxrt_light lights[%u] = {\n", s->light_count ? s->light_count : 1);
-    if (!s->light_count) /* ISO C has no empty initialiser: one unused entry */
-        fputs("    {.shape = FXRT_LIGHT_POINT},\n", out);
-    for (i = 0; i < s->light_count; i++) {
-        const fxrt_light *l = &s->lights[i];
-        fputs("    {.position = ", out), vec(out, l->position);
-        fputs(", .color = ", out), vec(out, l->color);
-        fprintf(out, ", .sphere = %lu,\n     .edge_u = ", (unsigned long)l->sphere), vec(out, l->edge_u);
-        fputs(", .edge_v = ", out), vec(out, l->edge_v);
-        fputs(", .radius = ", out), real(out, l->radius);
-        fprintf(out, ", .shape = %u, .samples = %u},\n", l->shape, l->samples);
-    }
-    fputs("};\n\n", out);
+    fputs("    {{", out);
+    for (k = 0; k < 3; k++)
+        vec(out, p->vertex[k]), fputs(k < 2 ? ", " : "}, {", out);
+    for (k = 0; k < 3; k++)
+        vec(out, p->normal[k]), fputs(k < 2 ? ", " : "}, ", out);
+    fprintf(out, "%u},\n", p->material);
 }
 
-static void write_plane_fits(FILE *out, const char *name, const fxrt_plane_fit *fits, uint32_t count)
+static void cone_entry(FILE *out, const fxrt_scene *s, uint32_t i)
 {
-    uint32_t i;
-    fprintf(out, "static const fxrt_plane_fit %s[%u] = {\n", name, count);
-    for (i = 0; i < count; i++) {
-        fputs("    {", out), vec(out, fits[i].normal), fputs(", ", out), real(out, fits[i].offset);
-        fprintf(out, ", %u, %u},\n", fits[i].axis, fits[i].valid);
-    }
-    fputs("};\n\n", out);
+    const fxrt_cone *c = &s->cones[i];
+    fputs("    {", out), vec(out, c->base), fputs(", ", out), vec(out, c->apex);
+    fputs(", ", out), real(out, c->base_radius), fputs(", ", out), real(out, c->apex_radius);
+    fprintf(out, ", %u},\n", c->material);
 }
 
-static void write_fits(FILE *out, const fxrt_scene *s)
+static void light_entry(FILE *out, const fxrt_scene *s, uint32_t i)
 {
-    uint32_t i;
-    if (s->polygon_count)
-        write_plane_fits(out, "polygon_fits", s->polygon_fits, s->polygon_count);
-    if (s->patch_count)
-        write_plane_fits(out, "patch_fits", s->patch_fits, s->patch_count);
-    if (s->cone_count) {
-        fprintf(out, "static const fxrt_cone_fit cone_fits[%u] = {\n", s->cone_count);
-        for (i = 0; i < s->cone_count; i++) {
-            const fxrt_cone_fit *f = &s->cone_fits[i];
-            fputs("    {", out), vec(out, f->axis), fputs(", ", out), real(out, f->length);
-            fputs(", ", out), real(out, f->slope), fprintf(out, ", %u},\n", f->valid);
-        }
-        fputs("};\n\n", out);
-    }
+    const fxrt_light *l = &s->lights[i];
+    fputs("    {.position = ", out), vec(out, l->position);
+    fputs(", .color = ", out), vec(out, l->color);
+    fprintf(out, ", .sphere = %lu,\n     .edge_u = ", (unsigned long)l->sphere), vec(out, l->edge_u);
+    fputs(", .edge_v = ", out), vec(out, l->edge_v);
+    fputs(", .radius = ", out), real(out, l->radius);
+    fprintf(out, ", .shape = %u, .samples = %u},\n", l->shape, l->samples);
+}
+
+static void plane_fit_entry(FILE *out, const fxrt_plane_fit *f)
+{
+    fputs("    {", out), vec(out, f->normal), fputs(", ", out), real(out, f->offset);
+    fprintf(out, ", %u, %u},\n", f->axis, f->valid);
+}
+
+static void polygon_fit_entry(FILE *out, const fxrt_scene *s, uint32_t i)
+{
+    plane_fit_entry(out, &s->polygon_fits[i]);
+}
+
+static void patch_fit_entry(FILE *out, const fxrt_scene *s, uint32_t i)
+{
+    plane_fit_entry(out, &s->patch_fits[i]);
+}
+
+static void cone_fit_entry(FILE *out, const fxrt_scene *s, uint32_t i)
+{
+    const fxrt_cone_fit *f = &s->cone_fits[i];
+    fputs("    {", out), vec(out, f->axis), fputs(", ", out), real(out, f->length);
+    fputs(", ", out), real(out, f->slope), fprintf(out, ", %u},\n", f->valid);
+}
+
+/* The scene's arrays, each as the table that write_scene points at; the
+ * vertices only for polygons (patches hold their own corners). */
+static void write_arrays(FILE *out, const fxrt_scene *s)
+{
+    write_table(out, "fxrt_material materials", s->material_count, material_entry, s, "    {.diffuse = 0},\n");
+    write_table(out, "fxrt_sphere spheres", s->sphere_count, sphere_entry, s, NULL);
+    write_table(out, "fxrt_plane planes", s->plane_count, plane_entry, s, NULL);
+    write_table(out, "fxrt_polygon polygons", s->polygon_count, polygon_entry, s, NULL);
+    write_table(out, "fx_vec3 vertices", s->polygon_count ? s->vertex_count : 0, vertex_entry, s, NULL);
+    write_table(out, "fxrt_patch patches", s->patch_count, patch_entry, s, NULL);
+    write_table(out, "fxrt_cone cones", s->cone_count, cone_entry, s, NULL);
+    write_table(out, "fxrt_light lights", s->light_count, light_entry, s, "    {.shape = FXRT_LIGHT_POINT},\n");
+    write_table(out, "fxrt_plane_fit polygon_fits", s->polygon_count, polygon_fit_entry, s, NULL);
+    write_table(out, "fxrt_plane_fit patch_fits", s->patch_count, patch_fit_entry, s, NULL);
+    write_table(out, "fxrt_cone_fit cone_fits", s->cone_count, cone_fit_entry, s, NULL);
 }
 
 /* The tree fxrt_bvh_build made of the scene, inside #if FXRT_NUMBER ==
@@ -416,9 +427,7 @@ int main(int argc, char **argv)
                  " * %u cones, %u lights. */\n#include \"fxrt_builtin.h\"\n#include \"fxrt_bvh.h\"\n\n",
             name, shown, (int)info.scale_log2, scene.sphere_count, scene.polygon_count, scene.patch_count,
             scene.cone_count, scene.light_count);
-    write_materials(out, &scene);
-    write_geometry(out, &scene);
-    write_fits(out, &scene);
+    write_arrays(out, &scene);
     if (tree.bvh.node_count) /* none without bounded primitives: brute force over the planes */
         write_bvh(out, &tree.bvh);
     write_scene(out, &scene, name, shown, &options, tree.bvh.node_count > 0);
