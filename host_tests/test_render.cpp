@@ -285,3 +285,34 @@ TEST(Camera, NarrowViewOfAWideImage)
         EXPECT_EQ(fxrt_view_setup(&camera, FXRT_MAX_IMAGE_SIZE, FXRT_MAX_IMAGE_SIZE, &view), FXRT_ERR_ARGUMENT);
     }
 }
+
+// fxrt_camera_fov_valid gives each kind's range, and fxrt_view_setup takes a
+// field of view exactly where it says so (at a size where every fov in range
+// resolves).
+TEST(Camera, FovValidIsWhatViewSetupTakes)
+{
+    const double fovs[] = {-1, 0, 0.5, 90, 179, 180, 360, 361};
+    struct Expect {
+        uint8_t kind;
+        int valid[8];
+    } expect[] = {
+        {FXRT_CAMERA_PINHOLE, {0, 0, 1, 1, 1, 0, 0, 0}},  {FXRT_CAMERA_ORTHO, {0, 0, 1, 1, 1, 1, 1, 1}},
+        {FXRT_CAMERA_FISHEYE, {0, 0, 1, 1, 1, 1, 1, 0}},  {FXRT_CAMERA_DOME, {1, 1, 1, 1, 1, 1, 1, 1}},
+        {FXRT_CAMERA_PANORAMA, {1, 1, 1, 1, 1, 1, 1, 1}}, {FXRT_CAMERA_CYLINDER, {0, 0, 1, 1, 1, 0, 0, 0}},
+        {FXRT_CAMERA_KINDS, {0, 0, 0, 0, 0, 0, 0, 0}},
+    };
+    for (const Expect &e : expect) {
+        for (int i = 0; i < 8; i++) {
+            fxrt_camera camera = {};
+            camera.at = fx_vec3_make(0, 0, fx_from_int(-1));
+            camera.up = fx_vec3_make(0, FX_ONE, 0);
+            camera.fov = from_ld(fovs[i]);
+            camera.kind = e.kind;
+            fxrt_view view;
+            EXPECT_EQ(fxrt_camera_fov_valid(e.kind, camera.fov), e.valid[i])
+                << "kind " << int(e.kind) << " fov " << fovs[i];
+            EXPECT_EQ(fxrt_view_setup(&camera, 64, 48, &view), e.valid[i] ? FXRT_OK : FXRT_ERR_ARGUMENT)
+                << "kind " << int(e.kind) << " fov " << fovs[i];
+        }
+    }
+}

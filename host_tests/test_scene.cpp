@@ -332,7 +332,8 @@ TEST(SceneCheck, PartNames)
     EXPECT_STREQ(fxrt_scene_part_name(FXRT_PART_SCENE), "scene");
     EXPECT_STREQ(fxrt_scene_part_name(FXRT_PART_VERTEX), "vertex");
     EXPECT_STREQ(fxrt_scene_part_name(FXRT_PART_CAMERA), "camera");
-    EXPECT_STREQ(fxrt_scene_part_name(200), "unknown part");
+    EXPECT_STREQ(fxrt_scene_part_name((uint8_t)(FXRT_PART_CAMERA + 1)), "unknown");
+    EXPECT_STREQ(fxrt_scene_part_name(200), "unknown");
 }
 
 // ---- zeroed parts, the initialisers, and the features a scene needs ----

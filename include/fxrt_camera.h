@@ -34,9 +34,18 @@ typedef struct fxrt_view {
     uint8_t kind;
 } fxrt_view;
 
+/* Whether fxrt_view_setup takes the field of view fov (fxrt_camera.fov) for a
+ * camera of this kind: above 0 and below 180 degrees for the pin-hole and the
+ * cylinder, above 0 and at most 360 degrees for the fish-eye, above 0 (a width
+ * in scene units) for the orthographic camera; any fov for the dome and the
+ * panorama, whose angles are fixed and which do not read it; none for a kind
+ * beyond enum fxrt_camera_kind. */
+int fxrt_camera_fov_valid(uint8_t kind, fx_real fov);
+
 /* The camera's frame for an image of width x height pixels.  FXRT_ERR_ARGUMENT
  * when from == at, the up vector is parallel to the view, the size is 0 or above
- * FXRT_MAX_IMAGE_SIZE, the field of view is outside its kind's range, or a
+ * FXRT_MAX_IMAGE_SIZE, the field of view is outside its kind's range
+ * (fxrt_camera_fov_valid), or a
  * pin-hole's or cylinder's view is too narrow for the image's width to be
  * resolved (below about 0.001 degrees at 16384 pixels). */
 fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t height,

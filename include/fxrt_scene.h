@@ -324,7 +324,9 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault);
  * beyond the enum, which fxrt_scene_check refuses).  0 for NULL. */
 uint32_t fxrt_scene_features(const fxrt_scene *scene);
 
-/* "sphere", "vertex", ...: the name of an enum fxrt_scene_part, for messages. */
+/* "scene", "material", "sphere", "plane", "polygon", "vertex", "patch", "cone",
+ * "light", "camera": the name of an enum fxrt_scene_part, for messages;
+ * "unknown" for a value beyond it. */
 const char *fxrt_scene_part_name(uint8_t part);
 
 /* Checks the scene (fxrt_scene_check, and returns its status), then computes the

@@ -31,6 +31,24 @@ static fxrt_status image_plane(fxrt_view *view, fx_real center, fx_real tan_half
     return FXRT_ERR_ARGUMENT;
 }
 
+int fxrt_camera_fov_valid(uint8_t kind, fx_real fov)
+{
+    switch (kind) {
+    case FXRT_CAMERA_PINHOLE:
+    case FXRT_CAMERA_CYLINDER:
+        return fov > 0 && fov < fx_from_int(180);
+    case FXRT_CAMERA_ORTHO:
+        return fov > 0;
+    case FXRT_CAMERA_FISHEYE:
+        return fov > 0 && fov <= fx_from_int(360);
+    case FXRT_CAMERA_DOME:
+    case FXRT_CAMERA_PANORAMA:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
 fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t height,
                             fxrt_view *view)
 {
@@ -39,6 +57,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
     if (width == 0 || height == 0 || width > FXRT_MAX_IMAGE_SIZE || height > FXRT_MAX_IMAGE_SIZE)
         return FXRT_ERR_ARGUMENT;
     if (forward.x == 0 && forward.y == 0 && forward.z == 0)
+        return FXRT_ERR_ARGUMENT;
+    if (!fxrt_camera_fov_valid(camera->kind, camera->fov))
         return FXRT_ERR_ARGUMENT;
     forward = fx_vec3_normalize(forward);
     right = fx_vec3_cross(forward, camera->up); /* NFF: screen right = (at - from) x up */
@@ -64,18 +84,12 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
     switch (camera->kind) {
     case FXRT_CAMERA_PINHOLE: /* the distance of the image plane, in pixels */
     case FXRT_CAMERA_CYLINDER:
-        if (camera->fov <= 0 || camera->fov >= fx_from_int(180))
-            return FXRT_ERR_ARGUMENT;
         return image_plane(view, camera->kind == FXRT_CAMERA_PINHOLE ? view->center_x : view->center_y,
                            fx_tan(radians(half)));
     case FXRT_CAMERA_ORTHO: /* half the width of the view, in scene units */
-        if (camera->fov <= 0)
-            return FXRT_ERR_ARGUMENT;
         view->scale = half;
         break;
     case FXRT_CAMERA_FISHEYE: /* half the field of view, in radians */
-        if (camera->fov <= 0 || camera->fov > fx_from_int(360))
-            return FXRT_ERR_ARGUMENT;
         view->scale = radians(half);
         break;
     case FXRT_CAMERA_DOME: /* 90 degrees from the zenith to the inscribed circle */

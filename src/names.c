@@ -59,6 +59,15 @@ fxrt_status fxrt_kind_from_name(const char *name, uint8_t *kind)
     return index_of(kinds, COUNT(kinds), name, kind);
 }
 
+/* In the order of enum fxrt_scene_part. */
+static const char *const scene_parts[] = {"scene", "material", "sphere", "plane", "polygon",
+                                          "vertex", "patch", "cone", "light", "camera"};
+
+const char *fxrt_scene_part_name(uint8_t part)
+{
+    return name_at(scene_parts, COUNT(scene_parts), part);
+}
+
 /* In the order of enum fxrt_sampling. */
 static const char *const samplings[] = {"center", "corners", "grid", "adaptive"};
 

@@ -200,13 +200,6 @@ uint32_t fxrt_scene_features(const fxrt_scene *scene)
     return f;
 }
 
-const char *fxrt_scene_part_name(uint8_t part)
-{
-    static const char *const names[] = {"scene", "material", "sphere", "plane", "polygon",
-                                        "vertex", "patch", "cone", "light", "camera"};
-    return part < sizeof names / sizeof names[0] ? names[part] : "unknown part";
-}
-
 fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
                                uint32_t *degenerate)
 {

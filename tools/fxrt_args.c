@@ -427,30 +427,27 @@ void fxrt_args_parse(fxrt_args *a, int argc, char **argv)
 
 /* --fov for a camera of this kind: a usage error when the kind has no field of
  * view to set (the dome and the panorama show fixed angles) or the value is
- * outside what fxrt_view_setup takes for it. */
+ * outside what fxrt_view_setup takes for it (fxrt_camera_fov_valid). */
 static void check_fov(uint8_t kind, fx_real fov, const char *text)
 {
     const char *name = fxrt_camera_kind_name(kind);
+    if (kind == FXRT_CAMERA_DOME)
+        fxrt_usage_error("--fov is not for the %s camera: it always shows the 180-degree hemisphere", name);
+    if (kind == FXRT_CAMERA_PANORAMA)
+        fxrt_usage_error("--fov is not for the %s camera: it always shows 360 x 180 degrees", name);
+    if (fxrt_camera_fov_valid(kind, fov))
+        return;
     switch (kind) {
     case FXRT_CAMERA_PINHOLE:
     case FXRT_CAMERA_CYLINDER:
-        if (fov <= 0 || fov >= fx_from_int(180))
-            fxrt_usage_error("--fov for the %s camera is above 0 and below 180 degrees, not '%s'", name, text);
+        fxrt_usage_error("--fov for the %s camera is above 0 and below 180 degrees, not '%s'", name, text);
         break;
     case FXRT_CAMERA_FISHEYE:
-        if (fov <= 0 || fov > fx_from_int(360))
-            fxrt_usage_error("--fov for the %s camera is above 0 and at most 360 degrees, not '%s'", name, text);
+        fxrt_usage_error("--fov for the %s camera is above 0 and at most 360 degrees, not '%s'", name, text);
         break;
     case FXRT_CAMERA_ORTHO:
-        if (fov <= 0)
-            fxrt_usage_error("--fov for the %s camera is the view's width in scene units, above 0, not '%s'", name,
-                             text);
-        break;
-    case FXRT_CAMERA_DOME:
-        fxrt_usage_error("--fov is not for the %s camera: it always shows the 180-degree hemisphere", name);
-        break;
-    case FXRT_CAMERA_PANORAMA:
-        fxrt_usage_error("--fov is not for the %s camera: it always shows 360 x 180 degrees", name);
+        fxrt_usage_error("--fov for the %s camera is the view's width in scene units, above 0, not '%s'", name,
+                         text);
         break;
     default:
         fxrt_usage_error("--fov: the scene's camera is of no kind fxrt knows (%u)", (unsigned)kind);
