@@ -89,6 +89,39 @@ summary() {
     [ "$failed" -eq 0 ]
 }
 
+# A lane: a function run in the background while this shell goes on, with its
+# own counts and its lines kept in a file; join_lanes waits for each, prints its
+# lines and adds its counts (a lane that dies before the end is a failure).
+lane_pids=() lane_names=()
+start_lane() { # name, function, arguments...
+    local name=$1; shift
+    mkdir -p "$B/logs"
+    rm -f "$B/logs/lane-$name.counts"
+    (
+        passed=0 failed=0 skipped=0 failures=()
+        "$@"
+        printf '%s %s %s\n' "$passed" "$failed" "$skipped" >"$B/logs/lane-$name.failures.tmp"
+        [ ${#failures[@]} -eq 0 ] || printf '%s\n' "${failures[@]}" >>"$B/logs/lane-$name.failures.tmp"
+        mv "$B/logs/lane-$name.failures.tmp" "$B/logs/lane-$name.counts"
+    ) >"$B/logs/lane-$name.out" 2>&1 &
+    lane_pids+=($!) lane_names+=("$name")
+}
+join_lanes() {
+    local i name p f s line
+    for i in "${!lane_pids[@]}"; do
+        name=${lane_names[$i]}
+        wait "${lane_pids[$i]}"
+        cat "$B/logs/lane-$name.out"
+        if [ ! -f "$B/logs/lane-$name.counts" ]; then
+            failed=$((failed + 1)); failures+=("lane $name (did not finish)")
+            printf 'FAIL  %-52s (log: %s)\n' "lane $name did not finish" "$B/logs/lane-$name.out"
+            continue
+        fi
+        { read -r p f s; while IFS= read -r line; do failures+=("$line"); done; } <"$B/logs/lane-$name.counts"
+        passed=$((passed + p)) failed=$((failed + f)) skipped=$((skipped + s))
+    done
+}
+
 # The steps make check and make test share: building the unit tests of the
 # configurations named, running them, and the image tests.
 build_unit_tests() {
@@ -117,80 +150,98 @@ if [ $quick = 1 ]; then
     exit
 fi
 
+# make test: the host libraries and programs first (what both lanes below use),
+# then two lanes at once, one core's work each: lane A the host checks, unit
+# tests, sanitizers and documents; lane B the cross builds, fuzzing and boards.
+# Lane B's lines come after lane A's; the counts are the sum of both.
 echo "== build"
 check "build: host libraries (fixed, float, double)" make --no-print-directory -j"$jobs" libs
-check "build: cross objects, M0/M3/M4F/RV32 (-Werror)" make --no-print-directory -j"$jobs" cross-objects
-check "check: Cortex-M0 fixed build has no float/heap" \
-    scripts/check_fixed_objects.sh $(find $B/cross/cortex-m0-fixed -name "*.o")
-check "check: make help names every target; make builds the four programs" scripts/check_make_help.sh
-check "check: options header refuses bad values (gcc)" env CC=gcc scripts/check_options.sh
-check "check: options header refuses bad values (clang)" env CC=clang scripts/check_options.sh
-check "check: public headers: no internals, each compiles alone (gcc, g++)" scripts/check_public_headers.sh
-check "check: public headers: no internals, each compiles alone (clang)" env CC=clang CXX=clang++ scripts/check_public_headers.sh
-check "check: the public-header check catches each kind of fault" scripts/check_public_headers.sh --self-test
-build_unit_tests "$@"
-run_unit_tests "$@"
-image_tests
-check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
-check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
-check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
-check "check: without the SPD files the SPD checks skip (exit 77), the rest runs" bash -c '
-    empty=$(mktemp -d); trap "rm -rf $empty" EXIT
-    FXRT_SPD_DIR=$empty scripts/check_nff2c.sh; [ $? -eq 77 ] || exit 1
-    FXRT_SPD_DIR=$empty scripts/spd_counts.py check; [ $? -eq 77 ] || exit 1
-    FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
-    FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
-check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh
-check "check: gcc and clang at -O0/-O2/-Os render the built-ins to the same bytes" scripts/check_determinism.sh
-check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
+check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
 
-echo "== the programs again under ASan and UBSan (any report fails)"
-# abort_on_error: a report ends the program by SIGABRT, never with the status 1
-# that ASan and UBSan exit with by default, which is also what a test expects of
-# a bad file or a write error: no test can take a report for the error it
-# provoked (the image tests give a program killed by a signal status 128).  Each
-# runtime reads its own variable: UBSan's reports abort only by UBSAN_OPTIONS.
-# (Checked once each with a one-byte overread and a signed overflow put into
-# fxrt.c: all 13 image tests and the nff2c check failed.)
-sanitizer_env=(ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
-    UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1)
-check "build: fxrt, fxrt-float, fxrt-double, nff2c under ASan/UBSan" make --no-print-directory -j"$jobs" asan-tools
-gtest_binary "image tests under ASan/UBSan" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results-asan.xml" \
-    "" "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan
-check "check: nff2c under ASan/UBSan: the same tables, rendered as fxrt does" \
-    env "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan FXRT_NFF2C_SAME_AS=$B \
-    FXRT_RENDER_FLAGS="$(make --no-print-directory -s print-asan-flags)" scripts/check_nff2c.sh
-check "check: output files under ASan/UBSan: signals while writing, -o through links" \
-    env "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan scripts/check_outputs.py --no-memory
+host_lane() {
+    check "check: make help names every target; make builds the four programs" scripts/check_make_help.sh
+    check "check: options header refuses bad values (gcc)" env CC=gcc scripts/check_options.sh
+    check "check: options header refuses bad values (clang)" env CC=clang scripts/check_options.sh
+    check "check: public headers: no internals, each compiles alone (gcc, g++)" scripts/check_public_headers.sh
+    check "check: public headers: no internals, each compiles alone (clang)" env CC=clang CXX=clang++ scripts/check_public_headers.sh
+    check "check: the public-header check catches each kind of fault" scripts/check_public_headers.sh --self-test
+    build_unit_tests "$@"
+    run_unit_tests "$@"
+    echo "== the programs, as a user runs them (images read with OpenImageIO)"
+    gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
+    check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
+    check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
+    check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
+    check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh
+    check "check: gcc and clang at -O0/-O2/-Os render the built-ins to the same bytes" scripts/check_determinism.sh
+    check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
 
-echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
-check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries
-check "fuzz: NFF reader, buffer and chunked source agree (200,000 runs)" scripts/fuzz.sh --check 200000 nff
-check "fuzz: scenes render the same with and without the BVH (100,000 runs)" scripts/fuzz.sh --check 100000 render
+    echo "== the programs again under ASan and UBSan (any report fails)"
+    # abort_on_error: a report ends the program by SIGABRT, never with the status 1
+    # that ASan and UBSan exit with by default, which is also what a test expects of
+    # a bad file or a write error: no test can take a report for the error it
+    # provoked (the image tests give a program killed by a signal status 128).  Each
+    # runtime reads its own variable: UBSan's reports abort only by UBSAN_OPTIONS.
+    # (Checked once each with a one-byte overread and a signed overflow put into
+    # fxrt.c: all 13 image tests and the nff2c check failed.)
+    local sanitizer_env=(ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
+        UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1)
+    check "build: fxrt, fxrt-float, fxrt-double, nff2c under ASan/UBSan" make --no-print-directory -j"$jobs" asan-tools
+    gtest_binary "image tests under ASan/UBSan" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results-asan.xml" \
+        "" "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan
+    check "check: nff2c under ASan/UBSan: the same tables, rendered as fxrt does" \
+        env "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan FXRT_NFF2C_SAME_AS=$B \
+        FXRT_RENDER_FLAGS="$(make --no-print-directory -s print-asan-flags)" scripts/check_nff2c.sh
+    check "check: output files under ASan/UBSan: signals while writing, -o through links" \
+        env "${sanitizer_env[@]}" FXRT_BIN_DIR=$B/asan scripts/check_outputs.py --no-memory
 
-echo "== boards (QEMU): the same bits as the desktop"
-check "build: board programs, fixed and float (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" boards
-for board in $(make --no-print-directory -s print-boards); do
-    check "board: $board kernel digests equal the host's" scripts/board_digest.sh "$board"
-    mapfile -t cases < <(scripts/board_test.sh --cases)
-    for c in "${cases[@]}"; do
-        check "board: $board renders $c as the desktop does" scripts/board_test.sh --one "$board" "$c"
+    echo "== documentation and promises"
+    check "check: docs/ACCURACY.md's accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
+    check "check: README's example is the file it names, builds, runs" scripts/check_readme_example.sh
+    check "check: examples minimal.c, static_scene.c, test_intersection.c build, run, test" scripts/check_examples.sh
+    check "check: docs/RAY_TREE.md's --ray-tree example is what fxrt prints" scripts/check_readme_ray_tree.sh
+    check "check: README and docs: length, links, no commit hashes, options, CLI" scripts/check_docs.sh
+    check "check: every file carries the MIT licence (SPDX lines or REUSE.toml)" scripts/check_licence.sh
+    check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
+        scripts/stack_report.sh --check
+    if [ -x ../shared/tools/audit ]; then
+        check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
+    else
+        echo "note  ../shared/tools/audit not found next to the project: audit not run"
+    fi
+}
+
+target_lane() {
+    echo "== cross builds"
+    check "build: cross objects, M0/M3/M4F/RV32 (-Werror)" make --no-print-directory -j"$jobs" cross-objects
+    check "check: Cortex-M0 fixed build has no float/heap" \
+        scripts/check_fixed_objects.sh $(find $B/cross/cortex-m0-fixed -name "*.o")
+
+    echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
+    check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries
+    check "fuzz: NFF reader, buffer and chunked source agree (200,000 runs)" scripts/fuzz.sh --check 200000 nff
+    check "fuzz: scenes render the same with and without the BVH (100,000 runs)" scripts/fuzz.sh --check 100000 render
+
+    echo "== boards (QEMU): the same bits as the desktop"
+    check "build: board programs, fixed and float (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" boards
+    local board c cases
+    for board in $(make --no-print-directory -s print-boards); do
+        check "board: $board kernel digests equal the host's" scripts/board_digest.sh "$board"
+        mapfile -t cases < <(scripts/board_test.sh --cases)
+        for c in "${cases[@]}"; do
+            check "board: $board renders $c as the desktop does" scripts/board_test.sh --one "$board" "$c"
+        done
     done
-done
+    check "check: without the SPD files the SPD checks skip (exit 77), the rest runs" bash -c '
+        empty=$(mktemp -d); trap "rm -rf $empty" EXIT
+        FXRT_SPD_DIR=$empty scripts/check_nff2c.sh; [ $? -eq 77 ] || exit 1
+        FXRT_SPD_DIR=$empty scripts/spd_counts.py check; [ $? -eq 77 ] || exit 1
+        FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
+        FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
+}
 
-echo "== documentation and promises"
-check "check: docs/ACCURACY.md's accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
-check "check: README's example is the file it names, builds, runs" scripts/check_readme_example.sh
-check "check: examples minimal.c, static_scene.c, test_intersection.c build, run, test" scripts/check_examples.sh
-check "check: docs/RAY_TREE.md's --ray-tree example is what fxrt prints" scripts/check_readme_ray_tree.sh
-check "check: README and docs: length, links, no commit hashes, options, CLI" scripts/check_docs.sh
-check "check: every file carries the MIT licence (SPDX lines or REUSE.toml)" scripts/check_licence.sh
-check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
-    scripts/stack_report.sh --check
-if [ -x ../shared/tools/audit ]; then
-    check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
-else
-    echo "note  ../shared/tools/audit not found next to the project: audit not run"
-fi
-
+start_lane target target_lane
+echo "== host checks and unit tests (the cross builds, fuzzing and boards run beside them)"
+host_lane "$@"
+join_lanes
 summary
