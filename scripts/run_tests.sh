@@ -152,7 +152,8 @@ fi
 
 # make test: the host libraries and programs first (what both lanes below use),
 # then two lanes at once, one core's work each: lane A the host checks, unit
-# tests, sanitizers and documents; lane B the cross builds, fuzzing and boards.
+# tests, sanitizers and documents; lane B the compiler checks, the cross builds,
+# fuzzing and boards (about as long as lane A).
 # Lane B's lines come after lane A's; the counts are the sum of both.
 echo "== build"
 check "build: host libraries (fixed, float, double)" make --no-print-directory -j"$jobs" libs
@@ -160,11 +161,6 @@ check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print
 
 host_lane() {
     check "check: make help names every target; make builds the four programs" scripts/check_make_help.sh
-    check "check: options header refuses bad values (gcc)" env CC=gcc scripts/check_options.sh
-    check "check: options header refuses bad values (clang)" env CC=clang scripts/check_options.sh
-    check "check: public headers: no internals, each compiles alone (gcc, g++)" scripts/check_public_headers.sh
-    check "check: public headers: no internals, each compiles alone (clang)" env CC=clang CXX=clang++ scripts/check_public_headers.sh
-    check "check: the public-header check catches each kind of fault" scripts/check_public_headers.sh --self-test
     build_unit_tests "$@"
     run_unit_tests "$@"
     echo "== the programs, as a user runs them (images read with OpenImageIO)"
@@ -173,7 +169,6 @@ host_lane() {
     check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
     check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
     check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh
-    check "check: gcc and clang at -O0/-O2/-Os render the built-ins to the same bytes" scripts/check_determinism.sh
     check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
 
     echo "== the programs again under ASan and UBSan (any report fails)"
@@ -202,8 +197,6 @@ host_lane() {
     check "check: docs/RAY_TREE.md's --ray-tree example is what fxrt prints" scripts/check_readme_ray_tree.sh
     check "check: README and docs: length, links, no commit hashes, options, CLI" scripts/check_docs.sh
     check "check: every file carries the MIT licence (SPDX lines or REUSE.toml)" scripts/check_licence.sh
-    check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
-        scripts/stack_report.sh --check
     if [ -x ../shared/tools/audit ]; then
         check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
     else
@@ -212,10 +205,18 @@ host_lane() {
 }
 
 target_lane() {
-    echo "== cross builds"
+    echo "== the headers and options with gcc and clang, the cross builds"
+    check "check: options header refuses bad values (gcc)" env CC=gcc scripts/check_options.sh
+    check "check: options header refuses bad values (clang)" env CC=clang scripts/check_options.sh
+    check "check: public headers: no internals, each compiles alone (gcc, g++)" scripts/check_public_headers.sh
+    check "check: public headers: no internals, each compiles alone (clang)" env CC=clang CXX=clang++ scripts/check_public_headers.sh
+    check "check: the public-header check catches each kind of fault" scripts/check_public_headers.sh --self-test
+    check "check: gcc and clang at -O0/-O2/-Os render the built-ins to the same bytes" scripts/check_determinism.sh
     check "build: cross objects, M0/M3/M4F/RV32 (-Werror)" make --no-print-directory -j"$jobs" cross-objects
     check "check: Cortex-M0 fixed build has no float/heap" \
         scripts/check_fixed_objects.sh $(find $B/cross/cortex-m0-fixed -name "*.o")
+    check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
+        scripts/stack_report.sh --check
 
     echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
     check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries
@@ -241,7 +242,7 @@ target_lane() {
 }
 
 start_lane target target_lane
-echo "== host checks and unit tests (the cross builds, fuzzing and boards run beside them)"
+echo "== unit tests and host checks (the compiler checks, cross builds, fuzzing and boards run beside them)"
 host_lane "$@"
 join_lanes
 summary
