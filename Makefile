@@ -253,9 +253,9 @@ TEST_CODE_FLAGS = $(if $(filter $(1),$(TEST_CODE_AT_LIBRARY_LEVEL)),$(2),$(patsu
 # The test files are compiled a few to a translation unit (unity builds): the
 # GoogleTest headers, most of a small test file's compile time, are read once per
 # unit.  A unit is a run of consecutive files of TEST_SRCS at one level, so the
-# cases register, and run, in the order of TEST_SRCS: the random inputs the
-# tests draw from one generator (rng() in test_support.h), and so the accuracy
-# table, stay those of a build of one file a unit.  A file of TEST_UNIT_BREAK
+# cases register, and run, in the order of TEST_SRCS, which is the order of the
+# accuracy table's rows (a test's random inputs depend on its name alone: main.cpp
+# seeds the generator for each test).  A file of TEST_UNIT_BREAK
 # starts a unit: its file-local helpers share names with those of a file before
 # it in the run (the compiler says so when two files in one unit collide).
 # A unit is named by its first file: build/unity/STEM.cpp includes its files.

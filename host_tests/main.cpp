@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 the fxrt authors
-// main.cpp - runs every test; when FXRT_ACCURACY_TABLE names a file, writes the
-// accuracy table the fixed-point tests measured into it (docs/ACCURACY.md shows it).
+// main.cpp - runs every test, each with the random generator started from a seed
+// of its own; when FXRT_ACCURACY_TABLE names a file, writes the accuracy table the
+// fixed-point tests measured into it (docs/ACCURACY.md shows it).
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -38,6 +39,19 @@ std::string ulps(long double e)
     return buf;
 }
 
+// Starts rng() afresh for every test, from a hash (64-bit FNV-1a) of its full
+// name "Suite.Name": a test draws the same inputs whichever tests ran before it,
+// alone, filtered or in a shard.
+class SeedPerTest : public ::testing::EmptyTestEventListener {
+    void OnTestStart(const ::testing::TestInfo &test) override
+    {
+        const std::string name = std::string(test.test_suite_name()) + "." + test.name();
+        uint64_t h = 14695981039346656037ull;
+        for (unsigned char c : name) h = (h ^ c) * 1099511628211ull;
+        rng().seed(h);
+    }
+};
+
 static std::string table()
 {
     std::ostringstream out;
@@ -53,6 +67,7 @@ static std::string table()
 int main(int argc, char **argv)
 {
     ::testing::InitGoogleTest(&argc, argv);
+    ::testing::UnitTest::GetInstance()->listeners().Append(new SeedPerTest);
     int status = RUN_ALL_TESTS();
     if (!rows().empty()) {
         std::cout << "\naccuracy of the fixed-point kernels [" FXRT_TEST_CONFIG "]"

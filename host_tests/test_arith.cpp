@@ -178,9 +178,8 @@ TEST(Arith, WideProductsSplitAreExact)
     for (uint32_t a : unsigned_edges) {
         for (uint32_t b : unsigned_edges) ASSERT_EQ(fx__mul_u64_split(a, b), (uint64_t)a * b) << a << " " << b;
     }
-    std::mt19937_64 own(20261214); // not rng(): leaves the other tests' inputs as they were
     for (int i = 0; i < 4000000; i++) {
-        uint64_t r = own();
+        uint64_t r = rng()();
         uint32_t a = (uint32_t)r >> (i % 32), b = (uint32_t)(r >> 32);
         ASSERT_EQ(fx__mul_u64_split(a, b), (uint64_t)a * b) << a << " " << b;
         ASSERT_EQ(fx__sqr_u64_split((int32_t)a), (uint64_t)((int64_t)(int32_t)a * (int32_t)a)) << a;
@@ -191,9 +190,8 @@ TEST(Arith, WideProductsSplitAreExact)
 TEST(Arith, WideShiftsOnHalves)
 {
     // the 64-bit shifts by a variable of the M0 path (plain shifts elsewhere)
-    std::mt19937_64 own(1214);
     for (int i = 0; i < 20000; i++) {
-        uint64_t v = own() >> (i % 64);
+        uint64_t v = rng()() >> (i % 64);
         for (unsigned s = 0; s < 64; s++) {
             ASSERT_EQ(fx__shr_u64(v, s), v >> s) << v << " " << s;
             ASSERT_EQ(fx__top_shl_u64(v, s), (uint32_t)((v << s) >> 32)) << v << " " << s;

@@ -389,8 +389,7 @@ struct FlaredOracle {
 
 TEST(Intersect, FlaredConeAgainstOracle)
 {
-    // its own stream, so the other tests' inputs stay as they are; FXRT_FLARED_SEED
-    // picks another to explore
+    // its own stream, whose seed FXRT_FLARED_SEED can change to explore other inputs
     const char *seed = std::getenv("FXRT_FLARED_SEED");
     std::mt19937_64 gen(seed ? std::strtoull(seed, nullptr, 10) : 20270116);
     auto u = [&](ld lo, ld hi) { return lo + (hi - lo) * (ld)(gen() >> 11) / (ld)(1ull << 53); };

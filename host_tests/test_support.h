@@ -78,7 +78,8 @@ void record_accuracy(const std::string &function, const std::string &domain, lon
                      const std::string &goal, bool met);
 std::string ulps(long double e); // "0.500 ulp"
 
-// Random numbers with a fixed seed, so every run tests the same inputs.
+// Random numbers: main.cpp seeds the generator at the start of every test from
+// the test's full name, so every run of a test draws the same inputs.
 inline std::mt19937_64 &rng()
 {
     static std::mt19937_64 g(20261214);
