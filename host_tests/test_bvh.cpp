@@ -7,7 +7,6 @@
 // stays within its node capacity and its depth bound, and every primitive is in
 // one leaf, or is a copy of one that is.
 #include "test_support.h"
-#include "nff_support.h"
 #include <memory>
 
 #include <algorithm>
@@ -238,7 +237,7 @@ void compare(const fxrt_scene &brute, const std::string &what, int rays, Counts 
 
 // An SPD scene loaded into arrays of the size it needs.
 struct NffScene {
-    std::unique_ptr<Storage> storage;
+    std::unique_ptr<NffArrays> storage;
     fxrt_scene scene{};
     fxrt_nff_info info{};
     fxrt_status load(const std::string &text, const fxrt_nff_options &o)
@@ -246,7 +245,7 @@ struct NffScene {
         fxrt_nff_arrays none{};
         fxrt_status s = fxrt_nff_load_buffer(text.data(), text.size(), &o, &none, &scene, &info);
         if (s != FXRT_ERR_CAPACITY) return s;
-        storage.reset(new Storage(info.needed));
+        storage.reset(new NffArrays(info.needed));
         return fxrt_nff_load_buffer(text.data(), text.size(), &o, &storage->arrays, &scene, &info);
     }
 };
@@ -357,15 +356,7 @@ TEST(BvhRegressions, FuzzFindings)
                 for (int use_tree = 0; use_tree < 2; use_tree++) {
                     fxrt_scene scene = s.scene;
                     scene.bvh = use_tree ? &tree.bvh : nullptr;
-                    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&r));
-                    fxrt_row_output out = {
-                        [](void *c, uint32_t, const uint8_t *rgb, uint32_t w) {
-                            auto *v = static_cast<std::vector<uint8_t> *>(c);
-                            v->insert(v->end(), rgb, rgb + 3 * w);
-                            return 0;
-                        },
-                        &images[use_tree]};
-                    ASSERT_EQ(fxrt_render(&scene, &r, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
+                    images[use_tree] = render_rgb(scene, r);
                 }
                 EXPECT_EQ(images[0], images[1]) << file << " " << r.width << "x" << r.height << " sampling "
                                                 << int(sampling) << " two-sided " << two_sided;
@@ -444,20 +435,6 @@ TEST(BvhCopies, SameHitsAsBruteForce)
 TEST(BvhCopies, CostNoMoreThanDistinctSpheres)
 {
     const int n = 20000;
-    auto render = [](const fxrt_scene &scene, fxrt_stats *stats) {
-        fxrt_render_options r;
-        fxrt_render_defaults(&r);
-        r.width = r.height = 8;
-        std::vector<uint8_t> image, workspace(fxrt_render_workspace_size(&r));
-        fxrt_row_output out = {[](void *c, uint32_t, const uint8_t *rgb, uint32_t w) {
-                                   auto *v = static_cast<std::vector<uint8_t> *>(c);
-                                   v->insert(v->end(), rgb, rgb + 3 * w);
-                                   return 0;
-                               },
-                               &image};
-        EXPECT_EQ(fxrt_render(&scene, &r, workspace.data(), workspace.size(), &out, stats), FXRT_OK);
-        return image;
-    };
     double per_ray[2][2]; // [copies, distinct][node visits, tests]
     std::mt19937 rng(500000);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -477,14 +454,14 @@ TEST(BvhCopies, CostNoMoreThanDistinctSpheres)
         fxrt_scene fast = v.scene;
         fast.bvh = &tree.bvh;
         fxrt_stats stats{};
-        std::vector<uint8_t> image = render(fast, &stats);
+        std::vector<uint8_t> image = render_rgb(fast, 8, 8, &stats);
         double rays = (double)(stats.primary_rays + stats.shadow_rays + stats.reflected_rays + stats.refracted_rays);
         per_ray[distinct][0] = (double)stats.node_visits / rays;
         per_ray[distinct][1] = (double)stats.tests[FXRT_KIND_SPHERE] / rays;
         std::printf("%d %s spheres: %u nodes, %.0f rays, per ray %.2f node visits, %.2f sphere tests\n", n,
                     distinct ? "distinct" : "identical", tree.bvh.node_count, rays, per_ray[distinct][0],
                     per_ray[distinct][1]);
-        EXPECT_EQ(image, render(v.scene, nullptr)) << (distinct ? "distinct" : "identical")
+        EXPECT_EQ(image, render_rgb(v.scene, 8, 8)) << (distinct ? "distinct" : "identical")
                                                    << ": the tree changed the image";
     }
     EXPECT_LE(per_ray[0][0], 10 * per_ray[1][0]);

@@ -60,24 +60,6 @@ fxrt_ray ray(fx_vec3 origin, fx_vec3 direction)
     return r;
 }
 
-struct Image {
-    std::vector<uint8_t> rgb;
-};
-
-int keep_row(void *context, uint32_t, const uint8_t *rgb, uint32_t width)
-{
-    Image *image = static_cast<Image *>(context);
-    image->rgb.insert(image->rgb.end(), rgb, rgb + 3 * width);
-    return 0;
-}
-
-fxrt_status render(const fxrt_scene &scene, const fxrt_render_options &o, Image *image, fxrt_stats *stats = nullptr)
-{
-    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&o));
-    fxrt_row_output out = {keep_row, image};
-    return fxrt_render(&scene, &o, workspace.data(), workspace.size(), &out, stats);
-}
-
 // The floor of the area-light tests: a white square at y = 0 under a light at
 // (0, 10, 0); `cover` puts an opaque square over the half x < 0 at y = 5.
 struct UnderALight : VectorScene {

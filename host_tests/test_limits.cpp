@@ -10,7 +10,6 @@
 // shadow cache's lights and levels, material and vertex indices of 16 bits,
 // FXRT_BVH_MAX_PRIMITIVES, the adaptive levels, the weight of many lights.
 #include "test_support.h"
-#include "nff_support.h"
 
 #include <cmath>
 #include <cstring>
@@ -190,20 +189,6 @@ TEST(Limits, BvhMaxPrimitives)
     EXPECT_EQ(fxrt_bvh_build(&bvh, &big, &node, 1, &ref, 1), FXRT_ERR_RANGE);
 }
 
-namespace {
-struct Rows {
-    uint32_t calls = 0;
-    std::vector<uint8_t> rgb;
-};
-int keep(void *context, uint32_t, const uint8_t *rgb, uint32_t width)
-{
-    Rows *r = static_cast<Rows *>(context);
-    r->calls++;
-    r->rgb.insert(r->rgb.end(), rgb, rgb + 3 * width);
-    return 0;
-}
-} // namespace
-
 // The workspace, for every sampling mode and a few widths: exactly
 // fxrt_render_workspace_size bytes render (in an array of exactly that size),
 // one byte fewer is a capacity error that writes nothing and sends no row; the
@@ -226,15 +211,15 @@ TEST(Limits, RenderWorkspace)
             ASSERT_GT(size, 0u);
             EXPECT_LE(size, FXRT_RENDER_WORKSPACE(width)) << what;
             std::vector<uint8_t> exact(size);
-            Rows rows;
-            fxrt_row_output out = {keep, &rows};
+            Image rows;
+            fxrt_row_output out = {keep_row, &rows};
             EXPECT_EQ(fxrt_render(&scene, &o, exact.data(), exact.size(), &out, nullptr), FXRT_OK) << what;
-            EXPECT_EQ(rows.calls, 3u) << what;
+            EXPECT_EQ(rows.rows, 3u) << what;
             std::vector<uint8_t> less(size - 1, 0xAB);
-            Rows none;
-            fxrt_row_output out2 = {keep, &none};
+            Image none;
+            fxrt_row_output out2 = {keep_row, &none};
             EXPECT_EQ(fxrt_render(&scene, &o, less.data(), less.size(), &out2, nullptr), FXRT_ERR_CAPACITY) << what;
-            EXPECT_EQ(none.calls, 0u) << what;
+            EXPECT_EQ(none.rows, 0u) << what;
             for (uint8_t byte : less) ASSERT_EQ(byte, 0xAB) << what << ": the refused workspace was written";
             // bad options are argument errors whatever the workspace
             fxrt_render_options bad = o;
@@ -249,8 +234,8 @@ TEST(Limits, RenderWorkspace)
     size_t size = fxrt_render_workspace_size(&o);
     EXPECT_EQ(size, FXRT_RENDER_WORKSPACE(FXRT_MAX_IMAGE_SIZE));
     std::vector<uint8_t> exact(size);
-    Rows rows;
-    fxrt_row_output out = {keep, &rows};
+    Image rows;
+    fxrt_row_output out = {keep_row, &rows};
     EXPECT_EQ(fxrt_render(&scene, &o, exact.data(), size, &out, nullptr), FXRT_OK);
     EXPECT_EQ(rows.rgb.size(), 3u * FXRT_MAX_IMAGE_SIZE);
     EXPECT_EQ(fxrt_render(&scene, &o, exact.data(), size - 1, &out, nullptr), FXRT_ERR_CAPACITY);
@@ -283,8 +268,8 @@ TEST(Limits, AdaptiveLevels)
     std::vector<uint8_t> ws(fxrt_render_workspace_size(&o));
     for (int levels = 0; levels <= FXRT_ADAPTIVE_MAX_LEVELS + 2; levels++) {
         o.adaptive_levels = (uint8_t)levels;
-        Rows rows;
-        fxrt_row_output out = {keep, &rows};
+        Image rows;
+        fxrt_row_output out = {keep_row, &rows};
         fxrt_status st = fxrt_render(&scene, &o, ws.data(), ws.size(), &out, nullptr);
         EXPECT_EQ(st, levels <= FXRT_ADAPTIVE_MAX_LEVELS ? FXRT_OK : FXRT_ERR_ARGUMENT) << levels;
     }
@@ -515,36 +500,6 @@ TEST(Limits, PpmRowsInTurn)
 
 namespace {
 
-// The reader's arrays, each exactly as long as its capacity (none spare).
-struct ExactArrays {
-    std::vector<fxrt_material> materials;
-    std::vector<fxrt_sphere> spheres;
-    std::vector<fxrt_polygon> polygons;
-    std::vector<fx_vec3> vertices;
-    std::vector<fxrt_patch> patches;
-    std::vector<fxrt_cone> cones;
-    std::vector<fxrt_light> lights;
-    std::vector<fxrt_plane_fit> polygon_fits, patch_fits;
-    std::vector<fxrt_cone_fit> cone_fits;
-    fxrt_nff_arrays arrays{};
-    fxrt_scene scene{};
-    fxrt_nff_info info{};
-    explicit ExactArrays(const fxrt_nff_counts &c)
-        : materials(c.materials), spheres(c.spheres), polygons(c.polygons), vertices(c.vertices),
-          patches(c.patches), cones(c.cones), lights(c.lights), polygon_fits(c.polygons), patch_fits(c.patches),
-          cone_fits(c.cones)
-    {
-        arrays = {materials.data(), spheres.data(), polygons.data(), vertices.data(), patches.data(), cones.data(),
-                  lights.data(), polygon_fits.data(), patch_fits.data(), cone_fits.data(), c};
-    }
-    fxrt_status load(const std::string &text)
-    {
-        fxrt_nff_options o;
-        fxrt_nff_defaults(&o);
-        return fxrt_nff_load_buffer(text.data(), text.size(), &o, &arrays, &scene, &info);
-    }
-};
-
 const char *const kEveryArray = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\nresolution 8 6\n"
                                 "l 1 2 3\nl 4 5 6 0.5 0.5 0.5\n"
                                 "f 1 0 0 0.8 0.2 10 0 1\ns 0 0 0 1\ns 2 0 0 0.5\n"
@@ -570,10 +525,10 @@ std::string repeat(const std::string &line, size_t n)
 TEST(Limits, NffArraysAtExactSize)
 {
     const fxrt_nff_counts need = {2, 2, 2, 7, 2, 1, 2};
-    ExactArrays probe(fxrt_nff_counts{});
+    Loaded probe(fxrt_nff_counts{}, 0);
     EXPECT_EQ(probe.load(kEveryArray), FXRT_ERR_CAPACITY);
     EXPECT_EQ(std::memcmp(&probe.info.needed, &need, sizeof need), 0) << "what the file needs";
-    ExactArrays exact(need);
+    Loaded exact(need, 0);
     ASSERT_EQ(exact.load(kEveryArray), FXRT_OK) << exact.info.error.message;
     EXPECT_EQ(exact.scene.polygon_count, 2u);
     EXPECT_EQ(exact.scene.vertex_count, 7u);
@@ -584,7 +539,7 @@ TEST(Limits, NffArraysAtExactSize)
         uint32_t *field[] = {&c.materials, &c.spheres, &c.polygons, &c.vertices, &c.patches, &c.cones, &c.lights};
         uint32_t n = *field[which];
         (*field[which])--;
-        ExactArrays l(c);
+        Loaded l(c, 0);
         EXPECT_EQ(l.load(kEveryArray), FXRT_ERR_CAPACITY) << names[which];
         EXPECT_EQ(l.info.error.status, FXRT_ERR_CAPACITY);
         EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);
@@ -602,14 +557,14 @@ TEST(Limits, NffMessageCutVisibly)
 {
     std::string text = "f 1 1 1 1 0 0 0 1\np 20000\n" + repeat("0 0 0\n", 20000) +
                        "s 0 0 0 1\nc\n0 0 0 1\n0 1 0 1\npp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\nl 0 5 0\n";
-    ExactArrays l(fxrt_nff_counts{1, 0, 1, 10000, 0, 0, 0});
+    Loaded l(fxrt_nff_counts{1, 0, 1, 10000, 0, 0, 0}, 0);
     EXPECT_EQ(l.load(text), FXRT_ERR_CAPACITY);
     std::string m = l.info.error.message;
     EXPECT_EQ(m.size(), (size_t)FXRT_NFF_MESSAGE_SIZE - 1);
     EXPECT_EQ(m.substr(0, 63), "too many polygon vertices: room for 10000, the file needs 20000") << m;
     EXPECT_EQ(m.substr(m.size() - 3), "...") << m;
     // one that fits has no dots
-    ExactArrays fits(fxrt_nff_counts{1, 1, 1, 10000, 1, 1, 1});
+    Loaded fits(fxrt_nff_counts{1, 1, 1, 10000, 1, 1, 1}, 0);
     EXPECT_EQ(fits.load(text), FXRT_ERR_CAPACITY);
     EXPECT_EQ(std::string(fits.info.error.message), "too many polygon vertices: room for 10000, the file needs 20000");
 }
@@ -622,7 +577,7 @@ TEST(Limits, NffResolutionIsTheImageLimit)
 {
     const std::string limit = std::to_string(FXRT_MAX_IMAGE_SIZE), over = std::to_string(FXRT_MAX_IMAGE_SIZE + 1);
     const std::string view = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\n";
-    ExactArrays fits(fxrt_nff_counts{1, 1, 0, 0, 0, 0, 0});
+    Loaded fits(fxrt_nff_counts{1, 1, 0, 0, 0, 0, 0}, 0);
     ASSERT_EQ(fits.load(view + "resolution " + limit + " " + limit + "\ns 0 0 0 1\n"), FXRT_OK) << fits.info.error.message;
     EXPECT_EQ(fits.info.width, FXRT_MAX_IMAGE_SIZE);
     EXPECT_EQ(fits.info.height, FXRT_MAX_IMAGE_SIZE);
@@ -631,7 +586,7 @@ TEST(Limits, NffResolutionIsTheImageLimit)
     EXPECT_EQ(fxrt_view_setup(&fits.scene.camera, fits.info.width + 1, fits.info.height, &v), FXRT_ERR_ARGUMENT);
     for (int which = 0; which < 2; which++) {
         std::string line = "resolution " + (which ? limit + " " + over : over + " " + limit);
-        ExactArrays l(fxrt_nff_counts{1, 1, 0, 0, 0, 0, 0});
+        Loaded l(fxrt_nff_counts{1, 1, 0, 0, 0, 0, 0}, 0);
         EXPECT_EQ(l.load(view + line + "\ns 0 0 0 1\n"), FXRT_ERR_RANGE) << line;
         EXPECT_EQ(l.info.error.status, FXRT_ERR_RANGE) << line;
         EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE) << line;
@@ -653,7 +608,7 @@ TEST(Limits, NffVerticesPerPolygon)
             std::snprintf(line, sizeof line, "%.6f %.6f 0\n", std::cos(a), std::sin(a));
             text += line;
         }
-        ExactArrays l(fxrt_nff_counts{1, 0, 1, n, 0, 0, 0});
+        Loaded l(fxrt_nff_counts{1, 0, 1, n, 0, 0, 0}, 0);
         fxrt_status st = l.load(text);
         if (n == 65535) {
             ASSERT_EQ(st, FXRT_OK) << l.info.error.message;
@@ -670,7 +625,7 @@ TEST(Limits, NffMaterials)
 {
     for (uint32_t n : {65535u, 65536u}) {
         std::string text = repeat("f 1 1 1 1 0 0 0 1\n", n) + "s 0 0 0 1\n";
-        ExactArrays l(fxrt_nff_counts{n, 1, 0, 0, 0, 0, 0});
+        Loaded l(fxrt_nff_counts{n, 1, 0, 0, 0, 0, 0}, 0);
         fxrt_status st = l.load(text);
         if (n == 65535) {
             ASSERT_EQ(st, FXRT_OK) << l.info.error.message;
@@ -688,7 +643,7 @@ TEST(Limits, NffWeightOfManyLights)
 {
     for (uint32_t n : {1u, 3u, 32767u, 32768u, 40000u, 200000u}) {
         std::string text = repeat("l 0 9 0\n", n) + "s 0 0 0 1\n";
-        ExactArrays l(fxrt_nff_counts{1, 1, 0, 0, 0, 0, n});
+        Loaded l(fxrt_nff_counts{1, 1, 0, 0, 0, 0, n}, 0);
         ASSERT_EQ(l.load(text), FXRT_OK) << n << ": " << l.info.error.message;
         long double exact = 1.0L / std::sqrt((long double)n);
         long double got = to_ld(l.scene.lights[n - 1].color.x);

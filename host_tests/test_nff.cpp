@@ -6,7 +6,6 @@
 // first line), the SPD files (from FXRT_SPD_DIR, default ../shared/spd), and
 // renders of the project's own NFF scenes.
 #include "test_support.h"
-#include "nff_support.h"
 
 #include <dirent.h>
 
@@ -16,6 +15,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -27,29 +27,6 @@
 #include "fxrt_render.h"
 
 namespace {
-
-struct Loaded {
-    Storage storage;
-    fxrt_scene scene{};
-    fxrt_nff_info info{};
-    fxrt_status status = FXRT_OK;
-    explicit Loaded(const fxrt_nff_counts &c) : storage(c) {}
-    explicit Loaded(uint32_t n) : storage(n) {}
-    Loaded(const Loaded &) = delete;
-};
-
-fxrt_nff_options defaults(int drop = 0)
-{
-    fxrt_nff_options o;
-    fxrt_nff_defaults(&o);
-    o.drop_degenerate = (uint8_t)drop;
-    return o;
-}
-
-void load_text(Loaded &l, const std::string &text, const fxrt_nff_options &o)
-{
-    l.status = fxrt_nff_load_buffer(text.data(), text.size(), &o, &l.storage.arrays, &l.scene, &l.info);
-}
 
 // A byte source that hands out at most `chunk` bytes per call.
 struct Chunked {
@@ -163,6 +140,26 @@ void expect_same_scene(const Loaded &a, const Loaded &b, const std::string &what
     EXPECT_TRUE(same(s.background, t.background) && same(s.ambient, t.ambient)) << what;
 }
 
+// `text` read through a byte source, in chunks of each size of `chunks`, into
+// arrays of the room `expected` had: the same scene and info as `expected`
+// loaded from the buffer with options `o`; a load of the auto scale that
+// succeeds reads the text twice (one rewind).
+void expect_same_in_chunks(const Loaded &expected, const std::string &text, std::initializer_list<size_t> chunks,
+                           const fxrt_nff_options &o, const std::string &what)
+{
+    for (size_t chunk : chunks) {
+        Chunked c;
+        c.text = text;
+        c.chunk = chunk;
+        Loaded l(expected.storage.arrays.capacity);
+        load_chunked(l, c, o);
+        expect_same_scene(expected, l, what + " in chunks of " + std::to_string(chunk));
+        if (o.auto_scale && expected.status == FXRT_OK) {
+            EXPECT_EQ(c.rewinds, 1) << what << ": the auto scale reads twice";
+        }
+    }
+}
+
 long double ld(fx_real v) { return to_ld(v); }
 // The file's value of a scene coordinate: scene / 2^scale.
 long double unscaled(fx_real v, int scale) { return std::ldexp(to_ld(v), -scale); }
@@ -233,7 +230,7 @@ s 2 2 2 0.25
 TEST(Nff, EveryKeyword)
 {
     Loaded l(16);
-    load_text(l, every_keyword, defaults());
+    l.load(every_keyword, nff_options());
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
     const fxrt_scene &s = l.scene;
     int k = l.info.scale_log2;
@@ -306,11 +303,11 @@ TEST(Nff, EveryKeyword)
 TEST(Nff, DistributionFieldsAreSetInArraysOfGarbage)
 {
     Loaded l(16);
-    Storage &st = l.storage;
+    NffArrays &st = l.storage;
     std::memset((void *)st.materials.data(), 0xa5, st.materials.size() * sizeof st.materials[0]);
     std::memset((void *)st.lights.data(), 0xa5, st.lights.size() * sizeof st.lights[0]);
     std::memset((void *)&l.scene, 0xa5, sizeof l.scene);
-    load_text(l, every_keyword, defaults());
+    l.load(every_keyword, nff_options());
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
     for (uint32_t i = 0; i < l.scene.material_count; i++) {
         EXPECT_EQ(l.scene.materials[i].gloss, 0) << i;
@@ -328,7 +325,7 @@ TEST(Nff, DistributionFieldsAreSetInArraysOfGarbage)
     // a failed load leaves the default camera, also its lens
     Loaded bad(16);
     std::memset((void *)&bad.scene, 0xa5, sizeof bad.scene);
-    load_text(bad, "s 0 0", defaults());
+    bad.load("s 0 0", nff_options());
     ASSERT_NE(bad.status, FXRT_OK);
     EXPECT_EQ(bad.scene.camera.lens_radius, 0);
     EXPECT_EQ(bad.scene.camera.focus, 0);
@@ -345,10 +342,10 @@ TEST(Nff, LightingConventionsAndSides)
                  {FXRT_NFF_LIGHTING_RAW, 0, 1, 0, 1}};
     for (const Case &c : cases) {
         Loaded l(8);
-        fxrt_nff_options o = defaults();
+        fxrt_nff_options o = nff_options();
         o.lighting = c.lighting;
         o.two_sided = c.two_sided;
-        load_text(l, text, o);
+        l.load(text, o);
         ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
         EXPECT_NEAR((double)ld(l.scene.lights[0].color.x), c.light, 2e-5) << int(c.lighting);
         EXPECT_NEAR((double)ld(l.scene.lights[3].color.x), c.light / 2, 2e-5) << int(c.lighting);
@@ -362,7 +359,7 @@ TEST(Nff, TextDetails)
 {
     // CRLF, tabs, comments glued to numbers, signs and exponents, no newline at the end
     Loaded l(4);
-    load_text(l, "#first\r\n\tf 1 1 1 1 0 0 0 0#c\r\ns\t+1.5e0 -0.25 .5E+1 2.#x\r\n s 1e-2 0 0 1", defaults());
+    l.load("#first\r\n\tf 1 1 1 1 0 0 0 0#c\r\ns\t+1.5e0 -0.25 .5E+1 2.#x\r\n s 1e-2 0 0 1", nff_options());
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
     int k = l.info.scale_log2;
     EXPECT_EQ(l.scene.sphere_count, 2u);
@@ -375,13 +372,13 @@ TEST(Nff, TextDetails)
     EXPECT_EQ(l.info.has_view, 0) << "no v: the default camera";
     // negative cone radii (NFF: only the inside shows) are drawn as positive
     Loaded c(4);
-    load_text(c, "c 0 0 0 -1 0 0 1 -0.5\n", defaults());
+    c.load("c 0 0 0 -1 0 0 1 -0.5\n", nff_options());
     ASSERT_EQ(c.status, FXRT_OK) << c.info.error.message;
     EXPECT_GT(c.scene.cones[0].base_radius, 0);
     EXPECT_GT(c.scene.cones[0].apex_radius, 0);
     // a sphere far smaller than the scale's limit: the largest scale
     Loaded t(1);
-    load_text(t, "s 0 0 0 0.001\n", defaults());
+    t.load("s 0 0 0 0.001\n", nff_options());
     ASSERT_EQ(t.status, FXRT_OK) << t.info.error.message;
     EXPECT_EQ(t.info.scale_log2, FXRT_NFF_SCALE_MAX);
     EXPECT_EQ(t.info.scale_line, 0u) << "no token set it: the scale can go no higher";
@@ -431,7 +428,7 @@ TEST(Nff, ExactConversionAtEveryScale)
         std::snprintf(last, sizeof last, "s 0 0 0 %g\n", std::atof(c.anchor) / 4);
         text += last;
         Loaded l(400);
-        load_text(l, text, defaults());
+        l.load(text, nff_options());
         ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
         ASSERT_EQ(l.info.scale_log2, c.scale) << c.anchor;
         ASSERT_EQ(l.scene.sphere_count, exact.size() + 1);
@@ -460,11 +457,11 @@ TEST(Nff, ExactConversionAtEveryScale)
             numbers.push_back(n);
             text += "s " + n + " 0 0 1\n";
         }
-        fxrt_nff_options fixed_scale = defaults();
+        fxrt_nff_options fixed_scale = nff_options();
         fixed_scale.auto_scale = 0;
         fixed_scale.scale_log2 = 0;
         Loaded l(400);
-        load_text(l, text, fixed_scale);
+        l.load(text, fixed_scale);
         ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
         for (size_t i = 0; i < numbers.size(); i++) {
             fx_real want;
@@ -478,10 +475,10 @@ TEST(Nff, ExactConversionAtEveryScale)
     }
     // ties go to even: 2^-17 and 3 x 2^-17 at scale 0
     Loaded t(4);
-    fxrt_nff_options o = defaults();
+    fxrt_nff_options o = nff_options();
     o.auto_scale = 0;
     o.scale_log2 = 0;
-    load_text(t, "s 0.00000762939453125 0.00002288818359375 0 1\n", o);
+    t.load("s 0.00000762939453125 0.00002288818359375 0 1\n", o);
     ASSERT_EQ(t.status, FXRT_OK) << t.info.error.message;
     if (kFixed) {
         EXPECT_EQ(t.scene.spheres[0].center.x, 0) << "half an ulp rounds to 0 (even)";
@@ -493,11 +490,11 @@ TEST(Nff, ExactConversionAtEveryScale)
 TEST(Nff, ScaleInvariance)
 {
     Loaded a(8), b(8);
-    load_text(a, "v from 0 -6 1 at 0 0 0.5 up 0 0 1 angle 30 hither 0.125\nl 2 -3 4\ns 0 0 0.5 0.5\n"
-                 "c 1 0 0 0.25 1 0 1.5 0.125\np 3 -1 -1 0 1 -1 0 0 2 0\n", defaults());
-    load_text(b, "v from 0 -6144 1024 at 0 0 512 up 0 0 1 angle 30 hither 128\nl 2048 -3072 4096\n"
+    a.load("v from 0 -6 1 at 0 0 0.5 up 0 0 1 angle 30 hither 0.125\nl 2 -3 4\ns 0 0 0.5 0.5\n"
+                 "c 1 0 0 0.25 1 0 1.5 0.125\np 3 -1 -1 0 1 -1 0 0 2 0\n", nff_options());
+    b.load("v from 0 -6144 1024 at 0 0 512 up 0 0 1 angle 30 hither 128\nl 2048 -3072 4096\n"
                  "s 0 0 512 512\nc 1024 0 0 256 1024 0 1536 128\np 3 -1024 -1024 0 1024 -1024 0 0 2048 0\n",
-              defaults());
+              nff_options());
     ASSERT_EQ(a.status, FXRT_OK) << a.info.error.message;
     ASSERT_EQ(b.status, FXRT_OK) << b.info.error.message;
     EXPECT_EQ(a.info.scale_log2, b.info.scale_log2 + 10);
@@ -520,32 +517,22 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
     texts.push_back("\xEF\xBBs 0 0 0 1\n");                          // part of one: text
     for (const std::string &text : texts) {
         Loaded buffer(16);
-        load_text(buffer, text, defaults());
-        for (size_t chunk : {1, 2, 3, 5, 7, 13, 64, 1000}) {
-            Chunked c;
-            c.text = text;
-            c.chunk = chunk;
-            Loaded l(16);
-            load_chunked(l, c, defaults());
-            expect_same_scene(buffer, l, "chunk " + std::to_string(chunk));
-            if (buffer.status == FXRT_OK) {
-                EXPECT_EQ(c.rewinds, 1) << "the auto scale reads twice";
-            }
-        }
+        buffer.load(text, nff_options());
+        expect_same_in_chunks(buffer, text, {1, 2, 3, 5, 7, 13, 64, 1000}, nff_options(), text.substr(0, 40));
     }
     // a fixed scale reads once and needs no rewind
-    fxrt_nff_options o = defaults();
+    fxrt_nff_options o = nff_options();
     o.auto_scale = 0;
     o.scale_log2 = 6;
     Loaded buffer(16), once(16), twice(16);
-    load_text(buffer, every_keyword, o);
+    buffer.load(every_keyword, o);
     ASSERT_EQ(buffer.status, FXRT_OK);
     Chunked c;
     c.text = every_keyword;
     c.chunk = 10;
     load_chunked(once, c, o, false);
     expect_same_scene(buffer, once, "fixed scale, one pass");
-    load_text(twice, every_keyword, defaults());
+    twice.load(every_keyword, nff_options());
     EXPECT_EQ(twice.info.scale_line, 3u) << "the auto scale names the token that set it: from's";
     twice.info.scale_line = twice.info.scale_column = 0;
     expect_same_scene(buffer, twice, "the auto scale picks 6 too");
@@ -553,7 +540,7 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
     Chunked n;
     n.text = every_keyword;
     Loaded norewind(16);
-    load_chunked(norewind, n, defaults(), false);
+    load_chunked(norewind, n, nff_options(), false);
     EXPECT_EQ(norewind.status, FXRT_ERR_ARGUMENT);
     EXPECT_EQ(norewind.info.error.status, FXRT_ERR_ARGUMENT);
     EXPECT_EQ(norewind.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);
@@ -563,7 +550,7 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
     f.chunk = 16;
     f.fail_after = 3;
     Loaded failed(16);
-    load_chunked(failed, f, defaults());
+    load_chunked(failed, f, nff_options());
     EXPECT_EQ(failed.status, FXRT_ERR_INPUT);
     EXPECT_EQ(failed.info.error.status, FXRT_ERR_INPUT);
     EXPECT_EQ(failed.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);
@@ -575,7 +562,7 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
 TEST(Nff, Capacities)
 {
     Loaded probe(0);
-    load_text(probe, every_keyword, defaults());
+    probe.load(every_keyword, nff_options());
     EXPECT_EQ(probe.status, FXRT_ERR_CAPACITY);
     EXPECT_EQ(probe.info.error.status, FXRT_ERR_CAPACITY);
     EXPECT_EQ(probe.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);
@@ -592,7 +579,7 @@ TEST(Nff, Capacities)
     EXPECT_EQ(probe.scene.sphere_count, 0u) << "the scene stays empty";
     // exactly enough room
     Loaded exact(n);
-    load_text(exact, every_keyword, defaults());
+    exact.load(every_keyword, nff_options());
     EXPECT_EQ(exact.status, FXRT_OK) << exact.info.error.message;
     // one too few in each array in turn: that array is named
     const char *names[] = {"materials", "spheres", "polygons", "polygon vertices", "patches", "cones", "lights"};
@@ -601,7 +588,7 @@ TEST(Nff, Capacities)
         uint32_t *field[] = {&c.materials, &c.spheres, &c.polygons, &c.vertices, &c.patches, &c.cones, &c.lights};
         (*field[which])--;
         Loaded l(c);
-        load_text(l, every_keyword, defaults());
+        l.load(every_keyword, nff_options());
         EXPECT_EQ(l.status, FXRT_ERR_CAPACITY) << names[which];
         EXPECT_NE(std::string(l.info.error.message).find(std::string("too many ") + names[which]), std::string::npos)
             << l.info.error.message;
@@ -616,7 +603,7 @@ TEST(Nff, Capacities)
     EXPECT_EQ(fxrt_nff_load_buffer("s 0 0 0 1", 9, nullptr, nullptr, &bad.scene, nullptr), FXRT_ERR_ARGUMENT);
     EXPECT_EQ(fxrt_nff_load_buffer("s 0 0 0 1", 9, nullptr, &bad.storage.arrays, nullptr, nullptr), FXRT_ERR_ARGUMENT);
     EXPECT_EQ(fxrt_nff_load(nullptr, nullptr, &bad.storage.arrays, &bad.scene, nullptr), FXRT_ERR_ARGUMENT);
-    fxrt_nff_options o = defaults();
+    fxrt_nff_options o = nff_options();
     o.auto_scale = 0;
     o.scale_log2 = 17;
     EXPECT_EQ(fxrt_nff_load_buffer("", 0, &o, &bad.storage.arrays, &bad.scene, &bad.info), FXRT_ERR_ARGUMENT);
@@ -691,7 +678,7 @@ TEST(Nff, CorpusOfBadFiles)
         per_class[x.code]++;
         Loaded l(16);
         std::string text = read_file(x.file);
-        load_text(l, text, defaults());
+        l.load(text, nff_options());
         EXPECT_EQ(l.status, want.status) << x.file;
         EXPECT_EQ(l.info.error.status, want.status) << x.file;
         EXPECT_EQ(l.info.error.problem, want.problem) << x.file << ": " << l.info.error.message;
@@ -743,10 +730,10 @@ TEST(NffSpd, EveryFileLoads)
         std::string text = read_file(spd_dir() + "/" + c.name + ".nff", &ok);
         ASSERT_TRUE(ok) << spd_dir() << "/" << c.name << ".nff is missing";
         Loaded probe(0);
-        load_text(probe, text, defaults(1));
+        probe.load(text, nff_options(1));
         ASSERT_EQ(probe.status, FXRT_ERR_CAPACITY) << c.name << ": " << probe.info.error.message;
         Loaded l(probe.info.needed);
-        load_text(l, text, defaults(1));
+        l.load(text, nff_options(1));
         ASSERT_EQ(l.status, FXRT_OK) << c.name << ": " << l.info.error.message;
         EXPECT_EQ(l.scene.sphere_count, c.spheres) << c.name;
         EXPECT_EQ(l.scene.polygon_count, c.polygons) << c.name;
@@ -763,46 +750,16 @@ TEST(NffSpd, EveryFileLoads)
             EXPECT_EQ(l.info.warnings[i].code, FXRT_NFF_WARNING_LEFT_OUT) << c.name;
             EXPECT_EQ(l.info.warnings[i].line, 163u + 4 * i) << c.name;
         }
-        if (text.size() < 40000) { // and through a byte source, 7 bytes at a time
-            Chunked src;
-            src.text = text;
-            src.chunk = 7;
-            Loaded chunked(probe.info.needed);
-            load_chunked(chunked, src, defaults(1));
-            expect_same_scene(l, chunked, std::string(c.name) + " chunked");
-        }
+        if (text.size() < 40000) // and through a byte source, 7 bytes at a time
+            expect_same_in_chunks(l, text, {7}, nff_options(1), c.name);
     }
     // teapot_1 has degenerate triangles: without drop_degenerate they are errors
     Loaded strict(64);
-    load_text(strict, read_file(spd_dir() + "/teapot_1.nff"), defaults(0));
+    strict.load(read_file(spd_dir() + "/teapot_1.nff"), nff_options(0));
     EXPECT_EQ(strict.status, FXRT_ERR_SCENE);
     EXPECT_EQ(strict.info.error.line, 163u);
     EXPECT_EQ(strict.info.error.column, 1u);
 }
-
-namespace {
-struct Image {
-    std::vector<uint8_t> rgb;
-};
-int keep(void *context, uint32_t, const uint8_t *rgb, uint32_t width)
-{
-    Image *i = static_cast<Image *>(context);
-    i->rgb.insert(i->rgb.end(), rgb, rgb + 3 * width);
-    return 0;
-}
-Image render(const fxrt_scene &scene, uint32_t w, uint32_t h, fxrt_stats *stats = nullptr)
-{
-    fxrt_render_options o;
-    fxrt_render_defaults(&o);
-    o.width = w;
-    o.height = h;
-    std::vector<uint8_t> ws(fxrt_render_workspace_size(&o));
-    Image image;
-    fxrt_row_output out = {keep, &image};
-    EXPECT_EQ(fxrt_render(&scene, &o, ws.data(), ws.size(), &out, stats), FXRT_OK);
-    return image;
-}
-} // namespace
 
 // The project's own NFF scenes load and render: something is hit and lit.
 TEST(NffScenes, OwnScenesRender)
@@ -812,19 +769,18 @@ TEST(NffScenes, OwnScenesRender)
         std::string text = read_file(name, &ok);
         ASSERT_TRUE(ok) << name;
         Loaded probe(0);
-        load_text(probe, text, defaults());
+        probe.load(text, nff_options());
         Loaded l(probe.info.needed);
-        load_text(l, text, defaults());
+        l.load(text, nff_options());
         ASSERT_EQ(l.status, FXRT_OK) << name << ":" << l.info.error.line << ": " << l.info.error.message;
         fxrt_stats stats{};
-        Image image = render(l.scene, 32, 24, &stats);
-        ASSERT_EQ(image.rgb.size(), 32u * 24u * 3u);
+        const std::vector<uint8_t> rgb = render_rgb(l.scene, 32, 24, &stats);
+        ASSERT_EQ(rgb.size(), 32u * 24u * 3u);
         EXPECT_GT(stats.primary_hits, stats.primary_rays / 2) << name;
         EXPECT_GT(stats.shadow_rays, 0u) << name;
         EXPECT_GT(stats.reflected_rays + stats.refracted_rays, 0u) << name;
         std::set<uint32_t> colours;
-        for (size_t i = 0; i < image.rgb.size(); i += 3)
-            colours.insert(image.rgb[i] << 16 | image.rgb[i + 1] << 8 | image.rgb[i + 2]);
+        for (size_t i = 0; i < rgb.size(); i += 3) colours.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
         EXPECT_GT(colours.size(), 50u) << name << ": a picture, not a flat colour";
     }
 }
@@ -848,7 +804,7 @@ std::string without_directives(const std::string &text)
 
 fxrt_nff_options scale_given(int k)
 {
-    fxrt_nff_options o = defaults();
+    fxrt_nff_options o = nff_options();
     o.auto_scale = 0;
     o.scale_log2 = (int8_t)k;
     return o;
@@ -886,7 +842,7 @@ TEST(NffDirectives, EachSetsItsFields)
 {
     for (int given : {0, 1}) {
         Loaded l(16);
-        load_text(l, every_directive, given ? scale_given(-2) : defaults());
+        l.load(every_directive, given ? scale_given(-2) : nff_options());
         ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
         const fxrt_scene &s = l.scene;
         int k = l.info.scale_log2;
@@ -934,7 +890,7 @@ TEST(NffDirectives, EachSetsItsFields)
                              "#fxrt lens 0.5 0\nv from 0 -4 0 at 0 0 0 up 0 0 1 angle 40\ns 0 0 0 1\n",
                              "s 0 0 0 1\n#fxrt lens 0.5\n"}) {
         Loaded l(4);
-        load_text(l, text, defaults());
+        l.load(text, nff_options());
         ASSERT_EQ(l.status, FXRT_OK) << text << ": " << l.info.error.message;
         EXPECT_NEAR((double)unscaled(l.scene.camera.lens_radius, l.info.scale_log2), 0.5, 1e-9) << text;
         EXPECT_EQ(l.scene.camera.focus, 0) << text << ": 0, the distance from 'from' to 'at'";
@@ -948,11 +904,11 @@ TEST(NffDirectives, AreaLightsFollowTheLightingConvention)
     const std::string text = "l 0 0 5\n#fxrt light sphere 1 3\nl 1 0 5\n#fxrt light rect 1 0 0 0 1 0 2\n"
                              "l 2 0 5 0.5 0.5 0.5\nf 1 1 1 0.25 0.25 3 0.25 1.5\ns 0 0 0 1\n";
     for (uint8_t lighting : {FXRT_NFF_LIGHTING_SPD, FXRT_NFF_LIGHTING_NOTES, FXRT_NFF_LIGHTING_RAW}) {
-        fxrt_nff_options o = defaults();
+        fxrt_nff_options o = nff_options();
         o.lighting = lighting;
         Loaded l(8), plain(8);
-        load_text(l, text, o);
-        load_text(plain, without_directives(text), o);
+        l.load(text, o);
+        plain.load(without_directives(text), o);
         ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
         ASSERT_EQ(plain.status, FXRT_OK);
         for (uint32_t i = 0; i < 3; i++)
@@ -974,8 +930,8 @@ TEST(NffDirectives, PlainCommentsStayComments)
                                  "l 1 2 3 # #fxrt lens -1\n";
     const std::string plain = "\n\n\n\n\n\nf 1 1 1 0.5 0.5 10 0 1\ns 0 0 0 1\nl 1 2 3\n";
     Loaded a(4), b(4);
-    load_text(a, comments, defaults());
-    load_text(b, plain, defaults());
+    a.load(comments, nff_options());
+    b.load(plain, nff_options());
     ASSERT_EQ(a.status, FXRT_OK) << a.info.error.line << ": " << a.info.error.message;
     expect_same_scene(a, b, "plain comments");
     EXPECT_EQ(a.scene.materials[0].gloss, 0);
@@ -984,7 +940,7 @@ TEST(NffDirectives, PlainCommentsStayComments)
     EXPECT_EQ(a.info.lines, 9u);
     // and a directive may end in a comment, or at the end of the text
     Loaded c(4);
-    load_text(c, "#fxrt gloss 7 # seven\nf 1 1 1 0.5 0.5 10 0 1\ns 0 0 0 1\n#fxrt lens 2", defaults());
+    c.load("#fxrt gloss 7 # seven\nf 1 1 1 0.5 0.5 10 0 1\ns 0 0 0 1\n#fxrt lens 2", nff_options());
     ASSERT_EQ(c.status, FXRT_OK) << c.info.error.message;
     EXPECT_NEAR((double)ld(c.scene.materials[0].gloss), 7, 1e-9);
     EXPECT_NEAR((double)unscaled(c.scene.camera.lens_radius, c.info.scale_log2), 2, 1e-9);
@@ -998,8 +954,8 @@ TEST(NffDirectives, SameSceneAsWithoutThemButForTheirFields)
     const std::string text = read_file("host_tests/nff_distribution.nff", &ok);
     ASSERT_TRUE(ok) << "run the tests from the project's root";
     Loaded with(16), without(16);
-    load_text(with, text, defaults());
-    load_text(without, without_directives(text), defaults());
+    with.load(text, nff_options());
+    without.load(without_directives(text), nff_options());
     ASSERT_EQ(with.status, FXRT_OK) << with.info.error.line << ": " << with.info.error.message;
     ASSERT_EQ(without.status, FXRT_OK) << without.info.error.message;
     ASSERT_NE(with.info.scale_log2, 0) << "a scene whose lengths scale";
@@ -1026,18 +982,11 @@ TEST(NffDirectives, SameSceneAsWithoutThemButForTheirFields)
     for (uint32_t i = 0; i < t.light_count; i++) EXPECT_EQ(t.lights[i].shape, FXRT_LIGHT_POINT);
     EXPECT_EQ(t.camera.lens_radius + t.camera.focus, 0);
     // through a byte source, in chunks that split "#fxrt" and its numbers
-    for (size_t chunk : {1, 2, 3, 5, 64}) {
-        Chunked c;
-        c.text = text;
-        c.chunk = chunk;
-        Loaded l(16);
-        load_chunked(l, c, defaults());
-        expect_same_scene(with, l, "chunk " + std::to_string(chunk));
-    }
+    expect_same_in_chunks(with, text, {1, 2, 3, 5, 64}, nff_options(), "every directive");
     // and the effects happen: the area lights send more shadow rays
     fxrt_stats a{}, b{};
-    render(s, 12, 12, &a);
-    render(t, 12, 12, &b);
+    render_rgb(s, 12, 12, &a);
+    render_rgb(t, 12, 12, &b);
     EXPECT_GT(a.shadow_rays, 2 * b.shadow_rays) << "3x3 and 2x2 rays instead of 1 and 1";
 }
 
@@ -1067,7 +1016,7 @@ TEST(NffDirectives, LengthsCountOnlyAsFarAsTheyMust)
     };
     for (const Case &c : cases) {
         Loaded l(4);
-        load_text(l, c.text, defaults());
+        l.load(c.text, nff_options());
         ASSERT_EQ(l.status, FXRT_OK) << c.text << l.info.error.message;
         EXPECT_EQ(l.info.scale_log2, c.scale) << c.text;
         EXPECT_EQ(l.info.scale_line, c.line) << c.text;
@@ -1080,13 +1029,13 @@ TEST(NffDirectives, LengthsCountOnlyAsFarAsTheyMust)
     // scale and at one given, in every build
     for (int given : {0, 1}) {
         Loaded l(4);
-        load_text(l, "#fxrt lens 1 500\ns 0 0 0 1\n", given ? scale_given(10) : defaults());
+        l.load("#fxrt lens 1 500\ns 0 0 0 1\n", given ? scale_given(10) : nff_options());
         ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
         EXPECT_EQ(l.scene.camera.focus, fx_from_int(16383)) << given;
         EXPECT_EQ(l.info.scale_line, given ? 0u : 2u) << "a scale given: no token set it";
     }
     Loaded near(4);
-    load_text(near, "#fxrt lens 1 15.5\ns 0 0 0 1\n", scale_given(10));
+    near.load("#fxrt lens 1 15.5\ns 0 0 0 1\n", scale_given(10));
     ASSERT_EQ(near.status, FXRT_OK) << near.info.error.message;
     EXPECT_NEAR((double)unscaled(near.scene.camera.focus, 10), 15.5, 1e-9) << "one within the range is kept";
     struct Bad {
@@ -1102,7 +1051,7 @@ TEST(NffDirectives, LengthsCountOnlyAsFarAsTheyMust)
     };
     for (const Bad &b : bad) {
         Loaded l(4);
-        load_text(l, b.text, scale_given(10));
+        l.load(b.text, scale_given(10));
         EXPECT_EQ(l.status, FXRT_ERR_RANGE) << b.text;
         EXPECT_EQ(l.info.error.status, FXRT_ERR_RANGE) << b.text;
         EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE) << b.text;
@@ -1110,7 +1059,7 @@ TEST(NffDirectives, LengthsCountOnlyAsFarAsTheyMust)
         EXPECT_EQ(l.info.error.column, b.column) << b.text << l.info.error.message;
         EXPECT_NE(std::string(l.info.error.message).find(b.says), std::string::npos) << l.info.error.message;
         Loaded fits(4); // and at the auto scale they fit
-        load_text(fits, b.text, defaults());
+        fits.load(b.text, nff_options());
         EXPECT_EQ(fits.status, FXRT_OK) << b.text << fits.info.error.message;
     }
 }
@@ -1121,7 +1070,7 @@ TEST(NffDirectives, LengthsCountOnlyAsFarAsTheyMust)
 TEST(NffDirectives, ValuesAtTheResolutionAgreeInEveryBuild)
 {
     Loaded l(4);
-    load_text(l, "#fxrt gloss 0.000000001\n#fxrt abbe 3.9999999999\nf 1 1 1 0.5 0.5 10 0.5 1.5\n"
+    l.load("#fxrt gloss 0.000000001\n#fxrt abbe 3.9999999999\nf 1 1 1 0.5 0.5 10 0.5 1.5\n"
                  "#fxrt abbe 0.000000001\nf 1 1 1 0.5 0.5 10 0.5 1.5\n#fxrt lens 0.0000000000001\ns 0 0 0 1\n",
               scale_given(0));
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
@@ -1139,7 +1088,7 @@ TEST(NffDirectives, ValuesAtTheResolutionAgreeInEveryBuild)
 TEST(NffWarnings, SmallPrimitivesAtTheScale)
 {
     Loaded l(16);
-    load_text(l, small_primitives, defaults());
+    l.load(small_primitives, nff_options());
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
     EXPECT_EQ(l.info.scale_log2, -14);
     EXPECT_EQ(l.info.scale_line, 2u) << "the light's radius set it";
@@ -1162,10 +1111,10 @@ TEST(NffWarnings, SmallPrimitivesAtTheScale)
     }
     EXPECT_EQ(l.scene.sphere_count, 4u) << "warned of, and kept";
     // under small_is_error the first is an error, which names the scale's token
-    fxrt_nff_options strict = defaults();
+    fxrt_nff_options strict = nff_options();
     strict.small_is_error = 1;
     Loaded e(16);
-    load_text(e, small_primitives, strict);
+    e.load(small_primitives, strict);
     EXPECT_EQ(e.status, FXRT_ERR_SCENE);
     EXPECT_EQ(e.info.error.status, FXRT_ERR_SCENE);
     EXPECT_EQ(e.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_DEGENERATE);
@@ -1198,7 +1147,7 @@ TEST(NffWarnings, SmallMeansUnder64Ulps)
     };
     for (const Case &c : cases) {
         Loaded l(4);
-        load_text(l, c.text, scale_given(0));
+        l.load(c.text, scale_given(0));
         ASSERT_EQ(l.status, FXRT_OK) << c.text << l.info.error.message;
         EXPECT_EQ(l.info.warning_count, c.warnings) << c.text;
         if (c.warnings) {
@@ -1219,7 +1168,7 @@ TEST(NffWarnings, PolygonsLeftOutAreNamed)
                              "p 3 5 5 5 5 5 5 5 5 5\n"                           // 6
                              "  p 3 1 1 1 2 2 2 3 3 3\n";                        // 7, column 3
     Loaded l(16);
-    load_text(l, text, defaults(1));
+    l.load(text, nff_options(1));
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
     EXPECT_EQ(l.scene.polygon_count, 1u);
     EXPECT_EQ(l.scene.patch_count, 1u) << "the pp of 4 keeps its other triangle";
@@ -1240,7 +1189,7 @@ TEST(NffWarnings, PolygonsLeftOutAreNamed)
     }
     // without drop_degenerate the first is an error
     Loaded e(16);
-    load_text(e, text, defaults(0));
+    e.load(text, nff_options(0));
     EXPECT_EQ(e.status, FXRT_ERR_SCENE);
     EXPECT_EQ(e.info.error.line, 2u);
     EXPECT_EQ(e.info.warning_count, 0u);
@@ -1262,19 +1211,19 @@ TEST(NffWarnings, ScaleErrorsNameTheTokenThatSetIt)
     };
     for (const Case &c : cases) {
         Loaded l(4);
-        load_text(l, c.text, defaults());
+        l.load(c.text, nff_options());
         EXPECT_EQ(l.status, FXRT_ERR_SCENE) << c.text;
         EXPECT_EQ(l.info.error.line, c.line) << c.text;
         EXPECT_EQ(l.info.error.column, c.column) << c.text;
         EXPECT_NE(std::string(l.info.error.message).find(c.says), std::string::npos) << l.info.error.message;
     }
     Loaded exact(4); // the same point in the file, exactly: no scale to blame
-    load_text(exact, "c 0 0 0 1 0 0 0 1\ns 100000 0 0 1\n", defaults());
+    exact.load("c 0 0 0 1 0 0 0 1\ns 100000 0 0 1\n", nff_options());
     EXPECT_STREQ(exact.info.error.message, "the cone's base and apex are the same point");
     // a polygon's area is checked in the number type (src/nff.c): its vertices
     // are one point in the fixed build only; elsewhere it is a polygon 0 ulps across
     Loaded p(4);
-    load_text(p, "p 3 0 0 0 0.00001 0 0 0 0.00001 0\ns 100000 0 0 1\n", defaults());
+    p.load("p 3 0 0 0 0.00001 0 0 0 0.00001 0\ns 100000 0 0 1\n", nff_options());
     if (kFixed) {
         EXPECT_EQ(p.status, FXRT_ERR_SCENE);
         EXPECT_EQ(p.info.error.line, 1u);
@@ -1292,14 +1241,14 @@ TEST(NffWarnings, ScaleErrorsNameTheTokenThatSetIt)
 TEST(Nff, LightColourRange)
 {
     Loaded big(4), below(4);
-    load_text(big, "s 0 0 0 1\nl 1 2 3 1 16384 1\n", defaults());
+    big.load("s 0 0 0 1\nl 1 2 3 1 16384 1\n", nff_options());
     EXPECT_EQ(big.status, FXRT_ERR_RANGE);
     EXPECT_EQ(big.info.error.line, 2u);
     EXPECT_EQ(big.info.error.column, 11u);
     EXPECT_STREQ(big.info.error.message, "a light colour must be below 16384");
-    fxrt_nff_options raw = defaults();
+    fxrt_nff_options raw = nff_options();
     raw.lighting = FXRT_NFF_LIGHTING_RAW; // the colour as the file gives it
-    load_text(below, "s 0 0 0 1\nl 1 2 3 1 16383.99998 1\n", raw);
+    below.load("s 0 0 0 1\nl 1 2 3 1 16383.99998 1\n", raw);
     ASSERT_EQ(below.status, FXRT_OK) << below.info.error.message;
     fxrt_scene_fault fault;
     EXPECT_EQ(fxrt_scene_check(&below.scene, &fault), FXRT_OK);
@@ -1312,7 +1261,7 @@ TEST(Nff, NoGeometryIsAnError)
     for (const char *text : {"", "# a comment\n\n", "\xEF\xBB\xBF", "v from 0 0 5 at 0 0 0 up 0 1 0 angle 40\nl 1 2 3\n",
                              "f 1 1 1 1 0 0 0 1\n#fxrt lens 1\n"}) {
         Loaded l(4);
-        load_text(l, text, defaults());
+        l.load(text, nff_options());
         EXPECT_EQ(l.status, FXRT_ERR_SCENE) << text;
         EXPECT_EQ(l.info.error.status, FXRT_ERR_SCENE) << text;
         EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_EMPTY_SCENE) << text;
@@ -1321,7 +1270,7 @@ TEST(Nff, NoGeometryIsAnError)
         EXPECT_EQ(l.scene.material_count + l.scene.light_count, 0u) << text;
     }
     Loaded dropped(8);
-    load_text(dropped, "p 3 0 0 0 1 1 1 2 2 2\np 3 0 0 0 0 0 0 1 0 0\n", defaults(1));
+    dropped.load("p 3 0 0 0 1 1 1 2 2 2\np 3 0 0 0 0 0 0 1 0 0\n", nff_options(1));
     EXPECT_EQ(dropped.status, FXRT_ERR_SCENE);
     EXPECT_STREQ(dropped.info.error.message, "the file has no geometry left: 2 polygons without area were left out");
     EXPECT_STREQ(fxrt_nff_problem_name(FXRT_NFF_PROBLEM_EMPTY_SCENE), "empty scene");
@@ -1333,8 +1282,8 @@ TEST(Nff, ByteOrderMark)
 {
     const std::string mark = "\xEF\xBB\xBF", plain = "#fxrt gloss 5\nf 1 1 1 1 0 0 0 1\ns 0 0 0 1\n";
     Loaded a(4), b(4);
-    load_text(a, mark + plain, defaults());
-    load_text(b, plain, defaults());
+    a.load(mark + plain, nff_options());
+    b.load(plain, nff_options());
     ASSERT_EQ(a.status, FXRT_OK) << a.info.error.message;
     expect_same_scene(a, b, "with a byte-order mark");
     EXPECT_NEAR((double)ld(a.scene.materials[0].gloss), 5, 1e-9) << "the directive on its line is one";
@@ -1345,19 +1294,12 @@ TEST(Nff, ByteOrderMark)
                {"\xEF\xBBs 0 0 0 1\n", 1, 1}, {"s 0 0 0 1\n" + mark + "\n", 2, 1}, {"\xEF", 1, 1}};
     for (const Bad &x : bad) {
         Loaded l(4);
-        load_text(l, x.text, defaults());
+        l.load(x.text, nff_options());
         EXPECT_EQ(l.info.error.status, FXRT_ERR_SYNTAX) << x.text;
         EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD) << x.text;
         EXPECT_EQ(l.info.error.line, x.line) << x.text;
         EXPECT_EQ(l.info.error.column, x.column) << x.text;
-        for (size_t chunk : {1, 2, 4}) { // the mark split between reads
-            Chunked c;
-            c.text = x.text;
-            c.chunk = chunk;
-            Loaded m(4);
-            load_chunked(m, c, defaults());
-            expect_same_scene(l, m, x.text + " in chunks of " + std::to_string(chunk));
-        }
+        expect_same_in_chunks(l, x.text, {1, 2, 4}, nff_options(), x.text); // the mark split between reads
     }
 }
 
@@ -1387,7 +1329,7 @@ TEST(Nff, AngleTooNarrowForAnyView)
         std::string text = std::string("v\nfrom 0 -5 1\nat 0 0 0\nup 0 0 1\nangle ") + angle +
                            "\nhither 0\nresolution 16 16\nl 1 1 1\nf 1 1 1 1 0 0 0 0\ns 0 0 0 1\n";
         Loaded l(16);
-        load_text(l, text.c_str(), defaults());
+        l.load(text.c_str(), nff_options());
         if (kFixed && std::string(angle) == "0.0001") {
             EXPECT_EQ(l.status, FXRT_ERR_RANGE) << angle;
             EXPECT_EQ(l.info.error.status, FXRT_ERR_RANGE) << angle;
@@ -1436,10 +1378,10 @@ TEST(Nff, ErrorStatusIsTheReturnedOne)
     for (const Expectation &x : all) {
         const std::string text = read_file(x.file);
         for (int given = 0; given < 2; given++) {
-            fxrt_nff_options o = defaults();
+            fxrt_nff_options o = nff_options();
             o.auto_scale = (uint8_t)!given;
             Loaded buffer(16), chunked(16);
-            load_text(buffer, text, o);
+            buffer.load(text, o);
             if (buffer.status == FXRT_OK) { // a file whose error only its auto scale finds
                 EXPECT_EQ(given, 1) << x.file;
                 EXPECT_EQ(buffer.info.error.status, FXRT_OK) << x.file;
@@ -1459,11 +1401,11 @@ TEST(Nff, ErrorStatusIsTheReturnedOne)
     Loaded l(1);
     fxrt_nff_arrays no_spheres = l.storage.arrays;
     no_spheres.spheres = nullptr;
-    fxrt_nff_options lighting = defaults(), scale = defaults();
+    fxrt_nff_options lighting = nff_options(), scale = nff_options();
     lighting.lighting = FXRT_NFF_LIGHTINGS;
     scale.auto_scale = 0;
     scale.scale_log2 = FXRT_NFF_SCALE_MAX + 1;
-    const fxrt_nff_options d = defaults();
+    const fxrt_nff_options d = nff_options();
     Chunked c;
     c.text = "s 0 0 0 1\n";
     fxrt_nff_source no_read = {nullptr, Chunked::rewind, &c}, no_rewind = {Chunked::read, nullptr, &c};
@@ -1510,7 +1452,7 @@ TEST(Nff, ErrorStatusIsTheReturnedOne)
     EXPECT_EQ(f.status, FXRT_ERR_INPUT);
     check(f.status, f.info, "a source that fails");
     // a success after an error in the same info: FXRT_OK and no problem
-    load_text(l, "s 0 0 0 1\n", d);
+    l.load("s 0 0 0 1\n", d);
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
     EXPECT_EQ(l.info.error.status, FXRT_OK);
     EXPECT_EQ(l.info.error.problem, (uint32_t)FXRT_NFF_PROBLEM_NONE);

@@ -19,19 +19,6 @@
 
 namespace {
 
-std::vector<uint8_t> render(const fxrt_scene &scene, const fxrt_render_options &options)
-{
-    std::vector<uint8_t> rgb, workspace(fxrt_render_workspace_size(&options));
-    fxrt_row_output out = {[](void *c, uint32_t, const uint8_t *row, uint32_t w) {
-                               auto *v = static_cast<std::vector<uint8_t> *>(c);
-                               v->insert(v->end(), row, row + 3 * w);
-                               return 0;
-                           },
-                           &rgb};
-    EXPECT_EQ(fxrt_render(&scene, &options, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
-    return rgb;
-}
-
 struct Tree {
     std::vector<fxrt_ray_record> records;
     fxrt_ray_tree tree;
@@ -117,7 +104,7 @@ TEST(RayTree, PixelIsTheRenderedPixel)
                 l.options.height = 15;
                 l.options.sampling = sampling;
                 l.options.grid = 3;
-                std::vector<uint8_t> image = render(l.scene, l.options);
+                std::vector<uint8_t> image = render_rgb(l.scene, l.options);
                 Tree t;
                 for (uint32_t y = 0; y < 15; y += 2)
                     for (uint32_t x = 0; x < 20; x += 3) {

@@ -15,34 +15,6 @@
 #include "fxrt_builtin.h"
 #include "fxrt_render.h"
 
-namespace {
-
-struct Image {
-    uint32_t width = 0;
-    std::vector<uint8_t> rgb;
-    uint32_t rows = 0, fail_at = UINT32_MAX;
-};
-
-int keep_row(void *context, uint32_t row, const uint8_t *rgb, uint32_t width)
-{
-    Image *image = static_cast<Image *>(context);
-    if (row == image->fail_at) return 1;
-    image->rgb.insert(image->rgb.end(), rgb, rgb + 3 * width);
-    image->rows++;
-    return 0;
-}
-
-fxrt_status render(const fxrt_scene &scene, const fxrt_render_options &options, Image *image,
-                   fxrt_stats *stats = nullptr)
-{
-    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&options));
-    fxrt_row_output out = {keep_row, image};
-    image->width = options.width;
-    return fxrt_render(&scene, &options, workspace.data(), workspace.size(), &out, stats);
-}
-
-} // namespace
-
 TEST(Render, EveryBuiltinCameraAndSampling)
 {
     for (uint32_t i = 0; fxrt_builtin_at(i); i++) {

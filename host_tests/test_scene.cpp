@@ -344,25 +344,7 @@ extern "C" {
 }
 
 // The RGB bytes of a render of `scene` at 48 x 32, centre sampling.
-std::vector<uint8_t> render_rgb(const fxrt_scene &scene)
-{
-    struct Rows {
-        static int keep(void *context, uint32_t, const uint8_t *rgb, uint32_t width)
-        {
-            auto *v = static_cast<std::vector<uint8_t> *>(context);
-            v->insert(v->end(), rgb, rgb + 3 * width);
-            return 0;
-        }
-    };
-    fxrt_render_options options;
-    fxrt_render_defaults(&options);
-    options.width = 48;
-    options.height = 32;
-    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&options)), rgb;
-    fxrt_row_output out = {Rows::keep, &rgb};
-    EXPECT_EQ(fxrt_render(&scene, &options, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
-    return rgb;
-}
+std::vector<uint8_t> render_rgb(const fxrt_scene &scene) { return ::render_rgb(scene, 48, 32); }
 
 // hand_scene lit by `light` instead of its own.
 std::vector<uint8_t> render_with(const fxrt_light &light)

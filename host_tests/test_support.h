@@ -1,14 +1,19 @@
 /* SPDX-License-Identifier: MIT
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
-// test_support.h - what every host test shares: the library headers, conversions
-// between fx_real and long double, and the accuracy table the fixed tests fill.
+// test_support.h - what the host tests share: the library headers, conversions
+// between fx_real and long double, the accuracy table the fixed tests fill, the
+// random generator, scenes of the caller's vectors, renders into memory, and the
+// NFF reader's arrays, files and SPD directory.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -117,12 +122,11 @@ inline fxrt_material plain_material()
     return m;
 }
 
-// A scene of the caller's vectors (a plain material 0, a white background, a
-// camera at the origin looking down -z), prepared.
-struct VectorScene {
-    std::vector<fxrt_material> materials{plain_material()};
+// The parts of a scene in vectors, with their fits: all but the planes, which
+// the NFF reader has none of.
+struct PartVectors {
+    std::vector<fxrt_material> materials;
     std::vector<fxrt_sphere> spheres;
-    std::vector<fxrt_plane> planes;
     std::vector<fxrt_polygon> polygons;
     std::vector<fx_vec3> vertices;
     std::vector<fxrt_patch> patches;
@@ -130,7 +134,14 @@ struct VectorScene {
     std::vector<fxrt_light> lights;
     std::vector<fxrt_plane_fit> polygon_fits, patch_fits;
     std::vector<fxrt_cone_fit> cone_fits;
+};
+
+// A scene of the caller's vectors (a plain material 0, a white background, a
+// camera at the origin looking down -z), prepared.
+struct VectorScene : PartVectors {
+    std::vector<fxrt_plane> planes;
     fxrt_scene scene{};
+    VectorScene() { materials = {plain_material()}; }
     fxrt_status prepare()
     {
         polygon_fits.resize(polygons.size());
@@ -186,3 +197,117 @@ struct BuiltinScene {
         if (kind == FXRT_CAMERA_ORTHO) scene.camera.fov = fx_from_int(8);
     }
 };
+
+// The rows of a render, kept in memory: `rows` counts them; the sink refuses the
+// row `fail_at` (the render stops there with FXRT_ERR_OUTPUT).
+struct Image {
+    uint32_t width = 0;
+    std::vector<uint8_t> rgb;
+    uint32_t rows = 0, fail_at = UINT32_MAX;
+};
+
+inline int keep_row(void *context, uint32_t row, const uint8_t *rgb, uint32_t width)
+{
+    Image *image = static_cast<Image *>(context);
+    if (row == image->fail_at) return 1;
+    image->rgb.insert(image->rgb.end(), rgb, rgb + 3 * width);
+    image->rows++;
+    return 0;
+}
+
+// `scene` rendered with `options` into *image, in a workspace of the size they need.
+inline fxrt_status render(const fxrt_scene &scene, const fxrt_render_options &options, Image *image,
+                          fxrt_stats *stats = nullptr)
+{
+    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&options));
+    fxrt_row_output out = {keep_row, image};
+    image->width = options.width;
+    return fxrt_render(&scene, &options, workspace.data(), workspace.size(), &out, stats);
+}
+
+// The RGB bytes of a render that must succeed.
+inline std::vector<uint8_t> render_rgb(const fxrt_scene &scene, const fxrt_render_options &options,
+                                       fxrt_stats *stats = nullptr)
+{
+    Image image;
+    EXPECT_EQ(render(scene, options, &image, stats), FXRT_OK);
+    return image.rgb;
+}
+
+// The same at width x height with the default options.
+inline std::vector<uint8_t> render_rgb(const fxrt_scene &scene, uint32_t width, uint32_t height,
+                                       fxrt_stats *stats = nullptr)
+{
+    fxrt_render_options options;
+    fxrt_render_defaults(&options);
+    options.width = width;
+    options.height = height;
+    return render_rgb(scene, options, stats);
+}
+
+// ---- the NFF reader ----
+
+// The caller's arrays for the reader, of the capacities `c`; each array holds
+// `spare` entries beyond its capacity (none: a write one past the capacity is
+// caught by the sanitizer builds; one: no array is empty, so none is NULL).
+struct NffArrays : PartVectors {
+    fxrt_nff_arrays arrays{};
+    explicit NffArrays(const fxrt_nff_counts &c, uint32_t spare = 1)
+    {
+        materials.resize(c.materials + spare);
+        spheres.resize(c.spheres + spare);
+        polygons.resize(c.polygons + spare);
+        vertices.resize(c.vertices + spare);
+        patches.resize(c.patches + spare);
+        cones.resize(c.cones + spare);
+        lights.resize(c.lights + spare);
+        polygon_fits.resize(c.polygons + spare);
+        patch_fits.resize(c.patches + spare);
+        cone_fits.resize(c.cones + spare);
+        arrays = {materials.data(), spheres.data(), polygons.data(), vertices.data(), patches.data(),
+                  cones.data(), lights.data(), polygon_fits.data(), patch_fits.data(), cone_fits.data(), c};
+    }
+    explicit NffArrays(uint32_t n) : NffArrays(fxrt_nff_counts{n, n, n, n, n, n, n}) {}
+};
+
+// The reader's default options; `drop` sets drop_degenerate.
+inline fxrt_nff_options nff_options(int drop = 0)
+{
+    fxrt_nff_options o;
+    fxrt_nff_defaults(&o);
+    o.drop_degenerate = (uint8_t)drop;
+    return o;
+}
+
+// A scene the reader loads into NffArrays, with what the load returned and says.
+struct Loaded {
+    NffArrays storage;
+    fxrt_scene scene{};
+    fxrt_nff_info info{};
+    fxrt_status status = FXRT_OK;
+    explicit Loaded(const fxrt_nff_counts &c, uint32_t spare = 1) : storage(c, spare) {}
+    explicit Loaded(uint32_t n) : storage(n) {}
+    Loaded(const Loaded &) = delete;
+    fxrt_status load(const std::string &text, const fxrt_nff_options &o = nff_options())
+    {
+        status = fxrt_nff_load_buffer(text.data(), text.size(), &o, &storage.arrays, &scene, &info);
+        return status;
+    }
+};
+
+// The whole file, and in *ok whether it could be read.
+inline std::string read_file(const std::string &path, bool *ok = nullptr)
+{
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    if (ok) *ok = bool(f);
+    return s.str();
+}
+
+// The SPD files: FXRT_SPD_DIR, by default ../shared/spd.
+inline std::string spd_dir()
+{
+    const char *d = std::getenv("FXRT_SPD_DIR");
+    return d ? d : "../shared/spd";
+}
