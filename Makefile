@@ -140,14 +140,14 @@ cross: cross-objects
 # builds); board_digest prints the kernel digests; kernel_cost instructions per
 # kernel call.  Adding a board: ports/NAME/board.mk (see ports/ports.mk).
 
-BOARD_INCLUDES = -Iinclude -Isrc -Ihost_tests -Iports
+BOARD_INCLUDES = -Iinclude -Isrc -Iports
 # board, program, its sources, number type (fixed or float), more flags for them.
 # The library is the board CPU's cross objects of that number type: the same
 # flags, compiled once for every program of the CPU.
 BOARD_LIB_OBJS = $(patsubst %.c,$(B)/cross/$(BOARD_CPU_$(1))-$(2)/%.o,$(LIB_SRCS) $(SCENE_SRCS))
 define BOARD_PROGRAM
 $(B)/board/$(1)/$(2).elf: $(3) $(call BOARD_LIB_OBJS,$(1),$(4)) \
-		ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h mk/cross.mk $(wildcard include/*.h src/*.h host_tests/*.h)
+		ports/$(BOARD_ARCH_$(1))/counter.c ports/board.h mk/cross.mk $(wildcard include/*.h src/*.h host_tests/numbers/*.h)
 	@mkdir -p $$(@D)
 	$(CROSS_CC_$(BOARD_CPU_$(1))) $(WARNINGS) $(CROSS_OPT_$(BOARD_CPU_$(1))) $(CROSS_FLAGS_$(BOARD_CPU_$(1))) \
 		$(NUMBER_$(4)) $(5) -DBOARD_NS_PER_TICK_X1000=$(BOARD_TICK_NS_X1000_$(1))u $(BOARD_INCLUDES) \
@@ -166,7 +166,7 @@ $(B)/scenes/$(BOARD_NFF_SCENE).c: $(SPD_DIR)/$(BOARD_NFF_SCENE).nff $(NFF2C)
 	$(NFF2C) $< -o $@
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-nff-fixed,ports/demo.c $(B)/scenes/$(BOARD_NFF_SCENE).c,fixed,-DDEMO_NFF_SCENE=fxrt_builtin_$(BOARD_NFF_SCENE))))
 endif
-$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),board_digest,host_tests/board_digest.c host_tests/kernel_digest.c,fixed,)))
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),board_digest,host_tests/numbers/board_digest.c host_tests/numbers/kernel_digest.c,fixed,)))
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),kernel_cost,bench/kernel_cost.c,fixed,)))
 
 boards board-programs: $(BOARD_ELFS)
@@ -246,8 +246,9 @@ TC_double-asan := $(CC) $(CXX) $(SANITIZE) $(NUMBER_double)
 # most of a configuration's build time, a third less at -O1 and half under the
 # sanitizers at -O0.  The tests whose own loops are most of their run time
 # (exhaustive kernel checks against references, brute-force BVH comparisons)
-# keep the library's level.  (test file stem, flags)
-TEST_CODE_AT_LIBRARY_LEVEL := test_arith test_sqrt test_exp test_bvh test_intersect
+# keep the library's level.  (test file stem, with its folder; flags)
+TEST_CODE_AT_LIBRARY_LEVEL := numbers/test_arith numbers/test_sqrt numbers/test_exp bvh/test_bvh \
+	intersect/test_intersect
 TEST_CODE_FLAGS = $(if $(filter $(1),$(TEST_CODE_AT_LIBRARY_LEVEL)),$(2),$(patsubst -O2,-O1,$(patsubst -O1,-O0,$(2))))
 
 # The test files are compiled a few to a translation unit (unity builds): the
@@ -255,11 +256,13 @@ TEST_CODE_FLAGS = $(if $(filter $(1),$(TEST_CODE_AT_LIBRARY_LEVEL)),$(2),$(patsu
 # unit.  A unit is a run of consecutive files of TEST_SRCS at one level, so the
 # cases register, and run, in the order of TEST_SRCS, which is the order of the
 # accuracy table's rows (a test's random inputs depend on its name alone: main.cpp
-# seeds the generator for each test).  A file of TEST_UNIT_BREAK
-# starts a unit: its file-local helpers share names with those of a file before
-# it in the run (the compiler says so when two files in one unit collide).
-# A unit is named by its first file: build/unity/STEM.cpp includes its files.
-TEST_UNIT_BREAK := test_ray_tree test_distribution test_nff
+# seeds the generator for each test).  A file of TEST_UNIT_BREAK starts a unit,
+# for a file whose file-local helpers share names with those of a file before it
+# in the run (the compiler says so when two files in one unit collide); the
+# helpers that files share are in test_support.h, so no file needs one.
+# A unit is named by its first file: build/unity/FOLDER/STEM.cpp includes its files
+# (STEM: the test file's path in host_tests/ without .cpp).
+TEST_UNIT_BREAK :=
 TEST_STEMS := $(TEST_SRCS:host_tests/%.cpp=%)
 TEST_UNIT_LISTS := $(shell echo $(TEST_STEMS) | awk -v lib="$(TEST_CODE_AT_LIBRARY_LEVEL)" \
 	-v brk="$(TEST_UNIT_BREAK)" '{ split(lib, l, " "); for (i in l) atlib[l[i]] = 1; \
@@ -302,7 +305,7 @@ $(B)/test-$(1)/%.o: host_tests/%.cpp
 	@mkdir -p $$(@D)
 	$$($(1)_CXX) $(CXX_WARNINGS) $$(call TEST_CODE_FLAGS,$$*,$$($(1)_FLAGS)) $(DEPFLAGS) -Iinclude -Isrc -Ihost_tests \
 		-DFXRT_TEST_CONFIG='"$(1)"' -c $$< -o $$@
-$(TEST_UNITS:%=$(B)/test-$(1)/unity-%.o): $(B)/test-$(1)/unity-%.o: $(B)/unity/%.cpp
+$(TEST_UNITS:%=$(B)/test-$(1)/unity/%.o): $(B)/test-$(1)/unity/%.o: $(B)/unity/%.cpp
 	@mkdir -p $$(@D)
 	$$($(1)_CXX) $(CXX_WARNINGS) $$(call TEST_CODE_FLAGS,$$*,$$($(1)_FLAGS)) $(DEPFLAGS) -I. -Iinclude -Isrc -Ihost_tests \
 		-DFXRT_TEST_CONFIG='"$(1)"' -c $$< -o $$@
@@ -310,7 +313,7 @@ $(B)/test-$(1)/c/%.o: host_tests/%.c
 	@mkdir -p $$(@D)
 	$$($(1)_CC) $(WARNINGS) $$($(1)_FLAGS) $(DEPFLAGS) -Iinclude -Ihost_tests -c $$< -o $$@
 $(B)/test-$(1)/fxrt_tests: $$(patsubst %.c,$$($(1)_LIB)/%.o,$(LIB_SRCS) $(SCENE_SRCS)) \
-		$(TEST_UNITS:%=$(B)/test-$(1)/unity-%.o) \
+		$(TEST_UNITS:%=$(B)/test-$(1)/unity/%.o) \
 		$(TEST_C_SRCS:host_tests/%.c=$(B)/test-$(1)/c/%.o)
 	$$($(1)_CXX) $$($(1)_FLAGS) $$^ -o $$@ -lgtest -pthread
 TEST_BINARIES += $(B)/test-$(1)/fxrt_tests

@@ -1196,16 +1196,16 @@ TEST(CommandLine, FovRangePerCamera)
 
 // An NFF error's class is printed once: "FILE:4:1: unknown keyword 'sphere'"
 // when the message begins with it, "FILE:3:9: degenerate geometry: the
-// sphere's radius ..." when it does not; for every file of host_tests/nff_bad.
+// sphere's radius ..." when it does not; for every file of host_tests/nff/nff_bad.
 TEST(CommandLine, NffErrorClassOnce)
 {
-    DIR *d = opendir("host_tests/nff_bad");
+    DIR *d = opendir("host_tests/nff/nff_bad");
     ASSERT_NE(d, nullptr) << "run from the project's root";
     int failing = 0;
     while (dirent *e = readdir(d)) {
         std::string name = e->d_name;
         if (name.size() < 5 || name.substr(name.size() - 4) != ".nff") continue;
-        std::string file = "host_tests/nff_bad/" + name;
+        std::string file = "host_tests/nff/nff_bad/" + name;
         Outcome r = run("fxrt", file + " --size 8x8 -o " + temp_dir() + "/never.ppm");
         if (r.status == 0) continue; // a capacity file: fxrt gives the arrays the room they need
         failing++;
@@ -1224,12 +1224,12 @@ TEST(CommandLine, NffErrorClassOnce)
     }
     closedir(d);
     EXPECT_GE(failing, 60);
-    Outcome k = run("fxrt", "host_tests/nff_bad/unknown_keyword.nff -o " + temp_dir() + "/never.ppm");
-    EXPECT_EQ(k.err, "host_tests/nff_bad/unknown_keyword.nff:4:1: unknown keyword 'sphere'\n");
-    Outcome m = run("fxrt", "host_tests/nff_bad/malformed_number.nff -o " + temp_dir() + "/never.ppm");
-    EXPECT_EQ(m.err, "host_tests/nff_bad/malformed_number.nff:3:7: malformed number '1.2.3'\n");
-    Outcome g = run("fxrt", "host_tests/nff_bad/degenerate_sphere.nff -o " + temp_dir() + "/never.ppm");
-    EXPECT_EQ(g.err, "host_tests/nff_bad/degenerate_sphere.nff:3:9: degenerate geometry: the sphere's radius must be "
+    Outcome k = run("fxrt", "host_tests/nff/nff_bad/unknown_keyword.nff -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(k.err, "host_tests/nff/nff_bad/unknown_keyword.nff:4:1: unknown keyword 'sphere'\n");
+    Outcome m = run("fxrt", "host_tests/nff/nff_bad/malformed_number.nff -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(m.err, "host_tests/nff/nff_bad/malformed_number.nff:3:7: malformed number '1.2.3'\n");
+    Outcome g = run("fxrt", "host_tests/nff/nff_bad/degenerate_sphere.nff -o " + temp_dir() + "/never.ppm");
+    EXPECT_EQ(g.err, "host_tests/nff/nff_bad/degenerate_sphere.nff:3:9: degenerate geometry: the sphere's radius must be "
                      "above 0\n");
 }
 

@@ -111,6 +111,8 @@ inline fxrt_light point_light(fx_vec3 p, fx_vec3 c)
 }
 
 inline fx_vec3 vec(long double x, long double y, long double z) { return fx_vec3_make(from_ld(x), from_ld(y), from_ld(z)); }
+// Whether two vectors hold the same bits.
+inline bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 // A white diffuse material.
 inline fxrt_material plain_material()

@@ -54,28 +54,36 @@ TOOL_SRCS := tools/fxrt.c tools/fxrt_args.c tools/bands.c tools/cli.c tools/nff_
 NFF2C_SRCS := tools/nff2c.c tools/cli.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c
 
 # Host tests (GoogleTest, C++17): one binary per configuration holds them all.
+# A folder of host_tests/ a part of the library: numbers/ the kernels and
+# vectors, library/ the options, version, statuses and names, intersect/ the
+# ray-primitive routines, bvh/, trace/ the scene, tracer and renderer, camera/
+# the cameras and sampling, ray_tree/, nff/ the reader, ppm/ the writer.
 TEST_SRCS := \
 	host_tests/main.cpp \
-	host_tests/test_arith.cpp \
-	host_tests/test_sqrt.cpp \
-	host_tests/test_exp.cpp \
-	host_tests/test_trig.cpp \
-	host_tests/test_parse.cpp \
-	host_tests/test_vec.cpp \
-	host_tests/test_options.cpp \
-	host_tests/test_names.cpp \
-	host_tests/test_digest.cpp \
-	host_tests/test_intersect.cpp \
-	host_tests/test_render.cpp \
-	host_tests/test_scene.cpp \
-	host_tests/test_ray_tree.cpp \
-	host_tests/test_distribution.cpp \
-	host_tests/test_nff.cpp \
-	host_tests/test_bvh.cpp \
-	host_tests/test_stress.cpp \
-	host_tests/test_limits.cpp
+	host_tests/numbers/test_arith.cpp \
+	host_tests/numbers/test_sqrt.cpp \
+	host_tests/numbers/test_exp.cpp \
+	host_tests/numbers/test_trig.cpp \
+	host_tests/numbers/test_parse.cpp \
+	host_tests/numbers/test_vec.cpp \
+	host_tests/numbers/test_digest.cpp \
+	host_tests/library/test_options.cpp \
+	host_tests/library/test_names.cpp \
+	host_tests/intersect/test_intersect.cpp \
+	host_tests/intersect/test_stress.cpp \
+	host_tests/bvh/test_bvh.cpp \
+	host_tests/bvh/test_bvh_limits.cpp \
+	host_tests/trace/test_scene.cpp \
+	host_tests/trace/test_render.cpp \
+	host_tests/trace/test_trace_limits.cpp \
+	host_tests/camera/test_camera.cpp \
+	host_tests/camera/test_distribution.cpp \
+	host_tests/ray_tree/test_ray_tree.cpp \
+	host_tests/nff/test_nff.cpp \
+	host_tests/nff/test_nff_limits.cpp \
+	host_tests/ppm/test_ppm.cpp
 
 # Test helpers in plain C99 (board programs can use them too).
 TEST_C_SRCS := \
-	host_tests/kernel_digest.c \
-	host_tests/hand_scene.c
+	host_tests/numbers/kernel_digest.c \
+	host_tests/trace/hand_scene.c

@@ -11,7 +11,7 @@ rc=$?
 if [ $rc -ne 0 ]; then
     echo "$board: exit status $rc"; echo "$out"; exit 1
 fi
-if ! diff <(grep '^    {' <<<"$out") host_tests/golden_digests.inc; then
+if ! diff <(grep '^    {' <<<"$out") host_tests/numbers/golden_digests.inc; then
     echo "$board: kernel results differ from the host's (lines above: < board, > host)"
     exit 1
 fi

@@ -6,7 +6,7 @@
 # and the host float build; rendered on the host from the tables, with the BVH
 # and with --no-bvh tables, each equals `fxrt SCENE.nff` byte for byte, and the
 # tree in the tables is the one fxrt builds at run time (host_tests/nff2c_render.c);
-# host_tests/nff_distribution.nff (every #fxrt directive: gloss, dispersion, area
+# host_tests/nff/nff_distribution.nff (every #fxrt directive: gloss, dispersion, area
 # lights, a thin lens) the same way, also with grid sampling at the tables' own
 # grid (fxrt_builtin.grid); gears_1 with --spd, whose tables' render also counts
 # the rays fxrt --spd counts (the SPD's ray tree: fxrt_builtin.spd);
@@ -38,7 +38,7 @@ n=0
 have_spd=0
 [ -f "$spd/balls_1.nff" ] && [ -f "$spd/gears_1.nff" ] && have_spd=1
 # a valid scene for the error paths: an SPD one when there, or the directives' file
-valid=host_tests/nff_distribution.nff
+valid=host_tests/nff/nff_distribution.nff
 [ $have_spd = 0 ] || valid=$spd/balls_1.nff
 compiles() { # C file, its name, all|gcc, nff2c's arguments: compiles it with gcc,
              # and with all also with clang, for the host float build and for
@@ -85,7 +85,7 @@ for f in "$spd"/*_1.nff; do
 done
 # the fields of distribution ray tracing: the tables reproduce them (the image is
 # fxrt's, also with grid sampling, which the tables' grid field sets up)
-f=host_tests/nff_distribution.nff
+f=host_tests/nff/nff_distribution.nff
 name=nff_distribution
 "$bin/nff2c" "$f" -o "$tmp/$name.c"
 grep -q "\.gloss = FX_CONST(40)" "$tmp/$name.c" && grep -q "\.abbe = FX_CONST(20)" "$tmp/$name.c" ||
@@ -147,7 +147,7 @@ set -e
     { echo "check_nff2c: a file without geometry gave exit $rc: $(cat "$tmp/err")"; exit 1; }
 [ ! -e "$tmp/view_only.c" ] || { echo "check_nff2c: a file without geometry left output"; exit 1; }
 set +e
-"$bin/nff2c" host_tests/nff_bad/unknown_keyword.nff -o "$tmp/bad.c" 2>"$tmp/err"; rc=$?
+"$bin/nff2c" host_tests/nff/nff_bad/unknown_keyword.nff -o "$tmp/bad.c" 2>"$tmp/err"; rc=$?
 set -e
 [ $rc -eq 1 ] || { echo "check_nff2c: a bad file gave exit $rc, not 1"; exit 1; }
 grep -q "unknown_keyword.nff:[0-9]*:[0-9]*: " "$tmp/err" || { echo "check_nff2c: no line:column in: $(cat "$tmp/err")"; exit 1; }

@@ -3,7 +3,7 @@
 # SPDX-FileCopyrightText: 2026 the fxrt authors
 # Runs the libFuzzer targets (fuzz/fuzz_*.c, built by make fuzz-binaries) for
 # SECONDS each, from a corpus seeded with the SPD size-1 files, scenes/, the
-# bad-input corpus, host_tests/nff_distribution.nff (every #fxrt directive) and
+# bad-input corpus, host_tests/nff/nff_distribution.nff (every #fxrt directive) and
 # every earlier finding.  Exit 1 on any finding (a crash,
 # a sanitizer report, a failed check of the target), whose input libFuzzer
 # writes to build/fuzz/findings/.
@@ -35,10 +35,10 @@ for t in "${targets[@]}"; do
     fi
     mkdir -p "$corpus" build/fuzz/findings
     # seeds: copied once; libFuzzer adds what it finds new to the same directory
-    for f in "$spd"/*_1.nff scenes/*.nff host_tests/nff_distribution.nff fuzz/findings/*.nff; do
+    for f in "$spd"/*_1.nff scenes/*.nff host_tests/nff/nff_distribution.nff fuzz/findings/*.nff; do
         [ -f "$f" ] && cp -n "$f" "$corpus/" 2>/dev/null || true
     done
-    [ "$t" = nff ] && cp -n host_tests/nff_bad/*.nff "$corpus/" 2>/dev/null || true
+    [ "$t" = nff ] && cp -n host_tests/nff/nff_bad/*.nff "$corpus/" 2>/dev/null || true
     log=build/fuzz/$t.log
     if "$bin" "${limit[@]}" -max_len=8192 -dict=fuzz/nff.dict -print_final_stats=1 \
             -artifact_prefix=build/fuzz/findings/ "$corpus" >"$log" 2>&1; then

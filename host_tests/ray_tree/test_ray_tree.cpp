@@ -75,10 +75,8 @@ std::vector<fx_vec3> sample_sums(const Tree &t)
     return sums;
 }
 
-bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
-
 // Field by field: the padding between them is not written.
-bool same(const fxrt_ray_record &a, const fxrt_ray_record &b)
+bool same_record(const fxrt_ray_record &a, const fxrt_ray_record &b)
 {
     return same(a.ray.origin, b.ray.origin) && same(a.ray.direction, b.ray.direction) &&
            a.ray.t_min == b.ray.t_min && a.t == b.t && same(a.weight, b.weight) && same(a.color, b.color) &&
@@ -531,7 +529,7 @@ TEST(RayTree, FullArrayIsReportedNotOverrun)
         EXPECT_EQ(color.x, whole.color.x);
         EXPECT_EQ(color.y, whole.color.y);
         for (uint32_t i = 0; i < capacity; i++)
-            EXPECT_TRUE(same(room[i + 1], whole.records[i])) << "record " << i;
+            EXPECT_TRUE(same_record(room[i + 1], whole.records[i])) << "record " << i;
         const unsigned char *before = reinterpret_cast<const unsigned char *>(&room[0]);
         const unsigned char *after = reinterpret_cast<const unsigned char *>(&room[capacity + 1]);
         for (size_t k = 0; k < sizeof room[0]; k++) {

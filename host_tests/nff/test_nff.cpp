@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: 2026 the fxrt authors
 // test_nff.cpp - the NFF reader: every keyword, exact conversion at every scale,
 // chunked sources against the buffer, capacities, the corpus of bad files in
-// host_tests/nff_bad (each names its expected error, line and column on its
+// host_tests/nff/nff_bad (each names its expected error, line and column on its
 // first line), the SPD files (from FXRT_SPD_DIR, default ../shared/spd), and
 // renders of the project's own NFF scenes.
 #include "test_support.h"
@@ -58,8 +58,6 @@ void load_chunked(Loaded &l, Chunked &c, const fxrt_nff_options &o, bool can_rew
     fxrt_nff_source source = {Chunked::read, can_rewind ? Chunked::rewind : nullptr, &c};
     l.status = fxrt_nff_load(&source, &o, &l.storage.arrays, &l.scene, &l.info);
 }
-
-bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 // Two loaded scenes are the same, primitive by primitive; with `distribution`
 // also in what the #fxrt directives set (gloss, Abbe numbers, area lights, lens).
@@ -510,8 +508,8 @@ TEST(Nff, ChunkedSourceGivesTheBufferResult)
     for (const char *bad : {"capacity_spheres.nff", "malformed_exponent.nff", "zero_normal.nff", "end_of_file.nff",
                             "missing_numbers_directive_word.nff", "end_of_file_light_directive.nff",
                             "unknown_keyword_directive_empty.nff"})
-        texts.push_back(read_file(std::string("host_tests/nff_bad/") + bad));
-    texts.push_back(read_file("host_tests/nff_distribution.nff")); // every #fxrt directive
+        texts.push_back(read_file(std::string("host_tests/nff/nff_bad/") + bad));
+    texts.push_back(read_file("host_tests/nff/nff_distribution.nff")); // every #fxrt directive
     texts.push_back(small_primitives);                                // warnings
     texts.push_back("\xEF\xBB\xBF#fxrt gloss 5\nf 1 1 1 1 0 0 0 1\ns 0 0 0 1\n"); // a byte-order mark
     texts.push_back("\xEF\xBBs 0 0 0 1\n");                          // part of one: text
@@ -621,7 +619,7 @@ struct Expectation {
 std::vector<Expectation> corpus()
 {
     std::vector<Expectation> all;
-    const std::string dir = "host_tests/nff_bad";
+    const std::string dir = "host_tests/nff/nff_bad";
     DIR *d = opendir(dir.c_str());
     if (!d) return all;
     while (dirent *e = readdir(d)) {
@@ -670,7 +668,7 @@ TEST(Nff, CorpusOfBadFiles)
 {
     const std::map<std::string, Class> classes = bad_file_classes();
     std::vector<Expectation> all = corpus();
-    ASSERT_GE(all.size(), 40u) << "run the tests from the project's root (host_tests/nff_bad)";
+    ASSERT_GE(all.size(), 40u) << "run the tests from the project's root (host_tests/nff/nff_bad)";
     std::map<std::string, int> per_class;
     for (const Expectation &x : all) {
         ASSERT_TRUE(classes.count(x.code)) << x.file << ": unknown class '" << x.code << "' on its first line";
@@ -951,7 +949,7 @@ TEST(NffDirectives, PlainCommentsStayComments)
 TEST(NffDirectives, SameSceneAsWithoutThemButForTheirFields)
 {
     bool ok = false;
-    const std::string text = read_file("host_tests/nff_distribution.nff", &ok);
+    const std::string text = read_file("host_tests/nff/nff_distribution.nff", &ok);
     ASSERT_TRUE(ok) << "run the tests from the project's root";
     Loaded with(16), without(16);
     with.load(text, nff_options());
@@ -1373,7 +1371,7 @@ TEST(Nff, ErrorStatusIsTheReturnedOne)
         }
     };
     std::vector<Expectation> all = corpus();
-    ASSERT_GE(all.size(), 40u) << "run the tests from the project's root (host_tests/nff_bad)";
+    ASSERT_GE(all.size(), 40u) << "run the tests from the project's root (host_tests/nff/nff_bad)";
     std::set<uint32_t> seen;
     for (const Expectation &x : all) {
         const std::string text = read_file(x.file);

@@ -363,8 +363,6 @@ static_assert(FXRT_COUNT(kCorners) == 3, "FXRT_COUNT is a constant expression in
 const fxrt_light kLight = FXRT_POINT_LIGHT(FXRT_VEC3(1, 2, 3), FXRT_RGB(0.5, 0.25, 1));
 const fxrt_material kDiffuse = FXRT_MATERIAL_DIFFUSE(FXRT_RGB(0.8, 0.2, 0.1));
 
-bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
-
 } // namespace
 
 // A light zeroed with = {0} (in C), memset or {} is a point light at the origin

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* board_digest.c - runs on a QEMU board: prints the kernel digests in the format
- * of host_tests/golden_digests.inc, so the board test can compare them with the
+ * of host_tests/numbers/golden_digests.inc, so the board test can compare them with the
  * host's line for line. */
 #include <stdio.h>
 

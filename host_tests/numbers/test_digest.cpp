@@ -27,13 +27,13 @@ TEST(Digest, EveryKernelMatchesTheGoldenBits)
                       d[i].digest);
         now += line;
     }
-    ASSERT_EQ(n, golden.size()) << "host_tests/golden_digests.inc becomes:\n" << now;
+    ASSERT_EQ(n, golden.size()) << "host_tests/numbers/golden_digests.inc becomes:\n" << now;
     for (size_t i = 0; i < n; i++) {
         auto it = golden.find(d[i].name);
         ASSERT_NE(it, golden.end()) << d[i].name;
         EXPECT_EQ(it->second, d[i].digest)
             << d[i].name << " returns other bits than before; if that is intended, "
-            << "host_tests/golden_digests.inc becomes:\n" << now;
+            << "host_tests/numbers/golden_digests.inc becomes:\n" << now;
     }
 }
 
