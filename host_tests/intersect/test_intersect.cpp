@@ -28,6 +28,9 @@ D unit(D a) { return (1 / len(a)) * a; }
 D d_of(fx_vec3 v) { return {to_ld(v.x), to_ld(v.y), to_ld(v.z)}; }
 fx_vec3 v_of(D d) { return fx_vec3_make(from_ld(d.x), from_ld(d.y), from_ld(d.z)); }
 
+// Two draws never meet in one expression, where the order of the operands is
+// open: each has a statement or a declarator of its own, so that every compiler
+// tests the same inputs.
 ld uniform(ld lo, ld hi) { return lo + (hi - lo) * (ld)(rng()() >> 11) / (ld)(1ull << 53); }
 D random_point(ld extent) { return {uniform(-extent, extent), uniform(-extent, extent), uniform(-extent, extent)}; }
 D random_unit()
@@ -95,14 +98,23 @@ TEST(Intersect, SphereAgainstOracle)
         D o = random_point(60), d;
         switch (i % 4) {
         case 0: d = random_unit(); break;
-        case 1: d = unit((c - o) + (r * uniform(0, 1.5)) * random_unit()); break; // near the centre
+        case 1: { // near the centre
+            D off = random_unit();
+            d = unit((c - o) + (r * uniform(0, 1.5)) * off);
+            break;
+        }
         case 2: { // tangent within a hair
             D to = unit(c - o), side = unit(cross(to, random_unit()));
             D aim = c + (r * (1 + uniform(-0.002, 0.002))) * side;
             d = unit(aim - o);
             break;
         }
-        default: o = c + (r * (1 + uniform(-1e-4, 1e-4))) * random_unit(); d = random_unit(); break; // on the surface
+        default: { // on the surface
+            D off = random_unit();
+            o = c + (r * (1 + uniform(-1e-4, 1e-4))) * off;
+            d = random_unit();
+            break;
+        }
         }
         fxrt_sphere s;
         s.center = v_of(c);
@@ -148,7 +160,8 @@ TEST(Intersect, SphereHitDoesNotDependOnTMax)
         D c = random_point(40);
         ld r = std::pow((ld)10, uniform(-1.5, 3));
         D o = random_point(800);
-        D aim = c + (r * uniform(0, 1.02)) * random_unit();
+        D off = random_unit();
+        D aim = c + (r * uniform(0, 1.02)) * off;
         fxrt_sphere s;
         s.center = v_of(c);
         s.radius = from_ld(r);
@@ -192,8 +205,10 @@ TEST(Intersect, PlaneAndPolygonAgainstOracle)
         for (D p : pts) verts.push_back(v_of(p));
         fxrt_plane_fit fit;
         if (!fxrt_fit_polygon(verts.data(), (uint32_t)verts.size(), &fit)) continue;
-        D target = base + (size * uniform(-0.2, 1.0)) * u + (size * uniform(-0.2, 1.0)) * w;
-        D o = target + uniform(0.5, 50) * random_unit();
+        ld along_w = uniform(-0.2, 1.0), along_u = uniform(-0.2, 1.0);
+        D target = base + (size * along_u) * u + (size * along_w) * w;
+        D way = random_unit();
+        D o = target + uniform(0.5, 50) * way;
         fxrt_ray ray = make_ray(o, target - o);
         // the oracle: the stored plane (its Q16 normal is checked against the
         // vertices' below), the crossing test in 2D against the stored vertices
@@ -268,9 +283,11 @@ TEST(Intersect, ConeAgainstOracle)
         c.material = 0;
         fxrt_cone_fit fit;
         if (!fxrt_fit_cone(&c, &fit)) continue;
-        D target = base + (length * uniform(-0.1, 1.1)) * axis + (std::max(rb, ra) * uniform(0, 1.3)) *
-                                                                    unit(cross(axis, random_unit()));
-        D o = target + uniform(1, 60) * random_unit();
+        D side = unit(cross(axis, random_unit()));
+        ld across = uniform(0, 1.3), along = uniform(-0.1, 1.1);
+        D target = base + (length * along) * axis + (std::max(rb, ra) * across) * side;
+        D way = random_unit();
+        D o = target + uniform(1, 60) * way;
         fxrt_ray ray = make_ray(o, target - o);
         // oracle: the same quadratic in long double from the stored values
         D B = d_of(c.base), A = d_of(c.apex), w = unit(A - B), oo = d_of(ray.origin), dd = d_of(ray.direction);
