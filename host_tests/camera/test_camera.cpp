@@ -139,12 +139,9 @@ TEST(Camera, NarrowViewOfAWideImage)
 // more levels are refused, not clamped in silence.
 TEST(Limits, AdaptiveLevels)
 {
-    fxrt_scene scene;
-    fxrt_plane_fit pf[FXRT_BUILTIN_MAX_FITS], tf[FXRT_BUILTIN_MAX_FITS];
-    fxrt_cone_fit cf[FXRT_BUILTIN_MAX_FITS];
-    fxrt_scene_fits fits = {pf, tf, cf};
-    fxrt_render_options o;
-    ASSERT_EQ(fxrt_builtin_load(&fxrt_builtin_whitted, &scene, &fits, &o), FXRT_OK);
+    BuiltinScene l(&fxrt_builtin_whitted);
+    const fxrt_scene &scene = l.scene;
+    fxrt_render_options &o = l.options;
     o.width = 16;
     o.height = 12;
     o.sampling = FXRT_SAMPLING_ADAPTIVE;

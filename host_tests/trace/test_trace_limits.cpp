@@ -21,12 +21,9 @@
 // static FXRT_RENDER_WORKSPACE(width) is enough for every mode.
 TEST(Limits, RenderWorkspace)
 {
-    fxrt_scene scene;
-    fxrt_plane_fit pf[FXRT_BUILTIN_MAX_FITS], tf[FXRT_BUILTIN_MAX_FITS];
-    fxrt_cone_fit cf[FXRT_BUILTIN_MAX_FITS];
-    fxrt_scene_fits fits = {pf, tf, cf};
-    fxrt_render_options o;
-    ASSERT_EQ(fxrt_builtin_load(&fxrt_builtin_card, &scene, &fits, &o), FXRT_OK);
+    BuiltinScene l(&fxrt_builtin_card);
+    const fxrt_scene &scene = l.scene;
+    fxrt_render_options &o = l.options;
     for (uint32_t width : {1u, 7u, 33u}) {
         for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
             o.width = width;
