@@ -250,8 +250,8 @@ inline std::vector<uint8_t> render_rgb(const fxrt_scene &scene, uint32_t width, 
 // ---- the NFF reader ----
 
 // The caller's arrays for the reader, of the capacities `c`; each array holds
-// `spare` entries beyond its capacity (none: a write one past the capacity is
-// caught by the sanitizer builds; one: no array is empty, so none is NULL).
+// `spare` entries beyond its capacity (with none, the sanitizer builds catch a
+// write one past the capacity).
 struct NffArrays : PartVectors {
     fxrt_nff_arrays arrays{};
     explicit NffArrays(const fxrt_nff_counts &c, uint32_t spare = 1)

@@ -489,10 +489,10 @@ TEST(Nff, ScaleInvariance)
 {
     Loaded a(8), b(8);
     a.load("v from 0 -6 1 at 0 0 0.5 up 0 0 1 angle 30 hither 0.125\nl 2 -3 4\ns 0 0 0.5 0.5\n"
-                 "c 1 0 0 0.25 1 0 1.5 0.125\np 3 -1 -1 0 1 -1 0 0 2 0\n", nff_options());
+           "c 1 0 0 0.25 1 0 1.5 0.125\np 3 -1 -1 0 1 -1 0 0 2 0\n", nff_options());
     b.load("v from 0 -6144 1024 at 0 0 512 up 0 0 1 angle 30 hither 128\nl 2048 -3072 4096\n"
-                 "s 0 0 512 512\nc 1024 0 0 256 1024 0 1536 128\np 3 -1024 -1024 0 1024 -1024 0 0 2048 0\n",
-              nff_options());
+           "s 0 0 512 512\nc 1024 0 0 256 1024 0 1536 128\np 3 -1024 -1024 0 1024 -1024 0 0 2048 0\n",
+           nff_options());
     ASSERT_EQ(a.status, FXRT_OK) << a.info.error.message;
     ASSERT_EQ(b.status, FXRT_OK) << b.info.error.message;
     EXPECT_EQ(a.info.scale_log2, b.info.scale_log2 + 10);
@@ -1069,8 +1069,8 @@ TEST(NffDirectives, ValuesAtTheResolutionAgreeInEveryBuild)
 {
     Loaded l(4);
     l.load("#fxrt gloss 0.000000001\n#fxrt abbe 3.9999999999\nf 1 1 1 0.5 0.5 10 0.5 1.5\n"
-                 "#fxrt abbe 0.000000001\nf 1 1 1 0.5 0.5 10 0.5 1.5\n#fxrt lens 0.0000000000001\ns 0 0 0 1\n",
-              scale_given(0));
+           "#fxrt abbe 0.000000001\nf 1 1 1 0.5 0.5 10 0.5 1.5\n#fxrt lens 0.0000000000001\ns 0 0 0 1\n",
+           scale_given(0));
     ASSERT_EQ(l.status, FXRT_OK) << l.info.error.message;
     EXPECT_EQ(l.scene.materials[0].gloss, 0);
     EXPECT_EQ(l.scene.materials[0].abbe, FXRT_MIN_ABBE);
