@@ -19,19 +19,6 @@
 
 namespace {
 
-std::vector<uint8_t> render(const fxrt_scene &scene, const fxrt_render_options &options)
-{
-    std::vector<uint8_t> rgb, workspace(fxrt_render_workspace_size(&options));
-    fxrt_row_output out = {[](void *c, uint32_t, const uint8_t *row, uint32_t w) {
-                               auto *v = static_cast<std::vector<uint8_t> *>(c);
-                               v->insert(v->end(), row, row + 3 * w);
-                               return 0;
-                           },
-                           &rgb};
-    EXPECT_EQ(fxrt_render(&scene, &options, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
-    return rgb;
-}
-
 struct Tree {
     std::vector<fxrt_ray_record> records;
     fxrt_ray_tree tree;
@@ -88,10 +75,8 @@ std::vector<fx_vec3> sample_sums(const Tree &t)
     return sums;
 }
 
-bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
-
 // Field by field: the padding between them is not written.
-bool same(const fxrt_ray_record &a, const fxrt_ray_record &b)
+bool same_record(const fxrt_ray_record &a, const fxrt_ray_record &b)
 {
     return same(a.ray.origin, b.ray.origin) && same(a.ray.direction, b.ray.direction) &&
            a.ray.t_min == b.ray.t_min && a.t == b.t && same(a.weight, b.weight) && same(a.color, b.color) &&
@@ -117,7 +102,7 @@ TEST(RayTree, PixelIsTheRenderedPixel)
                 l.options.height = 15;
                 l.options.sampling = sampling;
                 l.options.grid = 3;
-                std::vector<uint8_t> image = render(l.scene, l.options);
+                std::vector<uint8_t> image = render_rgb(l.scene, l.options);
                 Tree t;
                 for (uint32_t y = 0; y < 15; y += 2)
                     for (uint32_t x = 0; x < 20; x += 3) {
@@ -544,7 +529,7 @@ TEST(RayTree, FullArrayIsReportedNotOverrun)
         EXPECT_EQ(color.x, whole.color.x);
         EXPECT_EQ(color.y, whole.color.y);
         for (uint32_t i = 0; i < capacity; i++)
-            EXPECT_TRUE(same(room[i + 1], whole.records[i])) << "record " << i;
+            EXPECT_TRUE(same_record(room[i + 1], whole.records[i])) << "record " << i;
         const unsigned char *before = reinterpret_cast<const unsigned char *>(&room[0]);
         const unsigned char *after = reinterpret_cast<const unsigned char *>(&room[capacity + 1]);
         for (size_t k = 0; k < sizeof room[0]; k++) {

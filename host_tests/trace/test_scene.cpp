@@ -345,25 +345,7 @@ extern "C" {
 }
 
 // The RGB bytes of a render of `scene` at 48 x 32, centre sampling.
-std::vector<uint8_t> render_rgb(const fxrt_scene &scene)
-{
-    struct Rows {
-        static int keep(void *context, uint32_t, const uint8_t *rgb, uint32_t width)
-        {
-            auto *v = static_cast<std::vector<uint8_t> *>(context);
-            v->insert(v->end(), rgb, rgb + 3 * width);
-            return 0;
-        }
-    };
-    fxrt_render_options options;
-    fxrt_render_defaults(&options);
-    options.width = 48;
-    options.height = 32;
-    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&options)), rgb;
-    fxrt_row_output out = {Rows::keep, &rgb};
-    EXPECT_EQ(fxrt_render(&scene, &options, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
-    return rgb;
-}
+std::vector<uint8_t> render_rgb(const fxrt_scene &scene) { return ::render_rgb(scene, 48, 32); }
 
 // hand_scene lit by `light` instead of its own.
 std::vector<uint8_t> render_with(const fxrt_light &light)
@@ -381,8 +363,6 @@ const fx_vec3 kCorners[] = {FXRT_VEC3(0, 0, 0), FXRT_VEC3(1, 0, 0), FXRT_VEC3(0,
 static_assert(FXRT_COUNT(kCorners) == 3, "FXRT_COUNT is a constant expression in C++");
 const fxrt_light kLight = FXRT_POINT_LIGHT(FXRT_VEC3(1, 2, 3), FXRT_RGB(0.5, 0.25, 1));
 const fxrt_material kDiffuse = FXRT_MATERIAL_DIFFUSE(FXRT_RGB(0.8, 0.2, 0.1));
-
-bool same(fx_vec3 a, fx_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 } // namespace
 
