@@ -151,9 +151,10 @@ if [ $quick = 1 ]; then
 fi
 
 # make test: the host libraries and programs first (what both lanes below use),
-# then two lanes at once, one core's work each: lane A the host checks, unit
-# tests, sanitizers and documents; lane B the compiler checks, the cross builds,
-# fuzzing and boards (about as long as lane A).
+# then two lanes at once, one core's work each: lane A the unit tests, the
+# sanitized programs and the documents; lane B the programs as a user runs them,
+# the compiler checks, the cross builds, fuzzing, the boards and the audit (the
+# two take about as long).
 # Lane B's lines come after lane A's; the counts are the sum of both.
 echo "== build"
 check "build: host libraries (fixed, float, double)" make --no-print-directory -j"$jobs" libs
@@ -163,13 +164,6 @@ host_lane() {
     check "check: make help names every target; make builds the four programs" scripts/check_make_help.sh
     build_unit_tests "$@"
     run_unit_tests "$@"
-    echo "== the programs, as a user runs them (images read with OpenImageIO)"
-    gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
-    check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
-    check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
-    check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
-    check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh
-    check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
 
     echo "== the programs again under ASan and UBSan (any report fails)"
     # abort_on_error: a report ends the program by SIGABRT, never with the status 1
@@ -197,14 +191,17 @@ host_lane() {
     check "check: docs/RAY_TREE.md's --ray-tree example is what fxrt prints" scripts/check_readme_ray_tree.sh
     check "check: README and docs: length, links, no commit hashes, options, CLI" scripts/check_docs.sh
     check "check: every file carries the MIT licence (SPDX lines or REUSE.toml)" scripts/check_licence.sh
-    if [ -x ../shared/tools/audit ]; then
-        check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
-    else
-        echo "note  ../shared/tools/audit not found next to the project: audit not run"
-    fi
 }
 
 target_lane() {
+    echo "== the programs, as a user runs them (images read with OpenImageIO)"
+    gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
+    check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
+    check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
+    check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
+    check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh
+    check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
+
     echo "== the headers and options with gcc and clang, the cross builds"
     check "check: options header refuses bad values (gcc)" env CC=gcc scripts/check_options.sh
     check "check: options header refuses bad values (clang)" env CC=clang scripts/check_options.sh
@@ -239,10 +236,17 @@ target_lane() {
         FXRT_SPD_DIR=$empty scripts/spd_counts.py check; [ $? -eq 77 ] || exit 1
         FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
         FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
+
+    echo "== promises"
+    if [ -x ../shared/tools/audit ]; then
+        check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
+    else
+        echo "note  ../shared/tools/audit not found next to the project: audit not run"
+    fi
 }
 
 start_lane target target_lane
-echo "== unit tests and host checks (the compiler checks, cross builds, fuzzing and boards run beside them)"
+echo "== unit tests (the programs, compiler checks, cross builds, fuzzing and boards run beside them)"
 host_lane "$@"
 join_lanes
 summary
