@@ -10,7 +10,7 @@
 #include "fxrt.h"
 #include "fxrt_builtin.h"
 
-#define MAX_WIDTH 320 /* the workspace of a row this wide fits a 16 KB board */
+#define MAX_WIDTH 160 /* the workspace of a row this wide leaves room on a 16 KB board */
 
 static int to_file(void *context, const uint8_t *bytes, size_t count)
 {
