@@ -10,6 +10,13 @@
 #                        number type) and build/nff2c (an NFF file as C tables)
 #   make libs            the three libraries and the three scene archives only
 #   make tools           the four programs only
+#   make install         PREFIX=/usr/local DESTDIR=: the headers, the libraries and
+#                        scene archives, their pkg-config files (fxrt, fxrt-float,
+#                        fxrt-double, fxrt-scenes), the four programs and the man
+#                        page fxrt(1) (from docs/CLI.md); make uninstall removes them
+#   make lib CPU=cortex-m0 CONFIG=my_config.h: one libfxrt.a for that CPU (one of
+#                        mk/cross.mk's CROSS_CPUS, or host) built with that
+#                        configuration header, in build/lib-CPU-my_config/
 #   make run             renders the default scene to out/whitted.ppm
 #   make test            installs what is missing (apt-get, as root), builds
 #                        everything, runs every test; ends with "N passed, N failed"
@@ -118,6 +125,11 @@ $(NFF2C): $(NFF2C_SRCS:%.c=$(B)/lib-fixed/%.o) $(SCENES_fixed) $(LIB_fixed)
 
 libs: $(LIB_fixed) $(LIB_float) $(LIB_double) $(SCENES_fixed) $(SCENES_float) $(SCENES_double)
 tools: $(TOOL_fixed) $(TOOL_float) $(TOOL_double) $(NFF2C)
+
+# make install, make uninstall; make lib CPU= CONFIG= (after CROSS_CPUS and the
+# host libraries, which they name)
+include mk/install.mk
+include mk/lib.mk
 
 # ---- cross objects: every CPU in the fixed and the float build --------------
 
