@@ -237,6 +237,10 @@ target_lane() {
         FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
         FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
 
+    echo "== packaging: make install, pkg-config, the man page, make lib"
+    check "check: make install's files, pkg-config, man page; card through pkg-config; make lib CPU= CONFIG=" \
+        env JOBS="$jobs" scripts/check_install.sh
+
     echo "== promises"
     if [ -x ../shared/tools/audit ]; then
         check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
