@@ -24,7 +24,7 @@
     {.color = FXRT_RGB(r, g, b), .ambient = FX_CONST(kd), .diffuse = FX_CONST(kd), .reflect = FX_CONST(ks),   \
      .transmit = FX_CONST(kt), .ior = FX_CONST(ir), .emission = FXRT_RGB((kl) * (r), (kl) * (g), (kl) * (b))}
 
-static const fxrt_material materials[] = {
+static const fxrt_material card_materials[] = {
     CARD(1, 1, 1, 0.05, 0.2, 0.85, 0, 1.7),
     CARD(1, 0.5, 0.2, 0.7, 0.3, 0, 0.05, 1.2),
     CARD(0.1, 0.8, 0.8, 0.3, 0.7, 0, 0, 1.2),
@@ -32,7 +32,7 @@ static const fxrt_material materials[] = {
     CARD(0.8, 1, 1, 0, 0, 0, 0.5, 1.5),
 };
 
-static const fxrt_sphere spheres[] = {
+static const fxrt_sphere card_spheres[] = {
     {.center = FXRT_VEC3(0, 6, 0.5), .radius = FX_CONST(0.9), .material = 0},
     {.center = FXRT_VEC3(-1, 8, -0.5), .radius = FX_CONST(1), .material = 1},
     {.center = FXRT_VEC3(1, 8, -0.5), .radius = FX_CONST(1), .material = 2},
@@ -41,7 +41,7 @@ static const fxrt_sphere spheres[] = {
 };
 
 /* every sphere with kl > 0 is a light of colour kl * colour at its centre */
-static const fxrt_light lights[] = {
+static const fxrt_light card_lights[] = {
     {.shape = FXRT_LIGHT_ON_SPHERE, .sphere = 1, .position = FXRT_VEC3(-1, 8, -0.5),
      .color = FXRT_RGB(0.05 * 1, 0.05 * 0.5, 0.05 * 0.2)},
     {.shape = FXRT_LIGHT_ON_SPHERE, .sphere = 3, .position = FXRT_VEC3(3, -6, 15),
@@ -51,9 +51,9 @@ static const fxrt_light lights[] = {
 };
 
 static const fxrt_scene card = {
-    .materials = materials, .material_count = FXRT_COUNT(materials),
-    .spheres = spheres, .sphere_count = FXRT_COUNT(spheres),
-    .lights = lights, .light_count = FXRT_COUNT(lights),
+    .materials = card_materials, .material_count = FXRT_COUNT(card_materials),
+    .spheres = card_spheres, .sphere_count = FXRT_COUNT(card_spheres),
+    .lights = card_lights, .light_count = FXRT_COUNT(card_lights),
     .background = GREY(0.02),
     .ambient = GREY(0.02),
     .camera = {.from = FXRT_VEC3(0, 0, 0), .at = FXRT_VEC3(0, 1, 0), .up = FXRT_VEC3(0, 0, 1),
@@ -64,3 +64,7 @@ const fxrt_builtin fxrt_builtin_card = {
     "card", "Heckbert's 1987 business-card scene: five spheres, three of them luminous",
     &card, 32, 32, 3, FXRT_SAMPLING_CENTER, 0, 0, 0, 2, 0,
 };
+
+/* this file's alone: dist/fxrt_scenes.c puts every scene in one translation unit */
+#undef GREY
+#undef CARD

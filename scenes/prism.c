@@ -8,7 +8,7 @@
  * rainbows. */
 #include "fxrt_builtin.h"
 
-static const fxrt_material materials[] = {
+static const fxrt_material prism_materials[] = {
     /* 0: the floor: grey and white squares of half a unit */
     {.color = FXRT_RGB(0.25, 0.25, 0.28), .color2 = FXRT_RGB(0.85, 0.85, 0.82), .pattern = FXRT_PATTERN_CHECKER,
      .pattern_scale = FX_CONST(0.5), .ambient = FX_CONST(0.3), .diffuse = FX_CONST(0.75)},
@@ -23,14 +23,14 @@ static const fxrt_material materials[] = {
      .ior = FX_CONST(1.5), .two_sided = 1, .fresnel = FXRT_FRESNEL_EXACT, .abbe = FX_CONST(10)},
 };
 
-static const fxrt_sphere spheres[] = {
+static const fxrt_sphere prism_spheres[] = {
     {.center = FXRT_VEC3(-1.75, 0.62, -0.2), .radius = FX_CONST(0.62), .material = 3},
 };
 
 /* the prism: an equilateral triangle of circumradius 0.75 around (0, 0.2) in x-z,
  * its edge toward the camera, from y = 0.01 to 1.7; every face counter-clockwise
  * seen from outside; then the floor and the wall */
-static const fx_vec3 vertices[] = {
+static const fx_vec3 prism_vertices[] = {
     FXRT_VEC3(0, 0.01, -0.55),        FXRT_VEC3(0.6495, 0.01, 0.575),   FXRT_VEC3(-0.6495, 0.01, 0.575),
     FXRT_VEC3(-0.6495, 1.7, 0.575),   FXRT_VEC3(0.6495, 1.7, 0.575),    FXRT_VEC3(0, 1.7, -0.55),
     FXRT_VEC3(0, 1.7, -0.55),         FXRT_VEC3(0.6495, 1.7, 0.575),    FXRT_VEC3(0.6495, 0.01, 0.575),
@@ -41,24 +41,24 @@ static const fx_vec3 vertices[] = {
     FXRT_VEC3(6, 0, -7),              FXRT_VEC3(-6, 0, 3.125),          FXRT_VEC3(-6, 5, 3.125),
     FXRT_VEC3(6, 5, 3.125),           FXRT_VEC3(6, 0, 3.125),
 };
-static const fxrt_polygon polygons[] = {
+static const fxrt_polygon prism_polygons[] = {
     {.first = 0, .count = 3, .material = 2},  {.first = 3, .count = 3, .material = 2},
     {.first = 6, .count = 4, .material = 2},  {.first = 10, .count = 4, .material = 2},
     {.first = 14, .count = 4, .material = 2}, {.first = 18, .count = 4, .material = 0},
     {.first = 22, .count = 4, .material = 1},
 };
 
-static const fxrt_light lights[] = {
+static const fxrt_light prism_lights[] = {
     FXRT_POINT_LIGHT(FXRT_VEC3(3, 6, -7), FXRT_RGB(0.85, 0.85, 0.85)),
     FXRT_POINT_LIGHT(FXRT_VEC3(-4, 4, -2), FXRT_RGB(0.3, 0.3, 0.3)),
 };
 
 static const fxrt_scene prism = {
-    .materials = materials, .material_count = FXRT_COUNT(materials),
-    .spheres = spheres, .sphere_count = FXRT_COUNT(spheres),
-    .polygons = polygons, .polygon_count = FXRT_COUNT(polygons),
-    .vertices = vertices, .vertex_count = FXRT_COUNT(vertices),
-    .lights = lights, .light_count = FXRT_COUNT(lights),
+    .materials = prism_materials, .material_count = FXRT_COUNT(prism_materials),
+    .spheres = prism_spheres, .sphere_count = FXRT_COUNT(prism_spheres),
+    .polygons = prism_polygons, .polygon_count = FXRT_COUNT(prism_polygons),
+    .vertices = prism_vertices, .vertex_count = FXRT_COUNT(prism_vertices),
+    .lights = prism_lights, .light_count = FXRT_COUNT(prism_lights),
     .background = FXRT_RGB(0.1, 0.1, 0.12),
     .ambient = FXRT_RGB(0.25, 0.25, 0.25),
     .camera = {.from = FXRT_VEC3(-0.3, 1.3, -5), .at = FXRT_VEC3(-0.45, 0.8, 1), .up = FXRT_VEC3(0, 1, 0),

@@ -7,7 +7,7 @@
  * ones: depth of field.  Meant for 4 x 4 rays per pixel. */
 #include "fxrt_builtin.h"
 
-static const fxrt_material materials[] = {
+static const fxrt_material soft_materials[] = {
     /* 0: the floor: grey and white squares of 1 unit */
     {.color = FXRT_RGB(0.45, 0.45, 0.48), .color2 = FXRT_RGB(0.9, 0.9, 0.88), .pattern = FXRT_PATTERN_CHECKER,
      .pattern_scale = FX_ONE, .ambient = FX_CONST(0.25), .diffuse = FX_CONST(0.75)},
@@ -22,18 +22,18 @@ static const fxrt_material materials[] = {
      .specular = FX_CONST(0.4), .shine = FX_CONST(30), .reflect = FX_CONST(0.3), .gloss = FX_CONST(15)},
 };
 
-static const fxrt_sphere spheres[] = {
+static const fxrt_sphere soft_spheres[] = {
     {.center = FXRT_VEC3(-1.3, 0.55, -2.0), .radius = FX_CONST(0.55), .material = 1},
     {.center = FXRT_VEC3(0, 0.8, 0), .radius = FX_CONST(0.8), .material = 2},
     {.center = FXRT_VEC3(1.7, 0.7, 2.8), .radius = FX_CONST(0.7), .material = 3},
 };
 
-static const fx_vec3 floor_corners[] = {
+static const fx_vec3 soft_floor_corners[] = {
     FXRT_VEC3(-8, 0, -8), FXRT_VEC3(-8, 0, 12), FXRT_VEC3(8, 0, 12), FXRT_VEC3(8, 0, -8),
 };
-static const fxrt_polygon polygons[] = {{.first = 0, .count = FXRT_COUNT(floor_corners), .material = 0}};
+static const fxrt_polygon soft_polygons[] = {{.first = 0, .count = FXRT_COUNT(soft_floor_corners), .material = 0}};
 
-static const fxrt_light lights[] = {
+static const fxrt_light soft_lights[] = {
     /* a 2.5 x 2.5 square above, 4 x 4 shadow rays */
     {.shape = FXRT_LIGHT_RECT, .samples = 4, .position = FXRT_VEC3(0.5, 5, -0.5),
      .color = FXRT_RGB(0.8, 0.78, 0.72), .edge_u = FXRT_VEC3(2.5, 0, 0), .edge_v = FXRT_VEC3(0, 0, 2.5)},
@@ -43,11 +43,11 @@ static const fxrt_light lights[] = {
 };
 
 static const fxrt_scene soft = {
-    .materials = materials, .material_count = FXRT_COUNT(materials),
-    .spheres = spheres, .sphere_count = FXRT_COUNT(spheres),
-    .polygons = polygons, .polygon_count = FXRT_COUNT(polygons),
-    .vertices = floor_corners, .vertex_count = FXRT_COUNT(floor_corners),
-    .lights = lights, .light_count = FXRT_COUNT(lights),
+    .materials = soft_materials, .material_count = FXRT_COUNT(soft_materials),
+    .spheres = soft_spheres, .sphere_count = FXRT_COUNT(soft_spheres),
+    .polygons = soft_polygons, .polygon_count = FXRT_COUNT(soft_polygons),
+    .vertices = soft_floor_corners, .vertex_count = FXRT_COUNT(soft_floor_corners),
+    .lights = soft_lights, .light_count = FXRT_COUNT(soft_lights),
     .background = FXRT_RGB(0.55, 0.65, 0.8),
     .ambient = FXRT_RGB(0.25, 0.25, 0.25),
     /* the lens: radius 0.1, focused on the gold ball (6.03 from the eye) */

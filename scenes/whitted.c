@@ -9,7 +9,7 @@
 #define RGB FXRT_RGB
 #define XYZ FXRT_VEC3
 
-static const fxrt_material materials[] = {
+static const fxrt_material whitted_materials[] = {
     /* 0: the floor: red and yellow squares of 1 unit */
     {.color = RGB(0.95, 0.12, 0.08), .color2 = RGB(0.98, 0.86, 0.12), .pattern = FXRT_PATTERN_CHECKER,
      .pattern_scale = FX_ONE, .ambient = FX_CONST(0.25), .diffuse = FX_CONST(0.8)},
@@ -22,24 +22,24 @@ static const fxrt_material materials[] = {
      .shine = FX_CONST(40), .reflect = FX_CONST(0.75)},
 };
 
-static const fxrt_sphere spheres[] = {
+static const fxrt_sphere whitted_spheres[] = {
     {.center = XYZ(-0.35, 1.05, -1.1), .radius = FX_CONST(0.78), .material = 1},
     {.center = XYZ(1.25, 1.25, 1.6), .radius = FX_CONST(0.95), .material = 2},
 };
 
-static const fx_vec3 floor_corners[] = {
+static const fx_vec3 whitted_floor_corners[] = {
     XYZ(-6, 0, -5), XYZ(-6, 0, 14), XYZ(6, 0, 14), XYZ(6, 0, -5),
 };
-static const fxrt_polygon polygons[] = {{.first = 0, .count = FXRT_COUNT(floor_corners), .material = 0}};
+static const fxrt_polygon whitted_polygons[] = {{.first = 0, .count = FXRT_COUNT(whitted_floor_corners), .material = 0}};
 
-static const fxrt_light lights[] = {FXRT_POINT_LIGHT(XYZ(4, 9, -6), RGB(1, 1, 1))};
+static const fxrt_light whitted_lights[] = {FXRT_POINT_LIGHT(XYZ(4, 9, -6), RGB(1, 1, 1))};
 
 static const fxrt_scene whitted = {
-    .materials = materials, .material_count = FXRT_COUNT(materials),
-    .spheres = spheres, .sphere_count = FXRT_COUNT(spheres),
-    .polygons = polygons, .polygon_count = FXRT_COUNT(polygons),
-    .vertices = floor_corners, .vertex_count = FXRT_COUNT(floor_corners),
-    .lights = lights, .light_count = FXRT_COUNT(lights),
+    .materials = whitted_materials, .material_count = FXRT_COUNT(whitted_materials),
+    .spheres = whitted_spheres, .sphere_count = FXRT_COUNT(whitted_spheres),
+    .polygons = whitted_polygons, .polygon_count = FXRT_COUNT(whitted_polygons),
+    .vertices = whitted_floor_corners, .vertex_count = FXRT_COUNT(whitted_floor_corners),
+    .lights = whitted_lights, .light_count = FXRT_COUNT(whitted_lights),
     .background = RGB(0.3, 0.52, 0.92),
     .ambient = RGB(0.3, 0.3, 0.3),
     .camera = {.from = XYZ(0.4, 2.3, -6.2), .at = XYZ(0.35, 0.95, 0.5), .up = XYZ(0, 1, 0), .fov = FX_CONST(42),
@@ -50,3 +50,7 @@ const fxrt_builtin fxrt_builtin_whitted = {
     "whitted", "after Whitted's 1980 image: checkered floor, glass and mirror spheres, blue sky",
     &whitted, 320, 240, 5, FXRT_SAMPLING_CENTER, FX_HALF, FX_CONST(0.5 / 255.0), 0, 2, 0,
 };
+
+/* this file's alone: dist/fxrt_scenes.c puts every scene in one translation unit */
+#undef RGB
+#undef XYZ

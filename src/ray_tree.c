@@ -32,13 +32,13 @@ fxrt_ray_record *fxrt__ray_tree_add(fxrt_ray_tree *tree, uint32_t *number)
 
 /* Appends to a line of `size` bytes, always NUL-terminated; what does not fit is
  * left out. */
-typedef struct line {
+typedef struct text_line {
     char *text;
     size_t size, length;
-} line;
+} text_line;
 
 /* An empty line over text[size]; 0 when there is no room even for its end. */
-static int line_start(line *l, char *text, size_t size)
+static int line_start(text_line *l, char *text, size_t size)
 {
     l->text = text;
     l->size = size;
@@ -49,7 +49,7 @@ static int line_start(line *l, char *text, size_t size)
     return 1;
 }
 
-static void put_char(line *l, char c)
+static void put_char(text_line *l, char c)
 {
     if (l->length + 1 < l->size) {
         l->text[l->length++] = c;
@@ -57,14 +57,14 @@ static void put_char(line *l, char c)
     }
 }
 
-static void put_text(line *l, const char *s)
+static void put_text(text_line *l, const char *s)
 {
     while (*s)
         put_char(l, *s++);
 }
 
 /* spaces up to column `column` (at least one, unless at the start) */
-static void pad_to(line *l, size_t column)
+static void pad_to(text_line *l, size_t column)
 {
     if (l->length > 0)
         put_char(l, ' ');
@@ -72,7 +72,7 @@ static void pad_to(line *l, size_t column)
         put_char(l, ' ');
 }
 
-static void put_uint(line *l, uint32_t v)
+static void put_uint(text_line *l, uint32_t v)
 {
     char digits[10];
     int n = 0;
@@ -88,7 +88,7 @@ static void put_uint(line *l, uint32_t v)
  * from the integer (v / 2^16, rounded to the nearest thousandth), no floating
  * point; in the float builds the value is clamped to what 32 bits of thousandths
  * hold. */
-static void put_real(line *l, fx_real v, size_t width)
+static void put_real(text_line *l, fx_real v, size_t width)
 {
     char digits[16];
     int n = 0, negative;
@@ -120,7 +120,7 @@ static void put_real(line *l, fx_real v, size_t width)
         put_char(l, digits[--n]);
 }
 
-static void put_vec(line *l, fx_vec3 v, size_t width)
+static void put_vec(text_line *l, fx_vec3 v, size_t width)
 {
     put_real(l, v.x, width);
     put_real(l, v.y, width + 1);
@@ -133,7 +133,7 @@ enum { COL_TREE = 6, COL_T = 32, COL_HIT = 43, COL_WEIGHT = 64, COL_COLOR = 84, 
 
 size_t fxrt_ray_tree_heading(char *text, size_t size)
 {
-    line l;
+    text_line l;
     if (!line_start(&l, text, size))
         return 0;
     put_text(&l, "    #");
@@ -157,7 +157,7 @@ size_t fxrt_ray_tree_heading(char *text, size_t size)
 size_t fxrt_ray_tree_line(const fxrt_ray_tree *tree, uint32_t i, char *text, size_t size)
 {
     const fxrt_ray_record *r;
-    line l;
+    text_line l;
     unsigned indent;
     if (!line_start(&l, text, size) || !tree || i >= tree->count)
         return 0;
