@@ -21,6 +21,9 @@
 #   make image-tests     the programs and build/image-tests/fxrt_image_tests,
 #                        which runs them as a user does
 #   make asan-tools      the four programs under ASan and UBSan, in build/asan
+#   make amalgamation    the library as one C file and its header, dist/fxrt.c and
+#                        dist/fxrt.h, and the built-in scenes as dist/fxrt_scenes.c
+#                        with dist/fxrt_builtin.h (scripts/amalgamate.py)
 #   make cross           the library for Cortex-M0, M3, M4F and RV32, -Werror, and
 #                        the check that the M0's fixed build has no float or heap
 #   make cross-objects   the library's objects for those CPUs, without the check
@@ -69,7 +72,7 @@ HOST_OPT := -O2
 SPD_DIR := $(or $(FXRT_SPD_DIR),../shared/spd)
 DEPFLAGS = -MMD -MP
 
-.PHONY: check print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
+.PHONY: amalgamation check print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -118,6 +121,12 @@ $(NFF2C): $(NFF2C_SRCS:%.c=$(B)/lib-fixed/%.o) $(SCENES_fixed) $(LIB_fixed)
 
 libs: $(LIB_fixed) $(LIB_float) $(LIB_double) $(SCENES_fixed) $(SCENES_float) $(SCENES_double)
 tools: $(TOOL_fixed) $(TOOL_float) $(TOOL_double) $(NFF2C)
+
+# ---- the amalgamation: the library and the scenes as single files ------------
+# Written each time (in a fraction of a second); a file whose text is the same
+# keeps its date.  dist/ is build output, as build/ is.
+amalgamation:
+	scripts/amalgamate.py --out dist --lib-srcs "$(LIB_SRCS)" --scene-srcs "$(SCENE_SRCS)"
 
 # ---- cross objects: every CPU in the fixed and the float build --------------
 
@@ -397,6 +406,6 @@ run: $(TOOL_fixed)
 
 
 clean:
-	rm -rf $(B)
+	rm -rf $(B) dist
 
 -include $(shell find $(B) -name '*.d' 2>/dev/null)

@@ -237,6 +237,9 @@ target_lane() {
         FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
         FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
 
+    echo "== packaging: the amalgamation"
+    check "check: amalgamation: dist/ is the sources; card from it alone: same bytes" scripts/check_amalgamation.sh
+
     echo "== promises"
     if [ -x ../shared/tools/audit ]; then
         check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
