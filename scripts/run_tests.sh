@@ -240,6 +240,8 @@ target_lane() {
     echo "== packaging: make install, pkg-config, the man page, make lib"
     check "check: make install's files, pkg-config, man page; card through pkg-config; make lib CPU= CONFIG=" \
         env JOBS="$jobs" scripts/check_install.sh
+    echo "== packaging: the amalgamation"
+    check "check: amalgamation: dist/ is the sources; card from it alone: same bytes" scripts/check_amalgamation.sh
 
     echo "== promises"
     if [ -x ../shared/tools/audit ]; then
