@@ -25,6 +25,7 @@ test)
     # libFuzzer (make fuzz, and its short run in make test): a fuzz target links
     need libclang-rt-14-dev '(probe=$(mktemp) && echo "int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { (void)d; return (int)n * 0; }" | clang -x c -fsanitize=fuzzer - -o "$probe"; ok=$?; rm -f "$probe"; exit $ok)'
     need pkg-config    'command -v pkg-config'
+    need cmake         'command -v cmake'
     need python3       'command -v python3'
     need libgtest-dev  'test -f /usr/include/gtest/gtest.h && ls /usr/lib/*/libgtest.a'
     need libopenimageio-dev 'pkg-config --exists OpenImageIO'

@@ -237,6 +237,15 @@ target_lane() {
         FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
         FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
 
+    echo "== packaging: CMake, toolchain files, ESP-IDF, Zephyr, PlatformIO"
+    check "cmake: add_subdirectory consumer renders the card as build/fxrt" scripts/check_cmake.sh subdirectory
+    check "cmake: cmake --install, then find_package(fxrt 0.3) consumer, the same card" scripts/check_cmake.sh install
+    check "cmake: consumer cross-built with cmake/cortex-m0.cmake, on QEMU, the same card" scripts/check_cmake.sh cross
+    check "cmake: ESP-IDF and Zephyr branches (stand-ins) get LIB_SRCS, include dirs, Kconfig defaults" \
+        scripts/check_cmake.sh stand-ins
+    check "check: library.json and idf_component.yml: version FXRT_VERSION, folders exist" \
+        scripts/check_cmake.sh manifests
+
     echo "== promises"
     if [ -x ../shared/tools/audit ]; then
         check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
