@@ -91,7 +91,9 @@ fi
 
 # ---- the man page -----------------------------------------------------------
 man=$prefix/share/man/man1/fxrt.1
-if command -v groff >/dev/null; then
+if ! command -v groff >/dev/null; then
+    fail "no groff to render fxrt.1 (scripts/install_deps.sh installs groff-base)"
+else
     groff -man -Tascii -ww -z "$man" 2>"$tmp/groff.err"
     [ ! -s "$tmp/groff.err" ] || { fail "groff warns of fxrt.1:"; cat "$tmp/groff.err" >&2; }
     groff -man -Tascii -P-cbou "$man" 2>/dev/null >"$tmp/man.txt"
@@ -105,8 +107,6 @@ if command -v groff >/dev/null; then
         fail "fxrt.1 and fxrt --help name other long options (< --help only, > man page only):"
         cat "$tmp/diff" >&2
     fi
-else
-    echo "check_install: note: no groff, the man page's rendering is not checked"
 fi
 
 # ---- make lib CPU= CONFIG= --------------------------------------------------

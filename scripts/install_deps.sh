@@ -26,6 +26,7 @@ test)
     need libclang-rt-14-dev '(probe=$(mktemp) && echo "int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { (void)d; return (int)n * 0; }" | clang -x c -fsanitize=fuzzer - -o "$probe"; ok=$?; rm -f "$probe"; exit $ok)'
     need pkg-config    'command -v pkg-config'
     need cmake         'command -v cmake'
+    need groff-base    'command -v groff'
     need python3       'command -v python3'
     need libgtest-dev  'test -f /usr/include/gtest/gtest.h && ls /usr/lib/*/libgtest.a'
     need libopenimageio-dev 'pkg-config --exists OpenImageIO'
