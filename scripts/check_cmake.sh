@@ -39,23 +39,10 @@ reference() { # size (empty: the scene's own), file
     build/fxrt --builtin card ${1:+--size "$1"} -o "$2" >/dev/null
 }
 
-# The consumer project: card.c against fxrt by add_subdirectory or find_package
-# (-DFXRT_FIND=ON), with the extra link options CARD_LINK_OPTIONS.
-write_consumer() { # folder
-    mkdir -p "$1"
-    cat >"$1/CMakeLists.txt" <<'EOF'
-cmake_minimum_required(VERSION 3.16)
-project(card LANGUAGES C)
-if(FXRT_FIND)
-    find_package(fxrt 0.3 CONFIG REQUIRED)
-else()
-    add_subdirectory("${FXRT_DIR}" fxrt)
-endif()
-add_executable(card "${FXRT_DIR}/tests/consumer/card.c")
-target_link_libraries(card fxrt::scenes fxrt::fxrt)
-target_link_options(card PRIVATE ${CARD_LINK_OPTIONS})
-EOF
-}
+# The consumer project, tests/consumer/CMakeLists.txt (built out of the tree):
+# card.c against fxrt by add_subdirectory or find_package (-DFXRT_FIND=ON), with
+# the extra link options CARD_LINK_OPTIONS.
+consumer=$root/tests/consumer
 
 configure_build() { # source, build folder, cmake arguments...
     local src=$1 bin=$2
@@ -73,8 +60,8 @@ compare() { # what, ppm, reference
 
 part_subdirectory() {
     reference "" "$tmp/ref.ppm" || { fail "subdirectory: no build/fxrt"; return; }
-    write_consumer "$tmp/sub"
-    configure_build "$tmp/sub" "$tmp/sub/build" || { fail "subdirectory: the consumer does not build"; return; }
+    mkdir -p "$tmp/sub"
+    configure_build "$consumer" "$tmp/sub/build" || { fail "subdirectory: the consumer does not build"; return; }
     "$tmp/sub/build/card" "$tmp/sub/card.ppm" || fail "subdirectory: card failed"
     compare "add_subdirectory" "$tmp/sub/card.ppm" "$tmp/ref.ppm"
 }
@@ -88,8 +75,8 @@ part_install() {
         lib/cmake/fxrt/fxrtConfig.cmake lib/cmake/fxrt/fxrtConfigVersion.cmake lib/cmake/fxrt/fxrtTargets.cmake; do
         [ -e "$tmp/prefix/$f" ] || [ -e "$tmp/prefix/${f/lib\//lib64/}" ] || fail "install: no $f in the prefix"
     done
-    write_consumer "$tmp/find"
-    configure_build "$tmp/find" "$tmp/find/build" -DFXRT_FIND=ON -DCMAKE_PREFIX_PATH="$tmp/prefix" ||
+    mkdir -p "$tmp/find"
+    configure_build "$consumer" "$tmp/find/build" -DFXRT_FIND=ON -DCMAKE_PREFIX_PATH="$tmp/prefix" ||
         { fail "install: the find_package consumer does not build"; return; }
     "$tmp/find/build/card" "$tmp/find/card.ppm" || fail "install: card failed"
     compare "find_package" "$tmp/find/card.ppm" "$tmp/ref.ppm"
@@ -118,8 +105,8 @@ part_cross() {
     local link="--oslib=semihost;--crt0=semihost;-Wl,--gc-sections"
     link+=";-Wl,--defsym=__flash=$flash,--defsym=__flash_size=$flash_size"
     link+=";-Wl,--defsym=__ram=$ram,--defsym=__ram_size=$ram_size;-Wl,--defsym=__stack_size=$stack"
-    write_consumer "$tmp/m0"
-    configure_build "$tmp/m0" "$tmp/m0/build" -DCMAKE_TOOLCHAIN_FILE="$root/cmake/cortex-m0.cmake" \
+    mkdir -p "$tmp/m0"
+    configure_build "$consumer" "$tmp/m0/build" -DCMAKE_TOOLCHAIN_FILE="$root/cmake/cortex-m0.cmake" \
         "-DCARD_LINK_OPTIONS=$link" || { fail "cross: the Cortex-M0 consumer does not build"; return; }
     # picolibc's semihosting crt0 makes argv[0] "program-name" and the rest the
     # words of qemu's command line, which are the arg= ones (by default the
