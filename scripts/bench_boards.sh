@@ -15,6 +15,7 @@
 # second table gives their cost per sample, the instructions per eye ray (per
 # pixel / rays per pixel, the demo's instructions_per_sample), with everything
 # each eye ray's tree traces (area-light shadow rays, glossy and band rays).
+# Last, the library's size per source file on Cortex-M0 (scripts/size_table.sh).
 # Usage: bench_boards.sh BOARD...
 set -eu
 cd "$(dirname "$0")/.."
@@ -90,3 +91,5 @@ echo "The library alone on Cortex-M0 (fixed, -Os, every object of src/ but the N
 if [ -f "build/board/${1:-}/demo-nff-fixed.elf" ]; then
     echo "$nff_scene: nff2c's tables in flash with their BVH (tools/nff2c.c: for the fixed build only, so no float column); its .text and .data are those of demo-nff-fixed, which holds the tables."
 fi
+echo
+scripts/size_table.sh
