@@ -21,7 +21,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 size=arm-none-eabi-size nm=arm-none-eabi-nm
-functions= top=30
+functions='' top=30
 builds=()
 while [ $# -gt 0 ]; do
     case $1 in
@@ -113,7 +113,7 @@ literals() { # part (lib or reader): the bytes of the string literals (.rodata.*
         part=lib
         is_reader "$src" && part=reader
         obj=$dir/${src%.c}.o
-        [ "$part" = "$1" ] && [ -f "$obj" ] || continue
+        if [ "$part" != "$1" ] || [ ! -f "$obj" ]; then continue; fi
         n=$((n + $($size -A "$obj" | awk '$1 ~ /[.]str1[.]/ { s += $2 } END { print s + 0 }')))
     done
     echo "$n"
