@@ -22,6 +22,10 @@
  * scene->bvh set, fxrt_scene_hit and fxrt_scene_blocked give the same answers
  * as without (ties in t go to the lower kind, then the lower index, as in the
  * brute-force order).
+ * A build with FXRT_BVH 0 (fxrt_options.h) leaves the tree out: there
+ * fxrt_bvh_primitive_count is 0, fxrt_bvh_build returns FXRT_ERR_FEATURE with
+ * an empty tree, and fxrt_scene_check refuses a scene whose bvh is set
+ * (FXRT_ERR_FEATURE at FXRT_PART_SCENE); every primitive is tested in turn.
  */
 #ifndef FXRT_BVH_H
 #define FXRT_BVH_H

@@ -13,6 +13,12 @@
  * +-FXRT_COORD_LIMIT, so that differences and products of two of them fit.
  * fxrt_scene_hit and fxrt_scene_blocked ask the same of every primitive of a
  * prepared scene (through its BVH, when it has one: fxrt_bvh.h).
+ * A build that leaves a kind out (FXRT_SPHERES, FXRT_PLANES, FXRT_POLYGONS,
+ * FXRT_PATCHES, FXRT_CONES 0: fxrt_options.h) keeps its functions declared and
+ * defined, doing nothing: its fxrt_hit_* returns 0 (no hit), its fxrt_fit_*
+ * marks the fit invalid and returns 0, its normal is the zero vector.  (Its
+ * scenes never get here: fxrt_scene_check refuses them.)  fxrt_hit_plane stays
+ * while polygons or patches are in, which meet their planes with it.
  */
 #ifndef FXRT_INTERSECT_H
 #define FXRT_INTERSECT_H

@@ -98,7 +98,10 @@ enum fxrt_nff_problem {
                                             * what it may be, or the scene too large), FXRT_ERR_CAPACITY
                                             * (an array of the caller's is too small), FXRT_ERR_INPUT
                                             * (the byte source failed), FXRT_ERR_ARGUMENT (a missing
-                                            * pointer, an array without room, a bad option) */
+                                            * pointer, an array without room, a bad option),
+                                            * FXRT_ERR_FEATURE (an s, c, p or pp of a kind the build
+                                            * leaves out: fxrt_options.h; at its keyword, and the
+                                            * message names the switch) */
     FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD = 1,  /* a word that is no NFF keyword or directive, or one out of place */
     FXRT_NFF_PROBLEM_MISSING_NUMBERS = 2,  /* a keyword where a number belongs; a v without from/at/up/angle */
     FXRT_NFF_PROBLEM_EXTRA_NUMBERS = 3,    /* a number where a keyword belongs */
@@ -230,8 +233,8 @@ typedef struct fxrt_nff_source {
 
 /* Reads NFF text from a byte source into the arrays and sets up *scene (its
  * fits prepared, ready to render).  info may be NULL.  Returns FXRT_OK;
- * FXRT_ERR_SYNTAX, FXRT_ERR_RANGE, FXRT_ERR_CAPACITY, FXRT_ERR_SCENE or
- * FXRT_ERR_INPUT; FXRT_ERR_ARGUMENT for bad arguments.  info->error.status is
+ * FXRT_ERR_SYNTAX, FXRT_ERR_RANGE, FXRT_ERR_CAPACITY, FXRT_ERR_SCENE,
+ * FXRT_ERR_INPUT or FXRT_ERR_FEATURE; FXRT_ERR_ARGUMENT for bad arguments.  info->error.status is
  * the same status (FXRT_OK on success), with the details beside it. */
 fxrt_status fxrt_nff_load(const fxrt_nff_source *source, const fxrt_nff_options *options,
                           const fxrt_nff_arrays *arrays, fxrt_scene *scene, fxrt_nff_info *info);

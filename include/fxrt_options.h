@@ -93,6 +93,37 @@
 #define FXRT_RAY_TREE 1
 #endif
 
+/* Feature switches: 1 compiles a part of the tracer in, 0 leaves its code out
+ * of the library to save flash.  The types and struct layouts stay the same in
+ * every build, so one scene can be checked against any of them, and a scene
+ * that needs a part a build leaves out is refused, never drawn without it:
+ * fxrt_scene_check and fxrt_scene_prepare return FXRT_ERR_FEATURE and name the
+ * part (a primitive kind's first entry; the scene itself for a BVH), the NFF
+ * reader FXRT_ERR_FEATURE at the keyword.  The functions of a part left out
+ * stay declared and do nothing (fxrt_intersect.h, fxrt_bvh.h say what each
+ * answers).  One switch per kind of primitive: */
+#if !defined(FXRT_SPHERES)
+#define FXRT_SPHERES 1
+#endif
+#if !defined(FXRT_PLANES)
+#define FXRT_PLANES 1
+#endif
+#if !defined(FXRT_POLYGONS)
+#define FXRT_POLYGONS 1
+#endif
+#if !defined(FXRT_PATCHES)
+#define FXRT_PATCHES 1
+#endif
+#if !defined(FXRT_CONES)
+#define FXRT_CONES 1
+#endif
+/* The bounding volume hierarchy (fxrt_bvh.h): 0 leaves out its build and
+ * traversal; every primitive is then tested in turn, as with scene->bvh NULL
+ * (the same answers, slower for many primitives). */
+#if !defined(FXRT_BVH)
+#define FXRT_BVH 1
+#endif
+
 /* The most stack, in bytes, the render path (fxrt_render and everything it
  * calls) may take on any of the board CPUs, as GCC's call graph with stack
  * usage gives it (scripts/stack_report.sh --check, run by make test, fails
@@ -149,6 +180,24 @@
 #endif
 #if FXRT_STATS != 0 && FXRT_STATS != 1
 #error "FXRT_STATS must be 0 or 1"
+#endif
+#if FXRT_SPHERES != 0 && FXRT_SPHERES != 1
+#error "FXRT_SPHERES must be 0 or 1"
+#endif
+#if FXRT_PLANES != 0 && FXRT_PLANES != 1
+#error "FXRT_PLANES must be 0 or 1"
+#endif
+#if FXRT_POLYGONS != 0 && FXRT_POLYGONS != 1
+#error "FXRT_POLYGONS must be 0 or 1"
+#endif
+#if FXRT_PATCHES != 0 && FXRT_PATCHES != 1
+#error "FXRT_PATCHES must be 0 or 1"
+#endif
+#if FXRT_CONES != 0 && FXRT_CONES != 1
+#error "FXRT_CONES must be 0 or 1"
+#endif
+#if FXRT_BVH != 0 && FXRT_BVH != 1
+#error "FXRT_BVH must be 0 or 1"
 #endif
 #if FXRT_NFF_CHUNK < 1 || FXRT_NFF_CHUNK > 65536
 #error "FXRT_NFF_CHUNK must be between 1 and 65536"

@@ -16,7 +16,9 @@ typedef enum fxrt_status {
     FXRT_ERR_OUTPUT = -4,   /* the output could not be written (a sink said stop) */
     FXRT_ERR_CAPACITY = -5, /* an array of the caller's is too small */
     FXRT_ERR_SCENE = -6,    /* a scene with a degenerate primitive, view or normal */
-    FXRT_ERR_INPUT = -7     /* the input could not be read (a source failed) */
+    FXRT_ERR_INPUT = -7,    /* the input could not be read (a source failed) */
+    FXRT_ERR_FEATURE = -8   /* the scene needs a part of the tracer this build leaves out
+                             * (a feature switch of fxrt_options.h at 0) */
 } fxrt_status;
 
 /* A short constant English name for a status, e.g. "value out of range". */

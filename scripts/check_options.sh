@@ -23,6 +23,12 @@ refuse "FXRT_MUL_SPLIT must be 0 or 1" -DFXRT_MUL_SPLIT=2
 refuse "FXRT_DIV_WIDE must be 0 or 1" -DFXRT_DIV_WIDE=-1
 refuse "FXRT_DIVIDE_FREE must be 0 or 1" -DFXRT_DIVIDE_FREE=3
 refuse "FXRT_DISPERSION must be 0 or 1" -DFXRT_DISPERSION=2
+refuse "FXRT_SPHERES must be 0 or 1" -DFXRT_SPHERES=2
+refuse "FXRT_PLANES must be 0 or 1" -DFXRT_PLANES=-1
+refuse "FXRT_POLYGONS must be 0 or 1" -DFXRT_POLYGONS=2
+refuse "FXRT_PATCHES must be 0 or 1" -DFXRT_PATCHES=3
+refuse "FXRT_CONES must be 0 or 1" -DFXRT_CONES=2
+refuse "FXRT_BVH must be 0 or 1" -DFXRT_BVH=2
 # an option defined without a value cannot be tested with #if: the build stops
 refuse "error" -DFXRT_NUMBER=
 # a user config file that misspells a value it uses in #if: -Wundef catches it
@@ -41,7 +47,8 @@ fi
 # every documented non-default value builds the library with the strict warnings
 warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
-for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
+for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_SPHERES=0 FXRT_PLANES=0 \
+    FXRT_POLYGONS=0 FXRT_PATCHES=0 FXRT_CONES=0 FXRT_BVH=0 FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
     bad=0
     for f in $srcs; do
         $cc $warnings -Iinclude -Isrc -D$option -fsyntax-only "$f" >"$tmp/out" 2>&1 || { bad=1; break; }

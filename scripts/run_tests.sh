@@ -237,6 +237,9 @@ target_lane() {
         FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
         FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
 
+    echo "== feature switches"
+    check "check: each feature switch at 0 refuses its scenes (scene check, NFF line:column) and renders the rest as the full build" \
+        scripts/check_features.sh
     echo "== packaging: make install, pkg-config, the man page, make lib"
     check "check: make install's files, pkg-config, man page; card through pkg-config; make lib CPU= CONFIG=" \
         env JOBS="$jobs" scripts/check_install.sh

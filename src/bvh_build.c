@@ -13,6 +13,7 @@
 #include "fx_internal.h"
 #include "primitive.h"
 
+#if FXRT_BVH
 typedef struct bvh_box {
     fx_real lo[3], hi[3];
 } bvh_box;
@@ -498,3 +499,26 @@ fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node
     bvh->depth = depth;
     return FXRT_OK;
 }
+#else
+/* left out with FXRT_BVH 0 (fxrt_bvh.h): no tree */
+uint32_t fxrt_bvh_primitive_count(const fxrt_scene *scene)
+{
+    (void)scene;
+    return 0;
+}
+
+fxrt_status fxrt_bvh_build(fxrt_bvh *bvh, const fxrt_scene *scene, fxrt_bvh_node *nodes,
+                           uint32_t node_capacity, fxrt_bvh_ref *refs, uint32_t ref_capacity)
+{
+    (void)scene;
+    (void)node_capacity;
+    (void)ref_capacity;
+    if (bvh) {
+        bvh->nodes = nodes;
+        bvh->refs = refs;
+        bvh->node_count = bvh->ref_count = bvh->depth = 0;
+        bvh->nodes_needed = bvh->refs_needed = 0;
+    }
+    return FXRT_ERR_FEATURE;
+}
+#endif

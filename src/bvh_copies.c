@@ -5,6 +5,7 @@
 #include "bvh_internal.h"
 #include "primitive.h"
 
+#if FXRT_BVH
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
 #include <string.h>
 #endif
@@ -136,3 +137,12 @@ uint32_t fxrt__bvh_keep_distinct(const fxrt_scene *scene, fxrt_bvh_ref *r, uint3
     }
     return kept;
 }
+#else
+/* left out with FXRT_BVH 0: no build asks */
+uint32_t fxrt__bvh_keep_distinct(const fxrt_scene *scene, fxrt_bvh_ref *r, uint32_t count)
+{
+    (void)scene;
+    (void)r;
+    return count;
+}
+#endif

@@ -15,6 +15,7 @@
 #include "fx_internal.h"
 #include "primitive.h"
 
+#if FXRT_BVH
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 typedef int64_t bvh_t; /* a distance along a ray in ulps, beyond the fx_real range */
 #else
@@ -408,3 +409,25 @@ int fxrt__bvh_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_ma
     }
     return 0;
 }
+#else
+/* left out with FXRT_BVH 0: scene.c never asks (its scenes have no tree) */
+int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_query *q)
+{
+    (void)scene;
+    (void)ray;
+    (void)q;
+    return 0;
+}
+
+int fxrt__bvh_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
+                      int32_t skip_sphere, fxrt_occluder *found, fxrt_counts *counts)
+{
+    (void)scene;
+    (void)ray;
+    (void)t_max;
+    (void)skip_sphere;
+    (void)found;
+    (void)counts;
+    return 0;
+}
+#endif

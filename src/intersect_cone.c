@@ -7,6 +7,8 @@
 
 /* ---- cone --------------------------------------------------------------- */
 
+#if FXRT_CONES
+
 int fxrt_fit_cone(const fxrt_cone *cone, fxrt_cone_fit *fit)
 {
     fx_vec3 axis = fx_vec3_sub(cone->apex, cone->base);
@@ -499,3 +501,31 @@ fx_vec3 fxrt_cone_normal(const fxrt_cone *cone, const fxrt_cone_fit *fit, fx_vec
     fx_vec3 radial = fx_vec3_normalize(fx_vec3_sub(q, fx_vec3_scale(fit->axis, fx_vec3_dot(q, fit->axis))));
     return fx_vec3_normalize(fx_vec3_sub(radial, fx_vec3_scale(fit->axis, fit->slope)));
 }
+#else
+/* left out with FXRT_CONES 0 (fxrt_intersect.h): marked invalid, no hit, no normal */
+int fxrt_fit_cone(const fxrt_cone *cone, fxrt_cone_fit *fit)
+{
+    (void)cone;
+    fit->valid = 0;
+    return 0;
+}
+
+int fxrt_hit_cone(const fxrt_cone *cone, const fxrt_cone_fit *fit, int two_sided,
+                  const fxrt_ray *ray, fx_real *t)
+{
+    (void)cone;
+    (void)fit;
+    (void)two_sided;
+    (void)ray;
+    (void)t;
+    return 0;
+}
+
+fx_vec3 fxrt_cone_normal(const fxrt_cone *cone, const fxrt_cone_fit *fit, fx_vec3 point)
+{
+    (void)cone;
+    (void)fit;
+    (void)point;
+    return fx_vec3_make(0, 0, 0);
+}
+#endif

@@ -4,6 +4,7 @@
  * that holds one (fxrt_fit_polygon). */
 #include "intersect_internal.h"
 
+#if FXRT_POLYGONS || FXRT_PATCHES
 static fx_real axis_of(fx_vec3 v, unsigned axis)
 {
     return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
@@ -47,6 +48,9 @@ static fxrt__wide edge_side(fx_real au, fx_real av, fx_real bu, fx_real bv, fx_r
 #define EDGE_SIDE(a, b, p, u, v)                                                                   \
     edge_side(axis_of(a, u), axis_of(a, v), axis_of(b, u), axis_of(b, v), axis_of(p, u), axis_of(p, v))
 
+#endif
+
+#if FXRT_POLYGONS
 /* The crossing test: a ray from p along +u crosses the edges an odd number of
  * times exactly when p is inside; works for concave polygons. */
 static int inside_polygon(const fx_vec3 *vertices, uint32_t count, unsigned axis, const fx_vec3 *point)
@@ -84,6 +88,22 @@ int fxrt_hit_polygon(const fx_vec3 *vertices, uint32_t count, const fxrt_plane_f
     return 1;
 }
 
+#else
+/* left out (fxrt_intersect.h): no hit */
+int fxrt_hit_polygon(const fx_vec3 *vertices, uint32_t count, const fxrt_plane_fit *fit,
+                     int two_sided, const fxrt_ray *ray, fx_real *t)
+{
+    (void)vertices;
+    (void)count;
+    (void)fit;
+    (void)two_sided;
+    (void)ray;
+    (void)t;
+    return 0;
+}
+#endif
+
+#if FXRT_PATCHES
 /* num / den for two fxrt__wide values, as a fraction of the number type. */
 static fx_real wide_ratio(fxrt__wide num, fxrt__wide den)
 {
@@ -130,6 +150,22 @@ int fxrt_hit_patch(const fxrt_patch *patch, const fxrt_plane_fit *fit, int two_s
     return 1;
 }
 
+#else
+/* left out (fxrt_intersect.h): no hit */
+int fxrt_hit_patch(const fxrt_patch *patch, const fxrt_plane_fit *fit, int two_sided,
+                   const fxrt_ray *ray, fx_real *t, fx_vec3 *normal)
+{
+    (void)patch;
+    (void)fit;
+    (void)two_sided;
+    (void)ray;
+    (void)t;
+    (void)normal;
+    return 0;
+}
+#endif
+
+#if FXRT_POLYGONS || FXRT_PATCHES
 int fxrt_fit_polygon(const fx_vec3 *vertices, uint32_t count, fxrt_plane_fit *fit)
 {
     /* Newell's normal, robust for concave polygons: n = sum (v_i - v_j) x (v_i + v_j)
@@ -193,3 +229,13 @@ int fxrt_fit_polygon(const fx_vec3 *vertices, uint32_t count, fxrt_plane_fit *fi
     fit->valid = 1;
     return 1;
 }
+#else
+/* left out (fxrt_intersect.h): marked invalid */
+int fxrt_fit_polygon(const fx_vec3 *vertices, uint32_t count, fxrt_plane_fit *fit)
+{
+    (void)vertices;
+    (void)count;
+    fit->valid = 0;
+    return 0;
+}
+#endif

@@ -1,9 +1,13 @@
 /* SPDX-License-Identifier: MIT
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
-/* intersect_sphere_plane.c - where a ray meets a sphere or a plane. */
+/* intersect_sphere_plane.c - where a ray meets a sphere or a plane.  The
+ * sphere's code is left out with FXRT_SPHERES 0; the plane's with FXRT_PLANES 0
+ * unless polygons or patches, which meet their supporting planes with it, are in. */
 #include "intersect_internal.h"
 
 /* ---- sphere ------------------------------------------------------------- */
+
+#if FXRT_SPHERES
 
 int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real *t)
 {
@@ -97,8 +101,28 @@ fx_vec3 fxrt_sphere_normal(const fxrt_sphere *sphere, fx_vec3 point)
 {
     return fx_vec3_normalize(fx_vec3_sub(point, sphere->center));
 }
+#else
+/* left out (fxrt_intersect.h): no hit, and no normal */
+int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real *t)
+{
+    (void)sphere;
+    (void)two_sided;
+    (void)ray;
+    (void)t;
+    return 0;
+}
+
+fx_vec3 fxrt_sphere_normal(const fxrt_sphere *sphere, fx_vec3 point)
+{
+    (void)sphere;
+    (void)point;
+    return fx_vec3_make(0, 0, 0);
+}
+#endif
 
 /* ---- plane ------------------------------------------------------------- */
+
+#if FXRT_PLANES || FXRT_POLYGONS || FXRT_PATCHES
 
 int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, fx_real *t)
 {
@@ -145,3 +169,14 @@ int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, 
     *t = d;
     return 1;
 }
+#else
+/* left out (fxrt_intersect.h): no hit */
+int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, fx_real *t)
+{
+    (void)plane;
+    (void)two_sided;
+    (void)ray;
+    (void)t;
+    return 0;
+}
+#endif

@@ -346,12 +346,30 @@ void fxrt__nff_end_entity(reader *r)
     r->can_end = 0;
 }
 
+/* A primitive of a kind this build leaves out (fxrt_options.h) is refused at
+ * its keyword, with FXRT_ERR_FEATURE and the switch named: never dropped. */
+static int keyword_left_out(reader *r, uint8_t k)
+{
+    const char *why = !FXRT_SPHERES && k == K_S     ? "spheres are left out of this build (FXRT_SPHERES 0)"
+                      : !FXRT_CONES && k == K_C     ? "cones are left out of this build (FXRT_CONES 0)"
+                      : !FXRT_POLYGONS && k == K_P  ? "polygons are left out of this build (FXRT_POLYGONS 0)"
+                      : !FXRT_PATCHES && k == K_PP ? "patches are left out of this build (FXRT_PATCHES 0)"
+                                                    : NULL;
+    if (!why)
+        return 0;
+    fxrt__nff_fail_token(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE);
+    fxrt__nff_say(r, why);
+    return 1;
+}
+
 static void begin_entity(reader *r, uint8_t k)
 {
     r->entity_line = r->lex.token_line;
     r->entity_column = r->lex.token_column;
     r->have = 0;
     r->can_end = 0;
+    if (keyword_left_out(r, k))
+        return;
     switch (k) {
     case K_V: r->group = G_NONE; r->view_parts = 0; r->view_rounded = 0; break;
     case K_B: r->group = G_BACKGROUND; break;

@@ -17,7 +17,7 @@ FX_INLINE int fxrt__two_sided(const fxrt_scene *scene, uint16_t material)
 }
 
 /* Primitive `i` of `kind` along the ray, ray->t_min < t < *t (lowers *t on a
- * hit; 0 for an index out of range).  Shadow feelers (shadow != 0) see every
+ * hit; 0 for an index out of range and a kind the build leaves out).  Shadow feelers (shadow != 0) see every
  * surface from both sides; otherwise a one-sided opaque surface is hit from the
  * front only.  *patch_normal gets a patch's interpolated normal. */
 FX_INLINE int fxrt__hit_primitive(const fxrt_scene *scene, uint32_t kind, uint32_t i, int shadow,
@@ -25,31 +25,31 @@ FX_INLINE int fxrt__hit_primitive(const fxrt_scene *scene, uint32_t kind, uint32
 {
     switch (kind) {
     case FXRT_KIND_SPHERE:
-        if (i >= scene->sphere_count)
+        if (!FXRT_SPHERES || i >= scene->sphere_count)
             return 0;
         return fxrt_hit_sphere(&scene->spheres[i],
                                shadow || fxrt__two_sided(scene, scene->spheres[i].material), ray, t);
     case FXRT_KIND_PLANE:
-        if (i >= scene->plane_count)
+        if (!FXRT_PLANES || i >= scene->plane_count)
             return 0;
         return fxrt_hit_plane(&scene->planes[i],
                               shadow || fxrt__two_sided(scene, scene->planes[i].material), ray, t);
     case FXRT_KIND_POLYGON: {
         const fxrt_polygon *p;
-        if (i >= scene->polygon_count)
+        if (!FXRT_POLYGONS || i >= scene->polygon_count)
             return 0;
         p = &scene->polygons[i];
         return fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
                                 shadow || fxrt__two_sided(scene, p->material), ray, t);
     }
     case FXRT_KIND_PATCH:
-        if (i >= scene->patch_count)
+        if (!FXRT_PATCHES || i >= scene->patch_count)
             return 0;
         return fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i],
                               shadow || fxrt__two_sided(scene, scene->patches[i].material), ray, t,
                               patch_normal);
     case FXRT_KIND_CONE:
-        if (i >= scene->cone_count)
+        if (!FXRT_CONES || i >= scene->cone_count)
             return 0;
         return fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i],
                              shadow || fxrt__two_sided(scene, scene->cones[i].material), ray, t);

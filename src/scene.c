@@ -3,7 +3,8 @@
 /* scene.c - preparing a scene, and the two questions the tracer asks of it: the
  * nearest hit along a ray, and whether a shadow feeler is blocked.  Every
  * primitive is tested in turn, or, when the scene has a BVH (fxrt_bvh.h), the
- * infinite planes in turn and the rest through the tree. */
+ * infinite planes in turn and the rest through the tree.  The loops of a kind
+ * a build leaves out (fxrt_options.h) go with it: the check refuses its scenes. */
 #include "bvh_internal.h"
 #include "fxrt_camera.h"
 #include "fx_internal.h"
@@ -60,16 +61,39 @@ static fxrt_status fault_at(fxrt_scene_fault *fault, uint8_t part, uint32_t inde
     return status;
 }
 
+/* A scene that needs a part this build leaves out (fxrt_options.h), at the
+ * first primitive of the kind (the scene itself for its BVH): FXRT_ERR_FEATURE. */
+static fxrt_status part_left_out(const fxrt_scene *scene, fxrt_scene_fault *fault)
+{
+    if (!FXRT_SPHERES && scene->sphere_count)
+        return fault_at(fault, FXRT_PART_SPHERE, 0, FXRT_ERR_FEATURE);
+    if (!FXRT_PLANES && scene->plane_count)
+        return fault_at(fault, FXRT_PART_PLANE, 0, FXRT_ERR_FEATURE);
+    if (!FXRT_POLYGONS && scene->polygon_count)
+        return fault_at(fault, FXRT_PART_POLYGON, 0, FXRT_ERR_FEATURE);
+    if (!FXRT_PATCHES && scene->patch_count)
+        return fault_at(fault, FXRT_PART_PATCH, 0, FXRT_ERR_FEATURE);
+    if (!FXRT_CONES && scene->cone_count)
+        return fault_at(fault, FXRT_PART_CONE, 0, FXRT_ERR_FEATURE);
+    if (!FXRT_BVH && scene->bvh)
+        return fault_at(fault, FXRT_PART_SCENE, 0, FXRT_ERR_FEATURE);
+    return FXRT_OK;
+}
+
 fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
 {
     fxrt_view view;
     uint32_t i, k;
+    fxrt_status status;
     if (!scene || scene->material_count == 0 || !scene->materials ||
         (scene->sphere_count && !scene->spheres) || (scene->plane_count && !scene->planes) ||
         (scene->polygon_count && !scene->polygons) || (scene->vertex_count && !scene->vertices) ||
         (scene->patch_count && !scene->patches) || (scene->cone_count && !scene->cones) ||
         (scene->light_count && !scene->lights))
         return fault_at(fault, FXRT_PART_SCENE, 0, FXRT_ERR_ARGUMENT);
+    status = part_left_out(scene, fault);
+    if (status != FXRT_OK)
+        return status;
     for (i = 0; i < scene->material_count; i++) {
         const fxrt_material *m = &scene->materials[i];
         /* (each test false for a NaN, which the range test below refuses) */
@@ -213,11 +237,11 @@ fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
     if (!fits || (scene->polygon_count && !fits->polygon_fits) ||
         (scene->patch_count && !fits->patch_fits) || (scene->cone_count && !fits->cone_fits))
         return FXRT_ERR_ARGUMENT;
-    for (i = 0; i < scene->polygon_count; i++) {
+    for (i = 0; FXRT_POLYGONS && i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
         bad += !fxrt_fit_polygon(scene->vertices + p->first, p->count, &fits->polygon_fits[i]);
     }
-    for (i = 0; i < scene->patch_count; i++) {
+    for (i = 0; FXRT_PATCHES && i < scene->patch_count; i++) {
         const fxrt_patch *p = &scene->patches[i];
         fxrt_plane_fit *fit = &fits->patch_fits[i];
         bad += !fxrt_fit_polygon(p->vertex, 3, fit);
@@ -228,7 +252,7 @@ fxrt_status fxrt_scene_prepare(fxrt_scene *scene, const fxrt_scene_fits *fits,
             fit->offset = fx_neg(fit->offset);
         }
     }
-    for (i = 0; i < scene->cone_count; i++)
+    for (i = 0; FXRT_CONES && i < scene->cone_count; i++)
         bad += !fxrt_fit_cone(&scene->cones[i], &fits->cone_fits[i]);
     scene->polygon_fits = fits->polygon_fits;
     scene->patch_fits = fits->patch_fits;
@@ -245,7 +269,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     fx_vec3 patch_normal = fx_vec3_make(0, 0, 0), normal;
     uint32_t i;
     int found = 0;
-    for (i = 0; i < scene->sphere_count && !scene->bvh; i++) {
+    for (i = 0; FXRT_SPHERES && i < scene->sphere_count && !(FXRT_BVH && scene->bvh); i++) {
         const fxrt_sphere *s = &scene->spheres[i];
         if (fxrt_hit_sphere(s, fxrt__two_sided(scene, s->material), ray, &t)) {
             hit->kind = FXRT_KIND_SPHERE;
@@ -253,7 +277,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
             found = 1;
         }
     }
-    for (i = 0; i < scene->plane_count; i++) {
+    for (i = 0; FXRT_PLANES && i < scene->plane_count; i++) {
         const fxrt_plane *p = &scene->planes[i];
         if (fxrt_hit_plane(p, fxrt__two_sided(scene, p->material), ray, &t)) {
             hit->kind = FXRT_KIND_PLANE;
@@ -261,7 +285,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
             found = 1;
         }
     }
-    if (scene->bvh) {
+    if (FXRT_BVH && scene->bvh) {
         fxrt__bvh_query q;
         if (counts)
             counts->tests[FXRT_KIND_PLANE] += scene->plane_count;
@@ -280,7 +304,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
         }
         goto done;
     }
-    for (i = 0; i < scene->polygon_count; i++) {
+    for (i = 0; FXRT_POLYGONS && i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
         if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
                              fxrt__two_sided(scene, p->material), ray, &t)) {
@@ -289,7 +313,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
             found = 1;
         }
     }
-    for (i = 0; i < scene->patch_count; i++) {
+    for (i = 0; FXRT_PATCHES && i < scene->patch_count; i++) {
         const fxrt_patch *p = &scene->patches[i];
         if (fxrt_hit_patch(p, &scene->patch_fits[i], fxrt__two_sided(scene, p->material), ray, &t, &normal)) {
             patch_normal = normal;
@@ -298,7 +322,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
             found = 1;
         }
     }
-    for (i = 0; i < scene->cone_count; i++) {
+    for (i = 0; FXRT_CONES && i < scene->cone_count; i++) {
         const fxrt_cone *c = &scene->cones[i];
         if (fxrt_hit_cone(c, &scene->cone_fits[i], fxrt__two_sided(scene, c->material), ray, &t)) {
             hit->kind = FXRT_KIND_CONE;
@@ -366,7 +390,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
     uint32_t i;
     /* Shadows fall from both sides of every surface: a one-sided surface seen from
      * behind is invisible, but it still stops light. */
-    for (i = 0; i < scene->plane_count; i++) {
+    for (i = 0; FXRT_PLANES && i < scene->plane_count; i++) {
         if (counts)
             counts->tests[FXRT_KIND_PLANE]++;
         if (fxrt_hit_plane(&scene->planes[i], 1, ray, &t)) {
@@ -374,10 +398,10 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
             return 1;
         }
     }
-    if (scene->bvh)
+    if (FXRT_BVH && scene->bvh)
         return fxrt__bvh_blocked(scene, ray, t_max, skip_sphere, found, counts);
     /* the brute-force loops by kind, each test direct (boards use no tree) */
-    for (i = 0; i < scene->sphere_count; i++) {
+    for (i = 0; FXRT_SPHERES && i < scene->sphere_count; i++) {
         if (counts)
             counts->tests[FXRT_KIND_SPHERE]++;
         if ((int32_t)i != skip_sphere && fxrt_hit_sphere(&scene->spheres[i], 1, ray, &t)) {
@@ -385,7 +409,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
             return 1;
         }
     }
-    for (i = 0; i < scene->polygon_count; i++) {
+    for (i = 0; FXRT_POLYGONS && i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
         if (counts)
             counts->tests[FXRT_KIND_POLYGON]++;
@@ -394,7 +418,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
             return 1;
         }
     }
-    for (i = 0; i < scene->patch_count; i++) {
+    for (i = 0; FXRT_PATCHES && i < scene->patch_count; i++) {
         fx_vec3 normal;
         if (counts)
             counts->tests[FXRT_KIND_PATCH]++;
@@ -403,7 +427,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
             return 1;
         }
     }
-    for (i = 0; i < scene->cone_count; i++) {
+    for (i = 0; FXRT_CONES && i < scene->cone_count; i++) {
         if (counts)
             counts->tests[FXRT_KIND_CONE]++;
         if (fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i], 1, ray, &t)) {

@@ -16,6 +16,7 @@ const char *fxrt_status_text(fxrt_status status)
     case FXRT_ERR_CAPACITY: return "capacity exceeded";
     case FXRT_ERR_SCENE: return "degenerate scene";
     case FXRT_ERR_INPUT: return "input failed";
+    case FXRT_ERR_FEATURE: return "feature left out of this build";
     default: return "unknown status";
     }
 }
@@ -25,7 +26,7 @@ fxrt_status fxrt_status_from_text(const char *text, fxrt_status *status)
     int value;
     if (!text || !status)
         return FXRT_ERR_ARGUMENT;
-    for (value = FXRT_OK; value >= FXRT_ERR_INPUT; value--) /* every status, down to the last */
+    for (value = FXRT_OK; value >= FXRT_ERR_FEATURE; value--) /* every status, down to the last */
         if (strcmp(text, fxrt_status_text((fxrt_status)value)) == 0) {
             *status = (fxrt_status)value;
             return FXRT_OK;

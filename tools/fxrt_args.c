@@ -401,7 +401,7 @@ void fxrt_args_parse(fxrt_args *a, int argc, char **argv)
     a->fov_text = "";
     a->threads = 1;
     a->row_a = a->row_b = a->tree_x = a->tree_y = -1;
-    a->use_bvh = 1;
+    a->use_bvh = FXRT_BVH; /* a library without the tree (FXRT_BVH 0) runs as --no-bvh */
     a->show_progress = -1;
     nff_file_flags_init(&a->nff);
     cli_init(&c, argc, argv, fxrt_usage_error);

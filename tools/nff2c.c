@@ -358,7 +358,7 @@ int main(int argc, char **argv)
 {
     const char *path = NULL, *output = NULL, *name = NULL, *base;
     char default_name[64], shown[64];
-    int use_bvh = 1;
+    int use_bvh = FXRT_BVH; /* a library without the tree (FXRT_BVH 0) writes none */
     nff_file_flags flags;
     cli args;
     fxrt_nff_options nff;

@@ -111,7 +111,7 @@ TEST(Names, NffLighting)
 TEST(Names, StatusTextsReadBack)
 {
     std::set<std::string> seen;
-    for (int v = FXRT_OK; v >= FXRT_ERR_INPUT; v--) {
+    for (int v = FXRT_OK; v >= FXRT_ERR_FEATURE; v--) {
         const char *text = fxrt_status_text(fxrt_status(v));
         EXPECT_STRNE(text, "unknown status") << v;
         EXPECT_TRUE(seen.insert(text).second) << "'" << text << "' twice";
@@ -119,7 +119,7 @@ TEST(Names, StatusTextsReadBack)
         EXPECT_EQ(fxrt_status_from_text(text, &back), FXRT_OK) << text;
         EXPECT_EQ(back, fxrt_status(v)) << text;
     }
-    EXPECT_STREQ(fxrt_status_text(fxrt_status(FXRT_ERR_INPUT - 1)), "unknown status");
+    EXPECT_STREQ(fxrt_status_text(fxrt_status(FXRT_ERR_FEATURE - 1)), "unknown status");
     fxrt_status back = fxrt_status(1);
     EXPECT_EQ(fxrt_status_from_text("unknown status", &back), FXRT_ERR_SYNTAX);
     EXPECT_EQ(fxrt_status_from_text("OK", &back), FXRT_ERR_SYNTAX);

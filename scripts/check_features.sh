@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
+# The feature switches of fxrt_options.h, one build each: the library's sources
+# and tests/features/probe.c compiled with -DFXRT_<SWITCH>=0 (the project's
+# warnings, -Werror)
+#  - refuse a scene that needs the part left out: fxrt_scene_check and
+#    fxrt_scene_prepare with FXRT_ERR_FEATURE and the part at fault, the NFF
+#    reader at the keyword's line and column with a message naming the switch,
+#    fxrt_bvh_build with FXRT_ERR_FEATURE (`probe check`, which the full build
+#    passes too, accepting every part);
+#  - render a scene without it to the bytes the full build renders (and the
+#    full build's image of it differs from the one with the part: it shows).
+# Usage: scripts/check_features.sh (CC=clang to use clang).  Exit 0 pass, 1 fail.
+set -u
+cd "$(dirname "$0")/.."
+cc=${CC:-gcc}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+warnings=$(make --no-print-directory -s print-warnings)
+srcs=$(make --no-print-directory -s print-LIB_SRCS)
+fail=0
+
+# switch:the letter of its kind in `probe render` (none for the BVH)
+switches="SPHERES:s PLANES:l POLYGONS:p PATCHES:t CONES:c BVH:"
+all_kinds=slptc
+
+build() { # name, flags...
+    local name=$1
+    shift
+    # shellcheck disable=SC2086 # the word lists split on purpose
+    $cc $warnings -O0 -Iinclude -Isrc "$@" $srcs tests/features/probe.c -o "$tmp/$name" >"$tmp/$name.log" 2>&1
+}
+
+# the builds, two at a time
+n=0
+build full &
+for entry in $switches; do
+    name=${entry%%:*}
+    build "$name" "-DFXRT_$name=0" &
+    n=$((n + 1))
+    [ $((n % 2)) -eq 1 ] && wait
+done
+wait
+
+if [ ! -x "$tmp/full" ]; then
+    echo "the full build of the probe fails:"; head -5 "$tmp/full.log"; exit 1
+fi
+if ! out=$("$tmp/full" check); then
+    echo "the full build does not take every part:"; echo "$out"; fail=1
+fi
+"$tmp/full" render $all_kinds "$tmp/full_all.ppm" || fail=1
+
+for entry in $switches; do
+    name=${entry%%:*}
+    kind=${entry#*:}
+    if [ ! -x "$tmp/$name" ]; then
+        echo "FXRT_$name=0: the library or the probe does not build:"; head -5 "$tmp/$name.log"; fail=1; continue
+    fi
+    if out=$("$tmp/$name" check); then
+        echo "FXRT_$name=0: $out"
+    else
+        echo "FXRT_$name=0: the build does not refuse what it leaves out:"; echo "$out"; fail=1
+    fi
+    kinds=${all_kinds//$kind/}
+    [ -n "$kind" ] || kinds=$all_kinds
+    if ! "$tmp/$name" render "$kinds" "$tmp/$name.ppm" || ! "$tmp/full" render "$kinds" "$tmp/${name}_full.ppm"; then
+        fail=1
+    elif ! cmp -s "$tmp/$name.ppm" "$tmp/${name}_full.ppm"; then
+        echo "FXRT_$name=0: the scene of '$kinds' renders other bytes than the full build's"; fail=1
+    elif [ -n "$kind" ] && cmp -s "$tmp/$name.ppm" "$tmp/full_all.ppm"; then
+        echo "FXRT_$name=0: the scene of '$kinds' looks as the one with '$kind' does: the test sees nothing"; fail=1
+    else
+        echo "FXRT_$name=0: the scene of '$kinds' renders the full build's bytes"
+    fi
+done
+exit $fail

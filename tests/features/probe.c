@@ -1,0 +1,250 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
+/* probe.c - what a build with feature switches at 0 (fxrt_options.h) does with
+ * the scenes that need them, for scripts/check_features.sh, which builds it
+ * with the library sources under the same -D flags.
+ *   probe check              every kind of primitive and the BVH: a scene (by
+ *                            hand and as NFF text) with a part the build leaves
+ *                            out is refused with FXRT_ERR_FEATURE, naming it;
+ *                            one with a part it has is accepted.  Exit 0 if so.
+ *   probe render KINDS OUT   renders the hand-made scene with only the kinds in
+ *                            KINDS (letters s sphere, l plane, p polygon, t
+ *                            patch, c cone), through a BVH when the build has
+ *                            one, into the PPM file OUT. */
+#include <stdio.h>
+#include <string.h>
+
+#include "fxrt.h"
+
+#define WIDTH 40
+#define HEIGHT 30
+
+static int failures;
+
+static void expect(int ok, const char *what)
+{
+    if (!ok) {
+        printf("FAIL: %s\n", what);
+        failures++;
+    }
+}
+
+/* ---- the scene by hand: a primitive of every kind ---- */
+
+static const fxrt_material materials[] = {
+    FXRT_MATERIAL_DIFFUSE(FXRT_RGB(0.8, 0.3, 0.2)),
+    {FXRT_RGB(0.6, 0.6, 0.6), {0, 0, 0}, 0, FX_ONE, FX_CONST(0.7), FX_CONST(0.3), FX_CONST(20),
+     FX_CONST(0.3), 0, 0, {0, 0, 0}, {0, 0, 0}, 1, FXRT_FRESNEL_OFF, FXRT_PATTERN_NONE, 0, 0},
+};
+static const fxrt_sphere spheres[] = {{FXRT_VEC3(-1.5, 1, 0), FX_CONST(1), 1}};
+static const fxrt_plane planes[] = {{FXRT_VEC3(0, 1, 0), 0, 0}};
+static const fx_vec3 vertices[] = {FXRT_VEC3(-3, 0, 4), FXRT_VEC3(3, 0, 4), FXRT_VEC3(3, 3, 4),
+                                   FXRT_VEC3(-3, 3, 4)};
+static const fxrt_polygon polygons[] = {{0, 4, 1}};
+static const fxrt_patch patches[] = {{{FXRT_VEC3(0.2, 0, -1), FXRT_VEC3(1.6, 0, -1), FXRT_VEC3(0.9, 1.5, -1)},
+                                      {FXRT_VEC3(-0.3, 0, -1), FXRT_VEC3(0.3, 0, -1), FXRT_VEC3(0, 0.3, -1)},
+                                      0}};
+static const fxrt_cone cones[] = {{FXRT_VEC3(2, 0, 1), FXRT_VEC3(2, 2, 1), FX_CONST(0.6), FX_CONST(0.2), 0}};
+static const fxrt_light lights[] = {FXRT_POINT_LIGHT(FXRT_VEC3(4, 8, -6), FXRT_RGB(1, 1, 1))};
+
+static fxrt_plane_fit polygon_fits[1], patch_fits[1];
+static fxrt_cone_fit cone_fits[1];
+
+static uint32_t has(const char *kinds, char kind)
+{
+    return strchr(kinds, kind) ? 1u : 0u;
+}
+
+/* the scene with the kinds named in `kinds` (see the usage above) */
+static void make_scene(fxrt_scene *s, const char *kinds)
+{
+    memset(s, 0, sizeof *s);
+    s->materials = materials;
+    s->spheres = spheres;
+    s->planes = planes;
+    s->polygons = polygons;
+    s->vertices = vertices;
+    s->patches = patches;
+    s->cones = cones;
+    s->lights = lights;
+    s->material_count = FXRT_COUNT(materials);
+    s->vertex_count = FXRT_COUNT(vertices);
+    s->light_count = FXRT_COUNT(lights);
+    s->sphere_count = has(kinds, 's');
+    s->plane_count = has(kinds, 'l');
+    s->polygon_count = has(kinds, 'p');
+    s->patch_count = has(kinds, 't');
+    s->cone_count = has(kinds, 'c');
+    s->ambient = fx_vec3_make(FX_CONST(0.1), FX_CONST(0.1), FX_CONST(0.1));
+    s->background = fx_vec3_make(FX_CONST(0.1), FX_CONST(0.2), FX_CONST(0.4));
+    s->camera.from = fx_vec3_make(0, FX_CONST(2), FX_CONST(-8));
+    s->camera.at = fx_vec3_make(0, FX_CONST(1), 0);
+    s->camera.up = fx_vec3_make(0, FX_ONE, 0);
+    s->camera.fov = FX_CONST(50);
+    s->camera.kind = FXRT_CAMERA_PINHOLE;
+}
+
+static fxrt_status prepare(fxrt_scene *s)
+{
+    fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
+    return fxrt_scene_prepare(s, &fits, NULL);
+}
+
+/* ---- the NFF text of one primitive: its keyword at line 10, column 3 ---- */
+
+#define NFF_HEAD                                                                                  \
+    "v\nfrom 0 0 -5\nat 0 0 0\nup 0 1 0\nangle 40\nhither 1\nresolution 8 8\nl 1 1 -1\n"         \
+    "f 1 0 0 1 0 0 0 0\n  "
+
+static fxrt_status load_nff(const char *text, fxrt_nff_info *info)
+{
+    static fxrt_material m[8];
+    static fxrt_sphere s[8];
+    static fxrt_polygon p[8];
+    static fx_vec3 v[16];
+    static fxrt_patch t[8];
+    static fxrt_cone c[8];
+    static fxrt_light l[8];
+    static fxrt_plane_fit pf[8], tf[8];
+    static fxrt_cone_fit cf[8];
+    fxrt_nff_arrays arrays = {m, s, p, v, t, c, l, pf, tf, cf, {8, 8, 8, 16, 8, 8, 8}};
+    fxrt_nff_options options;
+    fxrt_scene scene;
+    fxrt_nff_defaults(&options);
+    return fxrt_nff_load_buffer(text, strlen(text), &options, &arrays, &scene, info);
+}
+
+/* One kind: the hand-made scene with it alone and its NFF text (NULL for the
+ * plane, which NFF has none of) are refused when `in` is 0, accepted when 1. */
+static void check_kind(const char *name, int in, const char *kinds, uint8_t part, const char *nff,
+                       const char *switch_name)
+{
+    char what[160];
+    fxrt_scene s;
+    fxrt_scene_fault fault = {99, 99};
+    fxrt_status status;
+    make_scene(&s, kinds);
+    status = fxrt_scene_check(&s, &fault);
+    sprintf(what, "%s (%s %d): fxrt_scene_check says '%s', part %s %u", name, switch_name, in,
+            fxrt_status_text(status), fxrt_scene_part_name(fault.part), (unsigned)fault.index);
+    expect(in ? status == FXRT_OK : status == FXRT_ERR_FEATURE && fault.part == part && fault.index == 0,
+           what);
+    status = prepare(&s);
+    sprintf(what, "%s (%s %d): fxrt_scene_prepare says '%s'", name, switch_name, in, fxrt_status_text(status));
+    expect(status == (in ? FXRT_OK : FXRT_ERR_FEATURE), what);
+    if (nff) {
+        static fxrt_nff_info info;
+        char text[400];
+        sprintf(text, "%s%s", NFF_HEAD, nff);
+        status = load_nff(text, &info);
+        sprintf(what, "%s (%s %d): the NFF reader says '%s' at %u:%u: %.90s", name, switch_name, in,
+                fxrt_status_text(status), (unsigned)info.error.line, (unsigned)info.error.column,
+                info.error.message);
+        if (in) {
+            expect(status == FXRT_OK, what);
+        } else {
+            char says[64];
+            sprintf(says, "(%s 0)", switch_name);
+            expect(status == FXRT_ERR_FEATURE && info.error.status == status &&
+                       info.error.problem == FXRT_NFF_PROBLEM_NONE && info.error.line == 10 &&
+                       info.error.column == 3 && strstr(info.error.message, says) &&
+                       strstr(info.error.message, " are left out of this build "),
+                   what);
+        }
+    }
+}
+
+static void check_bvh(void)
+{
+    static fxrt_bvh_node nodes[FXRT_BVH_NODE_CAPACITY(8)];
+    static fxrt_bvh_ref refs[8];
+    fxrt_bvh bvh;
+    fxrt_scene s;
+    fxrt_scene_fault fault = {99, 99};
+    fxrt_status status;
+    char what[120], kinds[8] = "";
+    /* every bounded kind the build has */
+    strcat(kinds, FXRT_SPHERES ? "s" : "");
+    strcat(kinds, FXRT_POLYGONS ? "p" : "");
+    strcat(kinds, FXRT_PATCHES ? "t" : "");
+    strcat(kinds, FXRT_CONES ? "c" : "");
+    make_scene(&s, kinds);
+    expect(prepare(&s) == FXRT_OK, "the scene of the kinds the build has is prepared");
+    status = fxrt_bvh_build(&bvh, &s, nodes, FXRT_COUNT(nodes), refs, FXRT_COUNT(refs));
+    sprintf(what, "fxrt_bvh_build (FXRT_BVH %d) says '%s'", FXRT_BVH, fxrt_status_text(status));
+    expect(status == (FXRT_BVH ? FXRT_OK : FXRT_ERR_FEATURE), what);
+    s.bvh = &bvh;
+    status = fxrt_scene_check(&s, &fault);
+    sprintf(what, "a scene with a BVH (FXRT_BVH %d): fxrt_scene_check says '%s', part %s", FXRT_BVH,
+            fxrt_status_text(status), fxrt_scene_part_name(fault.part));
+    expect(FXRT_BVH ? status == FXRT_OK : status == FXRT_ERR_FEATURE && fault.part == FXRT_PART_SCENE, what);
+}
+
+static int check(void)
+{
+    check_kind("a sphere", FXRT_SPHERES, "s", FXRT_PART_SPHERE, "s 0 0 0 1\n", "FXRT_SPHERES");
+    check_kind("a plane", FXRT_PLANES, "l", FXRT_PART_PLANE, NULL, "FXRT_PLANES");
+    check_kind("a polygon", FXRT_POLYGONS, "p", FXRT_PART_POLYGON, "p 3\n0 0 0\n1 0 0\n0 1 0\n",
+               "FXRT_POLYGONS");
+    check_kind("a patch", FXRT_PATCHES, "t", FXRT_PART_PATCH,
+               "pp 3\n0 0 0 0 0 -1\n1 0 0 0 0 -1\n0 1 0 0 0 -1\n", "FXRT_PATCHES");
+    check_kind("a cone", FXRT_CONES, "c", FXRT_PART_CONE, "c\n0 0 0 1\n0 1 0 0.5\n", "FXRT_CONES");
+    check_bvh();
+    expect(strcmp(fxrt_status_text(FXRT_ERR_FEATURE), "feature left out of this build") == 0,
+           "the status's text");
+    if (failures == 0)
+        printf("the build refuses what it leaves out and takes the rest\n");
+    return failures ? 1 : 0;
+}
+
+static int to_file(void *context, const uint8_t *bytes, size_t count)
+{
+    return fwrite(bytes, 1, count, (FILE *)context) == count ? 0 : -1;
+}
+
+static int render(const char *kinds, const char *path)
+{
+    static uint8_t workspace[FXRT_RENDER_WORKSPACE(WIDTH)];
+    static fxrt_bvh_node nodes[FXRT_BVH_NODE_CAPACITY(8)];
+    static fxrt_bvh_ref refs[8];
+    fxrt_bvh bvh;
+    fxrt_scene s;
+    fxrt_render_options options;
+    fxrt_ppm ppm;
+    fxrt_row_output rows = {fxrt_ppm_row, &ppm};
+    fxrt_status status;
+    FILE *out;
+    make_scene(&s, kinds);
+    status = prepare(&s);
+    if (status == FXRT_OK && FXRT_BVH) {
+        status = fxrt_bvh_build(&bvh, &s, nodes, FXRT_COUNT(nodes), refs, FXRT_COUNT(refs));
+        s.bvh = &bvh;
+    }
+    fxrt_render_defaults(&options);
+    options.width = WIDTH;
+    options.height = HEIGHT;
+    out = fopen(path, "wb");
+    if (!out)
+        return 1;
+    if (status == FXRT_OK)
+        status = fxrt_ppm_begin(&ppm, to_file, out, WIDTH, HEIGHT, 0);
+    if (status == FXRT_OK)
+        status = fxrt_render(&s, &options, workspace, sizeof workspace, &rows, NULL);
+    if (fclose(out) != 0 && status == FXRT_OK)
+        status = FXRT_ERR_OUTPUT;
+    if (status != FXRT_OK) {
+        printf("FAIL: the scene of '%s' does not render: %s\n", kinds, fxrt_status_text(status));
+        return 1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 2 && strcmp(argv[1], "check") == 0)
+        return check();
+    if (argc == 4 && strcmp(argv[1], "render") == 0)
+        return render(argv[2], argv[3]);
+    printf("usage: probe check | probe render KINDS OUT.ppm\n");
+    return 2;
+}
