@@ -101,7 +101,9 @@ enum fxrt_nff_problem {
                                             * pointer, an array without room, a bad option),
                                             * FXRT_ERR_FEATURE (an s, c, p or pp of a kind the build
                                             * leaves out: fxrt_options.h; at its keyword, and the
-                                            * message names the switch) */
+                                            * message names the switch; a '#fxrt abbe' without
+                                            * dispersion, a '#fxrt light sphere' or 'rect'
+                                            * without area lights: at the word abbe, sphere or rect) */
     FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD = 1,  /* a word that is no NFF keyword or directive, or one out of place */
     FXRT_NFF_PROBLEM_MISSING_NUMBERS = 2,  /* a keyword where a number belongs; a v without from/at/up/angle */
     FXRT_NFF_PROBLEM_EXTRA_NUMBERS = 3,    /* a number where a keyword belongs */

@@ -73,8 +73,8 @@
 #endif
 
 /* Dispersion (fxrt_material.abbe): 0 removes it, and the trace stack's room for
- * the FXRT_BANDS - 1 more rays a split leaves pending; materials' Abbe numbers
- * are then ignored (their ior holds for all light). */
+ * the FXRT_BANDS - 1 more rays a split leaves pending; a material with an Abbe
+ * number above 0 is then refused, as a feature switch's part is (below). */
 #if !defined(FXRT_DISPERSION)
 #define FXRT_DISPERSION 1
 #endif
@@ -122,6 +122,20 @@
  * (the same answers, slower for many primitives). */
 #if !defined(FXRT_BVH)
 #define FXRT_BVH 1
+#endif
+/* The parts of materials and lights: the checker pattern (fxrt_material's
+ * pattern, pattern_scale, color2), Lambert-Beer absorption inside transmitting
+ * materials (absorption) and the area lights, shapes FXRT_LIGHT_SPHERE and
+ * FXRT_LIGHT_RECT with their stratified shadow rays.  A material or light that
+ * asks for one a build leaves out is refused at its index. */
+#if !defined(FXRT_PATTERNS)
+#define FXRT_PATTERNS 1
+#endif
+#if !defined(FXRT_BEER_LAMBERT)
+#define FXRT_BEER_LAMBERT 1
+#endif
+#if !defined(FXRT_AREA_LIGHTS)
+#define FXRT_AREA_LIGHTS 1
 #endif
 
 /* The most stack, in bytes, the render path (fxrt_render and everything it
@@ -198,6 +212,15 @@
 #endif
 #if FXRT_BVH != 0 && FXRT_BVH != 1
 #error "FXRT_BVH must be 0 or 1"
+#endif
+#if FXRT_PATTERNS != 0 && FXRT_PATTERNS != 1
+#error "FXRT_PATTERNS must be 0 or 1"
+#endif
+#if FXRT_BEER_LAMBERT != 0 && FXRT_BEER_LAMBERT != 1
+#error "FXRT_BEER_LAMBERT must be 0 or 1"
+#endif
+#if FXRT_AREA_LIGHTS != 0 && FXRT_AREA_LIGHTS != 1
+#error "FXRT_AREA_LIGHTS must be 0 or 1"
 #endif
 #if FXRT_NFF_CHUNK < 1 || FXRT_NFF_CHUNK > 65536
 #error "FXRT_NFF_CHUNK must be between 1 and 65536"

@@ -260,8 +260,13 @@ typedef struct fxrt_scene_fault {
  *   FXRT_ERR_FEATURE   a primitive of a kind the build leaves out (FXRT_SPHERES,
  *                      FXRT_PLANES, FXRT_POLYGONS, FXRT_PATCHES or FXRT_CONES 0
  *                      in fxrt_options.h: the fault is the kind's entry 0), or a
- *                      BVH in a build without one (FXRT_BVH 0: the scene part);
- *                      checked before anything but the missing arrays
+ *                      BVH in a build without one (FXRT_BVH 0: the scene part),
+ *                      a material with a checker pattern, an absorption or an
+ *                      Abbe number above 0 in a build without FXRT_PATTERNS,
+ *                      FXRT_BEER_LAMBERT or FXRT_DISPERSION (the first such
+ *                      material), a sphere or rect light without
+ *                      FXRT_AREA_LIGHTS (the first such light); checked before
+ *                      anything but the missing arrays
  *   FXRT_ERR_RANGE     fixed build: a point of a primitive (a sphere's centre
  *                      +- its radius, a cone's ends +- its radii, a vertex), a
  *                      plane's offset, a light or the camera (its from, at, up
@@ -297,9 +302,9 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault);
 
 /* What a scene needs of the tracer, one bit each: a build that leaves a feature
  * out refuses the scenes that need it (fxrt_scene_features tells which those
- * are; fxrt_scene_check refuses the kinds of primitive and the BVH that
- * fxrt_options.h's switches leave out).  Bits, not an enum, since an
- * int may have 16 bits. */
+ * are; fxrt_scene_check refuses the kinds of primitive, the BVH and the
+ * material and light features that fxrt_options.h's switches leave out).
+ * Bits, not an enum, since an int may have 16 bits. */
 #define FXRT_FEATURE_SPHERE (UINT32_C(1) << FXRT_KIND_SPHERE)   /* a primitive of each kind */
 #define FXRT_FEATURE_PLANE (UINT32_C(1) << FXRT_KIND_PLANE)
 #define FXRT_FEATURE_POLYGON (UINT32_C(1) << FXRT_KIND_POLYGON)

@@ -5,8 +5,10 @@
 # and tests/features/probe.c compiled with -DFXRT_<SWITCH>=0 (the project's
 # warnings, -Werror)
 #  - refuse a scene that needs the part left out: fxrt_scene_check and
-#    fxrt_scene_prepare with FXRT_ERR_FEATURE and the part at fault, the NFF
-#    reader at the keyword's line and column with a message naming the switch,
+#    fxrt_scene_prepare with FXRT_ERR_FEATURE and the part at fault (a kind's
+#    first primitive, the first material or light that asks for it), the NFF
+#    reader at the keyword's or directive word's line and column with a
+#    message naming the switch,
 #    fxrt_bvh_build with FXRT_ERR_FEATURE (`probe check`, which the full build
 #    passes too, accepting every part);
 #  - render a scene without it to the bytes the full build renders (and the
@@ -21,9 +23,9 @@ warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
 fail=0
 
-# switch:the letter of its kind in `probe render` (none for the BVH)
-switches="SPHERES:s PLANES:l POLYGONS:p PATCHES:t CONES:c BVH:"
-all_kinds=slptc
+# switch:the letter of its part in `probe render` (none for the BVH)
+switches="SPHERES:s PLANES:l POLYGONS:p PATCHES:t CONES:c BVH: PATTERNS:k BEER_LAMBERT:a DISPERSION:d AREA_LIGHTS:r"
+all_kinds=slptckadr
 
 build() { # name, flags...
     local name=$1

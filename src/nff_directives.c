@@ -189,6 +189,11 @@ void fxrt__nff_directive_word(reader *r)
             fxrt__nff_say_char(r, ')');
             return;
         }
+        if (!FXRT_DISPERSION && d == D_ABBE) { /* never dropped: refused, the switch named */
+            fxrt__nff_fail_token(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE);
+            fxrt__nff_say(r, "dispersion is left out of this build (FXRT_DISPERSION 0)");
+            return;
+        }
         r->dir.directive = d;
         r->dir.directive_line = r->lex.token_line;
         r->dir.directive_column = r->lex.token_column;
@@ -197,7 +202,10 @@ void fxrt__nff_directive_word(reader *r)
     if (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT) {
         r->dir.directive_shape = word_is(r, "sphere") ? FXRT_LIGHT_SPHERE
                              : word_is(r, "rect") ? FXRT_LIGHT_RECT : FXRT_LIGHT_POINT;
-        if (r->dir.directive_shape == FXRT_LIGHT_POINT) {
+        if (!FXRT_AREA_LIGHTS && r->dir.directive_shape != FXRT_LIGHT_POINT) {
+            fxrt__nff_fail_token(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE);
+            fxrt__nff_say(r, "area lights are left out of this build (FXRT_AREA_LIGHTS 0)");
+        } else if (r->dir.directive_shape == FXRT_LIGHT_POINT) {
             fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
             fxrt__nff_say(r, "unknown light shape ");
             fxrt__nff_say_token(r);

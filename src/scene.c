@@ -62,9 +62,12 @@ static fxrt_status fault_at(fxrt_scene_fault *fault, uint8_t part, uint32_t inde
 }
 
 /* A scene that needs a part this build leaves out (fxrt_options.h), at the
- * first primitive of the kind (the scene itself for its BVH): FXRT_ERR_FEATURE. */
+ * first primitive of the kind (the scene itself for its BVH), the first material
+ * or light that asks for it: FXRT_ERR_FEATURE.  The tests of a material are
+ * those of fxrt_scene_features. */
 static fxrt_status part_left_out(const fxrt_scene *scene, fxrt_scene_fault *fault)
 {
+    uint32_t i;
     if (!FXRT_SPHERES && scene->sphere_count)
         return fault_at(fault, FXRT_PART_SPHERE, 0, FXRT_ERR_FEATURE);
     if (!FXRT_PLANES && scene->plane_count)
@@ -77,6 +80,15 @@ static fxrt_status part_left_out(const fxrt_scene *scene, fxrt_scene_fault *faul
         return fault_at(fault, FXRT_PART_CONE, 0, FXRT_ERR_FEATURE);
     if (!FXRT_BVH && scene->bvh)
         return fault_at(fault, FXRT_PART_SCENE, 0, FXRT_ERR_FEATURE);
+    for (i = 0; (!FXRT_PATTERNS || !FXRT_BEER_LAMBERT || !FXRT_DISPERSION) && i < scene->material_count; i++) {
+        const fxrt_material *m = &scene->materials[i];
+        if ((!FXRT_PATTERNS && m->pattern == FXRT_PATTERN_CHECKER) || (!FXRT_DISPERSION && m->abbe > 0) ||
+            (!FXRT_BEER_LAMBERT && (m->absorption.x > 0 || m->absorption.y > 0 || m->absorption.z > 0)))
+            return fault_at(fault, FXRT_PART_MATERIAL, i, FXRT_ERR_FEATURE);
+    }
+    for (i = 0; !FXRT_AREA_LIGHTS && i < scene->light_count; i++)
+        if (scene->lights[i].shape == FXRT_LIGHT_SPHERE || scene->lights[i].shape == FXRT_LIGHT_RECT)
+            return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_FEATURE);
     return FXRT_OK;
 }
 

@@ -21,7 +21,7 @@ static int32_t checker_cell(fx_real coord, fx_real size)
 
 fx_vec3 fxrt__surface_color(const fxrt_material *m, fx_vec3 point)
 {
-    if (m->pattern == FXRT_PATTERN_CHECKER && m->pattern_scale > 0) {
+    if (FXRT_PATTERNS && m->pattern == FXRT_PATTERN_CHECKER && m->pattern_scale > 0) {
         /* squares of pattern_scale on the x-z plane, as on Whitted's floor */
         int32_t i = checker_cell(point.x, m->pattern_scale);
         int32_t k = checker_cell(point.z, m->pattern_scale);
@@ -291,7 +291,9 @@ fx_vec3 fxrt__shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx
             spare = FXRT_NO_OCCLUDER;
             last = &spare;
         }
-        result = fx_vec3_add(result, light->shape == FXRT_LIGHT_POINT || light->shape == FXRT_LIGHT_ON_SPHERE
+        /* (a build without area lights has refused the scenes with them) */
+        result = fx_vec3_add(result, !FXRT_AREA_LIGHTS || light->shape == FXRT_LIGHT_POINT ||
+                                             light->shape == FXRT_LIGHT_ON_SPHERE
                                          ? feeler_light(&c, i, light->position, last, FX_ONE)
                                          : area_light(&c, i, last));
     }

@@ -346,7 +346,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
                 record_hit(tree, tally.parent, &hit, 0, &r.weight, &color);
             continue;
         }
-        if (r.kind & INSIDE)
+        if (FXRT_BEER_LAMBERT && (r.kind & INSIDE))
             r.weight = fx_vec3_mul(r.weight, beer_lambert(scene->materials[r.medium].absorption, hit.t));
 
         /* the normal facing the ray: flipped when the ray leaves the object */

@@ -22,7 +22,8 @@ if(CONFIG_FXRT)
     endif()
     set(fxrt_definitions FXRT_NUMBER=${fxrt_number} FXRT_MAX_DEPTH=${CONFIG_FXRT_MAX_DEPTH}
         FXRT_NFF_CHUNK=${CONFIG_FXRT_NFF_CHUNK})
-    foreach(option DISPERSION RAY_TREE STATS SPHERES PLANES POLYGONS PATCHES CONES BVH)
+    foreach(option DISPERSION RAY_TREE STATS SPHERES PLANES POLYGONS PATCHES CONES BVH PATTERNS BEER_LAMBERT
+        AREA_LIGHTS)
         if(CONFIG_FXRT_${option})
             list(APPEND fxrt_definitions FXRT_${option}=1)
         else()

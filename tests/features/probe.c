@@ -3,14 +3,19 @@
 /* probe.c - what a build with feature switches at 0 (fxrt_options.h) does with
  * the scenes that need them, for scripts/check_features.sh, which builds it
  * with the library sources under the same -D flags.
- *   probe check              every kind of primitive and the BVH: a scene (by
- *                            hand and as NFF text) with a part the build leaves
- *                            out is refused with FXRT_ERR_FEATURE, naming it;
- *                            one with a part it has is accepted.  Exit 0 if so.
- *   probe render KINDS OUT   renders the hand-made scene with only the kinds in
+ *   probe check              every kind of primitive, the BVH and the material
+ *                            and light features: a scene (by hand and as NFF
+ *                            text) with a part the build leaves out is refused
+ *                            with FXRT_ERR_FEATURE, naming it; one with a part
+ *                            it has is accepted.  Exit 0 if so.
+ *   probe render KINDS OUT   renders the hand-made scene with only the parts in
  *                            KINDS (letters s sphere, l plane, p polygon, t
- *                            patch, c cone), through a BVH when the build has
- *                            one, into the PPM file OUT. */
+ *                            patch, c cone; k the checker pattern of material 0,
+ *                            a absorption and d dispersion in the sphere's glass,
+ *                            material 1; r the second light a sphere light, q
+ *                            a rect light),
+ *                            through a BVH when the build has one, into the PPM
+ *                            file OUT. */
 #include <stdio.h>
 #include <string.h>
 
@@ -31,11 +36,14 @@ static void expect(int ok, const char *what)
 
 /* ---- the scene by hand: a primitive of every kind ---- */
 
-static const fxrt_material materials[] = {
+static const fxrt_material base_materials[] = {
     FXRT_MATERIAL_DIFFUSE(FXRT_RGB(0.8, 0.3, 0.2)),
-    {FXRT_RGB(0.6, 0.6, 0.6), {0, 0, 0}, 0, FX_ONE, FX_CONST(0.7), FX_CONST(0.3), FX_CONST(20),
-     FX_CONST(0.3), 0, 0, {0, 0, 0}, {0, 0, 0}, 1, FXRT_FRESNEL_OFF, FXRT_PATTERN_NONE, 0, 0},
+    /* glass: a mirror and a refracted ray */
+    {FXRT_RGB(0.6, 0.6, 0.6), {0, 0, 0}, 0, FX_CONST(0.2), FX_CONST(0.2), FX_CONST(0.3), FX_CONST(20),
+     FX_CONST(0.2), FX_CONST(0.7), FX_CONST(1.5), {0, 0, 0}, {0, 0, 0}, 1, FXRT_FRESNEL_OFF, FXRT_PATTERN_NONE,
+     0, 0},
 };
+static fxrt_material materials[FXRT_COUNT(base_materials)];
 static const fxrt_sphere spheres[] = {{FXRT_VEC3(-1.5, 1, 0), FX_CONST(1), 1}};
 static const fxrt_plane planes[] = {{FXRT_VEC3(0, 1, 0), 0, 0}};
 static const fx_vec3 vertices[] = {FXRT_VEC3(-3, 0, 4), FXRT_VEC3(3, 0, 4), FXRT_VEC3(3, 3, 4),
@@ -45,7 +53,9 @@ static const fxrt_patch patches[] = {{{FXRT_VEC3(0.2, 0, -1), FXRT_VEC3(1.6, 0, 
                                       {FXRT_VEC3(-0.3, 0, -1), FXRT_VEC3(0.3, 0, -1), FXRT_VEC3(0, 0.3, -1)},
                                       0}};
 static const fxrt_cone cones[] = {{FXRT_VEC3(2, 0, 1), FXRT_VEC3(2, 2, 1), FX_CONST(0.6), FX_CONST(0.2), 0}};
-static const fxrt_light lights[] = {FXRT_POINT_LIGHT(FXRT_VEC3(4, 8, -6), FXRT_RGB(1, 1, 1))};
+static const fxrt_light base_lights[] = {FXRT_POINT_LIGHT(FXRT_VEC3(4, 8, -6), FXRT_RGB(1, 1, 1)),
+                                         FXRT_POINT_LIGHT(FXRT_VEC3(-4, 6, -3), FXRT_RGB(0.5, 0.5, 0.5))};
+static fxrt_light lights[FXRT_COUNT(base_lights)];
 
 static fxrt_plane_fit polygon_fits[1], patch_fits[1];
 static fxrt_cone_fit cone_fits[1];
@@ -59,6 +69,28 @@ static uint32_t has(const char *kinds, char kind)
 static void make_scene(fxrt_scene *s, const char *kinds)
 {
     memset(s, 0, sizeof *s);
+    memcpy(materials, base_materials, sizeof materials);
+    memcpy(lights, base_lights, sizeof lights);
+    if (has(kinds, 'k')) {
+        materials[0].pattern = FXRT_PATTERN_CHECKER;
+        materials[0].pattern_scale = FX_ONE;
+        materials[0].color2 = fx_vec3_make(FX_CONST(0.9), FX_CONST(0.9), FX_CONST(0.2));
+    }
+    if (has(kinds, 'a'))
+        materials[1].absorption = fx_vec3_make(FX_CONST(0.2), FX_CONST(0.6), FX_CONST(1.2));
+    if (has(kinds, 'd'))
+        materials[1].abbe = FX_CONST(20);
+    if (has(kinds, 'r')) {
+        lights[1].shape = FXRT_LIGHT_SPHERE;
+        lights[1].radius = FX_CONST(1.5);
+        lights[1].samples = 2;
+    }
+    if (has(kinds, 'q')) {
+        lights[1].shape = FXRT_LIGHT_RECT;
+        lights[1].edge_u = fx_vec3_make(FX_CONST(2), 0, 0);
+        lights[1].edge_v = fx_vec3_make(0, 0, FX_CONST(2));
+        lights[1].samples = 2;
+    }
     s->materials = materials;
     s->spheres = spheres;
     s->planes = planes;
@@ -90,11 +122,19 @@ static fxrt_status prepare(fxrt_scene *s)
     return fxrt_scene_prepare(s, &fits, NULL);
 }
 
-/* ---- the NFF text of one primitive: its keyword at line 10, column 3 ---- */
+/* ---- the NFF text of one part: NFF_VIEW's 8 lines, then NFF_HEAD's f and a
+ * primitive's keyword at line 10, column 3, or a directive at line 9 ---- */
 
-#define NFF_HEAD                                                                                  \
-    "v\nfrom 0 0 -5\nat 0 0 0\nup 0 1 0\nangle 40\nhither 1\nresolution 8 8\nl 1 1 -1\n"         \
-    "f 1 0 0 1 0 0 0 0\n  "
+#define NFF_VIEW "v\nfrom 0 0 -5\nat 0 0 0\nup 0 1 0\nangle 40\nhither 1\nresolution 8 8\nl 1 1 -1\n"
+#define NFF_HEAD NFF_VIEW "f 1 0 0 1 0 0 0 0\n  "
+/* the geometry of the scenes of material and light features: a kind the build has */
+#if FXRT_SPHERES
+#define GEOMETRY "s"
+#define NFF_GEOMETRY "s 0 0 0 1\n"
+#else
+#define GEOMETRY "l"
+#define NFF_GEOMETRY "p 3\n0 0 0\n1 0 0\n0 1 0\n"
+#endif
 
 static fxrt_status load_nff(const char *text, fxrt_nff_info *info)
 {
@@ -114,10 +154,16 @@ static fxrt_status load_nff(const char *text, fxrt_nff_info *info)
     return fxrt_nff_load_buffer(text, strlen(text), &options, &arrays, &scene, info);
 }
 
-/* One kind: the hand-made scene with it alone and its NFF text (NULL for the
- * plane, which NFF has none of) are refused when `in` is 0, accepted when 1. */
-static void check_kind(const char *name, int in, const char *kinds, uint8_t part, const char *nff,
-                       const char *switch_name)
+/* Where the NFF reader must stop for a part left out */
+typedef struct nff_case {
+    const char *text; /* NULL for the parts NFF has no words for */
+    uint32_t line, column;
+} nff_case;
+
+/* One part: the hand-made scene with it (`kinds`) and its NFF text are refused
+ * when `in` is 0, at `part` `index`, accepted when 1. */
+static void check_kind(const char *name, int in, const char *kinds, uint8_t part, uint32_t index,
+                       nff_case nff, const char *switch_name)
 {
     char what[160];
     fxrt_scene s;
@@ -127,16 +173,14 @@ static void check_kind(const char *name, int in, const char *kinds, uint8_t part
     status = fxrt_scene_check(&s, &fault);
     sprintf(what, "%s (%s %d): fxrt_scene_check says '%s', part %s %u", name, switch_name, in,
             fxrt_status_text(status), fxrt_scene_part_name(fault.part), (unsigned)fault.index);
-    expect(in ? status == FXRT_OK : status == FXRT_ERR_FEATURE && fault.part == part && fault.index == 0,
+    expect(in ? status == FXRT_OK : status == FXRT_ERR_FEATURE && fault.part == part && fault.index == index,
            what);
     status = prepare(&s);
     sprintf(what, "%s (%s %d): fxrt_scene_prepare says '%s'", name, switch_name, in, fxrt_status_text(status));
     expect(status == (in ? FXRT_OK : FXRT_ERR_FEATURE), what);
-    if (nff) {
+    if (nff.text) {
         static fxrt_nff_info info;
-        char text[400];
-        sprintf(text, "%s%s", NFF_HEAD, nff);
-        status = load_nff(text, &info);
+        status = load_nff(nff.text, &info);
         sprintf(what, "%s (%s %d): the NFF reader says '%s' at %u:%u: %.90s", name, switch_name, in,
                 fxrt_status_text(status), (unsigned)info.error.line, (unsigned)info.error.column,
                 info.error.message);
@@ -146,9 +190,9 @@ static void check_kind(const char *name, int in, const char *kinds, uint8_t part
             char says[64];
             sprintf(says, "(%s 0)", switch_name);
             expect(status == FXRT_ERR_FEATURE && info.error.status == status &&
-                       info.error.problem == FXRT_NFF_PROBLEM_NONE && info.error.line == 10 &&
-                       info.error.column == 3 && strstr(info.error.message, says) &&
-                       strstr(info.error.message, " are left out of this build "),
+                       info.error.problem == FXRT_NFF_PROBLEM_NONE && info.error.line == nff.line &&
+                       info.error.column == nff.column && strstr(info.error.message, says) &&
+                       strstr(info.error.message, " left out of this build "),
                    what);
         }
     }
@@ -182,13 +226,28 @@ static void check_bvh(void)
 
 static int check(void)
 {
-    check_kind("a sphere", FXRT_SPHERES, "s", FXRT_PART_SPHERE, "s 0 0 0 1\n", "FXRT_SPHERES");
-    check_kind("a plane", FXRT_PLANES, "l", FXRT_PART_PLANE, NULL, "FXRT_PLANES");
-    check_kind("a polygon", FXRT_POLYGONS, "p", FXRT_PART_POLYGON, "p 3\n0 0 0\n1 0 0\n0 1 0\n",
-               "FXRT_POLYGONS");
-    check_kind("a patch", FXRT_PATCHES, "t", FXRT_PART_PATCH,
-               "pp 3\n0 0 0 0 0 -1\n1 0 0 0 0 -1\n0 1 0 0 0 -1\n", "FXRT_PATCHES");
-    check_kind("a cone", FXRT_CONES, "c", FXRT_PART_CONE, "c\n0 0 0 1\n0 1 0 0.5\n", "FXRT_CONES");
+    static const nff_case none = {NULL, 0, 0};
+    static const nff_case sphere = {NFF_HEAD "s 0 0 0 1\n", 10, 3};
+    static const nff_case polygon = {NFF_HEAD "p 3\n0 0 0\n1 0 0\n0 1 0\n", 10, 3};
+    static const nff_case patch = {NFF_HEAD "pp 3\n0 0 0 0 0 -1\n1 0 0 0 0 -1\n0 1 0 0 0 -1\n", 10, 3};
+    static const nff_case cone = {NFF_HEAD "c\n0 0 0 1\n0 1 0 0.5\n", 10, 3};
+    /* the directive's word: abbe at column 7, sphere and rect at 13 */
+    static const nff_case abbe = {NFF_VIEW "#fxrt abbe 20\nf 1 1 1 0.5 0.2 10 0.8 1.5\n" NFF_GEOMETRY, 9, 7};
+    static const nff_case ball = {NFF_VIEW "#fxrt light sphere 0.5 2\nl 2 2 -2\nf 1 0 0 1 0 0 0 0\n" NFF_GEOMETRY,
+                                  9, 13};
+    static const nff_case rect = {
+        NFF_VIEW "#fxrt light rect 1 0 0 0 1 0 2\nl 2 2 -2\nf 1 0 0 1 0 0 0 0\n" NFF_GEOMETRY, 9, 13};
+    check_kind("a sphere", FXRT_SPHERES, "s", FXRT_PART_SPHERE, 0, sphere, "FXRT_SPHERES");
+    check_kind("a plane", FXRT_PLANES, "l", FXRT_PART_PLANE, 0, none, "FXRT_PLANES");
+    check_kind("a polygon", FXRT_POLYGONS, "p", FXRT_PART_POLYGON, 0, polygon, "FXRT_POLYGONS");
+    check_kind("a patch", FXRT_PATCHES, "t", FXRT_PART_PATCH, 0, patch, "FXRT_PATCHES");
+    check_kind("a cone", FXRT_CONES, "c", FXRT_PART_CONE, 0, cone, "FXRT_CONES");
+    /* NFF has no words for patterns or absorption */
+    check_kind("a checker pattern", FXRT_PATTERNS, GEOMETRY "k", FXRT_PART_MATERIAL, 0, none, "FXRT_PATTERNS");
+    check_kind("an absorption", FXRT_BEER_LAMBERT, GEOMETRY "a", FXRT_PART_MATERIAL, 1, none, "FXRT_BEER_LAMBERT");
+    check_kind("an Abbe number", FXRT_DISPERSION, GEOMETRY "d", FXRT_PART_MATERIAL, 1, abbe, "FXRT_DISPERSION");
+    check_kind("a sphere light", FXRT_AREA_LIGHTS, GEOMETRY "r", FXRT_PART_LIGHT, 1, ball, "FXRT_AREA_LIGHTS");
+    check_kind("a rect light", FXRT_AREA_LIGHTS, GEOMETRY "q", FXRT_PART_LIGHT, 1, rect, "FXRT_AREA_LIGHTS");
     check_bvh();
     expect(strcmp(fxrt_status_text(FXRT_ERR_FEATURE), "feature left out of this build") == 0,
            "the status's text");
