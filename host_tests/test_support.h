@@ -200,6 +200,28 @@ struct BuiltinScene {
     }
 };
 
+// Calls each(l, what) for every built-in scene seen through every camera kind
+// (BuiltinScene::use_camera) with every sampling mode, at width x height pixels:
+// l is the scene loaded afresh with those options, what names the three for
+// messages.  Stops at the first fatal failure, as a loop with ASSERTs would.
+template <class F> void for_each_builtin_view(uint32_t width, uint32_t height, F each)
+{
+    for (uint32_t i = 0; fxrt_builtin_at(i); i++)
+        for (uint8_t camera = FXRT_CAMERA_PINHOLE; camera <= FXRT_CAMERA_CYLINDER; camera++)
+            for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
+                const fxrt_builtin *b = fxrt_builtin_at(i);
+                BuiltinScene l(b);
+                l.use_camera(camera);
+                l.options.width = width;
+                l.options.height = height;
+                l.options.sampling = sampling;
+                each(l, std::string(b->name) + " camera " + std::to_string(camera) + " sampling " +
+                            std::to_string(sampling));
+                if (::testing::Test::HasFatalFailure())
+                    return;
+            }
+}
+
 // The rows of a render, kept in memory: `rows` counts them; the sink refuses the
 // row `fail_at` (the render stops there with FXRT_ERR_OUTPUT).
 struct Image {

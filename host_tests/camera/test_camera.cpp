@@ -17,28 +17,18 @@
 
 TEST(Render, EveryBuiltinCameraAndSampling)
 {
-    for (uint32_t i = 0; fxrt_builtin_at(i); i++) {
-        const fxrt_builtin *b = fxrt_builtin_at(i);
-        for (uint8_t camera = FXRT_CAMERA_PINHOLE; camera <= FXRT_CAMERA_CYLINDER; camera++)
-            for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
-                BuiltinScene l(b);
-                l.use_camera(camera);
-                l.options.width = 24;
-                l.options.height = 18;
-                l.options.sampling = sampling;
-                Image a, again;
-                fxrt_stats stats = {};
-                ASSERT_EQ(render(l.scene, l.options, &a, &stats), FXRT_OK)
-                    << b->name << " camera " << int(camera) << " sampling " << int(sampling);
-                ASSERT_EQ(a.rows, 18u);
-                ASSERT_EQ(render(l.scene, l.options, &again), FXRT_OK);
-                EXPECT_EQ(a.rgb, again.rgb) << "a render is repeatable";
-                EXPECT_GT(stats.primary_rays, 0u);
-                EXPECT_LE(stats.primary_hits, stats.primary_rays);
-                EXPECT_LE(stats.shadow_hits, stats.shadow_rays);
-                EXPECT_LE(stats.secondary_hits, stats.reflected_rays + stats.refracted_rays);
-            }
-    }
+    for_each_builtin_view(24, 18, [](BuiltinScene &l, const std::string &what) {
+        Image a, again;
+        fxrt_stats stats = {};
+        ASSERT_EQ(render(l.scene, l.options, &a, &stats), FXRT_OK) << what;
+        ASSERT_EQ(a.rows, 18u);
+        ASSERT_EQ(render(l.scene, l.options, &again), FXRT_OK);
+        EXPECT_EQ(a.rgb, again.rgb) << "a render is repeatable";
+        EXPECT_GT(stats.primary_rays, 0u);
+        EXPECT_LE(stats.primary_hits, stats.primary_rays);
+        EXPECT_LE(stats.shadow_hits, stats.shadow_rays);
+        EXPECT_LE(stats.secondary_hits, stats.reflected_rays + stats.refracted_rays);
+    });
 }
 
 // sample_offset, where the centre ray crosses its pixel, from 0 (the pixel's

@@ -92,41 +92,30 @@ bool same_record(const fxrt_ray_record &a, const fxrt_ray_record &b)
 TEST(RayTree, PixelIsTheRenderedPixel)
 {
     long pixels = 0, rays = 0;
-    for (uint32_t i = 0; fxrt_builtin_at(i); i++) {
-        const fxrt_builtin *b = fxrt_builtin_at(i);
-        for (uint8_t camera = FXRT_CAMERA_PINHOLE; camera <= FXRT_CAMERA_CYLINDER; camera++)
-            for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++) {
-                BuiltinScene l(b);
-                l.use_camera(camera);
-                l.options.width = 20;
-                l.options.height = 15;
-                l.options.sampling = sampling;
-                l.options.grid = 3;
-                std::vector<uint8_t> image = render_rgb(l.scene, l.options);
-                Tree t;
-                for (uint32_t y = 0; y < 15; y += 2)
-                    for (uint32_t x = 0; x < 20; x += 3) {
-                        std::string where = std::string(b->name) + " camera " + std::to_string(camera) +
-                                            " sampling " + std::to_string(sampling) + " pixel " +
-                                            std::to_string(x) + "," + std::to_string(y);
-                        ASSERT_EQ(t.trace(l.scene, l.options, x, y), FXRT_OK) << where;
-                        uint8_t rgb[3];
-                        fxrt_encode_rgb(t.color, l.options.srgb, rgb);
-                        ASSERT_EQ(0, std::memcmp(rgb, &image[3 * (y * 20 + x)], 3)) << where;
-                        check_shape(l.scene, t, where);
-                        if (sampling == FXRT_SAMPLING_CENTER) {
-                            // one eye ray: its records' colours are the pixel's, bit for bit
-                            std::vector<fx_vec3> sums = sample_sums(t);
-                            fx_vec3 sum = sums.empty() ? fx_vec3_make(0, 0, 0) : sums[0];
-                            ASSERT_EQ(sum.x, t.color.x) << where;
-                            ASSERT_EQ(sum.y, t.color.y) << where;
-                            ASSERT_EQ(sum.z, t.color.z) << where;
-                        }
-                        pixels++;
-                        rays += t.tree.count;
-                    }
+    for_each_builtin_view(20, 15, [&](BuiltinScene &l, const std::string &what) {
+        l.options.grid = 3;
+        std::vector<uint8_t> image = render_rgb(l.scene, l.options);
+        Tree t;
+        for (uint32_t y = 0; y < 15; y += 2)
+            for (uint32_t x = 0; x < 20; x += 3) {
+                std::string where = what + " pixel " + std::to_string(x) + "," + std::to_string(y);
+                ASSERT_EQ(t.trace(l.scene, l.options, x, y), FXRT_OK) << where;
+                uint8_t rgb[3];
+                fxrt_encode_rgb(t.color, l.options.srgb, rgb);
+                ASSERT_EQ(0, std::memcmp(rgb, &image[3 * (y * 20 + x)], 3)) << where;
+                check_shape(l.scene, t, where);
+                if (l.options.sampling == FXRT_SAMPLING_CENTER) {
+                    // one eye ray: its records' colours are the pixel's, bit for bit
+                    std::vector<fx_vec3> sums = sample_sums(t);
+                    fx_vec3 sum = sums.empty() ? fx_vec3_make(0, 0, 0) : sums[0];
+                    ASSERT_EQ(sum.x, t.color.x) << where;
+                    ASSERT_EQ(sum.y, t.color.y) << where;
+                    ASSERT_EQ(sum.z, t.color.z) << where;
+                }
+                pixels++;
+                rays += t.tree.count;
             }
-    }
+    });
     EXPECT_GT(rays, 3 * pixels) << "trees with more than an eye ray each";
 }
 
