@@ -135,9 +135,11 @@ run_unit_tests() {
     echo "== host tests"
     for cfg in "$@"; do gtest "$cfg"; done
 }
-image_tests() {
-    echo "== the programs, as a user runs them (images read with OpenImageIO)"
+build_image_tests() {
     check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
+}
+run_image_tests() {
+    echo "== the programs, as a user runs them (images read with OpenImageIO)"
     gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
 }
 
@@ -145,7 +147,8 @@ if [ $quick = 1 ]; then
     echo "== build"
     build_unit_tests "$@"
     run_unit_tests "$@"
-    image_tests
+    build_image_tests
+    run_image_tests
     summary
     exit
 fi
@@ -158,7 +161,7 @@ fi
 # Lane B's lines come after lane A's; the counts are the sum of both.
 echo "== build"
 check "build: host libraries (fixed, float, double)" make --no-print-directory -j"$jobs" libs
-check "build: fxrt, fxrt-float, fxrt-double and the image tests" make --no-print-directory -j"$jobs" image-tests
+build_image_tests
 
 host_lane() {
     check "check: make help names every target; make builds the four programs" scripts/check_make_help.sh
@@ -194,8 +197,7 @@ host_lane() {
 }
 
 target_lane() {
-    echo "== the programs, as a user runs them (images read with OpenImageIO)"
-    gtest_binary "image tests" "$B/image-tests/fxrt_image_tests" "$B/image-tests/results.xml"
+    run_image_tests
     check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
     check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
     check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
