@@ -34,8 +34,11 @@
 #   make cross           the library for Cortex-M0, M3, M4F and RV32, -Werror, and
 #                        the check that the M0's fixed build has no float or heap
 #   make cross-objects   the library's objects for those CPUs, without the check
-#   make boards          the board demo for every QEMU board (ports/), fixed and
-#                        float; make board-programs is the same
+#   make tiny            build/fxrt-tiny: the renderer built with the tiny profile
+#                        (include/fxrt/profiles/tiny.h)
+#   make boards          the board demo for every QEMU board (ports/), fixed,
+#                        float and tiny (demo-tiny: the tiny profile); make
+#                        board-programs is the same
 #   make board-test      every board renders the test scenes as the desktop does
 #   make board-run-BOARD PROGRAM=demo-fixed ARGS="--builtin card": one board
 #                        program (build/board/BOARD/PROGRAM.elf) on BOARD
@@ -79,7 +82,7 @@ HOST_OPT := -O2
 SPD_DIR := $(or $(FXRT_SPD_DIR),../shared/spd)
 DEPFLAGS = -MMD -MP
 
-.PHONY: amalgamation check print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
+.PHONY: tiny amalgamation check print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -94,6 +97,10 @@ help:
 NUMBER_fixed := -DFXRT_NUMBER=0
 NUMBER_float := -DFXRT_NUMBER=1
 NUMBER_double := -DFXRT_NUMBER=2
+# The tiny profile (include/fxrt/profiles/tiny.h): the fixed build with its parts
+# only, for build/fxrt-tiny and the boards' demo-tiny.
+PROFILE_tiny := -DFXRT_CONFIG_FILE='"fxrt/profiles/tiny.h"'
+NUMBER_tiny := $(NUMBER_fixed) $(PROFILE_tiny)
 
 LIB_fixed := $(B)/libfxrt.a
 LIB_float := $(B)/libfxrt-float.a
@@ -106,6 +113,10 @@ SCENES_double := $(B)/libfxrt_scenes-double.a
 TOOL_fixed := $(B)/fxrt
 TOOL_float := $(B)/fxrt-float
 TOOL_double := $(B)/fxrt-double
+
+LIB_tiny := $(B)/libfxrt-tiny.a
+SCENES_tiny := $(B)/libfxrt_scenes-tiny.a
+TOOL_tiny := $(B)/fxrt-tiny
 
 define HOST_LIB
 $(B)/lib-$(1)/%.o: %.c
@@ -120,7 +131,9 @@ $(SCENES_$(1)): $(SCENE_SRCS:%.c=$(B)/lib-$(1)/%.o)
 $(TOOL_$(1)): $(TOOL_SRCS:%.c=$(B)/lib-$(1)/%.o) $(SCENES_$(1)) $(LIB_$(1))
 	$(CC) $(HOST_OPT) $$^ -o $$@ -pthread -lm
 endef
-$(foreach t,fixed float double,$(eval $(call HOST_LIB,$(t))))
+$(foreach t,fixed float double tiny,$(eval $(call HOST_LIB,$(t))))
+# make tiny: the renderer in the tiny profile
+tiny: $(TOOL_tiny)
 
 NFF2C := $(B)/nff2c
 $(NFF2C): $(NFF2C_SRCS:%.c=$(B)/lib-fixed/%.o) $(SCENES_fixed) $(LIB_fixed)
@@ -149,7 +162,7 @@ $(B)/cross/$(1)-$(2)/%.o: %.c
 		-Iinclude -Isrc -c $$< -o $$@
 CROSS_OBJS += $(LIB_SRCS:%.c=$(B)/cross/$(1)-$(2)/%.o) $(SCENE_SRCS:%.c=$(B)/cross/$(1)-$(2)/%.o)
 endef
-$(foreach c,$(CROSS_CPUS),$(foreach t,fixed float,$(eval $(call CROSS_BUILD,$(c),$(t)))))
+$(foreach c,$(CROSS_CPUS),$(foreach t,fixed float tiny,$(eval $(call CROSS_BUILD,$(c),$(t)))))
 
 cross-objects: $(CROSS_OBJS)
 
@@ -178,6 +191,8 @@ BOARD_ELFS += $(B)/board/$(1)/$(2).elf
 endef
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-fixed,ports/demo.c,fixed,)))
 $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-float,ports/demo.c,float,)))
+# The demo in the tiny profile, on library objects built with it.
+$(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),demo-tiny,ports/demo.c,tiny,)))
 # The demo with an SPD scene from flash: nff2c's tables of BOARD_NFF_SCENE, with
 # its BVH (when the SPD files are there).
 BOARD_NFF_SCENE := balls_2
@@ -207,7 +222,7 @@ board-run-%:
 	@$(call BOARD_RUN,$*) $(B)/board/$*/$(PROGRAM).elf -append "$(ARGS)" </dev/null
 
 # Every board renders the test scenes; the files must equal the desktop's.
-board-test: boards $(TOOL_fixed)
+board-test: boards $(TOOL_fixed) $(TOOL_tiny)
 	@SPD_DIR=$(SPD_DIR) BOARD_NFF_SCENE=$(BOARD_NFF_SCENE) scripts/board_test.sh $(BOARDS)
 
 # Instructions per call of each kernel on each board (exact under -icount).

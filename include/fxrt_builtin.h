@@ -52,6 +52,7 @@ extern const fxrt_builtin fxrt_builtin_card;
 extern const fxrt_builtin fxrt_builtin_gallery;
 extern const fxrt_builtin fxrt_builtin_soft;
 extern const fxrt_builtin fxrt_builtin_prism;
+extern const fxrt_builtin fxrt_builtin_tiny;
 
 #ifdef __cplusplus
 }

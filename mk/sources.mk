@@ -46,7 +46,8 @@ SCENE_SRCS := \
 	scenes/card.c \
 	scenes/gallery.c \
 	scenes/soft.c \
-	scenes/prism.c
+	scenes/prism.c \
+	scenes/tiny.c
 
 # The desktop programs (pthreads and stdio are fine here, not in the library).
 TOOL_SRCS := tools/fxrt.c tools/fxrt_args.c tools/bands.c tools/cli.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c tools/ray_tree_out.c

@@ -6,7 +6,7 @@
 #include "fxrt_builtin.h"
 
 static const fxrt_builtin *const all[] = {&fxrt_builtin_whitted, &fxrt_builtin_card, &fxrt_builtin_gallery,
-                                          &fxrt_builtin_soft, &fxrt_builtin_prism};
+                                          &fxrt_builtin_soft, &fxrt_builtin_prism, &fxrt_builtin_tiny};
 
 const fxrt_builtin *fxrt_builtin_at(uint32_t i)
 {
