@@ -4,9 +4,12 @@
 # Renders the test scenes on each QEMU board (fixed build) and compares the files
 # byte for byte with the desktop fixed build of the same scene, size and options.
 # One line per board and case; a difference names the board and the first pixel
-# that differs.  A case is "SCENE WxH SAMPLING [X,Y]": SAMPLING is given to both
-# as --sampling (center, corners, grid:N), or `default` for none, the scene's own
-# (grid 4 for soft).  Usage: board_test.sh [--one BOARD CASE | --cases] BOARD...
+# that differs.  A case is "SCENE WxH SAMPLING [X,Y|tiny]": SAMPLING is given to
+# both as --sampling (center, corners, grid:N), or `default` for none, the scene's
+# own (grid 4 for soft); `tiny` renders with the programs of the tiny profile
+# (include/fxrt/profiles/tiny.h: demo-tiny on the board, build/fxrt-tiny on the
+# desktop), whose file must also equal the full desktop build's.
+# Usage: board_test.sh [--one BOARD CASE | --cases] BOARD...
 # The SPD scene's cases, without the SPD files: --one exits 77 (skipped, as
 # run_tests.sh counts it), the run of every case says so and goes on.
 set -u
@@ -20,6 +23,9 @@ cases=("card 32x32 center" "card 32x32 corners" "whitted 160x120 center" "whitte
 # path, so the same bytes on every board.  Small, as each pixel traces 4 or 16 eye
 # rays (these three add about 15 s to the four boards: 5.6 s of it the micro:bit).
 cases+=("soft 40x30 grid:2" "prism 48x36 grid:2" "soft 20x15 default")
+# The scene `tiny` with the full programs and with the tiny profile's: the same
+# bytes from both builds on every board.
+cases+=("tiny 64x48 center" "tiny 64x48 center tiny")
 # An SPD scene from flash (the demo-nff program: nff2c's tables), when the SPD
 # files are there; the desktop renders the NFF file itself.
 spd_dir=${SPD_DIR:-${FXRT_SPD_DIR:-../shared/spd}}
@@ -72,12 +78,17 @@ run_tree_case() { # board scene size sampling pixel: 0 when the board prints the
     echo "$board: $name: the same $(($(tree_lines "$desk" | wc -l) - 1)) rays as the desktop's, line for line"
 }
 
-run_case() { # board scene size sampling [pixel]: 0 when the board's file equals the desktop's
-    [ $# -ge 5 ] && [ -n "$5" ] && { run_tree_case "$@"; return; }
-    local board=$1 scene=$2 size=$3 sampling=$4
-    local name="$scene-$size-$sampling" desk="$out/desktop-$2-$3-$4.ppm" mine="$out/$board-$2-$3-$4.ppm"
+run_case() { # board scene size sampling [pixel|tiny]: 0 when the board's file equals the desktop's
+    [ $# -ge 5 ] && [ -n "$5" ] && [ "$5" != tiny ] && { run_tree_case "$@"; return; }
+    local board=$1 scene=$2 size=$3 sampling=$4 profile=${5:-}
+    local name="$scene-$size-$sampling${profile:+-$profile}" desk="$out/desktop-$2-$3-$4${profile:+-$profile}.ppm"
+    local mine="$out/$board-$2-$3-$4${profile:+-$profile}.ppm" desktop=build/fxrt
     local program=demo-fixed source=(--builtin "$scene") sampling_args=(--sampling "$sampling")
     [ "$sampling" = default ] && sampling_args=()
+    if [ "$profile" = tiny ]; then
+        program=demo-tiny desktop=build/fxrt-tiny
+        build/fxrt "${source[@]}" --size "$size" "${sampling_args[@]}" -o "$desk.full" || return 1
+    fi
     if [ "$scene" = "$nff_scene" ]; then
         program=demo-nff-fixed source=("$spd_dir/$scene.nff")
         if [ ! -f "$spd_dir/$scene.nff" ]; then
@@ -85,7 +96,10 @@ run_case() { # board scene size sampling [pixel]: 0 when the board's file equals
         fi
     fi
     # rendered each time: a reference kept from an earlier build would test that one
-    build/fxrt "${source[@]}" --size "$size" "${sampling_args[@]}" -o "$desk" || return 1
+    "$desktop" "${source[@]}" --size "$size" "${sampling_args[@]}" -o "$desk" || return 1
+    if [ "$profile" = tiny ] && ! cmp -s "$desk.full" "$desk"; then
+        echo "$board: $name: build/fxrt-tiny differs from build/fxrt at $(first_difference "$desk.full" "$desk")"; return 1
+    fi
     rm -f "$mine"
     if ! make --no-print-directory -s board-run-"$board" PROGRAM=$program \
             ARGS="--builtin $scene --size $size ${sampling_args[*]} -o $mine" >"$out/$board-$name.log" 2>&1; then

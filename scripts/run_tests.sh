@@ -223,7 +223,8 @@ target_lane() {
     check "fuzz: scenes render the same with and without the BVH (100,000 runs)" scripts/fuzz.sh --check 100000 render
 
     echo "== boards (QEMU): the same bits as the desktop"
-    check "build: board programs, fixed and float (M0, M3, M4F, RV32)" make --no-print-directory -j"$jobs" boards
+    check "build: board programs, fixed, float and tiny (M0, M3, M4F, RV32), build/fxrt-tiny" \
+        make --no-print-directory -j"$jobs" boards tiny
     local board c cases
     for board in $(make --no-print-directory -s print-boards); do
         check "board: $board kernel digests equal the host's" scripts/board_digest.sh "$board"
