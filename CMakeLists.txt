@@ -9,6 +9,8 @@
 # Cache options:
 #   FXRT_NUMBER               fixed (default), float or double
 #   FXRT_CONFIG_FILE          a header of fxrt options (include/fxrt_options.h)
+#   FXRT_PROFILE              tiny or full: the header include/fxrt/profiles/NAME.h
+#                             instead (docs/OPTIONS.md "Profiles"); empty: none
 #   FXRT_WARNINGS_AS_ERRORS   -Werror on fxrt's own targets (ON at top level)
 cmake_minimum_required(VERSION 3.16)
 
@@ -36,6 +38,8 @@ endif()
 set(FXRT_NUMBER fixed CACHE STRING "fxrt's number type: fixed, float or double")
 set_property(CACHE FXRT_NUMBER PROPERTY STRINGS fixed float double)
 set(FXRT_CONFIG_FILE "" CACHE FILEPATH "A header of fxrt options, or empty for the defaults")
+set(FXRT_PROFILE "" CACHE STRING "fxrt's profile: tiny, full, or empty for none")
+set_property(CACHE FXRT_PROFILE PROPERTY STRINGS "" tiny full)
 option(FXRT_WARNINGS_AS_ERRORS "Warnings as errors on fxrt's targets" ${fxrt_top_level})
 
 include(GNUInstallDirs)

@@ -48,6 +48,19 @@ if(FXRT_CONFIG_FILE)
     target_compile_definitions(fxrt PUBLIC "FXRT_CONFIG_FILE=\"${fxrt_config_name}\"")
     target_include_directories(fxrt PUBLIC $<BUILD_INTERFACE:${fxrt_config_dir}>)
 endif()
+# A profile is a configuration header of fxrt's own, found on the public include
+# path (include/fxrt/profiles/, installed with the other headers).  A header of
+# the user's that wants a profile as its base includes it at its end.
+if(NOT FXRT_PROFILE STREQUAL "")
+    if(NOT EXISTS "${fxrt_root}/include/fxrt/profiles/${FXRT_PROFILE}.h")
+        message(FATAL_ERROR "FXRT_PROFILE is tiny, full or empty, not '${FXRT_PROFILE}'")
+    endif()
+    if(FXRT_CONFIG_FILE)
+        message(FATAL_ERROR "FXRT_PROFILE and FXRT_CONFIG_FILE together: set one; the header of "
+                            "FXRT_CONFIG_FILE can #include \"fxrt/profiles/${FXRT_PROFILE}.h\" at its end")
+    endif()
+    target_compile_definitions(fxrt PUBLIC "FXRT_CONFIG_FILE=\"fxrt/profiles/${FXRT_PROFILE}.h\"")
+endif()
 # The float and double builds call the C library's sqrt, exp and the like.
 if(NOT FXRT_NUMBER STREQUAL fixed)
     find_library(FXRT_LIBM m)

@@ -12,3 +12,4 @@
     {"--builtin whitted --size 96x72 --gamma", UINT64_C(0x9FFF6BD535056E51)},
     {"--builtin soft --size 80x60", UINT64_C(0x8EE2B6660D0BE451)},
     {"--builtin prism --size 80x60", UINT64_C(0xDB2457DC12001AEB)},
+    {"--builtin tiny", UINT64_C(0x0430D0031C750C62)},

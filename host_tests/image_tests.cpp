@@ -334,6 +334,7 @@ TEST(Golden, PixelHashesOfTheFixedBuild)
         "--builtin whitted --size 96x72 --gamma",
         "--builtin soft --size 80x60",
         "--builtin prism --size 80x60",
+        "--builtin tiny",
     };
     std::string now;
     std::map<std::string, uint64_t> measured;

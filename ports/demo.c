@@ -4,7 +4,7 @@
  * a time through semihosting to a file on the host, with no frame buffer.
  *
  * Arguments come from qemu's -append:
- *     [--builtin whitted|card|gallery|soft|prism|NFF] [--size WxH]
+ *     [--builtin whitted|card|gallery|soft|prism|tiny|NFF] [--size WxH]
  *     [--sampling center|corners|grid:N] [--depth N] [--ray-tree X,Y] [-o FILE]
  * (defaults: whitted; the scene's own size, sampling (grid N included) and
  * depth; fxrt-board.ppm).  grid:N is N x N stratified rays per pixel, N 1..16,

@@ -64,6 +64,18 @@ part_subdirectory() {
     configure_build "$consumer" "$tmp/sub/build" || { fail "subdirectory: the consumer does not build"; return; }
     "$tmp/sub/build/card" "$tmp/sub/card.ppm" || fail "subdirectory: card failed"
     compare "add_subdirectory" "$tmp/sub/card.ppm" "$tmp/ref.ppm"
+    # FXRT_PROFILE=tiny: the library and card.c both get the profile's header
+    # (the card is within the tiny profile: spheres, lights on spheres, depth 3)
+    configure_build "$consumer" "$tmp/sub/tiny" -DFXRT_PROFILE=tiny -DCMAKE_EXPORT_COMPILE_COMMANDS=ON ||
+        { fail "subdirectory: the consumer does not build with FXRT_PROFILE=tiny"; return; }
+    grep -F "$consumer/card.c" "$tmp/sub/tiny/compile_commands.json" >/dev/null &&
+        grep -B2 -F "$consumer/card.c" "$tmp/sub/tiny/compile_commands.json" | grep -q 'fxrt/profiles/tiny\.h' ||
+        fail "subdirectory: card.c is not compiled with FXRT_PROFILE=tiny's header"
+    "$tmp/sub/tiny/card" "$tmp/sub/card-tiny.ppm" || fail "subdirectory: card (tiny profile) failed"
+    compare "add_subdirectory, FXRT_PROFILE=tiny" "$tmp/sub/card-tiny.ppm" "$tmp/ref.ppm"
+    if cmake -S "$consumer" -B "$tmp/sub/bad" -DFXRT_DIR="$root" -DFXRT_PROFILE=huge >/dev/null 2>&1; then
+        fail "subdirectory: FXRT_PROFILE=huge was accepted"
+    fi
 }
 
 part_install() {
@@ -71,7 +83,7 @@ part_install() {
     configure_build "$root" "$tmp/fxrt-build" || { fail "install: fxrt does not build"; return; }
     quiet cmake --install "$tmp/fxrt-build" --prefix "$tmp/prefix" || { fail "install: cmake --install failed"; return; }
     local f
-    for f in bin/fxrt bin/nff2c include/fxrt.h include/fxrt_builtin.h lib/libfxrt.a lib/libfxrt_scenes.a \
+    for f in bin/fxrt bin/nff2c include/fxrt.h include/fxrt_builtin.h include/fxrt/profiles/tiny.h lib/libfxrt.a lib/libfxrt_scenes.a \
         lib/cmake/fxrt/fxrtConfig.cmake lib/cmake/fxrt/fxrtConfigVersion.cmake lib/cmake/fxrt/fxrtTargets.cmake; do
         [ -e "$tmp/prefix/$f" ] || [ -e "$tmp/prefix/${f/lib\//lib64/}" ] || fail "install: no $f in the prefix"
     done
@@ -118,19 +130,63 @@ part_cross() {
 }
 
 # The defaults of zephyr/Kconfig as CMake's CONFIG_ variables (bool y: "y",
-# int: the number, a choice's default: "y"), and CONFIG_FXRT itself.
-kconfig_defaults() {
-    awk '/^config /{sym=$2} /^choice/{sym=""}
-        /^\tdefault /{ if (sym == "") print "set(CONFIG_" $2 " y)";
-                       else if ($2 == "y") print "set(CONFIG_" sym " y)";
-                       else if ($2 != "n") print "set(CONFIG_" sym " " $2 ")" }
+# int: the number, a choice's default: "y"), and CONFIG_FXRT itself.  With a
+# profile (tiny): that choice of FXRT_PROFILE, and each symbol's first default
+# whose condition is none or "if FXRT_PROFILE_TINY", as Kconfig takes it.
+kconfig_defaults() { # [profile]
+    awk -v p="${1:-}" '/^config /{sym=$2; done=0} /^choice/{sym=""; done=0}
+        /^\tdefault /{ if ($3 == "if" && $4 != "FXRT_PROFILE_" toupper(p)) next
+                       if (done) next; done = 1; v = $2
+                       if (sym == "" && p != "" && v ~ /^FXRT_PROFILE_/) v = "FXRT_PROFILE_" toupper(p)
+                       if (sym == "") print "set(CONFIG_" v " y)";
+                       else if (v == "y") print "set(CONFIG_" sym " y)";
+                       else if (v != "n") print "set(CONFIG_" sym " " v ")" }
         /^endchoice/{sym=""}' zephyr/Kconfig
     echo "set(CONFIG_FXRT y)"
 }
 
-# fxrt_options.h's default of an option (its #define under #if !defined)
-option_default() {
-    sed -n "/^#if !defined($1)\$/{n;s/^#define $1 \\(.*\\)\$/\\1/p}" include/fxrt_options.h
+# fxrt_options.h's default of an option (its #define under #if !defined), or
+# the value a profile's header gives it when it gives one
+option_default() { # option [profile]
+    local v=""
+    [ -z "${2:-}" ] || v=$(sed -n "/^#ifndef $1\$/{n;s/^#define $1 \\(.*\\)\$/\\1/p}" "include/fxrt/profiles/$2.h")
+    [ -n "$v" ] || v=$(sed -n "/^#if !defined($1)\$/{n;s/^#define $1 \\(.*\\)\$/\\1/p}" include/fxrt_options.h)
+    echo "$v"
+}
+
+# zephyr/CMakeLists.txt read with stand-ins of zephyr_*, Kconfig's defaults (of
+# the profile, when one is named) as its CONFIG_ variables
+zephyr_stand_in() { # profile or ""
+    local profile=$1 f o
+    rm -f "$tmp/zephyr.args"
+    {
+        kconfig_defaults "$profile"
+        for f in zephyr_library zephyr_library_sources zephyr_include_directories \
+            zephyr_library_include_directories zephyr_compile_definitions; do
+            printf 'function(%s)\n    foreach(a IN LISTS ARGN)\n' "$f"
+            printf '        file(APPEND "%s" "%s ${a}\\n")\n    endforeach()\n' "$tmp/zephyr.args" "$f"
+            printf '    file(APPEND "%s" "")\nendfunction()\n' "$tmp/zephyr.args"
+        done
+        echo "include(\"$root/zephyr/CMakeLists.txt\")"
+    } >"$tmp/zephyr.cmake"
+    quiet cmake -P "$tmp/zephyr.cmake" || { fail "stand-ins: CMake fails on zephyr/CMakeLists.txt"; return 1; }
+    {
+        sed "s|^|zephyr_library_sources $root/|" <<<"$lib_srcs"
+        echo "zephyr_include_directories $root/include"
+        echo "zephyr_library_include_directories $root/src"
+        echo "zephyr_compile_definitions FXRT_NUMBER=0"
+        for o in FXRT_MAX_DEPTH FXRT_NFF_CHUNK FXRT_DISPERSION FXRT_RAY_TREE FXRT_STATS FXRT_SPHERES FXRT_PLANES \
+            FXRT_POLYGONS FXRT_PATCHES FXRT_CONES FXRT_BVH FXRT_PATTERNS FXRT_BEER_LAMBERT FXRT_AREA_LIGHTS; do
+            echo "zephyr_compile_definitions $o=$(option_default "$o" "$profile")"
+        done
+        [ -z "$profile" ] || echo "zephyr_compile_definitions FXRT_CONFIG_FILE=\"fxrt/profiles/$profile.h\""
+    } >"$tmp/zephyr.want"
+    if diff "$tmp/zephyr.want" "$tmp/zephyr.args" >"$tmp/log"; then
+        echo "ok: Zephyr${profile:+ ($profile profile)}: the library gets LIB_SRCS, include, src and ${profile:-fxrt_options.h}${profile:+.h}'s values"
+    else
+        cat "$tmp/log" >&2
+        fail "stand-ins: zephyr_* calls${profile:+ ($profile profile)} (< wanted, > got)"
+    fi
 }
 
 part_stand_ins() {
@@ -157,34 +213,9 @@ EOF
         fail "stand-ins: idf_component_register's arguments (< wanted, > got)"
     fi
 
-    # Zephyr: zephyr/CMakeLists.txt with Kconfig's defaults
-    {
-        kconfig_defaults
-        for f in zephyr_library zephyr_library_sources zephyr_include_directories \
-            zephyr_library_include_directories zephyr_compile_definitions; do
-            printf 'function(%s)\n    foreach(a IN LISTS ARGN)\n' "$f"
-            printf '        file(APPEND "%s" "%s ${a}\\n")\n    endforeach()\n' "$tmp/zephyr.args" "$f"
-            printf '    file(APPEND "%s" "")\nendfunction()\n' "$tmp/zephyr.args"
-        done
-        echo "include(\"$root/zephyr/CMakeLists.txt\")"
-    } >"$tmp/zephyr.cmake"
-    quiet cmake -P "$tmp/zephyr.cmake" || { fail "stand-ins: CMake fails on zephyr/CMakeLists.txt"; return; }
-    {
-        sed "s|^|zephyr_library_sources $root/|" <<<"$lib_srcs"
-        echo "zephyr_include_directories $root/include"
-        echo "zephyr_library_include_directories $root/src"
-        echo "zephyr_compile_definitions FXRT_NUMBER=0"
-        for o in FXRT_MAX_DEPTH FXRT_NFF_CHUNK FXRT_DISPERSION FXRT_RAY_TREE FXRT_STATS FXRT_SPHERES FXRT_PLANES \
-            FXRT_POLYGONS FXRT_PATCHES FXRT_CONES FXRT_BVH FXRT_PATTERNS FXRT_BEER_LAMBERT FXRT_AREA_LIGHTS; do
-            echo "zephyr_compile_definitions $o=$(option_default "$o")"
-        done
-    } >"$tmp/zephyr.want"
-    if diff "$tmp/zephyr.want" "$tmp/zephyr.args" >"$tmp/log"; then
-        echo "ok: Zephyr: the library gets LIB_SRCS, include, src and fxrt_options.h's defaults"
-    else
-        cat "$tmp/log" >&2
-        fail "stand-ins: zephyr_* calls (< wanted, > got)"
-    fi
+    # Zephyr: zephyr/CMakeLists.txt with Kconfig's defaults, and with the tiny profile's
+    zephyr_stand_in ""
+    zephyr_stand_in tiny
     # Kconfig's ranges are those fxrt_options.h's validation block allows
     local range kconfig_range
     for o in FXRT_MAX_DEPTH FXRT_NFF_CHUNK; do

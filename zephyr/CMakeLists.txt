@@ -3,7 +3,8 @@
 # fxrt as a Zephyr module (zephyr/module.yml): with CONFIG_FXRT, a library of
 # mk/sources.mk's LIB_SRCS, the public headers for everyone, src/ for the
 # library only, and zephyr/Kconfig's options as FXRT_* definitions for the
-# whole build, so the application and the library agree on them.
+# whole build, so the application and the library agree on them; with the tiny
+# profile also its header, for the options Kconfig does not list.
 if(CONFIG_FXRT)
     get_filename_component(fxrt_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
     include("${fxrt_root}/cmake/fxrt_sources.cmake")
@@ -30,5 +31,8 @@ if(CONFIG_FXRT)
             list(APPEND fxrt_definitions FXRT_${option}=0)
         endif()
     endforeach()
+    if(CONFIG_FXRT_PROFILE_TINY)
+        list(APPEND fxrt_definitions "FXRT_CONFIG_FILE=\"fxrt/profiles/tiny.h\"")
+    endif()
     zephyr_compile_definitions(${fxrt_definitions})
 endif()

@@ -516,6 +516,9 @@ TEST(SceneFeatures, BuiltIns)
         {&fxrt_builtin_prism, FXRT_FEATURE_SPHERE | FXRT_FEATURE_POLYGON | FXRT_FEATURE_TRANSMIT |
                                   FXRT_FEATURE_DISPERSION | FXRT_FEATURE_FRESNEL_EXACT | FXRT_FEATURE_CHECKER |
                                   FXRT_FEATURE_HIGHLIGHT | pinhole},
+        {&fxrt_builtin_tiny, FXRT_FEATURE_SPHERE | FXRT_FEATURE_PLANE | FXRT_FEATURE_CHECKER |
+                                 FXRT_FEATURE_FRESNEL_SCHLICK | FXRT_FEATURE_REFLECT | FXRT_FEATURE_TRANSMIT |
+                                 FXRT_FEATURE_HIGHLIGHT | pinhole},
     };
     uint32_t i = 0;
     for (const Expect &e : expect) {
