@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 the fxrt authors
-# make install PREFIX=/usr/local DESTDIR=: the public headers into include/, the
+# make install PREFIX=/usr/local DESTDIR=: the public headers into include/ (the
+# profiles into include/fxrt/profiles/, for -DFXRT_CONFIG_FILE='"fxrt/profiles/tiny.h"'), the
 # three libraries and the three scene archives into lib/, a pkg-config file for
 # each number type and one for the scenes into lib/pkgconfig/, the four programs
 # into bin/ and the man page fxrt(1) into share/man/man1/; nothing else.  It
@@ -15,6 +16,7 @@ INSTALL_ROOT = $(DESTDIR)$(PREFIX)
 FXRT_VERSION_TEXT := $(shell sed -n 's/^\#define FXRT_VERSION "\(.*\)"$$/\1/p' include/fxrt_version.h)
 
 INSTALL_HEADERS := $(sort $(wildcard include/*.h))
+INSTALL_PROFILES := $(sort $(wildcard include/fxrt/profiles/*.h))
 INSTALL_LIBS := $(LIB_fixed) $(LIB_float) $(LIB_double) $(SCENES_fixed) $(SCENES_float) $(SCENES_double)
 INSTALL_PROGRAMS := $(TOOL_fixed) $(TOOL_float) $(TOOL_double) $(NFF2C)
 MAN_PAGE := $(B)/man/fxrt.1
@@ -34,9 +36,10 @@ $(MAN_PAGE): docs/CLI.md scripts/cli_man.py include/fxrt_version.h
 	scripts/cli_man.py $(FXRT_VERSION_TEXT) docs/CLI.md >$@.tmp && mv $@.tmp $@
 
 install: $(INSTALL_LIBS) $(INSTALL_PROGRAMS) $(MAN_PAGE)
-	$(INSTALL) -d $(INSTALL_ROOT)/include $(PC_DIR) $(INSTALL_ROOT)/bin \
+	$(INSTALL) -d $(INSTALL_ROOT)/include/fxrt/profiles $(PC_DIR) $(INSTALL_ROOT)/bin \
 		$(INSTALL_ROOT)/share/man/man1
 	$(INSTALL) -m 644 $(INSTALL_HEADERS) $(INSTALL_ROOT)/include
+	$(INSTALL) -m 644 $(INSTALL_PROFILES) $(INSTALL_ROOT)/include/fxrt/profiles
 	$(INSTALL) -m 644 $(INSTALL_LIBS) $(INSTALL_ROOT)/lib
 	$(INSTALL) -m 755 $(INSTALL_PROGRAMS) $(INSTALL_ROOT)/bin
 	$(INSTALL) -m 644 $(MAN_PAGE) $(INSTALL_ROOT)/share/man/man1
@@ -48,6 +51,7 @@ install: $(INSTALL_LIBS) $(INSTALL_PROGRAMS) $(MAN_PAGE)
 
 uninstall:
 	rm -f $(addprefix $(INSTALL_ROOT)/include/,$(notdir $(INSTALL_HEADERS))) \
+		$(addprefix $(INSTALL_ROOT)/include/fxrt/profiles/,$(notdir $(INSTALL_PROFILES))) \
 		$(addprefix $(INSTALL_ROOT)/lib/,$(notdir $(INSTALL_LIBS))) \
 		$(addprefix $(PC_DIR)/,$(PC_FILES)) \
 		$(addprefix $(INSTALL_ROOT)/bin/,$(notdir $(INSTALL_PROGRAMS))) \

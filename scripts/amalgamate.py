@@ -10,6 +10,8 @@
                   first file needs them, each once
   fxrt_builtin.h  include/fxrt_builtin.h, on top of fxrt.h
   fxrt_scenes.c   #include "fxrt_builtin.h", then every file of SCENE_SRCS
+  fxrt/profiles/  the profiles' configuration headers, copied as they are
+                  (-DFXRT_CONFIG_FILE='"fxrt/profiles/tiny.h"' with -I OUT)
 
 Quoted includes of the project's headers are inlined once and dropped after
 that; system includes (<...>) and `#include FXRT_CONFIG_FILE` stay as they are.
@@ -155,6 +157,11 @@ def main():
           scenes.text(banner("fxrt_scenes.c", version,
                              "the built-in scenes; compile with fxrt.h and fxrt_builtin.h beside it")
                       + '#include "fxrt_builtin.h"\n'))
+    profiles = os.path.join("include", "fxrt", "profiles")
+    os.makedirs(os.path.join(args.out, "fxrt", "profiles"), exist_ok=True)
+    for name in sorted(os.listdir(os.path.join(ROOT, profiles))):
+        if name.endswith(".h"):
+            write(os.path.join(args.out, "fxrt", "profiles", name), read(os.path.join(profiles, name)))
 
 
 if __name__ == "__main__":

@@ -2,15 +2,16 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 the fxrt authors
 # The amalgamation (make amalgamation: dist/fxrt.c, fxrt.h, fxrt_builtin.h,
-# fxrt_scenes.c) is the library's sources, every file once, and a user's program
-# built from it alone renders the bytes the programs do:
+# fxrt_scenes.c, and the profiles fxrt/profiles/*.h) is the library's sources,
+# every file once, and a user's program built from it alone renders the bytes
+# the programs do:
 #   - make amalgamation leaves dist/ equal to a fresh generation, four files,
 #     each source of LIB_SRCS and SCENE_SRCS in it exactly once;
 #   - tests/consumer/card.c + dist/fxrt.c + dist/fxrt_scenes.c, with -I of a copy
 #     of dist/ only, compiled with the project's warnings (-Werror) by gcc and
 #     clang in the fixed, float and double builds, writes the card scene as
 #     build/fxrt, build/fxrt-float and build/fxrt-double do (default size, 64x48
-#     and 7x3);
+#     and 7x3), and with the tiny profile (gcc, fixed) as build/fxrt does;
 #   - dist/fxrt.c and dist/fxrt_scenes.c compile for the Cortex-M0 (fixed, no
 #     FPU) without floating-point or heap symbols.
 # Exit 0 when all hold, 1 otherwise (each failure printed).
@@ -24,8 +25,12 @@ fail() { echo "check_amalgamation: $*" >&2; failed=1; }
 make --no-print-directory -s amalgamation || { echo "check_amalgamation: make amalgamation failed" >&2; exit 1; }
 scripts/amalgamate.py --out "$tmp/fresh" || { echo "check_amalgamation: amalgamate.py failed" >&2; exit 1; }
 diff -r dist "$tmp/fresh" >/dev/null || fail "dist/ differs from a fresh generation (diff -r dist, scripts/amalgamate.py --out DIR)"
-files=$(find dist -mindepth 1 -printf '%P ' | tr ' ' '\n' | sort | tr '\n' ' ')
-[ "$files" = "fxrt.c fxrt.h fxrt_builtin.h fxrt_scenes.c " ] || fail "dist/ holds '$files', not the four files"
+files=$(find dist -mindepth 1 -type f -printf '%P ' | tr ' ' '\n' | sort | tr '\n' ' ')
+profiles=$(cd include && find fxrt/profiles -name '*.h' -printf '%p ' | tr ' ' '\n' | sort | tr '\n' ' ')
+# shellcheck disable=SC2086 # the profiles' names are words
+[ "$files" = "$(printf '%s\n' fxrt.c fxrt.h fxrt_builtin.h fxrt_scenes.c $profiles | sort | tr '\n' ' ')" ] ||
+    fail "dist/ holds '$files', not the four files and the profiles"
+for f in $profiles; do cmp -s "include/$f" "dist/$f" || fail "dist/$f is not include/$f"; done
 for src in $(make --no-print-directory -s print-LIB_SRCS); do
     n=$(grep -c "^#line 1 \"$src\"\$" dist/fxrt.c)
     [ "$n" -eq 1 ] || fail "$src is in dist/fxrt.c $n times"
@@ -38,7 +43,7 @@ grep -q '^#include "fxrt_' dist/fxrt.h dist/fxrt.c && fail "a project #include i
 
 # a copy of dist/ and the consumer: nothing of include/ or src/ in reach
 mkdir -p "$tmp/dist" "$tmp/consumer"
-cp dist/* "$tmp/dist/"
+cp -r dist/* "$tmp/dist/"
 cp tests/consumer/card.c "$tmp/consumer/"
 make --no-print-directory -s build/fxrt build/fxrt-float build/fxrt-double ||
     { echo "check_amalgamation: the programs do not build" >&2; exit 1; }
@@ -46,9 +51,9 @@ warnings=$(make --no-print-directory -s print-warnings)
 declare -A program=([fixed]=build/fxrt [float]=build/fxrt-float [double]=build/fxrt-double)
 declare -A number=([fixed]=0 [float]=1 [double]=2)
 
-build_card() { # compiler, number type, FXRT_NUMBER: $tmp/card-CC-TYPE, messages in $tmp/cc-CC-TYPE.log
+build_card() { # compiler, number type, FXRT_NUMBER[, more flags]: $tmp/card-CC-TYPE, messages in $tmp/cc-CC-TYPE.log
     # shellcheck disable=SC2086 # the warning flags are words
-    "$1" $warnings -O1 -DFXRT_NUMBER="$3" -I "$tmp/dist" "$tmp/consumer/card.c" "$tmp/dist/fxrt.c" \
+    "$1" $warnings -O1 -DFXRT_NUMBER="$3" ${4:+"$4"} -I "$tmp/dist" "$tmp/consumer/card.c" "$tmp/dist/fxrt.c" \
         "$tmp/dist/fxrt_scenes.c" -o "$tmp/card-$1-$2" -lm 2>"$tmp/cc-$1-$2.log"
 }
 pids=()
@@ -74,6 +79,14 @@ for cc in gcc clang; do
     done
 done
 
+# the tiny profile from dist/fxrt/profiles/: the card is within it
+if build_card gcc tiny 0 '-DFXRT_CONFIG_FILE="fxrt/profiles/tiny.h"'; then
+    "$tmp/card-gcc-tiny" "$tmp/amalg.ppm" && build/fxrt --builtin card -o "$tmp/lib.ppm" >/dev/null &&
+        cmp -s "$tmp/amalg.ppm" "$tmp/lib.ppm" || fail "gcc (tiny profile) card: not the bytes of build/fxrt"
+else
+    fail "gcc does not compile the amalgamation with the tiny profile:"; head -n 20 "$tmp/cc-gcc-tiny.log" >&2
+fi
+
 if command -v arm-none-eabi-gcc >/dev/null; then
     m0=$(make --no-print-directory -s print-CROSS_FLAGS_cortex-m0)
     for f in fxrt fxrt_scenes; do
@@ -86,5 +99,5 @@ else
     fail "arm-none-eabi-gcc not found: the Cortex-M0 build is not checked"
 fi
 
-[ $failed -eq 0 ] && echo "check_amalgamation: dist/ is the sources; card from it alone (gcc, clang; fixed, float, double; 3 sizes) renders the library's bytes; Cortex-M0 fixed compiles without float"
+[ $failed -eq 0 ] && echo "check_amalgamation: dist/ is the sources; card from it alone (gcc, clang; fixed, float, double; 3 sizes; and the tiny profile) renders the library's bytes; Cortex-M0 fixed compiles without float"
 exit $failed

@@ -17,7 +17,10 @@
 #   tests/consumer/fxrt_config_small.h builds for cortex-m0 (card.c links with it
 #   under arm-none-eabi-gcc, and it needs no floating point or heap) and for the
 #   host (card.c renders the same bytes; a program sees the header's depth and
-#   multiply in the library).
+#   multiply in the library); with CONFIG=include/fxrt/profiles/tiny.h for the
+#   host, card.c and the scenes compiled against the installed profile header
+#   (-I PREFIX/include) link with it and render the card's bytes (the card is
+#   within the tiny profile: spheres, lights on spheres, depth 3).
 # Exit 0 when all pass, 1 with what failed.
 set -u
 cd "$(dirname "$0")/.." || exit 1
@@ -41,7 +44,7 @@ extra=$(mk -n install DESTDIR="$stage" PREFIX=/usr | grep -Ev '^(install|sed|chm
 [ -z "$extra" ] || fail "make install would build more than the man page: $extra"
 mk -s install DESTDIR="$stage" PREFIX=/usr >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log" >&2; fail "make install DESTDIR=... PREFIX=/usr failed"; }
 {
-    for h in include/*.h; do echo "644 usr/include/${h#include/}"; done
+    for h in include/*.h include/fxrt/profiles/*.h; do echo "644 usr/include/${h#include/}"; done
     for l in libfxrt libfxrt-float libfxrt-double libfxrt_scenes libfxrt_scenes-float libfxrt_scenes-double; do
         echo "644 usr/lib/$l.a"
     done
@@ -177,5 +180,19 @@ EOF
         fail "make lib's host library was built with options $built, not the header's $wanted (FXRT_MUL_SPLIT 1: 0x10)"
 done
 
-[ $failed -eq 0 ] && echo "check_install: make install (exact files, pkg-config, man page), the consumer through pkg-config, make lib (cortex-m0, host)"
+# ---- make lib with the tiny profile, the installed profile header -----------
+if mk -s -j"$jobs" lib CPU=host CONFIG=include/fxrt/profiles/tiny.h >"$tmp/lib.log" 2>&1; then
+    lib=$(tail -n 1 "$tmp/lib.log")
+    # shellcheck disable=SC2046 # the flags are words
+    ${CC:-gcc} $(mk -s print-WARNINGS) -O2 -DFXRT_CONFIG_FILE='"fxrt/profiles/tiny.h"' -I"$prefix/include" \
+        tests/consumer/card.c scenes/*.c "$lib" -o "$tmp/card-tiny" 2>"$tmp/link.log" ||
+        { cat "$tmp/link.log" >&2; fail "card.c does not link with make lib's tiny library and the installed profile"; }
+    "$tmp/card-tiny" "$tmp/card-tiny.ppm" && "$B/fxrt" --builtin card -o "$tmp/fxrt.ppm" &&
+        cmp -s "$tmp/card-tiny.ppm" "$tmp/fxrt.ppm" || fail "card.c in the tiny profile: not fxrt --builtin card's bytes"
+else
+    cat "$tmp/lib.log" >&2
+    fail "make lib CPU=host CONFIG=include/fxrt/profiles/tiny.h failed"
+fi
+
+[ $failed -eq 0 ] && echo "check_install: make install (exact files, pkg-config, man page), the consumer through pkg-config, make lib (cortex-m0, host; the tiny profile)"
 exit $failed
