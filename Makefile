@@ -37,8 +37,8 @@
 #   make tiny            build/fxrt-tiny: the renderer built with the tiny profile
 #                        (include/fxrt/profiles/tiny.h)
 #   make boards          the board demo for every QEMU board (ports/), fixed,
-#                        float and tiny (demo-tiny: the tiny profile); make
-#                        board-programs is the same
+#                        float and tiny (demo-tiny: the tiny profile);
+#                        make board-programs is the same
 #   make board-test      every board renders the test scenes as the desktop does
 #   make board-run-BOARD PROGRAM=demo-fixed ARGS="--builtin card": one board
 #                        program (build/board/BOARD/PROGRAM.elf) on BOARD
