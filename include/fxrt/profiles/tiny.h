@@ -15,19 +15,14 @@
  * `tiny` (scenes/tiny.c) is what this profile can draw, and it draws it with
  * the full build's bytes.
  *
- * Every name is set here, so a build with this profile does not change when
- * an option's default does.  Anything defined before this header wins: it
- * only sets what is still undefined. */
+ * It sets what it changes, then includes full.h for the rest, so every
+ * option has a value here and a build with this profile does not change when
+ * a default of fxrt_options.h does.  Anything defined before this header
+ * wins: it only sets what is still undefined. */
 #ifndef FXRT_PROFILE_TINY_H
 #define FXRT_PROFILE_TINY_H
 
-/* primitives */
-#ifndef FXRT_SPHERES
-#define FXRT_SPHERES 1
-#endif
-#ifndef FXRT_PLANES
-#define FXRT_PLANES 1
-#endif
+/* primitives: spheres and planes stay (full.h) */
 #ifndef FXRT_POLYGONS
 #define FXRT_POLYGONS 0
 #endif
@@ -41,13 +36,7 @@
 #define FXRT_BVH 0
 #endif
 
-/* materials and lights */
-#ifndef FXRT_PATTERNS
-#define FXRT_PATTERNS 1
-#endif
-#ifndef FXRT_SCHLICK_FRESNEL
-#define FXRT_SCHLICK_FRESNEL 1
-#endif
+/* materials and lights: the checker pattern and Schlick's term stay */
 #ifndef FXRT_EXACT_FRESNEL
 #define FXRT_EXACT_FRESNEL 0
 #endif
@@ -92,5 +81,8 @@
 #ifndef FXRT_NFF_DIRECTIVES
 #define FXRT_NFF_DIRECTIVES 0
 #endif
+
+/* every part not named above, as the full profile has it */
+#include "full.h"
 
 #endif /* FXRT_PROFILE_TINY_H */
