@@ -63,4 +63,18 @@ for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_SPHERES=0 FXRT
         echo "the library does not build with -D$option ($f):"; head -5 "$tmp/out"; fail=1
     fi
 done
+# each profile (include/fxrt/profiles/) builds the library, the scenes and the
+# desktop programs with the strict warnings
+for profile in include/fxrt/profiles/*.h; do
+    bad=0
+    for f in $srcs $(make --no-print-directory -s print-SCENE_SRCS) $(make --no-print-directory -s print-TOOL_SRCS); do
+        $cc $warnings -Iinclude -Isrc -DFXRT_CONFIG_FILE="\"${profile#include/}\"" -fsyntax-only "$f" >"$tmp/out" 2>&1 ||
+            { bad=1; break; }
+    done
+    if [ $bad -eq 0 ]; then
+        echo "the library, scenes and programs build with the profile ${profile#include/}"
+    else
+        echo "${profile#include/} does not build ($f):"; head -5 "$tmp/out"; fail=1
+    fi
+done
 exit $fail
