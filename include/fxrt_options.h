@@ -12,6 +12,22 @@
 #ifndef FXRT_OPTIONS_H
 #define FXRT_OPTIONS_H
 
+/* The bits of the masks FXRT_CAMERAS and FXRT_SAMPLINGS (below): 1 << enum
+ * fxrt_camera_kind, 1 << enum fxrt_sampling.  Defined before the configuration
+ * header is read, so that it can use them. */
+#define FXRT_CAMERA_BIT_PINHOLE 0x01
+#define FXRT_CAMERA_BIT_ORTHO 0x02
+#define FXRT_CAMERA_BIT_FISHEYE 0x04
+#define FXRT_CAMERA_BIT_DOME 0x08
+#define FXRT_CAMERA_BIT_PANORAMA 0x10
+#define FXRT_CAMERA_BIT_CYLINDER 0x20
+#define FXRT_CAMERAS_ALL 0x3F
+#define FXRT_SAMPLING_BIT_CENTER 0x01
+#define FXRT_SAMPLING_BIT_CORNERS 0x02
+#define FXRT_SAMPLING_BIT_GRID 0x04
+#define FXRT_SAMPLING_BIT_ADAPTIVE 0x08
+#define FXRT_SAMPLINGS_ALL 0x0F
+
 #if defined(FXRT_CONFIG_FILE)
 #include FXRT_CONFIG_FILE
 #endif
@@ -138,6 +154,24 @@
 #define FXRT_AREA_LIGHTS 1
 #endif
 
+/* The camera kinds and sampling modes a build has, as masks of the bits above
+ * (e.g. FXRT_CAMERA_BIT_PINHOLE | FXRT_CAMERA_BIT_ORTHO): the code of the others
+ * is left out.  A scene whose camera is of a kind left out is refused by
+ * fxrt_scene_check and fxrt_scene_prepare (FXRT_ERR_FEATURE, the camera part)
+ * and by fxrt_view_setup; a sampling mode left out by fxrt_render and
+ * fxrt_trace_pixel (FXRT_ERR_FEATURE).  FXRT_HAS_CAMERA(kind) and
+ * FXRT_HAS_SAMPLING(mode) say whether the build has a kind or mode of the enum
+ * (only for values of it: a shift by more would be undefined); constant 1 in a
+ * build with all, so that the tests cost nothing there. */
+#if !defined(FXRT_CAMERAS)
+#define FXRT_CAMERAS FXRT_CAMERAS_ALL
+#endif
+#if !defined(FXRT_SAMPLINGS)
+#define FXRT_SAMPLINGS FXRT_SAMPLINGS_ALL
+#endif
+#define FXRT_HAS_CAMERA(kind) (FXRT_CAMERAS == FXRT_CAMERAS_ALL || ((FXRT_CAMERAS >> (kind)) & 1))
+#define FXRT_HAS_SAMPLING(mode) (FXRT_SAMPLINGS == FXRT_SAMPLINGS_ALL || ((FXRT_SAMPLINGS >> (mode)) & 1))
+
 /* The most stack, in bytes, the render path (fxrt_render and everything it
  * calls) may take on any of the board CPUs, as GCC's call graph with stack
  * usage gives it (scripts/stack_report.sh --check, run by make test, fails
@@ -221,6 +255,12 @@
 #endif
 #if FXRT_AREA_LIGHTS != 0 && FXRT_AREA_LIGHTS != 1
 #error "FXRT_AREA_LIGHTS must be 0 or 1"
+#endif
+#if FXRT_CAMERAS < 1 || FXRT_CAMERAS > FXRT_CAMERAS_ALL
+#error "FXRT_CAMERAS must be a nonzero mask of FXRT_CAMERA_BIT_* bits"
+#endif
+#if FXRT_SAMPLINGS < 1 || FXRT_SAMPLINGS > FXRT_SAMPLINGS_ALL
+#error "FXRT_SAMPLINGS must be a nonzero mask of FXRT_SAMPLING_BIT_* bits"
 #endif
 #if FXRT_NFF_CHUNK < 1 || FXRT_NFF_CHUNK > 65536
 #error "FXRT_NFF_CHUNK must be between 1 and 65536"

@@ -76,7 +76,9 @@ fxrt_status fxrt_ray_kind_from_name(const char *name, uint8_t *kind);
  * that line up from record to record (FXRT_RAY_TREE_LINE bytes hold it all).
  * Returns its length; 0 for a record the tree does not hold. */
 size_t fxrt_ray_tree_line(const fxrt_ray_tree *tree, uint32_t i, char *text, size_t size);
-/* The names of the columns, as a line to go above the records. */
+/* The names of the columns, as a line to go above the records.
+ * Both make no text in a build with FXRT_RAY_TREE 0 (fxrt_options.h), which
+ * leaves their code out: they return 0, text an empty string if size > 0. */
 size_t fxrt_ray_tree_heading(char *text, size_t size);
 #define FXRT_RAY_TREE_LINE 192
 

@@ -36,7 +36,7 @@ enum fxrt_sampling {
     FXRT_SAMPLING_GRID = 2,    /* grid x grid stratified rays per pixel */
     FXRT_SAMPLING_ADAPTIVE = 3 /* Whitted: corners, then subdivide where they differ */
 };
-#define FXRT_SAMPLINGS 4 /* the modes above: 0 to FXRT_SAMPLINGS - 1 */
+#define FXRT_SAMPLING_MODES 4 /* the modes above: 0 to FXRT_SAMPLING_MODES - 1 */
 
 /* "center", "corners", "grid", "adaptive": the name of an enum fxrt_sampling
  * (the grid's size is not part of it); "unknown" for a value beyond it. */

@@ -42,7 +42,8 @@ typedef struct fxrt_stats {
 
 /* Adds the counts of *part to *total (each modulo 2^64); deepest_stack becomes
  * the larger of the two: the statistics of a render done in parts (bands,
- * threads) as one. */
+ * threads) as one.  With FXRT_STATS 0 (fxrt_options.h), which counts nothing,
+ * it leaves *total as it is. */
 void fxrt_stats_add(fxrt_stats *total, const fxrt_stats *part);
 
 typedef struct fxrt_trace_options {

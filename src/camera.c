@@ -36,14 +36,14 @@ int fxrt_camera_fov_valid(uint8_t kind, fx_real fov)
     switch (kind) {
     case FXRT_CAMERA_PINHOLE:
     case FXRT_CAMERA_CYLINDER:
-        return fov > 0 && fov < fx_from_int(180);
+        return FXRT_HAS_CAMERA(kind) && fov > 0 && fov < fx_from_int(180);
     case FXRT_CAMERA_ORTHO:
-        return fov > 0;
+        return FXRT_HAS_CAMERA(FXRT_CAMERA_ORTHO) && fov > 0;
     case FXRT_CAMERA_FISHEYE:
-        return fov > 0 && fov <= fx_from_int(360);
+        return FXRT_HAS_CAMERA(FXRT_CAMERA_FISHEYE) && fov > 0 && fov <= fx_from_int(360);
     case FXRT_CAMERA_DOME:
     case FXRT_CAMERA_PANORAMA:
-        return 1;
+        return FXRT_HAS_CAMERA(kind);
     default:
         return 0;
     }
@@ -58,6 +58,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
         return FXRT_ERR_ARGUMENT;
     if (forward.x == 0 && forward.y == 0 && forward.z == 0)
         return FXRT_ERR_ARGUMENT;
+    if (camera->kind < FXRT_CAMERA_KINDS && !FXRT_HAS_CAMERA(camera->kind))
+        return FXRT_ERR_FEATURE;
     if (!fxrt_camera_fov_valid(camera->kind, camera->fov))
         return FXRT_ERR_ARGUMENT;
     forward = fx_vec3_normalize(forward);
@@ -84,16 +86,20 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
     switch (camera->kind) {
     case FXRT_CAMERA_PINHOLE: /* the distance of the image plane, in pixels */
     case FXRT_CAMERA_CYLINDER:
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE) && !FXRT_HAS_CAMERA(FXRT_CAMERA_CYLINDER))
+            return FXRT_ERR_FEATURE;
         return image_plane(view, camera->kind == FXRT_CAMERA_PINHOLE ? view->center_x : view->center_y,
                            fx_tan(radians(half)));
     case FXRT_CAMERA_ORTHO: /* half the width of the view, in scene units */
         view->scale = half;
         break;
     case FXRT_CAMERA_FISHEYE: /* half the field of view, in radians */
-        view->scale = radians(half);
+        if (FXRT_HAS_CAMERA(FXRT_CAMERA_FISHEYE))
+            view->scale = radians(half);
         break;
     case FXRT_CAMERA_DOME: /* 90 degrees from the zenith to the inscribed circle */
-        view->scale = radians(fx_from_int(90));
+        if (FXRT_HAS_CAMERA(FXRT_CAMERA_DOME))
+            view->scale = radians(fx_from_int(90));
         break;
     case FXRT_CAMERA_PANORAMA:
         view->scale = PI_Q;
@@ -122,7 +128,10 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
     fx_real dx = fx_sub(x, view->center_x), dy = fx_sub(view->center_y, y); /* y up */
     ray->origin = view->from;
     ray->t_min = view->hither;
+    /* the code of a kind left out goes (fxrt_view_setup makes no view of it):
+     * no ray */
     switch (view->kind) {
+#if FXRT_CAMERAS & FXRT_CAMERA_BIT_PINHOLE /* (a test in the case would move code) */
     case FXRT_CAMERA_PINHOLE:
         /* exact in pixel units until the one normalisation */
         if (view->pixel != FX_ONE) {
@@ -133,7 +142,10 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
             fx_vec3_scale(view->forward, view->scale),
             fx_vec3_add(fx_vec3_scale(view->right, dx), fx_vec3_scale(view->up, dy))));
         return 1;
+#endif
     case FXRT_CAMERA_ORTHO:
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_ORTHO))
+            return 0;
         ray->origin = fx_vec3_add(
             view->from, fx_vec3_add(fx_vec3_scale(view->right, ratio_of(dx, view->scale, view->center_x)),
                                     fx_vec3_scale(view->up, ratio_of(dy, view->scale, view->center_x))));
@@ -145,6 +157,8 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
         fx_real r = fx_vec3_length(fx_vec3_make(dx, dy, 0));
         fx_real limit = view->kind == FXRT_CAMERA_DOME ? fx_min(view->center_x, view->center_y)
                                                        : view->center_x;
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_FISHEYE) && !FXRT_HAS_CAMERA(FXRT_CAMERA_DOME))
+            return 0;
         if (r > limit)
             return 0;
         ray->direction = around_forward(view, ratio_of(r, view->scale, limit), fx_atan2(dy, dx));
@@ -156,6 +170,8 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
         fx_real lat = ratio_of(dy, view->scale, fx_add(view->center_x, view->center_x));
         fx_vec3 level = fx_vec3_add(fx_vec3_scale(view->forward, fx_cos(lon)),
                                     fx_vec3_scale(view->right, fx_sin(lon)));
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PANORAMA))
+            return 0;
         ray->direction = fx_vec3_normalize(
             fx_vec3_add(fx_vec3_scale(level, fx_cos(lat)), fx_vec3_scale(view->up, fx_sin(lat))));
         return 1;
@@ -166,6 +182,8 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
             dy = fx_mul(dy, view->pixel);
         fx_vec3 level = fx_vec3_add(fx_vec3_scale(view->forward, fx_cos(lon)),
                                     fx_vec3_scale(view->right, fx_sin(lon)));
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_CYLINDER))
+            return 0;
         ray->direction = fx_vec3_normalize(
             fx_vec3_add(fx_vec3_scale(level, view->scale), fx_vec3_scale(view->up, dy)));
         return 1;

@@ -4,6 +4,8 @@
  * blue each carries, and the index of refraction of a glass in each. */
 #include "shade.h"
 
+#if FXRT_DISPERSION /* else nothing calls them: fxrt_scene_check refuses an Abbe number */
+
 /* The linear sRGB colour of each band, 400-450, 450-500, ... 650-700 nm, as
  * k / 65536: the CIE 1931 colour-matching functions (the multi-lobe Gaussian fit
  * of Wyman, Sloan and Shirley, JCGT 2013) turned to linear sRGB, negative parts
@@ -43,3 +45,5 @@ fx_real fxrt__band_ior(fx_real ior, fx_real abbe, uint32_t band)
 {
     return fx_add(ior, fx_mul(fx_div(fx_sub(ior, FX_ONE), abbe), band_shape[band - 1]));
 }
+
+#endif

@@ -30,6 +30,8 @@ fxrt_ray_record *fxrt__ray_tree_add(fxrt_ray_tree *tree, uint32_t *number)
 
 /* ---- text ---- */
 
+#if FXRT_RAY_TREE
+
 /* Appends to a line of `size` bytes, always NUL-terminated; what does not fit is
  * left out. */
 typedef struct text_line {
@@ -218,3 +220,21 @@ size_t fxrt_ray_tree_line(const fxrt_ray_tree *tree, uint32_t i, char *text, siz
     put_vec(&l, r->ray.direction, 6);
     return l.length;
 }
+
+#else /* FXRT_RAY_TREE 0: no tree is recorded, and no text is made of one */
+
+size_t fxrt_ray_tree_heading(char *text, size_t size)
+{
+    if (text && size > 0)
+        text[0] = '\0';
+    return 0;
+}
+
+size_t fxrt_ray_tree_line(const fxrt_ray_tree *tree, uint32_t i, char *text, size_t size)
+{
+    (void)tree;
+    (void)i;
+    return fxrt_ray_tree_heading(text, size);
+}
+
+#endif

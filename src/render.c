@@ -51,13 +51,22 @@ FXRT__STATIC_ASSERT(sizeof(fxrt_shadow_cache) % FXRT_RENDER_WORKSPACE_ALIGN == 0
  * is about 0.84 MB, so the sizes below cannot wrap even in a 32-bit size_t. */
 FXRT__STATIC_ASSERT(FXRT_RENDER_WORKSPACE(FXRT_MAX_IMAGE_SIZE) < 0x7FFFFFFFu, workspace_size_fits_32_bits);
 
+/* Whether these options sample the corners of pixels (corner and adaptive
+ * sampling), which the rows of corners serve; 0 for a mode the build leaves out
+ * (FXRT_SAMPLINGS), so that its code goes. */
+#define USES_CORNERS(o)                                                                            \
+    ((FXRT_HAS_SAMPLING(FXRT_SAMPLING_CORNERS) && (o)->sampling == FXRT_SAMPLING_CORNERS) ||       \
+     (FXRT_HAS_SAMPLING(FXRT_SAMPLING_ADAPTIVE) && (o)->sampling == FXRT_SAMPLING_ADAPTIVE))
+/* Whether a pixel of corners is their mean (else adaptive sampling's). */
+#define CORNERS_ONLY(o) (!FXRT_HAS_SAMPLING(FXRT_SAMPLING_ADAPTIVE) || (o)->sampling == FXRT_SAMPLING_CORNERS)
+
 size_t fxrt_render_workspace_size(const fxrt_render_options *o)
 {
     size_t size;
     if (o->width == 0 || o->width > FXRT_MAX_IMAGE_SIZE)
         return 0; /* fxrt_render refuses it; and 3 x width could wrap a 32-bit size_t */
     size = 3u * (size_t)o->width + (FXRT_RENDER_WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache);
-    if (o->sampling == FXRT_SAMPLING_CORNERS || o->sampling == FXRT_SAMPLING_ADAPTIVE)
+    if (USES_CORNERS(o))
         size += 2u * ((size_t)o->width + 1u) * sizeof(fx_vec3);
     return size;
 }
@@ -184,7 +193,8 @@ static fx_vec3 adaptive_pixel(const render_state *s, fx_real x, fx_real y, const
 FX_INLINE fx_vec3 own_rays_pixel(const render_state *s, uint32_t x, uint32_t y)
 {
     fx_vec3 c;
-    if (s->options->sampling == FXRT_SAMPLING_GRID && s->options->grid > 1) {
+    if (FXRT_HAS_SAMPLING(FXRT_SAMPLING_GRID) && s->options->sampling == FXRT_SAMPLING_GRID &&
+        s->options->grid > 1) {
         /* grid x grid rays at the centres of equal sub-squares */
         uint32_t i, j, g = s->options->grid;
         fx_real step = fx_ratio(1, (int32_t)g), weight = fx_mul(step, step);
@@ -245,6 +255,8 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
 
     if (!scene || !output || !output->sink || !workspace || !options_valid(options))
         return FXRT_ERR_ARGUMENT;
+    if (!FXRT_HAS_SAMPLING(options->sampling))
+        return FXRT_ERR_FEATURE;
     end = options->row_end ? options->row_end : options->height;
     if (options->row_begin >= end || end > options->height)
         return FXRT_ERR_ARGUMENT;
@@ -261,7 +273,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     s.cache = (fxrt_shadow_cache *)(void *)aligned;
     for (x = 0; x < FXRT_SHADOW_CACHE_LEVELS * FXRT_SHADOW_CACHE_LIGHTS; x++)
         s.cache->last[x / FXRT_SHADOW_CACHE_LIGHTS][x % FXRT_SHADOW_CACHE_LIGHTS] = FXRT_NO_OCCLUDER;
-    if (options->sampling == FXRT_SAMPLING_CORNERS || options->sampling == FXRT_SAMPLING_ADAPTIVE) {
+    if (USES_CORNERS(options)) {
         above = (fx_vec3 *)(void *)(aligned + sizeof(fxrt_shadow_cache));
         below = above + options->width + 1;
         corner_row(&s, options->row_begin, above);
@@ -273,7 +285,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
             corner_row(&s, y + 1, below);
             for (x = 0; x < options->width; x++) {
                 fx_vec3 c;
-                if (options->sampling == FXRT_SAMPLING_CORNERS) {
+                if (CORNERS_ONLY(options)) {
                     c = AVERAGE4(above[x], above[x + 1], below[x], below[x + 1]);
                 } else {
                     fx_vec3 corners[4];
@@ -305,12 +317,14 @@ fxrt_status fxrt_trace_pixel(const fxrt_scene *scene, const fxrt_render_options 
     fxrt_status status;
     if (!scene || !color || !options_valid(options) || x >= options->width || y >= options->height)
         return FXRT_ERR_ARGUMENT;
+    if (!FXRT_HAS_SAMPLING(options->sampling))
+        return FXRT_ERR_FEATURE;
     status = state_setup(&s, scene, options, 0, tree);
     if (status != FXRT_OK)
         return status;
     if (tree)
         tree->sample = 0;
-    if (options->sampling == FXRT_SAMPLING_CORNERS || options->sampling == FXRT_SAMPLING_ADAPTIVE) {
+    if (USES_CORNERS(options)) {
         /* the corners fxrt_render shares between pixels, in its order */
         fx_vec3 c[4];
         fx_real x0 = fx_from_int((int32_t)x), y0 = fx_from_int((int32_t)y);
@@ -319,7 +333,7 @@ fxrt_status fxrt_trace_pixel(const fxrt_scene *scene, const fxrt_render_options 
         c[1] = sample(&s, x1, y0, CORNER_SEED(x + 1, y));
         c[2] = sample(&s, x0, y1, CORNER_SEED(x, y + 1));
         c[3] = sample(&s, x1, y1, CORNER_SEED(x + 1, y + 1));
-        *color = options->sampling == FXRT_SAMPLING_CORNERS ? AVERAGE4(c[0], c[1], c[2], c[3])
+        *color = CORNERS_ONLY(options) ? AVERAGE4(c[0], c[1], c[2], c[3])
                                                              : adaptive_pixel(&s, x0, y0, c);
     } else {
         *color = own_rays_pixel(&s, x, y);

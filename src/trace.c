@@ -208,7 +208,9 @@ static void split_into_bands(tree_walk *w, const pending_ray *r, const surface *
     fx_vec3 kr = fx_vec3_make(0, 0, 0);
     uint32_t band;
     for (band = 1; band <= FXRT_BANDS; band++) {
-        fx_vec3 share = fxrt__band_share(band), direction;
+        /* (FXRT_DISPERSION 0 never splits; the test lets an unoptimised build
+         * link without the bands' table) */
+        fx_vec3 share = FXRT_DISPERSION ? fxrt__band_share(band) : r->weight, direction;
         fx_real ior = index_for(s->m, band);
         fx_real t = transmitted(s, s->leaving ? ior : fx_div(FX_ONE, ior), &direction);
         pending_ray *c;
@@ -413,6 +415,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
     return pixel;
 }
 
+#if FXRT_STATS
 void fxrt_stats_add(fxrt_stats *total, const fxrt_stats *part)
 {
     int k;
@@ -430,3 +433,10 @@ void fxrt_stats_add(fxrt_stats *total, const fxrt_stats *part)
     if (part->deepest_stack > total->deepest_stack)
         total->deepest_stack = part->deepest_stack;
 }
+#else
+void fxrt_stats_add(fxrt_stats *total, const fxrt_stats *part)
+{
+    (void)total; /* nothing is counted: the statistics stay as they are */
+    (void)part;
+}
+#endif
