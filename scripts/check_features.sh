@@ -12,7 +12,9 @@
 #    fxrt_bvh_build with FXRT_ERR_FEATURE (`probe check`, which the full build
 #    passes too, accepting every part);
 #  - render a scene without it to the bytes the full build renders (and the
-#    full build's image of it differs from the one with the part: it shows).
+#    full build's image of it differs from the one with the part: it shows);
+#  - the masks FXRT_CAMERAS and FXRT_SAMPLINGS with one bit: the other camera
+#    kinds and sampling modes refused, the probe's scene the full build's bytes.
 # Usage: scripts/check_features.sh (CC=clang to use clang).  Exit 0 pass, 1 fail.
 set -u
 cd "$(dirname "$0")/.."
@@ -26,6 +28,8 @@ fail=0
 # switch:the letter of its part in `probe render` (none for the BVH)
 switches="SPHERES:s PLANES:l POLYGONS:p PATCHES:t CONES:c BVH: PATTERNS:k BEER_LAMBERT:a DISPERSION:d AREA_LIGHTS:r"
 all_kinds=slptckadr
+# masks with one bit: the probe's scenes (pin-hole, centre sampling) need no more
+masks="CAMERAS=FXRT_CAMERA_BIT_PINHOLE SAMPLINGS=FXRT_SAMPLING_BIT_CENTER"
 
 build() { # name, flags...
     local name=$1
@@ -40,6 +44,11 @@ build full &
 for entry in $switches; do
     name=${entry%%:*}
     build "$name" "-DFXRT_$name=0" &
+    n=$((n + 1))
+    [ $((n % 2)) -eq 1 ] && wait
+done
+for mask in $masks; do
+    build "${mask%%=*}" "-DFXRT_$mask" &
     n=$((n + 1))
     [ $((n % 2)) -eq 1 ] && wait
 done
@@ -74,6 +83,24 @@ for entry in $switches; do
         echo "FXRT_$name=0: the scene of '$kinds' looks as the one with '$kind' does: the test sees nothing"; fail=1
     else
         echo "FXRT_$name=0: the scene of '$kinds' renders the full build's bytes"
+    fi
+done
+for mask in $masks; do
+    name=${mask%%=*}
+    if [ ! -x "$tmp/$name" ]; then
+        echo "FXRT_$mask: the library or the probe does not build:"; head -5 "$tmp/$name.log"; fail=1; continue
+    fi
+    if out=$("$tmp/$name" check); then
+        echo "FXRT_$mask: $out"
+    else
+        echo "FXRT_$mask: the build does not refuse what it leaves out:"; echo "$out"; fail=1
+    fi
+    if ! "$tmp/$name" render $all_kinds "$tmp/$name.ppm"; then
+        fail=1
+    elif ! cmp -s "$tmp/$name.ppm" "$tmp/full_all.ppm"; then
+        echo "FXRT_$mask: the scene of '$all_kinds' renders other bytes than the full build's"; fail=1
+    else
+        echo "FXRT_$mask: the scene of '$all_kinds' renders the full build's bytes"
     fi
 done
 exit $fail

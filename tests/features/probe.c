@@ -7,7 +7,9 @@
  *                            and light features: a scene (by hand and as NFF
  *                            text) with a part the build leaves out is refused
  *                            with FXRT_ERR_FEATURE, naming it; one with a part
- *                            it has is accepted.  Exit 0 if so.
+ *                            it has is accepted; so are the camera kinds and
+ *                            sampling modes of FXRT_CAMERAS and FXRT_SAMPLINGS.
+ *                            Exit 0 if so.
  *   probe render KINDS OUT   renders the hand-made scene with only the parts in
  *                            KINDS (letters s sphere, l plane, p polygon, t
  *                            patch, c cone; k the checker pattern of material 0,
@@ -32,6 +34,14 @@ static void expect(int ok, const char *what)
         printf("FAIL: %s\n", what);
         failures++;
     }
+}
+
+static int to_nothing(void *context, const uint8_t *bytes, size_t count)
+{
+    (void)context;
+    (void)bytes;
+    (void)count;
+    return 0;
 }
 
 /* ---- the scene by hand: a primitive of every kind ---- */
@@ -224,6 +234,57 @@ static void check_bvh(void)
     expect(FXRT_BVH ? status == FXRT_OK : status == FXRT_ERR_FEATURE && fault.part == FXRT_PART_SCENE, what);
 }
 
+/* Every camera kind: a scene with it is refused (the camera part) when the
+ * build leaves it out (FXRT_CAMERAS), accepted when it has it; every sampling
+ * mode likewise by fxrt_render and fxrt_trace_pixel (FXRT_SAMPLINGS). */
+static void check_masks(void)
+{
+    static uint8_t workspace[FXRT_RENDER_WORKSPACE(4)];
+    static fxrt_ppm ppm;
+    fxrt_row_output rows = {fxrt_ppm_row, &ppm};
+    fxrt_scene s;
+    fxrt_scene_fault fault;
+    fxrt_render_options options;
+    fxrt_status status, want;
+    fx_vec3 color;
+    char what[160];
+    uint8_t k;
+    make_scene(&s, GEOMETRY);
+    for (k = 0; k < FXRT_CAMERA_KINDS; k++) {
+        s.camera.kind = k;
+        fault.part = 99;
+        status = fxrt_scene_check(&s, &fault);
+        sprintf(what, "a %s camera (FXRT_CAMERAS 0x%02X): fxrt_scene_check says '%s', part %s",
+                fxrt_camera_kind_name(k), (unsigned)FXRT_CAMERAS, fxrt_status_text(status),
+                fxrt_scene_part_name(fault.part));
+        expect(FXRT_HAS_CAMERA(k) ? status == FXRT_OK
+                                  : status == FXRT_ERR_FEATURE && fault.part == FXRT_PART_CAMERA,
+               what);
+        expect(prepare(&s) == (FXRT_HAS_CAMERA(k) ? FXRT_OK : FXRT_ERR_FEATURE), what);
+    }
+    s.camera.kind = FXRT_CAMERA_KINDS;
+    expect(fxrt_scene_check(&s, NULL) == FXRT_ERR_SCENE, "a camera kind beyond the enum is a fault of the scene");
+    make_scene(&s, GEOMETRY);
+    s.camera.kind = FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE) ? FXRT_CAMERA_PINHOLE : FXRT_CAMERA_CYLINDER;
+    expect(prepare(&s) == FXRT_OK || !FXRT_HAS_CAMERA(s.camera.kind), "the scene of the masks is prepared");
+    for (k = 0; k < FXRT_SAMPLING_MODES; k++) {
+        fxrt_render_defaults(&options);
+        options.width = options.height = 4;
+        options.sampling = k;
+        want = FXRT_HAS_SAMPLING(k) ? FXRT_OK : FXRT_ERR_FEATURE;
+        status = fxrt_ppm_begin(&ppm, to_nothing, NULL, 4, 4, 0);
+        if (status == FXRT_OK)
+            status = fxrt_render(&s, &options, workspace, sizeof workspace, &rows, NULL);
+        sprintf(what, "%s sampling (FXRT_SAMPLINGS 0x%02X): fxrt_render says '%s'", fxrt_sampling_name(k),
+                (unsigned)FXRT_SAMPLINGS, fxrt_status_text(status));
+        expect(status == want, what);
+        status = fxrt_trace_pixel(&s, &options, 1, 1, NULL, &color);
+        sprintf(what, "%s sampling (FXRT_SAMPLINGS 0x%02X): fxrt_trace_pixel says '%s'", fxrt_sampling_name(k),
+                (unsigned)FXRT_SAMPLINGS, fxrt_status_text(status));
+        expect(status == want, what);
+    }
+}
+
 static int check(void)
 {
     static const nff_case none = {NULL, 0, 0};
@@ -249,6 +310,7 @@ static int check(void)
     check_kind("a sphere light", FXRT_AREA_LIGHTS, GEOMETRY "r", FXRT_PART_LIGHT, 1, ball, "FXRT_AREA_LIGHTS");
     check_kind("a rect light", FXRT_AREA_LIGHTS, GEOMETRY "q", FXRT_PART_LIGHT, 1, rect, "FXRT_AREA_LIGHTS");
     check_bvh();
+    check_masks();
     expect(strcmp(fxrt_status_text(FXRT_ERR_FEATURE), "feature left out of this build") == 0,
            "the status's text");
     if (failures == 0)
