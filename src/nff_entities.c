@@ -354,6 +354,7 @@ static int keyword_left_out(reader *r, uint8_t k)
                       : !FXRT_CONES && k == K_C     ? "cones are left out of this build (FXRT_CONES 0)"
                       : !FXRT_POLYGONS && k == K_P  ? "polygons are left out of this build (FXRT_POLYGONS 0)"
                       : !FXRT_PATCHES && k == K_PP ? "patches are left out of this build (FXRT_PATCHES 0)"
+                      : !FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE) && k == K_V ? NFF_NO_PINHOLE
                                                     : NULL;
     if (!why)
         return 0;

@@ -232,7 +232,10 @@ void fxrt__nff_build_scene(reader *r, fxrt_scene *scene)
         fits.polygon_fits = a->polygon_fits;
         fits.patch_fits = a->patch_fits;
         fits.cone_fits = a->cone_fits;
-        if (fxrt_scene_prepare(scene, &fits, &degenerate) != FXRT_OK || degenerate != 0) {
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE)) { /* the camera of every NFF file, `v` or not */
+            fxrt__nff_fail(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE, 0, 0);
+            fxrt__nff_say(r, NFF_NO_PINHOLE);
+        } else if (fxrt_scene_prepare(scene, &fits, &degenerate) != FXRT_OK || degenerate != 0) {
             fxrt__nff_fail(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE, 0, 0);
             fxrt__nff_say(r, "a primitive is degenerate once prepared");
         }
