@@ -62,17 +62,21 @@ if ! out=$("$tmp/full" check); then
 fi
 "$tmp/full" render $all_kinds "$tmp/full_all.ppm" || fail=1
 
+probe_check() { # build name, label: its `probe check`; 1 when it did not build
+    if [ ! -x "$tmp/$1" ]; then
+        echo "$2: the library or the probe does not build:"; head -5 "$tmp/$1.log"; fail=1; return 1
+    fi
+    if out=$("$tmp/$1" check); then
+        echo "$2: $out"
+    else
+        echo "$2: the build does not refuse what it leaves out:"; echo "$out"; fail=1
+    fi
+}
+
 for entry in $switches; do
     name=${entry%%:*}
     kind=${entry#*:}
-    if [ ! -x "$tmp/$name" ]; then
-        echo "FXRT_$name=0: the library or the probe does not build:"; head -5 "$tmp/$name.log"; fail=1; continue
-    fi
-    if out=$("$tmp/$name" check); then
-        echo "FXRT_$name=0: $out"
-    else
-        echo "FXRT_$name=0: the build does not refuse what it leaves out:"; echo "$out"; fail=1
-    fi
+    probe_check "$name" "FXRT_$name=0" || continue
     kinds=${all_kinds//$kind/}
     [ -n "$kind" ] || kinds=$all_kinds
     if ! "$tmp/$name" render "$kinds" "$tmp/$name.ppm" || ! "$tmp/full" render "$kinds" "$tmp/${name}_full.ppm"; then
@@ -87,14 +91,7 @@ for entry in $switches; do
 done
 for mask in $masks; do
     name=${mask%%=*}
-    if [ ! -x "$tmp/$name" ]; then
-        echo "FXRT_$mask: the library or the probe does not build:"; head -5 "$tmp/$name.log"; fail=1; continue
-    fi
-    if out=$("$tmp/$name" check); then
-        echo "FXRT_$mask: $out"
-    else
-        echo "FXRT_$mask: the build does not refuse what it leaves out:"; echo "$out"; fail=1
-    fi
+    probe_check "$name" "FXRT_$mask" || continue
     if ! "$tmp/$name" render $all_kinds "$tmp/$name.ppm"; then
         fail=1
     elif ! cmp -s "$tmp/$name.ppm" "$tmp/full_all.ppm"; then
