@@ -39,7 +39,7 @@ typedef struct fxrt_view {
  * cylinder, above 0 and at most 360 degrees for the fish-eye, above 0 (a width
  * in scene units) for the orthographic camera; any fov for the dome and the
  * panorama, whose angles are fixed and which do not read it; none for a kind
- * beyond enum fxrt_camera_kind. */
+ * beyond enum fxrt_camera_kind or one the build leaves out (FXRT_CAMERAS). */
 int fxrt_camera_fov_valid(uint8_t kind, fx_real fov);
 
 /* The camera's frame for an image of width x height pixels.  FXRT_ERR_ARGUMENT
@@ -47,11 +47,13 @@ int fxrt_camera_fov_valid(uint8_t kind, fx_real fov);
  * FXRT_MAX_IMAGE_SIZE, the field of view is outside its kind's range
  * (fxrt_camera_fov_valid), or a
  * pin-hole's or cylinder's view is too narrow for the image's width to be
- * resolved (below about 0.001 degrees at 16384 pixels). */
+ * resolved (below about 0.001 degrees at 16384 pixels); FXRT_ERR_FEATURE for
+ * a kind the build leaves out (FXRT_CAMERAS in fxrt_options.h). */
 fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t height,
                             fxrt_view *view);
 /* The eye ray through the image point (x, y), in pixels from the top-left corner.
- * Returns 0 for points outside the image circle of the fish-eye and dome. */
+ * Returns 0 for points outside the image circle of the fish-eye and dome (and
+ * for a view of a kind the build leaves out, which fxrt_view_setup makes not). */
 int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray);
 /* The same through the point of the thin lens that (u, v) in [0, 1)^2 picks
  * (radius R sqrt(u), angle 2 pi v; fxrt_render draws them from the eye ray's

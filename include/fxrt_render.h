@@ -85,6 +85,8 @@ size_t fxrt_render_workspace_size(const fxrt_render_options *options);
  * (image sides 1..FXRT_MAX_IMAGE_SIZE, depth 1..FXRT_MAX_DEPTH, a sampling mode
  * of enum fxrt_sampling, grid 1..16, adaptive_levels 0..FXRT_ADAPTIVE_MAX_LEVELS,
  * sample_offset 0..1, rows within the image);
+ * FXRT_ERR_FEATURE for a sampling mode the build leaves out (FXRT_SAMPLINGS in
+ * fxrt_options.h; fxrt_render_workspace_size sizes it all the same);
  * FXRT_ERR_CAPACITY when workspace_size is below fxrt_render_workspace_size
  * (the workspace is its only array: nothing is written then);
  * FXRT_ERR_OUTPUT when the sink asked to stop. */
@@ -97,7 +99,8 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
  * ray of every eye ray of the pixel recorded in `tree`, eye ray k of the pixel
  * with sample = k (in the order the sampler takes them: for corner and adaptive
  * sampling the four corners first).  FXRT_ERR_ARGUMENT for bad options or a
- * pixel outside the image (as fxrt_render); FXRT_ERR_CAPACITY when the tree had
+ * pixel outside the image, FXRT_ERR_FEATURE for a sampling mode left out (as
+ * fxrt_render); FXRT_ERR_CAPACITY when the tree had
  * more records than room (the colour is right all the same). */
 fxrt_status fxrt_trace_pixel(const fxrt_scene *scene, const fxrt_render_options *options, uint32_t x,
                              uint32_t y, fxrt_ray_tree *tree, fx_vec3 *color);
