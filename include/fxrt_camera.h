@@ -39,7 +39,7 @@ typedef struct fxrt_view {
  * cylinder, above 0 and at most 360 degrees for the fish-eye, above 0 (a width
  * in scene units) for the orthographic camera; any fov for the dome and the
  * panorama, whose angles are fixed and which do not read it; none for a kind
- * beyond enum fxrt_camera_kind or one the build leaves out (FXRT_CAMERAS). */
+ * beyond enum fxrt_camera_kind or one the build leaves out (FXRT_CAMERA_MASK). */
 int fxrt_camera_fov_valid(uint8_t kind, fx_real fov);
 
 /* The camera's frame for an image of width x height pixels.  FXRT_ERR_ARGUMENT
@@ -48,7 +48,7 @@ int fxrt_camera_fov_valid(uint8_t kind, fx_real fov);
  * (fxrt_camera_fov_valid), or a
  * pin-hole's or cylinder's view is too narrow for the image's width to be
  * resolved (below about 0.001 degrees at 16384 pixels); FXRT_ERR_FEATURE for
- * a kind the build leaves out (FXRT_CAMERAS in fxrt_options.h). */
+ * a kind the build leaves out (FXRT_CAMERA_MASK in fxrt_options.h). */
 fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t height,
                             fxrt_view *view);
 /* The eye ray through the image point (x, y), in pixels from the top-left corner.

@@ -12,7 +12,7 @@
 #ifndef FXRT_OPTIONS_H
 #define FXRT_OPTIONS_H
 
-/* The bits of the masks FXRT_CAMERAS and FXRT_SAMPLINGS (below): 1 << enum
+/* The bits of the masks FXRT_CAMERA_MASK and FXRT_SAMPLING_MASK (below): 1 << enum
  * fxrt_camera_kind, 1 << enum fxrt_sampling.  Defined before the configuration
  * header is read, so that it can use them. */
 #define FXRT_CAMERA_BIT_PINHOLE 0x01
@@ -21,12 +21,12 @@
 #define FXRT_CAMERA_BIT_DOME 0x08
 #define FXRT_CAMERA_BIT_PANORAMA 0x10
 #define FXRT_CAMERA_BIT_CYLINDER 0x20
-#define FXRT_CAMERAS_ALL 0x3F
+#define FXRT_CAMERA_MASK_ALL 0x3F
 #define FXRT_SAMPLING_BIT_CENTER 0x01
 #define FXRT_SAMPLING_BIT_CORNERS 0x02
 #define FXRT_SAMPLING_BIT_GRID 0x04
 #define FXRT_SAMPLING_BIT_ADAPTIVE 0x08
-#define FXRT_SAMPLINGS_ALL 0x0F
+#define FXRT_SAMPLING_MASK_ALL 0x0F
 
 #if defined(FXRT_CONFIG_FILE)
 #include FXRT_CONFIG_FILE
@@ -163,14 +163,14 @@
  * FXRT_HAS_SAMPLING(mode) say whether the build has a kind or mode of the enum
  * (only for values of it: a shift by more would be undefined); constant 1 in a
  * build with all, so that the tests cost nothing there. */
-#if !defined(FXRT_CAMERAS)
-#define FXRT_CAMERAS FXRT_CAMERAS_ALL
+#if !defined(FXRT_CAMERA_MASK)
+#define FXRT_CAMERA_MASK FXRT_CAMERA_MASK_ALL
 #endif
-#if !defined(FXRT_SAMPLINGS)
-#define FXRT_SAMPLINGS FXRT_SAMPLINGS_ALL
+#if !defined(FXRT_SAMPLING_MASK)
+#define FXRT_SAMPLING_MASK FXRT_SAMPLING_MASK_ALL
 #endif
-#define FXRT_HAS_CAMERA(kind) (FXRT_CAMERAS == FXRT_CAMERAS_ALL || ((FXRT_CAMERAS >> (kind)) & 1))
-#define FXRT_HAS_SAMPLING(mode) (FXRT_SAMPLINGS == FXRT_SAMPLINGS_ALL || ((FXRT_SAMPLINGS >> (mode)) & 1))
+#define FXRT_HAS_CAMERA(kind) (FXRT_CAMERA_MASK == FXRT_CAMERA_MASK_ALL || ((FXRT_CAMERA_MASK >> (kind)) & 1))
+#define FXRT_HAS_SAMPLING(mode) (FXRT_SAMPLING_MASK == FXRT_SAMPLING_MASK_ALL || ((FXRT_SAMPLING_MASK >> (mode)) & 1))
 
 /* The most stack, in bytes, the render path (fxrt_render and everything it
  * calls) may take on any of the board CPUs, as GCC's call graph with stack
@@ -256,11 +256,11 @@
 #if FXRT_AREA_LIGHTS != 0 && FXRT_AREA_LIGHTS != 1
 #error "FXRT_AREA_LIGHTS must be 0 or 1"
 #endif
-#if FXRT_CAMERAS < 1 || FXRT_CAMERAS > FXRT_CAMERAS_ALL
-#error "FXRT_CAMERAS must be a nonzero mask of FXRT_CAMERA_BIT_* bits"
+#if FXRT_CAMERA_MASK < 1 || FXRT_CAMERA_MASK > FXRT_CAMERA_MASK_ALL
+#error "FXRT_CAMERA_MASK must be a nonzero mask of FXRT_CAMERA_BIT_* bits"
 #endif
-#if FXRT_SAMPLINGS < 1 || FXRT_SAMPLINGS > FXRT_SAMPLINGS_ALL
-#error "FXRT_SAMPLINGS must be a nonzero mask of FXRT_SAMPLING_BIT_* bits"
+#if FXRT_SAMPLING_MASK < 1 || FXRT_SAMPLING_MASK > FXRT_SAMPLING_MASK_ALL
+#error "FXRT_SAMPLING_MASK must be a nonzero mask of FXRT_SAMPLING_BIT_* bits"
 #endif
 #if FXRT_NFF_CHUNK < 1 || FXRT_NFF_CHUNK > 65536
 #error "FXRT_NFF_CHUNK must be between 1 and 65536"

@@ -36,7 +36,7 @@ enum fxrt_sampling {
     FXRT_SAMPLING_GRID = 2,    /* grid x grid stratified rays per pixel */
     FXRT_SAMPLING_ADAPTIVE = 3 /* Whitted: corners, then subdivide where they differ */
 };
-#define FXRT_SAMPLING_MODES 4 /* the modes above: 0 to FXRT_SAMPLING_MODES - 1 */
+#define FXRT_SAMPLINGS 4 /* the modes above: 0 to FXRT_SAMPLINGS - 1 */
 
 /* "center", "corners", "grid", "adaptive": the name of an enum fxrt_sampling
  * (the grid's size is not part of it); "unknown" for a value beyond it. */
@@ -85,7 +85,7 @@ size_t fxrt_render_workspace_size(const fxrt_render_options *options);
  * (image sides 1..FXRT_MAX_IMAGE_SIZE, depth 1..FXRT_MAX_DEPTH, a sampling mode
  * of enum fxrt_sampling, grid 1..16, adaptive_levels 0..FXRT_ADAPTIVE_MAX_LEVELS,
  * sample_offset 0..1, rows within the image);
- * FXRT_ERR_FEATURE for a sampling mode the build leaves out (FXRT_SAMPLINGS in
+ * FXRT_ERR_FEATURE for a sampling mode the build leaves out (FXRT_SAMPLING_MASK in
  * fxrt_options.h; fxrt_render_workspace_size sizes it all the same);
  * FXRT_ERR_CAPACITY when workspace_size is below fxrt_render_workspace_size
  * (the workspace is its only array: nothing is written then);

@@ -266,7 +266,7 @@ typedef struct fxrt_scene_fault {
  *                      FXRT_BEER_LAMBERT or FXRT_DISPERSION (the first such
  *                      material), a sphere or rect light without
  *                      FXRT_AREA_LIGHTS (the first such light), a camera of a
- *                      kind FXRT_CAMERAS leaves out (the camera); checked before
+ *                      kind FXRT_CAMERA_MASK leaves out (the camera); checked before
  *                      anything but the missing arrays
  *   FXRT_ERR_RANGE     fixed build: a point of a primitive (a sphere's centre
  *                      +- its radius, a cone's ends +- its radii, a vertex), a

@@ -13,7 +13,7 @@
 #    passes too, accepting every part);
 #  - render a scene without it to the bytes the full build renders (and the
 #    full build's image of it differs from the one with the part: it shows);
-#  - the masks FXRT_CAMERAS and FXRT_SAMPLINGS with one bit: the other camera
+#  - the masks FXRT_CAMERA_MASK and FXRT_SAMPLING_MASK with one bit: the other camera
 #    kinds and sampling modes refused, the probe's scene the full build's bytes.
 # Usage: scripts/check_features.sh (CC=clang to use clang).  Exit 0 pass, 1 fail.
 set -u

@@ -32,10 +32,10 @@ refuse "FXRT_BVH must be 0 or 1" -DFXRT_BVH=2
 refuse "FXRT_PATTERNS must be 0 or 1" -DFXRT_PATTERNS=2
 refuse "FXRT_BEER_LAMBERT must be 0 or 1" -DFXRT_BEER_LAMBERT=-1
 refuse "FXRT_AREA_LIGHTS must be 0 or 1" -DFXRT_AREA_LIGHTS=2
-refuse "FXRT_CAMERAS must be a nonzero mask" -DFXRT_CAMERAS=0
-refuse "FXRT_CAMERAS must be a nonzero mask" -DFXRT_CAMERAS=0x40
-refuse "FXRT_SAMPLINGS must be a nonzero mask" -DFXRT_SAMPLINGS=0
-refuse "FXRT_SAMPLINGS must be a nonzero mask" -DFXRT_SAMPLINGS=0x10
+refuse "FXRT_CAMERA_MASK must be a nonzero mask" -DFXRT_CAMERAS=0
+refuse "FXRT_CAMERA_MASK must be a nonzero mask" -DFXRT_CAMERAS=0x40
+refuse "FXRT_SAMPLING_MASK must be a nonzero mask" -DFXRT_SAMPLINGS=0
+refuse "FXRT_SAMPLING_MASK must be a nonzero mask" -DFXRT_SAMPLINGS=0x10
 # an option defined without a value cannot be tested with #if: the build stops
 refuse "error" -DFXRT_NUMBER=
 # a user config file that misspells a value it uses in #if: -Wundef catches it
@@ -56,8 +56,8 @@ warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
 for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_SPHERES=0 FXRT_PLANES=0 \
     FXRT_POLYGONS=0 FXRT_PATCHES=0 FXRT_CONES=0 FXRT_BVH=0 FXRT_PATTERNS=0 FXRT_BEER_LAMBERT=0 FXRT_AREA_LIGHTS=0 \
-    FXRT_CAMERAS=FXRT_CAMERA_BIT_PINHOLE FXRT_CAMERAS=FXRT_CAMERA_BIT_CYLINDER \
-    FXRT_SAMPLINGS=FXRT_SAMPLING_BIT_CENTER FXRT_SAMPLINGS=FXRT_SAMPLING_BIT_ADAPTIVE \
+    FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_PINHOLE FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_CYLINDER \
+    FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_CENTER FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_ADAPTIVE \
     FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
     bad=0
     for f in $srcs; do

@@ -131,7 +131,7 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
     /* the code of a kind left out goes (fxrt_view_setup makes no view of it):
      * no ray */
     switch (view->kind) {
-#if FXRT_CAMERAS & FXRT_CAMERA_BIT_PINHOLE /* (a test in the case would move code) */
+#if FXRT_CAMERA_MASK & FXRT_CAMERA_BIT_PINHOLE /* (a test in the case would move code) */
     case FXRT_CAMERA_PINHOLE:
         /* exact in pixel units until the one normalisation */
         if (view->pixel != FX_ONE) {

@@ -46,8 +46,8 @@ enum role { R_COORD, R_RADIUS, R_DISTANCE, R_FOCUS, R_PLAIN, R_SHINE, R_DIRECTIO
 enum array { A_MATERIALS, A_SPHERES, A_POLYGONS, A_VERTICES, A_PATCHES, A_CONES, A_LIGHTS };
 
 /* NFF's camera is a pin-hole (with `v` or without): a build without the kind
- * (FXRT_CAMERAS) refuses every file, at `v` or at the end */
-#define NFF_NO_PINHOLE "pin-hole cameras, NFF's, are left out of this build (FXRT_CAMERAS)"
+ * (FXRT_CAMERA_MASK) refuses every file, at `v` or at the end */
+#define NFF_NO_PINHOLE "pin-hole cameras, NFF's, are left out of this build (FXRT_CAMERA_MASK)"
 
 /* #fxrt directives (fxrt_nff.h); light takes a shape word, sphere or rect */
 enum directive { D_NONE, D_GLOSS, D_ABBE, D_LIGHT, D_LENS, D_COUNT };

@@ -53,7 +53,7 @@ FXRT__STATIC_ASSERT(FXRT_RENDER_WORKSPACE(FXRT_MAX_IMAGE_SIZE) < 0x7FFFFFFFu, wo
 
 /* Whether these options sample the corners of pixels (corner and adaptive
  * sampling), which the rows of corners serve; 0 for a mode the build leaves out
- * (FXRT_SAMPLINGS), so that its code goes. */
+ * (FXRT_SAMPLING_MASK), so that its code goes. */
 #define USES_CORNERS(o)                                                                            \
     ((FXRT_HAS_SAMPLING(FXRT_SAMPLING_CORNERS) && (o)->sampling == FXRT_SAMPLING_CORNERS) ||       \
      (FXRT_HAS_SAMPLING(FXRT_SAMPLING_ADAPTIVE) && (o)->sampling == FXRT_SAMPLING_ADAPTIVE))

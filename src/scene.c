@@ -89,7 +89,7 @@ static fxrt_status part_left_out(const fxrt_scene *scene, fxrt_scene_fault *faul
     for (i = 0; !FXRT_AREA_LIGHTS && i < scene->light_count; i++)
         if (scene->lights[i].shape == FXRT_LIGHT_SPHERE || scene->lights[i].shape == FXRT_LIGHT_RECT)
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_FEATURE);
-    if (scene->camera.kind < FXRT_CAMERA_KINDS && !FXRT_HAS_CAMERA(scene->camera.kind)) /* FXRT_CAMERAS */
+    if (scene->camera.kind < FXRT_CAMERA_KINDS && !FXRT_HAS_CAMERA(scene->camera.kind)) /* FXRT_CAMERA_MASK */
         return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_FEATURE);
     return FXRT_OK;
 }

@@ -183,7 +183,7 @@ static void help_names(const char *(*name_of)(uint8_t), uint8_t count)
     fputs(names, stdout);
 }
 
-static void help_samplings(void) { help_names(sampling_choice, FXRT_SAMPLING_MODES); }
+static void help_samplings(void) { help_names(sampling_choice, FXRT_SAMPLINGS); }
 static void help_cameras(void) { help_names(fxrt_camera_kind_name, FXRT_CAMERA_KINDS); }
 static void help_lightings(void) { help_names(fxrt_nff_lighting_name, FXRT_NFF_LIGHTINGS); }
 
@@ -464,7 +464,7 @@ static void apply_sampling(const char *sampling, fxrt_render_options *options)
         options->sampling = mode;
     } else {
         char names[80];
-        cli_names(names, sizeof names, sampling_choice, FXRT_SAMPLING_MODES);
+        cli_names(names, sizeof names, sampling_choice, FXRT_SAMPLINGS);
         fxrt_usage_error("--sampling is %s, not '%s'", names, sampling);
     }
 }

@@ -79,12 +79,12 @@ TEST(Names, PrimitiveKinds)
 
 TEST(Names, SamplingModes)
 {
-    check_names(fxrt_sampling_name, fxrt_sampling_from_name, FXRT_SAMPLING_MODES, "sampling");
+    check_names(fxrt_sampling_name, fxrt_sampling_from_name, FXRT_SAMPLINGS, "sampling");
     EXPECT_STREQ(fxrt_sampling_name(FXRT_SAMPLING_CENTER), "center");
     EXPECT_STREQ(fxrt_sampling_name(FXRT_SAMPLING_CORNERS), "corners");
     EXPECT_STREQ(fxrt_sampling_name(FXRT_SAMPLING_GRID), "grid");
     EXPECT_STREQ(fxrt_sampling_name(FXRT_SAMPLING_ADAPTIVE), "adaptive");
-    EXPECT_EQ(FXRT_SAMPLING_MODES, FXRT_SAMPLING_ADAPTIVE + 1);
+    EXPECT_EQ(FXRT_SAMPLINGS, FXRT_SAMPLING_ADAPTIVE + 1);
     uint8_t back = 0xEE;
     EXPECT_EQ(fxrt_sampling_from_name("grid:4", &back), FXRT_ERR_SYNTAX) << "the grid's size is the caller's";
 }

@@ -8,7 +8,7 @@
  *                            text) with a part the build leaves out is refused
  *                            with FXRT_ERR_FEATURE, naming it; one with a part
  *                            it has is accepted; so are the camera kinds and
- *                            sampling modes of FXRT_CAMERAS and FXRT_SAMPLINGS.
+ *                            sampling modes of FXRT_CAMERA_MASK and FXRT_SAMPLING_MASK.
  *                            Exit 0 if so.
  *   probe render KINDS OUT   renders the hand-made scene with only the parts in
  *                            KINDS (letters s sphere, l plane, p polygon, t
@@ -235,8 +235,8 @@ static void check_bvh(void)
 }
 
 /* Every camera kind: a scene with it is refused (the camera part) when the
- * build leaves it out (FXRT_CAMERAS), accepted when it has it; every sampling
- * mode likewise by fxrt_render and fxrt_trace_pixel (FXRT_SAMPLINGS). */
+ * build leaves it out (FXRT_CAMERA_MASK), accepted when it has it; every sampling
+ * mode likewise by fxrt_render and fxrt_trace_pixel (FXRT_SAMPLING_MASK). */
 static void check_masks(void)
 {
     static uint8_t workspace[FXRT_RENDER_WORKSPACE(4)];
@@ -254,8 +254,8 @@ static void check_masks(void)
         s.camera.kind = k;
         fault.part = 99;
         status = fxrt_scene_check(&s, &fault);
-        sprintf(what, "a %s camera (FXRT_CAMERAS 0x%02X): fxrt_scene_check says '%s', part %s",
-                fxrt_camera_kind_name(k), (unsigned)FXRT_CAMERAS, fxrt_status_text(status),
+        sprintf(what, "a %s camera (FXRT_CAMERA_MASK 0x%02X): fxrt_scene_check says '%s', part %s",
+                fxrt_camera_kind_name(k), (unsigned)FXRT_CAMERA_MASK, fxrt_status_text(status),
                 fxrt_scene_part_name(fault.part));
         expect(FXRT_HAS_CAMERA(k) ? status == FXRT_OK
                                   : status == FXRT_ERR_FEATURE && fault.part == FXRT_PART_CAMERA,
@@ -267,7 +267,7 @@ static void check_masks(void)
     make_scene(&s, GEOMETRY);
     s.camera.kind = FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE) ? FXRT_CAMERA_PINHOLE : FXRT_CAMERA_CYLINDER;
     expect(prepare(&s) == FXRT_OK || !FXRT_HAS_CAMERA(s.camera.kind), "the scene of the masks is prepared");
-    for (k = 0; k < FXRT_SAMPLING_MODES; k++) {
+    for (k = 0; k < FXRT_SAMPLINGS; k++) {
         fxrt_render_defaults(&options);
         options.width = options.height = 4;
         options.sampling = k;
@@ -275,12 +275,12 @@ static void check_masks(void)
         status = fxrt_ppm_begin(&ppm, to_nothing, NULL, 4, 4, 0);
         if (status == FXRT_OK)
             status = fxrt_render(&s, &options, workspace, sizeof workspace, &rows, NULL);
-        sprintf(what, "%s sampling (FXRT_SAMPLINGS 0x%02X): fxrt_render says '%s'", fxrt_sampling_name(k),
-                (unsigned)FXRT_SAMPLINGS, fxrt_status_text(status));
+        sprintf(what, "%s sampling (FXRT_SAMPLING_MASK 0x%02X): fxrt_render says '%s'", fxrt_sampling_name(k),
+                (unsigned)FXRT_SAMPLING_MASK, fxrt_status_text(status));
         expect(status == want, what);
         status = fxrt_trace_pixel(&s, &options, 1, 1, NULL, &color);
-        sprintf(what, "%s sampling (FXRT_SAMPLINGS 0x%02X): fxrt_trace_pixel says '%s'", fxrt_sampling_name(k),
-                (unsigned)FXRT_SAMPLINGS, fxrt_status_text(status));
+        sprintf(what, "%s sampling (FXRT_SAMPLING_MASK 0x%02X): fxrt_trace_pixel says '%s'", fxrt_sampling_name(k),
+                (unsigned)FXRT_SAMPLING_MASK, fxrt_status_text(status));
         expect(status == want, what);
     }
 }

@@ -59,11 +59,16 @@
 #endif
 
 /* the cameras (bit macros from fxrt_options.h) */
-#ifndef FXRT_CAMERAS
-#define FXRT_CAMERAS FXRT_CAMERAS_ALL
+#ifndef FXRT_CAMERA_MASK
+#define FXRT_CAMERA_MASK FXRT_CAMERA_MASK_ALL
 #endif
 #ifndef FXRT_LENS
 #define FXRT_LENS 1
+#endif
+
+/* the sampling modes */
+#ifndef FXRT_SAMPLING_MASK
+#define FXRT_SAMPLING_MASK FXRT_SAMPLING_MASK_ALL
 #endif
 
 /* the deepest ray tree: the SPD test procedure's depth */

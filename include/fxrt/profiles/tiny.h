@@ -6,14 +6,14 @@
  *
  * It keeps: spheres and infinite planes, the checker pattern, point lights
  * (hard shadows), mirror reflection and refraction with Schlick's Fresnel
- * term, the pin-hole camera, the NFF reader's standard keywords, and a ray
- * tree 4 deep.  It leaves out polygons, patches, cones, the BVH, exact
- * Fresnel terms, gloss, the thin lens, dispersion, Lambert-Beer absorption,
- * area lights, the other cameras, the ray-tree recorder, the statistics and
- * the reader's `#fxrt` directives.  A scene that asks for a part left out is
- * refused (FXRT_ERR_FEATURE), never drawn without it.  The built-in scene
- * `tiny` (scenes/tiny.c) is what this profile can draw, and it draws it with
- * the full build's bytes.
+ * term, the pin-hole camera, centre sampling, the NFF reader's standard
+ * keywords, and a ray tree 4 deep.  It leaves out polygons, patches, cones,
+ * the BVH, exact Fresnel terms, gloss, the thin lens, dispersion, Lambert-Beer
+ * absorption, area lights, the other cameras and sampling modes, the ray-tree
+ * recorder, the statistics and the reader's `#fxrt` directives.  A scene that
+ * asks for a part left out is refused (FXRT_ERR_FEATURE), never drawn without
+ * it.  The built-in scene `tiny` (scenes/tiny.c) is what this profile can
+ * draw, and it draws it with the full build's bytes.
  *
  * It sets what it changes, then includes full.h for the rest, so every
  * option has a value here and a build with this profile does not change when
@@ -55,11 +55,16 @@
 
 /* the camera: the mask's bit macros come from fxrt_options.h,
  * which defines them before it includes this header */
-#ifndef FXRT_CAMERAS
-#define FXRT_CAMERAS FXRT_CAMERA_BIT_PINHOLE
+#ifndef FXRT_CAMERA_MASK
+#define FXRT_CAMERA_MASK FXRT_CAMERA_BIT_PINHOLE
 #endif
 #ifndef FXRT_LENS
 #define FXRT_LENS 0
+#endif
+
+/* one ray through each pixel's centre */
+#ifndef FXRT_SAMPLING_MASK
+#define FXRT_SAMPLING_MASK FXRT_SAMPLING_BIT_CENTER
 #endif
 
 /* The deepest ray tree: 4 is the eye ray, its way into a glass ball, out of
