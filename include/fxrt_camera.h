@@ -56,7 +56,7 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray);
 /* The same through the point of the thin lens that (u, v) in [0, 1)^2 picks
  * (radius R sqrt(u), angle 2 pi v; fxrt_render draws them from the eye ray's
  * seed): from there toward where the pin-hole ray meets the plane of focus.
- * Without a lens, fxrt_view_ray. */
+ * Without a lens, or in a build without lenses (FXRT_LENS 0), fxrt_view_ray. */
 int fxrt_view_lens_ray(const fxrt_view *view, fx_real x, fx_real y, fx_real u, fx_real v, fxrt_ray *ray);
 
 #ifdef __cplusplus

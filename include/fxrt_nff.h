@@ -32,7 +32,10 @@
  * its N x N rays sharing it.  A # after the numbers starts a comment.  Errors:
  * a directive amid an entity's numbers, a second one of a kind before its f or
  * l (or a second lens), one without its f or l at the end of the text, and
- * bad, missing or extra words and numbers.
+ * bad, missing or extra words and numbers.  A build that leaves a directive's
+ * part out (FXRT_DISPERSION, FXRT_GLOSS, FXRT_LENS, FXRT_AREA_LIGHTS 0) refuses
+ * it at its word, one without directives (FXRT_NFF_DIRECTIVES 0) every
+ * directive at its '#', with FXRT_ERR_FEATURE.
  *
  * Scale.  Q16.16 has a range of about +-32767 and a resolution of 2^-16, so the
  * reader scales every coordinate of the file by one power of two, 2^scale_log2,

@@ -137,6 +137,30 @@
 #if !defined(FXRT_AREA_LIGHTS)
 #define FXRT_AREA_LIGHTS 1
 #endif
+/* Shading and the lens: glossy reflection (fxrt_material's gloss above 0), the
+ * thin lens of a pin-hole camera (lens_radius above 0; fxrt_view_lens_ray then
+ * gives the pin-hole ray), and each of the two Fresnel modes of fxrt_material's
+ * fresnel (both at 0: no Fresnel code at all; the switches are named apart from
+ * enum fxrt_fresnel's FXRT_FRESNEL_EXACT and FXRT_FRESNEL_SCHLICK).  A material,
+ * or the camera, that asks for one a build leaves out is refused; the NFF reader
+ * refuses '#fxrt gloss' and '#fxrt lens' at their word.  FXRT_NFF_DIRECTIVES 0
+ * leaves out the reader's #fxrt directives (fxrt_nff.h): it refuses a directive
+ * line at its '#', and ordinary comments stay comments. */
+#if !defined(FXRT_GLOSS)
+#define FXRT_GLOSS 1
+#endif
+#if !defined(FXRT_LENS)
+#define FXRT_LENS 1
+#endif
+#if !defined(FXRT_EXACT_FRESNEL)
+#define FXRT_EXACT_FRESNEL 1
+#endif
+#if !defined(FXRT_SCHLICK_FRESNEL)
+#define FXRT_SCHLICK_FRESNEL 1
+#endif
+#if !defined(FXRT_NFF_DIRECTIVES)
+#define FXRT_NFF_DIRECTIVES 1
+#endif
 
 /* The most stack, in bytes, the render path (fxrt_render and everything it
  * calls) may take on any of the board CPUs, as GCC's call graph with stack
@@ -221,6 +245,21 @@
 #endif
 #if FXRT_AREA_LIGHTS != 0 && FXRT_AREA_LIGHTS != 1
 #error "FXRT_AREA_LIGHTS must be 0 or 1"
+#endif
+#if FXRT_GLOSS != 0 && FXRT_GLOSS != 1
+#error "FXRT_GLOSS must be 0 or 1"
+#endif
+#if FXRT_LENS != 0 && FXRT_LENS != 1
+#error "FXRT_LENS must be 0 or 1"
+#endif
+#if FXRT_EXACT_FRESNEL != 0 && FXRT_EXACT_FRESNEL != 1
+#error "FXRT_EXACT_FRESNEL must be 0 or 1"
+#endif
+#if FXRT_SCHLICK_FRESNEL != 0 && FXRT_SCHLICK_FRESNEL != 1
+#error "FXRT_SCHLICK_FRESNEL must be 0 or 1"
+#endif
+#if FXRT_NFF_DIRECTIVES != 0 && FXRT_NFF_DIRECTIVES != 1
+#error "FXRT_NFF_DIRECTIVES must be 0 or 1"
 #endif
 #if FXRT_NFF_CHUNK < 1 || FXRT_NFF_CHUNK > 65536
 #error "FXRT_NFF_CHUNK must be between 1 and 65536"

@@ -265,7 +265,12 @@ typedef struct fxrt_scene_fault {
  *                      Abbe number above 0 in a build without FXRT_PATTERNS,
  *                      FXRT_BEER_LAMBERT or FXRT_DISPERSION (the first such
  *                      material), a sphere or rect light without
- *                      FXRT_AREA_LIGHTS (the first such light); checked before
+ *                      FXRT_AREA_LIGHTS, a light on a sphere without
+ *                      FXRT_SPHERES (the first such light), a gloss above 0
+ *                      or a fresnel mode without FXRT_GLOSS,
+ *                      FXRT_EXACT_FRESNEL or FXRT_SCHLICK_FRESNEL (the first
+ *                      such material), a pin-hole's lens without FXRT_LENS
+ *                      (the camera); checked before
  *                      anything but the missing arrays
  *   FXRT_ERR_RANGE     fixed build: a point of a primitive (a sphere's centre
  *                      +- its radius, a cone's ends +- its radii, a vertex), a

@@ -175,7 +175,8 @@ EOF
         echo "zephyr_library_include_directories $root/src"
         echo "zephyr_compile_definitions FXRT_NUMBER=0"
         for o in FXRT_MAX_DEPTH FXRT_NFF_CHUNK FXRT_DISPERSION FXRT_RAY_TREE FXRT_STATS FXRT_SPHERES FXRT_PLANES \
-            FXRT_POLYGONS FXRT_PATCHES FXRT_CONES FXRT_BVH FXRT_PATTERNS FXRT_BEER_LAMBERT FXRT_AREA_LIGHTS; do
+            FXRT_POLYGONS FXRT_PATCHES FXRT_CONES FXRT_BVH FXRT_PATTERNS FXRT_BEER_LAMBERT FXRT_AREA_LIGHTS \
+            FXRT_GLOSS FXRT_LENS FXRT_EXACT_FRESNEL FXRT_SCHLICK_FRESNEL FXRT_NFF_DIRECTIVES; do
             echo "zephyr_compile_definitions $o=$(option_default "$o")"
         done
     } >"$tmp/zephyr.want"

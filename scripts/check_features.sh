@@ -23,9 +23,11 @@ warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
 fail=0
 
-# switch:the letter of its part in `probe render` (none for the BVH)
+# switch:the letter of its part in `probe render` (none for the BVH and the
+# NFF directives)
 switches="SPHERES:s PLANES:l POLYGONS:p PATCHES:t CONES:c BVH: PATTERNS:k BEER_LAMBERT:a DISPERSION:d AREA_LIGHTS:r"
-all_kinds=slptckadr
+switches+=" GLOSS:g LENS:e EXACT_FRESNEL:x SCHLICK_FRESNEL:h NFF_DIRECTIVES:"
+all_kinds=slptckadrgexh
 
 build() { # name, flags...
     local name=$1

@@ -32,6 +32,11 @@ refuse "FXRT_BVH must be 0 or 1" -DFXRT_BVH=2
 refuse "FXRT_PATTERNS must be 0 or 1" -DFXRT_PATTERNS=2
 refuse "FXRT_BEER_LAMBERT must be 0 or 1" -DFXRT_BEER_LAMBERT=-1
 refuse "FXRT_AREA_LIGHTS must be 0 or 1" -DFXRT_AREA_LIGHTS=2
+refuse "FXRT_GLOSS must be 0 or 1" -DFXRT_GLOSS=2
+refuse "FXRT_LENS must be 0 or 1" -DFXRT_LENS=-1
+refuse "FXRT_EXACT_FRESNEL must be 0 or 1" -DFXRT_EXACT_FRESNEL=2
+refuse "FXRT_SCHLICK_FRESNEL must be 0 or 1" -DFXRT_SCHLICK_FRESNEL=2
+refuse "FXRT_NFF_DIRECTIVES must be 0 or 1" -DFXRT_NFF_DIRECTIVES=2
 # an option defined without a value cannot be tested with #if: the build stops
 refuse "error" -DFXRT_NUMBER=
 # a user config file that misspells a value it uses in #if: -Wundef catches it
@@ -52,6 +57,7 @@ warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
 for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_SPHERES=0 FXRT_PLANES=0 \
     FXRT_POLYGONS=0 FXRT_PATCHES=0 FXRT_CONES=0 FXRT_BVH=0 FXRT_PATTERNS=0 FXRT_BEER_LAMBERT=0 FXRT_AREA_LIGHTS=0 \
+    FXRT_GLOSS=0 FXRT_LENS=0 FXRT_EXACT_FRESNEL=0 FXRT_SCHLICK_FRESNEL=0 FXRT_NFF_DIRECTIVES=0 \
     FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
     bad=0
     for f in $srcs; do

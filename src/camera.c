@@ -179,7 +179,7 @@ int fxrt_view_lens_ray(const fxrt_view *view, fx_real x, fx_real y, fx_real u, f
     fx_vec3 focal, lens;
     if (!fxrt_view_ray(view, x, y, ray))
         return 0;
-    if (view->lens_radius <= 0)
+    if (!FXRT_LENS || view->lens_radius <= 0)
         return 1;
     /* the point in focus: where the pin-hole ray crosses the plane of focus
      * (d . forward > 0 for every pin-hole ray: the field of view is < 180) */

@@ -1,9 +1,11 @@
 /* SPDX-License-Identifier: MIT
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* nff_directives.c - the #fxrt directives: gloss, abbe and light leave
- * values for the next f or l; lens sets the camera's. */
+ * values for the next f or l; lens sets the camera's (FXRT_NFF_DIRECTIVES 0:
+ * their refusal only). */
 #include "nff_internal.h"
 
+#if FXRT_NFF_DIRECTIVES
 static const char *const directive_names[D_COUNT] = {"", "gloss", "abbe", "light", "lens"};
 
 /* Whether the current word is `name`. */
@@ -165,6 +167,21 @@ void fxrt__nff_begin_directive(reader *r)
     }
 }
 
+/* A directive for a part this build leaves out: never dropped, refused at its
+ * word with the switch named. */
+static int directive_left_out(reader *r, uint8_t d)
+{
+    const char *what = !FXRT_DISPERSION && d == D_ABBE ? "dispersion is left out of this build (FXRT_DISPERSION 0)"
+                       : !FXRT_GLOSS && d == D_GLOSS ? "glossy reflection is left out of this build (FXRT_GLOSS 0)"
+                       : !FXRT_LENS && d == D_LENS   ? "the thin lens is left out of this build (FXRT_LENS 0)"
+                                                     : 0;
+    if (!what)
+        return 0;
+    fxrt__nff_fail_token(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE);
+    fxrt__nff_say(r, what);
+    return 1;
+}
+
 void fxrt__nff_directive_word(reader *r)
 {
     uint8_t d;
@@ -189,11 +206,8 @@ void fxrt__nff_directive_word(reader *r)
             fxrt__nff_say_char(r, ')');
             return;
         }
-        if (!FXRT_DISPERSION && d == D_ABBE) { /* never dropped: refused, the switch named */
-            fxrt__nff_fail_token(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE);
-            fxrt__nff_say(r, "dispersion is left out of this build (FXRT_DISPERSION 0)");
+        if (directive_left_out(r, d))
             return;
-        }
         r->dir.directive = d;
         r->dir.directive_line = r->lex.token_line;
         r->dir.directive_column = r->lex.token_column;
@@ -335,3 +349,33 @@ void fxrt__nff_end_directives(reader *r)
         }
     }
 }
+#else
+/* A build without the directives (FXRT_NFF_DIRECTIVES 0) refuses a directive's
+ * line at its '#', the switch named: never read as a comment.  The lexer calls
+ * the others only within a directive, which none begins. */
+void fxrt__nff_begin_directive(reader *r)
+{
+    fxrt__nff_fail(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE, r->lex.hash_line, r->lex.hash_column);
+    fxrt__nff_say(r, "'" DIRECTIVE_WORD "' directives are left out of this build (FXRT_NFF_DIRECTIVES 0)");
+}
+
+void fxrt__nff_directive_word(reader *r)
+{
+    (void)r;
+}
+
+void fxrt__nff_directive_number(reader *r)
+{
+    (void)r;
+}
+
+void fxrt__nff_end_directive(reader *r)
+{
+    (void)r;
+}
+
+void fxrt__nff_end_directives(reader *r)
+{
+    (void)r;
+}
+#endif

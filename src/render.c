@@ -79,7 +79,7 @@ static fx_vec3 sample(const render_state *s, fx_real x, fx_real y, uint32_t seed
     fxrt_trace_options trace = s->options->trace;
     int seen;
     trace.seed = seed;
-    if (s->view.lens_radius > 0) {
+    if (FXRT_LENS && s->view.lens_radius > 0) {
         uint32_t lens = fxrt__random(seed, FXRT__RANDOM_LENS);
         seen = fxrt_view_lens_ray(&s->view, x, y, fxrt__unit(lens), fxrt__unit(lens >> 16), &ray);
     } else {

@@ -63,7 +63,7 @@ static fxrt_status fault_at(fxrt_scene_fault *fault, uint8_t part, uint32_t inde
 
 /* A scene that needs a part this build leaves out (fxrt_options.h), at the
  * first primitive of the kind (the scene itself for its BVH), the first material
- * or light that asks for it: FXRT_ERR_FEATURE.  The tests of a material are
+ * or light that asks for it, the camera for its lens: FXRT_ERR_FEATURE.  The tests of a material are
  * those of fxrt_scene_features. */
 static fxrt_status part_left_out(const fxrt_scene *scene, fxrt_scene_fault *fault)
 {
@@ -80,15 +80,23 @@ static fxrt_status part_left_out(const fxrt_scene *scene, fxrt_scene_fault *faul
         return fault_at(fault, FXRT_PART_CONE, 0, FXRT_ERR_FEATURE);
     if (!FXRT_BVH && scene->bvh)
         return fault_at(fault, FXRT_PART_SCENE, 0, FXRT_ERR_FEATURE);
-    for (i = 0; (!FXRT_PATTERNS || !FXRT_BEER_LAMBERT || !FXRT_DISPERSION) && i < scene->material_count; i++) {
+    for (i = 0; (!FXRT_PATTERNS || !FXRT_BEER_LAMBERT || !FXRT_DISPERSION || !FXRT_GLOSS || !FXRT_EXACT_FRESNEL ||
+                 !FXRT_SCHLICK_FRESNEL) && i < scene->material_count; i++) {
         const fxrt_material *m = &scene->materials[i];
         if ((!FXRT_PATTERNS && m->pattern == FXRT_PATTERN_CHECKER) || (!FXRT_DISPERSION && m->abbe > 0) ||
-            (!FXRT_BEER_LAMBERT && (m->absorption.x > 0 || m->absorption.y > 0 || m->absorption.z > 0)))
+            (!FXRT_BEER_LAMBERT && (m->absorption.x > 0 || m->absorption.y > 0 || m->absorption.z > 0)) ||
+            (!FXRT_GLOSS && m->gloss > 0) || (!FXRT_EXACT_FRESNEL && m->fresnel == FXRT_FRESNEL_EXACT) ||
+            (!FXRT_SCHLICK_FRESNEL && m->fresnel == FXRT_FRESNEL_SCHLICK))
             return fault_at(fault, FXRT_PART_MATERIAL, i, FXRT_ERR_FEATURE);
     }
-    for (i = 0; !FXRT_AREA_LIGHTS && i < scene->light_count; i++)
-        if (scene->lights[i].shape == FXRT_LIGHT_SPHERE || scene->lights[i].shape == FXRT_LIGHT_RECT)
+    /* (a light on a sphere is a sphere's part: without spheres it has none) */
+    for (i = 0; (!FXRT_AREA_LIGHTS || !FXRT_SPHERES) && i < scene->light_count; i++)
+        if ((!FXRT_AREA_LIGHTS && (scene->lights[i].shape == FXRT_LIGHT_SPHERE ||
+                                   scene->lights[i].shape == FXRT_LIGHT_RECT)) ||
+            (!FXRT_SPHERES && scene->lights[i].shape == FXRT_LIGHT_ON_SPHERE))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_FEATURE);
+    if (!FXRT_LENS && scene->camera.kind == FXRT_CAMERA_PINHOLE && scene->camera.lens_radius > 0)
+        return fault_at(fault, FXRT_PART_CAMERA, 0, FXRT_ERR_FEATURE);
     return FXRT_OK;
 }
 

@@ -53,16 +53,17 @@ int fxrt__refract(const fx_vec3 *incoming, const fx_vec3 *normal, fx_real eta, f
     return 1;
 }
 
+#if FXRT_EXACT_FRESNEL || FXRT_SCHLICK_FRESNEL
 fx_real fxrt__fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta)
 {
-    if (mode == FXRT_FRESNEL_SCHLICK) {
+    if (FXRT_SCHLICK_FRESNEL && mode == FXRT_FRESNEL_SCHLICK) {
         /* rho0 + (1 - rho0)(1 - cos)^5, cos on the side of the thinner medium */
         fx_real r = fx_div(fx_sub(eta, FX_ONE), fx_add(eta, FX_ONE));
         fx_real rho0 = fx_mul(r, r), c = fx_sub(FX_ONE, eta > FX_ONE ? cos_t : cos_i);
         fx_real c2 = fx_mul(c, c);
         return fx_add(rho0, fx_mul(fx_sub(FX_ONE, rho0), fx_mul(fx_mul(c2, c2), c)));
     }
-    if (mode == FXRT_FRESNEL_EXACT) {
+    if (FXRT_EXACT_FRESNEL && mode == FXRT_FRESNEL_EXACT) {
         /* rho_par = (cos_i - eta cos_t)/(cos_i + eta cos_t),
          * rho_perp = (eta cos_i - cos_t)/(eta cos_i + cos_t) */
         fx_real ect = fx_mul(eta, cos_t), eci = fx_mul(eta, cos_i);
@@ -72,6 +73,7 @@ fx_real fxrt__fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta)
     }
     return 0;
 }
+#endif
 
 #define TWO_PI FX_CONST(6.28318530717959)
 
@@ -89,6 +91,7 @@ static fx_vec3 on_circle(const fx_vec3 *a, const fx_vec3 *b, fx_real angle)
     return fx_vec3_add(fx_vec3_scale(*a, fx_cos(angle)), fx_vec3_scale(*b, fx_sin(angle)));
 }
 
+#if FXRT_GLOSS
 fx_vec3 fxrt__glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits)
 {
     /* the lobe's density is proportional to cos^gloss of the angle to the mirror
@@ -104,6 +107,7 @@ fx_vec3 fxrt__glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits)
         dir = fxrt__reflect(dir, n);
     return dir;
 }
+#endif
 
 /* Where shadow ray j of an area light's samples x samples goes: a random point of
  * stratum j of the rectangle, or of the disc (a, b) of a sphere's silhouette as
@@ -252,6 +256,8 @@ static fx_vec3 area_light(shading *c, uint32_t i, fxrt_occluder *last)
     fx_vec3 sum = fx_vec3_make(0, 0, 0), a, b;
     if (light->shape == FXRT_LIGHT_SPHERE) /* the disc it shows the point */
         frame_around(fx_vec3_normalize(fx_vec3_sub(light->position, c->feeler.origin)), &a, &b);
+    else if (!FXRT_GLOSS) /* unread (a rect); gcc, inlining frame_around here alone, cannot see it */
+        a = b = sum;
     for (j = 0; j < count; j++) {
         fx_vec3 target = light_point(light, &a, &b, j, fxrt__random(c->tally->seed, i << 8 | j));
         sum = fx_vec3_add(sum, feeler_light(c, i, target, last, share));

@@ -59,12 +59,14 @@ fx_vec3 fxrt__reflect(fx_vec3 d, fx_vec3 n);
 /* Snell: eta = n1 / n2, n faces the incoming ray.  Returns 0 on total internal
  * reflection; else stores the refracted direction and cos of the refracted angle. */
 int fxrt__refract(const fx_vec3 *d, const fx_vec3 *n, fx_real eta, fx_vec3 *t, fx_real *cos_t);
-/* The reflected fraction of light at an interface, by enum fxrt_fresnel. */
+/* The reflected fraction of light at an interface, by enum fxrt_fresnel (not
+ * compiled with FXRT_EXACT_FRESNEL and FXRT_SCHLICK_FRESNEL both 0). */
 fx_real fxrt__fresnel(int mode, fx_real cos_i, fx_real cos_t, fx_real eta);
 
 /* A direction of the Phong lobe cos^gloss around the unit mirror direction,
  * picked by the two 16-bit halves of `bits`, on the side of the surface n faces
- * (a direction below it is mirrored in the surface). */
+ * (a direction below it is mirrored in the surface).  Not compiled with
+ * FXRT_GLOSS 0. */
 fx_vec3 fxrt__glossy(fx_vec3 mirror, fx_vec3 n, fx_real gloss, uint32_t bits);
 
 /* Dispersion (dispersion.c): the red, green and blue share of band 1..FXRT_BANDS,

@@ -147,7 +147,7 @@ FX_INLINE void fill_reflected(pending_ray *c, const pending_ray *r, const surfac
 {
     fx_vec3 mirror = fxrt__reflect(*s->d, s->n);
     c->ray.origin = fx_vec3_add(*s->point, fxrt__surface_offset(s->n));
-    c->ray.direction = s->m->gloss > 0
+    c->ray.direction = FXRT_GLOSS && s->m->gloss > 0
                            ? fxrt__glossy(mirror, s->n, s->m->gloss, fxrt__random(s->seed, FXRT__RANDOM_GLOSS))
                            : mirror;
     c->ray.t_min = 0;
@@ -191,7 +191,7 @@ FX_INLINE fx_real transmitted(const surface *s, fx_real eta, fx_vec3 *direction)
     fx_real cos_t;
     if (!fxrt__refract(s->d, &s->n, eta, direction, &cos_t))
         return 0;
-    if (s->m->fresnel == FXRT_FRESNEL_OFF)
+    if ((!FXRT_EXACT_FRESNEL && !FXRT_SCHLICK_FRESNEL) || s->m->fresnel == FXRT_FRESNEL_OFF)
         return FX_ONE;
     return fx_sub(FX_ONE, fxrt__fresnel(s->m->fresnel, fx_neg(fx_vec3_dot(*s->d, s->n)), cos_t, eta));
 }

@@ -11,9 +11,11 @@
  *   probe render KINDS OUT   renders the hand-made scene with only the parts in
  *                            KINDS (letters s sphere, l plane, p polygon, t
  *                            patch, c cone; k the checker pattern of material 0,
- *                            a absorption and d dispersion in the sphere's glass,
- *                            material 1; r the second light a sphere light, q
- *                            a rect light),
+ *                            a absorption, d dispersion, g gloss and x exact
+ *                            Fresnel terms in the sphere's glass, material 1; h
+ *                            Schlick's in the polygon's, material 2; r the
+ *                            second light a sphere light, q a rect light, o a
+ *                            light on the sphere; e a thin lens),
  *                            through a BVH when the build has one, into the PPM
  *                            file OUT. */
 #include <stdio.h>
@@ -42,13 +44,16 @@ static const fxrt_material base_materials[] = {
     {FXRT_RGB(0.6, 0.6, 0.6), {0, 0, 0}, 0, FX_CONST(0.2), FX_CONST(0.2), FX_CONST(0.3), FX_CONST(20),
      FX_CONST(0.2), FX_CONST(0.7), FX_CONST(1.5), {0, 0, 0}, {0, 0, 0}, 1, FXRT_FRESNEL_OFF, FXRT_PATTERN_NONE,
      0, 0},
+    {FXRT_RGB(0.6, 0.6, 0.6), {0, 0, 0}, 0, FX_CONST(0.2), FX_CONST(0.2), FX_CONST(0.3), FX_CONST(20),
+     FX_CONST(0.2), FX_CONST(0.7), FX_CONST(1.5), {0, 0, 0}, {0, 0, 0}, 1, FXRT_FRESNEL_OFF, FXRT_PATTERN_NONE,
+     0, 0},
 };
 static fxrt_material materials[FXRT_COUNT(base_materials)];
 static const fxrt_sphere spheres[] = {{FXRT_VEC3(-1.5, 1, 0), FX_CONST(1), 1}};
 static const fxrt_plane planes[] = {{FXRT_VEC3(0, 1, 0), 0, 0}};
 static const fx_vec3 vertices[] = {FXRT_VEC3(-3, 0, 4), FXRT_VEC3(3, 0, 4), FXRT_VEC3(3, 3, 4),
                                    FXRT_VEC3(-3, 3, 4)};
-static const fxrt_polygon polygons[] = {{0, 4, 1}};
+static const fxrt_polygon polygons[] = {{0, 4, 2}};
 static const fxrt_patch patches[] = {{{FXRT_VEC3(0.2, 0, -1), FXRT_VEC3(1.6, 0, -1), FXRT_VEC3(0.9, 1.5, -1)},
                                       {FXRT_VEC3(-0.3, 0, -1), FXRT_VEC3(0.3, 0, -1), FXRT_VEC3(0, 0.3, -1)},
                                       0}};
@@ -80,6 +85,16 @@ static void make_scene(fxrt_scene *s, const char *kinds)
         materials[1].absorption = fx_vec3_make(FX_CONST(0.2), FX_CONST(0.6), FX_CONST(1.2));
     if (has(kinds, 'd'))
         materials[1].abbe = FX_CONST(20);
+    if (has(kinds, 'g'))
+        materials[1].gloss = FX_CONST(30);
+    if (has(kinds, 'x'))
+        materials[1].fresnel = FXRT_FRESNEL_EXACT;
+    if (has(kinds, 'h'))
+        materials[2].fresnel = FXRT_FRESNEL_SCHLICK;
+    if (has(kinds, 'o')) {
+        lights[1].shape = FXRT_LIGHT_ON_SPHERE;
+        lights[1].sphere = 0;
+    }
     if (has(kinds, 'r')) {
         lights[1].shape = FXRT_LIGHT_SPHERE;
         lights[1].radius = FX_CONST(1.5);
@@ -114,6 +129,10 @@ static void make_scene(fxrt_scene *s, const char *kinds)
     s->camera.up = fx_vec3_make(0, FX_ONE, 0);
     s->camera.fov = FX_CONST(50);
     s->camera.kind = FXRT_CAMERA_PINHOLE;
+    if (has(kinds, 'e')) {
+        s->camera.lens_radius = FX_CONST(0.2);
+        s->camera.focus = FX_CONST(8);
+    }
 }
 
 static fxrt_status prepare(fxrt_scene *s)
@@ -160,6 +179,28 @@ typedef struct nff_case {
     uint32_t line, column;
 } nff_case;
 
+/* The NFF text of a part is refused when `in` is 0, at its place, the switch
+ * named; accepted when 1. */
+static void check_nff(const char *name, int in, nff_case nff, const char *switch_name)
+{
+    static fxrt_nff_info info;
+    char what[160];
+    fxrt_status status = load_nff(nff.text, &info);
+    sprintf(what, "%s (%s %d): the NFF reader says '%s' at %u:%u: %.90s", name, switch_name, in,
+            fxrt_status_text(status), (unsigned)info.error.line, (unsigned)info.error.column, info.error.message);
+    if (in) {
+        expect(status == FXRT_OK, what);
+    } else {
+        char says[64];
+        sprintf(says, "(%s 0)", switch_name);
+        expect(status == FXRT_ERR_FEATURE && info.error.status == status &&
+                   info.error.problem == FXRT_NFF_PROBLEM_NONE && info.error.line == nff.line &&
+                   info.error.column == nff.column && strstr(info.error.message, says) &&
+                   strstr(info.error.message, " left out of this build "),
+               what);
+    }
+}
+
 /* One part: the hand-made scene with it (`kinds`) and its NFF text are refused
  * when `in` is 0, at `part` `index`, accepted when 1. */
 static void check_kind(const char *name, int in, const char *kinds, uint8_t part, uint32_t index,
@@ -178,24 +219,9 @@ static void check_kind(const char *name, int in, const char *kinds, uint8_t part
     status = prepare(&s);
     sprintf(what, "%s (%s %d): fxrt_scene_prepare says '%s'", name, switch_name, in, fxrt_status_text(status));
     expect(status == (in ? FXRT_OK : FXRT_ERR_FEATURE), what);
-    if (nff.text) {
-        static fxrt_nff_info info;
-        status = load_nff(nff.text, &info);
-        sprintf(what, "%s (%s %d): the NFF reader says '%s' at %u:%u: %.90s", name, switch_name, in,
-                fxrt_status_text(status), (unsigned)info.error.line, (unsigned)info.error.column,
-                info.error.message);
-        if (in) {
-            expect(status == FXRT_OK, what);
-        } else {
-            char says[64];
-            sprintf(says, "(%s 0)", switch_name);
-            expect(status == FXRT_ERR_FEATURE && info.error.status == status &&
-                       info.error.problem == FXRT_NFF_PROBLEM_NONE && info.error.line == nff.line &&
-                       info.error.column == nff.column && strstr(info.error.message, says) &&
-                       strstr(info.error.message, " left out of this build "),
-                   what);
-        }
-    }
+    /* (the directives' texts, at line 9, a build without them refuses at the '#') */
+    if (nff.text && (FXRT_NFF_DIRECTIVES || nff.line != 9))
+        check_nff(name, in, nff, switch_name);
 }
 
 static void check_bvh(void)
@@ -237,6 +263,11 @@ static int check(void)
                                   9, 13};
     static const nff_case rect = {
         NFF_VIEW "#fxrt light rect 1 0 0 0 1 0 2\nl 2 2 -2\nf 1 0 0 1 0 0 0 0\n" NFF_GEOMETRY, 9, 13};
+    /* gloss and lens at column 7; a directive at its '#' (line 9, column 1) */
+    static const nff_case gloss = {NFF_VIEW "#fxrt gloss 20\nf 1 1 1 0.5 0.2 10 0.8 1.5\n" NFF_GEOMETRY, 9, 7};
+    static const nff_case lens = {NFF_VIEW "#fxrt lens 0.1 5\nf 1 0 0 1 0 0 0 0\n" NFF_GEOMETRY, 9, 7};
+    static const nff_case directive = {NFF_VIEW "#fxrt gloss 20\nf 1 1 1 0.5 0.2 10 0.8 1.5\n" NFF_GEOMETRY, 9, 1};
+    static const nff_case comments = {NFF_VIEW "# fxrt gloss 20\n#fxrtx 1\nf 1 0 0 1 0 0 0 0\n" NFF_GEOMETRY, 0, 0};
     check_kind("a sphere", FXRT_SPHERES, "s", FXRT_PART_SPHERE, 0, sphere, "FXRT_SPHERES");
     check_kind("a plane", FXRT_PLANES, "l", FXRT_PART_PLANE, 0, none, "FXRT_PLANES");
     check_kind("a polygon", FXRT_POLYGONS, "p", FXRT_PART_POLYGON, 0, polygon, "FXRT_POLYGONS");
@@ -248,6 +279,17 @@ static int check(void)
     check_kind("an Abbe number", FXRT_DISPERSION, GEOMETRY "d", FXRT_PART_MATERIAL, 1, abbe, "FXRT_DISPERSION");
     check_kind("a sphere light", FXRT_AREA_LIGHTS, GEOMETRY "r", FXRT_PART_LIGHT, 1, ball, "FXRT_AREA_LIGHTS");
     check_kind("a rect light", FXRT_AREA_LIGHTS, GEOMETRY "q", FXRT_PART_LIGHT, 1, rect, "FXRT_AREA_LIGHTS");
+    /* (NFF has no words for a light on a sphere or the Fresnel modes) */
+    check_kind("a light on a sphere", FXRT_SPHERES, GEOMETRY "o", FXRT_PART_LIGHT, 1, none, "FXRT_SPHERES");
+    check_kind("a gloss", FXRT_GLOSS, GEOMETRY "g", FXRT_PART_MATERIAL, 1, gloss, "FXRT_GLOSS");
+    check_kind("exact Fresnel terms", FXRT_EXACT_FRESNEL, GEOMETRY "x", FXRT_PART_MATERIAL, 1, none,
+               "FXRT_EXACT_FRESNEL");
+    check_kind("Schlick's Fresnel terms", FXRT_SCHLICK_FRESNEL, GEOMETRY "h", FXRT_PART_MATERIAL, 2, none,
+               "FXRT_SCHLICK_FRESNEL");
+    check_kind("a thin lens", FXRT_LENS, GEOMETRY "e", FXRT_PART_CAMERA, 0, lens, "FXRT_LENS");
+    if (FXRT_GLOSS)
+        check_nff("a directive", FXRT_NFF_DIRECTIVES, directive, "FXRT_NFF_DIRECTIVES");
+    check_nff("comments like a directive", 1, comments, "FXRT_NFF_DIRECTIVES");
     check_bvh();
     expect(strcmp(fxrt_status_text(FXRT_ERR_FEATURE), "feature left out of this build") == 0,
            "the status's text");
