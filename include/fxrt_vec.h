@@ -92,6 +92,12 @@ FX_INLINE fx_real fx__cross_term(fx_real a, fx_real d, fx_real b, fx_real c)
     return fx__saturate((fx__mul_s64(a, d) - fx__mul_s64(b, c) + 0x8000) >> 16);
 }
 
+FX_INLINE fx_vec3 fx__vec3_cross(fx_vec3 a, fx_vec3 b)
+{
+    return fx_vec3_make(fx__cross_term(a.y, b.z, a.z, b.y), fx__cross_term(a.z, b.x, a.x, b.z),
+                        fx__cross_term(a.x, b.y, a.y, b.x));
+}
+
 /* ---- end of the implementation ---- */
 
 #if FXRT_FORCE_INLINE
@@ -101,11 +107,13 @@ FX_INLINE fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b) { return fx__vec3_dot(a, b);
 fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b);
 #endif
 
-FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b)
-{
-    return fx_vec3_make(fx__cross_term(a.y, b.z, a.z, b.y), fx__cross_term(a.z, b.x, a.x, b.z),
-                        fx__cross_term(a.x, b.y, a.y, b.x));
-}
+#if FXRT_FORCE_INLINE
+FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b) { return fx__vec3_cross(a, b); }
+#else
+/* Out of line without forced inlining: one copy (vec.c) of it and of
+ * fx__cross_term, not one in each of the four objects that use it. */
+fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b);
+#endif
 
 fx_real fx_vec3_length(fx_vec3 v);
 /* fx_vec3_length(v) > l, exactly, without the square root */

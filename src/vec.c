@@ -8,6 +8,7 @@
 
 #if !FXRT_FORCE_INLINE
 fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b) { return fx__vec3_dot(a, b); }
+fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b) { return fx__vec3_cross(a, b); }
 #endif
 
 /* x^2 + y^2 + z^2 in Q32: each square is at most 2^62, so the sum fits 64 bits. */
