@@ -37,6 +37,24 @@
 extern "C" {
 #endif
 
+#if !defined(FX__LOCAL_PRODUCTS) && FXRT_NUMBER == FXRT_NUMBER_FIXED && FXRT_MUL_SPLIT &&                 \
+    !FXRT_FORCE_INLINE && !defined(__cplusplus) && defined(__STDC_VERSION__) &&                       \
+    __STDC_VERSION__ >= 199901L && !defined(__GNUC_GNU_INLINE__)
+/* FX__SHARED_INLINE: how the split products (fx__mul_s64_split below,
+ * fx__mul_hi_split of src/fx_internal.h) are declared.  Without forced inlining
+ * (Cortex-M0, fixed) a C99 inline definition: the calls the compiler does not
+ * inline share one copy (fx_mul.c) instead of one per file.  A source that
+ * defines FX__LOCAL_PRODUCTS before its includes keeps static copies of its own:
+ * the plane and sphere tests, where gcc allocates the callers' registers around
+ * a local copy's calls better (64 instructions a pixel fewer in the microbit's
+ * whitted scene). */
+#define FX__SHARED_INLINE inline
+#define FX__SHARED_COPY 1
+#else
+#define FX__SHARED_INLINE FX_INLINE
+#define FX__SHARED_COPY 0
+#endif
+
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
 typedef int32_t fx_real;
@@ -88,20 +106,6 @@ FX_INLINE fx_real fx__sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a
  * split one takes signed high halves (ah = a >> 16) and unsigned low ones:
  * a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, each cross term fits an
  * int32_t and is added with its carry into the high word. */
-#if !defined(FX__LOCAL_MUL_S64) && FXRT_MUL_SPLIT && !FXRT_FORCE_INLINE && !defined(__cplusplus) &&  \
-    defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L && !defined(__GNUC_GNU_INLINE__)
-/* Without forced inlining (Cortex-M0) a C99 inline definition: the calls the
- * compiler does not inline share one copy (fx_mul.c) instead of one per file
- * (448 bytes).  A source that defines FX__LOCAL_MUL_S64 before its includes keeps
- * a static copy of its own: the plane and sphere tests, where gcc allocates the
- * callers' registers around a local copy's calls better (64 instructions a pixel
- * fewer in the microbit's whitted scene). */
-#define FX__SHARED_INLINE inline
-#define FX__SHARED_COPY 1
-#else
-#define FX__SHARED_INLINE FX_INLINE
-#define FX__SHARED_COPY 0
-#endif
 FX__SHARED_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
 {
     int32_t ah = a >> 16, bh = b >> 16;

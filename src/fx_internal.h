@@ -117,7 +117,9 @@ FX_INLINE int32_t fx__mul_hi_wide(int32_t h, int32_t u)
  * 64-bit product would call __aeabi_lmul.  With h = hh 2^16 + hl and
  * u = uh 2^16 + ul (hl, ul unsigned): h u = hh uh 2^32 + (c1 + c2) 2^16 + hl ul,
  * and the floor of that over 2^32 adds up without overflow as below. */
-FX_INLINE int32_t fx__mul_hi_split(int32_t h, int32_t u)
+/* Shared as fx__mul_s64_split is (FX__SHARED_INLINE, fxrt_real.h; the one
+ * external definition in fx_mul.c). */
+FX__SHARED_INLINE int32_t fx__mul_hi_split(int32_t h, int32_t u)
 {
     int32_t hh = h >> 16, uh = u >> 16;
     uint32_t hl = (uint32_t)h & 0xFFFFu, ul = (uint32_t)u & 0xFFFFu;

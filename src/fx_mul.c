@@ -16,8 +16,9 @@ fx_real fx_add(fx_real a, fx_real b) { return fx__add(a, b); }
 fx_real fx_sub(fx_real a, fx_real b) { return fx__sub(a, b); }
 #endif
 #if FX__SHARED_COPY
-/* the external definition of fxrt_real.h's inline one */
+/* the external definitions of the inline ones of fxrt_real.h and fx_internal.h */
 extern int64_t fx__mul_s64_split(int32_t a, int32_t b);
+extern int32_t fx__mul_hi_split(int32_t h, int32_t u);
 #endif
 #if FXRT_MUL_SPLIT && !FXRT_FORCE_INLINE
 uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return fx__mul_u64_split(a, b); }

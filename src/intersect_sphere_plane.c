@@ -3,8 +3,8 @@
 /* intersect_sphere_plane.c - where a ray meets a sphere or a plane.  The
  * sphere's code is left out with FXRT_SPHERES 0; the plane's with FXRT_PLANES 0
  * unless polygons or patches, which meet their supporting planes with it, are in. */
-/* its own copy of the signed product (fxrt_real.h) */
-#define FX__LOCAL_MUL_S64 1
+/* its own copies of the split products (fxrt_real.h) */
+#define FX__LOCAL_PRODUCTS 1
 #include "intersect_internal.h"
 
 /* ---- sphere ------------------------------------------------------------- */
