@@ -173,7 +173,9 @@ FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__sub(a, b); }
 fx_real fx_add(fx_real a, fx_real b);
 fx_real fx_sub(fx_real a, fx_real b);
 #endif
-FX_INLINE fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
+/* -a, and FX_MAX for INT32_MIN (what saturating the 64-bit negation gives):
+ * a compare on one word, where the 64-bit form takes several on two. */
+FX_INLINE fx_real fx_neg(fx_real a) { return a == INT32_MIN ? FX_MAX : -a; }
 FX_INLINE fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
 
 /* Multiply, rounded to nearest (ties toward +infinity), saturating. */
