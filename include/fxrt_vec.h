@@ -111,7 +111,7 @@ fx_real fx_vec3_dot(fx_vec3 a, fx_vec3 b);
 FX_INLINE fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b) { return fx__vec3_cross(a, b); }
 #else
 /* Out of line without forced inlining: one copy (vec.c) of it and of
- * fx__cross_term, not one in each of the four objects that use it. */
+ * fx__cross_term, not one in each object that calls it. */
 fx_vec3 fx_vec3_cross(fx_vec3 a, fx_vec3 b);
 #endif
 

@@ -46,8 +46,9 @@ FX_INLINE uint64_t fx__sqr_u64_split(int32_t a)
 
 #if FXRT_MUL_SPLIT && !FXRT_FORCE_INLINE
 /* Out of line anyway without forced inlining: one copy of the unsigned product
- * (fx_mul.c) instead of one per source file saves 150 bytes; the signed one
- * stays per file, where gcc inlines it into the hottest callers. */
+ * (fx_mul.c) instead of one per source file saves 150 bytes; the signed one is
+ * shared too, as an inline definition that gcc still inlines where it pays
+ * (FX__SHARED_INLINE, fxrt_real.h). */
 uint64_t fx__mul_u64(uint32_t a, uint32_t b);
 FX_INLINE uint64_t fx__sqr_u64(int32_t a) { return fx__sqr_u64_split(a); }
 #elif FXRT_MUL_SPLIT
