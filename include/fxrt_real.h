@@ -37,6 +37,24 @@
 extern "C" {
 #endif
 
+#if !defined(FX__LOCAL_PRODUCTS) && FXRT_NUMBER == FXRT_NUMBER_FIXED && FXRT_MUL_SPLIT &&                 \
+    !FXRT_FORCE_INLINE && !defined(__cplusplus) && defined(__STDC_VERSION__) &&                       \
+    __STDC_VERSION__ >= 199901L && !defined(__GNUC_GNU_INLINE__)
+/* FX__SHARED_INLINE: how the split products (fx__mul_s64_split below,
+ * fx__mul_hi_split of src/fx_internal.h) are declared.  Without forced inlining
+ * (Cortex-M0, fixed) a C99 inline definition: the calls the compiler does not
+ * inline share one copy (fx_mul.c) instead of one per file.  A source that
+ * defines FX__LOCAL_PRODUCTS before its includes keeps static copies of its own:
+ * the plane and sphere tests, where gcc allocates the callers' registers around
+ * a local copy's calls better (64 instructions a pixel fewer in the microbit's
+ * whitted scene). */
+#define FX__SHARED_INLINE inline
+#define FX__SHARED_COPY 1
+#else
+#define FX__SHARED_INLINE FX_INLINE
+#define FX__SHARED_COPY 0
+#endif
+
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
 typedef int32_t fx_real;
@@ -88,7 +106,7 @@ FX_INLINE fx_real fx__sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a
  * split one takes signed high halves (ah = a >> 16) and unsigned low ones:
  * a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, each cross term fits an
  * int32_t and is added with its carry into the high word. */
-FX_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
+FX__SHARED_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
 {
     int32_t ah = a >> 16, bh = b >> 16;
     uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
@@ -155,7 +173,9 @@ FX_INLINE fx_real fx_sub(fx_real a, fx_real b) { return fx__sub(a, b); }
 fx_real fx_add(fx_real a, fx_real b);
 fx_real fx_sub(fx_real a, fx_real b);
 #endif
-FX_INLINE fx_real fx_neg(fx_real a) { return fx__saturate(-(int64_t)a); }
+/* -a, and FX_MAX for INT32_MIN (what saturating the 64-bit negation gives):
+ * a compare on one word, where the 64-bit form takes several on two. */
+FX_INLINE fx_real fx_neg(fx_real a) { return a == INT32_MIN ? FX_MAX : -a; }
 FX_INLINE fx_real fx_abs(fx_real a) { return a < 0 ? fx_neg(a) : a; }
 
 /* Multiply, rounded to nearest (ties toward +infinity), saturating. */
