@@ -23,8 +23,7 @@ static int not_negative(reader *r, uint32_t first, uint32_t count, const char *w
     uint32_t i;
     for (i = first; i < first + count; i++)
         if (r->values[i].q < 0) {
-            fxrt__nff_fail_slot(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, i);
-            fxrt__nff_say(r, what);
+            fxrt__nff_slot_error(r, F_RANGE, i, what);
             fxrt__nff_say(r, " must not be negative");
             return 0;
         }
@@ -49,17 +48,14 @@ static void view_part_done(reader *r)
         return;
     case G_UP:
         if (!r->measuring && !fxrt__nff_direction(r, 0, &r->camera.up)) {
-            fxrt__nff_fail_slot(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE, 0);
-            fxrt__nff_say(r, "the up vector is zero");
+            fxrt__nff_slot_error(r, F_DEGENERATE, 0, "the up vector is zero");
         }
         return;
     case G_ANGLE:
         if (!r->measuring && (r->values[0].q <= 0 || r->values[0].q >= (int64_t)180 << 16)) {
-            fxrt__nff_fail_slot(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, 0);
-            fxrt__nff_say(r, "the angle must be above 0 and below 180 degrees");
+            fxrt__nff_slot_error(r, F_RANGE, 0, "the angle must be above 0 and below 180 degrees");
         } else if (!r->measuring && !fxrt__nff_angle_resolves(r->values[0].value)) {
-            fxrt__nff_fail_slot(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, 0);
-            fxrt__nff_say(r, "the angle is too narrow for any view (its tangent rounds to 0)");
+            fxrt__nff_slot_error(r, F_RANGE, 0, "the angle is too narrow for any view (its tangent rounds to 0)");
         }
         r->camera.fov = r->values[0].value;
         return;
@@ -72,8 +68,7 @@ static void view_part_done(reader *r)
     default: /* G_RESOLUTION */
         for (i = 0; i < 2; i++)
             if (r->values[i].q < 1 || r->values[i].q > (int64_t)FXRT_MAX_IMAGE_SIZE) {
-                fxrt__nff_fail_slot(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, i);
-                fxrt__nff_say(r, "the resolution must be from 1 to ");
+                fxrt__nff_slot_error(r, F_RANGE, i, "the resolution must be from 1 to ");
                 fxrt__nff_say_u64(r, FXRT_MAX_IMAGE_SIZE);
                 fxrt__nff_say(r, " pixels");
                 return;
@@ -91,8 +86,7 @@ static void view_done(reader *r)
     uint32_t i;
     for (i = 0; i < sizeof view_required; i++)
         if (!(r->view_parts & (1u << view_required[i]))) {
-            fxrt__nff_fail_entity(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS);
-            fxrt__nff_say(r, "'v' has no ");
+            fxrt__nff_entity_error(r, F_MISSING, "'v' has no ");
             fxrt__nff_say_keyword(r, view_required[i]);
             fxrt__nff_say(r, " line");
             return;
@@ -103,8 +97,7 @@ static void view_done(reader *r)
     if (r->measuring)
         return;
     if (r->from_q[0] == r->at_q[0] && r->from_q[1] == r->at_q[1] && r->from_q[2] == r->at_q[2]) {
-        fxrt__nff_fail_entity(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE);
-        fxrt__nff_say(r, "'from' and 'at' are the same point");
+        fxrt__nff_entity_error(r, F_DEGENERATE, "'from' and 'at' are the same point");
         if (r->view_rounded) /* the scale made them one, or they are one in the file too */
             fxrt__nff_say_scale(r);
         return;
@@ -113,8 +106,7 @@ static void view_done(reader *r)
         fx_vec3 forward = fx_vec3_normalize(fx_vec3_sub(r->camera.at, r->camera.from));
         fx_vec3 right = fx_vec3_cross(forward, r->camera.up);
         if (right.x == 0 && right.y == 0 && right.z == 0) {
-            fxrt__nff_fail_entity(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE);
-            fxrt__nff_say(r, "'up' is parallel to the view direction");
+            fxrt__nff_entity_error(r, F_DEGENERATE, "'up' is parallel to the view direction");
             if (r->view_rounded)
                 fxrt__nff_say_scale(r);
         }
@@ -150,8 +142,7 @@ static void light_done(reader *r)
         fxrt__nff_reach_value(r, reach, r->dir.light_line, r->dir.light_column);
     r->dir.light.set = 0; /* the directive was for this l */
     if (!r->measuring && reach >= LIMIT) { /* only with a scale given: the auto one fits it */
-        fxrt__nff_fail_entity(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE);
-        fxrt__nff_say(r, "the area light reaches ");
+        fxrt__nff_entity_error(r, F_RANGE, "the area light reaches ");
         fxrt__nff_say_u64(r, LIMIT >> 16);
         fxrt__nff_say(r, " or more at the scale 2^");
         fxrt__nff_say_int(r, r->scale);
@@ -187,8 +178,7 @@ static void light_color_done(reader *r)
         return;
     for (i = 0; i < 3; i++)
         if ((uint64_t)r->values[i].q >= LIMIT) { /* fxrt_scene_check's bound */
-            fxrt__nff_fail_slot(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, i);
-            fxrt__nff_say(r, "a light colour must be below ");
+            fxrt__nff_slot_error(r, F_RANGE, i, "a light colour must be below ");
             fxrt__nff_say_u64(r, LIMIT >> 16);
             return;
         }
@@ -204,8 +194,7 @@ static void fill_done(reader *r)
     r->dir.gloss.set = r->dir.abbe.set = 0; /* the directives were for this f */
     stored = fxrt__nff_room(r, A_MATERIALS, 1);
     if (r->needed.materials > 65535) {
-        fxrt__nff_fail_entity(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE);
-        fxrt__nff_say(r, "more than 65535 materials (f): the index has 16 bits");
+        fxrt__nff_entity_error(r, F_RANGE, "more than 65535 materials (f): the index has 16 bits");
         return;
     }
     r->material = (uint16_t)(r->needed.materials - 1);
@@ -216,8 +205,7 @@ static void fill_done(reader *r)
         if (!not_negative(r, i, 1, names[i]))
             return;
     if (r->values[6].q > 0 && r->values[7].q <= 0) {
-        fxrt__nff_fail_slot(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, 7);
-        fxrt__nff_say(r, "ior must be above 0 for a transmitting surface");
+        fxrt__nff_slot_error(r, F_RANGE, 7, "ior must be above 0 for a transmitting surface");
         return;
     }
     if (stored) {
@@ -323,7 +311,7 @@ void fxrt__nff_short_numbers(reader *r, int directive, uint32_t line, uint32_t c
         at_line = r->part_line;
         at_column = r->part_column;
     }
-    fxrt__nff_fail(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS, at_line, at_column);
+    fxrt__nff_fail_at(r, F_MISSING, at_line, at_column);
     fxrt__nff_say_keyword(r, keyword);
     fxrt__nff_say(r, " lacks numbers: found ");
     if (directive)
@@ -357,8 +345,7 @@ static int keyword_left_out(reader *r, uint8_t k)
                                                     : NULL;
     if (!why)
         return 0;
-    fxrt__nff_fail_token(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE);
-    fxrt__nff_say(r, why);
+    fxrt__nff_token_error(r, F_FEATURE, why);
     return 1;
 }
 
@@ -380,12 +367,12 @@ static void begin_entity(reader *r, uint8_t k)
     case K_P:
     case K_PP: r->group = G_COUNT; break;
     default:
-        fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
         if (k >= K_FROM && k <= K_RESOLUTION) {
+            fxrt__nff_token_error(r, F_UNKNOWN, "");
             fxrt__nff_say_token(r);
             fxrt__nff_say(r, " outside a view: it belongs after 'v'");
         } else {
-            fxrt__nff_say(r, "unknown keyword ");
+            fxrt__nff_token_error(r, F_UNKNOWN, "unknown keyword ");
             fxrt__nff_say_token(r);
         }
         return;
@@ -454,8 +441,7 @@ void fxrt__nff_on_number(reader *r)
     slot *s;
     if (r->entity == K_NONE || (r->entity == K_V && r->group == G_NONE)) {
         uint8_t last = r->last_keyword;
-        fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS);
-        fxrt__nff_say(r, "number ");
+        fxrt__nff_token_error(r, F_EXTRA, "number ");
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, " where a keyword belongs");
         if (last == K_P || last == K_PP) {

@@ -167,8 +167,20 @@ FX_INLINE uint64_t fxrt__nff_add_magnitudes(uint64_t a, uint64_t b)
     return a + b >= MAGNITUDE_LIMIT ? MAGNITUDE_LIMIT : a + b;
 }
 
+/* A failure's status and problem in one byte, one argument fewer at every
+ * call: the status's negation (1 to 15) in the high four bits, the problem
+ * (0 to 15) in the low four. */
+#define FAILURE(status, problem) ((unsigned)-(int)(status) << 4 | (unsigned)(problem))
+#define F_RANGE FAILURE(FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE)
+#define F_FEATURE FAILURE(FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE)
+#define F_DEGENERATE FAILURE(FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE)
+#define F_MISSING FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS)
+#define F_UNKNOWN FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD)
+#define F_EXTRA FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS)
+
 /* nff_message.c: errors and warnings */
 void fxrt__nff_fail(reader *r, fxrt_status status, uint32_t problem, uint32_t line, uint32_t column);
+void fxrt__nff_fail_at(reader *r, unsigned failure, uint32_t line, uint32_t column);
 void fxrt__nff_say_char(reader *r, char c);
 void fxrt__nff_say(reader *r, const char *text);
 void fxrt__nff_say_u64(reader *r, uint64_t v);
@@ -177,7 +189,9 @@ void fxrt__nff_say_int(reader *r, int32_t v);
 void fxrt__nff_say_position(reader *r, uint32_t line, uint32_t column);
 void fxrt__nff_say_scale(reader *r);
 void fxrt__nff_say_token(reader *r);
-void fxrt__nff_fail_slot(reader *r, fxrt_status status, uint32_t problem, uint32_t index);
+void fxrt__nff_slot_error(reader *r, unsigned failure, uint32_t index, const char *text);
+void fxrt__nff_entity_error(reader *r, unsigned failure, const char *text);
+void fxrt__nff_token_error(reader *r, unsigned failure, const char *text);
 void fxrt__nff_fail_entity(reader *r, fxrt_status status, uint32_t problem);
 void fxrt__nff_fail_token(reader *r, fxrt_status status, uint32_t problem);
 void fxrt__nff_out_of_range(reader *r, const char *why);

@@ -5,15 +5,21 @@
 
 /* The status is what the load returns; the problem, when there is one, belongs
  * to it as fxrt_nff.h lists (FXRT_ERR_SYNTAX or FXRT_ERR_SCENE). */
-void fxrt__nff_fail(reader *r, fxrt_status status, uint32_t problem, uint32_t line, uint32_t column)
+FXRT__STATIC_ASSERT(FXRT_ERR_FEATURE >= -15 && FXRT_NFF_PROBLEMS <= 16, a_failure_fits_a_byte);
+void fxrt__nff_fail_at(reader *r, unsigned failure, uint32_t line, uint32_t column)
 {
     r->failed = 1;
-    r->error.status = status;
-    r->error.problem = problem;
+    r->error.status = (fxrt_status) - (int)(failure >> 4);
+    r->error.problem = failure & 15u;
     r->error.line = line;
     r->error.column = column;
     r->error.message[0] = 0;
     r->message_length = 0;
+}
+
+void fxrt__nff_fail(reader *r, fxrt_status status, uint32_t problem, uint32_t line, uint32_t column)
+{
+    fxrt__nff_fail_at(r, FAILURE(status, problem), line, column);
 }
 
 /* Appends to the message, within FXRT_NFF_MESSAGE_SIZE bytes with its NUL.  A
@@ -103,10 +109,25 @@ void fxrt__nff_say_token(reader *r)
     fxrt__nff_say_char(r, '\'');
 }
 
-/* fails at a slot of the current group */
-void fxrt__nff_fail_slot(reader *r, fxrt_status status, uint32_t problem, uint32_t index)
+/* fails at a slot of the current group, the message starting with text */
+void fxrt__nff_slot_error(reader *r, unsigned failure, uint32_t index, const char *text)
 {
-    fxrt__nff_fail(r, status, problem, r->values[index].line, r->values[index].column);
+    fxrt__nff_fail_at(r, failure, r->values[index].line, r->values[index].column);
+    fxrt__nff_say(r, text);
+}
+
+/* fails at the current entity's keyword, the message starting with text */
+void fxrt__nff_entity_error(reader *r, unsigned failure, const char *text)
+{
+    fxrt__nff_fail_at(r, failure, r->entity_line, r->entity_column);
+    fxrt__nff_say(r, text);
+}
+
+/* fails at the current token, the message starting with text */
+void fxrt__nff_token_error(reader *r, unsigned failure, const char *text)
+{
+    fxrt__nff_fail_at(r, failure, r->lex.token_line, r->lex.token_column);
+    fxrt__nff_say(r, text);
 }
 
 void fxrt__nff_fail_entity(reader *r, fxrt_status status, uint32_t problem)
@@ -122,8 +143,7 @@ void fxrt__nff_fail_token(reader *r, fxrt_status status, uint32_t problem)
 
 void fxrt__nff_out_of_range(reader *r, const char *why)
 {
-    fxrt__nff_fail_token(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE);
-    fxrt__nff_say(r, "number ");
+    fxrt__nff_token_error(r, F_RANGE, "number ");
     fxrt__nff_say_token(r);
     fxrt__nff_say(r, why);
 }

@@ -83,7 +83,7 @@ static int choose_scale(uint64_t extent, uint64_t target, int32_t *scale)
 /* No scale brings `magnitude` (Q16, the largest of its kind, found at line:column) into range. */
 static void too_large(reader *r, const char *what, uint64_t magnitude, uint32_t line, uint32_t column)
 {
-    fxrt__nff_fail(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, line, column);
+    fxrt__nff_fail_at(r, F_RANGE, line, column);
     fxrt__nff_say(r, "the scene is too large for fixed point: ");
     fxrt__nff_say(r, what);
     fxrt__nff_say_u64(r, magnitude >> 16);

@@ -126,7 +126,7 @@ void fxrt__nff_check_capacity(reader *r)
             *count_of(&r->needed, which) > capacity_of(&r->arrays->capacity, which))
             more++;
     which = r->overflow - 1;
-    fxrt__nff_fail(r, FXRT_ERR_CAPACITY, FXRT_NFF_PROBLEM_NONE, r->overflow_line, r->overflow_column);
+    fxrt__nff_fail_at(r, FAILURE(FXRT_ERR_CAPACITY, FXRT_NFF_PROBLEM_NONE), r->overflow_line, r->overflow_column);
     fxrt__nff_say(r, "too many ");
     fxrt__nff_say(r, array_names[which]);
     fxrt__nff_say(r, ": room for ");
@@ -148,7 +148,7 @@ void fxrt__nff_check_geometry(reader *r)
 {
     if (r->needed.spheres || r->needed.cones || r->polygons_stored || r->patches_stored)
         return;
-    fxrt__nff_fail(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_EMPTY_SCENE, 0, 0);
+    fxrt__nff_fail_at(r, FAILURE(FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_EMPTY_SCENE), 0, 0);
     if (r->dropped) {
         fxrt__nff_say(r, "the file has no geometry left: ");
         fxrt__nff_say_u64(r, r->dropped);
@@ -233,7 +233,7 @@ void fxrt__nff_build_scene(reader *r, fxrt_scene *scene)
         fits.patch_fits = a->patch_fits;
         fits.cone_fits = a->cone_fits;
         if (fxrt_scene_prepare(scene, &fits, &degenerate) != FXRT_OK || degenerate != 0) {
-            fxrt__nff_fail(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE, 0, 0);
+            fxrt__nff_fail_at(r, F_DEGENERATE, 0, 0);
             fxrt__nff_say(r, "a primitive is degenerate once prepared");
         }
     }

@@ -33,8 +33,7 @@ static void small_primitive(reader *r, uint16_t kind, uint64_t across)
         fxrt__nff_warn(r, FXRT_NFF_WARNING_SMALL, kind, (uint32_t)across);
         return;
     }
-    fxrt__nff_fail(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE, r->entity_line, r->entity_column);
-    fxrt__nff_say(r, "the ");
+    fxrt__nff_entity_error(r, F_DEGENERATE, "the ");
     fxrt__nff_say(r, fxrt_kind_name((uint8_t)kind)); /* a pp is a patch, as in the warning */
     fxrt__nff_say(r, " is ");
     fxrt__nff_say_u64(r, across);
@@ -46,8 +45,7 @@ static void small_primitive(reader *r, uint16_t kind, uint64_t across)
 
 static void radius_error(reader *r, uint32_t index, const char *what)
 {
-    fxrt__nff_fail_slot(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE, index);
-    fxrt__nff_say(r, what);
+    fxrt__nff_slot_error(r, F_DEGENERATE, index, what);
     if (r->values[index].q == 0 && r->values[index].nonzero && r->values[index].q >= 0) {
         fxrt__nff_say(r, " rounds to 0");
         fxrt__nff_say_scale(r);
@@ -106,18 +104,14 @@ void fxrt__nff_cone_done(reader *r)
     if (r->measuring)
         return;
     if ((rb > 0 && ra < 0) || (rb < 0 && ra > 0)) {
-        fxrt__nff_fail_slot(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE, 7);
-        fxrt__nff_say(r, "the cone's radii have opposite signs");
+        fxrt__nff_slot_error(r, F_DEGENERATE, 7, "the cone's radii have opposite signs");
         return;
     }
     if (rb == 0 && ra == 0) {
-        fxrt__nff_fail_slot(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE, 3);
-        if (r->values[3].nonzero || r->values[7].nonzero) {
-            fxrt__nff_say(r, "the cone's radii round to 0");
+        int rounded = r->values[3].nonzero || r->values[7].nonzero;
+        fxrt__nff_slot_error(r, F_DEGENERATE, 3, rounded ? "the cone's radii round to 0" : "the cone's radii are both 0");
+        if (rounded)
             fxrt__nff_say_scale(r);
-        } else {
-            fxrt__nff_say(r, "the cone's radii are both 0");
-        }
         return;
     }
     if (r->values[0].q == r->values[4].q && r->values[1].q == r->values[5].q &&
@@ -126,8 +120,7 @@ void fxrt__nff_cone_done(reader *r)
         int rounded = 0;
         for (i = 0; i < 8; i++)
             rounded |= r->values[i].rounded;
-        fxrt__nff_fail_entity(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE);
-        fxrt__nff_say(r, "the cone's base and apex are the same point");
+        fxrt__nff_entity_error(r, F_DEGENERATE, "the cone's base and apex are the same point");
         if (rounded)
             fxrt__nff_say_scale(r);
         return;
@@ -139,8 +132,7 @@ void fxrt__nff_cone_done(reader *r)
     cone.apex_radius = fx_abs(r->values[7].value);
     cone.material = material;
     if (!fxrt_fit_cone(&cone, &fit)) {
-        fxrt__nff_fail_entity(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE);
-        fxrt__nff_say(r, "the cone is too short to have an axis");
+        fxrt__nff_entity_error(r, F_DEGENERATE, "the cone is too short to have an axis");
         fxrt__nff_say_scale(r);
         return;
     }
@@ -155,21 +147,18 @@ void fxrt__nff_count_done(reader *r)
     int64_t n = r->values[0].q;
     int patches = r->entity == K_PP;
     if (n < 0) {
-        fxrt__nff_fail_slot(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, 0);
-        fxrt__nff_say(r, "a negative vertex count");
+        fxrt__nff_slot_error(r, F_RANGE, 0, "a negative vertex count");
         return;
     }
     if (n < 3) {
-        fxrt__nff_fail_slot(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE, 0);
-        fxrt__nff_say(r, "a polygon of ");
+        fxrt__nff_slot_error(r, F_DEGENERATE, 0, "a polygon of ");
         fxrt__nff_say_int(r, (int32_t)n);
         fxrt__nff_say(r, n == 1 ? " vertex" : " vertices");
         fxrt__nff_say(r, ": it needs at least 3");
         return;
     }
     if (n > 65535) {
-        fxrt__nff_fail_slot(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, 0);
-        fxrt__nff_say(r, "a polygon of more than 65535 vertices");
+        fxrt__nff_slot_error(r, F_RANGE, 0, "a polygon of more than 65535 vertices");
         return;
     }
     (void)fxrt__nff_object_material(r);
@@ -203,8 +192,7 @@ void fxrt__nff_vertex_done(reader *r)
         r->polygon_rounded = (uint8_t)(r->polygon_rounded | r->values[axis].rounded);
     }
     if (r->group == G_PATCH_VERTEX && !fxrt__nff_direction(r, 3, &n)) {
-        fxrt__nff_fail_slot(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_ZERO_NORMAL, 3);
-        fxrt__nff_say(r, "the vertex normal has zero length");
+        fxrt__nff_slot_error(r, FAILURE(FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_ZERO_NORMAL), 3, "the vertex normal has zero length");
         return;
     }
     /* the collinearity test, one vertex at a time */
@@ -260,12 +248,11 @@ static void degenerate_polygon(reader *r, int spans, uint32_t count)
         left_out(r, count);
         return;
     }
-    fxrt__nff_fail_entity(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE);
     if (spans || r->polygon_rounded) {
-        fxrt__nff_say(r, r->vertex_total == 3 ? "the triangle has no area" : "the polygon has no area");
+        fxrt__nff_entity_error(r, F_DEGENERATE, r->vertex_total == 3 ? "the triangle has no area" : "the polygon has no area");
         fxrt__nff_say_scale(r);
     } else {
-        fxrt__nff_say(r, "the polygon's vertices are collinear or fewer than 3 are distinct");
+        fxrt__nff_entity_error(r, F_DEGENERATE, "the polygon's vertices are collinear or fewer than 3 are distinct");
     }
 }
 
