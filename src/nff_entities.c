@@ -10,6 +10,11 @@ static const char *const keyword_names[K_COUNT] = {"", "v", "from", "at", "up", 
 static const uint8_t group_size[] = {0, 3, 3, 3, 1, 1, 2, 3, 3, 3, 8, 8, 4, 1, 3, 6};
 FXRT__STATIC_ASSERT(sizeof group_size == G_PATCH_VERTEX + 1, a_size_for_every_group);
 
+/* the group each keyword starts (v: none, its parts start theirs) */
+static const uint8_t keyword_group[K_COUNT] = {G_NONE, G_NONE, G_FROM, G_AT, G_UP, G_ANGLE, G_HITHER,
+                                               G_RESOLUTION, G_BACKGROUND, G_LIGHT, G_FILL, G_CONE,
+                                               G_SPHERE, G_COUNT, G_COUNT};
+
 void fxrt__nff_say_keyword(reader *r, uint8_t keyword)
 {
     fxrt__nff_say_char(r, '\'');
@@ -357,26 +362,20 @@ static void begin_entity(reader *r, uint8_t k)
     r->can_end = 0;
     if (keyword_left_out(r, k))
         return;
-    switch (k) {
-    case K_V: r->group = G_NONE; r->view_parts = 0; r->view_rounded = 0; break;
-    case K_B: r->group = G_BACKGROUND; break;
-    case K_L: r->group = G_LIGHT; break;
-    case K_F: r->group = G_FILL; break;
-    case K_C: r->group = G_CONE; break;
-    case K_S: r->group = G_SPHERE; break;
-    case K_P:
-    case K_PP: r->group = G_COUNT; break;
-    default:
-        if (k >= K_FROM && k <= K_RESOLUTION) {
-            fxrt__nff_token_error(r, F_UNKNOWN, "");
-            fxrt__nff_say_token(r);
-            fxrt__nff_say(r, " outside a view: it belongs after 'v'");
-        } else {
-            fxrt__nff_token_error(r, F_UNKNOWN, "unknown keyword ");
-            fxrt__nff_say_token(r);
-        }
+    if (k == K_NONE) {
+        fxrt__nff_token_error(r, F_UNKNOWN, "unknown keyword ");
+        fxrt__nff_say_token(r);
         return;
     }
+    if (k >= K_FROM && k <= K_RESOLUTION) {
+        fxrt__nff_token_error(r, F_UNKNOWN, "");
+        fxrt__nff_say_token(r);
+        fxrt__nff_say(r, " outside a view: it belongs after 'v'");
+        return;
+    }
+    r->group = keyword_group[k];
+    r->view_parts = 0;
+    r->view_rounded = 0;
     r->entity = k;
 }
 
@@ -452,9 +451,11 @@ void fxrt__nff_on_number(reader *r)
             fxrt__nff_say(r, " (");
             fxrt__nff_say_keyword(r, last);
             fxrt__nff_say(r, " takes ");
-            fxrt__nff_say(r, last == K_L ? "3 or 6" : last == K_ANGLE || last == K_HITHER ? "1"
-                   : last == K_RESOLUTION ? "2" : last == K_S ? "4" : last == K_F || last == K_C ? "8" : "3");
-            fxrt__nff_say(r, ")");
+            if (last == K_L)
+                fxrt__nff_say(r, "3 or 6");
+            else
+                fxrt__nff_say_u64(r, group_size[keyword_group[last]]);
+            fxrt__nff_say_char(r, ')');
         }
         return;
     }

@@ -87,7 +87,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
         if (r->measuring)
             return;
         if (!fx__decimal_scaled(d, 30, &m, &exact)) {
-            fxrt__nff_out_of_range(r, " is too large for a fxrt__nff_direction (at most 2^32)");
+            fxrt__nff_out_of_range(r, " is too large for a direction (at most 2^32)");
             return;
         }
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
