@@ -72,6 +72,7 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
     reader r;
     fxrt_nff_options defaults;
     const char *problem = NULL;
+    fxrt_status status;
     int32_t scale = 0;
     uint32_t scale_line = 0, scale_column = 0, i;
 
@@ -121,30 +122,30 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
     }
     if (r.failed && scene)
         fxrt__nff_empty_scene(scene, arrays);
+    status = r.failed ? r.error.status : FXRT_OK;
     if (info) {
-        info->scale_log2 = r.failed ? 0 : r.scale;
-        info->scale_line = r.failed ? 0 : r.scale_line;
-        info->scale_column = r.failed ? 0 : r.scale_column;
-        info->width = r.failed ? 0 : r.width;
-        info->height = r.failed ? 0 : r.height;
-        info->has_view = r.failed ? 0 : r.has_view;
-        info->needed = r.needed;
-        info->dropped = r.failed ? 0 : r.dropped;
+        /* a failed load tells its error, counts and lines, and 0 for the rest:
+         * the reader made again holds those zeros (a load that did not fail
+         * has an error of zeros: FXRT_OK, no problem, no position, "") */
+        fxrt_nff_error error = r.error;
+        fxrt_nff_counts needed = r.needed;
         info->lines = r.lex.column > 1 ? r.lex.line : r.lex.line - 1;
-        info->warning_count = r.failed ? 0 : r.warning_count;
-        for (i = 0; i < FXRT_NFF_WARNINGS; i++) {
-            fxrt_nff_warning none = {0, 0, 0, 0, 0};
-            info->warnings[i] = !r.failed && i < r.warning_count ? r.warnings[i] : none;
-        }
-        info->error = r.error;
-        if (!r.failed) {
-            info->error.status = FXRT_OK;
-            info->error.problem = FXRT_NFF_PROBLEM_NONE;
-            info->error.line = info->error.column = 0;
-            info->error.message[0] = 0;
-        }
+        if (r.failed)
+            reader_init(&r, options, arrays, 0, 0);
+        info->scale_log2 = r.scale;
+        info->scale_line = r.scale_line;
+        info->scale_column = r.scale_column;
+        info->width = r.width;
+        info->height = r.height;
+        info->has_view = r.has_view;
+        info->needed = needed;
+        info->dropped = r.dropped;
+        info->warning_count = r.warning_count;
+        for (i = 0; i < FXRT_NFF_WARNINGS; i++)
+            info->warnings[i] = r.warnings[i];
+        info->error = error;
     }
-    return r.failed ? r.error.status : FXRT_OK;
+    return status;
 }
 
 void fxrt_nff_defaults(fxrt_nff_options *options)

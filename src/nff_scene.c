@@ -7,30 +7,22 @@
 static const char *const array_names[] = {"materials", "spheres", "polygons", "polygon vertices",
                                           "patches", "cones", "lights"};
 
+/* where each array's count is in an fxrt_nff_counts, in the order of enum array */
+static const uint8_t count_offset[] = {
+    offsetof(fxrt_nff_counts, materials), offsetof(fxrt_nff_counts, spheres),
+    offsetof(fxrt_nff_counts, polygons),  offsetof(fxrt_nff_counts, vertices),
+    offsetof(fxrt_nff_counts, patches),   offsetof(fxrt_nff_counts, cones),
+    offsetof(fxrt_nff_counts, lights)};
+FXRT__STATIC_ASSERT(sizeof count_offset == A_LIGHTS + 1, an_offset_for_every_array);
+
 static uint32_t *count_of(fxrt_nff_counts *c, int which)
 {
-    switch (which) {
-    case A_MATERIALS: return &c->materials;
-    case A_SPHERES: return &c->spheres;
-    case A_POLYGONS: return &c->polygons;
-    case A_VERTICES: return &c->vertices;
-    case A_PATCHES: return &c->patches;
-    case A_CONES: return &c->cones;
-    default: return &c->lights;
-    }
+    return (uint32_t *)(void *)((unsigned char *)c + count_offset[which]);
 }
 
 static uint32_t capacity_of(const fxrt_nff_counts *c, int which)
 {
-    switch (which) {
-    case A_MATERIALS: return c->materials;
-    case A_SPHERES: return c->spheres;
-    case A_POLYGONS: return c->polygons;
-    case A_VERTICES: return c->vertices;
-    case A_PATCHES: return c->patches;
-    case A_CONES: return c->cones;
-    default: return c->lights;
-    }
+    return *(const uint32_t *)(const void *)((const unsigned char *)c + count_offset[which]);
 }
 
 /* Counts `add` more entries of an array: 1 when they fit, and then they may be
@@ -71,14 +63,8 @@ int fxrt__nff_angle_resolves(fx_real fov)
 {
     fxrt_camera c;
     fxrt_view view;
-    c.from = fx_vec3_make(0, 0, 0);
-    c.at = fx_vec3_make(0, 0, FX_ONE);
-    c.up = fx_vec3_make(0, FX_ONE, 0);
+    fxrt__nff_default_camera(&c);
     c.fov = fov;
-    c.hither = 0;
-    c.kind = FXRT_CAMERA_PINHOLE;
-    c.lens_radius = 0;
-    c.focus = 0;
     return fxrt_view_setup(&c, 1, 1, &view) == FXRT_OK;
 }
 
