@@ -107,14 +107,12 @@ static void view_done(reader *r)
             fxrt__nff_say_scale(r);
         return;
     }
-    {
-        fx_vec3 forward = fx_vec3_normalize(fx_vec3_sub(r->camera.at, r->camera.from));
-        fx_vec3 right = fx_vec3_cross(forward, r->camera.up);
-        if (right.x == 0 && right.y == 0 && right.z == 0) {
-            fxrt__nff_entity_error(r, F_DEGENERATE, "'up' is parallel to the view direction");
-            if (r->view_rounded)
-                fxrt__nff_say_scale(r);
-        }
+    /* from and at differ and the angle resolves: only an up along the view
+     * direction ((at - from) x up = 0) is left for the setup to refuse */
+    if (!fxrt__nff_view_sets_up(&r->camera)) {
+        fxrt__nff_entity_error(r, F_DEGENERATE, "'up' is parallel to the view direction");
+        if (r->view_rounded)
+            fxrt__nff_say_scale(r);
     }
 }
 

@@ -209,6 +209,7 @@ void fxrt__nff_on_number(reader *r);
 /* nff_scene.c */
 int fxrt__nff_room(reader *r, int which, uint32_t add);
 void fxrt__nff_default_camera(fxrt_camera *c);
+int fxrt__nff_view_sets_up(const fxrt_camera *c);
 int fxrt__nff_angle_resolves(fx_real fov);
 void fxrt__nff_default_material(fxrt_material *m, const fxrt_nff_options *options);
 uint16_t fxrt__nff_object_material(reader *r);

@@ -55,17 +55,23 @@ void fxrt__nff_default_camera(fxrt_camera *c)
     c->focus = 0;
 }
 
-/* Whether a pin-hole of angle `fov` (0 < fov < 180) can be set up at all, as
- * fxrt_scene_check tries it (fxrt_view_setup at 1 x 1 pixels): in Q16.16 the
- * tangent of half an angle below about 0.0002 degrees is 0.  (A call of its
- * own: its camera and view stay off the stack of the reader's other calls.) */
+/* Whether fxrt_scene_check can set the camera up (fxrt_view_setup at 1 x 1
+ * pixels).  A call of its own: the view stays off the stack of the reader's
+ * other calls. */
+int fxrt__nff_view_sets_up(const fxrt_camera *c)
+{
+    fxrt_view view;
+    return fxrt_view_setup(c, 1, 1, &view) == FXRT_OK;
+}
+
+/* Whether a pin-hole of angle `fov` (0 < fov < 180) can be set up at all: in
+ * Q16.16 the tangent of half an angle below about 0.0002 degrees is 0. */
 int fxrt__nff_angle_resolves(fx_real fov)
 {
     fxrt_camera c;
-    fxrt_view view;
     fxrt__nff_default_camera(&c);
     c.fov = fov;
-    return fxrt_view_setup(&c, 1, 1, &view) == FXRT_OK;
+    return fxrt__nff_view_sets_up(&c);
 }
 
 void fxrt__nff_default_material(fxrt_material *m, const fxrt_nff_options *options)
