@@ -98,27 +98,31 @@ typedef struct directives {
     uint32_t directive_line, directive_column; /* of its word */
 } directives;
 
+/* The fields the code reads most come first: Thumb-1 loads and stores reach
+ * a byte field within 32 bytes of the start, a word within 128, without an
+ * extra instruction to form the address. */
 typedef struct reader {
-    const fxrt_nff_options *options;
-    const fxrt_nff_arrays *arrays;
     uint8_t measuring; /* the first pass: structure and magnitudes only */
     uint8_t failed;
-    int32_t scale;     /* of the second pass */
-    uint32_t scale_line, scale_column; /* of the token that set the auto scale; 0: none did */
-    fxrt_nff_error error;
-    uint32_t message_length;
-
-    lexer lex;      /* the bytes and the token */
-    directives dir; /* the #fxrt directives */
-
     /* the entity being read */
     uint8_t entity, group, have, can_end, last_keyword, view_parts;
-    uint32_t entity_line, entity_column;
-    uint32_t part_line, part_column; /* of the view's part being read (from, at, ...) */
-    slot values[MAX_VALUES];
-    uint32_t vertex_total, vertex_index, polygon_first;
     uint8_t store_polygon, has_a, spans;
     uint8_t polygon_rounded, view_rounded; /* a vertex, or from or at, was rounded */
+    uint8_t overflow;  /* 1 + the first array that overflowed, or 0 */
+    uint8_t has_material, light_stored, has_view;
+    uint16_t material;
+    const fxrt_nff_options *options;
+    const fxrt_nff_arrays *arrays;
+    int32_t scale;     /* of the second pass */
+    uint32_t entity_line, entity_column;
+    uint32_t part_line, part_column; /* of the view's part being read (from, at, ...) */
+    uint32_t message_length;
+    lexer lex;      /* the bytes and the token */
+    slot values[MAX_VALUES];
+    uint32_t vertex_total, vertex_index, polygon_first;
+
+    directives dir; /* the #fxrt directives */
+
     int32_t low[3], high[3];          /* the box around the polygon's vertices (q, below LIMIT) */
     fx_vec3 v0, va, vprev, n0, nprev; /* for the collinearity test and the pp fan */
     uint32_t fan_dropped;             /* triangles of the pp left out: no area */
@@ -126,7 +130,6 @@ typedef struct reader {
     /* what was read */
     fxrt_nff_counts needed;
     uint32_t polygons_stored, patches_stored, dropped;
-    uint8_t overflow;  /* 1 + the first array that overflowed, or 0 */
     uint32_t overflow_line, overflow_column;
     uint64_t extent;   /* largest position magnitude seen (first pass), Q16 */
     uint32_t extent_line, extent_column;
@@ -134,12 +137,12 @@ typedef struct reader {
     uint32_t reach_line, reach_column;
     uint32_t warning_count;
     fxrt_nff_warning warnings[FXRT_NFF_WARNINGS];
-    uint16_t material;
-    uint8_t has_material, light_stored, has_view;
     int64_t from_q[3], at_q[3];
     fxrt_camera camera;
     fx_vec3 background;
     uint32_t width, height;
+    uint32_t scale_line, scale_column; /* of the token that set the auto scale; 0: none did */
+    fxrt_nff_error error;
 } reader;
 
 typedef struct input {
