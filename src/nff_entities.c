@@ -4,8 +4,19 @@
  * reads, the view, lights, materials and the background. */
 #include "nff_internal.h"
 
-static const char *const keyword_names[K_COUNT] = {"", "v", "from", "at", "up", "angle", "hither",
-                                                   "resolution", "b", "l", "f", "c", "s", "p", "pp"};
+/* the keywords' names one after another, each ended by its NUL, in the order
+ * of enum keyword (K_NONE: ""): one table of bytes, not one of pointers */
+static const char keyword_names[] = "\0v\0from\0at\0up\0angle\0hither\0resolution\0b\0l\0f\0c\0s\0p\0pp";
+
+/* the name of keyword k of enum keyword */
+static const char *keyword_name(uint8_t k)
+{
+    const char *name = keyword_names;
+    for (; k > 0; k--)
+        while (*name++)
+            ;
+    return name;
+}
 
 static const uint8_t group_size[] = {0, 3, 3, 3, 1, 1, 2, 3, 3, 3, 8, 8, 4, 1, 3, 6};
 FXRT__STATIC_ASSERT(sizeof group_size == G_PATCH_VERTEX + 1, a_size_for_every_group);
@@ -18,7 +29,7 @@ static const uint8_t keyword_group[K_COUNT] = {G_NONE, G_NONE, G_FROM, G_AT, G_U
 void fxrt__nff_say_keyword(reader *r, uint8_t keyword)
 {
     fxrt__nff_say_char(r, '\'');
-    fxrt__nff_say(r, keyword_names[keyword < K_COUNT ? keyword : 0]);
+    fxrt__nff_say(r, keyword_name(keyword < K_COUNT ? keyword : 0));
     fxrt__nff_say_char(r, '\'');
 }
 
@@ -380,13 +391,15 @@ static void begin_entity(reader *r, uint8_t k)
 static uint8_t keyword_of(const char *text, uint32_t length)
 {
     uint8_t k;
+    const char *name = keyword_names + 1;
     for (k = 1; k < K_COUNT; k++) {
-        const char *name = keyword_names[k];
         uint32_t i = 0;
         while (i < length && name[i] && name[i] == text[i])
             i++;
         if (i == length && name[i] == 0)
             return k;
+        while (*name++) /* to the next name */
+            ;
     }
     return K_NONE;
 }
