@@ -32,6 +32,10 @@ refuse "FXRT_BVH must be 0 or 1" -DFXRT_BVH=2
 refuse "FXRT_PATTERNS must be 0 or 1" -DFXRT_PATTERNS=2
 refuse "FXRT_BEER_LAMBERT must be 0 or 1" -DFXRT_BEER_LAMBERT=-1
 refuse "FXRT_AREA_LIGHTS must be 0 or 1" -DFXRT_AREA_LIGHTS=2
+refuse "FXRT_CAMERA_MASK must be a nonzero mask" -DFXRT_CAMERAS=0
+refuse "FXRT_CAMERA_MASK must be a nonzero mask" -DFXRT_CAMERAS=0x40
+refuse "FXRT_SAMPLING_MASK must be a nonzero mask" -DFXRT_SAMPLINGS=0
+refuse "FXRT_SAMPLING_MASK must be a nonzero mask" -DFXRT_SAMPLINGS=0x10
 # an option defined without a value cannot be tested with #if: the build stops
 refuse "error" -DFXRT_NUMBER=
 # a user config file that misspells a value it uses in #if: -Wundef catches it
@@ -52,6 +56,8 @@ warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
 for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_SPHERES=0 FXRT_PLANES=0 \
     FXRT_POLYGONS=0 FXRT_PATCHES=0 FXRT_CONES=0 FXRT_BVH=0 FXRT_PATTERNS=0 FXRT_BEER_LAMBERT=0 FXRT_AREA_LIGHTS=0 \
+    FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_PINHOLE FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_CYLINDER \
+    FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_CENTER FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_ADAPTIVE \
     FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
     bad=0
     for f in $srcs; do
@@ -61,6 +67,20 @@ for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_SPHERES=0 FXRT
         echo "the library builds with -D$option"
     else
         echo "the library does not build with -D$option ($f):"; head -5 "$tmp/out"; fail=1
+    fi
+done
+# each profile (include/fxrt/profiles/) builds the library, the scenes and the
+# desktop programs with the strict warnings
+for profile in include/fxrt/profiles/*.h; do
+    bad=0
+    for f in $srcs $(make --no-print-directory -s print-SCENE_SRCS) $(make --no-print-directory -s print-TOOL_SRCS); do
+        $cc $warnings -Iinclude -Isrc -DFXRT_CONFIG_FILE="\"${profile#include/}\"" -fsyntax-only "$f" >"$tmp/out" 2>&1 ||
+            { bad=1; break; }
+    done
+    if [ $bad -eq 0 ]; then
+        echo "the library, scenes and programs build with the profile ${profile#include/}"
+    else
+        echo "${profile#include/} does not build ($f):"; head -5 "$tmp/out"; fail=1
     fi
 done
 exit $fail
