@@ -102,27 +102,31 @@ typedef struct directives {
     uint32_t directive_line, directive_column; /* of its word */
 } directives;
 
+/* The fields the code reads most come first: Thumb-1 loads and stores reach
+ * a byte field within 32 bytes of the start, a word within 128, without an
+ * extra instruction to form the address. */
 typedef struct reader {
-    const fxrt_nff_options *options;
-    const fxrt_nff_arrays *arrays;
     uint8_t measuring; /* the first pass: structure and magnitudes only */
     uint8_t failed;
-    int32_t scale;     /* of the second pass */
-    uint32_t scale_line, scale_column; /* of the token that set the auto scale; 0: none did */
-    fxrt_nff_error error;
-    uint32_t message_length;
-
-    lexer lex;      /* the bytes and the token */
-    directives dir; /* the #fxrt directives */
-
     /* the entity being read */
     uint8_t entity, group, have, can_end, last_keyword, view_parts;
-    uint32_t entity_line, entity_column;
-    uint32_t part_line, part_column; /* of the view's part being read (from, at, ...) */
-    slot values[MAX_VALUES];
-    uint32_t vertex_total, vertex_index, polygon_first;
     uint8_t store_polygon, has_a, spans;
     uint8_t polygon_rounded, view_rounded; /* a vertex, or from or at, was rounded */
+    uint8_t overflow;  /* 1 + the first array that overflowed, or 0 */
+    uint8_t has_material, light_stored, has_view;
+    uint16_t material;
+    const fxrt_nff_options *options;
+    const fxrt_nff_arrays *arrays;
+    int32_t scale;     /* of the second pass */
+    uint32_t entity_line, entity_column;
+    uint32_t part_line, part_column; /* of the view's part being read (from, at, ...) */
+    uint32_t message_length;
+    lexer lex;      /* the bytes and the token */
+    slot values[MAX_VALUES];
+    uint32_t vertex_total, vertex_index, polygon_first;
+
+    directives dir; /* the #fxrt directives */
+
     int32_t low[3], high[3];          /* the box around the polygon's vertices (q, below LIMIT) */
     fx_vec3 v0, va, vprev, n0, nprev; /* for the collinearity test and the pp fan */
     uint32_t fan_dropped;             /* triangles of the pp left out: no area */
@@ -130,7 +134,6 @@ typedef struct reader {
     /* what was read */
     fxrt_nff_counts needed;
     uint32_t polygons_stored, patches_stored, dropped;
-    uint8_t overflow;  /* 1 + the first array that overflowed, or 0 */
     uint32_t overflow_line, overflow_column;
     uint64_t extent;   /* largest position magnitude seen (first pass), Q16 */
     uint32_t extent_line, extent_column;
@@ -138,12 +141,12 @@ typedef struct reader {
     uint32_t reach_line, reach_column;
     uint32_t warning_count;
     fxrt_nff_warning warnings[FXRT_NFF_WARNINGS];
-    uint16_t material;
-    uint8_t has_material, light_stored, has_view;
     int64_t from_q[3], at_q[3];
     fxrt_camera camera;
     fx_vec3 background;
     uint32_t width, height;
+    uint32_t scale_line, scale_column; /* of the token that set the auto scale; 0: none did */
+    fxrt_nff_error error;
 } reader;
 
 typedef struct input {
@@ -171,8 +174,20 @@ FX_INLINE uint64_t fxrt__nff_add_magnitudes(uint64_t a, uint64_t b)
     return a + b >= MAGNITUDE_LIMIT ? MAGNITUDE_LIMIT : a + b;
 }
 
+/* A failure's status and problem in one byte, one argument fewer at every
+ * call: the status's negation (1 to 15) in the high four bits, the problem
+ * (0 to 15) in the low four. */
+#define FAILURE(status, problem) ((unsigned)-(int)(status) << 4 | (unsigned)(problem))
+#define F_RANGE FAILURE(FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE)
+#define F_FEATURE FAILURE(FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE)
+#define F_DEGENERATE FAILURE(FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE)
+#define F_MISSING FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS)
+#define F_UNKNOWN FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD)
+#define F_EXTRA FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS)
+
 /* nff_message.c: errors and warnings */
 void fxrt__nff_fail(reader *r, fxrt_status status, uint32_t problem, uint32_t line, uint32_t column);
+void fxrt__nff_fail_at(reader *r, unsigned failure, uint32_t line, uint32_t column);
 void fxrt__nff_say_char(reader *r, char c);
 void fxrt__nff_say(reader *r, const char *text);
 void fxrt__nff_say_u64(reader *r, uint64_t v);
@@ -181,7 +196,9 @@ void fxrt__nff_say_int(reader *r, int32_t v);
 void fxrt__nff_say_position(reader *r, uint32_t line, uint32_t column);
 void fxrt__nff_say_scale(reader *r);
 void fxrt__nff_say_token(reader *r);
-void fxrt__nff_fail_slot(reader *r, fxrt_status status, uint32_t problem, uint32_t index);
+void fxrt__nff_slot_error(reader *r, unsigned failure, uint32_t index, const char *text);
+void fxrt__nff_entity_error(reader *r, unsigned failure, const char *text);
+void fxrt__nff_token_error(reader *r, unsigned failure, const char *text);
 void fxrt__nff_fail_entity(reader *r, fxrt_status status, uint32_t problem);
 void fxrt__nff_fail_token(reader *r, fxrt_status status, uint32_t problem);
 void fxrt__nff_out_of_range(reader *r, const char *why);
@@ -199,6 +216,7 @@ void fxrt__nff_on_number(reader *r);
 /* nff_scene.c */
 int fxrt__nff_room(reader *r, int which, uint32_t add);
 void fxrt__nff_default_camera(fxrt_camera *c);
+int fxrt__nff_view_sets_up(const fxrt_camera *c);
 int fxrt__nff_angle_resolves(fx_real fov);
 void fxrt__nff_default_material(fxrt_material *m, const fxrt_nff_options *options);
 uint16_t fxrt__nff_object_material(reader *r);

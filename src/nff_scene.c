@@ -7,30 +7,22 @@
 static const char *const array_names[] = {"materials", "spheres", "polygons", "polygon vertices",
                                           "patches", "cones", "lights"};
 
+/* where each array's count is in an fxrt_nff_counts, in the order of enum array */
+static const uint8_t count_offset[] = {
+    offsetof(fxrt_nff_counts, materials), offsetof(fxrt_nff_counts, spheres),
+    offsetof(fxrt_nff_counts, polygons),  offsetof(fxrt_nff_counts, vertices),
+    offsetof(fxrt_nff_counts, patches),   offsetof(fxrt_nff_counts, cones),
+    offsetof(fxrt_nff_counts, lights)};
+FXRT__STATIC_ASSERT(sizeof count_offset == A_LIGHTS + 1, an_offset_for_every_array);
+
 static uint32_t *count_of(fxrt_nff_counts *c, int which)
 {
-    switch (which) {
-    case A_MATERIALS: return &c->materials;
-    case A_SPHERES: return &c->spheres;
-    case A_POLYGONS: return &c->polygons;
-    case A_VERTICES: return &c->vertices;
-    case A_PATCHES: return &c->patches;
-    case A_CONES: return &c->cones;
-    default: return &c->lights;
-    }
+    return (uint32_t *)(void *)((unsigned char *)c + count_offset[which]);
 }
 
 static uint32_t capacity_of(const fxrt_nff_counts *c, int which)
 {
-    switch (which) {
-    case A_MATERIALS: return c->materials;
-    case A_SPHERES: return c->spheres;
-    case A_POLYGONS: return c->polygons;
-    case A_VERTICES: return c->vertices;
-    case A_PATCHES: return c->patches;
-    case A_CONES: return c->cones;
-    default: return c->lights;
-    }
+    return *(const uint32_t *)(const void *)((const unsigned char *)c + count_offset[which]);
 }
 
 /* Counts `add` more entries of an array: 1 when they fit, and then they may be
@@ -63,23 +55,23 @@ void fxrt__nff_default_camera(fxrt_camera *c)
     c->focus = 0;
 }
 
-/* Whether a pin-hole of angle `fov` (0 < fov < 180) can be set up at all, as
- * fxrt_scene_check tries it (fxrt_view_setup at 1 x 1 pixels): in Q16.16 the
- * tangent of half an angle below about 0.0002 degrees is 0.  (A call of its
- * own: its camera and view stay off the stack of the reader's other calls.) */
+/* Whether fxrt_scene_check can set the camera up (fxrt_view_setup at 1 x 1
+ * pixels).  A call of its own: the view stays off the stack of the reader's
+ * other calls. */
+int fxrt__nff_view_sets_up(const fxrt_camera *c)
+{
+    fxrt_view view;
+    return fxrt_view_setup(c, 1, 1, &view) == FXRT_OK;
+}
+
+/* Whether a pin-hole of angle `fov` (0 < fov < 180) can be set up at all: in
+ * Q16.16 the tangent of half an angle below about 0.0002 degrees is 0. */
 int fxrt__nff_angle_resolves(fx_real fov)
 {
     fxrt_camera c;
-    fxrt_view view;
-    c.from = fx_vec3_make(0, 0, 0);
-    c.at = fx_vec3_make(0, 0, FX_ONE);
-    c.up = fx_vec3_make(0, FX_ONE, 0);
+    fxrt__nff_default_camera(&c);
     c.fov = fov;
-    c.hither = 0;
-    c.kind = FXRT_CAMERA_PINHOLE;
-    c.lens_radius = 0;
-    c.focus = 0;
-    return fxrt_view_setup(&c, 1, 1, &view) == FXRT_OK;
+    return fxrt__nff_view_sets_up(&c);
 }
 
 void fxrt__nff_default_material(fxrt_material *m, const fxrt_nff_options *options)
@@ -126,7 +118,7 @@ void fxrt__nff_check_capacity(reader *r)
             *count_of(&r->needed, which) > capacity_of(&r->arrays->capacity, which))
             more++;
     which = r->overflow - 1;
-    fxrt__nff_fail(r, FXRT_ERR_CAPACITY, FXRT_NFF_PROBLEM_NONE, r->overflow_line, r->overflow_column);
+    fxrt__nff_fail_at(r, FAILURE(FXRT_ERR_CAPACITY, FXRT_NFF_PROBLEM_NONE), r->overflow_line, r->overflow_column);
     fxrt__nff_say(r, "too many ");
     fxrt__nff_say(r, array_names[which]);
     fxrt__nff_say(r, ": room for ");
@@ -148,7 +140,7 @@ void fxrt__nff_check_geometry(reader *r)
 {
     if (r->needed.spheres || r->needed.cones || r->polygons_stored || r->patches_stored)
         return;
-    fxrt__nff_fail(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_EMPTY_SCENE, 0, 0);
+    fxrt__nff_fail_at(r, FAILURE(FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_EMPTY_SCENE), 0, 0);
     if (r->dropped) {
         fxrt__nff_say(r, "the file has no geometry left: ");
         fxrt__nff_say_u64(r, r->dropped);
@@ -233,10 +225,10 @@ void fxrt__nff_build_scene(reader *r, fxrt_scene *scene)
         fits.patch_fits = a->patch_fits;
         fits.cone_fits = a->cone_fits;
         if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE)) { /* the camera of every NFF file, `v` or not */
-            fxrt__nff_fail(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE, 0, 0);
+            fxrt__nff_fail_at(r, F_FEATURE, 0, 0);
             fxrt__nff_say(r, NFF_NO_PINHOLE);
         } else if (fxrt_scene_prepare(scene, &fits, &degenerate) != FXRT_OK || degenerate != 0) {
-            fxrt__nff_fail(r, FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_DEGENERATE, 0, 0);
+            fxrt__nff_fail_at(r, F_DEGENERATE, 0, 0);
             fxrt__nff_say(r, "a primitive is degenerate once prepared");
         }
     }
