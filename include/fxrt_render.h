@@ -7,7 +7,7 @@
  * holds a frame buffer.  It needs a small workspace of the caller's (a row of
  * bytes, the shadow cache, and two rows of corner colours for corner sampling),
  * of any alignment, sized by fxrt_render_workspace_size, or for a static array
- * FXRT_RENDER_WORKSPACE(width), enough for every sampling mode.
+ * FXRT_RENDER_WORKSPACE(width), enough for every sampling mode the build has.
  */
 #ifndef FXRT_RENDER_H
 #define FXRT_RENDER_H
@@ -24,11 +24,17 @@ extern "C" {
  * at the next address that is a multiple of this. */
 #define FXRT_RENDER_WORKSPACE_ALIGN 8u
 
+/* 1 when the build has a sampling mode that keeps two rows of corners (corners,
+ * adaptive: FXRT_SAMPLING_MASK), else 0. */
+#define FXRT_RENDER_CORNER_ROWS                                                                    \
+    ((FXRT_SAMPLING_MASK & (FXRT_SAMPLING_BIT_CORNERS | FXRT_SAMPLING_BIT_ADAPTIVE)) != 0)
+
 /* The largest workspace fxrt_render_workspace_size gives for an image `width`
- * pixels wide (a constant expression for a constant width). */
+ * pixels wide (a constant expression for a constant width): the corner rows
+ * only in a build that has a mode that needs them. */
 #define FXRT_RENDER_WORKSPACE(width)                                                               \
     (3u * (size_t)(width) + (FXRT_RENDER_WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache) +       \
-     2u * ((size_t)(width) + 1u) * sizeof(fx_vec3))
+     (size_t)FXRT_RENDER_CORNER_ROWS * 2u * ((size_t)(width) + 1u) * sizeof(fx_vec3))
 
 enum fxrt_sampling {
     FXRT_SAMPLING_CENTER = 0,  /* one ray through each pixel (at sample_offset) */

@@ -15,7 +15,11 @@
 # second table gives their cost per sample, the instructions per eye ray (per
 # pixel / rays per pixel, the demo's instructions_per_sample), with everything
 # each eye ray's tree traces (area-light shadow rays, glossy and band rays).
-# Last, the library's size per source file on Cortex-M0 (scripts/size_table.sh).
+# A third table: the scene tiny in the tiny profile (demo-tiny, built with
+# include/fxrt/profiles/tiny.h) beside the full build's demo-fixed, with
+# demo-tiny's sizes, stack and RAM.
+# Last, the library's size per source file on Cortex-M0 (scripts/size_table.sh),
+# in the full and in the tiny profile.
 # Usage: bench_boards.sh BOARD...
 set -eu
 cd "$(dirname "$0")/.."
@@ -43,6 +47,22 @@ run() { # board program scene size number
         ARGS="--builtin $3 --size $4 -o build/bench-$1-$5.ppm" 2>&1
 }
 samples= # the second table's rows, gathered while the first is printed
+tinies= # the third table's
+tiny_row() { # board: the scene tiny at its own size in demo-tiny and demo-fixed
+    local t f text data bss stack ratio
+    read -r text data bss <<<"$(sizes build/board/$1/demo-tiny.elf "$1")"
+    t=$(run "$1" demo-tiny tiny 160x120 tiny) f=$(run "$1" demo-fixed tiny 160x120 full)
+    [ -n "$(value instructions_per_pixel "$t")" ] && [ -n "$(value instructions_per_pixel "$f")" ] ||
+        { echo "bench_boards: $1 tiny failed: $t $f" >&2; exit 1; }
+    cmp -s "build/bench-$1-tiny.ppm" "build/bench-$1-full.ppm" ||
+        { echo "bench_boards: $1: demo-tiny and demo-fixed draw tiny differently" >&2; exit 1; }
+    stack=$(value stack_bytes "$t")
+    ratio=$(awk -v a="$(value instructions_per_pixel "$f")" -v b="$(value instructions_per_pixel "$t")" \
+        'BEGIN { printf "%.3f", a / b }')
+    tinies+=$(printf '| %s (%s) | %s | %s | %s | %s | %s | %s | %s | %s |' "$(core "$1")" "$1" \
+        "$(value instructions_per_pixel "$t")" "$(value instructions_per_pixel "$f")" "$ratio" \
+        "$text" "$data" "$bss" "$stack" $((data + bss + stack)))$'\n'
+}
 sample_row() { # board scene size fixed-output float-output
     local fi fl ratio
     fi=$(value instructions_per_sample "$4") fl=$(value instructions_per_sample "$5")
@@ -70,6 +90,7 @@ for board in "$@"; do
         row "$board" "$scene" "$size" "$fixed" "$float" "$text" "$data" "$bss"
         [[ " ${per_sample[*]} " == *" $scene "* ]] && sample_row "$board" "$scene" "$size" "$fixed" "$float"
     done
+    [ -f "build/board/$board/demo-tiny.elf" ] && tiny_row "$board"
     elf=build/board/$board/demo-nff-fixed.elf
     if [ -f "$elf" ]; then
         read -r text data bss <<<"$(sizes "$elf" "$board")"
@@ -84,6 +105,14 @@ echo "| board | scene | sampling | rays/pixel | fixed instr/pixel | fixed instr/
 echo "|---|---|---|---:|---:|---:|---:|---:|"
 printf '%s' "$samples"
 echo
+if [ -n "$tinies" ]; then
+    echo "The tiny profile (include/fxrt/profiles/tiny.h): the scene tiny 160x120, centre sampling, in demo-tiny (built with the profile) and in demo-fixed (the full build), the same bytes; demo-tiny's sizes, the most stack it used and its peak RAM."
+    echo
+    echo "| board | tiny instr/pixel | full instr/pixel | full / tiny | .text | .data | .bss | stack | peak RAM |"
+    echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+    printf '%s' "$tinies"
+    echo
+fi
 lib=$(find build/cross/cortex-m0-fixed -name '*.o' -path '*src/*' ! -name 'nff*.o' | sort)
 nff=$(find build/cross/cortex-m0-fixed -name 'nff*.o' -path '*src/*' | sort)
 bvh="build/cross/cortex-m0-fixed/src/bvh_build.o build/cross/cortex-m0-fixed/src/bvh_copies.o build/cross/cortex-m0-fixed/src/bvh_traverse.o"
@@ -92,4 +121,8 @@ if [ -f "build/board/${1:-}/demo-nff-fixed.elf" ]; then
     echo "$nff_scene: nff2c's tables in flash with their BVH (tools/nff2c.c: for the fixed build only, so no float column); its .text and .data are those of demo-nff-fixed, which holds the tables."
 fi
 echo
-scripts/size_table.sh
+if [ -d build/cross/cortex-m0-tiny/src ]; then
+    scripts/size_table.sh full=build/cross/cortex-m0-fixed tiny=build/cross/cortex-m0-tiny
+else
+    scripts/size_table.sh
+fi

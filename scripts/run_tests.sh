@@ -216,6 +216,8 @@ target_lane() {
         scripts/check_fixed_objects.sh $(find $B/cross/cortex-m0-fixed -name "*.o")
     check "check: render path's stack within FXRT_STACK_BUDGET (M0, M3, RV32), no recursion" \
         scripts/stack_report.sh --check
+    check "check: the tiny profile's render path within its FXRT_STACK_BUDGET (2,048 bytes)" \
+        scripts/stack_report.sh --check --profile tiny
 
     echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
     check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries

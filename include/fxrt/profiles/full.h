@@ -76,6 +76,11 @@
 #define FXRT_MAX_DEPTH 5
 #endif
 
+/* the render path's stack budget (scripts/stack_report.sh --check) */
+#ifndef FXRT_STACK_BUDGET
+#define FXRT_STACK_BUDGET 4608
+#endif
+
 /* what a program may ask for at run time */
 #ifndef FXRT_RAY_TREE
 #define FXRT_RAY_TREE 1

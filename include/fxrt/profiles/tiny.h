@@ -76,6 +76,12 @@
 #define FXRT_MAX_DEPTH 4
 #endif
 
+/* The render path's stack on the deepest CPU (scripts/stack_report.sh --check
+ * --profile tiny fails beyond it): 2 KB, for parts with 4 to 8 KB of RAM. */
+#ifndef FXRT_STACK_BUDGET
+#define FXRT_STACK_BUDGET 2048
+#endif
+
 /* what a program may ask for at run time */
 #ifndef FXRT_RAY_TREE
 #define FXRT_RAY_TREE 0
