@@ -37,6 +37,7 @@
 extern "C" {
 #endif
 
+/* ---- implementation of the inline functions below: not part of the API, may change ---- */
 #if !defined(FX__LOCAL_PRODUCTS) && FXRT_NUMBER == FXRT_NUMBER_FIXED && FXRT_MUL_SPLIT &&                 \
     !FXRT_FORCE_INLINE && !defined(__cplusplus) && defined(__STDC_VERSION__) &&                       \
     __STDC_VERSION__ >= 199901L && !defined(__GNUC_GNU_INLINE__)
@@ -54,6 +55,7 @@ extern "C" {
 #define FX__SHARED_INLINE FX_INLINE
 #define FX__SHARED_COPY 0
 #endif
+/* ---- end of the implementation ---- */
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 

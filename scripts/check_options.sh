@@ -59,18 +59,47 @@ fi
 # every documented non-default value builds the library with the strict warnings
 warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
+# The sources an option can change: those that name it, or a macro that
+# fxrt_options.h derives from it, in their own text or in a header they
+# include (gcc -MM); the others compile the same with any value of it.
+for f in $srcs; do
+    $cc -MM -Iinclude -Isrc "$f" | tr -d '\\' | tr ' ' '\n' | grep -v '^$' | grep -v ':$' |
+        grep -v '^include/fxrt_options.h$' | tr '\n' ' ' >"$tmp/deps.$(basename "$f")"
+done
+affected() { # option name: the library sources it can change
+    local names f
+    names=$(python3 - "$1" <<'PY'
+import re, sys
+text = re.sub(r'\\\n', ' ', open('include/fxrt_options.h').read())
+defs = dict(re.findall(r'^\s*#\s*define\s+(\w+)(.*)$', text, re.M))
+names, grown = {sys.argv[1]}, True
+while grown:  # every macro defined from one of the names, transitively
+    grown = False
+    for macro, body in defs.items():
+        if macro not in names and names & set(re.findall(r'\w+', body)):
+            names.add(macro)
+            grown = True
+print('\n'.join(sorted(names)))
+PY
+)
+    for f in $srcs; do
+        # shellcheck disable=SC2046 # the dependency list splits on purpose
+        grep -qwF "$names" $(cat "$tmp/deps.$(basename "$f")") && echo "$f"
+    done
+}
 for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_SPHERES=0 FXRT_PLANES=0 \
     FXRT_POLYGONS=0 FXRT_PATCHES=0 FXRT_CONES=0 FXRT_BVH=0 FXRT_PATTERNS=0 FXRT_BEER_LAMBERT=0 FXRT_AREA_LIGHTS=0 \
     FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_PINHOLE FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_CYLINDER \
     FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_CENTER FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_ADAPTIVE \
     FXRT_GLOSS=0 FXRT_LENS=0 FXRT_EXACT_FRESNEL=0 FXRT_SCHLICK_FRESNEL=0 FXRT_NFF_DIRECTIVES=0 \
     FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
-    bad=0
-    for f in $srcs; do
+    bad=0 n=0
+    for f in $(affected "${option%%=*}"); do
+        n=$((n + 1))
         $cc $warnings -Iinclude -Isrc -D$option -fsyntax-only "$f" >"$tmp/out" 2>&1 || { bad=1; break; }
     done
     if [ $bad -eq 0 ]; then
-        echo "the library builds with -D$option"
+        echo "the library builds with -D$option ($n sources it can change)"
     else
         echo "the library does not build with -D$option ($f):"; head -5 "$tmp/out"; fail=1
     fi
