@@ -10,6 +10,10 @@
 #include "fx_internal.h"
 #include "primitive.h"
 
+/* Whether to add up the work done: never in a build without statistics
+ * (FXRT_STATS 0), whose tracer passes no counts. */
+#define COUNTING(counts) (FXRT_STATS && (counts))
+
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 /* |c| + r < FXRT_COORD_LIMIT, summed in 64 bits so that nothing wraps */
 static int within(fx_real c, fx_real r)
@@ -133,7 +137,7 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
             return fault_at(fault, FXRT_PART_MATERIAL, i, FXRT_ERR_RANGE);
 #endif
     }
-    for (i = 0; i < scene->sphere_count; i++) {
+    for (i = 0; FXRT_SPHERES && i < scene->sphere_count; i++) {
         const fxrt_sphere *s = &scene->spheres[i];
         if (s->material >= scene->material_count)
             return fault_at(fault, FXRT_PART_SPHERE, i, FXRT_ERR_ARGUMENT);
@@ -142,7 +146,7 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
         if (!point_within(s->center, s->radius))
             return fault_at(fault, FXRT_PART_SPHERE, i, FXRT_ERR_RANGE);
     }
-    for (i = 0; i < scene->plane_count; i++) {
+    for (i = 0; FXRT_PLANES && i < scene->plane_count; i++) {
         const fxrt_plane *p = &scene->planes[i];
         if (p->material >= scene->material_count)
             return fault_at(fault, FXRT_PART_PLANE, i, FXRT_ERR_ARGUMENT);
@@ -151,7 +155,8 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
         if (!unit_length(p->normal))
             return fault_at(fault, FXRT_PART_PLANE, i, FXRT_ERR_SCENE);
     }
-    for (i = 0; i < scene->polygon_count; i++) {
+    /* (a kind the build leaves out was refused above: its loop goes) */
+    for (i = 0; FXRT_POLYGONS && i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
         if (p->material >= scene->material_count || p->first > scene->vertex_count ||
             p->count > scene->vertex_count - p->first)
@@ -160,7 +165,7 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
     for (i = 0; i < scene->vertex_count; i++)
         if (!point_within(scene->vertices[i], 0))
             return fault_at(fault, FXRT_PART_VERTEX, i, FXRT_ERR_RANGE);
-    for (i = 0; i < scene->patch_count; i++) {
+    for (i = 0; FXRT_PATCHES && i < scene->patch_count; i++) {
         const fxrt_patch *p = &scene->patches[i];
         if (p->material >= scene->material_count)
             return fault_at(fault, FXRT_PART_PATCH, i, FXRT_ERR_ARGUMENT);
@@ -168,7 +173,7 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
             if (!point_within(p->vertex[k], 0) || !point_within(p->normal[k], 0))
                 return fault_at(fault, FXRT_PART_PATCH, i, FXRT_ERR_RANGE);
     }
-    for (i = 0; i < scene->cone_count; i++) {
+    for (i = 0; FXRT_CONES && i < scene->cone_count; i++) {
         const fxrt_cone *c = &scene->cones[i];
         fx_real wider = c->base_radius > c->apex_radius ? c->base_radius : c->apex_radius;
         if (c->material >= scene->material_count)
@@ -184,12 +189,12 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
         if (l->shape == FXRT_LIGHT_ON_SPHERE && (l->sphere >= scene->sphere_count || l->sphere > INT32_MAX))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_ARGUMENT);
         if (l->shape > FXRT_LIGHT_ON_SPHERE ||
-            ((l->shape == FXRT_LIGHT_SPHERE || l->shape == FXRT_LIGHT_RECT) &&
+            (FXRT_AREA_LIGHTS && (l->shape == FXRT_LIGHT_SPHERE || l->shape == FXRT_LIGHT_RECT) &&
              (l->samples < 1 || l->samples > FXRT_MAX_LIGHT_SAMPLES || l->radius < 0)))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_SCENE);
-        if (!point_within(l->position, l->shape == FXRT_LIGHT_SPHERE ? l->radius : 0) ||
+        if (!point_within(l->position, FXRT_AREA_LIGHTS && l->shape == FXRT_LIGHT_SPHERE ? l->radius : 0) ||
             !point_within(l->color, 0) || !point_within(l->edge_u, 0) || !point_within(l->edge_v, 0) ||
-            (l->shape == FXRT_LIGHT_RECT && !rectangle_within(l)))
+            (FXRT_AREA_LIGHTS && l->shape == FXRT_LIGHT_RECT && !rectangle_within(l)))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_RANGE);
     }
     if (!point_within(scene->camera.from, scene->camera.lens_radius) || !point_within(scene->camera.at, 0) ||
@@ -309,7 +314,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     }
     if (FXRT_BVH && scene->bvh) {
         fxrt__bvh_query q;
-        if (counts)
+        if (COUNTING(counts))
             counts->tests[FXRT_KIND_PLANE] += scene->plane_count;
         q.t = t;
         q.index = found ? hit->index : 0;
@@ -352,7 +357,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
             found = 1;
         }
     }
-    if (counts) {
+    if (COUNTING(counts)) {
         counts->tests[FXRT_KIND_SPHERE] += scene->sphere_count;
         counts->tests[FXRT_KIND_PLANE] += scene->plane_count;
         counts->tests[FXRT_KIND_POLYGON] += scene->polygon_count;
@@ -373,18 +378,25 @@ done:
         hit->normal = scene->planes[hit->index].normal;
         hit->material = scene->planes[hit->index].material;
         break;
+    /* (only the kinds the build has can be hit) */
+#if FXRT_POLYGONS
     case FXRT_KIND_POLYGON:
         hit->normal = scene->polygon_fits[hit->index].normal;
         hit->material = scene->polygons[hit->index].material;
         break;
+#endif
+#if FXRT_PATCHES
     case FXRT_KIND_PATCH:
         hit->normal = patch_normal;
         hit->material = scene->patches[hit->index].material;
         break;
+#endif
     default:
+#if FXRT_CONES
         hit->normal = fxrt_cone_normal(&scene->cones[hit->index], &scene->cone_fits[hit->index],
                                        hit->point);
         hit->material = scene->cones[hit->index].material;
+#endif
         break;
     }
     return 1;
@@ -399,7 +411,7 @@ static int occluder_blocks(const fxrt_scene *scene, fxrt_occluder o, const fxrt_
     fx_vec3 normal;
     if (kind > FXRT_KIND_CONE || (kind == FXRT_KIND_SPHERE && (int64_t)index == (int64_t)skip_sphere))
         return 0;
-    if (counts)
+    if (COUNTING(counts))
         counts->tests[kind]++;
     return fxrt__hit_primitive(scene, kind, index, 1, ray, &t, &normal);
 }
@@ -413,7 +425,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
     /* Shadows fall from both sides of every surface: a one-sided surface seen from
      * behind is invisible, but it still stops light. */
     for (i = 0; FXRT_PLANES && i < scene->plane_count; i++) {
-        if (counts)
+        if (COUNTING(counts))
             counts->tests[FXRT_KIND_PLANE]++;
         if (fxrt_hit_plane(&scene->planes[i], 1, ray, &t)) {
             *found = fxrt__occluder(FXRT_KIND_PLANE, i);
@@ -424,7 +436,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
         return fxrt__bvh_blocked(scene, ray, t_max, skip_sphere, found, counts);
     /* the brute-force loops by kind, each test direct (boards use no tree) */
     for (i = 0; FXRT_SPHERES && i < scene->sphere_count; i++) {
-        if (counts)
+        if (COUNTING(counts))
             counts->tests[FXRT_KIND_SPHERE]++;
         if ((int32_t)i != skip_sphere && fxrt_hit_sphere(&scene->spheres[i], 1, ray, &t)) {
             *found = fxrt__occluder(FXRT_KIND_SPHERE, i);
@@ -433,7 +445,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
     }
     for (i = 0; FXRT_POLYGONS && i < scene->polygon_count; i++) {
         const fxrt_polygon *p = &scene->polygons[i];
-        if (counts)
+        if (COUNTING(counts))
             counts->tests[FXRT_KIND_POLYGON]++;
         if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i], 1, ray, &t)) {
             *found = fxrt__occluder(FXRT_KIND_POLYGON, i);
@@ -442,7 +454,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
     }
     for (i = 0; FXRT_PATCHES && i < scene->patch_count; i++) {
         fx_vec3 normal;
-        if (counts)
+        if (COUNTING(counts))
             counts->tests[FXRT_KIND_PATCH]++;
         if (fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i], 1, ray, &t, &normal)) {
             *found = fxrt__occluder(FXRT_KIND_PATCH, i);
@@ -450,7 +462,7 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
         }
     }
     for (i = 0; FXRT_CONES && i < scene->cone_count; i++) {
-        if (counts)
+        if (COUNTING(counts))
             counts->tests[FXRT_KIND_CONE]++;
         if (fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i], 1, ray, &t)) {
             *found = fxrt__occluder(FXRT_KIND_CONE, i);
