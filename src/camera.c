@@ -154,11 +154,11 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
     case FXRT_CAMERA_FISHEYE:
     case FXRT_CAMERA_DOME: {
         /* equidistant: the angle from the axis grows linearly with the radius */
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_FISHEYE) && !FXRT_HAS_CAMERA(FXRT_CAMERA_DOME))
+            return 0;
         fx_real r = fx_vec3_length(fx_vec3_make(dx, dy, 0));
         fx_real limit = view->kind == FXRT_CAMERA_DOME ? fx_min(view->center_x, view->center_y)
                                                        : view->center_x;
-        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_FISHEYE) && !FXRT_HAS_CAMERA(FXRT_CAMERA_DOME))
-            return 0;
         if (r > limit)
             return 0;
         ray->direction = around_forward(view, ratio_of(r, view->scale, limit), fx_atan2(dy, dx));
@@ -166,24 +166,24 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
     }
     case FXRT_CAMERA_PANORAMA: {
         /* longitude around up, latitude from the horizon */
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PANORAMA))
+            return 0;
         fx_real lon = ratio_of(dx, view->scale, view->center_x);
         fx_real lat = ratio_of(dy, view->scale, fx_add(view->center_x, view->center_x));
         fx_vec3 level = fx_vec3_add(fx_vec3_scale(view->forward, fx_cos(lon)),
                                     fx_vec3_scale(view->right, fx_sin(lon)));
-        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PANORAMA))
-            return 0;
         ray->direction = fx_vec3_normalize(
             fx_vec3_add(fx_vec3_scale(level, fx_cos(lat)), fx_vec3_scale(view->up, fx_sin(lat))));
         return 1;
     }
     default: { /* cylinder: around like the panorama, up like the pin-hole */
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_CYLINDER))
+            return 0;
         fx_real lon = ratio_of(dx, PI_Q, view->center_x);
         if (view->pixel != FX_ONE)
             dy = fx_mul(dy, view->pixel);
         fx_vec3 level = fx_vec3_add(fx_vec3_scale(view->forward, fx_cos(lon)),
                                     fx_vec3_scale(view->right, fx_sin(lon)));
-        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_CYLINDER))
-            return 0;
         ray->direction = fx_vec3_normalize(
             fx_vec3_add(fx_vec3_scale(level, view->scale), fx_vec3_scale(view->up, dy)));
         return 1;
