@@ -222,7 +222,7 @@ FX_INLINE fx_vec3 feeler_light(shading *c, uint32_t i, fx_vec3 target, fxrt_occl
     if (distance == 0)
         return fx_vec3_make(0, 0, 0);
     cos_phi = fx_vec3_dot(c->n, c->feeler.direction);
-    if (cos_phi <= 0 || (c->hit->kind == FXRT_KIND_PATCH && fx_vec3_dot(c->side, c->feeler.direction) <= 0))
+    if (cos_phi <= 0 || (FXRT_PATCHES && c->hit->kind == FXRT_KIND_PATCH && fx_vec3_dot(c->side, c->feeler.direction) <= 0))
         return fx_vec3_make(0, 0, 0); /* the surface faces away: no feeler at all */
     visible = light_visible(c->scene, light, &c->feeler, distance, last, c->tally);
     if (FXRT_RAY_TREE && c->tally->tree)
@@ -280,7 +280,7 @@ fx_vec3 fxrt__shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx
     c.color = fxrt__surface_color(c.m, hit->point);
     result = fx_vec3_add(c.m->emission, fx_vec3_scale(fx_vec3_mul(scene->ambient, c.color), c.m->ambient));
     c.side = c.n;
-    if (hit->kind == FXRT_KIND_PATCH) {
+    if (FXRT_PATCHES && hit->kind == FXRT_KIND_PATCH) {
         /* A smooth patch's shading normal can face a light its plane faces
          * away from: the patch itself is then in the way.  Feelers start off
          * the plane, on the ray's side. */
