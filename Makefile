@@ -101,6 +101,9 @@ NUMBER_double := -DFXRT_NUMBER=2
 # only, for build/fxrt-tiny and the boards' demo-tiny.
 PROFILE_tiny := -DFXRT_CONFIG_FILE='"fxrt/profiles/tiny.h"'
 NUMBER_tiny := $(NUMBER_fixed) $(PROFILE_tiny)
+# build/fxrt-tiny reads its command line: the host's tiny build keeps text
+# (FXRT_TEXT, which renders nothing differently)
+HOST_ONLY_tiny := -DFXRT_TEXT=1
 
 LIB_fixed := $(B)/libfxrt.a
 LIB_float := $(B)/libfxrt-float.a
@@ -121,7 +124,7 @@ TOOL_tiny := $(B)/fxrt-tiny
 define HOST_LIB
 $(B)/lib-$(1)/%.o: %.c
 	@mkdir -p $$(@D)
-	$(CC) $(WARNINGS) $(HOST_OPT) $(NUMBER_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
+	$(CC) $(WARNINGS) $(HOST_OPT) $(NUMBER_$(1)) $(HOST_ONLY_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
 $(LIB_$(1)): $(LIB_SRCS:%.c=$(B)/lib-$(1)/%.o)
 	@rm -f $$@
 	$(AR) rcs $$@ $$^

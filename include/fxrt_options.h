@@ -177,6 +177,13 @@
 #if !defined(FXRT_NFF_DIRECTIVES)
 #define FXRT_NFF_DIRECTIVES 1
 #endif
+/* Text read into values: fx_parse, fxrt_status_from_text and the *_from_name
+ * functions (a desktop program's command line).  0 leaves their code out: each
+ * then returns FXRT_ERR_FEATURE (fx_parse with *consumed 0).  The names of
+ * values (fxrt_status_text, the *_name functions) and the NFF reader stay. */
+#if !defined(FXRT_TEXT)
+#define FXRT_TEXT 1
+#endif
 
 /* The camera kinds and sampling modes a build has, as masks of the bits above
  * (e.g. FXRT_CAMERA_BIT_PINHOLE | FXRT_CAMERA_BIT_ORTHO): the code of the others
@@ -300,6 +307,9 @@
 #endif
 #if FXRT_NFF_DIRECTIVES != 0 && FXRT_NFF_DIRECTIVES != 1
 #error "FXRT_NFF_DIRECTIVES must be 0 or 1"
+#endif
+#if FXRT_TEXT != 0 && FXRT_TEXT != 1
+#error "FXRT_TEXT must be 0 or 1"
 #endif
 #if FXRT_NFF_CHUNK < 1 || FXRT_NFF_CHUNK > 65536
 #error "FXRT_NFF_CHUNK must be between 1 and 65536"

@@ -268,10 +268,11 @@ int main(int argc, char **argv)
                 return fail("--size needs WxH, at most 320 wide");
             i++;
         } else if (strcmp(a, "--sampling") == 0 && v) {
-            uint8_t mode;
-            if (fxrt_sampling_from_name(v, &mode) == FXRT_OK &&
-                (mode == FXRT_SAMPLING_CENTER || mode == FXRT_SAMPLING_CORNERS))
-                sampling = mode;
+            /* by the names, which every build has (FXRT_TEXT 0 reads none back) */
+            if (strcmp(v, fxrt_sampling_name(FXRT_SAMPLING_CENTER)) == 0)
+                sampling = FXRT_SAMPLING_CENTER;
+            else if (strcmp(v, fxrt_sampling_name(FXRT_SAMPLING_CORNERS)) == 0)
+                sampling = FXRT_SAMPLING_CORNERS;
             else if ((grid = parse_grid(v)) != 0)
                 sampling = FXRT_SAMPLING_GRID;
             else

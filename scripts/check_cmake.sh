@@ -177,7 +177,7 @@ zephyr_stand_in() { # profile or ""
         echo "zephyr_compile_definitions FXRT_NUMBER=0"
         for o in FXRT_MAX_DEPTH FXRT_NFF_CHUNK FXRT_DISPERSION FXRT_RAY_TREE FXRT_STATS FXRT_SPHERES FXRT_PLANES \
             FXRT_POLYGONS FXRT_PATCHES FXRT_CONES FXRT_BVH FXRT_PATTERNS FXRT_BEER_LAMBERT FXRT_AREA_LIGHTS \
-            FXRT_GLOSS FXRT_LENS FXRT_EXACT_FRESNEL FXRT_SCHLICK_FRESNEL FXRT_NFF_DIRECTIVES; do
+            FXRT_GLOSS FXRT_LENS FXRT_EXACT_FRESNEL FXRT_SCHLICK_FRESNEL FXRT_NFF_DIRECTIVES FXRT_TEXT; do
             echo "zephyr_compile_definitions $o=$(option_default "$o" "$profile")"
         done
         [ -z "$profile" ] || echo "zephyr_compile_definitions FXRT_CONFIG_FILE=\"fxrt/profiles/$profile.h\""

@@ -11,6 +11,7 @@
 #include "fx_decimal.h"
 #include "fx_internal.h"
 
+#if FXRT_TEXT
 static fxrt_status to_number(const fx__decimal *d, fx_real *value)
 {
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
@@ -52,3 +53,15 @@ fxrt_status fx_parse(const char *text, size_t length, fx_real *value, size_t *co
         *consumed = used;
     return status;
 }
+#else
+/* FXRT_TEXT 0: no text is read (fxrt_options.h) */
+fxrt_status fx_parse(const char *text, size_t length, fx_real *value, size_t *consumed)
+{
+    (void)text;
+    (void)length;
+    (void)value;
+    if (consumed)
+        *consumed = 0;
+    return FXRT_ERR_FEATURE;
+}
+#endif

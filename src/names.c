@@ -20,6 +20,7 @@ static const char *name_at(const char *const *names, uint8_t count, uint8_t valu
 /* FXRT_OK with *value the index of `name` in names[count]; FXRT_ERR_SYNTAX
  * (*value untouched) for a name that is none of them, FXRT_ERR_ARGUMENT for a
  * null pointer. */
+#if FXRT_TEXT
 static fxrt_status index_of(const char *const *names, uint8_t count, const char *name, uint8_t *value)
 {
     uint8_t i;
@@ -32,6 +33,10 @@ static fxrt_status index_of(const char *const *names, uint8_t count, const char 
         }
     return FXRT_ERR_SYNTAX;
 }
+#else
+/* FXRT_TEXT 0: no name reads back (fxrt_options.h) */
+#define index_of(names, count, name, value) ((void)(name), (void)(value), FXRT_ERR_FEATURE)
+#endif
 
 /* In the order of enum fxrt_camera_kind. */
 static const char *const camera_kinds[] = {"pinhole", "ortho", "fisheye", "dome", "panorama", "cylinder"};

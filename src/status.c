@@ -3,6 +3,7 @@
 /* status.c - human-readable names of fxrt_status values. */
 #include <string.h>
 
+#include "fxrt_options.h"
 #include "fxrt_status.h"
 
 const char *fxrt_status_text(fxrt_status status)
@@ -23,6 +24,7 @@ const char *fxrt_status_text(fxrt_status status)
 
 fxrt_status fxrt_status_from_text(const char *text, fxrt_status *status)
 {
+#if FXRT_TEXT
     int value;
     if (!text || !status)
         return FXRT_ERR_ARGUMENT;
@@ -32,4 +34,9 @@ fxrt_status fxrt_status_from_text(const char *text, fxrt_status *status)
             return FXRT_OK;
         }
     return FXRT_ERR_SYNTAX;
+#else
+    (void)text; /* FXRT_TEXT 0: no text is read (fxrt_options.h) */
+    (void)status;
+    return FXRT_ERR_FEATURE;
+#endif
 }

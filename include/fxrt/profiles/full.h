@@ -86,5 +86,8 @@
 #ifndef FXRT_NFF_DIRECTIVES
 #define FXRT_NFF_DIRECTIVES 1
 #endif
+#ifndef FXRT_TEXT
+#define FXRT_TEXT 1
+#endif
 
 #endif /* FXRT_PROFILE_FULL_H */

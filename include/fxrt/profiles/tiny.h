@@ -10,7 +10,8 @@
  * keywords, and a ray tree 4 deep.  It leaves out polygons, patches, cones,
  * the BVH, exact Fresnel terms, gloss, the thin lens, dispersion, Lambert-Beer
  * absorption, area lights, the other cameras and sampling modes, the ray-tree
- * recorder, the statistics and the reader's `#fxrt` directives.  A scene that
+ * recorder, the statistics, the reader's `#fxrt` directives and the reading of
+ * text into values (fx_parse, the *_from_name functions).  A scene that
  * asks for a part left out is refused (FXRT_ERR_FEATURE), never drawn without
  * it.  The built-in scene `tiny` (scenes/tiny.c) is what this profile can
  * draw, and it draws it with the full build's bytes.
@@ -85,6 +86,11 @@
 #endif
 #ifndef FXRT_NFF_DIRECTIVES
 #define FXRT_NFF_DIRECTIVES 0
+#endif
+/* no text read into values (fx_parse, the *_from_name functions): a desktop
+ * program's command line; the names of values stay */
+#ifndef FXRT_TEXT
+#define FXRT_TEXT 0
 #endif
 
 /* every part not named above, as the full profile has it */
