@@ -59,6 +59,9 @@
 #define BAND_SHIFT 2
 #define KIND_OF(k) ((k) & 0x3u)
 #define BAND_OF(k) (((k) >> BAND_SHIFT) & 0x1Fu)
+/* Whether rays carry random numbers: only glossy mirror rays and area lights'
+ * feelers use them (a build without both keeps no seeds past the eye ray's). */
+#define SEEDED (FXRT_GLOSS || FXRT_AREA_LIGHTS)
 
 /* 44 bytes, which Cortex-M0 copies without a call. */
 typedef struct pending_ray {
@@ -125,7 +128,8 @@ FX_INLINE pending_ray *child_at(tree_walk *w, unsigned i, const pending_ray *r, 
     pending_ray *c = &w->stack[i];
     if (w->recording)
         w->parent[i] = s->number;
-    w->seed[i] = fxrt__random_child(s->seed, branch);
+    if (SEEDED)
+        w->seed[i] = fxrt__random_child(s->seed, branch);
     c->weight = weight;
     c->depth = (uint8_t)(r->depth + 1);
     return c;
@@ -364,7 +368,7 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
         shadow_cache = cache && r.depth <= FXRT_SHADOW_CACHE_LEVELS ? cache->last[r.depth - 1] : 0;
         if (tree)
             tally.weight = r.weight; /* what its shadow rays' records say */
-        s.seed = w.seed[w.pending];
+        s.seed = SEEDED ? w.seed[w.pending] : 0;
         tally.seed = s.seed;
         color = fx_vec3_mul(r.weight, fxrt__shade_local(scene, &hit, &s.n, s.d, shadow_cache, &tally));
         pixel = fx_vec3_add(pixel, color);
