@@ -55,8 +55,9 @@ static int rectangle_within(const fxrt_light *l)
            within(l->position.z, fx_add(fx_abs(l->edge_u.z), fx_abs(l->edge_v.z)));
 }
 
-/* Records where the check failed and returns its status. */
-static fxrt_status fault_at(fxrt_scene_fault *fault, uint8_t part, uint32_t index, fxrt_status status)
+/* Records where the check failed and returns its status.  Out of line: the
+ * check runs once a scene, and its many exits share one copy. */
+static FX__NOINLINE fxrt_status fault_at(fxrt_scene_fault *fault, uint8_t part, uint32_t index, fxrt_status status)
 {
     if (fault) {
         fault->part = part;
