@@ -53,7 +53,7 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
                             fxrt_view *view)
 {
     fx_vec3 forward = fx_vec3_sub(camera->at, camera->from), right;
-    fx_real w, h, half;
+    fx_real w, h, half, focus;
     if (width == 0 || height == 0 || width > FXRT_MAX_IMAGE_SIZE || height > FXRT_MAX_IMAGE_SIZE)
         return FXRT_ERR_ARGUMENT;
     if (forward.x == 0 && forward.y == 0 && forward.z == 0)
@@ -62,6 +62,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
         return FXRT_ERR_FEATURE;
     if (!fxrt_camera_fov_valid(camera->kind, camera->fov))
         return FXRT_ERR_ARGUMENT;
+    /* (at - from, not yet a unit vector: the distance in focus by default) */
+    focus = camera->focus > 0 ? camera->focus : fx_vec3_length(forward);
     forward = fx_vec3_normalize(forward);
     right = fx_vec3_cross(forward, camera->up); /* NFF: screen right = (at - from) x up */
     if (right.x == 0 && right.y == 0 && right.z == 0)
@@ -73,7 +75,7 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
     view->kind = camera->kind;
     view->hither = camera->hither;
     view->lens_radius = camera->kind == FXRT_CAMERA_PINHOLE ? camera->lens_radius : 0;
-    view->focus = camera->focus > 0 ? camera->focus : fx_vec3_length(fx_vec3_sub(camera->at, camera->from));
+    view->focus = focus;
     view->pixel = FX_ONE;
     w = fx_from_int((int32_t)width);
     h = fx_from_int((int32_t)height);
