@@ -38,7 +38,11 @@ static int point_within(fx_vec3 p, fx_real r)
 static int unit_length(fx_vec3 n)
 {
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
-    uint64_t n2 = fx__sqr_u64(n.x) + fx__sqr_u64(n.y) + fx__sqr_u64(n.z), one = (uint64_t)1 << 32;
+    /* (|v|^2 by fx__mul_u64, Cortex-M0's one shared copy: the check runs once a scene) */
+    uint64_t n2 = fx__mul_u64(fx__magnitude(n.x), fx__magnitude(n.x)) +
+                  fx__mul_u64(fx__magnitude(n.y), fx__magnitude(n.y)) +
+                  fx__mul_u64(fx__magnitude(n.z), fx__magnitude(n.z)),
+             one = (uint64_t)1 << 32;
     return n2 >= one - (one >> 10) && n2 <= one + (one >> 10);
 #else
     fx_real n2 = fx_vec3_dot(n, n);
