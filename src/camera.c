@@ -93,7 +93,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
         return image_plane(view, camera->kind == FXRT_CAMERA_PINHOLE ? view->center_x : view->center_y,
                            fx_tan(radians(half)));
     case FXRT_CAMERA_ORTHO: /* half the width of the view, in scene units */
-        view->scale = half;
+        if (FXRT_HAS_CAMERA(FXRT_CAMERA_ORTHO))
+            view->scale = half;
         break;
     case FXRT_CAMERA_FISHEYE: /* half the field of view, in radians */
         if (FXRT_HAS_CAMERA(FXRT_CAMERA_FISHEYE))
@@ -104,7 +105,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
             view->scale = radians(fx_from_int(90));
         break;
     case FXRT_CAMERA_PANORAMA:
-        view->scale = PI_Q;
+        if (FXRT_HAS_CAMERA(FXRT_CAMERA_PANORAMA))
+            view->scale = PI_Q;
         break;
     default:
         return FXRT_ERR_ARGUMENT;
