@@ -25,10 +25,11 @@ warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
 fail=0
 
-# switch:the letter of its part in `probe render` (none for the BVH and the
-# NFF directives)
+# switch:the letter of its part in `probe render` (none for the BVH, the
+# NFF directives and text)
 switches="SPHERES:s PLANES:l POLYGONS:p PATCHES:t CONES:c BVH: PATTERNS:k BEER_LAMBERT:a DISPERSION:d AREA_LIGHTS:r"
 switches+=" GLOSS:g LENS:e EXACT_FRESNEL:x SCHLICK_FRESNEL:h NFF_DIRECTIVES:"
+switches+=" TEXT:"
 all_kinds=slptckadrgexh
 # masks with one bit: the probe's scenes (pin-hole, centre sampling) need no more
 masks="CAMERA_MASK=FXRT_CAMERA_BIT_PINHOLE SAMPLING_MASK=FXRT_SAMPLING_BIT_CENTER"

@@ -8,7 +8,9 @@
  *                            text) with a part the build leaves out is refused
  *                            with FXRT_ERR_FEATURE, naming it; one with a part
  *                            it has is accepted; so are the camera kinds and
- *                            sampling modes of FXRT_CAMERA_MASK and FXRT_SAMPLING_MASK.
+ *                            sampling modes of FXRT_CAMERA_MASK and FXRT_SAMPLING_MASK,
+ *                            and text is read into values unless FXRT_TEXT 0
+ *                            (FXRT_ERR_FEATURE).
  *                            Exit 0 if so.
  *   probe render KINDS OUT   renders the hand-made scene with only the parts in
  *                            KINDS (letters s sphere, l plane, p polygon, t
@@ -311,6 +313,27 @@ static void check_masks(void)
     }
 }
 
+/* FXRT_TEXT: text read into values, or FXRT_ERR_FEATURE from each reader of it
+ * (fx_parse with nothing consumed); the names of values in every build */
+static void check_text(void)
+{
+    fxrt_status want = FXRT_TEXT ? FXRT_OK : FXRT_ERR_FEATURE, status = FXRT_ERR_ARGUMENT;
+    fx_real v = 0;
+    size_t used = 99;
+    uint8_t k = 0;
+    expect(fx_parse("1.5", 3, &v, &used) == want && used == (FXRT_TEXT ? 3u : 0u) &&
+               (!FXRT_TEXT || v == FX_CONST(1.5)),
+           "fx_parse (FXRT_TEXT)");
+    expect(fxrt_status_from_text("feature left out of this build", &status) == want &&
+               (!FXRT_TEXT || status == FXRT_ERR_FEATURE),
+           "fxrt_status_from_text (FXRT_TEXT)");
+    expect(fxrt_sampling_from_name("corners", &k) == want && fxrt_camera_kind_from_name("ortho", &k) == want &&
+               fxrt_kind_from_name("plane", &k) == want && fxrt_ray_kind_from_name("shadow", &k) == want &&
+               fxrt_nff_lighting_from_name("raw", &k) == want,
+           "the *_from_name functions (FXRT_TEXT)");
+    expect(strcmp(fxrt_sampling_name(FXRT_SAMPLING_CORNERS), "corners") == 0, "a value's name");
+}
+
 static int check(void)
 {
     static const nff_case none = {NULL, 0, 0};
@@ -353,6 +376,7 @@ static int check(void)
     check_nff("comments like a directive", 1, comments, "FXRT_NFF_DIRECTIVES");
     check_bvh();
     check_masks();
+    check_text();
     expect(strcmp(fxrt_status_text(FXRT_ERR_FEATURE), "feature left out of this build") == 0,
            "the status's text");
     if (failures == 0)
