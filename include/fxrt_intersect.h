@@ -78,7 +78,8 @@ typedef uint32_t fxrt_occluder;
 #define FXRT_NO_OCCLUDER 0u
 
 /* The nearest hit along the ray with ray->t_min < t < t_max; 0 when there is
- * none.  `counts`, when not NULL, adds up the work done. */
+ * none.  `counts`, when not NULL, adds up the work done (in a build with
+ * statistics: FXRT_STATS 0 counts nothing, here and in fxrt_scene_blocked). */
 int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max,
                    fxrt_hit *hit, fxrt_counts *counts);
 /* Whether anything lies along the ray with ray->t_min < t < t_max: stops at the
