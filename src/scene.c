@@ -127,13 +127,11 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
         return status;
     for (i = 0; i < scene->material_count; i++) {
         const fxrt_material *m = &scene->materials[i];
-        /* (each test false for a NaN, which the range test below refuses; the
-         * fields only a part the build leaves out reads go unchecked) */
-        if ((m->transmit > 0 && m->ior <= 0) || (FXRT_GLOSS && m->gloss < 0) ||
-            (FXRT_DISPERSION && (m->abbe < 0 || (m->abbe > 0 && m->abbe < FXRT_MIN_ABBE))) || m->shine < 0 ||
-            (FXRT_BEER_LAMBERT && (m->absorption.x < 0 || m->absorption.y < 0 || m->absorption.z < 0)) ||
-            m->fresnel > FXRT_FRESNEL_EXACT || m->pattern > FXRT_PATTERN_CHECKER ||
-            (FXRT_PATTERNS && m->pattern == FXRT_PATTERN_CHECKER && m->pattern_scale <= 0))
+        /* (each test false for a NaN, which the range test below refuses) */
+        if ((m->transmit > 0 && m->ior <= 0) || m->gloss < 0 || m->abbe < 0 ||
+            (m->abbe > 0 && m->abbe < FXRT_MIN_ABBE) || m->shine < 0 || m->absorption.x < 0 ||
+            m->absorption.y < 0 || m->absorption.z < 0 || m->fresnel > FXRT_FRESNEL_EXACT ||
+            m->pattern > FXRT_PATTERN_CHECKER || (m->pattern == FXRT_PATTERN_CHECKER && m->pattern_scale <= 0))
             return fault_at(fault, FXRT_PART_MATERIAL, i, FXRT_ERR_SCENE);
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
         /* every Q16.16 value is finite; a float may not be */
@@ -200,8 +198,7 @@ fxrt_status fxrt_scene_check(const fxrt_scene *scene, fxrt_scene_fault *fault)
              (l->samples < 1 || l->samples > FXRT_MAX_LIGHT_SAMPLES || l->radius < 0)))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_SCENE);
         if (!point_within(l->position, FXRT_AREA_LIGHTS && l->shape == FXRT_LIGHT_SPHERE ? l->radius : 0) ||
-            !point_within(l->color, 0) ||
-            (FXRT_AREA_LIGHTS && (!point_within(l->edge_u, 0) || !point_within(l->edge_v, 0))) ||
+            !point_within(l->color, 0) || !point_within(l->edge_u, 0) || !point_within(l->edge_v, 0) ||
             (FXRT_AREA_LIGHTS && l->shape == FXRT_LIGHT_RECT && !rectangle_within(l)))
             return fault_at(fault, FXRT_PART_LIGHT, i, FXRT_ERR_RANGE);
     }
