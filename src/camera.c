@@ -53,7 +53,7 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
                             fxrt_view *view)
 {
     fx_vec3 forward = fx_vec3_sub(camera->at, camera->from), right;
-    fx_real w, h, half;
+    fx_real w, h, half, focus;
     if (width == 0 || height == 0 || width > FXRT_MAX_IMAGE_SIZE || height > FXRT_MAX_IMAGE_SIZE)
         return FXRT_ERR_ARGUMENT;
     if (forward.x == 0 && forward.y == 0 && forward.z == 0)
@@ -62,6 +62,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
         return FXRT_ERR_FEATURE;
     if (!fxrt_camera_fov_valid(camera->kind, camera->fov))
         return FXRT_ERR_ARGUMENT;
+    /* (at - from, not yet a unit vector: the distance in focus by default) */
+    focus = camera->focus > 0 ? camera->focus : fx_vec3_length(forward);
     forward = fx_vec3_normalize(forward);
     right = fx_vec3_cross(forward, camera->up); /* NFF: screen right = (at - from) x up */
     if (right.x == 0 && right.y == 0 && right.z == 0)
@@ -73,7 +75,7 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
     view->kind = camera->kind;
     view->hither = camera->hither;
     view->lens_radius = camera->kind == FXRT_CAMERA_PINHOLE ? camera->lens_radius : 0;
-    view->focus = camera->focus > 0 ? camera->focus : fx_vec3_length(fx_vec3_sub(camera->at, camera->from));
+    view->focus = focus;
     view->pixel = FX_ONE;
     w = fx_from_int((int32_t)width);
     h = fx_from_int((int32_t)height);
@@ -91,7 +93,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
         return image_plane(view, camera->kind == FXRT_CAMERA_PINHOLE ? view->center_x : view->center_y,
                            fx_tan(radians(half)));
     case FXRT_CAMERA_ORTHO: /* half the width of the view, in scene units */
-        view->scale = half;
+        if (FXRT_HAS_CAMERA(FXRT_CAMERA_ORTHO))
+            view->scale = half;
         break;
     case FXRT_CAMERA_FISHEYE: /* half the field of view, in radians */
         if (FXRT_HAS_CAMERA(FXRT_CAMERA_FISHEYE))
@@ -102,7 +105,8 @@ fxrt_status fxrt_view_setup(const fxrt_camera *camera, uint32_t width, uint32_t 
             view->scale = radians(fx_from_int(90));
         break;
     case FXRT_CAMERA_PANORAMA:
-        view->scale = PI_Q;
+        if (FXRT_HAS_CAMERA(FXRT_CAMERA_PANORAMA))
+            view->scale = PI_Q;
         break;
     default:
         return FXRT_ERR_ARGUMENT;
@@ -154,11 +158,11 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
     case FXRT_CAMERA_FISHEYE:
     case FXRT_CAMERA_DOME: {
         /* equidistant: the angle from the axis grows linearly with the radius */
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_FISHEYE) && !FXRT_HAS_CAMERA(FXRT_CAMERA_DOME))
+            return 0;
         fx_real r = fx_vec3_length(fx_vec3_make(dx, dy, 0));
         fx_real limit = view->kind == FXRT_CAMERA_DOME ? fx_min(view->center_x, view->center_y)
                                                        : view->center_x;
-        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_FISHEYE) && !FXRT_HAS_CAMERA(FXRT_CAMERA_DOME))
-            return 0;
         if (r > limit)
             return 0;
         ray->direction = around_forward(view, ratio_of(r, view->scale, limit), fx_atan2(dy, dx));
@@ -166,24 +170,24 @@ int fxrt_view_ray(const fxrt_view *view, fx_real x, fx_real y, fxrt_ray *ray)
     }
     case FXRT_CAMERA_PANORAMA: {
         /* longitude around up, latitude from the horizon */
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PANORAMA))
+            return 0;
         fx_real lon = ratio_of(dx, view->scale, view->center_x);
         fx_real lat = ratio_of(dy, view->scale, fx_add(view->center_x, view->center_x));
         fx_vec3 level = fx_vec3_add(fx_vec3_scale(view->forward, fx_cos(lon)),
                                     fx_vec3_scale(view->right, fx_sin(lon)));
-        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PANORAMA))
-            return 0;
         ray->direction = fx_vec3_normalize(
             fx_vec3_add(fx_vec3_scale(level, fx_cos(lat)), fx_vec3_scale(view->up, fx_sin(lat))));
         return 1;
     }
     default: { /* cylinder: around like the panorama, up like the pin-hole */
+        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_CYLINDER))
+            return 0;
         fx_real lon = ratio_of(dx, PI_Q, view->center_x);
         if (view->pixel != FX_ONE)
             dy = fx_mul(dy, view->pixel);
         fx_vec3 level = fx_vec3_add(fx_vec3_scale(view->forward, fx_cos(lon)),
                                     fx_vec3_scale(view->right, fx_sin(lon)));
-        if (!FXRT_HAS_CAMERA(FXRT_CAMERA_CYLINDER))
-            return 0;
         ray->direction = fx_vec3_normalize(
             fx_vec3_add(fx_vec3_scale(level, view->scale), fx_vec3_scale(view->up, dy)));
         return 1;
