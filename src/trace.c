@@ -346,11 +346,8 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             count_ray(stats, &r, found);
 #endif
         if (!found) {
-            color = fx_vec3_mul(r.weight, scene->background);
-            pixel = fx_vec3_add(pixel, color);
-            if (tree)
-                record_hit(tree, tally.parent, &hit, 0, &r.weight, &color);
-            continue;
+            color = scene->background;
+            goto add_color; /* the one weighting and sum of every ray's colour */
         }
         if (FXRT_BEER_LAMBERT && (r.kind & INSIDE))
             r.weight = fx_vec3_mul(r.weight, beer_lambert(scene->materials[r.medium].absorption, hit.t));
@@ -370,11 +367,13 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             tally.weight = r.weight; /* what its shadow rays' records say */
         s.seed = SEEDED ? w.seed[w.pending] : 0;
         tally.seed = s.seed;
-        color = fx_vec3_mul(r.weight, fxrt__shade_local(scene, &hit, &s.n, s.d, shadow_cache, &tally));
+        color = fxrt__shade_local(scene, &hit, &s.n, s.d, shadow_cache, &tally);
+    add_color:
+        color = fx_vec3_mul(r.weight, color);
         pixel = fx_vec3_add(pixel, color);
         if (tree)
-            record_hit(tree, tally.parent, &hit, 1, &r.weight, &color);
-        if (r.depth >= depth)
+            record_hit(tree, tally.parent, &hit, found, &r.weight, &color);
+        if (!found || r.depth >= depth)
             continue;
 
         /* split the light between the mirror and the refracted ray */
