@@ -111,7 +111,11 @@ static uint32_t grid_point_seed(fx_real x, fx_real y, fx_real px, fx_real py)
     return fxrt_sample_seed((uint32_t)ix, (uint32_t)iy, (uint32_t)(1 + sx + 17 * sy));
 }
 
-#define CORNER_SEED(x, y) fxrt_sample_seed(x, y, 0)
+/* The seed of eye ray `j` of pixel (x, y), fxrt_sample_seed's where anything
+ * reads it: gloss, area lights and the lens; a build without all three draws
+ * no random number, and mixes no seed. */
+#define SAMPLE_SEED(x, y, j) (FXRT_GLOSS || FXRT_AREA_LIGHTS || FXRT_LENS ? fxrt_sample_seed(x, y, j) : 0u)
+#define CORNER_SEED(x, y) SAMPLE_SEED(x, y, 0)
 
 /* The mean of four colours.  A macro: as a function it takes twelve numbers,
  * more than fit in argument registers, and its callers' frames become dynamic. */
@@ -203,12 +207,12 @@ FX_INLINE fx_vec3 own_rays_pixel(const render_state *s, uint32_t x, uint32_t y)
             for (i = 0; i < g; i++) {
                 fx_real sx = fx_add(fx_from_int((int32_t)x), fx_mul(step, fx_add(fx_from_int((int32_t)i), FX_HALF)));
                 fx_real sy = fx_add(fx_from_int((int32_t)y), fx_mul(step, fx_add(fx_from_int((int32_t)j), FX_HALF)));
-                c = fx_vec3_add(c, fx_vec3_scale(sample(s, sx, sy, fxrt_sample_seed(x, y, j * g + i)), weight));
+                c = fx_vec3_add(c, fx_vec3_scale(sample(s, sx, sy, SAMPLE_SEED(x, y, j * g + i)), weight));
             }
         return c;
     }
     return sample(s, fx_add(fx_from_int((int32_t)x), s->options->sample_offset),
-                  fx_add(fx_from_int((int32_t)y), s->options->sample_offset), fxrt_sample_seed(x, y, 0));
+                  fx_add(fx_from_int((int32_t)y), s->options->sample_offset), SAMPLE_SEED(x, y, 0));
 }
 
 /* One row of corner colours: the image points (x, y) for x = 0..width. */
