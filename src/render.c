@@ -80,14 +80,23 @@ typedef struct render_state {
     fxrt_ray_tree *tree; /* fxrt_trace_pixel's, or NULL */
 } render_state;
 
+/* Whether anything reads an eye ray's seed: gloss, area lights and the lens; a
+ * build without all three draws no random number, and mixes no seed. */
+#define SEEDS (FXRT_GLOSS || FXRT_AREA_LIGHTS || FXRT_LENS)
+
 /* The colour seen through the image point (x, y), in pixels, by the eye ray
  * whose random numbers are those of `seed`. */
 static fx_vec3 sample(const render_state *s, fx_real x, fx_real y, uint32_t seed)
 {
     fxrt_ray ray;
-    fxrt_trace_options trace = s->options->trace;
+    fxrt_trace_options trace;
+    const fxrt_trace_options *options = &s->options->trace;
     int seen;
-    trace.seed = seed;
+    if (SEEDS) { /* the options with this ray's seed */
+        trace = *options;
+        trace.seed = seed;
+        options = &trace;
+    }
     if (FXRT_LENS && s->view.lens_radius > 0) {
         uint32_t lens = fxrt__random(seed, FXRT__RANDOM_LENS);
         seen = fxrt_view_lens_ray(&s->view, x, y, fxrt__unit(lens), fxrt__unit(lens >> 16), &ray);
@@ -96,7 +105,7 @@ static fx_vec3 sample(const render_state *s, fx_real x, fx_real y, uint32_t seed
     }
     if (!seen)
         return fx_vec3_make(0, 0, 0); /* outside the fish-eye's circle */
-    return fxrt_trace(s->scene, &ray, &trace, s->cache, s->stats, s->tree);
+    return fxrt_trace(s->scene, &ray, options, s->cache, s->stats, s->tree);
 }
 
 /* The seed of the eye ray through a point of an image grid of 1/16 pixel (where
@@ -111,10 +120,8 @@ static uint32_t grid_point_seed(fx_real x, fx_real y, fx_real px, fx_real py)
     return fxrt_sample_seed((uint32_t)ix, (uint32_t)iy, (uint32_t)(1 + sx + 17 * sy));
 }
 
-/* The seed of eye ray `j` of pixel (x, y), fxrt_sample_seed's where anything
- * reads it: gloss, area lights and the lens; a build without all three draws
- * no random number, and mixes no seed. */
-#define SAMPLE_SEED(x, y, j) (FXRT_GLOSS || FXRT_AREA_LIGHTS || FXRT_LENS ? fxrt_sample_seed(x, y, j) : 0u)
+/* the seed of eye ray `j` of pixel (x, y) */
+#define SAMPLE_SEED(x, y, j) (SEEDS ? fxrt_sample_seed(x, y, j) : 0u)
 #define CORNER_SEED(x, y) SAMPLE_SEED(x, y, 0)
 
 /* The mean of four colours.  A macro: as a function it takes twelve numbers,
