@@ -57,32 +57,29 @@ FX_INLINE fx_vec3 fx_vec3_mul(fx_vec3 a, fx_vec3 b)
 /* fx_vec3_dot, rounded once. */
 FX_INLINE fx_real fx__vec3_dot(fx_vec3 a, fx_vec3 b)
 {
-    /* Each product fits 63 bits, their sum may not: add the halves (floor) and
-     * keep the dropped low bits, so the single rounding stays exact. */
+    /* Each product fits 63 bits, their sum may not: neither path below lets it overflow. */
     int64_t p0 = fx__mul_s64(a.x, b.x), p1 = fx__mul_s64(a.y, b.y), p2 = fx__mul_s64(a.z, b.z);
-    int64_t halves, lows;
 #if UINTPTR_MAX > 0xFFFFFFFFu && (defined(__GNUC__) || defined(__clang__))
     /* A 64-bit host: the exact sum from the overflow flags, three adds and
-     * branches where the test of the tops below takes a dozen instructions;
-     * the same floor((p0 + p1 + p2 + 2^15) / 2^16) as the halves give. */
-    int64_t sum;
+     * branches; else the halves (floor), keeping the dropped low bits, so the
+     * single rounding stays exact. */
+    int64_t sum, halves, lows;
     if (!__builtin_add_overflow(p0, p1, &sum) && !__builtin_add_overflow(sum, p2, &sum) &&
         !__builtin_add_overflow(sum, (int64_t)0x8000, &sum))
         return fx__saturate(sum >> 16);
-#else
-    /* The usual case: every product below 2^61 in magnitude (high words within
-     * +-2^29), so the plain sum fits and rounds the same; saves the halving, a
-     * third of the dot product on Cortex-M0. */
-    uint32_t tops = ((uint32_t)((uint64_t)p0 >> 32) + 0x20000000u) |
-                    ((uint32_t)((uint64_t)p1 >> 32) + 0x20000000u) |
-                    ((uint32_t)((uint64_t)p2 >> 32) + 0x20000000u);
-    if (tops < 0x40000000u)
-        return fx__saturate((p0 + p1 + p2 + 0x8000) >> 16);
-#endif
     halves = (p0 >> 1) + (p1 >> 1) + (p2 >> 1);
     lows = (p0 & 1) + (p1 & 1) + (p2 & 1);
     /* round((2 halves + lows) / 2^16) = floor((halves + 2^14 + lows/2) / 2^15) */
     return fx__saturate((halves + 0x4000 + (lows >> 1)) >> 15);
+#else
+    /* A 32-bit CPU, by words: with p = h 2^32 + l (h signed, |h| <= 2^30; l
+     * unsigned), floor((p0 + p1 + p2 + 2^15) / 2^16) = (h0 + h1 + h2) 2^16 +
+     * floor((l0 + l1 + l2 + 2^15) / 2^16) exactly, each sum in 64 bits far from
+     * their ends: no sum that could overflow, and no test for one. */
+    int64_t high = (int64_t)(int32_t)(p0 >> 32) + (int32_t)(p1 >> 32) + (int32_t)(p2 >> 32);
+    uint64_t low = (uint64_t)(uint32_t)p0 + (uint32_t)p1 + (uint32_t)p2 + 0x8000u;
+    return fx__saturate(high * 65536 + (int64_t)(low >> 16));
+#endif
 }
 
 /* a*d - b*c rounded once; never overflows 64 bits since |INT32_MIN| = 2^31 is
