@@ -73,11 +73,17 @@ FX_INLINE fx_real fx__vec3_dot(fx_vec3 a, fx_vec3 b)
     return fx__saturate((halves + 0x4000 + (lows >> 1)) >> 15);
 #else
     /* A 32-bit CPU, by words: with p = h 2^32 + l (h signed, |h| <= 2^30; l
-     * unsigned), floor((p0 + p1 + p2 + 2^15) / 2^16) = (h0 + h1 + h2) 2^16 +
-     * floor((l0 + l1 + l2 + 2^15) / 2^16) exactly, each sum in 64 bits far from
-     * their ends: no sum that could overflow, and no test for one. */
-    int64_t high = (int64_t)(int32_t)(p0 >> 32) + (int32_t)(p1 >> 32) + (int32_t)(p2 >> 32);
+     * unsigned), floor((p0 + p1 + p2 + 2^15) / 2^16) = H 2^16 + floor(L / 2^16)
+     * exactly, H = h0 + h1 + h2 and L = l0 + l1 + l2 + 2^15 < 2^34: no sum that
+     * could overflow.  The usual case, H in [-2^15 + 1, 2^15 - 4] (which its
+     * 32-bit sum tells: |H| <= 3 2^30), is in range whatever L: 32-bit words. */
+    uint32_t sum = (uint32_t)((uint64_t)p0 >> 32) + (uint32_t)((uint64_t)p1 >> 32) +
+                   (uint32_t)((uint64_t)p2 >> 32);
     uint64_t low = (uint64_t)(uint32_t)p0 + (uint32_t)p1 + (uint32_t)p2 + 0x8000u;
+    int64_t high;
+    if (sum + 0x7FFFu < 0xFFFCu) /* (to fx_real modulo 2^32, as gcc and clang convert) */
+        return (fx_real)((sum << 16) + (uint32_t)(low >> 16));
+    high = (int64_t)(int32_t)(p0 >> 32) + (int32_t)(p1 >> 32) + (int32_t)(p2 >> 32);
     return fx__saturate(high * 65536 + (int64_t)(low >> 16));
 #endif
 }
