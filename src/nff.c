@@ -92,7 +92,7 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         problem = arguments_problem(options, arrays);
     reader_init(&r, options, arrays, 1, 0);
     if (problem) {
-        fxrt__nff_fail(&r, FXRT_ERR_ARGUMENT, FXRT_NFF_PROBLEM_NONE, 0, 0);
+        fxrt__nff_fail_at(&r, FAILURE(FXRT_ERR_ARGUMENT, FXRT_NFF_PROBLEM_NONE), 0, 0);
         fxrt__nff_say(&r, problem);
     }
     if (!r.failed && options->auto_scale) {
@@ -102,7 +102,7 @@ static fxrt_status load(const input *in, const fxrt_nff_options *options, const 
         if (!r.failed)
             fxrt__nff_auto_scale(&r, &scale, &scale_line, &scale_column);
         if (!r.failed && in->source && in->source->rewind(in->source->context) != 0) {
-            fxrt__nff_fail(&r, FXRT_ERR_INPUT, FXRT_NFF_PROBLEM_NONE, 0, 0);
+            fxrt__nff_fail_at(&r, FAILURE(FXRT_ERR_INPUT, FXRT_NFF_PROBLEM_NONE), 0, 0);
             fxrt__nff_say(&r, "the byte source cannot start again");
         }
     } else {

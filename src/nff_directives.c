@@ -78,7 +78,7 @@ static fx_real checked_value(const slot *s)
 static int directive_out_of_range(reader *r, const slot *s, int bad, const char *what)
 {
     if (bad) {
-        fxrt__nff_fail(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, s->line, s->column);
+        fxrt__nff_fail_at(r, F_RANGE, s->line, s->column);
         fxrt__nff_say(r, what);
     }
     return bad;
@@ -177,8 +177,7 @@ static int directive_left_out(reader *r, uint8_t d)
                                                      : 0;
     if (!what)
         return 0;
-    fxrt__nff_fail_token(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE);
-    fxrt__nff_say(r, what);
+    fxrt__nff_token_error(r, F_FEATURE, what);
     return 1;
 }
 
@@ -189,16 +188,14 @@ void fxrt__nff_directive_word(reader *r)
         for (d = D_COUNT - 1; d > D_NONE && !word_is(r, directive_names[d]); d--)
             ;
         if (d == D_NONE) {
-            fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
-            fxrt__nff_say(r, "unknown directive ");
+            fxrt__nff_token_error(r, F_UNKNOWN, "unknown directive ");
             fxrt__nff_say_token(r);
             fxrt__nff_say(r, ": " DIRECTIVE_WORD " takes gloss, abbe, light or lens");
             return;
         }
         if (pending_of(r, d)->set) {
             /* the first would be lost (or, for the lens, overruled) without a word */
-            fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
-            fxrt__nff_say(r, "a second '" DIRECTIVE_WORD " ");
+            fxrt__nff_token_error(r, F_UNKNOWN, "a second '" DIRECTIVE_WORD " ");
             fxrt__nff_say(r, directive_names[d]);
             fxrt__nff_say(r, d == D_LENS ? "'" : d == D_LIGHT ? "' before its 'l'" : "' before its 'f'");
             fxrt__nff_say(r, " (the first: line ");
@@ -217,24 +214,22 @@ void fxrt__nff_directive_word(reader *r)
         r->dir.directive_shape = word_is(r, "sphere") ? FXRT_LIGHT_SPHERE
                              : word_is(r, "rect") ? FXRT_LIGHT_RECT : FXRT_LIGHT_POINT;
         if (!FXRT_AREA_LIGHTS && r->dir.directive_shape != FXRT_LIGHT_POINT) {
-            fxrt__nff_fail_token(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE);
-            fxrt__nff_say(r, "area lights are left out of this build (FXRT_AREA_LIGHTS 0)");
+            fxrt__nff_token_error(r, F_FEATURE, "area lights are left out of this build (FXRT_AREA_LIGHTS 0)");
         } else if (r->dir.directive_shape == FXRT_LIGHT_POINT) {
-            fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
-            fxrt__nff_say(r, "unknown light shape ");
+            fxrt__nff_token_error(r, F_UNKNOWN, "unknown light shape ");
             fxrt__nff_say_token(r);
             fxrt__nff_say(r, ": '" DIRECTIVE_WORD " light' takes sphere or rect");
         }
         return;
     }
     if (r->dir.directive_have >= directive_least(r)) {
-        fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD);
+        fxrt__nff_token_error(r, F_UNKNOWN, "");
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, " after the numbers of ");
         say_directive(r);
         return;
     }
-    fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS);
+    fxrt__nff_token_error(r, F_MISSING, "");
     say_directive(r);
     fxrt__nff_say(r, " lacks numbers: found ");
     fxrt__nff_say_token(r);
@@ -247,16 +242,14 @@ void fxrt__nff_directive_number(reader *r)
     uint32_t index = r->dir.directive_have;
     if (r->dir.directive == D_NONE ||
         (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT)) {
-        fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS);
-        fxrt__nff_say(r, "number ");
+        fxrt__nff_token_error(r, F_EXTRA, "number ");
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, r->dir.directive == D_NONE ? " where a directive belongs: gloss, abbe, light or lens"
                                       : " where the light's shape belongs: sphere or rect");
         return;
     }
     if (index == directive_most(r)) {
-        fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS);
-        fxrt__nff_say(r, "number ");
+        fxrt__nff_token_error(r, F_EXTRA, "number ");
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, " after the numbers of ");
         say_directive(r);
@@ -285,19 +278,17 @@ void fxrt__nff_end_directive(reader *r)
     if (r->failed)
         return;
     if (r->dir.directive == D_NONE) {
-        fxrt__nff_fail(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD, r->lex.hash_line, r->lex.hash_column);
+        fxrt__nff_fail_at(r, F_UNKNOWN, r->lex.hash_line, r->lex.hash_column);
         fxrt__nff_say(r, "'" DIRECTIVE_WORD "' names no directive: gloss, abbe, light or lens");
         return;
     }
     if (r->dir.directive == D_LIGHT && r->dir.directive_shape == FXRT_LIGHT_POINT) {
-        fxrt__nff_fail(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS, r->dir.directive_line,
-                       r->dir.directive_column);
+        fxrt__nff_fail_at(r, F_MISSING, r->dir.directive_line, r->dir.directive_column);
         fxrt__nff_say(r, "'" DIRECTIVE_WORD " light' lacks its shape: sphere or rect");
         return;
     }
     if (r->dir.directive_have < directive_least(r)) {
-        fxrt__nff_fail(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS, r->dir.directive_line,
-                       r->dir.directive_column);
+        fxrt__nff_fail_at(r, F_MISSING, r->dir.directive_line, r->dir.directive_column);
         say_directive(r);
         fxrt__nff_say(r, " lacks numbers: the line ends");
         fxrt__nff_say_numbers_read(r, r->dir.directive_have, directive_most(r));
@@ -327,7 +318,7 @@ void fxrt__nff_end_directives(reader *r)
         }
     }
     if (first) {
-        fxrt__nff_fail(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_END_OF_FILE, first->line, first->column);
+        fxrt__nff_fail_at(r, F_END, first->line, first->column);
         fxrt__nff_say(r, "'" DIRECTIVE_WORD " ");
         fxrt__nff_say(r, directive_names[which]);
         fxrt__nff_say(r, which == D_LIGHT ? "' has no 'l' after it" : "' has no 'f' after it");
@@ -341,7 +332,7 @@ void fxrt__nff_end_directives(reader *r)
         m = fxrt__nff_add_magnitudes(m, fxrt__nff_magnitude(r->dir.lens_q));
         fxrt__nff_reach_value(r, m, r->dir.lens_line, r->dir.lens_column);
         if (!r->measuring && m >= LIMIT) {
-            fxrt__nff_fail(r, FXRT_ERR_RANGE, FXRT_NFF_PROBLEM_NONE, r->dir.lens_line, r->dir.lens_column);
+            fxrt__nff_fail_at(r, F_RANGE, r->dir.lens_line, r->dir.lens_column);
             fxrt__nff_say(r, "the lens reaches ");
             fxrt__nff_say_u64(r, LIMIT >> 16);
             fxrt__nff_say(r, " or more around 'from' at the scale 2^");
@@ -355,7 +346,7 @@ void fxrt__nff_end_directives(reader *r)
  * the others only within a directive, which none begins. */
 void fxrt__nff_begin_directive(reader *r)
 {
-    fxrt__nff_fail(r, FXRT_ERR_FEATURE, FXRT_NFF_PROBLEM_NONE, r->lex.hash_line, r->lex.hash_column);
+    fxrt__nff_fail_at(r, F_FEATURE, r->lex.hash_line, r->lex.hash_column);
     fxrt__nff_say(r, "'" DIRECTIVE_WORD "' directives are left out of this build (FXRT_NFF_DIRECTIVES 0)");
 }
 

@@ -184,9 +184,9 @@ FX_INLINE uint64_t fxrt__nff_add_magnitudes(uint64_t a, uint64_t b)
 #define F_MISSING FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS)
 #define F_UNKNOWN FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD)
 #define F_EXTRA FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS)
+#define F_END FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_END_OF_FILE)
 
 /* nff_message.c: errors and warnings */
-void fxrt__nff_fail(reader *r, fxrt_status status, uint32_t problem, uint32_t line, uint32_t column);
 void fxrt__nff_fail_at(reader *r, unsigned failure, uint32_t line, uint32_t column);
 void fxrt__nff_say_char(reader *r, char c);
 void fxrt__nff_say(reader *r, const char *text);
@@ -199,8 +199,6 @@ void fxrt__nff_say_token(reader *r);
 void fxrt__nff_slot_error(reader *r, unsigned failure, uint32_t index, const char *text);
 void fxrt__nff_entity_error(reader *r, unsigned failure, const char *text);
 void fxrt__nff_token_error(reader *r, unsigned failure, const char *text);
-void fxrt__nff_fail_entity(reader *r, fxrt_status status, uint32_t problem);
-void fxrt__nff_fail_token(reader *r, fxrt_status status, uint32_t problem);
 void fxrt__nff_out_of_range(reader *r, const char *why);
 void fxrt__nff_warn(reader *r, uint16_t code, uint16_t kind, uint32_t value);
 

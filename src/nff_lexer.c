@@ -14,8 +14,7 @@ static void end_token(reader *r)
         else
             fxrt__nff_on_word(r);
     } else if (!fx__decimal_end(&r->lex.number)) {
-        fxrt__nff_fail_token(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MALFORMED_NUMBER);
-        fxrt__nff_say(r, "malformed number ");
+        fxrt__nff_token_error(r, FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MALFORMED_NUMBER), "malformed number ");
         fxrt__nff_say_token(r);
     } else if (r->dir.in_directive) {
         fxrt__nff_directive_number(r);
@@ -143,8 +142,7 @@ static void finish(reader *r)
         return;
     if (r->entity != K_NONE) {
         if (r->group != G_NONE && !r->can_end) {
-            fxrt__nff_fail_entity(r, FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_END_OF_FILE);
-            fxrt__nff_say(r, "the file ends inside ");
+            fxrt__nff_entity_error(r, F_END, "the file ends inside ");
             fxrt__nff_say_keyword(r, fxrt__nff_group_keyword(r));
             fxrt__nff_say_progress(r);
             return;
@@ -163,7 +161,7 @@ void fxrt__nff_run(reader *r, const input *in)
         for (;;) {
             long n = in->source->read(in->source->context, chunk, sizeof chunk);
             if (n < 0 || (unsigned long)n > sizeof chunk) {
-                fxrt__nff_fail(r, FXRT_ERR_INPUT, FXRT_NFF_PROBLEM_NONE, r->lex.line, r->lex.column);
+                fxrt__nff_fail_at(r, FAILURE(FXRT_ERR_INPUT, FXRT_NFF_PROBLEM_NONE), r->lex.line, r->lex.column);
                 fxrt__nff_say(r, "the byte source reported an error");
                 return;
             }

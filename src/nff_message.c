@@ -17,11 +17,6 @@ void fxrt__nff_fail_at(reader *r, unsigned failure, uint32_t line, uint32_t colu
     r->message_length = 0;
 }
 
-void fxrt__nff_fail(reader *r, fxrt_status status, uint32_t problem, uint32_t line, uint32_t column)
-{
-    fxrt__nff_fail_at(r, FAILURE(status, problem), line, column);
-}
-
 /* Appends to the message, within FXRT_NFF_MESSAGE_SIZE bytes with its NUL.  A
  * message that does not fit ends in "...", so a cut is never silent; the parts
  * that matter come first (the capacity message's counts end by its 81st byte). */
@@ -128,17 +123,6 @@ void fxrt__nff_token_error(reader *r, unsigned failure, const char *text)
 {
     fxrt__nff_fail_at(r, failure, r->lex.token_line, r->lex.token_column);
     fxrt__nff_say(r, text);
-}
-
-void fxrt__nff_fail_entity(reader *r, fxrt_status status, uint32_t problem)
-{
-    fxrt__nff_fail(r, status, problem, r->entity_line, r->entity_column);
-}
-
-/* fails at the current token */
-void fxrt__nff_fail_token(reader *r, fxrt_status status, uint32_t problem)
-{
-    fxrt__nff_fail(r, status, problem, r->lex.token_line, r->lex.token_column);
 }
 
 void fxrt__nff_out_of_range(reader *r, const char *why)
