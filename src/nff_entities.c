@@ -132,8 +132,6 @@ static void view_done(reader *r)
  * fxrt_scene_check takes, a margin over the corners at +-u/2 +-v/2). */
 static uint64_t light_reach(const reader *r, int axis)
 {
-    if (!r->dir.light.set)
-        return 0;
     if (r->dir.light_shape == FXRT_LIGHT_SPHERE)
         return fxrt__nff_magnitude(r->dir.light_q[0]);
     return fxrt__nff_add_magnitudes(fxrt__nff_magnitude(r->dir.light_q[axis]),
@@ -143,13 +141,15 @@ static uint64_t light_reach(const reader *r, int axis)
 static void light_done(reader *r)
 {
     uint64_t reach = 0;
-    int axis, area = r->dir.light.set;
+    /* (a build without the directives or area lights has no #fxrt light to wait) */
+    int axis, area = FXRT_NFF_DIRECTIVES && FXRT_AREA_LIGHTS && r->dir.light.set;
     /* the light's point is a position; all an area light reaches must be in
      * range too, like a sphere's, and it is the directive's length that makes
      * it reach further */
     fxrt__nff_extent_of(r, 0, -1);
     for (axis = 0; axis < 3; axis++) {
-        uint64_t m = fxrt__nff_add_magnitudes(fxrt__nff_magnitude(r->values[axis].q), light_reach(r, axis));
+        uint64_t m = fxrt__nff_add_magnitudes(fxrt__nff_magnitude(r->values[axis].q),
+                                              area ? light_reach(r, axis) : 0);
         reach = m > reach ? m : reach;
     }
     if (area)
@@ -203,7 +203,8 @@ static void light_color_done(reader *r)
 static void fill_done(reader *r)
 {
     static const char *const names[8] = {"red", "green", "blue", "Kd", "Ks", "Shine", "T", "ior"};
-    int stored, glossy = r->dir.gloss.set, dispersive = r->dir.abbe.set;
+    int stored, glossy = FXRT_NFF_DIRECTIVES && FXRT_GLOSS && r->dir.gloss.set;
+    int dispersive = FXRT_NFF_DIRECTIVES && FXRT_DISPERSION && r->dir.abbe.set;
     uint32_t i;
     r->dir.gloss.set = r->dir.abbe.set = 0; /* the directives were for this f */
     stored = fxrt__nff_room(r, A_MATERIALS, 1);
@@ -265,6 +266,7 @@ static void group_done(reader *r)
         light_done(r);
         r->can_end = 1; /* a colour may follow */
         return;
+#if FXRT_POLYGONS || FXRT_PATCHES /* (without them p and pp are refused at their keyword) */
     case G_COUNT:
         fxrt__nff_count_done(r);
         return;
@@ -275,9 +277,12 @@ static void group_done(reader *r)
             return;
         fxrt__nff_polygon_done(r);
         break;
+#endif
     case G_LIGHT_COLOR: light_color_done(r); break;
     case G_FILL: fill_done(r); break;
+#if FXRT_CONES
     case G_CONE: fxrt__nff_cone_done(r); break;
+#endif
     case G_SPHERE: fxrt__nff_sphere_done(r); break;
     default: background_done(r); break;
     }

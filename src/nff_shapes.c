@@ -4,6 +4,9 @@
  * stored, and the warnings of primitives left out or small. */
 #include "nff_internal.h"
 
+/* A build without polygons and patches (fxrt_options.h) refuses p and pp at
+ * their keyword, one without cones c: their code is left out with them. */
+#if FXRT_POLYGONS || FXRT_PATCHES
 /* Whether o, a and b do not lie on one line: (a - o) x (b - o) != 0, exact in
  * the fixed build (coordinates below 2^30 ulps, so the products fit). */
 static int not_collinear(const fx_vec3 *o, const fx_vec3 *a, const fx_vec3 *b)
@@ -22,6 +25,7 @@ static int same_point(const fx_vec3 *a, const fx_vec3 *b)
 {
     return a->x == b->x && a->y == b->y && a->z == b->z;
 }
+#endif
 
 /* A primitive `across` ulps across at the scale (fxrt_nff.h): under SMALL, a
  * warning, or the error that small_is_error asks for. */
@@ -74,6 +78,7 @@ void fxrt__nff_sphere_done(reader *r)
     }
 }
 
+#if FXRT_CONES
 /* A cone's size across in ulps: its length or its larger diameter, the less;
  * the length exact while it is below SMALL. */
 static uint64_t cone_across(const reader *r)
@@ -140,7 +145,9 @@ void fxrt__nff_cone_done(reader *r)
     if (stored && !r->failed)
         r->arrays->cones[r->needed.cones - 1] = cone;
 }
+#endif
 
+#if FXRT_POLYGONS || FXRT_PATCHES
 /* p n / pp n: the count; the vertices follow */
 void fxrt__nff_count_done(reader *r)
 {
@@ -305,3 +312,4 @@ void fxrt__nff_polygon_done(reader *r)
         r->polygons_stored++;
     }
 }
+#endif
