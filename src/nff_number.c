@@ -48,9 +48,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
             return;
         }
         s->rounded = (uint8_t)!exact;
-#if FXRT_NUMBER == FXRT_NUMBER_FIXED
-        s->value = d->negative ? -(fx_real)m : (fx_real)m;
-#else
+#if FXRT_NUMBER != FXRT_NUMBER_FIXED
         s->value = to_real(d, r->scale);
 #endif
         break;
@@ -60,9 +58,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
         fits = fx__decimal_scaled(d, 16 + r->scale, &m, &exact) && m <= (uint64_t)FOCUS_LARGEST << 16;
         if (!fits)
             m = (uint64_t)FOCUS_LARGEST << 16;
-#if FXRT_NUMBER == FXRT_NUMBER_FIXED
-        s->value = d->negative ? -(fx_real)m : (fx_real)m;
-#else
+#if FXRT_NUMBER != FXRT_NUMBER_FIXED
         s->value = fits ? to_real(d, r->scale) : (fx_real)(d->negative ? -FOCUS_LARGEST : FOCUS_LARGEST);
 #endif
         break;
@@ -77,9 +73,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
             fxrt__nff_out_of_range(r, " is beyond the range of +-32767.99998");
             return;
         }
-#if FXRT_NUMBER == FXRT_NUMBER_FIXED
-        s->value = d->negative ? -(fx_real)m : (fx_real)m;
-#else
+#if FXRT_NUMBER != FXRT_NUMBER_FIXED
         s->value = fits ? to_real(d, 0) : (fx_real)32767;
 #endif
         break;
@@ -96,6 +90,12 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
         break;
     }
     s->q = d->negative ? -(int64_t)m : (int64_t)m;
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED
+    /* a coordinate, focus or plain value of the second pass is its integer
+     * (below 2^31); a whole number's value was set, a direction has none */
+    if (!r->measuring && role != R_WHOLE && role != R_DIRECTION)
+        s->value = (fx_real)s->q;
+#endif
 }
 
 /* The unit vector of three R_DIRECTION slots; 0 when it has no length. */

@@ -219,20 +219,22 @@ void fxrt__nff_vertex_done(reader *r)
             r->arrays->vertices[r->polygon_first + i] = v;
     } else if (i >= 2) {
         /* pp: a fan of triangles from the first vertex; degenerate ones of a
-         * larger polygon are left out */
-        fxrt_patch p;
+         * larger polygon are left out.  A stored one is written in its place
+         * in the array (counted room, n - 2 of them), which the next one takes
+         * while it is left out. */
+        fxrt_patch own, *p = r->store_polygon ? &r->arrays->patches[r->patches_stored] : &own;
         fxrt_plane_fit fit;
-        p.vertex[0] = r->v0;
-        p.vertex[1] = r->vprev;
-        p.vertex[2] = v;
-        p.normal[0] = r->n0;
-        p.normal[1] = r->nprev;
-        p.normal[2] = n;
-        p.material = r->material;
-        if (!fxrt_fit_polygon(p.vertex, 3, &fit))
+        p->vertex[0] = r->v0;
+        p->vertex[1] = r->vprev;
+        p->vertex[2] = v;
+        p->normal[0] = r->n0;
+        p->normal[1] = r->nprev;
+        p->normal[2] = n;
+        p->material = r->material;
+        if (!fxrt_fit_polygon(p->vertex, 3, &fit))
             r->fan_dropped++;
         else if (r->store_polygon)
-            r->arrays->patches[r->patches_stored++] = p;
+            r->patches_stored++;
     }
     r->vprev = v;
     r->nprev = n;
