@@ -335,8 +335,8 @@ void fxrt__nff_end_directives(reader *r)
             fxrt__nff_fail_at(r, F_RANGE, r->dir.lens_line, r->dir.lens_column);
             fxrt__nff_say(r, "the lens reaches ");
             fxrt__nff_say_u64(r, LIMIT >> 16);
-            fxrt__nff_say(r, " or more around 'from' at the scale 2^");
-            fxrt__nff_say_int(r, r->scale);
+            fxrt__nff_say(r, " or more around 'from'");
+            fxrt__nff_say_scale(r); /* a scale given: no token set it */
         }
     }
 }

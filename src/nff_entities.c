@@ -158,8 +158,8 @@ static void light_done(reader *r)
     if (!r->measuring && reach >= LIMIT) { /* only with a scale given: the auto one fits it */
         fxrt__nff_entity_error(r, F_RANGE, "the area light reaches ");
         fxrt__nff_say_u64(r, LIMIT >> 16);
-        fxrt__nff_say(r, " or more at the scale 2^");
-        fxrt__nff_say_int(r, r->scale);
+        fxrt__nff_say(r, " or more");
+        fxrt__nff_say_scale(r); /* a scale given: no token set it */
         return;
     }
     r->light_stored = (uint8_t)fxrt__nff_room(r, A_LIGHTS, 1);
@@ -266,7 +266,7 @@ static void group_done(reader *r)
         light_done(r);
         r->can_end = 1; /* a colour may follow */
         return;
-#if FXRT_POLYGONS || FXRT_PATCHES /* (without them p and pp are refused at their keyword) */
+#if NFF_POLYGONS /* (without them p and pp are refused at their keyword) */
     case G_COUNT:
         fxrt__nff_count_done(r);
         return;
@@ -294,9 +294,9 @@ static void group_done(reader *r)
 /* What the current group still lacks, for the messages. */
 void fxrt__nff_say_progress(reader *r)
 {
-    if (r->group == G_COUNT) {
+    if (NFF_POLYGONS && r->group == G_COUNT) {
         fxrt__nff_say(r, " before its vertex count");
-    } else if (r->group == G_VERTEX || r->group == G_PATCH_VERTEX) {
+    } else if (NFF_POLYGONS && (r->group == G_VERTEX || r->group == G_PATCH_VERTEX)) {
         fxrt__nff_say(r, " in vertex ");
         fxrt__nff_say_u64(r, r->vertex_index + 1u);
         fxrt__nff_say(r, " of ");
@@ -323,7 +323,7 @@ void fxrt__nff_short_numbers(reader *r, int directive, uint32_t line, uint32_t c
 {
     uint8_t keyword = fxrt__nff_group_keyword(r);
     uint32_t at_line = r->entity_line, at_column = r->entity_column;
-    if ((r->group == G_VERTEX || r->group == G_PATCH_VERTEX) && r->have > 0) {
+    if (NFF_POLYGONS && (r->group == G_VERTEX || r->group == G_PATCH_VERTEX) && r->have > 0) {
         at_line = r->values[0].line;
         at_column = r->values[0].column;
     } else if (r->entity == K_V) {
@@ -445,10 +445,14 @@ static uint8_t role_of(uint8_t group, uint32_t index)
     case G_RESOLUTION:
     case G_COUNT: return R_WHOLE;
     case G_FILL: return index == 5 ? R_SHINE : R_PLAIN;
+#if FXRT_CONES
     case G_CONE: return index == 3 || index == 7 ? R_RADIUS : R_COORD;
+#endif
     case G_SPHERE: return index == 3 ? R_RADIUS : R_COORD;
+#if FXRT_PATCHES
     case G_PATCH_VERTEX: return index >= 3 ? R_DIRECTION : R_COORD;
-    default: return R_COORD; /* from, at, light, vertex */
+#endif
+    default: return R_COORD; /* from, at, light, vertex (and what a build leaves out) */
     }
 }
 
@@ -460,7 +464,7 @@ void fxrt__nff_on_number(reader *r)
         fxrt__nff_token_error(r, F_EXTRA, "number ");
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, " where a keyword belongs");
-        if (last == K_P || last == K_PP) {
+        if (NFF_POLYGONS && (last == K_P || last == K_PP)) {
             fxrt__nff_say(r, " (after the vertices of ");
             fxrt__nff_say_keyword(r, last);
             fxrt__nff_say_char(r, ')');

@@ -43,6 +43,13 @@ enum group { G_NONE, G_FROM, G_AT, G_UP, G_ANGLE, G_HITHER, G_RESOLUTION, G_BACK
 /* how a number is converted */
 enum role { R_COORD, R_RADIUS, R_DISTANCE, R_FOCUS, R_PLAIN, R_SHINE, R_DIRECTION, R_WHOLE };
 
+/* whether p or pp can be read: a build without both refuses them at their
+ * keyword and leaves out their code and words */
+#define NFF_POLYGONS (FXRT_POLYGONS || FXRT_PATCHES)
+/* whether the lexer's state can be in a directive (FXRT_NFF_DIRECTIVES 0:
+ * the '#' of every one is refused) */
+#define IN_DIRECTIVE(r) (FXRT_NFF_DIRECTIVES && (r)->dir.in_directive)
+
 enum array { A_MATERIALS, A_SPHERES, A_POLYGONS, A_VERTICES, A_PATCHES, A_CONES, A_LIGHTS };
 
 /* NFF's camera is a pin-hole (with `v` or without): a build without the kind

@@ -9,14 +9,14 @@ static void end_token(reader *r)
     r->lex.in_token = 0;
     r->lex.text[r->lex.text_length] = 0;
     if (!r->lex.token_is_number) {
-        if (r->dir.in_directive)
+        if (IN_DIRECTIVE(r))
             fxrt__nff_directive_word(r);
         else
             fxrt__nff_on_word(r);
     } else if (!fx__decimal_end(&r->lex.number)) {
         fxrt__nff_token_error(r, FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MALFORMED_NUMBER), "malformed number ");
         fxrt__nff_say_token(r);
-    } else if (r->dir.in_directive) {
+    } else if (IN_DIRECTIVE(r)) {
         fxrt__nff_directive_number(r);
     } else {
         fxrt__nff_on_number(r);
@@ -61,7 +61,7 @@ static void feed_char(reader *r, char c)
         if (r->lex.in_token)
             end_token(r);
         if (c == '#') {
-            if (r->dir.in_directive)
+            if (IN_DIRECTIVE(r))
                 fxrt__nff_end_directive(r); /* the rest of its line is a comment */
             r->lex.in_comment = 1;
             r->lex.hash_match = r->lex.line_blank; /* a directive is the first word of its line */
@@ -69,7 +69,7 @@ static void feed_char(reader *r, char c)
             r->lex.hash_line = r->lex.line;
             r->lex.hash_column = r->lex.column;
         }
-        if (c == '\n' && r->dir.in_directive)
+        if (c == '\n' && IN_DIRECTIVE(r))
             fxrt__nff_end_directive(r);
         advance(r, c);
         return;
@@ -136,7 +136,7 @@ static void finish(reader *r)
         fxrt__nff_begin_directive(r); /* "#fxrt" at the very end: a directive without a word */
     if (r->lex.in_token && !r->failed)
         end_token(r);
-    if (r->dir.in_directive)
+    if (IN_DIRECTIVE(r))
         fxrt__nff_end_directive(r);
     if (r->failed)
         return;

@@ -98,12 +98,13 @@ void fxrt__nff_auto_scale(reader *r, int32_t *scale, uint32_t *line, uint32_t *c
     int32_t reach_scale = 0;
     if (!choose_scale(r->extent, TARGET, scale)) {
         too_large(r, "a coordinate of ", r->extent, r->extent_line, r->extent_column);
-    } else if (!choose_scale(r->reach, REACH_TARGET, &reach_scale)) {
+    } else if (FXRT_NFF_DIRECTIVES && !choose_scale(r->reach, REACH_TARGET, &reach_scale)) {
+        /* (only directives reach: without them the reach is 0) */
         too_large(r, "a light or lens reaching ", r->reach, r->reach_line, r->reach_column);
     } else {
         /* the token that set the scale: the one that keeps it from the next
          * larger, the lengths of directives only when they do */
-        if (reach_scale < *scale) {
+        if (FXRT_NFF_DIRECTIVES && reach_scale < *scale) {
             *scale = reach_scale;
             *line = r->reach_line;
             *column = r->reach_column;

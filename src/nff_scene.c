@@ -141,7 +141,7 @@ void fxrt__nff_check_geometry(reader *r)
     if (r->needed.spheres || r->needed.cones || r->polygons_stored || r->patches_stored)
         return;
     fxrt__nff_fail_at(r, FAILURE(FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_EMPTY_SCENE), 0, 0);
-    if (r->dropped) {
+    if (NFF_POLYGONS && r->dropped) { /* (p and pp only are left out) */
         fxrt__nff_say(r, "the file has no geometry left: ");
         fxrt__nff_say_u64(r, r->dropped);
         fxrt__nff_say(r, r->dropped == 1 ? " polygon without area was left out"

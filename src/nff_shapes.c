@@ -6,7 +6,7 @@
 
 /* A build without polygons and patches (fxrt_options.h) refuses p and pp at
  * their keyword, one without cones c: their code is left out with them. */
-#if FXRT_POLYGONS || FXRT_PATCHES
+#if NFF_POLYGONS
 /* Whether o, a and b do not lie on one line: (a - o) x (b - o) != 0, exact in
  * the fixed build (coordinates below 2^30 ulps, so the products fit). */
 static int not_collinear(const fx_vec3 *o, const fx_vec3 *a, const fx_vec3 *b)
@@ -147,7 +147,7 @@ void fxrt__nff_cone_done(reader *r)
 }
 #endif
 
-#if FXRT_POLYGONS || FXRT_PATCHES
+#if NFF_POLYGONS
 /* p n / pp n: the count; the vertices follow */
 void fxrt__nff_count_done(reader *r)
 {
