@@ -152,7 +152,7 @@ static void light_done(reader *r)
                                               area ? light_reach(r, axis) : 0);
         reach = m > reach ? m : reach;
     }
-    if (area)
+    if (FXRT_NFF_DIRECTIVES && area) /* (FXRT_NFF_DIRECTIVES 0: no call, no function) */
         fxrt__nff_reach_value(r, reach, r->dir.light_line, r->dir.light_column);
     r->dir.light.set = 0; /* the directive was for this l */
     if (!r->measuring && reach >= LIMIT) { /* only with a scale given: the auto one fits it */
@@ -354,18 +354,28 @@ void fxrt__nff_end_entity(reader *r)
 }
 
 /* A primitive of a kind this build leaves out (fxrt_options.h) is refused at
- * its keyword, with FXRT_ERR_FEATURE and the switch named: never dropped. */
+ * its keyword, with FXRT_ERR_FEATURE and the switch named: never dropped.
+ * "KINDS are left out of this build (FXRT_SWITCH 0)", the kind and the
+ * switch's name one after the other in a string, the rest of the words once. */
 static int keyword_left_out(reader *r, uint8_t k)
 {
-    const char *why = !FXRT_SPHERES && k == K_S     ? "spheres are left out of this build (FXRT_SPHERES 0)"
-                      : !FXRT_CONES && k == K_C     ? "cones are left out of this build (FXRT_CONES 0)"
-                      : !FXRT_POLYGONS && k == K_P  ? "polygons are left out of this build (FXRT_POLYGONS 0)"
-                      : !FXRT_PATCHES && k == K_PP ? "patches are left out of this build (FXRT_PATCHES 0)"
-                      : !FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE) && k == K_V ? NFF_NO_PINHOLE
-                                                    : NULL;
-    if (!why)
+    const char *what = !FXRT_SPHERES && k == K_S     ? "spheres\0SPHERES"
+                       : !FXRT_CONES && k == K_C     ? "cones\0CONES"
+                       : !FXRT_POLYGONS && k == K_P  ? "polygons\0POLYGONS"
+                       : !FXRT_PATCHES && k == K_PP ? "patches\0PATCHES"
+                                                     : NULL;
+    if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE) && k == K_V) {
+        fxrt__nff_token_error(r, F_FEATURE, NFF_NO_PINHOLE);
+        return 1;
+    }
+    if (!what)
         return 0;
-    fxrt__nff_token_error(r, F_FEATURE, why);
+    fxrt__nff_token_error(r, F_FEATURE, what);
+    fxrt__nff_say(r, " are left out of this build (FXRT_");
+    while (*what++) /* to the switch's name */
+        ;
+    fxrt__nff_say(r, what);
+    fxrt__nff_say(r, " 0)");
     return 1;
 }
 

@@ -52,6 +52,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
         s->value = to_real(d, r->scale);
 #endif
         break;
+#if FXRT_NFF_DIRECTIVES && FXRT_LENS /* (the role of #fxrt lens's focus only) */
     case R_FOCUS: /* it only aims the lens rays: one beyond the range is the largest it holds */
         if (r->measuring)
             return;
@@ -62,6 +63,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
         s->value = fits ? to_real(d, r->scale) : (fx_real)(d->negative ? -FOCUS_LARGEST : FOCUS_LARGEST);
 #endif
         break;
+#endif
     case R_PLAIN:
     case R_SHINE:
         if (r->measuring)

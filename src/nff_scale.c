@@ -53,6 +53,7 @@ void fxrt__nff_extent_one(reader *r, uint32_t index)
     extent_value(r, fxrt__nff_magnitude(r->values[index].q), r->values[index].line, r->values[index].column);
 }
 
+#if FXRT_NFF_DIRECTIVES /* (what reaches is a directive's) */
 /* how far an area light or the lens reaches, found at that place (its first length) */
 void fxrt__nff_reach_value(reader *r, uint64_t m, uint32_t line, uint32_t column)
 {
@@ -62,6 +63,7 @@ void fxrt__nff_reach_value(reader *r, uint64_t m, uint32_t line, uint32_t column
         r->reach_column = column;
     }
 }
+#endif
 
 /* The largest k with the extent times 2^k within target; 0 when none is. */
 static int choose_scale(uint64_t extent, uint64_t target, int32_t *scale)

@@ -4,8 +4,24 @@
  * and of materials, and the scene made of what the second pass stored. */
 #include "nff_internal.h"
 
-static const char *const array_names[] = {"materials", "spheres", "polygons", "polygon vertices",
-                                          "patches", "cones", "lights"};
+/* (an array of a part the build leaves out never overflows: no name) */
+static const char *const array_names[] = {"materials", "spheres",
+#if FXRT_POLYGONS
+                                          "polygons", "polygon vertices",
+#else
+                                          "", "",
+#endif
+#if FXRT_PATCHES
+                                          "patches",
+#else
+                                          "",
+#endif
+#if FXRT_CONES
+                                          "cones",
+#else
+                                          "",
+#endif
+                                          "lights"};
 
 /* where each array's count is in an fxrt_nff_counts, in the order of enum array */
 static const uint8_t count_offset[] = {
