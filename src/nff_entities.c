@@ -132,8 +132,6 @@ static void view_done(reader *r)
  * fxrt_scene_check takes, a margin over the corners at +-u/2 +-v/2). */
 static uint64_t light_reach(const reader *r, int axis)
 {
-    if (!r->dir.light.set)
-        return 0;
     if (r->dir.light_shape == FXRT_LIGHT_SPHERE)
         return fxrt__nff_magnitude(r->dir.light_q[0]);
     return fxrt__nff_add_magnitudes(fxrt__nff_magnitude(r->dir.light_q[axis]),
@@ -143,23 +141,25 @@ static uint64_t light_reach(const reader *r, int axis)
 static void light_done(reader *r)
 {
     uint64_t reach = 0;
-    int axis, area = r->dir.light.set;
+    /* (a build without the directives or area lights has no #fxrt light to wait) */
+    int axis, area = FXRT_NFF_DIRECTIVES && FXRT_AREA_LIGHTS && r->dir.light.set;
     /* the light's point is a position; all an area light reaches must be in
      * range too, like a sphere's, and it is the directive's length that makes
      * it reach further */
     fxrt__nff_extent_of(r, 0, -1);
     for (axis = 0; axis < 3; axis++) {
-        uint64_t m = fxrt__nff_add_magnitudes(fxrt__nff_magnitude(r->values[axis].q), light_reach(r, axis));
+        uint64_t m = fxrt__nff_add_magnitudes(fxrt__nff_magnitude(r->values[axis].q),
+                                              area ? light_reach(r, axis) : 0);
         reach = m > reach ? m : reach;
     }
-    if (area)
+    if (FXRT_NFF_DIRECTIVES && area) /* (FXRT_NFF_DIRECTIVES 0: no call, no function) */
         fxrt__nff_reach_value(r, reach, r->dir.light_line, r->dir.light_column);
     r->dir.light.set = 0; /* the directive was for this l */
     if (!r->measuring && reach >= LIMIT) { /* only with a scale given: the auto one fits it */
         fxrt__nff_entity_error(r, F_RANGE, "the area light reaches ");
         fxrt__nff_say_u64(r, LIMIT >> 16);
-        fxrt__nff_say(r, " or more at the scale 2^");
-        fxrt__nff_say_int(r, r->scale);
+        fxrt__nff_say(r, " or more");
+        fxrt__nff_say_scale(r); /* a scale given: no token set it */
         return;
     }
     r->light_stored = (uint8_t)fxrt__nff_room(r, A_LIGHTS, 1);
@@ -203,7 +203,8 @@ static void light_color_done(reader *r)
 static void fill_done(reader *r)
 {
     static const char *const names[8] = {"red", "green", "blue", "Kd", "Ks", "Shine", "T", "ior"};
-    int stored, glossy = r->dir.gloss.set, dispersive = r->dir.abbe.set;
+    int stored, glossy = FXRT_NFF_DIRECTIVES && FXRT_GLOSS && r->dir.gloss.set;
+    int dispersive = FXRT_NFF_DIRECTIVES && FXRT_DISPERSION && r->dir.abbe.set;
     uint32_t i;
     r->dir.gloss.set = r->dir.abbe.set = 0; /* the directives were for this f */
     stored = fxrt__nff_room(r, A_MATERIALS, 1);
@@ -265,6 +266,7 @@ static void group_done(reader *r)
         light_done(r);
         r->can_end = 1; /* a colour may follow */
         return;
+#if NFF_POLYGONS /* (without them p and pp are refused at their keyword) */
     case G_COUNT:
         fxrt__nff_count_done(r);
         return;
@@ -275,9 +277,12 @@ static void group_done(reader *r)
             return;
         fxrt__nff_polygon_done(r);
         break;
+#endif
     case G_LIGHT_COLOR: light_color_done(r); break;
     case G_FILL: fill_done(r); break;
+#if FXRT_CONES
     case G_CONE: fxrt__nff_cone_done(r); break;
+#endif
     case G_SPHERE: fxrt__nff_sphere_done(r); break;
     default: background_done(r); break;
     }
@@ -289,9 +294,9 @@ static void group_done(reader *r)
 /* What the current group still lacks, for the messages. */
 void fxrt__nff_say_progress(reader *r)
 {
-    if (r->group == G_COUNT) {
+    if (NFF_POLYGONS && r->group == G_COUNT) {
         fxrt__nff_say(r, " before its vertex count");
-    } else if (r->group == G_VERTEX || r->group == G_PATCH_VERTEX) {
+    } else if (NFF_POLYGONS && (r->group == G_VERTEX || r->group == G_PATCH_VERTEX)) {
         fxrt__nff_say(r, " in vertex ");
         fxrt__nff_say_u64(r, r->vertex_index + 1u);
         fxrt__nff_say(r, " of ");
@@ -318,7 +323,7 @@ void fxrt__nff_short_numbers(reader *r, int directive, uint32_t line, uint32_t c
 {
     uint8_t keyword = fxrt__nff_group_keyword(r);
     uint32_t at_line = r->entity_line, at_column = r->entity_column;
-    if ((r->group == G_VERTEX || r->group == G_PATCH_VERTEX) && r->have > 0) {
+    if (NFF_POLYGONS && (r->group == G_VERTEX || r->group == G_PATCH_VERTEX) && r->have > 0) {
         at_line = r->values[0].line;
         at_column = r->values[0].column;
     } else if (r->entity == K_V) {
@@ -349,18 +354,28 @@ void fxrt__nff_end_entity(reader *r)
 }
 
 /* A primitive of a kind this build leaves out (fxrt_options.h) is refused at
- * its keyword, with FXRT_ERR_FEATURE and the switch named: never dropped. */
+ * its keyword, with FXRT_ERR_FEATURE and the switch named: never dropped.
+ * "KINDS are left out of this build (FXRT_SWITCH 0)", the kind and the
+ * switch's name one after the other in a string, the rest of the words once. */
 static int keyword_left_out(reader *r, uint8_t k)
 {
-    const char *why = !FXRT_SPHERES && k == K_S     ? "spheres are left out of this build (FXRT_SPHERES 0)"
-                      : !FXRT_CONES && k == K_C     ? "cones are left out of this build (FXRT_CONES 0)"
-                      : !FXRT_POLYGONS && k == K_P  ? "polygons are left out of this build (FXRT_POLYGONS 0)"
-                      : !FXRT_PATCHES && k == K_PP ? "patches are left out of this build (FXRT_PATCHES 0)"
-                      : !FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE) && k == K_V ? NFF_NO_PINHOLE
-                                                    : NULL;
-    if (!why)
+    const char *what = !FXRT_SPHERES && k == K_S     ? "spheres\0SPHERES"
+                       : !FXRT_CONES && k == K_C     ? "cones\0CONES"
+                       : !FXRT_POLYGONS && k == K_P  ? "polygons\0POLYGONS"
+                       : !FXRT_PATCHES && k == K_PP ? "patches\0PATCHES"
+                                                     : NULL;
+    if (!FXRT_HAS_CAMERA(FXRT_CAMERA_PINHOLE) && k == K_V) {
+        fxrt__nff_token_error(r, F_FEATURE, NFF_NO_PINHOLE);
+        return 1;
+    }
+    if (!what)
         return 0;
-    fxrt__nff_token_error(r, F_FEATURE, why);
+    fxrt__nff_token_error(r, F_FEATURE, what);
+    fxrt__nff_say(r, " are left out of this build (FXRT_");
+    while (*what++) /* to the switch's name */
+        ;
+    fxrt__nff_say(r, what);
+    fxrt__nff_say(r, " 0)");
     return 1;
 }
 
@@ -440,10 +455,14 @@ static uint8_t role_of(uint8_t group, uint32_t index)
     case G_RESOLUTION:
     case G_COUNT: return R_WHOLE;
     case G_FILL: return index == 5 ? R_SHINE : R_PLAIN;
+#if FXRT_CONES
     case G_CONE: return index == 3 || index == 7 ? R_RADIUS : R_COORD;
+#endif
     case G_SPHERE: return index == 3 ? R_RADIUS : R_COORD;
+#if FXRT_PATCHES
     case G_PATCH_VERTEX: return index >= 3 ? R_DIRECTION : R_COORD;
-    default: return R_COORD; /* from, at, light, vertex */
+#endif
+    default: return R_COORD; /* from, at, light, vertex (and what a build leaves out) */
     }
 }
 
@@ -455,7 +474,7 @@ void fxrt__nff_on_number(reader *r)
         fxrt__nff_token_error(r, F_EXTRA, "number ");
         fxrt__nff_say_token(r);
         fxrt__nff_say(r, " where a keyword belongs");
-        if (last == K_P || last == K_PP) {
+        if (NFF_POLYGONS && (last == K_P || last == K_PP)) {
             fxrt__nff_say(r, " (after the vertices of ");
             fxrt__nff_say_keyword(r, last);
             fxrt__nff_say_char(r, ')');

@@ -43,6 +43,13 @@ enum group { G_NONE, G_FROM, G_AT, G_UP, G_ANGLE, G_HITHER, G_RESOLUTION, G_BACK
 /* how a number is converted */
 enum role { R_COORD, R_RADIUS, R_DISTANCE, R_FOCUS, R_PLAIN, R_SHINE, R_DIRECTION, R_WHOLE };
 
+/* whether p or pp can be read: a build without both refuses them at their
+ * keyword and leaves out their code and words */
+#define NFF_POLYGONS (FXRT_POLYGONS || FXRT_PATCHES)
+/* whether the lexer's state can be in a directive (FXRT_NFF_DIRECTIVES 0:
+ * the '#' of every one is refused) */
+#define IN_DIRECTIVE(r) (FXRT_NFF_DIRECTIVES && (r)->dir.in_directive)
+
 enum array { A_MATERIALS, A_SPHERES, A_POLYGONS, A_VERTICES, A_PATCHES, A_CONES, A_LIGHTS };
 
 /* NFF's camera is a pin-hole (with `v` or without): a build without the kind
@@ -184,9 +191,9 @@ FX_INLINE uint64_t fxrt__nff_add_magnitudes(uint64_t a, uint64_t b)
 #define F_MISSING FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_MISSING_NUMBERS)
 #define F_UNKNOWN FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_UNKNOWN_KEYWORD)
 #define F_EXTRA FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_EXTRA_NUMBERS)
+#define F_END FAILURE(FXRT_ERR_SYNTAX, FXRT_NFF_PROBLEM_END_OF_FILE)
 
 /* nff_message.c: errors and warnings */
-void fxrt__nff_fail(reader *r, fxrt_status status, uint32_t problem, uint32_t line, uint32_t column);
 void fxrt__nff_fail_at(reader *r, unsigned failure, uint32_t line, uint32_t column);
 void fxrt__nff_say_char(reader *r, char c);
 void fxrt__nff_say(reader *r, const char *text);
@@ -199,8 +206,6 @@ void fxrt__nff_say_token(reader *r);
 void fxrt__nff_slot_error(reader *r, unsigned failure, uint32_t index, const char *text);
 void fxrt__nff_entity_error(reader *r, unsigned failure, const char *text);
 void fxrt__nff_token_error(reader *r, unsigned failure, const char *text);
-void fxrt__nff_fail_entity(reader *r, fxrt_status status, uint32_t problem);
-void fxrt__nff_fail_token(reader *r, fxrt_status status, uint32_t problem);
 void fxrt__nff_out_of_range(reader *r, const char *why);
 void fxrt__nff_warn(reader *r, uint16_t code, uint16_t kind, uint32_t value);
 

@@ -53,6 +53,7 @@ void fxrt__nff_extent_one(reader *r, uint32_t index)
     extent_value(r, fxrt__nff_magnitude(r->values[index].q), r->values[index].line, r->values[index].column);
 }
 
+#if FXRT_NFF_DIRECTIVES /* (what reaches is a directive's) */
 /* how far an area light or the lens reaches, found at that place (its first length) */
 void fxrt__nff_reach_value(reader *r, uint64_t m, uint32_t line, uint32_t column)
 {
@@ -62,6 +63,7 @@ void fxrt__nff_reach_value(reader *r, uint64_t m, uint32_t line, uint32_t column
         r->reach_column = column;
     }
 }
+#endif
 
 /* The largest k with the extent times 2^k within target; 0 when none is. */
 static int choose_scale(uint64_t extent, uint64_t target, int32_t *scale)
@@ -98,12 +100,13 @@ void fxrt__nff_auto_scale(reader *r, int32_t *scale, uint32_t *line, uint32_t *c
     int32_t reach_scale = 0;
     if (!choose_scale(r->extent, TARGET, scale)) {
         too_large(r, "a coordinate of ", r->extent, r->extent_line, r->extent_column);
-    } else if (!choose_scale(r->reach, REACH_TARGET, &reach_scale)) {
+    } else if (FXRT_NFF_DIRECTIVES && !choose_scale(r->reach, REACH_TARGET, &reach_scale)) {
+        /* (only directives reach: without them the reach is 0) */
         too_large(r, "a light or lens reaching ", r->reach, r->reach_line, r->reach_column);
     } else {
         /* the token that set the scale: the one that keeps it from the next
          * larger, the lengths of directives only when they do */
-        if (reach_scale < *scale) {
+        if (FXRT_NFF_DIRECTIVES && reach_scale < *scale) {
             *scale = reach_scale;
             *line = r->reach_line;
             *column = r->reach_column;

@@ -4,8 +4,24 @@
  * and of materials, and the scene made of what the second pass stored. */
 #include "nff_internal.h"
 
-static const char *const array_names[] = {"materials", "spheres", "polygons", "polygon vertices",
-                                          "patches", "cones", "lights"};
+/* (an array of a part the build leaves out never overflows: no name) */
+static const char *const array_names[] = {"materials", "spheres",
+#if FXRT_POLYGONS
+                                          "polygons", "polygon vertices",
+#else
+                                          "", "",
+#endif
+#if FXRT_PATCHES
+                                          "patches",
+#else
+                                          "",
+#endif
+#if FXRT_CONES
+                                          "cones",
+#else
+                                          "",
+#endif
+                                          "lights"};
 
 /* where each array's count is in an fxrt_nff_counts, in the order of enum array */
 static const uint8_t count_offset[] = {
@@ -141,7 +157,7 @@ void fxrt__nff_check_geometry(reader *r)
     if (r->needed.spheres || r->needed.cones || r->polygons_stored || r->patches_stored)
         return;
     fxrt__nff_fail_at(r, FAILURE(FXRT_ERR_SCENE, FXRT_NFF_PROBLEM_EMPTY_SCENE), 0, 0);
-    if (r->dropped) {
+    if (NFF_POLYGONS && r->dropped) { /* (p and pp only are left out) */
         fxrt__nff_say(r, "the file has no geometry left: ");
         fxrt__nff_say_u64(r, r->dropped);
         fxrt__nff_say(r, r->dropped == 1 ? " polygon without area was left out"
