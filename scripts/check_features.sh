@@ -3,7 +3,7 @@
 # SPDX-FileCopyrightText: 2026 the fxrt authors
 # The feature switches of fxrt_options.h, one build each: the library's sources
 # and tests/features/probe.c compiled with -DFXRT_<SWITCH>=0 (the project's
-# warnings, -Werror)
+# warnings, -Werror, under ASan and UBSan), and one build with the tiny profile
 #  - refuse a scene that needs the part left out: fxrt_scene_check and
 #    fxrt_scene_prepare with FXRT_ERR_FEATURE and the part at fault (a kind's
 #    first primitive, the first material or light that asks for it), the NFF
@@ -14,7 +14,9 @@
 #  - render a scene without it to the bytes the full build renders (and the
 #    full build's image of it differs from the one with the part: it shows);
 #  - the masks FXRT_CAMERA_MASK and FXRT_SAMPLING_MASK with one bit: the other camera
-#    kinds and sampling modes refused, the probe's scene the full build's bytes.
+#    kinds and sampling modes refused, the probe's scene the full build's bytes;
+#  - the tiny profile: what it leaves out refused, the spheres, the plane and
+#    the checker drawn with the full build's bytes.
 # Usage: scripts/check_features.sh (CC=clang to use clang).  Exit 0 pass, 1 fail.
 set -u
 cd "$(dirname "$0")/.."
@@ -22,6 +24,9 @@ cc=${CC:-gcc}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 warnings=$(make --no-print-directory -s print-warnings)
+# every build runs under ASan and UBSan (the project's flags for them: -O1, and
+# any finding stops the probe with a failure)
+sanitize=$(make --no-print-directory -s print-asan-flags)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
 fail=0
 
@@ -38,7 +43,7 @@ build() { # name, flags...
     local name=$1
     shift
     # shellcheck disable=SC2086 # the word lists split on purpose
-    $cc $warnings -O0 -Iinclude -Isrc "$@" $srcs tests/features/probe.c -o "$tmp/$name" >"$tmp/$name.log" 2>&1
+    $cc $warnings $sanitize -Iinclude -Isrc "$@" $srcs tests/features/probe.c -o "$tmp/$name" >"$tmp/$name.log" 2>&1
 }
 
 # the builds, two at a time
@@ -55,6 +60,8 @@ for mask in $masks; do
     n=$((n + 1))
     [ $((n % 2)) -eq 1 ] && wait
 done
+# and the tiny profile, every switch of it at once
+build tiny "-DFXRT_CONFIG_FILE=\"fxrt/profiles/tiny.h\""
 wait
 
 if [ ! -x "$tmp/full" ]; then
@@ -103,4 +110,14 @@ for mask in $masks; do
         echo "FXRT_$mask: the scene of '$all_kinds' renders the full build's bytes"
     fi
 done
+# the tiny profile: the parts it keeps (spheres, the plane, the checker)
+if probe_check tiny "the tiny profile"; then
+    if ! "$tmp/tiny" render slk "$tmp/tiny.ppm" || ! "$tmp/full" render slk "$tmp/tiny_full.ppm"; then
+        fail=1
+    elif ! cmp -s "$tmp/tiny.ppm" "$tmp/tiny_full.ppm"; then
+        echo "the tiny profile: the scene of 'slk' renders other bytes than the full build's"; fail=1
+    else
+        echo "the tiny profile: the scene of 'slk' renders the full build's bytes"
+    fi
+fi
 exit $fail

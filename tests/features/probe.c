@@ -196,15 +196,15 @@ typedef struct nff_case {
 static void check_nff(const char *name, int in, nff_case nff, const char *switch_name)
 {
     static fxrt_nff_info info;
-    char what[160];
+    char what[320];
     fxrt_status status = load_nff(nff.text, &info);
-    sprintf(what, "%s (%s %d): the NFF reader says '%s' at %u:%u: %.90s", name, switch_name, in,
+    snprintf(what, sizeof what, "%s (%s %d): the NFF reader says '%s' at %u:%u: %.90s", name, switch_name, in,
             fxrt_status_text(status), (unsigned)info.error.line, (unsigned)info.error.column, info.error.message);
     if (in) {
         expect(status == FXRT_OK, what);
     } else {
         char says[64];
-        sprintf(says, "(%s 0)", switch_name);
+        snprintf(says, sizeof says, "(%s 0)", switch_name);
         expect(status == FXRT_ERR_FEATURE && info.error.status == status &&
                    info.error.problem == FXRT_NFF_PROBLEM_NONE && info.error.line == nff.line &&
                    info.error.column == nff.column && strstr(info.error.message, says) &&
@@ -218,18 +218,18 @@ static void check_nff(const char *name, int in, nff_case nff, const char *switch
 static void check_kind(const char *name, int in, const char *kinds, uint8_t part, uint32_t index,
                        nff_case nff, const char *switch_name)
 {
-    char what[160];
+    char what[320];
     fxrt_scene s;
     fxrt_scene_fault fault = {99, 99};
     fxrt_status status;
     make_scene(&s, kinds);
     status = fxrt_scene_check(&s, &fault);
-    sprintf(what, "%s (%s %d): fxrt_scene_check says '%s', part %s %u", name, switch_name, in,
+    snprintf(what, sizeof what, "%s (%s %d): fxrt_scene_check says '%s', part %s %u", name, switch_name, in,
             fxrt_status_text(status), fxrt_scene_part_name(fault.part), (unsigned)fault.index);
     expect(in ? status == FXRT_OK : status == FXRT_ERR_FEATURE && fault.part == part && fault.index == index,
            what);
     status = prepare(&s);
-    sprintf(what, "%s (%s %d): fxrt_scene_prepare says '%s'", name, switch_name, in, fxrt_status_text(status));
+    snprintf(what, sizeof what, "%s (%s %d): fxrt_scene_prepare says '%s'", name, switch_name, in, fxrt_status_text(status));
     expect(status == (in ? FXRT_OK : FXRT_ERR_FEATURE), what);
     /* (the directives' texts, at line 9, a build without them refuses at the '#') */
     if (nff.text && (FXRT_NFF_DIRECTIVES || nff.line != 9))
@@ -244,7 +244,7 @@ static void check_bvh(void)
     fxrt_scene s;
     fxrt_scene_fault fault = {99, 99};
     fxrt_status status;
-    char what[120], kinds[8] = "";
+    char what[320], kinds[8] = "";
     /* every bounded kind the build has */
     strcat(kinds, FXRT_SPHERES ? "s" : "");
     strcat(kinds, FXRT_POLYGONS ? "p" : "");
@@ -253,11 +253,11 @@ static void check_bvh(void)
     make_scene(&s, kinds);
     expect(prepare(&s) == FXRT_OK, "the scene of the kinds the build has is prepared");
     status = fxrt_bvh_build(&bvh, &s, nodes, FXRT_COUNT(nodes), refs, FXRT_COUNT(refs));
-    sprintf(what, "fxrt_bvh_build (FXRT_BVH %d) says '%s'", FXRT_BVH, fxrt_status_text(status));
+    snprintf(what, sizeof what, "fxrt_bvh_build (FXRT_BVH %d) says '%s'", FXRT_BVH, fxrt_status_text(status));
     expect(status == (FXRT_BVH ? FXRT_OK : FXRT_ERR_FEATURE), what);
     s.bvh = &bvh;
     status = fxrt_scene_check(&s, &fault);
-    sprintf(what, "a scene with a BVH (FXRT_BVH %d): fxrt_scene_check says '%s', part %s", FXRT_BVH,
+    snprintf(what, sizeof what, "a scene with a BVH (FXRT_BVH %d): fxrt_scene_check says '%s', part %s", FXRT_BVH,
             fxrt_status_text(status), fxrt_scene_part_name(fault.part));
     expect(FXRT_BVH ? status == FXRT_OK : status == FXRT_ERR_FEATURE && fault.part == FXRT_PART_SCENE, what);
 }
@@ -275,14 +275,14 @@ static void check_masks(void)
     fxrt_render_options options;
     fxrt_status status, want;
     fx_vec3 color;
-    char what[160];
+    char what[320];
     uint8_t k;
     make_scene(&s, GEOMETRY);
     for (k = 0; k < FXRT_CAMERA_KINDS; k++) {
         s.camera.kind = k;
         fault.part = 99;
         status = fxrt_scene_check(&s, &fault);
-        sprintf(what, "a %s camera (FXRT_CAMERA_MASK 0x%02X): fxrt_scene_check says '%s', part %s",
+        snprintf(what, sizeof what, "a %s camera (FXRT_CAMERA_MASK 0x%02X): fxrt_scene_check says '%s', part %s",
                 fxrt_camera_kind_name(k), (unsigned)FXRT_CAMERA_MASK, fxrt_status_text(status),
                 fxrt_scene_part_name(fault.part));
         expect(FXRT_HAS_CAMERA(k) ? status == FXRT_OK
@@ -303,11 +303,11 @@ static void check_masks(void)
         status = fxrt_ppm_begin(&ppm, to_nothing, NULL, 4, 4, 0);
         if (status == FXRT_OK)
             status = fxrt_render(&s, &options, workspace, sizeof workspace, &rows, NULL);
-        sprintf(what, "%s sampling (FXRT_SAMPLING_MASK 0x%02X): fxrt_render says '%s'", fxrt_sampling_name(k),
+        snprintf(what, sizeof what, "%s sampling (FXRT_SAMPLING_MASK 0x%02X): fxrt_render says '%s'", fxrt_sampling_name(k),
                 (unsigned)FXRT_SAMPLING_MASK, fxrt_status_text(status));
         expect(status == want, what);
         status = fxrt_trace_pixel(&s, &options, 1, 1, NULL, &color);
-        sprintf(what, "%s sampling (FXRT_SAMPLING_MASK 0x%02X): fxrt_trace_pixel says '%s'", fxrt_sampling_name(k),
+        snprintf(what, sizeof what, "%s sampling (FXRT_SAMPLING_MASK 0x%02X): fxrt_trace_pixel says '%s'", fxrt_sampling_name(k),
                 (unsigned)FXRT_SAMPLING_MASK, fxrt_status_text(status));
         expect(status == want, what);
     }
@@ -410,6 +410,7 @@ static int render(const char *kinds, const char *path)
     fxrt_render_defaults(&options);
     options.width = WIDTH;
     options.height = HEIGHT;
+    options.trace.depth = 4; /* the tiny profile's depth, so that every build draws the same tree */
     out = fopen(path, "wb");
     if (!out)
         return 1;
