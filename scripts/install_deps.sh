@@ -38,6 +38,9 @@ test)
     need picolibc-riscv64-unknown-elf 'test -d /usr/lib/picolibc/riscv64-unknown-elf'
     need qemu-system-arm    'command -v qemu-system-arm'
     need qemu-system-misc   'command -v qemu-system-riscv32'
+    # the ESP8266 compile-and-link check (scripts/check_esp8266.sh)
+    need gcc-xtensa-lx106   'command -v xtensa-lx106-elf-gcc'
+    need picolibc-xtensa-lx106-elf 'test -f /usr/lib/xtensa-lx106-elf/picolibc.specs'
     ;;
 *)
     echo "usage: install_deps.sh [test|bench]" >&2

@@ -259,6 +259,10 @@ target_lane() {
     check "check: library.json and idf_component.yml: version FXRT_VERSION, folders exist" \
         scripts/check_cmake.sh manifests
 
+    echo "== ESP8266 (compile and link only)"
+    check "check: ESP8266 (lx106, -mlongcalls, -Werror): library and scenes, full and tiny, no float/heap; an ELF links" \
+        scripts/check_esp8266.sh
+
     echo "== promises"
     if [ -x ../shared/tools/audit ]; then
         check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit
