@@ -5,17 +5,21 @@
 # emulator for that core here.  For the full and the tiny profile, fixed build:
 #   - the library (LIB_SRCS) and the built-in scenes (SCENE_SRCS) compile with
 #     Debian's xtensa-lx106-elf-gcc and picolibc-xtensa-lx106-elf, -std=c99 -Os
-#     -mlongcalls (as ESP8266 builds use) and the project's warnings, -Werror;
+#     -mlongcalls -mtext-section-literals (the flags the ESP8266 Arduino core and
+#     ESP8266_RTOS_SDK build with) and the project's warnings, -Werror;
 #   - the objects call no floating-point helper, math function or heap
 #     (scripts/check_fixed_objects.sh with the lx106 nm);
-#   - tests/consumer/card.c links with them into an ELF at the ESP8266's
-#     addresses (flash mapped at 0x40200000, 80 KB of data RAM at 0x3ffe8000),
-#     and the .text of the library's objects and of the ELF is printed.
+#   - a program that renders the card scene through the public API as
+#     tests/consumer/card.c does links with them into an ELF at the ESP8266's
+#     addresses (flash mapped at 0x40200000, 80 KB of data RAM at 0x3ffe8000);
+#   - the .text of the library's objects and of the ELF is printed (the text
+#     column of size: code, literals and read-only data).
 # Debian's libgcc for lx106 leaves out the integer division and 64-bit multiply
 # helpers, which the ESP8266's mask ROM holds: the link gives them their ROM
-# addresses (those of the SDKs' eagle.rom.addr.v6.ld).  picolibc's dummyhost
-# library stands in for the file calls of card.c, which on a board would be the
-# SDK's.  Exit 0 when all hold, 1 otherwise (each failure printed).
+# addresses (those of the SDKs' eagle.rom.addr.v6.ld).  The program sums the
+# PPM's bytes instead of writing them: card.c's stdio would pull in picolibc's
+# printf, built without -mlongcalls, whose calls cannot reach the ROM from flash.
+# Exit 0 when all hold, 1 otherwise (each failure printed).
 set -u
 cd "$(dirname "$0")/.." || exit 1
 tmp=$(mktemp -d)
@@ -29,22 +33,20 @@ if ! command -v "$cc" >/dev/null || [ ! -f "$specs" ]; then
     echo "check_esp8266: $cc or $specs missing (scripts/install_deps.sh)" >&2
     exit 1
 fi
-flags=(--specs="$specs" -std=c99 -Os -mlongcalls -ffunction-sections -fdata-sections)
+flags=(--specs="$specs" -std=c99 -Os -mlongcalls -mtext-section-literals -ffunction-sections -fdata-sections)
 rom=(__divsi3=0x4000dc88 __udivsi3=0x4000e21c __umodsi3=0x4000e268
     __divdi3=0x4000ce60 __udivdi3=0x4000d310 __umoddi3=0x4000d770 __muldi3=0x40000650)
 memory=(__flash=0x40200000 __flash_size=0x100000 __ram=0x3ffe8000 __ram_size=0x14000)
-# picolibc.ld puts each .literal section after the code; lx106's l32r loads only
-# from below: the script with the literals beside their code, as the SDKs' are
+# picolibc.ld puts .literal sections (picolibc's crt0 has one) after the code,
+# and lx106's l32r loads only from below: the script with each beside its code
 sed -e 's/\*(\.text\.unlikely \.text\.unlikely\.\*)/*(.literal.unlikely .text.unlikely .literal.unlikely.* .text.unlikely.*)/' \
     -e 's/\*(\.text\.startup \.text\.startup\.\*)/*(.literal.startup .text.startup .literal.startup.* .text.startup.*)/' \
     -e 's/\*(\.text \.text\.\* /*(.literal .text .literal.* .text.* /' \
     /usr/lib/xtensa-lx106-elf/lib/picolibc.ld >"$tmp/esp8266.ld"
 # shellcheck disable=SC2054 # -Wl,--gc-sections is one flag
 link_flags=(-T "$tmp/esp8266.ld" -Wl,--gc-sections)
-# The program: the card scene rendered through the public API as card.c does,
-# its PPM bytes summed, not written (an SDK's UART or flash calls would write it;
-# card.c's stdio pulls in picolibc's printf, built without -mlongcalls, whose
-# calls cannot reach the ROM's helpers from flash)
+# The program: card.c's render, the PPM's bytes summed (on a board the SDK's
+# UART or flash calls would write them)
 cat >"$tmp/esp8266_card.c" <<'EOF_C'
 #include "fxrt.h"
 #include "fxrt_builtin.h"
