@@ -9,23 +9,22 @@
 #     ESP8266_RTOS_SDK build with) and the project's warnings, -Werror;
 #   - the objects call no floating-point helper, math function or heap
 #     (scripts/check_fixed_objects.sh with the lx106 nm);
-#   - a program that renders the card scene through the public API as
-#     tests/consumer/card.c does links with them into an ELF at the ESP8266's
+#   - tests/consumer/card.c links with them into an ELF at the ESP8266's
 #     addresses (flash mapped at 0x40200000, 80 KB of data RAM at 0x3ffe8000);
 #   - the .text of the library's objects and of the ELF is printed (the text
 #     column of size: code, literals and read-only data).
 # Debian's libgcc for lx106 leaves out the integer division and 64-bit multiply
 # helpers, which the ESP8266's mask ROM holds: the link gives them their ROM
-# addresses (those of the SDKs' eagle.rom.addr.v6.ld).  The program sums the
-# PPM's bytes instead of writing them: card.c's stdio would pull in picolibc's
-# printf, built without -mlongcalls, whose calls cannot reach the ROM from flash.
-# Exit 0 when all hold, 1 otherwise (each failure printed).
+# addresses (those of the SDKs' eagle.rom.addr.v6.ld).  card.c's fopen, fwrite,
+# fclose, fprintf and remove are stubs that write nothing (below: why), and
+# picolibc's dummyhost library gives stderr.
+# Exit 0 when every check holds; 1 otherwise, each failure printed.
 set -u
+failed=0
+fail() { echo "check_esp8266: $*" >&2; failed=1; }
 cd "$(dirname "$0")/.." || exit 1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failed=0
-fail() { echo "check_esp8266: $*" >&2; failed=1; }
 
 cc=xtensa-lx106-elf-gcc
 specs=/usr/lib/xtensa-lx106-elf/picolibc.specs
@@ -44,44 +43,18 @@ sed -e 's/\*(\.text\.unlikely \.text\.unlikely\.\*)/*(.literal.unlikely .text.un
     -e 's/\*(\.text \.text\.\* /*(.literal .text .literal.* .text.* /' \
     /usr/lib/xtensa-lx106-elf/lib/picolibc.ld >"$tmp/esp8266.ld"
 # shellcheck disable=SC2054 # -Wl,--gc-sections is one flag
-link_flags=(-T "$tmp/esp8266.ld" -Wl,--gc-sections)
-# The program: card.c's render, the PPM's bytes summed (on a board the SDK's
-# UART or flash calls would write them)
-cat >"$tmp/esp8266_card.c" <<'EOF_C'
-#include "fxrt.h"
-#include "fxrt_builtin.h"
-
-static volatile uint32_t sum;
-
-static int add_bytes(void *context, const uint8_t *bytes, size_t count)
-{
-    size_t i;
-    (void)context;
-    for (i = 0; i < count; i++)
-        sum += bytes[i];
-    return 0;
-}
-
-int main(void)
-{
-    static uint8_t workspace[FXRT_RENDER_WORKSPACE(32)];
-    fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
-    fxrt_cone_fit cone_fits[FXRT_BUILTIN_MAX_FITS];
-    fxrt_scene_fits fits = {polygon_fits, patch_fits, cone_fits};
-    fxrt_scene scene;
-    fxrt_render_options options;
-    fxrt_ppm ppm;
-    fxrt_row_output rows = {fxrt_ppm_row, &ppm};
-    fxrt_status status = fxrt_builtin_load(&fxrt_builtin_card, &scene, &fits, &options);
-
-    if (status == FXRT_OK && options.width > 32)
-        status = FXRT_ERR_CAPACITY;
-    if (status == FXRT_OK)
-        status = fxrt_ppm_begin(&ppm, add_bytes, NULL, options.width, options.height, 0);
-    if (status == FXRT_OK)
-        status = fxrt_render(&scene, &options, workspace, sizeof workspace, &rows, NULL);
-    return status == FXRT_OK ? 0 : 1;
-}
+link_flags=(-T "$tmp/esp8266.ld" -Wl,--gc-sections --oslib=dummyhost)
+# card.c's file calls, on a board the SDK's (UART or flash): picolibc's stdio
+# pulls in its printf, which Debian builds without -mlongcalls, and whose calls
+# of the ROM's helpers cannot reach the ROM from flash
+cat >"$tmp/stdio_stubs.c" <<'EOF_C'
+#include <stdio.h>
+static int sink;
+FILE *fopen(const char *path, const char *mode) { (void)path; (void)mode; return (FILE *)&sink; }
+size_t fwrite(const void *bytes, size_t size, size_t count, FILE *file) { (void)bytes; (void)size; (void)file; return count; }
+int fclose(FILE *file) { (void)file; return 0; }
+int fprintf(FILE *file, const char *format, ...) { (void)file; (void)format; return 0; }
+int remove(const char *path) { (void)path; return 0; }
 EOF_C
 for sym in "${rom[@]}" "${memory[@]}"; do link_flags+=("-Wl,--defsym=$sym"); done
 read -r -a warnings <<<"$(make --no-print-directory -s print-warnings)"
@@ -106,10 +79,12 @@ check_profile() { # full or tiny: messages on stdout and stderr, status 0 when a
     for src in "${lib_sources[@]}"; do lib_objects+=("$out/${src%.c}.o"); done
     NM=xtensa-lx106-elf-nm scripts/check_fixed_objects.sh "${objects[@]}" >/dev/null ||
         fail "$profile: the fixed build's objects need floating-point or heap symbols (above)"
-    nice "$cc" "${warnings[@]}" "${flags[@]}" "${config[@]}" -Iinclude -c "$tmp/esp8266_card.c" \
-        -o "$out/program.o" 2>"$out/program.log" ||
-        { fail "$profile: the program does not compile:"; head -n 20 "$out/program.log" >&2; return 1; }
-    nice "$cc" "${flags[@]}" "$out/program.o" "${objects[@]}" "${link_flags[@]}" -o "$out/card.elf" \
+    for src in tests/consumer/card.c "$tmp/stdio_stubs.c"; do
+        obj=$out/program-$(basename "${src%.c}").o
+        nice "$cc" "${warnings[@]}" "${flags[@]}" "${config[@]}" -Iinclude -c "$src" -o "$obj" 2>"$obj.log" ||
+            { fail "$profile: $src does not compile:"; head -n 20 "$obj.log" >&2; return 1; }
+    done
+    nice "$cc" "${flags[@]}" "$out"/program-*.o "${objects[@]}" "${link_flags[@]}" -o "$out/card.elf" \
         2>"$out/link.log" || { fail "$profile: card.elf does not link:"; head -n 20 "$out/link.log" >&2; return 1; }
     echo "check_esp8266: $profile profile, lx106 -Os: library .text $(text_of "${lib_objects[@]}") bytes" \
         "($(text_of "${objects[@]}") with the scenes); card.elf .text $(text_of "$out/card.elf") bytes"
