@@ -41,6 +41,9 @@ test)
     # the ESP8266 compile-and-link check (scripts/check_esp8266.sh)
     need gcc-xtensa-lx106   'command -v xtensa-lx106-elf-gcc'
     need picolibc-xtensa-lx106-elf 'test -f /usr/lib/xtensa-lx106-elf/picolibc.specs'
+    # the 16-bit int check for the ATmega2560 (scripts/check_int16.sh)
+    need gcc-avr            'command -v avr-gcc'
+    need avr-libc           'test -f /usr/lib/avr/include/stdint.h'
     ;;
 *)
     echo "usage: install_deps.sh [test|bench]" >&2
