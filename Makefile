@@ -210,6 +210,9 @@ $(foreach b,$(BOARDS),$(eval $(call BOARD_PROGRAM,$(b),kernel_cost,bench/kernel_
 
 boards board-programs: $(BOARD_ELFS)
 
+# The Arduino Mega 2560 (avr-gcc, avr-libc, USART0): its own rules.
+include ports/mega2560/mega2560.mk
+
 print-warnings:
 	@echo $(WARNINGS)
 # make print-VAR: the value of VAR, for scripts (make -s print-LIB_SRCS).

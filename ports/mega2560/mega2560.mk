@@ -1,0 +1,44 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
+# Arduino Mega 2560: ATmega2560, 8-bit AVR, 256 KB flash, 8 KB RAM, 16 MHz.
+# Not a board of ports.mk (no picolibc, no semihosting): avr-gcc and avr-libc,
+# the PPM over USART0, run by scripts/mega2560_run.sh under qemu-system-avr.
+#   make mega2560-demo MEGA_SCENE=card [MEGA_SIZE=32x32] [MEGA_PROFILE=tiny]
+#   make mega2560-run  (the same, and runs it: build/mega2560/OUT.ppm, .log)
+MEGA_CC := avr-gcc
+MEGA_FLAGS := -mmcu=atmega2560 -Os -ffunction-sections -fdata-sections
+# The library for a 16-bit int: its int-width warnings are not errors here yet.
+MEGA_LIB_WARNINGS := $(WARNINGS) -Wno-error
+MEGA_SCENE ?= card
+MEGA_SIZE ?=
+MEGA_PROFILE ?= full
+MEGA_SAMPLING ?=
+MEGA_NUMBER_full := $(NUMBER_fixed)
+MEGA_NUMBER_tiny := $(NUMBER_tiny)
+
+define MEGA_LIB
+$(B)/mega2560/lib-$(1)/%.o: %.c
+	@mkdir -p $$(@D)
+	$(MEGA_CC) $(MEGA_LIB_WARNINGS) $(MEGA_FLAGS) $(MEGA_NUMBER_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
+MEGA_LIB_OBJS_$(1) := $(patsubst %.c,$(B)/mega2560/lib-$(1)/%.o,$(LIB_SRCS) $(SCENE_SRCS))
+endef
+$(foreach p,full tiny,$(eval $(call MEGA_LIB,$(p))))
+
+# One program a scene, size, sampling and profile: the Mega has no command line.
+mega_size = $(if $(MEGA_SIZE),-DDEMO_WIDTH=$(word 1,$(subst x, ,$(MEGA_SIZE)))u -DDEMO_HEIGHT=$(word 2,$(subst x, ,$(MEGA_SIZE)))u)
+mega_sampling = $(if $(MEGA_SAMPLING),-DDEMO_SAMPLING=FXRT_SAMPLING_$(shell echo $(MEGA_SAMPLING) | tr a-z A-Z))
+MEGA_NAME := demo-$(MEGA_SCENE)$(if $(MEGA_SIZE),-$(MEGA_SIZE))$(if $(MEGA_SAMPLING),-$(MEGA_SAMPLING))-$(MEGA_PROFILE)
+MEGA_ELF := $(B)/mega2560/$(MEGA_NAME).elf
+
+$(MEGA_ELF): ports/mega2560/demo.c $(MEGA_LIB_OBJS_$(MEGA_PROFILE)) ports/mega2560/mega2560.mk ports/mega2560/mega2560.x \
+		$(wildcard include/*.h src/*.h)
+	@mkdir -p $(@D)
+	$(MEGA_CC) $(WARNINGS) $(MEGA_FLAGS) $(MEGA_NUMBER_$(MEGA_PROFILE)) -DDEMO_SCENE=fxrt_builtin_$(MEGA_SCENE) \
+		$(mega_size) $(mega_sampling) -Iinclude ports/mega2560/demo.c $(MEGA_LIB_OBJS_$(MEGA_PROFILE)) \
+		-Wl,--gc-sections -Wl,-T,ports/mega2560/mega2560.x -o $@
+
+.PHONY: mega2560-demo mega2560-run
+mega2560-demo: $(MEGA_ELF)
+	@avr-size $<
+mega2560-run: $(MEGA_ELF)
+	scripts/mega2560_run.sh $< $(B)/mega2560/$(MEGA_NAME).ppm
