@@ -41,7 +41,7 @@ extern "C" {
                                     * (a leaf of boxes all alike may hold more) */
 #define FXRT_BVH_SAH_DEPTH 24      /* deeper nodes are split at the median */
 #define FXRT_BVH_MAX_DEPTH 56      /* FXRT_BVH_SAH_DEPTH + 32: the median halves */
-#define FXRT_BVH_MAX_PRIMITIVES (1u << 28) /* keeps the integer SAH costs within 63 bits */
+#define FXRT_BVH_MAX_PRIMITIVES ((uint32_t)1 << 28) /* keeps the integer SAH costs within 63 bits */
 
 /* A node: a box and either two children (count == 0: nodes index and index + 1)
  * or `count` references from refs[index]. */

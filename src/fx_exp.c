@@ -53,11 +53,11 @@ static fx_real exp2_neg(int64_t w)
     k = (int32_t)(w >> 32); /* floor */
     mantissa = exp2_neg_fraction((uint32_t)((uint64_t)w & 0xFFFFFFFFu));
     /* result = mantissa * 2^(16 - 31 - k), mantissa in (2^30, 2^31] */
-    shift = 15 + k; /* in [-1, 32] */
+    shift = 15 + (int)k; /* in [-1, 32] */
     if (shift == 32)
         return (fx_real)(mantissa >> 31); /* 1/2 ulp or less: a tie rounds up */
     if (shift > 0)
-        return (fx_real)((mantissa + (1u << (shift - 1))) >> shift);
+        return (fx_real)((mantissa + ((uint32_t)1 << (shift - 1))) >> shift);
     if (shift == 0)
         return mantissa > (uint32_t)INT32_MAX ? FX_MAX : (fx_real)mantissa;
     return mantissa > (uint32_t)INT32_MAX / 2 ? FX_MAX : (fx_real)(mantissa << 1);
@@ -67,9 +67,9 @@ fx_real fx_exp(fx_real x)
 {
     /* e^x is 0 in Q16.16 below x = -11.78 and beyond range above x = 10.40; the
      * clamps leave the edges to exp2_neg. */
-    if (x < -(12 << 16))
+    if (x < -(INT32_C(12) << 16))
         return 0;
-    if (x > (11 << 16))
+    if (x > (INT32_C(11) << 16))
         return FX_MAX;
     /* w = -x log2(e) in Q32.  For x <= 0 (results up to 1, what Lambert-Beer needs)
      * log2(e) in Q30 suffices: one 32x32 multiply.  Results above 1 carry up to 31

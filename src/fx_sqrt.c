@@ -55,11 +55,11 @@ uint32_t fx__rsqrt_q30(uint32_t m)
      * y (3 - t y^2) 2^-31 in Q30.  With y = g 2^16 each product is by g alone. */
     ty = mul_small_shr(g, m, 16);
     ty2 = mul_small_shr(g, ty, 14);
-    y = mul_small_shr(g, (3u << 30) - ty2, 15);
+    y = mul_small_shr(g, ((uint32_t)3 << 30) - ty2, 15);
     /* the same step at full width */
     ty = (uint32_t)(fx__mul_u64_hot(y, m) >> 32);
     ty2 = (uint32_t)(fx__mul_u64_hot(ty, y) >> 30);
-    return (uint32_t)(fx__mul_u64_hot(y, (3u << 30) - ty2) >> 31);
+    return (uint32_t)(fx__mul_u64_hot(y, ((uint32_t)3 << 30) - ty2) >> 31);
 }
 
 #if FXRT_DIVIDE_FREE

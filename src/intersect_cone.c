@@ -86,7 +86,7 @@ static int passes_wide_of_axis(const fxrt_cone *cone, const fxrt_cone_fit *fit, 
     fx_vec3 n = fx_vec3_cross(ray->direction, fit->axis);
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
     int64_t size = norm_bound(n); /* >= every |n_i| */
-    if (size > (1 << 17))
+    if (size > (INT32_C(1) << 17))
         return 0; /* not a unit direction: no shortcut */
     /* exact in 64 bits: |q_i| < 2^32, |n_i| <= 2^17 */
     int64_t qx = (int64_t)cone->base.x - ray->origin.x, qy = (int64_t)cone->base.y - ray->origin.y;
@@ -257,14 +257,15 @@ static int flare_setup(const fxrt_cone *cone, const fxrt_cone_fit *fit, const fx
         int32_t i;
         /* within FXRT_COORD_LIMIT radii and length are below 2^14 units and
          * differences of coordinates below 2^15; a unit direction */
-        if (f->length >= (1 << 30) || wider >= (1 << 30) || fxrt__bits_beyond_two(ray->direction) ||
+        if (f->length >= (INT32_C(1) << 30) || wider >= (INT32_C(1) << 30) || fxrt__bits_beyond_two(ray->direction) ||
             fxrt__bits_beyond_two(fit->axis))
             return 0;
         /* d and w of unit length to 2^-10 (fxrt_fit_cone's axis is to 2^-15,
          * the tracer's directions to 2^-12): the bounds above hold */
         f->e = fxrt__low_word(fit->axis);
         i = fxrt__low_word(ray->direction);
-        if (f->e > (1 << 22) || f->e < -(1 << 22) || i > (1 << 22) || i < -(1 << 22))
+        if (f->e > (INT32_C(1) << 22) || f->e < -(INT32_C(1) << 22) || i > (INT32_C(1) << 22) ||
+            i < -(INT32_C(1) << 22))
             return 0;
         o[0] = (int64_t)ray->origin.x - cone->base.x;
         o[1] = (int64_t)ray->origin.y - cone->base.y;
@@ -403,7 +404,7 @@ static FX__NOINLINE int hit_cone_quadratic(const fxrt_cone *cone, const fxrt_con
     if (fx_vec3_longer_than(q, fx_add(bound, bound)))
         return 0; /* the ray passes the bounding sphere by */
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
-    while ((bound >> shift) >= (64 << 16))
+    while ((bound >> shift) >= (INT32_C(64) << 16))
         shift++; /* now |q| < 128: the squares below stay within range */
 #endif
     dw = fx_vec3_dot(ray->direction, fit->axis);

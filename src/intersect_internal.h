@@ -49,7 +49,7 @@ FX_INLINE int fxrt__difference(fx_real a, fx_real b, fx_real *out)
  * bits together are.) */
 FX_INLINE uint32_t fxrt__bits_beyond_two(fx_vec3 v)
 {
-    return (((uint32_t)v.x + (1u << 17)) | ((uint32_t)v.y + (1u << 17)) | ((uint32_t)v.z + (1u << 17))) >> 18;
+    return (((uint32_t)v.x + ((uint32_t)1 << 17)) | ((uint32_t)v.y + ((uint32_t)1 << 17)) | ((uint32_t)v.z + ((uint32_t)1 << 17))) >> 18;
 }
 
 /* e = |d|^2 - 1 in Q32 (exact while |e| < 1/2): the low 32 bits of the

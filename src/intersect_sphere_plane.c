@@ -50,7 +50,7 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     l2 = fx__sqr_u64(l.x) + fx__sqr_u64(l.y) + fx__sqr_u64(l.z);
     bb = fx__sqr_u64(b);
     if (l2 > bb + r2 + (bb >> 13) + 4 * (uint64_t)fx__magnitude(b) + 0x10000u &&
-        fx__magnitude(e) <= (1u << 18))
+        fx__magnitude(e) <= ((uint32_t)1 << 18))
         return 0;
     /* A Q16.16 unit vector is unit only to ~1e-5, which 100 units away moves the
      * hit by ~60 ulps: divide by |d|^2 = 1 + e to first order, b/(1 + e) ~ b - b e

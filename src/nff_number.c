@@ -39,7 +39,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
                 m = MAGNITUDE_LIMIT;
             break;
         }
-        if (!fx__decimal_scaled(d, 16 + r->scale, &m, &exact) || m >= LIMIT) {
+        if (!fx__decimal_scaled(d, 16 + (int)r->scale, &m, &exact) || m >= LIMIT) {
             fxrt__nff_out_of_range(r, " is too large for the scale 2^");
             fxrt__nff_say_int(r, r->scale);
             fxrt__nff_say(r, " (");
@@ -56,7 +56,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
     case R_FOCUS: /* it only aims the lens rays: one beyond the range is the largest it holds */
         if (r->measuring)
             return;
-        fits = fx__decimal_scaled(d, 16 + r->scale, &m, &exact) && m <= (uint64_t)FOCUS_LARGEST << 16;
+        fits = fx__decimal_scaled(d, 16 + (int)r->scale, &m, &exact) && m <= (uint64_t)FOCUS_LARGEST << 16;
         if (!fits)
             m = (uint64_t)FOCUS_LARGEST << 16;
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED

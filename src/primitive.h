@@ -62,7 +62,7 @@ FX_INLINE int fxrt__hit_primitive(const fxrt_scene *scene, uint32_t kind, uint32
  * (kind + 1) << 28 | index; FXRT_NO_OCCLUDER for an index of 2^28 or more. */
 FX_INLINE fxrt_occluder fxrt__occluder(uint32_t kind, uint32_t index)
 {
-    return index < (1u << 28) ? (kind + 1u) << 28 | index : FXRT_NO_OCCLUDER;
+    return index < ((uint32_t)1 << 28) ? (kind + 1u) << 28 | index : FXRT_NO_OCCLUDER;
 }
 FX_INLINE uint32_t fxrt__occluder_kind(fxrt_occluder o) { return (o >> 28) - 1u; }
 FX_INLINE uint32_t fxrt__occluder_index(fxrt_occluder o) { return o & 0x0FFFFFFFu; }

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 the fxrt authors
+# Compiles the library (LIB_SRCS) and the built-in scenes (SCENE_SRCS) with
+# avr-gcc for the ATmega2560, where int and size_t have 16 bits, with the
+# project's warnings and -Werror, in the fixed build's full and tiny profiles:
+# a shift count past int's width, a constant or a comparison that depends on a
+# 32-bit int fails here.  Usage: check_int16.sh (from the repository's top).
+set -u
+cc=${AVR_CC:-avr-gcc}
+if ! command -v "$cc" > /dev/null; then
+    echo "check_int16: $cc not found (Debian: apt-get install gcc-avr avr-libc)" >&2
+    exit 1
+fi
+warnings=$(make -s print-WARNINGS)
+srcs="$(make -s print-LIB_SRCS) $(make -s print-SCENE_SRCS)"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+for profile in full tiny; do
+    for src in $srcs; do
+        obj="$tmp/$profile-$(basename "$src" .c).o"
+        # shellcheck disable=SC2086 # the warning list is several words
+        if ! "$cc" -mmcu=atmega2560 -Os $warnings -DFXRT_NUMBER=0 \
+            "-DFXRT_CONFIG_FILE=\"fxrt/profiles/$profile.h\"" \
+            -Iinclude -Isrc -c "$src" -o "$obj" 2> "$tmp/err"; then
+            echo "check_int16: $src ($profile profile) fails on AVR:" >&2
+            cat "$tmp/err" >&2
+            fail=1
+        fi
+    done
+done
+[ "$fail" = 0 ] || exit 1
+echo "check_int16: library and scenes compile for AVR (16-bit int) with -Werror, full and tiny profiles"
