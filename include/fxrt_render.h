@@ -31,7 +31,9 @@ extern "C" {
 
 /* The largest workspace fxrt_render_workspace_size gives for an image `width`
  * pixels wide (a constant expression for a constant width): the corner rows
- * only in a build that has a mode that needs them. */
+ * only in a build that has a mode that needs them.  With a 16-bit size_t it
+ * holds for widths whose workspace fits size_t only (about 2,400 pixels with
+ * the corner rows). */
 #define FXRT_RENDER_WORKSPACE(width)                                                               \
     (3u * (size_t)(width) + (FXRT_RENDER_WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache) +       \
      (size_t)FXRT_RENDER_CORNER_ROWS * 2u * ((size_t)(width) + 1u) * sizeof(fx_vec3))
@@ -84,7 +86,8 @@ typedef struct fxrt_row_output {
 } fxrt_row_output;
 
 /* Bytes of workspace fxrt_render needs for these options; 0 for a width it
- * refuses (0 or above FXRT_MAX_IMAGE_SIZE). */
+ * refuses (0 or above FXRT_MAX_IMAGE_SIZE, or, where size_t has 16 bits, a
+ * width whose workspace it cannot count). */
 size_t fxrt_render_workspace_size(const fxrt_render_options *options);
 
 /* Renders the rows asked for, top to bottom.  FXRT_ERR_ARGUMENT for bad options

@@ -302,8 +302,8 @@ void fxrt__nff_say_progress(reader *r)
         fxrt__nff_say(r, " of ");
         fxrt__nff_say_u64(r, r->vertex_total);
     } else if (r->group == G_LIGHT_COLOR) { /* l: its position, then its colour */
-        fxrt__nff_say_numbers_read(r, (uint64_t)group_size[G_LIGHT] + r->have,
-                                   (uint64_t)group_size[G_LIGHT] + group_size[G_LIGHT_COLOR]);
+        fxrt__nff_say_numbers_read(r, (uint64_t)(group_size[G_LIGHT] + r->have),
+                                   (uint64_t)(group_size[G_LIGHT] + group_size[G_LIGHT_COLOR]));
     } else {
         fxrt__nff_say_numbers_read(r, r->have, group_size[r->group]);
     }

@@ -48,8 +48,13 @@ void fxrt_encode_rgb(fx_vec3 color, int srgb, uint8_t rgb[3])
 FXRT__STATIC_ASSERT(sizeof(fxrt_shadow_cache) % FXRT_RENDER_WORKSPACE_ALIGN == 0, cache_keeps_the_alignment);
 
 /* At FXRT_MAX_IMAGE_SIZE the largest workspace (double build: 24-byte vectors)
- * is about 0.84 MB, so the sizes below cannot wrap even in a 32-bit size_t. */
+ * is about 0.84 MB, so the sizes below cannot wrap in 32 bits.  A 16-bit size_t
+ * (AVR) holds the workspace of narrower images only (about 2,400 pixels with
+ * the corner rows): there fxrt_render_workspace_size adds up in 32 bits and
+ * gives 0 for a workspace beyond SIZE_MAX, which fxrt_render refuses. */
+#if SIZE_MAX >= UINT32_MAX
 FXRT__STATIC_ASSERT(FXRT_RENDER_WORKSPACE(FXRT_MAX_IMAGE_SIZE) < 0x7FFFFFFFu, workspace_size_fits_32_bits);
+#endif
 
 /* Whether these options sample the corners of pixels (corner and adaptive
  * sampling), which the rows of corners serve; 0 for a mode the build leaves out
@@ -62,13 +67,17 @@ FXRT__STATIC_ASSERT(FXRT_RENDER_WORKSPACE(FXRT_MAX_IMAGE_SIZE) < 0x7FFFFFFFu, wo
 
 size_t fxrt_render_workspace_size(const fxrt_render_options *o)
 {
-    size_t size;
+    uint32_t size; /* below 2^31 (above), whatever the width of size_t */
     if (o->width == 0 || o->width > FXRT_MAX_IMAGE_SIZE)
         return 0; /* fxrt_render refuses it; and 3 x width could wrap a 32-bit size_t */
-    size = 3u * (size_t)o->width + (FXRT_RENDER_WORKSPACE_ALIGN - 1u) + sizeof(fxrt_shadow_cache);
+    size = 3u * o->width + (FXRT_RENDER_WORKSPACE_ALIGN - 1u) + (uint32_t)sizeof(fxrt_shadow_cache);
     if (USES_CORNERS(o))
-        size += 2u * ((size_t)o->width + 1u) * sizeof(fx_vec3);
-    return size;
+        size += 2u * (o->width + 1u) * (uint32_t)sizeof(fx_vec3);
+#if SIZE_MAX < UINT32_MAX
+    if (size > SIZE_MAX)
+        return 0; /* fxrt_render refuses it */
+#endif
+    return (size_t)size;
 }
 
 typedef struct render_state {
@@ -262,6 +271,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     uint8_t *rgb = (uint8_t *)workspace, *aligned;
     fx_vec3 *above = 0, *below = 0;
     uint32_t x, y, end;
+    size_t needed;
     fxrt_status status;
 
     if (!scene || !output || !output->sink || !workspace || !options_valid(options))
@@ -273,7 +283,8 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
         return FXRT_ERR_ARGUMENT;
     /* the one array of the caller's: its size, checked before anything is
      * written, bounds every write below (the row, the cache, the corners) */
-    if (workspace_size < fxrt_render_workspace_size(options))
+    needed = fxrt_render_workspace_size(options);
+    if (workspace_size < needed || (SIZE_MAX < UINT32_MAX && needed == 0)) /* 0: beyond a 16-bit size_t */
         return FXRT_ERR_CAPACITY;
     status = state_setup(&s, scene, options, stats, 0);
     if (status != FXRT_OK)
