@@ -38,6 +38,8 @@ test)
     need picolibc-riscv64-unknown-elf 'test -d /usr/lib/picolibc/riscv64-unknown-elf'
     need qemu-system-arm    'command -v qemu-system-arm'
     need qemu-system-misc   'command -v qemu-system-riscv32'
+    need gcc-avr            'command -v avr-gcc'
+    need avr-libc           'test -f /usr/lib/avr/include/stdint.h'
     ;;
 *)
     echo "usage: install_deps.sh [test|bench]" >&2

@@ -219,6 +219,10 @@ target_lane() {
     check "check: the tiny profile's render path within its FXRT_STACK_BUDGET (2,048 bytes)" \
         scripts/stack_report.sh --check --profile tiny
 
+    echo "== 16-bit int (AVR)"
+    check "check: library and scenes compile for the ATmega2560 (16-bit int and size_t), full and tiny profiles (-Werror)" \
+        scripts/check_int16.sh
+
     echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
     check "build: fuzz targets (clang, libFuzzer, ASan, UBSan)" make --no-print-directory -j"$jobs" fuzz-binaries
     check "fuzz: NFF reader, buffer and chunked source agree (200,000 runs)" scripts/fuzz.sh --check 200000 nff
