@@ -47,8 +47,13 @@
 #ifndef DEMO_FITS
 #define DEMO_FITS 1
 #endif
+/* The workspace holds rows of this width: the image's when it is given. */
 #ifndef DEMO_MAX_WIDTH
+#if defined(DEMO_WIDTH)
+#define DEMO_MAX_WIDTH DEMO_WIDTH
+#else
 #define DEMO_MAX_WIDTH 64
+#endif
 #endif
 
 static uint8_t workspace[FXRT_RENDER_WORKSPACE(DEMO_MAX_WIDTH)];

@@ -7,8 +7,6 @@
 #   make mega2560-run  (the same, and runs it: build/mega2560/OUT.ppm, .log)
 MEGA_CC := avr-gcc
 MEGA_FLAGS := -mmcu=atmega2560 -Os -ffunction-sections -fdata-sections
-# The library for a 16-bit int: its int-width warnings are not errors here yet.
-MEGA_LIB_WARNINGS := $(WARNINGS) -Wno-error
 MEGA_SCENE ?= card
 MEGA_SIZE ?=
 MEGA_PROFILE ?= full
@@ -19,7 +17,7 @@ MEGA_NUMBER_tiny := $(NUMBER_tiny)
 define MEGA_LIB
 $(B)/mega2560/lib-$(1)/%.o: %.c
 	@mkdir -p $$(@D)
-	$(MEGA_CC) $(MEGA_LIB_WARNINGS) $(MEGA_FLAGS) $(MEGA_NUMBER_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
+	$(MEGA_CC) $(WARNINGS) $(MEGA_FLAGS) $(MEGA_NUMBER_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
 MEGA_LIB_OBJS_$(1) := $(patsubst %.c,$(B)/mega2560/lib-$(1)/%.o,$(LIB_SRCS) $(SCENE_SRCS))
 endef
 $(foreach p,full tiny,$(eval $(call MEGA_LIB,$(p))))
