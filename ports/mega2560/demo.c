@@ -18,10 +18,10 @@
  * sleeps with interrupts off, and the runner stops QEMU.
  *
  * With -DDEMO_COUNTER=1 it counts the render's clock cycles on Timer1 (16
- * bits, the clock / 64: one tick each 64 cycles), for simavr or the board
+ * bits, the clock / 256: one tick each 256 cycles), for simavr or the board
  * itself: each reading is within one tick, and the count adds two readings a
  * row; overflows are caught from the TOV1 flag at each reading (one each
- * 4.2 million cycles: a row must take fewer).  Not under qemu-system-avr 7.2:
+ * 16.7 million cycles: a row must take fewer).  Not under qemu-system-avr 7.2:
  * with -icount (needed for a count of instructions) a read of a timer register
  * stops it ("Bad icount read"), and without it the timers follow the host's
  * clock. */
@@ -41,7 +41,7 @@
 #ifndef DEMO_COUNTER
 #define DEMO_COUNTER 0
 #endif
-#define DEMO_TICK_CYCLES 64u
+#define DEMO_TICK_CYCLES 256u
 /* Room for the scene's polygon, patch and cone fits (card, whitted and tiny
  * have none). */
 #ifndef DEMO_FITS
@@ -101,7 +101,7 @@ static void counter_start(void)
     TCNT1 = 0;
     TIFR1 = (uint8_t)(1u << TOV1);
     counter_high = 0;
-    TCCR1B = (uint8_t)((1u << CS11) | (1u << CS10)); /* normal mode, clock / 64 */
+    TCCR1B = (uint8_t)(1u << CS12); /* normal mode, clock / 256 */
 }
 
 static uint32_t counter_read(void)

@@ -4,13 +4,17 @@
 # Not a board of ports.mk (no picolibc, no semihosting): avr-gcc and avr-libc,
 # the PPM over USART0, run by scripts/mega2560_run.sh under qemu-system-avr.
 #   make mega2560-demo MEGA_SCENE=card [MEGA_SIZE=32x32] [MEGA_PROFILE=tiny]
-#   make mega2560-run  (the same, and runs it: build/mega2560/OUT.ppm, .log)
+#   make mega2560-run  (the same, and runs it under QEMU: build/mega2560/NAME.ppm)
+#   make mega2560-cycles  (the same with MEGA_COUNTER=1 under simavr: the render's
+#   clock cycles from Timer1; avr-libc's own linker script, as simavr loads only
+#   .text and .data and has no trouble with ELPM)
 MEGA_CC := avr-gcc
 MEGA_FLAGS := -mmcu=atmega2560 -Os -ffunction-sections -fdata-sections
 MEGA_SCENE ?= card
 MEGA_SIZE ?=
 MEGA_PROFILE ?= full
 MEGA_SAMPLING ?=
+MEGA_COUNTER ?= 0
 MEGA_NUMBER_full := $(NUMBER_fixed)
 MEGA_NUMBER_tiny := $(NUMBER_tiny)
 
@@ -25,7 +29,8 @@ $(foreach p,full tiny,$(eval $(call MEGA_LIB,$(p))))
 # One program a scene, size, sampling and profile: the Mega has no command line.
 mega_size = $(if $(MEGA_SIZE),-DDEMO_WIDTH=$(word 1,$(subst x, ,$(MEGA_SIZE)))u -DDEMO_HEIGHT=$(word 2,$(subst x, ,$(MEGA_SIZE)))u)
 mega_sampling = $(if $(MEGA_SAMPLING),-DDEMO_SAMPLING=FXRT_SAMPLING_$(shell echo $(MEGA_SAMPLING) | tr a-z A-Z))
-MEGA_NAME := demo-$(MEGA_SCENE)$(if $(MEGA_SIZE),-$(MEGA_SIZE))$(if $(MEGA_SAMPLING),-$(MEGA_SAMPLING))-$(MEGA_PROFILE)
+MEGA_NAME := demo-$(MEGA_SCENE)$(if $(MEGA_SIZE),-$(MEGA_SIZE))$(if $(MEGA_SAMPLING),-$(MEGA_SAMPLING))-$(MEGA_PROFILE)$(if $(filter 1,$(MEGA_COUNTER)),-count)
+MEGA_LDSCRIPT := $(if $(filter 1,$(MEGA_COUNTER)),,-Wl,-T,ports/mega2560/mega2560.x)
 MEGA_ELF := $(B)/mega2560/$(MEGA_NAME).elf
 
 $(MEGA_ELF): ports/mega2560/demo.c $(MEGA_LIB_OBJS_$(MEGA_PROFILE)) ports/mega2560/mega2560.mk ports/mega2560/mega2560.x \
@@ -33,10 +38,14 @@ $(MEGA_ELF): ports/mega2560/demo.c $(MEGA_LIB_OBJS_$(MEGA_PROFILE)) ports/mega25
 	@mkdir -p $(@D)
 	$(MEGA_CC) $(WARNINGS) $(MEGA_FLAGS) $(MEGA_NUMBER_$(MEGA_PROFILE)) -DDEMO_SCENE=fxrt_builtin_$(MEGA_SCENE) \
 		$(mega_size) $(mega_sampling) -Iinclude ports/mega2560/demo.c $(MEGA_LIB_OBJS_$(MEGA_PROFILE)) \
-		-Wl,--gc-sections -Wl,-T,ports/mega2560/mega2560.x -o $@
+		-DDEMO_COUNTER=$(MEGA_COUNTER) -Wl,--gc-sections $(MEGA_LDSCRIPT) -o $@
 
-.PHONY: mega2560-demo mega2560-run
+.PHONY: mega2560-demo mega2560-run mega2560-cycles
 mega2560-demo: $(MEGA_ELF)
 	@avr-size $<
 mega2560-run: $(MEGA_ELF)
 	scripts/mega2560_run.sh $< $(B)/mega2560/$(MEGA_NAME).ppm
+mega2560-cycles:
+	$(MAKE) --no-print-directory -s mega2560-demo MEGA_COUNTER=1
+	timeout 300 simavr -m atmega2560 -f 16000000 $(B)/mega2560/$(MEGA_NAME:-count=)-count.elf 2>&1 \
+		| sed 's/\x1b\[[0-9;]*m//g' | grep -a -e '^cycles' -e '^stack_bytes' -e '^fxrt-board'
