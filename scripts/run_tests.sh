@@ -246,6 +246,9 @@ target_lane() {
         FXRT_SPD_DIR=$empty scripts/board_test.sh --cases | grep -q "^balls_2 " || exit 1
         FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
 
+    echo "== the Arduino Mega 2560 (qemu-system-avr, 8-bit AVR): the same bits as the desktop"
+    check "board: mega2560 renders card, whitted and tiny as the desktop does" scripts/mega2560_test.sh
+
     echo "== feature switches"
     check "check: each feature switch at 0 refuses its scenes (scene check, NFF line:column) and renders the rest as the full build" \
         scripts/check_features.sh
