@@ -38,18 +38,11 @@ cases+=("whitted 80x60 center 50,27")
 # has more rays than the demo's 16 records hold, e.g. 73 for 24,18 at 48x36.)
 
 first_difference() { # a b: "pixel (x, y)" of the first differing byte of two PPMs
-    python3 - "$1" "$2" <<'PY'
+    PYTHONPATH=scripts python3 - "$1" "$2" <<'PY'
 import sys
+from ppm_header import header
 a, b = (open(p, 'rb').read() for p in sys.argv[1:3])
-def header(d):  # P6, width, height, maxval, one whitespace
-    fields, i = [], 0
-    while len(fields) < 4:
-        while d[i:i+1].isspace(): i += 1
-        j = i
-        while not d[j:j+1].isspace(): j += 1
-        fields.append(d[i:j]); i = j
-    return int(fields[1]), i + 1
-w, start = header(a)
+w, _, start = header(a)
 n = next((k for k in range(min(len(a), len(b))) if a[k] != b[k]), min(len(a), len(b)))
 if n < start: print("the headers differ"); sys.exit()
 p = (n - start) // 3

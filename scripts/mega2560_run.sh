@@ -29,19 +29,15 @@ done
 kill "$qemu"
 wait "$qemu" 2>/dev/null
 # The PPM's length is in its header; the lines follow it.
-python3 - "$serial" "$ppm" "$marker" <<'PY'
+PYTHONPATH="$(dirname "$0")" python3 - "$serial" "$ppm" "$marker" <<'PY'
 import sys
+from ppm_header import header
 data, out, marker = open(sys.argv[1], 'rb').read(), sys.argv[2], sys.argv[3].encode()
 end = len(data) - len(marker) - 1
 if data.startswith(b'fxrt-board: '):  # failed before the file
     sys.stdout.write(data[:end].decode(errors='replace')); sys.exit(1)
-fields, i = [], 0
-while len(fields) < 4:
-    while data[i:i+1].isspace(): i += 1
-    j = i
-    while not data[j:j+1].isspace(): j += 1
-    fields.append(data[i:j]); i = j
-length = i + 1 + int(fields[1]) * int(fields[2]) * 3
+width, height, start = header(data)
+length = start + width * height * 3
 open(out, 'wb').write(data[:length])
 text = data[length:end].decode(errors='replace')
 sys.stdout.write(text)
