@@ -88,12 +88,19 @@ PY
         grep -qwF "$names" $(cat "$tmp/deps.$(basename "$f")") && echo "$f"
     done
 }
-for option in FXRT_STATS=0 FXRT_RAY_TREE=0 FXRT_DISPERSION=0 FXRT_SPHERES=0 FXRT_PLANES=0 \
-    FXRT_POLYGONS=0 FXRT_PATCHES=0 FXRT_CONES=0 FXRT_BVH=0 FXRT_PATTERNS=0 FXRT_BEER_LAMBERT=0 FXRT_AREA_LIGHTS=0 \
+# Every 0/1 option (the ones fxrt_options.h validates as 0 or 1: the feature
+# switches and the CPU's choices) at the value it does not have on this host,
+# read from the header itself so that a new switch is built too; then the masks
+# with one bit and the ends of the numeric ranges.
+flips=()
+for name in $(grep -oE '^#if FXRT_[A-Z0-9_]+ != 0 && FXRT_[A-Z0-9_]+ != 1' include/fxrt_options.h | awk '{print $2}'); do
+    value=$(printf '#include "fxrt_options.h"\n%s\n' "$name" | $cc -E -P -Iinclude - | tail -n 1)
+    flips+=("$name=$((1 - value))")
+done
+for option in "${flips[@]}" \
     FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_PINHOLE FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_CYLINDER \
     FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_CENTER FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_ADAPTIVE \
-    FXRT_GLOSS=0 FXRT_LENS=0 FXRT_EXACT_FRESNEL=0 FXRT_SCHLICK_FRESNEL=0 FXRT_NFF_DIRECTIVES=0 FXRT_TEXT=0 \
-    FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_FORCE_INLINE=0 FXRT_NFF_CHUNK=1; do
+    FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_NFF_CHUNK=1; do
     bad=0 n=0
     for f in $(affected "${option%%=*}"); do
         n=$((n + 1))
