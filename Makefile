@@ -237,7 +237,9 @@ bench-kernels: board-programs
 
 # Instructions per pixel, fixed against float, size, stack, RAM: docs/BOARDS.md's table.
 bench-boards: boards cross-objects
+	@scripts/install_deps.sh boards
 	@BOARD_NFF_SCENE=$(BOARD_NFF_SCENE) scripts/bench_boards.sh $(BOARDS)
+	@scripts/bench_mega2560.sh
 
 # The NFF reader's speed on the desktop (fixed build), on the SPD files.
 $(B)/nff-speed: bench/nff_speed.c $(LIB_fixed)

@@ -268,7 +268,11 @@ FX_INLINE fx_real fx_recip(fx_real a) { return fx_div(FX_ONE, a); }
 FX_INLINE fx_real fx_sqrt(fx_real a) { return a > 0 ? FX__M(sqrt)(a) : 0; }
 FX_INLINE fx_real fx_rsqrt(fx_real a) { return a > 0 ? FX_ONE / FX__M(sqrt)(a) : FX_MAX; }
 FX_INLINE fx_real fx_exp(fx_real x) { return FX__M(exp)(x); }
+#if defined(__AVR__) /* avr-libc has no log2 (C99): log2 x = ln x / ln 2 */
+FX_INLINE fx_real fx_log2(fx_real x) { return x > 0 ? (fx_real)FX__M(log)(x) * (fx_real)1.4426950408889634 : FX_MIN; }
+#else
 FX_INLINE fx_real fx_log2(fx_real x) { return x > 0 ? FX__M(log2)(x) : FX_MIN; }
+#endif
 FX_INLINE fx_real fx_pow(fx_real x, fx_real p)
 {
     if (p == 0)

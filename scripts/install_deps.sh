@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 the fxrt authors
-# Installs what `make test` (or, with the argument bench, `make bench`) needs and
+# Installs what `make test` (with the argument bench, `make bench`; with boards,
+# the Mega 2560 part of `make bench-boards`) needs and
 # this machine lacks, from Debian's packages.  Prints what it installs; needs
 # root (CI runs as root).  Does nothing when all is present.
-# Usage: install_deps.sh [test|bench]
+# Usage: install_deps.sh [test|bench|boards]
 set -eu
 
 list=${1:-test}
@@ -17,6 +18,11 @@ bench) # scripts/bench.py, GNU time for the peak memory, and POV-Ray to compare 
     need python3 'command -v python3'
     need time    'env time --version 2>&1 | grep -q GNU'
     need povray  'command -v povray'
+    ;;
+boards) # make bench-boards: the Mega 2560's cycles under simavr
+    need gcc-avr  'command -v avr-gcc'
+    need avr-libc 'test -f /usr/lib/avr/include/stdint.h'
+    need simavr   'command -v simavr'
     ;;
 test)
     need make          'command -v make'
@@ -46,7 +52,7 @@ test)
     need avr-libc           'test -f /usr/lib/avr/include/stdint.h'
     ;;
 *)
-    echo "usage: install_deps.sh [test|bench]" >&2
+    echo "usage: install_deps.sh [test|bench|boards]" >&2
     exit 2
     ;;
 esac

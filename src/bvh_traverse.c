@@ -227,6 +227,12 @@ FX_INLINE fx_real next_up(fx_real t)
 {
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
     return t < FX_MAX ? t + 1 : t;
+#elif defined(__AVR__) /* avr-libc has no nextafter (C99); its float is IEEE binary32 */
+    int e;
+    if (!(t > 0 && t < FX_MAX)) /* distances are positive: a bound that is only safe */
+        return t + (fx_real)FLT_MIN;
+    (void)FX__M(frexp)(t, &e); /* t = m 2^e, 1/2 <= m < 1: one ulp is 2^(e - 24) */
+    return t + (fx_real)FX__M(ldexp)(1, e - 24);
 #else
     return FX__M(nextafter)(t, FX_MAX);
 #endif

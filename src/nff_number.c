@@ -49,7 +49,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
         }
         s->rounded = (uint8_t)!exact;
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
-        s->value = to_real(d, r->scale);
+        s->value = to_real(d, (int)r->scale);
 #endif
         break;
 #if FXRT_NFF_DIRECTIVES && FXRT_LENS /* (the role of #fxrt lens's focus only) */
@@ -60,7 +60,7 @@ void fxrt__nff_convert(reader *r, slot *s, uint8_t role)
         if (!fits)
             m = (uint64_t)FOCUS_LARGEST << 16;
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED
-        s->value = fits ? to_real(d, r->scale) : (fx_real)(d->negative ? -FOCUS_LARGEST : FOCUS_LARGEST);
+        s->value = fits ? to_real(d, (int)r->scale) : (fx_real)(d->negative ? -FOCUS_LARGEST : FOCUS_LARGEST);
 #endif
         break;
 #endif

@@ -3,7 +3,9 @@
 # Arduino Mega 2560: ATmega2560, 8-bit AVR, 256 KB flash, 8 KB RAM, 16 MHz.
 # Not a board of ports.mk (no picolibc, no semihosting): avr-gcc and avr-libc,
 # the PPM over USART0, run by scripts/mega2560_run.sh under qemu-system-avr.
-#   make mega2560-demo MEGA_SCENE=card [MEGA_SIZE=32x32] [MEGA_PROFILE=tiny]
+#   make mega2560-demo MEGA_SCENE=card [MEGA_SIZE=32x32] [MEGA_PROFILE=tiny|float]
+#   (MEGA_PROFILE: the library full (default) or in the tiny profile, fixed, or
+#   full in the float build: avr-libc's soft float, for make bench-boards)
 #   make mega2560-run  (the same, and runs it under QEMU: build/mega2560/NAME.ppm)
 #   make mega2560-cycles  (the same with MEGA_COUNTER=1 under simavr: the render's
 #   clock cycles from Timer1; avr-libc's own linker script, as simavr loads only
@@ -17,6 +19,7 @@ MEGA_SAMPLING ?=
 MEGA_COUNTER ?= 0
 MEGA_NUMBER_full := $(NUMBER_fixed)
 MEGA_NUMBER_tiny := $(NUMBER_tiny)
+MEGA_NUMBER_float := $(NUMBER_float)
 
 define MEGA_LIB
 $(B)/mega2560/lib-$(1)/%.o: %.c
@@ -24,7 +27,7 @@ $(B)/mega2560/lib-$(1)/%.o: %.c
 	$(MEGA_CC) $(WARNINGS) $(MEGA_FLAGS) $(MEGA_NUMBER_$(1)) $(DEPFLAGS) -Iinclude -Isrc -c $$< -o $$@
 MEGA_LIB_OBJS_$(1) := $(patsubst %.c,$(B)/mega2560/lib-$(1)/%.o,$(LIB_SRCS) $(SCENE_SRCS))
 endef
-$(foreach p,full tiny,$(eval $(call MEGA_LIB,$(p))))
+$(foreach p,full tiny float,$(eval $(call MEGA_LIB,$(p))))
 
 # One program a scene, size, sampling and profile: the Mega has no command line.
 mega_size = $(if $(MEGA_SIZE),-DDEMO_WIDTH=$(word 1,$(subst x, ,$(MEGA_SIZE)))u -DDEMO_HEIGHT=$(word 2,$(subst x, ,$(MEGA_SIZE)))u)
