@@ -31,6 +31,9 @@
 #   make amalgamation    the library as one C file and its header, dist/fxrt.c and
 #                        dist/fxrt.h, and the built-in scenes as dist/fxrt_scenes.c
 #                        with dist/fxrt_builtin.h (scripts/amalgamate.py)
+#   make arduino         the Arduino library in build/arduino/fxrt/ and its zip
+#                        build/arduino/fxrt-VERSION.zip (scripts/arduino_library.sh,
+#                        docs/ARDUINO.md)
 #   make cross           the library for Cortex-M0, M3, M4F and RV32, -Werror, and
 #                        the check that the M0's fixed build has no float or heap
 #   make cross-objects   the library's objects for those CPUs, without the check
@@ -82,7 +85,7 @@ HOST_OPT := -O2
 SPD_DIR := $(or $(FXRT_SPD_DIR),../shared/spd)
 DEPFLAGS = -MMD -MP
 
-.PHONY: tiny amalgamation check print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
+.PHONY: tiny amalgamation arduino check print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -155,6 +158,11 @@ include mk/lib.mk
 # keeps its date.  dist/ is build output, as build/ is.
 amalgamation:
 	scripts/amalgamate.py --out dist --lib-srcs "$(LIB_SRCS)" --scene-srcs "$(SCENE_SRCS)"
+
+# ---- the Arduino library: the sources in the Arduino layout ---------------------
+
+arduino:
+	@LIB_SRCS="$(LIB_SRCS)" SCENE_SRCS="$(SCENE_SRCS)" scripts/arduino_library.sh $(B)/arduino
 
 # ---- cross objects: every CPU in the fixed and the float build --------------
 

@@ -5,14 +5,21 @@
 # what it wrote on USART0: the PPM file into OUT.ppm, the lines after it (the
 # counts, without the end marker) on stdout.  QEMU never exits by itself (the
 # demo sleeps when done): this waits for the marker line, then stops it.
-# Usage: mega2560_run.sh DEMO.elf OUT.ppm [SECONDS]   (default 120)
+# Usage: mega2560_run.sh [--no-icount] DEMO.elf OUT.ppm [SECONDS]   (default 120)
+# --no-icount runs QEMU without -icount shift=0, for an Arduino sketch's image
+# (scripts/check_arduino.sh): Arduino's init() sets Timer1's clock, which
+# qemu-system-avr 7.2 cannot do under -icount ("Bad icount read"); without it
+# the timers follow the host's clock, and neither the sketch nor the PPM's
+# bytes depend on them.
 # Exit 0 when the demo ended without a message, 1 otherwise (it prints why).
 set -u
+icount=(-icount shift=0)
+[ "${1:-}" = --no-icount ] && { icount=(); shift; }
 elf=$1 ppm=$2 limit=${3:-120}
 marker='fxrt-board: end'
 serial=$(mktemp)
 trap 'rm -f "$serial"' EXIT
-qemu-system-avr -M mega2560 -nographic -monitor none -icount shift=0 -bios "$elf" \
+qemu-system-avr -M mega2560 -nographic -monitor none "${icount[@]}" -bios "$elf" \
     -serial "file:$serial" </dev/null >/dev/null 2>&1 &
 qemu=$!
 deadline=$((SECONDS + limit))
