@@ -44,6 +44,9 @@ test)
     # the 16-bit int check for the ATmega2560 (scripts/check_int16.sh)
     need gcc-avr            'command -v avr-gcc'
     need avr-libc           'test -f /usr/lib/avr/include/stdint.h'
+    # the Arduino library's sketch for the Mega 2560 (scripts/check_arduino.sh)
+    need arduino-builder    'command -v arduino-builder'
+    need arduino-core-avr   'test -f /usr/share/arduino/hardware/arduino/avr/platform.txt'
     ;;
 *)
     echo "usage: install_deps.sh [test|bench]" >&2

@@ -248,6 +248,10 @@ target_lane() {
 
     echo "== the Arduino Mega 2560 (qemu-system-avr, 8-bit AVR): the same bits as the desktop"
     check "board: mega2560 renders card, whitted and tiny as the desktop does" scripts/mega2560_test.sh
+    check "arduino: make arduino; arduino-builder builds the sketch card (tiny profile, no millis/micros/delay); under QEMU it sends build/fxrt's bytes" \
+        scripts/check_arduino.sh run
+    check "arduino: the sketch card builds with the full profile (FXRT_ARDUINO_TINY=0 as a build property)" \
+        scripts/check_arduino.sh full
 
     echo "== feature switches"
     check "check: each feature switch at 0 refuses its scenes (scene check, NFF line:column) and renders the rest as the full build" \
