@@ -5,16 +5,25 @@
 # what it wrote on USART0: the PPM file into OUT.ppm, the lines after it (the
 # counts, without the end marker) on stdout.  QEMU never exits by itself (the
 # demo sleeps when done): this waits for the marker line, then stops it.
-# Usage: mega2560_run.sh [--no-icount] DEMO.elf OUT.ppm [SECONDS]   (default 120)
+# Usage: mega2560_run.sh [--no-icount] [--text] DEMO.elf OUT.ppm [SECONDS]   (default 120)
 # --no-icount runs QEMU without -icount shift=0, for an Arduino sketch's image
 # (scripts/check_arduino.sh): Arduino's init() sets Timer1's clock, which
 # qemu-system-avr 7.2 cannot do under -icount ("Bad icount read"); without it
 # the timers follow the host's clock, and neither the sketch nor the PPM's
-# bytes depend on them.
+# bytes depend on them.  --text: the program writes text, not a PPM file
+# (the Arduino library's sketch hello_sphere): all before the marker line goes
+# into OUT.
 # Exit 0 when the demo ended without a message, 1 otherwise (it prints why).
 set -u
-icount=(-icount shift=0)
-[ "${1:-}" = --no-icount ] && { icount=(); shift; }
+icount=(-icount shift=0) text=0
+while [ $# -gt 0 ]; do
+    case $1 in
+    --no-icount) icount=() ;;
+    --text) text=1 ;;
+    *) break ;;
+    esac
+    shift
+done
 elf=$1 ppm=$2 limit=${3:-120}
 marker='fxrt-board: end'
 serial=$(mktemp)
@@ -36,11 +45,14 @@ done
 kill "$qemu"
 wait "$qemu" 2>/dev/null
 # The PPM's length is in its header; the lines follow it.
-PYTHONPATH="$(dirname "$0")" python3 - "$serial" "$ppm" "$marker" <<'PY'
+PYTHONPATH="$(dirname "$0")" python3 - "$serial" "$ppm" "$marker" "$text" <<'PY'
 import sys
 from ppm_header import header
 data, out, marker = open(sys.argv[1], 'rb').read(), sys.argv[2], sys.argv[3].encode()
 end = len(data) - len(marker) - 1
+if sys.argv[4] == '1':  # text: all of it, and any message in it
+    open(out, 'wb').write(data[:end])
+    sys.exit(1 if b'fxrt-board: ' in data[:end] else 0)
 if data.startswith(b'fxrt-board: '):  # failed before the file
     sys.stdout.write(data[:end].decode(errors='replace')); sys.exit(1)
 width, height, start = header(data)

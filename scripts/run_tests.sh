@@ -252,6 +252,8 @@ target_lane() {
         scripts/check_arduino.sh run
     check "arduino: the sketch card builds with the full profile (FXRT_ARDUINO_TINY=0 as a build property)" \
         scripts/check_arduino.sh full
+    check "arduino: the sketch hello_sphere (a scene of its own) builds and under QEMU sends its 30 rows" \
+        scripts/check_arduino.sh hello
 
     echo "== feature switches"
     check "check: each feature switch at 0 refuses its scenes (scene check, NFF line:column) and renders the rest as the full build" \
