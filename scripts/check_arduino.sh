@@ -19,7 +19,7 @@
 # Usage: check_arduino.sh [run|full|hello]...   (default all)
 # Exit 0 when every part passes, 1 otherwise (each failure says why).
 set -u
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 1
 parts=("$@")
 [ ${#parts[@]} -gt 0 ] || parts=(run full hello)
 for tool in arduino-builder avr-gcc avr-nm avr-objdump qemu-system-avr; do
