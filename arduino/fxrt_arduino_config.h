@@ -17,11 +17,12 @@
 #ifndef FXRT_ARDUINO_CONFIG_H
 #define FXRT_ARDUINO_CONFIG_H
 
-/* The profile: 1 for the tiny one (include/fxrt/profiles/tiny.h: spheres,
- * planes, the checker pattern, point lights, mirrors and glass, the pin-hole
- * camera, centre sampling, a ray tree 4 deep; about 40 KB of AVR code), 0 for
- * the full one (every part: about 240 KB of AVR code, for the Mega 2560 or a
- * 32-bit board).  The example sketches render with either. */
+/* The profile: 1 for the tiny one (fxrt/profiles/tiny.h: spheres, planes,
+ * the checker pattern, point lights, mirrors and glass, the pin-hole camera,
+ * centre sampling, a ray tree 4 deep), 0 for the full one (every part).  The
+ * example sketch card takes 65 KB of flash with the tiny profile and 242 KB
+ * with the full one on the Mega 2560 (256 KB); the Uno's 32 KB fit neither.
+ * The example sketches render with either. */
 #ifndef FXRT_ARDUINO_TINY
 #define FXRT_ARDUINO_TINY 1
 #endif

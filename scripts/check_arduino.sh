@@ -10,9 +10,9 @@
 #   run    `card` (the library's own configuration: the tiny profile) under
 #          qemu-system-avr (scripts/mega2560_run.sh --no-icount) sends the
 #          bytes of `build/fxrt --builtin card -o F`
-#   full   `card` with the full profile (FXRT_ARDUINO_TINY=0, given as a build
-#          property, as arduino-cli's --build-property gives it) compiles and
-#          links; not run: its .data lies beyond 64 KB of flash, where
+#   full   `card` with the full profile, as a user chooses it (a copy of the
+#          library with FXRT_ARDUINO_TINY 0 in src/fxrt_arduino_config.h),
+#          compiles and links to the full profile's size; not run: its .data lies beyond 64 KB of flash, where
 #          qemu-system-avr 7.2 reads zeros
 #   hello  `hello_sphere` (a scene of its own, tiny profile) under
 #          qemu-system-avr sends its 30 rows of 40 pixels as text, no message
@@ -32,18 +32,17 @@ if ! make --no-print-directory -s arduino >"$tmp/make.log" 2>&1; then
 fi
 cp -R build/arduino/fxrt/examples/. "$tmp/"
 
-# Compiles the sketch into $tmp/build-NAME with the build properties given;
+# Compiles the sketch with the library in LIBRARIES into $tmp/build-NAME;
 # checks its calls, and with `run` where its .data's initial values lie.
 # Debian's arduino-core-avr 1.8.7 expects avr-gcc 7's <float.h>, which gives
 # C++11 DECIMAL_DIG (its WString.cpp uses it); Debian's gcc-avr 5.4 gives it
 # to C99 only: the build property hands C++ the compiler's own value.
 compile() {
-    local name=$1 sketch=$2 cpp_flags=$3 c_flags=$4 run=${5:-} size lma
+    local name=$1 sketch=$2 libraries=$3 run=${4:-} size lma
     mkdir -p "$tmp/build-$name"
     arduino-builder -compile -hardware /usr/share/arduino/hardware -hardware /usr/share/arduino-builder \
-        -tools /usr/bin -fqbn arduino:avr:mega:cpu=atmega2560 -libraries build/arduino \
-        -prefs="compiler.cpp.extra_flags=-DDECIMAL_DIG=__DECIMAL_DIG__ $cpp_flags" \
-        -prefs="compiler.c.extra_flags=$c_flags" \
+        -tools /usr/bin -fqbn arduino:avr:mega:cpu=atmega2560 -libraries "$libraries" \
+        -prefs="compiler.cpp.extra_flags=-DDECIMAL_DIG=__DECIMAL_DIG__" \
         -prefs="compiler.c.elf.extra_flags=-Wl,-ymillis -Wl,-ymicros -Wl,-ydelay" \
         -build-path "$tmp/build-$name" "$tmp/$sketch/$sketch.ino" >"$tmp/build-$name.log" 2>&1
     elf=$tmp/build-$name/$sketch.ino.elf
@@ -67,7 +66,7 @@ status=0
 for part in "${parts[@]}"; do
     case $part in
     run)
-        compile tiny card "" "" run || { status=1; continue; }
+        compile tiny card build/arduino run || { status=1; continue; }
         if ! { [ -x build/fxrt ] || nice make --no-print-directory -s build/fxrt; } ||
            ! build/fxrt --builtin card -o "$tmp/desktop.ppm"; then
             echo "check_arduino: run: build/fxrt --builtin card failed"; status=1; continue
@@ -82,10 +81,22 @@ for part in "${parts[@]}"; do
         echo "check_arduino: run: the sketch card under qemu-system-avr sends build/fxrt's bytes ($(wc -c <"$tmp/card.ppm") bytes)"
         ;;
     full)
-        compile full card "-DFXRT_ARDUINO_TINY=0" "-DFXRT_ARDUINO_TINY=0" || status=1
+        mkdir -p "$tmp/libraries"
+        cp -R build/arduino/fxrt "$tmp/libraries/"
+        config=$tmp/libraries/fxrt/src/fxrt_arduino_config.h
+        sed -i 's/^#define FXRT_ARDUINO_TINY 1$/#define FXRT_ARDUINO_TINY 0/' "$config"
+        if ! grep -q '^#define FXRT_ARDUINO_TINY 0$' "$config"; then
+            echo "check_arduino: full: no line '#define FXRT_ARDUINO_TINY 1' in src/fxrt_arduino_config.h"
+            status=1; continue
+        fi
+        compile full card "$tmp/libraries" || { status=1; continue; }
+        # the full profile's code: the tiny one's is below 64 KB
+        if [ "$(avr-size -A "$elf" | awk '$1 == ".text" { print $2 }')" -lt 131072 ]; then
+            echo "check_arduino: full: .text below 128 KB: the library did not take the full profile"; status=1
+        fi
         ;;
     hello)
-        compile hello hello_sphere "" "" run || { status=1; continue; }
+        compile hello hello_sphere build/arduino run || { status=1; continue; }
         if ! scripts/mega2560_run.sh --no-icount --text "$elf" "$tmp/hello.txt" 60 >"$tmp/hello.log"; then
             echo "check_arduino: hello: the sketch failed under qemu-system-avr:"; cat "$tmp/hello.log" "$tmp/hello.txt"
             status=1; continue

@@ -250,7 +250,7 @@ target_lane() {
     check "board: mega2560 renders card, whitted and tiny as the desktop does" scripts/mega2560_test.sh
     check "arduino: make arduino; arduino-builder builds the sketch card (tiny profile, no millis/micros/delay); under QEMU it sends build/fxrt's bytes" \
         scripts/check_arduino.sh run
-    check "arduino: the sketch card builds with the full profile (FXRT_ARDUINO_TINY=0 as a build property)" \
+    check "arduino: the sketch card builds with the full profile (FXRT_ARDUINO_TINY 0 in the configuration header)" \
         scripts/check_arduino.sh full
     check "arduino: the sketch hello_sphere (a scene of its own) builds and under QEMU sends its 30 rows" \
         scripts/check_arduino.sh hello
