@@ -31,6 +31,9 @@ if ! make --no-print-directory -s arduino >"$tmp/make.log" 2>&1; then
     echo "check_arduino: make arduino failed:"; cat "$tmp/make.log"; exit 1
 fi
 cp -R build/arduino/fxrt/examples/. "$tmp/"
+# The Arduino core's core.a, kept between runs (the same for every sketch here)
+cache=$PWD/build/arduino-core-cache
+mkdir -p "$cache"
 
 # Compiles the sketch with the library in LIBRARIES into $tmp/build-NAME;
 # checks its calls, and with `run` where its .data's initial values lie.
@@ -41,7 +44,7 @@ compile() {
     local name=$1 sketch=$2 libraries=$3 run=${4:-} size lma
     mkdir -p "$tmp/build-$name"
     arduino-builder -compile -hardware /usr/share/arduino/hardware -hardware /usr/share/arduino-builder \
-        -tools /usr/bin -fqbn arduino:avr:mega:cpu=atmega2560 -libraries "$libraries" \
+        -tools /usr/bin -fqbn arduino:avr:mega:cpu=atmega2560 -libraries "$libraries" -build-cache "$cache" \
         -prefs="compiler.cpp.extra_flags=-DDECIMAL_DIG=__DECIMAL_DIG__" \
         -prefs="compiler.c.elf.extra_flags=-Wl,-ymillis -Wl,-ymicros -Wl,-ydelay" \
         -build-path "$tmp/build-$name" "$tmp/$sketch/$sketch.ino" >"$tmp/build-$name.log" 2>&1
