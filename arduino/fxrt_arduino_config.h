@@ -19,12 +19,19 @@
 
 /* The profile: 1 for the tiny one (fxrt/profiles/tiny.h: spheres, planes,
  * the checker pattern, point lights, mirrors and glass, the pin-hole camera,
- * centre sampling, a ray tree 4 deep), 0 for the full one (every part).  The
- * example sketch card takes 65 KB of flash with the tiny profile and 242 KB
- * with the full one on the Mega 2560 (256 KB); the Uno's 32 KB fit neither.
- * The example sketches render with either. */
+ * centre sampling, a ray tree 4 deep), 0 for the full one (every part).  Both
+ * fit the Mega 2560 (256 KB of flash); the Uno's 32 KB fit neither.  The
+ * example sketches render with either. */
 #ifndef FXRT_ARDUINO_TINY
 #define FXRT_ARDUINO_TINY 1
+#endif
+
+/* Small helpers (products, sums) called, not inlined: on AVR, where every
+ * 32-bit product is a library call anyway, inlining them doubles the code for
+ * about 8% of speed (the card sketch: 42.9 KB with the tiny profile, 124.5 KB
+ * with the full one; inlined, 65.2 KB and 241.7 KB).  1 to inline them. */
+#ifndef FXRT_FORCE_INLINE
+#define FXRT_FORCE_INLINE 0
 #endif
 
 /* Options of your own go here, above the profile, which sets only what is

@@ -12,7 +12,8 @@
 #          bytes of `build/fxrt --builtin card -o F`
 #   full   `card` with the full profile, as a user chooses it (a copy of the
 #          library with FXRT_ARDUINO_TINY 0 in src/fxrt_arduino_config.h),
-#          compiles and links to the full profile's size; not run: its .data lies beyond 64 KB of flash, where
+#          compiles and links with the full profile's code (the cone test);
+#          not run: its .data lies beyond 64 KB of flash, where
 #          qemu-system-avr 7.2 reads zeros
 #   hello  `hello_sphere` (a scene of its own, tiny profile) under
 #          qemu-system-avr sends its 30 rows of 40 pixels as text, no message
@@ -93,9 +94,9 @@ for part in "${parts[@]}"; do
             status=1; continue
         fi
         compile full card "$tmp/libraries" || { status=1; continue; }
-        # the full profile's code: the tiny one's is below 64 KB
-        if [ "$(avr-size -A "$elf" | awk '$1 == ".text" { print $2 }')" -lt 131072 ]; then
-            echo "check_arduino: full: .text below 128 KB: the library did not take the full profile"; status=1
+        # the full profile's code: the cone test, which the tiny profile leaves out
+        if ! avr-nm "$elf" | grep -q ' fxrt_hit_cone$'; then
+            echo "check_arduino: full: no fxrt_hit_cone in the sketch: the library did not take the full profile"; status=1
         fi
         ;;
     hello)
