@@ -35,7 +35,9 @@ extern "C" {
 
 int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real *t);
 int fxrt_hit_plane(const fxrt_plane *plane, int two_sided, const fxrt_ray *ray, fx_real *t);
-/* vertices: the polygon's `count` vertices; fit: its supporting plane */
+/* vertices: the polygon's `count` vertices (with FXRT_SCENE_IN_FLASH 1 they
+ * may be in program memory; every other argument of these functions is in
+ * RAM); fit: its supporting plane */
 int fxrt_hit_polygon(const fx_vec3 *vertices, uint32_t count, const fxrt_plane_fit *fit,
                      int two_sided, const fxrt_ray *ray, fx_real *t);
 /* also stores the interpolated unit normal at the hit in *normal */

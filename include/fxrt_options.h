@@ -222,6 +222,20 @@
 #define FXRT_NFF_CHUNK 64
 #endif
 
+/* Scene arrays (fxrt_scene's materials, primitives, vertices, lights, fits and
+ * BVH) in program memory: 1 makes the render path (fxrt_render,
+ * fxrt_trace_pixel, fxrt_trace, fxrt_scene_hit, fxrt_scene_occluded) read them
+ * only through fxrt_flash.h's accessors, as a local copy of each entry it
+ * looks at, so that they may be FXRT_FLASH tables (tools/nff2c writes them so).
+ * Such a scene must come prepared, with its fits (nff2c's tables do):
+ * fxrt_scene_check, fxrt_scene_prepare, fxrt_bvh_build and the NFF reader
+ * read and write scene arrays in RAM only.  The fxrt_scene itself and the
+ * struct fxrt_bvh it points at stay in RAM.  0: plain reads, the code of a
+ * build without this option. */
+#if !defined(FXRT_SCENE_IN_FLASH)
+#define FXRT_SCENE_IN_FLASH 0
+#endif
+
 /* Always inline the small arithmetic helpers of fxrt_real.h and fxrt_vec.h
  * (where the compiler allows it): at -Os gcc would otherwise call an
  * out-of-line copy of fx_mul for every product, 20% of a render on Cortex-M3 and
@@ -311,6 +325,9 @@
 #if FXRT_TEXT != 0 && FXRT_TEXT != 1
 #error "FXRT_TEXT must be 0 or 1"
 #endif
+#if FXRT_SCENE_IN_FLASH != 0 && FXRT_SCENE_IN_FLASH != 1
+#error "FXRT_SCENE_IN_FLASH must be 0 or 1"
+#endif
 #if FXRT_NFF_CHUNK < 1 || FXRT_NFF_CHUNK > 65536
 #error "FXRT_NFF_CHUNK must be between 1 and 65536"
 #endif
@@ -336,5 +353,8 @@
 #else
 #define FX_INLINE static inline
 #endif
+
+/* FXRT_FLASH and its accessors: the configuration header's, or plain reads */
+#include "fxrt_flash.h"
 
 #endif /* FXRT_OPTIONS_H */

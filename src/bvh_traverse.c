@@ -242,7 +242,7 @@ static int nearest_in(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
     if (first > bvh->ref_count || count > bvh->ref_count - first)
         return 0;
     for (i = first; i < first + count; i++) {
-        const fxrt_bvh_ref *ref = &bvh->refs[i];
+        FXRT_SCENE_ENTRY(fxrt_bvh_ref, ref, &bvh->refs[i]);
         /* one ulp beyond the best, so a tie is found and goes to the earlier primitive */
         bvh_probe probe;
         probe.t = q->found ? next_up(q->t) : q->t;
@@ -300,17 +300,22 @@ int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
     int changed = 0;
     if (bvh->node_count == 0)
         return 0;
-    ray_setup(&r, ray, &bvh->nodes[0]);
-    if (!box_test(&r, &bvh->nodes[0], &enter, (bvh_t)q->t, q->counts))
-        return 0;
+    {
+        FXRT_SCENE_ENTRY(fxrt_bvh_node, root, &bvh->nodes[0]);
+        ray_setup(&r, ray, root);
+        if (!box_test(&r, root, &enter, (bvh_t)q->t, q->counts))
+            return 0;
+    }
     for (;;) {
-        const fxrt_bvh_node *n = &bvh->nodes[node];
+        FXRT_SCENE_ENTRY(fxrt_bvh_node, n, &bvh->nodes[node]);
         if (q->counts)
             q->counts->node_visits++;
         if (n->count == 0 && n->index < bvh->node_count - 1 && n->index > node) {
             bvh_t e0 = (bvh_t)ray->t_min, e1 = e0;
-            int h0 = box_test(&r, &bvh->nodes[n->index], &e0, (bvh_t)q->t, q->counts);
-            int h1 = box_test(&r, &bvh->nodes[n->index + 1], &e1, (bvh_t)q->t, q->counts);
+            FXRT_SCENE_ENTRY(fxrt_bvh_node, left, &bvh->nodes[n->index]);
+            FXRT_SCENE_ENTRY(fxrt_bvh_node, right, &bvh->nodes[n->index + 1]);
+            int h0 = box_test(&r, left, &e0, (bvh_t)q->t, q->counts);
+            int h1 = box_test(&r, right, &e1, (bvh_t)q->t, q->counts);
             if (h0 && h1) {
                 uint32_t near = e1 < e0 ? n->index + 1 : n->index;
                 if (sp == BVH_STACK) /* a tree not from fxrt_bvh_build: test everything */
@@ -351,7 +356,7 @@ static uint32_t blocked_in(const fxrt_scene *scene, const fxrt_ray *ray, fx_real
         return NO_REF;
     end = n->index + n->count;
     for (i = n->index; i < end; i++) {
-        const fxrt_bvh_ref *ref = &bvh->refs[i];
+        FXRT_SCENE_ENTRY(fxrt_bvh_ref, ref, &bvh->refs[i]);
         bvh_probe probe;
         probe.t = t_max;
         if (ref->kind == FXRT_KIND_SPHERE && (int64_t)ref->index == (int64_t)skip_sphere)
@@ -367,10 +372,9 @@ static uint32_t blocked_in(const fxrt_scene *scene, const fxrt_ray *ray, fx_real
 /* Whether reference i (or NO_REF) blocks; names it in *found. */
 FX_INLINE int blocking(const fxrt_bvh *bvh, uint32_t i, fxrt_occluder *found)
 {
-    const fxrt_bvh_ref *ref;
     if (i >= bvh->ref_count)
         return 0;
-    ref = &bvh->refs[i];
+    FXRT_SCENE_ENTRY(fxrt_bvh_ref, ref, &bvh->refs[i]);
     *found = fxrt__occluder(ref->kind, ref->index);
     return 1;
 }
@@ -384,10 +388,14 @@ int fxrt__bvh_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_ma
     uint32_t sp = 0;
     if (bvh->node_count == 0)
         return 0;
-    ray_setup(&r, ray, &bvh->nodes[0]);
+    {
+        FXRT_SCENE_ENTRY(fxrt_bvh_node, root, &bvh->nodes[0]);
+        ray_setup(&r, ray, root);
+    }
     stack[sp++] = 0;
     while (sp > 0) {
-        const fxrt_bvh_node *n = &bvh->nodes[stack[--sp]];
+        uint32_t at = stack[--sp];
+        FXRT_SCENE_ENTRY(fxrt_bvh_node, n, &bvh->nodes[at]);
         bvh_t enter = (bvh_t)ray->t_min;
         if (!box_test(&r, n, &enter, (bvh_t)t_max, counts))
             continue;
@@ -396,7 +404,7 @@ int fxrt__bvh_blocked(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_ma
         if (n->count > 0) {
             if (blocking(bvh, blocked_in(scene, ray, t_max, skip_sphere, n, counts), found))
                 return 1;
-        } else if (n->index < bvh->node_count - 1 && n->index > (uint32_t)(n - bvh->nodes)) {
+        } else if (n->index < bvh->node_count - 1 && n->index > at) {
             if (sp + 2 > BVH_STACK) { /* not from fxrt_bvh_build: test every leaf */
                 fxrt_bvh_node all;
                 all.index = 0;

@@ -13,7 +13,7 @@
  * shares add up to exactly 1: white light split into bands and joined again is
  * white, in every number type.  (Computed once; the integers are the result.) */
 #define SHARE(k) FX_CONST((double)(k) / 65536.0)
-static const fx_vec3 band_share[FXRT_BANDS] = {
+static const fx_vec3 FXRT_FLASH band_share[FXRT_BANDS] = {
     {SHARE(2683), SHARE(0), SHARE(31552)},     /* violet */
     {SHARE(328), SHARE(5159), SHARE(33053)},   /* blue */
     {SHARE(0), SHARE(35498), SHARE(931)},      /* green */
@@ -24,7 +24,9 @@ static const fx_vec3 band_share[FXRT_BANDS] = {
 
 fx_vec3 fxrt__band_share(uint32_t band)
 {
-    return band_share[band - 1];
+    fx_vec3 share;
+    FXRT_FLASH_COPY(&share, &band_share[band - 1], sizeof share);
+    return share;
 }
 
 /* Each band refracts at its centre wavelength, 425, 475, ... 675 nm: a ray per
@@ -38,12 +40,14 @@ fx_vec3 fxrt__band_share(uint32_t band)
 #define INVERSE_SQUARE(nm) (1.0 / ((nm) * (nm) * 1e-6))
 #define SHAPE(nm)                                                                                  \
     FX_CONST((INVERSE_SQUARE(nm) - INVERSE_SQUARE(587.6)) / (INVERSE_SQUARE(486.1) - INVERSE_SQUARE(656.3)))
-static const fx_real band_shape[FXRT_BANDS] = {SHAPE(425.0), SHAPE(475.0), SHAPE(525.0),
-                                               SHAPE(575.0), SHAPE(625.0), SHAPE(675.0)};
+static const fx_real FXRT_FLASH band_shape[FXRT_BANDS] = {SHAPE(425.0), SHAPE(475.0), SHAPE(525.0),
+                                                          SHAPE(575.0), SHAPE(625.0), SHAPE(675.0)};
 
 fx_real fxrt__band_ior(fx_real ior, fx_real abbe, uint32_t band)
 {
-    return fx_add(ior, fx_mul(fx_div(fx_sub(ior, FX_ONE), abbe), band_shape[band - 1]));
+    fx_real shape;
+    FXRT_FLASH_COPY(&shape, &band_shape[band - 1], sizeof shape);
+    return fx_add(ior, fx_mul(fx_div(fx_sub(ior, FX_ONE), abbe), shape));
 }
 
 #endif

@@ -42,7 +42,7 @@ static unsigned digit_at(const fx__decimal *d, int32_t index)
     return index >= 0 && index < d->count ? d->digit[index] : 0u;
 }
 
-static const uint32_t powers_of_ten[10] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u,
+static const uint32_t FXRT_FLASH powers_of_ten[10] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u,
                                            10000000u, 100000000u, 1000000000u};
 
 /* t = floor(|d| x 2^b) and whether anything was dropped, for the usual number:
@@ -58,7 +58,7 @@ static int scaled_short(const fx__decimal *d, int b, uint64_t *t, int *sticky)
         return 0;
     for (i = 0; i < d->count; i++)
         m = m * 10u + d->digit[i];
-    p = powers_of_ten[f];
+    p = FXRT_FLASH_U32(&powers_of_ten[f]);
     q = m / p;
     r = m % p;
     if ((q >> (62 - b)) != 0)

@@ -13,13 +13,13 @@
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
 
-static const uint32_t exp2_table[8] = { /* 2^(-j/8), Q31 */
+static const uint32_t FXRT_FLASH exp2_table[8] = { /* 2^(-j/8), Q31 */
     0x80000000u, 0x75606374u, 0x6BA27E65u, 0x62B39509u,
     0x5A82799Au, 0x52FF6B55u, 0x4C1BF829u, 0x45CAE0F2u
 };
 /* (-ln 2)^n / n!, n = 1..6, Q31: 2^-g = e^(-g ln 2) by its Taylor series; the
  * first dropped term is below 2^-37 for g < 1/8. */
-static const int32_t exp2_poly[6] = {
+static const int32_t FXRT_FLASH exp2_poly[6] = {
     -1488522236, 515882496, -119194166, 20654775, -2863360, 330788
 };
 #define LOG2E_Q30 INT32_C(1549082005)
@@ -34,7 +34,7 @@ static uint32_t exp2_neg_fraction(uint32_t f)
     int32_t g = (int32_t)(f & 0x1FFFFFFFu); /* what remains after j/8, Q32, < 2^29 */
     int32_t h = fx__horner(exp2_poly, 6, g);
     /* p = 1 + g h in Q31, in (0.91, 1]; then times 2^(-j/8) */
-    return (uint32_t)((fx__mul_u64(exp2_table[f >> 29], (uint32_t)((INT64_C(1) << 31) + fx__mul_hi(h, g))) +
+    return (uint32_t)((fx__mul_u64(FXRT_FLASH_U32(&exp2_table[f >> 29]), (uint32_t)((INT64_C(1) << 31) + fx__mul_hi(h, g))) +
                        0x40000000u) >>
                       31);
 }
@@ -85,19 +85,19 @@ fx_real fx_exp(fx_real x)
 
 /* log2(1 + j/16) as -log2 of the reciprocals below, so that m * R_j * 2^L_j = m
  * holds exactly for the stored R_j; Q31 and Q32. */
-static const uint32_t log2_recip[16] = {
+static const uint32_t FXRT_FLASH log2_recip[16] = {
     0x80000000u, 0x78787878u, 0x71C71C72u, 0x6BCA1AF3u, 0x66666666u, 0x61861862u,
     0x5D1745D1u, 0x590B2164u, 0x55555555u, 0x51EB851Fu, 0x4EC4EC4Fu, 0x4BDA12F7u,
     0x49249249u, 0x469EE584u, 0x44444444u, 0x42108421u
 };
-static const uint32_t log2_table[16] = {
+static const uint32_t FXRT_FLASH log2_table[16] = {
     0x00000000u, 0x1663F6FCu, 0x2B803473u, 0x3F782D70u, 0x5269E131u, 0x646EEA23u,
     0x759D4F83u, 0x86082807u, 0x95C01A3Bu, 0xA4D3C25Du, 0xB3500471u, 0xC1404EACu,
     0xCEAECFEBu, 0xDBA4A47Du, 0xE829FB6Bu, 0xF446359Bu
 };
 /* log2(1 + u) = u (a1 + u (a2 + ... u a7)), a_n = (-1)^(n+1) / (n ln 2), Q30; the
  * first dropped term is below 2^-34 for |u| < 1/16. */
-static const int32_t log2_poly[7] = {
+static const int32_t FXRT_FLASH log2_poly[7] = {
     1549082005, -774541002, 516360668, -387270501, 309816401, -258180334, 221297429
 };
 
@@ -108,12 +108,12 @@ static int64_t log2_q32(uint32_t x)
     uint32_t m = x << lz; /* x = m 2^(lz - 31) in Q16 units: m / 2^31 in [1, 2) */
     uint32_t j = (m >> 27) & 15u;
     /* m R_j lies in [1, 1 + 1/16): u = m R_j - 1, Q32 */
-    uint64_t scaled = (fx__mul_u64(m, log2_recip[j]) + 0x20000000u) >> 30;
+    uint64_t scaled = (fx__mul_u64(m, FXRT_FLASH_U32(&log2_recip[j])) + 0x20000000u) >> 30;
     int32_t u = (int32_t)((int64_t)scaled - (INT64_C(1) << 32));
     int64_t tail;
     int32_t h = fx__horner(log2_poly, 7, u);
     tail = fx__mul_s64(h, u) >> 30; /* u h in Q32 */
-    return (int64_t)(15 - (int32_t)lz) * (INT64_C(1) << 32) + log2_table[j] + tail;
+    return (int64_t)(15 - (int32_t)lz) * (INT64_C(1) << 32) + FXRT_FLASH_U32(&log2_table[j]) + tail;
 }
 
 fx_real fx_log2(fx_real x)

@@ -15,7 +15,7 @@
 
 /* 1/sqrt((i + 64.5) / 256) in Q14, i = 0..191: the first guess of fx__rsqrt_q30,
  * good to about 8 bits.  Derived by scripts/gen_constants.py. */
-static const uint16_t rsqrt_guess[192] = {
+static const uint16_t FXRT_FLASH rsqrt_guess[192] = {
     32641, 32391, 32146, 31907, 31673, 31445, 31221, 31002, 30787, 30577, 30371, 30169,
     29972, 29778, 29587, 29401, 29217, 29038, 28861, 28688, 28518, 28350, 28186, 28024,
     27866, 27709, 27556, 27405, 27256, 27110, 26966, 26825, 26686, 26548, 26413, 26280,
@@ -48,7 +48,7 @@ static uint32_t mul_small_shr(uint32_t g, uint32_t x, unsigned s)
 
 uint32_t fx__rsqrt_q30(uint32_t m)
 {
-    uint32_t g = rsqrt_guess[(m >> 24) - 64]; /* the first y is g 2^16 */
+    uint32_t g = FXRT_FLASH_U16(&rsqrt_guess[(m >> 24) - 64]); /* the first y is g 2^16 */
     uint32_t y, ty, ty2;
 
     /* Newton y = y (3 - t y^2) / 2, as t y = y m 2^-32, t y^2 = t y y 2^-30 and

@@ -19,10 +19,10 @@
 #define HALF_PI_Q32 INT64_C(6746518852)
 
 /* (-1)^k (pi/2)^(2k+1) / (2k+1)! and (-1)^k (pi/2)^(2k) / (2k)!, Q30 */
-static const int32_t sin_poly[6] = {
+static const int32_t FXRT_FLASH sin_poly[6] = {
     1686629713, -693598668, 85569306, -5026995, 172272, -3864
 };
-static const int32_t cos_poly[7] = {
+static const int32_t FXRT_FLASH cos_poly[7] = {
     1073741824, -1324675879, 272375560, -22401992, 987048, -27060, 506
 };
 
@@ -89,12 +89,12 @@ fx_real fx_tan(fx_real x)
     return fx_div(s, c); /* a ratio: the Q30 scale cancels */
 }
 
-static const uint32_t atan_table[9] = { /* atan(j/8), Q32 */
+static const uint32_t FXRT_FLASH atan_table[9] = { /* atan(j/8), Q32 */
     0x00000000u, 0x1FD5BA9Bu, 0x3EB6EBF2u, 0x5BD86508u, 0x76B19C16u,
     0x8F005D5Fu, 0xA4BC7D19u, 0xB8053E2Cu, 0xC90FDAA2u
 };
 /* (-1)^k / (2k+1), Q30; the first dropped term is below 2^-47 for |u| <= 1/16 */
-static const int32_t atan_poly[5] = {
+static const int32_t FXRT_FLASH atan_poly[5] = {
     1073741824, -357913941, 214748365, -153391689, 119304647
 };
 
@@ -110,7 +110,7 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
     uint64_t bottom = 8 * (uint64_t)den + fx__mul_u64(j, num); /* < 2^36 */
     uint64_t top_m = top < 0 ? (uint64_t)-top : (uint64_t)top;
     unsigned lz = fx__clz64(bottom);
-    uint32_t u, rem;
+    uint32_t u, rem, base;
     int32_t h;
     int64_t tail;
 
@@ -125,7 +125,8 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
     u = fx__udiv64(top_m << 32, (uint32_t)bottom, &rem);
     h = fx__horner(atan_poly, 5, (int32_t)(fx__mul_u64(u, u) >> 32));
     tail = fx__mul_s64(h, (int32_t)u) >> 30; /* u h in Q32; u <= 2^28 */
-    return (uint32_t)(top < 0 ? atan_table[j] - tail : atan_table[j] + tail);
+    base = FXRT_FLASH_U32(&atan_table[j]);
+    return (uint32_t)(top < 0 ? base - tail : base + tail);
 }
 
 /* The angle of (x, y) from magnitudes and signs, in Q16.16 radians. */

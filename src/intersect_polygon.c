@@ -3,6 +3,7 @@
 /* intersect_polygon.c - where a ray meets a polygon or a patch, and the plane
  * that holds one (fxrt_fit_polygon). */
 #include "intersect_internal.h"
+#include "scene_read.h"
 
 #if FXRT_POLYGONS || FXRT_PATCHES
 static fx_real axis_of(fx_vec3 v, unsigned axis)
@@ -61,7 +62,9 @@ static int inside_polygon(const fx_vec3 *vertices, uint32_t count, unsigned axis
     int inside = 0;
     uint32_t i, j;
     for (i = 0, j = count - 1; i < count; j = i++) {
-        fx_vec3 a = vertices[j], b = vertices[i];
+        fx_vec3 a, b; /* (the vertices may be in flash: scene_read.h) */
+        FXRT_SCENE_READ(a, &vertices[j]);
+        FXRT_SCENE_READ(b, &vertices[i]);
         if ((axis_of(a, v) > pv) != (axis_of(b, v) > pv)) {
             /* the edge straddles the line; p is left of the crossing point when
              * the edge side test agrees with the edge's direction in v */

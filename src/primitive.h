@@ -8,11 +8,12 @@
 
 #include "fxrt_intersect.h"
 #include "fxrt_scene.h"
+#include "scene_read.h"
 
 /* Transparent and two-sided materials are hit from both sides. */
 FX_INLINE int fxrt__two_sided(const fxrt_scene *scene, uint16_t material)
 {
-    const fxrt_material *m = &scene->materials[material];
+    FXRT_SCENE_ENTRY(fxrt_material, m, &scene->materials[material]);
     return m->two_sided || m->transmit > 0;
 }
 
@@ -24,35 +25,41 @@ FX_INLINE int fxrt__hit_primitive(const fxrt_scene *scene, uint32_t kind, uint32
                                   const fxrt_ray *ray, fx_real *t, fx_vec3 *patch_normal)
 {
     switch (kind) {
-    case FXRT_KIND_SPHERE:
+    case FXRT_KIND_SPHERE: {
         if (!FXRT_SPHERES || i >= scene->sphere_count)
             return 0;
-        return fxrt_hit_sphere(&scene->spheres[i],
-                               shadow || fxrt__two_sided(scene, scene->spheres[i].material), ray, t);
-    case FXRT_KIND_PLANE:
+        FXRT_SCENE_ENTRY(fxrt_sphere, s, &scene->spheres[i]);
+        return fxrt_hit_sphere(s, shadow || fxrt__two_sided(scene, s->material), ray, t);
+    }
+    case FXRT_KIND_PLANE: {
         if (!FXRT_PLANES || i >= scene->plane_count)
             return 0;
-        return fxrt_hit_plane(&scene->planes[i],
-                              shadow || fxrt__two_sided(scene, scene->planes[i].material), ray, t);
+        FXRT_SCENE_ENTRY(fxrt_plane, p, &scene->planes[i]);
+        return fxrt_hit_plane(p, shadow || fxrt__two_sided(scene, p->material), ray, t);
+    }
     case FXRT_KIND_POLYGON: {
-        const fxrt_polygon *p;
         if (!FXRT_POLYGONS || i >= scene->polygon_count)
             return 0;
-        p = &scene->polygons[i];
-        return fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
+        FXRT_SCENE_ENTRY(fxrt_polygon, p, &scene->polygons[i]);
+        FXRT_SCENE_ENTRY(fxrt_plane_fit, fit, &scene->polygon_fits[i]);
+        return fxrt_hit_polygon(scene->vertices + p->first, p->count, fit,
                                 shadow || fxrt__two_sided(scene, p->material), ray, t);
     }
-    case FXRT_KIND_PATCH:
+    case FXRT_KIND_PATCH: {
         if (!FXRT_PATCHES || i >= scene->patch_count)
             return 0;
-        return fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i],
-                              shadow || fxrt__two_sided(scene, scene->patches[i].material), ray, t,
+        FXRT_SCENE_ENTRY(fxrt_patch, p, &scene->patches[i]);
+        FXRT_SCENE_ENTRY(fxrt_plane_fit, fit, &scene->patch_fits[i]);
+        return fxrt_hit_patch(p, fit, shadow || fxrt__two_sided(scene, p->material), ray, t,
                               patch_normal);
-    case FXRT_KIND_CONE:
+    }
+    case FXRT_KIND_CONE: {
         if (!FXRT_CONES || i >= scene->cone_count)
             return 0;
-        return fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i],
-                             shadow || fxrt__two_sided(scene, scene->cones[i].material), ray, t);
+        FXRT_SCENE_ENTRY(fxrt_cone, c, &scene->cones[i]);
+        FXRT_SCENE_ENTRY(fxrt_cone_fit, fit, &scene->cone_fits[i]);
+        return fxrt_hit_cone(c, fit, shadow || fxrt__two_sided(scene, c->material), ray, t);
+    }
     default:
         return 0;
     }

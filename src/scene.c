@@ -302,7 +302,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
     uint32_t i;
     int found = 0;
     for (i = 0; FXRT_SPHERES && i < scene->sphere_count && !(FXRT_BVH && scene->bvh); i++) {
-        const fxrt_sphere *s = &scene->spheres[i];
+        FXRT_SCENE_ENTRY(fxrt_sphere, s, &scene->spheres[i]);
         if (fxrt_hit_sphere(s, fxrt__two_sided(scene, s->material), ray, &t)) {
             hit->kind = FXRT_KIND_SPHERE;
             hit->index = i;
@@ -310,7 +310,7 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
         }
     }
     for (i = 0; FXRT_PLANES && i < scene->plane_count; i++) {
-        const fxrt_plane *p = &scene->planes[i];
+        FXRT_SCENE_ENTRY(fxrt_plane, p, &scene->planes[i]);
         if (fxrt_hit_plane(p, fxrt__two_sided(scene, p->material), ray, &t)) {
             hit->kind = FXRT_KIND_PLANE;
             hit->index = i;
@@ -337,17 +337,19 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
         goto done;
     }
     for (i = 0; FXRT_POLYGONS && i < scene->polygon_count; i++) {
-        const fxrt_polygon *p = &scene->polygons[i];
-        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i],
-                             fxrt__two_sided(scene, p->material), ray, &t)) {
+        FXRT_SCENE_ENTRY(fxrt_polygon, p, &scene->polygons[i]);
+        FXRT_SCENE_ENTRY(fxrt_plane_fit, fit, &scene->polygon_fits[i]);
+        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, fit, fxrt__two_sided(scene, p->material),
+                             ray, &t)) {
             hit->kind = FXRT_KIND_POLYGON;
             hit->index = i;
             found = 1;
         }
     }
     for (i = 0; FXRT_PATCHES && i < scene->patch_count; i++) {
-        const fxrt_patch *p = &scene->patches[i];
-        if (fxrt_hit_patch(p, &scene->patch_fits[i], fxrt__two_sided(scene, p->material), ray, &t, &normal)) {
+        FXRT_SCENE_ENTRY(fxrt_patch, p, &scene->patches[i]);
+        FXRT_SCENE_ENTRY(fxrt_plane_fit, fit, &scene->patch_fits[i]);
+        if (fxrt_hit_patch(p, fit, fxrt__two_sided(scene, p->material), ray, &t, &normal)) {
             patch_normal = normal;
             hit->kind = FXRT_KIND_PATCH;
             hit->index = i;
@@ -355,8 +357,9 @@ int fxrt_scene_hit(const fxrt_scene *scene, const fxrt_ray *ray, fx_real t_max, 
         }
     }
     for (i = 0; FXRT_CONES && i < scene->cone_count; i++) {
-        const fxrt_cone *c = &scene->cones[i];
-        if (fxrt_hit_cone(c, &scene->cone_fits[i], fxrt__two_sided(scene, c->material), ray, &t)) {
+        FXRT_SCENE_ENTRY(fxrt_cone, c, &scene->cones[i]);
+        FXRT_SCENE_ENTRY(fxrt_cone_fit, fit, &scene->cone_fits[i]);
+        if (fxrt_hit_cone(c, fit, fxrt__two_sided(scene, c->material), ray, &t)) {
             hit->kind = FXRT_KIND_CONE;
             hit->index = i;
             found = 1;
@@ -375,34 +378,45 @@ done:
     hit->t = t;
     hit->point = fxrt_ray_at(ray, t);
     switch (hit->kind) {
-    case FXRT_KIND_SPHERE:
-        hit->normal = fxrt_sphere_normal(&scene->spheres[hit->index], hit->point);
-        hit->material = scene->spheres[hit->index].material;
+    case FXRT_KIND_SPHERE: {
+        FXRT_SCENE_ENTRY(fxrt_sphere, s, &scene->spheres[hit->index]);
+        hit->normal = fxrt_sphere_normal(s, hit->point);
+        hit->material = s->material;
         break;
-    case FXRT_KIND_PLANE:
-        hit->normal = scene->planes[hit->index].normal;
-        hit->material = scene->planes[hit->index].material;
+    }
+    case FXRT_KIND_PLANE: {
+        FXRT_SCENE_ENTRY(fxrt_plane, p, &scene->planes[hit->index]);
+        hit->normal = p->normal;
+        hit->material = p->material;
         break;
+    }
     /* (only the kinds the build has can be hit) */
 #if FXRT_POLYGONS
-    case FXRT_KIND_POLYGON:
-        hit->normal = scene->polygon_fits[hit->index].normal;
-        hit->material = scene->polygons[hit->index].material;
+    case FXRT_KIND_POLYGON: {
+        FXRT_SCENE_ENTRY(fxrt_plane_fit, fit, &scene->polygon_fits[hit->index]);
+        FXRT_SCENE_ENTRY(fxrt_polygon, p, &scene->polygons[hit->index]);
+        hit->normal = fit->normal;
+        hit->material = p->material;
         break;
+    }
 #endif
 #if FXRT_PATCHES
-    case FXRT_KIND_PATCH:
+    case FXRT_KIND_PATCH: {
+        FXRT_SCENE_ENTRY(fxrt_patch, p, &scene->patches[hit->index]);
         hit->normal = patch_normal;
-        hit->material = scene->patches[hit->index].material;
+        hit->material = p->material;
         break;
+    }
 #endif
-    default:
+    default: {
 #if FXRT_CONES
-        hit->normal = fxrt_cone_normal(&scene->cones[hit->index], &scene->cone_fits[hit->index],
-                                       hit->point);
-        hit->material = scene->cones[hit->index].material;
+        FXRT_SCENE_ENTRY(fxrt_cone, c, &scene->cones[hit->index]);
+        FXRT_SCENE_ENTRY(fxrt_cone_fit, fit, &scene->cone_fits[hit->index]);
+        hit->normal = fxrt_cone_normal(c, fit, hit->point);
+        hit->material = c->material;
 #endif
         break;
+    }
     }
     return 1;
 }
@@ -432,7 +446,8 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
     for (i = 0; FXRT_PLANES && i < scene->plane_count; i++) {
         if (COUNTING(counts))
             counts->tests[FXRT_KIND_PLANE]++;
-        if (fxrt_hit_plane(&scene->planes[i], 1, ray, &t)) {
+        FXRT_SCENE_ENTRY(fxrt_plane, p, &scene->planes[i]);
+        if (fxrt_hit_plane(p, 1, ray, &t)) {
             *found = fxrt__occluder(FXRT_KIND_PLANE, i);
             return 1;
         }
@@ -441,35 +456,41 @@ static int first_occluder(const fxrt_scene *scene, const fxrt_ray *ray, fx_real 
         return fxrt__bvh_blocked(scene, ray, t_max, skip_sphere, found, counts);
     /* the brute-force loops by kind, each test direct (boards use no tree) */
     for (i = 0; FXRT_SPHERES && i < scene->sphere_count; i++) {
+        FXRT_SCENE_ENTRY(fxrt_sphere, s, &scene->spheres[i]);
         if (COUNTING(counts))
             counts->tests[FXRT_KIND_SPHERE]++;
-        if ((int32_t)i != skip_sphere && fxrt_hit_sphere(&scene->spheres[i], 1, ray, &t)) {
+        if ((int32_t)i != skip_sphere && fxrt_hit_sphere(s, 1, ray, &t)) {
             *found = fxrt__occluder(FXRT_KIND_SPHERE, i);
             return 1;
         }
     }
     for (i = 0; FXRT_POLYGONS && i < scene->polygon_count; i++) {
-        const fxrt_polygon *p = &scene->polygons[i];
+        FXRT_SCENE_ENTRY(fxrt_polygon, p, &scene->polygons[i]);
+        FXRT_SCENE_ENTRY(fxrt_plane_fit, fit, &scene->polygon_fits[i]);
         if (COUNTING(counts))
             counts->tests[FXRT_KIND_POLYGON]++;
-        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, &scene->polygon_fits[i], 1, ray, &t)) {
+        if (fxrt_hit_polygon(scene->vertices + p->first, p->count, fit, 1, ray, &t)) {
             *found = fxrt__occluder(FXRT_KIND_POLYGON, i);
             return 1;
         }
     }
     for (i = 0; FXRT_PATCHES && i < scene->patch_count; i++) {
         fx_vec3 normal;
+        FXRT_SCENE_ENTRY(fxrt_patch, p, &scene->patches[i]);
+        FXRT_SCENE_ENTRY(fxrt_plane_fit, fit, &scene->patch_fits[i]);
         if (COUNTING(counts))
             counts->tests[FXRT_KIND_PATCH]++;
-        if (fxrt_hit_patch(&scene->patches[i], &scene->patch_fits[i], 1, ray, &t, &normal)) {
+        if (fxrt_hit_patch(p, fit, 1, ray, &t, &normal)) {
             *found = fxrt__occluder(FXRT_KIND_PATCH, i);
             return 1;
         }
     }
     for (i = 0; FXRT_CONES && i < scene->cone_count; i++) {
+        FXRT_SCENE_ENTRY(fxrt_cone, c, &scene->cones[i]);
+        FXRT_SCENE_ENTRY(fxrt_cone_fit, fit, &scene->cone_fits[i]);
         if (COUNTING(counts))
             counts->tests[FXRT_KIND_CONE]++;
-        if (fxrt_hit_cone(&scene->cones[i], &scene->cone_fits[i], 1, ray, &t)) {
+        if (fxrt_hit_cone(c, fit, 1, ray, &t)) {
             *found = fxrt__occluder(FXRT_KIND_CONE, i);
             return 1;
         }

@@ -134,7 +134,8 @@ FX_INLINE int light_visible(const fxrt_scene *scene, const fxrt_light *light, co
     int blocked;
     if (light->shape == FXRT_LIGHT_ON_SPHERE) {
         limit = FX_MAX;
-        if (!fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, &limit))
+        FXRT_SCENE_ENTRY(fxrt_sphere, sphere, &scene->spheres[light->sphere]);
+        if (!fxrt_hit_sphere(sphere, 0, feeler, &limit))
             return 0; /* cannot happen for a feeler aimed at the centre from outside */
         skip = (int32_t)light->sphere; /* at most INT32_MAX (fxrt_scene_check) */
     }
@@ -156,7 +157,7 @@ FX_INLINE int light_visible(const fxrt_scene *scene, const fxrt_light *light, co
 static void record_feeler(const fxrt_scene *scene, uint32_t i, const fxrt_ray *feeler, fx_real distance,
                           fxrt_occluder blocker, const fxrt__tally *tally)
 {
-    const fxrt_light *light = &scene->lights[i];
+    FXRT_SCENE_ENTRY(fxrt_light, light, &scene->lights[i]);
     uint32_t number;
     fxrt_ray_record *rec = fxrt__ray_tree_add(tally->tree, &number);
     fx_real t = distance;
@@ -182,7 +183,8 @@ static void record_feeler(const fxrt_scene *scene, uint32_t i, const fxrt_ray *f
         (void)fxrt__hit_primitive(scene, rec->hit_kind, rec->primitive, 1, feeler, &t, &normal);
     } else if (blocker == FXRT_NO_OCCLUDER && light->shape == FXRT_LIGHT_ON_SPHERE) {
         t = FX_MAX; /* where it enters the luminous sphere */
-        (void)fxrt_hit_sphere(&scene->spheres[light->sphere], 0, feeler, &t);
+        FXRT_SCENE_ENTRY(fxrt_sphere, sphere, &scene->spheres[light->sphere]);
+        (void)fxrt_hit_sphere(sphere, 0, feeler, &t);
     }
     rec->t = t;
 }
@@ -213,7 +215,7 @@ typedef struct shading {
  * entry.  Inline: a point light's one feeler should cost no call. */
 FX_INLINE fx_vec3 feeler_light(shading *c, uint32_t i, fx_vec3 target, fxrt_occluder *last, fx_real share)
 {
-    const fxrt_light *light = &c->scene->lights[i];
+    FXRT_SCENE_ENTRY(fxrt_light, light, &c->scene->lights[i]);
     const fxrt_material *m = c->m;
     fx_real distance, cos_phi;
     fx_vec3 term;
@@ -250,7 +252,7 @@ FX_INLINE fx_vec3 feeler_light(shading *c, uint32_t i, fx_vec3 target, fxrt_occl
  * of each stratum of it, each with 1 / samples^2 of its light. */
 static fx_vec3 area_light(shading *c, uint32_t i, fxrt_occluder *last)
 {
-    const fxrt_light *light = &c->scene->lights[i];
+    FXRT_SCENE_ENTRY(fxrt_light, light, &c->scene->lights[i]);
     uint32_t count = (uint32_t)light->samples * light->samples, j;
     fx_real share = fx_ratio(1, (int32_t)count);
     fx_vec3 sum = fx_vec3_make(0, 0, 0), a, b;
@@ -271,9 +273,10 @@ fx_vec3 fxrt__shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx
     shading c;
     fx_vec3 result;
     uint32_t i;
+    FXRT_SCENE_ENTRY(fxrt_material, material, &scene->materials[hit->material]);
     c.scene = scene;
     c.hit = hit;
-    c.m = &scene->materials[hit->material];
+    c.m = material;
     c.tally = tally;
     c.n = *normal;
     c.d = *incoming;
@@ -284,14 +287,14 @@ fx_vec3 fxrt__shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx
         /* A smooth patch's shading normal can face a light its plane faces
          * away from: the patch itself is then in the way.  Feelers start off
          * the plane, on the ray's side. */
-        c.side = scene->patch_fits[hit->index].normal;
+        FXRT_SCENE_READ(c.side, &scene->patch_fits[hit->index].normal);
         if (fx_vec3_dot(c.side, c.d) > 0)
             c.side = fx_vec3_neg(c.side);
     }
     c.feeler.origin = fx_vec3_add(hit->point, fxrt__surface_offset(c.side));
     c.feeler.t_min = 0;
     for (i = 0; i < scene->light_count; i++) {
-        const fxrt_light *light = &scene->lights[i];
+        FXRT_SCENE_ENTRY(fxrt_light, light, &scene->lights[i]);
         fxrt_occluder *last = shadow_cache && i < FXRT_SHADOW_CACHE_LIGHTS ? &shadow_cache[i] : 0, spare;
         if (FXRT_RAY_TREE && tally->tree && !last) { /* a record names the blocker: a cache entry of its own */
             spare = FXRT_NO_OCCLUDER;

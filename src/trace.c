@@ -49,6 +49,7 @@
  * modes.
  */
 #include "fx_internal.h"
+#include "scene_read.h"
 #include "shade.h"
 
 /* pending_ray.kind: an enum fxrt_ray_kind in the low two bits, the wavelength
@@ -349,11 +350,15 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             color = scene->background;
             goto add_color; /* the one weighting and sum of every ray's colour */
         }
-        if (FXRT_BEER_LAMBERT && (r.kind & INSIDE))
-            r.weight = fx_vec3_mul(r.weight, beer_lambert(scene->materials[r.medium].absorption, hit.t));
+        if (FXRT_BEER_LAMBERT && (r.kind & INSIDE)) {
+            fx_vec3 absorption;
+            FXRT_SCENE_READ(absorption, &scene->materials[r.medium].absorption);
+            r.weight = fx_vec3_mul(r.weight, beer_lambert(absorption, hit.t));
+        }
 
         /* the normal facing the ray: flipped when the ray leaves the object */
-        s.m = &scene->materials[hit.material];
+        FXRT_SCENE_ENTRY(fxrt_material, material, &scene->materials[hit.material]);
+        s.m = material;
         s.point = &hit.point;
         s.d = &r.ray.direction;
         s.n = hit.normal;

@@ -1,0 +1,46 @@
+/* SPDX-License-Identifier: MIT
+ * SPDX-FileCopyrightText: 2026 the fxrt authors */
+/* fxrt_flash.h - constant tables in program memory, for Harvard cores.
+ *
+ * On a core whose flash is not in the data address space (AVR), a `const`
+ * table is copied into RAM at start-up unless it is placed in program memory,
+ * and then an ordinary read of it reads RAM at the table's flash address.  The
+ * library's own tables (the kernels' coefficients, the dispersion bands) and
+ * the scene tables of tools/nff2c are declared with FXRT_FLASH and read only
+ * through the accessors below:
+ *   FXRT_FLASH               the qualifier of such a table, after `const`
+ *   FXRT_FLASH_U8(p)         the byte at p (a const uint8_t * of such a table)
+ *   FXRT_FLASH_U16(p)        the uint16_t at p
+ *   FXRT_FLASH_U32(p)        the uint32_t at p (an int32_t's table is read as
+ *                            uint32_t and converted back)
+ *   FXRT_FLASH_COPY(d, s, n) copies n bytes from the table at s to RAM at d
+ * Defaults: no qualifier, plain reads and memcpy, the same code as without
+ * this header.  A target defines all five in its configuration header
+ * (FXRT_CONFIG_FILE, included before this one), or none; ports/mega2560's
+ * does it with avr-libc's PROGMEM, pgm_read_byte/word/dword and memcpy_P.
+ * Those reach the first 64 KB of flash only: the program must place the
+ * tables there (avr-libc's linker scripts put .progmem* right after the
+ * vectors), or define the accessors with far reads (pgm_read_*_far of
+ * pgm_get_far_address(table)) instead.
+ *
+ * Scene tables are read through them only where FXRT_SCENE_IN_FLASH is 1
+ * (fxrt_options.h), which says what the library then requires of a scene. */
+#ifndef FXRT_FLASH_H
+#define FXRT_FLASH_H
+
+#if defined(FXRT_FLASH) || defined(FXRT_FLASH_U8) || defined(FXRT_FLASH_U16) || \
+    defined(FXRT_FLASH_U32) || defined(FXRT_FLASH_COPY)
+#if !defined(FXRT_FLASH) || !defined(FXRT_FLASH_U8) || !defined(FXRT_FLASH_U16) || \
+    !defined(FXRT_FLASH_U32) || !defined(FXRT_FLASH_COPY)
+#error "FXRT_FLASH, FXRT_FLASH_U8, FXRT_FLASH_U16, FXRT_FLASH_U32 and FXRT_FLASH_COPY are defined together or not at all"
+#endif
+#else
+#include <string.h>
+#define FXRT_FLASH
+#define FXRT_FLASH_U8(p) (*(p))
+#define FXRT_FLASH_U16(p) (*(p))
+#define FXRT_FLASH_U32(p) (*(p))
+#define FXRT_FLASH_COPY(d, s, n) memcpy((d), (s), (n))
+#endif
+
+#endif /* FXRT_FLASH_H */
