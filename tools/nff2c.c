@@ -132,16 +132,19 @@ static void vec(FILE *out, fx_vec3 v)
 /* Writes entry i of one of the scene's arrays as a line of its table. */
 typedef void table_entry(FILE *out, const fxrt_scene *s, uint32_t i);
 
-/* "static const DECLARATION[count] = {", the count entries, "};".  With no
- * entries, a table of the one line `empty` when given (ISO C has no empty
- * initialiser, and the scene points at the table: one unused entry), else none. */
-static void write_table(FILE *out, const char *declaration, uint32_t count, table_entry *entry,
+/* "static const TYPE FXRT_FLASH NAME[count] = {", the count entries, "};": a
+ * table in program memory where the target puts FXRT_FLASH tables there
+ * (fxrt_flash.h; the fxrt_scene and fxrt_builtin stay ordinary const data).
+ * With no entries, a table of the one line `empty` when given (ISO C has no
+ * empty initialiser, and the scene points at the table: one unused entry),
+ * else none. */
+static void write_table(FILE *out, const char *type, const char *name, uint32_t count, table_entry *entry,
                         const fxrt_scene *s, const char *empty)
 {
     uint32_t i;
     if (!count && !empty)
         return;
-    fprintf(out, "static const %s[%u] = {\n", declaration, count ? count : 1);
+    fprintf(out, "static const %s FXRT_FLASH %s[%u] = {\n", type, name, count ? count : 1);
     if (!count)
         fputs(empty, out);
     for (i = 0; i < count; i++)
@@ -252,17 +255,17 @@ static void cone_fit_entry(FILE *out, const fxrt_scene *s, uint32_t i)
  * vertices only for polygons (patches hold their own corners). */
 static void write_arrays(FILE *out, const fxrt_scene *s)
 {
-    write_table(out, "fxrt_material materials", s->material_count, material_entry, s, "    {.diffuse = 0},\n");
-    write_table(out, "fxrt_sphere spheres", s->sphere_count, sphere_entry, s, NULL);
-    write_table(out, "fxrt_plane planes", s->plane_count, plane_entry, s, NULL);
-    write_table(out, "fxrt_polygon polygons", s->polygon_count, polygon_entry, s, NULL);
-    write_table(out, "fx_vec3 vertices", s->polygon_count ? s->vertex_count : 0, vertex_entry, s, NULL);
-    write_table(out, "fxrt_patch patches", s->patch_count, patch_entry, s, NULL);
-    write_table(out, "fxrt_cone cones", s->cone_count, cone_entry, s, NULL);
-    write_table(out, "fxrt_light lights", s->light_count, light_entry, s, "    {.shape = FXRT_LIGHT_POINT},\n");
-    write_table(out, "fxrt_plane_fit polygon_fits", s->polygon_count, polygon_fit_entry, s, NULL);
-    write_table(out, "fxrt_plane_fit patch_fits", s->patch_count, patch_fit_entry, s, NULL);
-    write_table(out, "fxrt_cone_fit cone_fits", s->cone_count, cone_fit_entry, s, NULL);
+    write_table(out, "fxrt_material", "materials", s->material_count, material_entry, s, "    {.diffuse = 0},\n");
+    write_table(out, "fxrt_sphere", "spheres", s->sphere_count, sphere_entry, s, NULL);
+    write_table(out, "fxrt_plane", "planes", s->plane_count, plane_entry, s, NULL);
+    write_table(out, "fxrt_polygon", "polygons", s->polygon_count, polygon_entry, s, NULL);
+    write_table(out, "fx_vec3", "vertices", s->polygon_count ? s->vertex_count : 0, vertex_entry, s, NULL);
+    write_table(out, "fxrt_patch", "patches", s->patch_count, patch_entry, s, NULL);
+    write_table(out, "fxrt_cone", "cones", s->cone_count, cone_entry, s, NULL);
+    write_table(out, "fxrt_light", "lights", s->light_count, light_entry, s, "    {.shape = FXRT_LIGHT_POINT},\n");
+    write_table(out, "fxrt_plane_fit", "polygon_fits", s->polygon_count, polygon_fit_entry, s, NULL);
+    write_table(out, "fxrt_plane_fit", "patch_fits", s->patch_count, patch_fit_entry, s, NULL);
+    write_table(out, "fxrt_cone_fit", "cone_fits", s->cone_count, cone_fit_entry, s, NULL);
 }
 
 /* The tree fxrt_bvh_build made of the scene, inside #if FXRT_NUMBER ==
@@ -286,7 +289,7 @@ static void write_bvh(FILE *out, const fxrt_bvh *bvh)
                  "#error \"the tree is deeper than this library traverses: write the tables again\"\n"
                  "#endif\n",
             bvh->depth);
-    fprintf(out, "static const fxrt_bvh_node bvh_nodes[%u] = {\n", bvh->node_count);
+    fprintf(out, "static const fxrt_bvh_node FXRT_FLASH bvh_nodes[%u] = {\n", bvh->node_count);
     for (i = 0; i < bvh->node_count; i++) {
         const fxrt_bvh_node *n = &bvh->nodes[i];
         fputs("    {.lo = {", out);
@@ -297,7 +300,7 @@ static void write_bvh(FILE *out, const fxrt_bvh *bvh)
         fprintf(out, ".index = %lu, .count = %lu},\n", (unsigned long)n->index, (unsigned long)n->count);
     }
     fputs("};\n\n", out);
-    fprintf(out, "static const fxrt_bvh_ref bvh_refs[%u] = {\n", bvh->ref_count);
+    fprintf(out, "static const fxrt_bvh_ref FXRT_FLASH bvh_refs[%u] = {\n", bvh->ref_count);
     for (i = 0; i < bvh->ref_count; i++) {
         const fxrt_bvh_ref *r = &bvh->refs[i];
         if (r->kind < sizeof kinds / sizeof kinds[0])

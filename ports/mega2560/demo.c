@@ -8,7 +8,11 @@
  * -DDEMO_WIDTH=32 -DDEMO_HEIGHT=32 [-DDEMO_SAMPLING=FXRT_SAMPLING_CORNERS];
  * the scene's own size and sampling without them).  Only that scene is
  * linked: the other built-in scenes' tables would take RAM, as every const
- * table does on AVR (avr-gcc copies .rodata into RAM with .data).
+ * table does on AVR that is not in program memory (avr-gcc copies .rodata
+ * into RAM with .data).  DEMO_SCENE may also be the fxrt_builtin of tables
+ * tools/nff2c wrote (mega2560.mk's MEGA_NFF=1): those are FXRT_FLASH tables,
+ * in program memory with ports/mega2560/mega2560_config.h, for a library
+ * built with FXRT_SCENE_IN_FLASH 1.
  *
  * What it writes on USART0, in order: the PPM file's bytes; the lines
  * `scene:`, `size:`, `instructions:`, `instructions_per_pixel:`,
@@ -37,6 +41,7 @@
 #ifndef DEMO_SCENE
 #define DEMO_SCENE fxrt_builtin_card
 #endif
+extern const fxrt_builtin DEMO_SCENE; /* (declared again for nff2c's tables) */
 #define DEMO_END "fxrt-board: end"
 #ifndef DEMO_COUNTER
 #define DEMO_COUNTER 0
