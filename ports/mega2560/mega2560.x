@@ -5,7 +5,9 @@
  * code, before the program's code, so in the first 64 KB.  avr-libc's start-up
  * copies them with ELPM; qemu-system-avr 7.2 reads zeros there when they lie
  * beyond 64 KB (the full profile's 240 KB of code puts them there), so the
- * program would start with its .data zeroed.  The code follows in .text.high. */
+ * program would start with its .data zeroed.  The code follows in .text.high.
+ * And a second one: an ASSERT that the .progmem tables (fxrt_flash.h's
+ * FXRT_FLASH, read with LPM) end within the first 64 KB. */
 /* Script for -n: mix text and data on same page */
 /* Copyright (C) 2014-2015 Free Software Foundation, Inc.
    Copying and distribution of this script, with or without modification,
@@ -110,6 +112,7 @@ SECTIONS
      *libprintf_flt.a:*(.progmem.data)
      *libc.a:*(.progmem.data)
      *(.progmem*)
+     __progmem_end = . ;
     . = ALIGN(2);
     /* For future tablejump instruction arrays for 3 byte pc devices.
        We don't relax jump/call instructions within these sections.  */
@@ -149,6 +152,9 @@ SECTIONS
     *(.init9)  /* Call main().  */
     KEEP (*(.init9))
   }  > text
+  /* FXRT_FLASH tables are read with LPM (pgm_read_*, memcpy_P: mega2560_config.h),
+     which reaches the first 64 KB only. */
+  ASSERT (__progmem_end <= 0x10000, "mega2560.x: the .progmem tables end beyond 64 KB, out of reach of pgm_read_* and memcpy_P")
   .data          :
   {
      PROVIDE (__data_start = .) ;
