@@ -199,6 +199,8 @@ host_lane() {
 target_lane() {
     run_image_tests
     check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
+    check "check: FXRT_SCENE_IN_FLASH reads scene and library tables only through the accessors (scrambled tables)" \
+        scripts/check_flash.sh
     check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
     check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
     check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh
@@ -247,7 +249,8 @@ target_lane() {
         FXRT_SPD_DIR=$empty scripts/board_test.sh --one microbit "balls_2 64x64 center"; [ $? -eq 77 ]'
 
     echo "== the Arduino Mega 2560 (qemu-system-avr, 8-bit AVR): the same bits as the desktop"
-    check "board: mega2560 renders card, whitted and tiny as the desktop does" scripts/mega2560_test.sh
+    check "board: mega2560 renders card, whitted, tiny and balls_1 (nff2c's tables in flash) as the desktop does" \
+        scripts/mega2560_test.sh
 
     echo "== feature switches"
     check "check: each feature switch at 0 refuses its scenes (scene check, NFF line:column) and renders the rest as the full build" \
