@@ -4,6 +4,7 @@
  * computes with fixed-point integers only: every public header of the library.
  *
  *   fxrt_options.h    compile-time options and their defaults
+ *   fxrt_flash.h      constant tables in program memory: FXRT_FLASH, its accessors
  *   fxrt_version.h    FXRT_VERSION and its parts; what the library was built as
  *   fxrt_status.h     fxrt_status: errors are values
  *   fxrt_real.h       fx_real, the number type (fixed Q16.16, float or double)
@@ -28,6 +29,7 @@
 #define FXRT_H
 
 #include "fxrt_options.h"
+#include "fxrt_flash.h"
 #include "fxrt_version.h"
 #include "fxrt_status.h"
 #include "fxrt_real.h"

@@ -14,8 +14,8 @@
  *   FXRT_FLASH_U32(p)        the uint32_t at p (an int32_t's table is read as
  *                            uint32_t and converted back)
  *   FXRT_FLASH_COPY(d, s, n) copies n bytes from the table at s to RAM at d
- * Defaults: no qualifier, plain reads and memcpy, the same code as without
- * this header.  A target defines all five in its configuration header
+ * Defaults: no qualifier, plain reads and memcpy (of <string.h>, which a file
+ * that copies includes), the same code as without this header.  A target defines all five in its configuration header
  * (FXRT_CONFIG_FILE, included before this one), or none; ports/mega2560's
  * does it with avr-libc's PROGMEM, pgm_read_byte/word/dword and memcpy_P.
  * Those reach the first 64 KB of flash only: the program must place the
@@ -28,6 +28,9 @@
 #ifndef FXRT_FLASH_H
 #define FXRT_FLASH_H
 
+/* the configuration header first (fxrt_options.h includes this one at its end) */
+#include "fxrt_options.h"
+
 #if defined(FXRT_FLASH) || defined(FXRT_FLASH_U8) || defined(FXRT_FLASH_U16) || \
     defined(FXRT_FLASH_U32) || defined(FXRT_FLASH_COPY)
 #if !defined(FXRT_FLASH) || !defined(FXRT_FLASH_U8) || !defined(FXRT_FLASH_U16) || \
@@ -35,7 +38,6 @@
 #error "FXRT_FLASH, FXRT_FLASH_U8, FXRT_FLASH_U16, FXRT_FLASH_U32 and FXRT_FLASH_COPY are defined together or not at all"
 #endif
 #else
-#include <string.h>
 #define FXRT_FLASH
 #define FXRT_FLASH_U8(p) (*(p))
 #define FXRT_FLASH_U16(p) (*(p))

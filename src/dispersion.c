@@ -2,6 +2,8 @@
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* dispersion.c - the wavelength bands of dispersion: what share of red, green and
  * blue each carries, and the index of refraction of a glass in each. */
+#include <string.h> /* memcpy: FXRT_FLASH_COPY's default */
+
 #include "shade.h"
 
 #if FXRT_DISPERSION /* else nothing calls them: fxrt_scene_check refuses an Abbe number */

@@ -12,6 +12,8 @@
 #ifndef FXRT_SCENE_READ_H
 #define FXRT_SCENE_READ_H
 
+#include <string.h> /* memcpy: FXRT_FLASH_COPY's default */
+
 #include "fxrt_options.h"
 
 #if FXRT_SCENE_IN_FLASH
