@@ -351,9 +351,8 @@ fx_vec3 fxrt_trace(const fxrt_scene *scene, const fxrt_ray *eye, const fxrt_trac
             goto add_color; /* the one weighting and sum of every ray's colour */
         }
         if (FXRT_BEER_LAMBERT && (r.kind & INSIDE)) {
-            fx_vec3 absorption;
-            FXRT_SCENE_READ(absorption, &scene->materials[r.medium].absorption);
-            r.weight = fx_vec3_mul(r.weight, beer_lambert(absorption, hit.t));
+            FXRT_SCENE_ENTRY(fxrt_material, medium, &scene->materials[r.medium]);
+            r.weight = fx_vec3_mul(r.weight, beer_lambert(medium->absorption, hit.t));
         }
 
         /* the normal facing the ray: flipped when the ray leaves the object */
