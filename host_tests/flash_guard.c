@@ -53,9 +53,9 @@ static void counted(void *d, const void *s, size_t n, int kind)
     fxrt_guard_copy(d, s, n);
     reads[kind]++;
 }
-uint8_t fxrt_guard_u8(const uint8_t *p) { uint8_t v; counted(&v, p, sizeof v, 0); return v; }
-uint16_t fxrt_guard_u16(const uint16_t *p) { uint16_t v; counted(&v, p, sizeof v, 1); return v; }
-uint32_t fxrt_guard_u32(const uint32_t *p) { uint32_t v; counted(&v, p, sizeof v, 2); return v; }
+uint8_t fxrt_guard_u8(const void *p) { uint8_t v; counted(&v, p, sizeof v, 0); return v; }
+uint16_t fxrt_guard_u16(const void *p) { uint16_t v; counted(&v, p, sizeof v, 1); return v; }
+uint32_t fxrt_guard_u32(const void *p) { uint32_t v; counted(&v, p, sizeof v, 2); return v; }
 
 /* XORs the section in place: writable for the moment (whole pages around it). */
 static int scramble(void)

@@ -9,15 +9,19 @@
  * the scene tables of tools/nff2c are declared with FXRT_FLASH and read only
  * through the accessors below:
  *   FXRT_FLASH               the qualifier of such a table, after `const`
- *   FXRT_FLASH_U8(p)         the byte at p (a const uint8_t * of such a table)
- *   FXRT_FLASH_U16(p)        the uint16_t at p
- *   FXRT_FLASH_U32(p)        the uint32_t at p (an int32_t's table is read as
- *                            uint32_t and converted back)
+ *   FXRT_FLASH_U8(p)         the byte at p (a pointer into such a table)
+ *   FXRT_FLASH_U16(p)        the 16 bits at p, as uint16_t (p: of a
+ *                            uint16_t or int16_t)
+ *   FXRT_FLASH_U32(p)        the 32 bits at p, as uint32_t (p: of a uint32_t
+ *                            or an int32_t, which the library converts back)
+ * (The defaults read *p in its own type, which the conversions leave as it
+ * is.)
  *   FXRT_FLASH_COPY(d, s, n) copies n bytes from the table at s to RAM at d
  * Defaults: no qualifier, plain reads and memcpy (of <string.h>, which a file
- * that copies includes), the same code as without this header.  A target defines all five in its configuration header
- * (FXRT_CONFIG_FILE, included before this one), or none; ports/mega2560's
- * does it with avr-libc's PROGMEM, pgm_read_byte/word/dword and memcpy_P.
+ * that copies includes), the same code as without this header.  A target
+ * defines all five in its configuration header (FXRT_CONFIG_FILE, included
+ * before this one), or none; ports/mega2560's does it with avr-libc's
+ * PROGMEM, pgm_read_byte/word/dword and memcpy_P.
  * Those reach the first 64 KB of flash only: the program must place the
  * tables there (avr-libc's linker scripts put .progmem* right after the
  * vectors), or define the accessors with far reads (pgm_read_*_far of

@@ -224,7 +224,7 @@
 
 /* Scene arrays (fxrt_scene's materials, primitives, vertices, lights, fits and
  * BVH) in program memory: 1 makes the render path (fxrt_render,
- * fxrt_trace_pixel, fxrt_trace, fxrt_scene_hit, fxrt_scene_occluded) read them
+ * fxrt_trace_pixel, fxrt_trace, fxrt_scene_hit, fxrt_scene_blocked) read them
  * only through fxrt_flash.h's accessors, as a local copy of each entry it
  * looks at, so that they may be FXRT_FLASH tables (tools/nff2c writes them so).
  * Such a scene must come prepared, with its fits (nff2c's tables do):

@@ -43,7 +43,7 @@ static unsigned digit_at(const fx__decimal *d, int32_t index)
 }
 
 static const uint32_t FXRT_FLASH powers_of_ten[10] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u,
-                                           10000000u, 100000000u, 1000000000u};
+                                                      10000000u, 100000000u, 1000000000u};
 
 /* t = floor(|d| x 2^b) and whether anything was dropped, for the usual number:
  * at most 19 digits, of which at most 9 after the point, and 0 <= b <= 33; then

@@ -33,10 +33,9 @@ static uint32_t exp2_neg_fraction(uint32_t f)
 {
     int32_t g = (int32_t)(f & 0x1FFFFFFFu); /* what remains after j/8, Q32, < 2^29 */
     int32_t h = fx__horner(exp2_poly, 6, g);
+    uint32_t scale = FXRT_FLASH_U32(&exp2_table[f >> 29]); /* 2^(-j/8) */
     /* p = 1 + g h in Q31, in (0.91, 1]; then times 2^(-j/8) */
-    return (uint32_t)((fx__mul_u64(FXRT_FLASH_U32(&exp2_table[f >> 29]), (uint32_t)((INT64_C(1) << 31) + fx__mul_hi(h, g))) +
-                       0x40000000u) >>
-                      31);
+    return (uint32_t)((fx__mul_u64(scale, (uint32_t)((INT64_C(1) << 31) + fx__mul_hi(h, g))) + 0x40000000u) >> 31);
 }
 
 /* 2^(-w / 2^32) in Q16.16, rounded to nearest, saturating. */

@@ -135,12 +135,6 @@ FX_INLINE int32_t fx__mul_hi(int32_t h, int32_t u)
     return FXRT_MUL_SPLIT ? fx__mul_hi_split(h, u) : fx__mul_hi_wide(h, u);
 }
 
-/* The int32_t at p of a table in program memory (fxrt_flash.h: FXRT_FLASH). */
-FX_INLINE int32_t fx__flash_i32(const int32_t *p)
-{
-    return (int32_t)FXRT_FLASH_U32((const uint32_t *)p);
-}
-
 /* p[0] + u (p[1] + u (p[2] + ... + u p[n-1])) by Horner's rule, for 1 <= n <= 7
  * coefficients (a table in program memory) and u a fraction, each step an fx__mul_hi: the polynomial of
  * every kernel, on its own reduced argument.  The steps are written out rather
@@ -148,13 +142,13 @@ FX_INLINE int32_t fx__flash_i32(const int32_t *p)
  * straight chain, where a loop's count and branch would cost every call. */
 FX_INLINE int32_t fx__horner(const int32_t *p, unsigned n, int32_t u)
 {
-    int32_t h = fx__flash_i32(&p[n - 1]);
-    if (n > 6) h = fx__flash_i32(&p[5]) + fx__mul_hi(h, u);
-    if (n > 5) h = fx__flash_i32(&p[4]) + fx__mul_hi(h, u);
-    if (n > 4) h = fx__flash_i32(&p[3]) + fx__mul_hi(h, u);
-    if (n > 3) h = fx__flash_i32(&p[2]) + fx__mul_hi(h, u);
-    if (n > 2) h = fx__flash_i32(&p[1]) + fx__mul_hi(h, u);
-    if (n > 1) h = fx__flash_i32(&p[0]) + fx__mul_hi(h, u);
+    int32_t h = (int32_t)FXRT_FLASH_U32(&p[n - 1]);
+    if (n > 6) h = (int32_t)FXRT_FLASH_U32(&p[5]) + fx__mul_hi(h, u);
+    if (n > 5) h = (int32_t)FXRT_FLASH_U32(&p[4]) + fx__mul_hi(h, u);
+    if (n > 4) h = (int32_t)FXRT_FLASH_U32(&p[3]) + fx__mul_hi(h, u);
+    if (n > 3) h = (int32_t)FXRT_FLASH_U32(&p[2]) + fx__mul_hi(h, u);
+    if (n > 2) h = (int32_t)FXRT_FLASH_U32(&p[1]) + fx__mul_hi(h, u);
+    if (n > 1) h = (int32_t)FXRT_FLASH_U32(&p[0]) + fx__mul_hi(h, u);
     return h;
 }
 

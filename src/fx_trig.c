@@ -110,7 +110,7 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
     uint64_t bottom = 8 * (uint64_t)den + fx__mul_u64(j, num); /* < 2^36 */
     uint64_t top_m = top < 0 ? (uint64_t)-top : (uint64_t)top;
     unsigned lz = fx__clz64(bottom);
-    uint32_t u, rem, base;
+    uint32_t u, rem;
     int32_t h;
     int64_t tail;
 
@@ -125,8 +125,8 @@ static uint32_t atan_ratio(uint32_t num, uint32_t den)
     u = fx__udiv64(top_m << 32, (uint32_t)bottom, &rem);
     h = fx__horner(atan_poly, 5, (int32_t)(fx__mul_u64(u, u) >> 32));
     tail = fx__mul_s64(h, (int32_t)u) >> 30; /* u h in Q32; u <= 2^28 */
-    base = FXRT_FLASH_U32(&atan_table[j]);
-    return (uint32_t)(top < 0 ? base - tail : base + tail);
+    return (uint32_t)(top < 0 ? FXRT_FLASH_U32(&atan_table[j]) - tail
+                              : FXRT_FLASH_U32(&atan_table[j]) + tail);
 }
 
 /* The angle of (x, y) from magnitudes and signs, in Q16.16 radians. */

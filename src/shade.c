@@ -273,9 +273,9 @@ fx_vec3 fxrt__shade_local(const fxrt_scene *scene, const fxrt_hit *hit, const fx
     shading c;
     fx_vec3 result;
     uint32_t i;
-    FXRT_SCENE_ENTRY(fxrt_material, material, &scene->materials[hit->material]);
     c.scene = scene;
     c.hit = hit;
+    FXRT_SCENE_ENTRY(fxrt_material, material, &scene->materials[hit->material]);
     c.m = material;
     c.tally = tally;
     c.n = *normal;

@@ -18,7 +18,7 @@
 #define FXRT_FLASH_U32(p) fxrt_guard_u32(p)
 #define FXRT_FLASH_COPY(d, s, n) fxrt_guard_copy((d), (s), (n))
 
-uint8_t fxrt_guard_u8(const uint8_t *p);
-uint16_t fxrt_guard_u16(const uint16_t *p);
-uint32_t fxrt_guard_u32(const uint32_t *p);
+uint8_t fxrt_guard_u8(const void *p);
+uint16_t fxrt_guard_u16(const void *p);
+uint32_t fxrt_guard_u32(const void *p);
 void *fxrt_guard_copy(void *d, const void *s, size_t n);
