@@ -24,8 +24,9 @@
  * PROGMEM, pgm_read_byte/word/dword and memcpy_P.
  * Those reach the first 64 KB of flash only: the program must place the
  * tables there (avr-libc's linker scripts put .progmem* right after the
- * vectors), or define the accessors with far reads (pgm_read_*_far of
- * pgm_get_far_address(table)) instead.
+ * vectors).  Far reads (pgm_read_*_far) take a 32-bit address from the
+ * table's name (pgm_get_far_address), which the pointer an accessor is given
+ * (16 bits on AVR) cannot carry.
  *
  * Scene tables are read through them only where FXRT_SCENE_IN_FLASH is 1
  * (fxrt_options.h), which says what the library then requires of a scene. */

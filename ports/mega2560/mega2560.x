@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: MIT
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
-/* mega2560.x - binutils' avr6 script (avr-ld --verbose -mavr6) with one change:
+/* mega2560.x - binutils' avr6 script (avr-ld --verbose -mavr6) with two changes:
  * the initial values of .data are stored in flash right after the start-up
  * code, before the program's code, so in the first 64 KB.  avr-libc's start-up
  * copies them with ELPM; qemu-system-avr 7.2 reads zeros there when they lie
  * beyond 64 KB (the full profile's 240 KB of code puts them there), so the
  * program would start with its .data zeroed.  The code follows in .text.high.
- * And a second one: an ASSERT that the .progmem tables (fxrt_flash.h's
+ * And an ASSERT that the .progmem tables (fxrt_flash.h's
  * FXRT_FLASH, read with LPM) end within the first 64 KB. */
 /* Script for -n: mix text and data on same page */
 /* Copyright (C) 2014-2015 Free Software Foundation, Inc.

@@ -8,9 +8,9 @@
  *
  * pgm_read_* and memcpy_P reach the first 64 KB of flash only: mega2560.x
  * places .progmem* right after the vectors, and its ASSERT stops a link
- * whose tables end beyond.  (Far reads, pgm_read_*_far of
- * pgm_get_far_address(table), would reach all 256 KB at a few more cycles
- * a read.) */
+ * whose tables end beyond.  (Far reads, pgm_read_*_far, take a 32-bit
+ * address from pgm_get_far_address(table's name), which the 16-bit pointer
+ * an accessor is given cannot carry: docs/BOARDS.md.) */
 #ifndef MEGA2560_CONFIG_H
 #define MEGA2560_CONFIG_H
 
