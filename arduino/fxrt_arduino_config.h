@@ -34,6 +34,10 @@
 #define FXRT_FORCE_INLINE 0
 #endif
 
+/* On AVR the library's constant tables stay in flash (PROGMEM; the first
+ * 64 KB, where the Arduino core's linker script puts them), not in RAM. */
+#include "fxrt/flash/avr.h"
+
 /* Options of your own go here, above the profile, which sets only what is
  * still undefined; every option and its meaning: docs/OPTIONS.md.  E.g.
  *   #define FXRT_MAX_DEPTH 3

@@ -20,7 +20,7 @@
  * Defaults: no qualifier, plain reads and memcpy (of <string.h>, which a file
  * that copies includes), the same code as without this header.  A target
  * defines all five in its configuration header (FXRT_CONFIG_FILE, included
- * before this one), or none; ports/mega2560's does it with avr-libc's
+ * before this one), or none; fxrt/flash/avr.h does it with avr-libc's
  * PROGMEM, pgm_read_byte/word/dword and memcpy_P.
  * Those reach the first 64 KB of flash only: the program must place the
  * tables there (avr-libc's linker scripts put .progmem* right after the

@@ -17,6 +17,7 @@ FXRT_VERSION_TEXT := $(shell sed -n 's/^\#define FXRT_VERSION "\(.*\)"$$/\1/p' i
 
 INSTALL_HEADERS := $(sort $(wildcard include/*.h))
 INSTALL_PROFILES := $(sort $(wildcard include/fxrt/profiles/*.h))
+INSTALL_FLASH := $(sort $(wildcard include/fxrt/flash/*.h))
 INSTALL_LIBS := $(LIB_fixed) $(LIB_float) $(LIB_double) $(SCENES_fixed) $(SCENES_float) $(SCENES_double)
 INSTALL_PROGRAMS := $(TOOL_fixed) $(TOOL_float) $(TOOL_double) $(NFF2C)
 MAN_PAGE := $(B)/man/fxrt.1
@@ -36,10 +37,11 @@ $(MAN_PAGE): docs/CLI.md scripts/cli_man.py include/fxrt_version.h
 	scripts/cli_man.py $(FXRT_VERSION_TEXT) docs/CLI.md >$@.tmp && mv $@.tmp $@
 
 install: $(INSTALL_LIBS) $(INSTALL_PROGRAMS) $(MAN_PAGE)
-	$(INSTALL) -d $(INSTALL_ROOT)/include/fxrt/profiles $(PC_DIR) $(INSTALL_ROOT)/bin \
+	$(INSTALL) -d $(INSTALL_ROOT)/include/fxrt/profiles $(INSTALL_ROOT)/include/fxrt/flash $(PC_DIR) $(INSTALL_ROOT)/bin \
 		$(INSTALL_ROOT)/share/man/man1
 	$(INSTALL) -m 644 $(INSTALL_HEADERS) $(INSTALL_ROOT)/include
 	$(INSTALL) -m 644 $(INSTALL_PROFILES) $(INSTALL_ROOT)/include/fxrt/profiles
+	$(INSTALL) -m 644 $(INSTALL_FLASH) $(INSTALL_ROOT)/include/fxrt/flash
 	$(INSTALL) -m 644 $(INSTALL_LIBS) $(INSTALL_ROOT)/lib
 	$(INSTALL) -m 755 $(INSTALL_PROGRAMS) $(INSTALL_ROOT)/bin
 	$(INSTALL) -m 644 $(MAN_PAGE) $(INSTALL_ROOT)/share/man/man1
@@ -52,6 +54,7 @@ install: $(INSTALL_LIBS) $(INSTALL_PROGRAMS) $(MAN_PAGE)
 uninstall:
 	rm -f $(addprefix $(INSTALL_ROOT)/include/,$(notdir $(INSTALL_HEADERS))) \
 		$(addprefix $(INSTALL_ROOT)/include/fxrt/profiles/,$(notdir $(INSTALL_PROFILES))) \
+		$(addprefix $(INSTALL_ROOT)/include/fxrt/flash/,$(notdir $(INSTALL_FLASH))) \
 		$(addprefix $(INSTALL_ROOT)/lib/,$(notdir $(INSTALL_LIBS))) \
 		$(addprefix $(PC_DIR)/,$(PC_FILES)) \
 		$(addprefix $(INSTALL_ROOT)/bin/,$(notdir $(INSTALL_PROGRAMS))) \

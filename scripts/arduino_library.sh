@@ -27,11 +27,12 @@ lib=$out/fxrt
 version=$(sed -n 's/^#define FXRT_VERSION "\([^"]*\)"$/\1/p' include/fxrt_version.h)
 [ -n "$version" ] || { echo "arduino_library.sh: no FXRT_VERSION in include/fxrt_version.h" >&2; exit 1; }
 rm -rf "$lib"
-mkdir -p "$lib/src/fxrt/profiles" "$lib/src/scenes"
+mkdir -p "$lib/src/fxrt/profiles" "$lib/src/fxrt/flash" "$lib/src/scenes"
 sed "s/@VERSION@/$version/" arduino/library.properties.in >"$lib/library.properties"
 # shellcheck disable=SC2086 # the lists are words
 cp $lib_srcs src/*.h include/*.h arduino/fxrt_arduino_config.h "$lib/src/"
 cp include/fxrt/profiles/*.h "$lib/src/fxrt/profiles/"
+cp include/fxrt/flash/*.h "$lib/src/fxrt/flash/"
 # shellcheck disable=SC2086
 cp $scene_srcs "$lib/src/scenes/"
 # FXRT_CONFIG_FILE's default, right after the include guard: before the
