@@ -12,6 +12,7 @@
   fxrt_scenes.c   #include "fxrt_builtin.h", then every file of SCENE_SRCS
   fxrt/profiles/  the profiles' configuration headers, copied as they are
                   (-DFXRT_CONFIG_FILE='"fxrt/profiles/tiny.h"' with -I OUT)
+  fxrt/flash/     the flash accessors for a target (avr.h), copied as they are
 
 Quoted includes of the project's headers are inlined once and dropped after
 that; system includes (<...>) and `#include FXRT_CONFIG_FILE` stay as they are.
@@ -157,11 +158,12 @@ def main():
           scenes.text(banner("fxrt_scenes.c", version,
                              "the built-in scenes; compile with fxrt.h and fxrt_builtin.h beside it")
                       + '#include "fxrt_builtin.h"\n'))
-    profiles = os.path.join("include", "fxrt", "profiles")
-    os.makedirs(os.path.join(args.out, "fxrt", "profiles"), exist_ok=True)
-    for name in sorted(os.listdir(os.path.join(ROOT, profiles))):
-        if name.endswith(".h"):
-            write(os.path.join(args.out, "fxrt", "profiles", name), read(os.path.join(profiles, name)))
+    for folder in ("profiles", "flash"):
+        source = os.path.join("include", "fxrt", folder)
+        os.makedirs(os.path.join(args.out, "fxrt", folder), exist_ok=True)
+        for name in sorted(os.listdir(os.path.join(ROOT, source))):
+            if name.endswith(".h"):
+                write(os.path.join(args.out, "fxrt", folder, name), read(os.path.join(source, name)))
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 the fxrt authors
 # The amalgamation (make amalgamation: dist/fxrt.c, fxrt.h, fxrt_builtin.h,
-# fxrt_scenes.c, and the profiles fxrt/profiles/*.h) is the library's sources,
+# fxrt_scenes.c, and the profiles fxrt/profiles/*.h and fxrt/flash/*.h) is the library's sources,
 # every file once, and a user's program built from it alone renders the bytes
 # the programs do:
 #   - make amalgamation leaves dist/ equal to a fresh generation, four files,
@@ -26,7 +26,7 @@ make --no-print-directory -s amalgamation || { echo "check_amalgamation: make am
 scripts/amalgamate.py --out "$tmp/fresh" || { echo "check_amalgamation: amalgamate.py failed" >&2; exit 1; }
 diff -r dist "$tmp/fresh" >/dev/null || fail "dist/ differs from a fresh generation (diff -r dist, scripts/amalgamate.py --out DIR)"
 files=$(find dist -mindepth 1 -type f -printf '%P ' | tr ' ' '\n' | sort | tr '\n' ' ')
-profiles=$(cd include && find fxrt/profiles -name '*.h' -printf '%p ' | tr ' ' '\n' | sort | tr '\n' ' ')
+profiles=$(cd include && find fxrt/profiles fxrt/flash -name '*.h' -printf '%p ' | tr ' ' '\n' | sort | tr '\n' ' ')
 # shellcheck disable=SC2086 # the profiles' names are words
 [ "$files" = "$(printf '%s\n' fxrt.c fxrt.h fxrt_builtin.h fxrt_scenes.c $profiles | sort | tr '\n' ' ')" ] ||
     fail "dist/ holds '$files', not the four files and the profiles"

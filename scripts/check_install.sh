@@ -44,7 +44,7 @@ extra=$(mk -n install DESTDIR="$stage" PREFIX=/usr | grep -Ev '^(install|sed|chm
 [ -z "$extra" ] || fail "make install would build more than the man page: $extra"
 mk -s install DESTDIR="$stage" PREFIX=/usr >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log" >&2; fail "make install DESTDIR=... PREFIX=/usr failed"; }
 {
-    for h in include/*.h include/fxrt/profiles/*.h; do echo "644 usr/include/${h#include/}"; done
+    for h in include/*.h include/fxrt/profiles/*.h include/fxrt/flash/*.h; do echo "644 usr/include/${h#include/}"; done
     for l in libfxrt libfxrt-float libfxrt-double libfxrt_scenes libfxrt_scenes-float libfxrt_scenes-double; do
         echo "644 usr/lib/$l.a"
     done
