@@ -22,6 +22,7 @@ cycles() { # scene size profile: the count build's output lines under simavr
         grep -a -e '^cycles_per_pixel:' -e '^stack_bytes:' -e '^fxrt-board:' | sed 's/^.*\(cycles_per_pixel\|stack_bytes\|fxrt-board\)/\1/'
 }
 command -v simavr >/dev/null || { echo "bench_mega2560: simavr is missing (apt-get install simavr)" >&2; exit 1; }
+echo
 echo "The Arduino Mega 2560 (ATmega2560, 16 MHz, full profile): clock cycles per pixel under simavr (exact; QEMU's AVR machine counts nothing), fixed against avr-libc's soft float (binary32), each scene's own sampling; the fixed program's sizes, stack and peak RAM."
 echo
 echo "| board | scene | fixed cycles/pixel | float cycles/pixel | float / fixed | .text | .data | .bss | stack | peak RAM |"

@@ -296,6 +296,16 @@ FX_INLINE int box_test(const bvh_ray *r, const fxrt_bvh_node *n, bvh_t *enter, b
     return box_enter(r, n, enter, t_hi);
 }
 
+/* box_test of child `i` of the tree, read through the scene's accessor where
+ * it is tested (not before the other child's test: a pointer kept across it
+ * costs gcc a register, 3% of a BVH scene on Cortex-M3) */
+FX_INLINE int child_test(const bvh_ray *r, const fxrt_bvh *bvh, uint32_t i, bvh_t *enter, bvh_t t_hi,
+                         fxrt_counts *counts)
+{
+    FXRT_SCENE_ENTRY(fxrt_bvh_node, child, &bvh->nodes[i]);
+    return box_test(r, child, enter, t_hi, counts);
+}
+
 int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_query *q)
 {
     const fxrt_bvh *bvh = scene->bvh;
@@ -318,10 +328,8 @@ int fxrt__bvh_nearest(const fxrt_scene *scene, const fxrt_ray *ray, fxrt__bvh_qu
             q->counts->node_visits++;
         if (n->count == 0 && n->index < bvh->node_count - 1 && n->index > node) {
             bvh_t e0 = (bvh_t)ray->t_min, e1 = e0;
-            FXRT_SCENE_ENTRY(fxrt_bvh_node, left, &bvh->nodes[n->index]);
-            FXRT_SCENE_ENTRY(fxrt_bvh_node, right, &bvh->nodes[n->index + 1]);
-            int h0 = box_test(&r, left, &e0, (bvh_t)q->t, q->counts);
-            int h1 = box_test(&r, right, &e1, (bvh_t)q->t, q->counts);
+            int h0 = child_test(&r, bvh, n->index, &e0, (bvh_t)q->t, q->counts);
+            int h1 = child_test(&r, bvh, n->index + 1, &e1, (bvh_t)q->t, q->counts);
             if (h0 && h1) {
                 uint32_t near = e1 < e0 ? n->index + 1 : n->index;
                 if (sp == BVH_STACK) /* a tree not from fxrt_bvh_build: test everything */
