@@ -222,7 +222,7 @@ target_lane() {
         scripts/stack_report.sh --check --profile tiny
 
     echo "== 16-bit int (AVR)"
-    check "check: library and scenes compile for the ATmega2560 (16-bit int and size_t), full and tiny profiles (-Werror)" \
+    check "check: library and scenes compile for the ATmega2560 (16-bit int and size_t), fixed full and tiny profiles, float (-Werror)" \
         scripts/check_int16.sh
 
     echo "== fuzzing (libFuzzer, ASan, UBSan): a short run of each target"
