@@ -34,30 +34,34 @@ def main():
                   os.path.join(root, "build/board", board, "demo-fixed.elf"),
                   "-append", (args + " -o " + out).strip(), "-d", "in_asm,exec,nochain", "-D", log]
     subprocess.run(["timeout", "300"] + run, stdin=subprocess.DEVNULL, check=True)
+    # A block is keyed by its pc and QEMU's flags: under -icount QEMU may
+    # translate the same pc again (with other cflags, or after a flush), and
+    # each translation's size goes with its own executions, counted once.
     size, names, execs = {}, {}, collections.Counter()
-    start, name = None, "?"
+    start, count, name = None, 0, "?"
     with open(log, errors="replace") as f:
         for line in f:
             if line.startswith("IN: "):
-                start, name = None, line[4:].strip()
+                start, count, name = None, 0, line[4:].strip()
                 continue
             m = re.match(r"0x([0-9a-f]+):\s", line)
             if m:
-                pc = int(m.group(1), 16)
                 if start is None:
-                    start = pc
-                size[start] = size.get(start, 0) + 1
-                names[start] = name
+                    start = int(m.group(1), 16)
+                count += 1
                 continue
-            m = re.match(r"Trace \d+: \S+ \[[0-9a-f]+/([0-9a-f]+)/", line)
+            m = re.match(r"Trace \d+: \S+ \[[0-9a-f]+/([0-9a-f]+)/([0-9a-f]+)/([0-9a-f]+)\]", line)
             if m:
-                execs[int(m.group(1), 16)] += 1
+                key = (int(m.group(1), 16), m.group(2), m.group(3))
+                if start is not None and key[0] == start: # the block just translated
+                    size[key], names[key] = count, name
+                execs[key] += 1
                 start = None
     os.unlink(log)
     os.unlink(out)
     per = collections.Counter()
-    for pc, count in execs.items():
-        per[names.get(pc, "?")] += count * size.get(pc, 0)
+    for key, runs in execs.items():
+        per[names.get(key, "?")] += runs * size.get(key, 0)
     total = sum(per.values())
     print("%12s %6s  %s" % ("instructions", "share", "function"))
     for fn, count in per.most_common(30):
