@@ -129,13 +129,13 @@ FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return fx__mul_s64_split(a
 FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return (int64_t)a * b; }
 #endif
 
-/* fx_mul from the 64-bit product. */
-FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
+/* fx_mul from the exact 64-bit product of its factors. */
+FX_INLINE fx_real fx__mul_round(int64_t product)
 {
     /* p = a b + 2^15 fits after >> 16 exactly when its high word is in
      * [-2^15, 2^15): one add and one shift test that, where comparing the
      * shifted 64-bit value with both bounds takes eight instructions. */
-    int64_t p = (int64_t)a * b + 0x8000;
+    int64_t p = product + 0x8000;
 #if UINTPTR_MAX > 0xFFFFFFFFu
     /* A 64-bit host tests the shifted value with one unsigned compare, which
      * also sends INT32_MIN to FX_MIN: the same results, three instructions fewer. */
@@ -151,6 +151,7 @@ FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
     return r == INT32_MIN ? FX_MIN : r;
 #endif
 }
+FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b) { return fx__mul_round((int64_t)a * b); }
 fx_real fx__mul_split(fx_real a, fx_real b); /* same result, 16x16-bit products only */
 
 /* ---- end of the implementation ---- */

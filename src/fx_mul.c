@@ -3,9 +3,10 @@
 /* fx_mul.c - the fixed multiply for cores without a 32x32->64-bit multiply.
  *
  * Cortex-M0 has only MULS (32x32->32).  A product through int64_t calls libgcc's
- * __aeabi_lmul (~51 instructions); four 16x16->32 products and a few carries
- * cost less.  The result is the same as fx__mul_wide bit for bit, which the host
- * tests check.
+ * __aeabi_lmul (~51 instructions); 16x16->32 products cost less: two where one
+ * factor is below 1 (most products of a render), the four of fx__mul_s64_split
+ * otherwise.  The result is the same as fx__mul_wide bit for bit, which the
+ * host tests check.
  */
 #include "fx_internal.h"
 
@@ -24,41 +25,34 @@ extern int32_t fx__mul_hi_split(int32_t h, int32_t u);
 uint64_t fx__mul_u64(uint32_t a, uint32_t b) { return fx__mul_u64_split(a, b); }
 #endif
 
+/* Both factors 1 or more, rare in a render: the shared signed product, kept
+ * out of fx__mul_split, so that its usual case saves and restores fewer
+ * registers. */
+static FX__NOINLINE fx_real mul_large(fx_real a, fx_real b) { return fx__mul_round(fx__mul_s64_split(a, b)); }
+
+/* a b for |a| < 1, which cannot overflow: with b = bh 2^16 + bl (bh signed, bl
+ * unsigned), |a| b = |a| bh 2^16 + |a| bl, |a| bh within (-2^31 + 2^15, 2^31 - 2^17)
+ * and |a| bl + bias below 2^32.  Rounded on the signed product |a| b: ties up
+ * (+0x8000) when a >= 0; when a < 0, the result -r rounds ties up when r takes
+ * +0x7FFF, i.e. 0x8000 less one. */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((always_inline)) /* -Os would call it, for two callers */
+#endif
+static inline fx_real mul_small(fx_real a, fx_real b)
+{
+    uint32_t ua = fx__magnitude(a), bias = 0x8000u - (uint32_t)(a < 0);
+    int32_t r = (int32_t)ua * (b >> 16) + (int32_t)((ua * ((uint32_t)b & 0xFFFFu) + bias) >> 16);
+    return a < 0 ? -r : r;
+}
+
 fx_real fx__mul_split(fx_real a, fx_real b)
 {
-    uint32_t ua = fx__magnitude(a), ub = fx__magnitude(b);
-    int negative = (a < 0) != (b < 0);
-    uint32_t al = ua & 0xFFFFu, ah = ua >> 16; /* ah <= 0x8000 */
-    uint32_t bl = ub & 0xFFFFu, bh = ub >> 16;
-    /* fx__mul_wide rounds the signed product ties toward +infinity: on the
-     * magnitude that is +0x8000 for a positive result and +0x7FFF for a negative
-     * one, before dropping 16 bits. */
-    uint32_t bias = negative ? 0x7FFFu : 0x8000u;
-    uint32_t high, mid1, mid2, sum, result;
-    int carry;
-    if (ah == 0 || bh == 0) { /* one factor below 1, as unit vectors, colours and weights are */
-        uint32_t small = ah == 0 ? al : bl, large = ah == 0 ? ub : ua; /* small < 2^16 */
-        /* small * large = small (large >> 16) 2^16 + small (large & 0xFFFF), both
-         * below 2^31 + 2^16: their sum after the shift cannot carry */
-        result = small * (large >> 16) + ((small * (large & 0xFFFFu) + bias) >> 16);
-        if (result > (uint32_t)INT32_MAX)
-            return negative ? FX_MIN : FX_MAX;
-        return negative ? -(fx_real)result : (fx_real)result;
-    }
-    /* |a*b| = high*2^32 + (mid1 + mid2)*2^16 + low */
-    high = ah * bh;
-    mid1 = al * bh;
-    mid2 = ah * bl;
-    sum = mid1 + ((al * bl + bias) >> 16); /* low + bias < 2^32 */
-    carry = sum < mid1;
-    sum += mid2;
-    carry |= sum < mid2;
-    if (carry || high > 0x7FFFu)
-        return negative ? FX_MIN : FX_MAX;
-    result = (high << 16) + sum;
-    if (result < sum || result > (uint32_t)INT32_MAX)
-        return negative ? FX_MIN : FX_MAX;
-    return negative ? -(fx_real)result : (fx_real)result;
+    /* one factor below 1, as unit vectors, colours and weights are */
+    if (fx__magnitude(a) >> 16 == 0)
+        return mul_small(a, b);
+    if (fx__magnitude(b) >> 16 == 0)
+        return mul_small(b, a);
+    return mul_large(a, b);
 }
 
 #endif
