@@ -80,21 +80,35 @@ FX_INLINE fx_real fx__saturate(int64_t v)
 
 #if defined(__GNUC__) || defined(__clang__)
 /* The same saturation, from the overflow flag: two instructions where the
- * 64-bit sum takes six (the only overflow-free result that differs, INT32_MIN,
- * is mapped to FX_MIN as fx__saturate does). */
+ * 64-bit sum takes six; the only overflow-free result that differs, INT32_MIN,
+ * is mapped to FX_MIN as fx__saturate does.  On ARM an overflow's saturated
+ * sign is the opposite of the wrapped sum's and INT32_MIN is told by the
+ * overflow of s - 1: an instruction fewer on Cortex-M0 and M3; RV32 takes
+ * fewer with the sign of a and the compare. */
+#if defined(__arm__)
+#define FX__OVERFLOWED(a, s) ((s) < 0 ? FX_MAX : FX_MIN)
+FX_INLINE fx_real fx__not_min(fx_real s)
+{
+    fx_real t;
+    return __builtin_sub_overflow(s, 1, &t) ? FX_MIN : s;
+}
+#else
+#define FX__OVERFLOWED(a, s) ((a) < 0 ? FX_MIN : FX_MAX)
+FX_INLINE fx_real fx__not_min(fx_real s) { return s == INT32_MIN ? FX_MIN : s; }
+#endif
 FX_INLINE fx_real fx__add(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_add_overflow(a, b, &s))
-        return a < 0 ? FX_MIN : FX_MAX;
-    return s == INT32_MIN ? FX_MIN : s;
+        return FX__OVERFLOWED(a, s);
+    return fx__not_min(s);
 }
 FX_INLINE fx_real fx__sub(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_sub_overflow(a, b, &s))
-        return a < 0 ? FX_MIN : FX_MAX;
-    return s == INT32_MIN ? FX_MIN : s;
+        return FX__OVERFLOWED(a, s);
+    return fx__not_min(s);
 }
 #else
 FX_INLINE fx_real fx__add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
