@@ -120,22 +120,19 @@ FX_INLINE fx_real fx__sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a
  * (~44 instructions plus the widening of both factors); four 16x16->32 products
  * and their carries are about half that.  Elsewhere the plain C product.  The
  * split one takes signed high halves (ah = a >> 16) and unsigned low ones:
- * a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, each cross term fits an
- * int32_t and is added with its carry into the high word. */
+ * a b = ah bh 2^32 + (c1 + c2) 2^16 + al bl, c1 = ah bl and c2 = al bh; each
+ * term is split at bit 16, and the middle column, below 3 2^16, carries into
+ * the high word with one shift, where a carry test after each add takes more. */
 FX__SHARED_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
 {
     int32_t ah = a >> 16, bh = b >> 16;
     uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
-    int32_t m1 = ah * (int32_t)bl, m2 = (int32_t)al * bh;
-    uint32_t lo = al * bl, hi = (uint32_t)(ah * bh), t;
-    t = (uint32_t)m1 << 16;
-    lo += t;
-    hi += (uint32_t)(m1 >> 16) + (uint32_t)(lo < t);
-    t = (uint32_t)m2 << 16;
-    lo += t;
-    hi += (uint32_t)(m2 >> 16) + (uint32_t)(lo < t);
+    int32_t c1 = ah * (int32_t)bl, c2 = (int32_t)al * bh;
+    uint32_t lo = al * bl;
+    uint32_t mid = (lo >> 16) + ((uint32_t)c1 & 0xFFFFu) + ((uint32_t)c2 & 0xFFFFu);
+    uint32_t hi = (uint32_t)(ah * bh) + (uint32_t)(c1 >> 16) + (uint32_t)(c2 >> 16) + (mid >> 16);
     /* to int64_t modulo 2^64, as gcc and clang define the conversion */
-    return (int64_t)(((uint64_t)hi << 32) | lo);
+    return (int64_t)(((uint64_t)hi << 32) | (mid << 16) | (lo & 0xFFFFu));
 }
 #if FXRT_MUL_SPLIT
 FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return fx__mul_s64_split(a, b); }
