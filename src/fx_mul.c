@@ -32,17 +32,20 @@ static FX__NOINLINE fx_real mul_large(fx_real a, fx_real b) { return fx__mul_rou
 
 /* a b for |a| < 1, which cannot overflow: with b = bh 2^16 + bl (bh signed, bl
  * unsigned), |a| b = |a| bh 2^16 + |a| bl, |a| bh within (-2^31 + 2^15, 2^31 - 2^17)
- * and |a| bl + bias below 2^32.  Rounded on the signed product |a| b: ties up
- * (+0x8000) when a >= 0; when a < 0, the result -r rounds ties up when r takes
+ * and |a| bl + 0x8000 below 2^32.  Rounded on the signed product |a| b: ties
+ * up (+0x8000, as a shift by 15, an add of 1 and a shift by 1, which needs no
+ * constant) when a >= 0; when a < 0, the result -r rounds ties up when r takes
  * +0x7FFF, i.e. 0x8000 less one. */
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((always_inline)) /* -Os would call it, for two callers */
 #endif
 static inline fx_real mul_small(fx_real a, fx_real b)
 {
-    uint32_t ua = fx__magnitude(a), bias = 0x8000u - (uint32_t)(a < 0);
-    int32_t r = (int32_t)ua * (b >> 16) + (int32_t)((ua * ((uint32_t)b & 0xFFFFu) + bias) >> 16);
-    return a < 0 ? -r : r;
+    uint32_t ua = fx__magnitude(a), low = ua * ((uint32_t)b & 0xFFFFu);
+    int32_t r = (int32_t)ua * (b >> 16);
+    if (a < 0)
+        return -(r + (int32_t)((low + 0x7FFFu) >> 16));
+    return r + (int32_t)(((low >> 15) + 1u) >> 1); /* (low + 0x8000) >> 16 */
 }
 
 fx_real fx__mul_split(fx_real a, fx_real b)
