@@ -80,21 +80,35 @@ FX_INLINE fx_real fx__saturate(int64_t v)
 
 #if defined(__GNUC__) || defined(__clang__)
 /* The same saturation, from the overflow flag: two instructions where the
- * 64-bit sum takes six (the only overflow-free result that differs, INT32_MIN,
- * is mapped to FX_MIN as fx__saturate does). */
+ * 64-bit sum takes six; the only overflow-free result that differs, INT32_MIN,
+ * is mapped to FX_MIN as fx__saturate does.  On ARM an overflow's saturated
+ * sign is the opposite of the wrapped sum's and INT32_MIN is told by the
+ * overflow of s - 1: an instruction fewer on Cortex-M0 and M3; RV32 takes
+ * fewer with the sign of a and the compare. */
+#if defined(__arm__)
+#define FX__OVERFLOWED(a, s) ((s) < 0 ? FX_MAX : FX_MIN)
+FX_INLINE fx_real fx__not_min(fx_real s)
+{
+    fx_real t;
+    return __builtin_sub_overflow(s, 1, &t) ? FX_MIN : s;
+}
+#else
+#define FX__OVERFLOWED(a, s) ((a) < 0 ? FX_MIN : FX_MAX)
+FX_INLINE fx_real fx__not_min(fx_real s) { return s == INT32_MIN ? FX_MIN : s; }
+#endif
 FX_INLINE fx_real fx__add(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_add_overflow(a, b, &s))
-        return a < 0 ? FX_MIN : FX_MAX;
-    return s == INT32_MIN ? FX_MIN : s;
+        return FX__OVERFLOWED(a, s);
+    return fx__not_min(s);
 }
 FX_INLINE fx_real fx__sub(fx_real a, fx_real b)
 {
     fx_real s;
     if (__builtin_sub_overflow(a, b, &s))
-        return a < 0 ? FX_MIN : FX_MAX;
-    return s == INT32_MIN ? FX_MIN : s;
+        return FX__OVERFLOWED(a, s);
+    return fx__not_min(s);
 }
 #else
 FX_INLINE fx_real fx__add(fx_real a, fx_real b) { return fx__saturate((int64_t)a + b); }
@@ -106,22 +120,19 @@ FX_INLINE fx_real fx__sub(fx_real a, fx_real b) { return fx__saturate((int64_t)a
  * (~44 instructions plus the widening of both factors); four 16x16->32 products
  * and their carries are about half that.  Elsewhere the plain C product.  The
  * split one takes signed high halves (ah = a >> 16) and unsigned low ones:
- * a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, each cross term fits an
- * int32_t and is added with its carry into the high word. */
+ * a b = ah bh 2^32 + (c1 + c2) 2^16 + al bl, c1 = ah bl and c2 = al bh; each
+ * term is split at bit 16, and the middle column, below 3 2^16, carries into
+ * the high word with one shift, where a carry test after each add takes more. */
 FX__SHARED_INLINE int64_t fx__mul_s64_split(int32_t a, int32_t b)
 {
     int32_t ah = a >> 16, bh = b >> 16;
     uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
-    int32_t m1 = ah * (int32_t)bl, m2 = (int32_t)al * bh;
-    uint32_t lo = al * bl, hi = (uint32_t)(ah * bh), t;
-    t = (uint32_t)m1 << 16;
-    lo += t;
-    hi += (uint32_t)(m1 >> 16) + (uint32_t)(lo < t);
-    t = (uint32_t)m2 << 16;
-    lo += t;
-    hi += (uint32_t)(m2 >> 16) + (uint32_t)(lo < t);
+    int32_t c1 = ah * (int32_t)bl, c2 = (int32_t)al * bh;
+    uint32_t lo = al * bl;
+    uint32_t mid = (lo >> 16) + ((uint32_t)c1 & 0xFFFFu) + ((uint32_t)c2 & 0xFFFFu);
+    uint32_t hi = (uint32_t)(ah * bh) + (uint32_t)(c1 >> 16) + (uint32_t)(c2 >> 16) + (mid >> 16);
     /* to int64_t modulo 2^64, as gcc and clang define the conversion */
-    return (int64_t)(((uint64_t)hi << 32) | lo);
+    return (int64_t)(((uint64_t)hi << 32) | (mid << 16) | (lo & 0xFFFFu));
 }
 #if FXRT_MUL_SPLIT
 FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return fx__mul_s64_split(a, b); }
@@ -129,13 +140,13 @@ FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return fx__mul_s64_split(a
 FX_INLINE int64_t fx__mul_s64(int32_t a, int32_t b) { return (int64_t)a * b; }
 #endif
 
-/* fx_mul from the 64-bit product. */
-FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
+/* fx_mul from the exact 64-bit product of its factors. */
+FX_INLINE fx_real fx__mul_round(int64_t product)
 {
     /* p = a b + 2^15 fits after >> 16 exactly when its high word is in
      * [-2^15, 2^15): one add and one shift test that, where comparing the
      * shifted 64-bit value with both bounds takes eight instructions. */
-    int64_t p = (int64_t)a * b + 0x8000;
+    int64_t p = product + 0x8000;
 #if UINTPTR_MAX > 0xFFFFFFFFu
     /* A 64-bit host tests the shifted value with one unsigned compare, which
      * also sends INT32_MIN to FX_MIN: the same results, three instructions fewer. */
@@ -151,6 +162,7 @@ FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b)
     return r == INT32_MIN ? FX_MIN : r;
 #endif
 }
+FX_INLINE fx_real fx__mul_wide(fx_real a, fx_real b) { return fx__mul_round((int64_t)a * b); }
 fx_real fx__mul_split(fx_real a, fx_real b); /* same result, 16x16-bit products only */
 
 /* ---- end of the implementation ---- */
