@@ -59,8 +59,8 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
     /* Both roots b -+ h lie within reach of b, h <= r (1 + |e|) (+ the rounding of
      * the square root and of h e): a sphere wholly behind t_min or beyond t_max is
      * missed here exactly when the roots below would be. */
-    reach = fx_add(sphere->radius, fx_add((fx_real)fx__mul_hi(sphere->radius, (int32_t)fx__magnitude(e)),
-                                          4 * FX_EPSILON));
+    /* (|r| |e| 2^-32 <= 2^30: the + 4 ulps cannot overflow) */
+    reach = fx_add(sphere->radius, (fx_real)fx__mul_hi(sphere->radius, (int32_t)fx__magnitude(e)) + 4 * FX_EPSILON);
     if (fx_add(b, reach) <= t_min || fx_sub(b, reach) >= t_max)
         return 0;
 #else
