@@ -15,11 +15,8 @@ set -eu
 cd "$(dirname "$0")/.."
 cases=("whitted 40x30" "card 32x32")
 value() { sed -n "s/^$1: \(.*\)\.$/\1/p" <<<"$2"; }
-cycles() { # scene size profile: the count build's output lines under simavr
-    local elf=build/mega2560/demo-$1-$2-$3-count.elf
-    make --no-print-directory -s "$elf" MEGA_SCENE="$1" MEGA_SIZE="$2" MEGA_PROFILE="$3" MEGA_COUNTER=1 >&2
-    timeout 600 simavr -m atmega2560 -f 16000000 "$elf" 2>&1 | sed 's/\x1b\[[0-9;]*m//g' |
-        grep -a -e '^cycles_per_pixel:' -e '^stack_bytes:' -e '^fxrt-board:' | sed 's/^.*\(cycles_per_pixel\|stack_bytes\|fxrt-board\)/\1/'
+cycles() { # scene size profile: the count build's lines under simavr (make mega2560-cycles)
+    make --no-print-directory -s mega2560-cycles MEGA_SCENE="$1" MEGA_SIZE="$2" MEGA_PROFILE="$3"
 }
 command -v simavr >/dev/null || { echo "bench_mega2560: simavr is missing (apt-get install simavr)" >&2; exit 1; }
 echo
