@@ -49,7 +49,10 @@
 #   make bench-kernels   instructions per kernel call on every board
 #   make bench-nff       the NFF reader's speed (MB/s) on the SPD files
 #   make bench           fxrt against POV-Ray on the seven SPD scenes, one thread;
-#                        RUNS=5 rounds by default, SCENES="tetra_6" for a subset
+#                        RUNS=5 rounds by default, SCENES="tetra_6" for a subset;
+#                        then make bench-instructions
+#   make bench-instructions  the instructions fxrt_render executes, fixed against
+#                        float, on the seven SPD scenes (callgrind; SCENES too)
 #   make fuzz            the libFuzzer targets (fuzz/), FUZZ_SECONDS each (default 600)
 #   make fuzz-binaries   the libFuzzer targets, without running them
 #   make accuracy-table  re-measures the accuracy table and writes it into docs/ACCURACY.md
@@ -85,7 +88,7 @@ HOST_OPT := -O2
 SPD_DIR := $(or $(FXRT_SPD_DIR),../shared/spd)
 DEPFLAGS = -MMD -MP
 
-.PHONY: tiny amalgamation arduino check print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench test test-binaries accuracy-table run clean help
+.PHONY: tiny amalgamation arduino check print-warnings print-asan-flags asan-tools fuzz fuzz-binaries all libs tools image-tests bench-nff cross cross-objects boards board-programs board-test bench-boards print-boards bench-kernels bench bench-instructions test test-binaries accuracy-table run clean help
 .DEFAULT_GOAL := all
 
 all: libs tools
@@ -264,6 +267,14 @@ bench: $(TOOL_fixed) $(TOOL_float) $(TOOL_double)
 	@scripts/install_deps.sh bench
 	@scripts/bench.py --runs $(RUNS) --spd-dir $(SPD_DIR) $(if $(SCENES),--scenes $(SCENES)) \
 		$(if $(filter-out undefined,$(origin SCALING)),--scaling $(SCALING))
+	@$(BENCH_INSTRUCTIONS)
+
+# The instructions of fxrt_render, fixed against float, under callgrind
+# (scripts/bench_instructions.sh: 128x128 --spd, one thread); SCENES as for bench.
+BENCH_INSTRUCTIONS = FXRT_SPD_DIR=$(SPD_DIR) scripts/bench_instructions.sh $(if $(SCENES),--scenes "$(SCENES)")
+bench-instructions: $(TOOL_fixed) $(TOOL_float)
+	@scripts/install_deps.sh instructions
+	@$(BENCH_INSTRUCTIONS)
 
 # ---- host tests: one GoogleTest binary per configuration ---------------------
 # name, C compiler, C++ compiler, flags for both (number type, options, sanitizers)

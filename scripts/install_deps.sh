@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 the fxrt authors
-# Installs what `make test` (with the argument bench, `make bench`; with boards,
+# Installs what `make test` (with the argument bench, `make bench`; with
+# instructions, `make bench-instructions`; with boards,
 # the Mega 2560 part of `make bench-boards`) needs and
 # this machine lacks, from Debian's packages.  Prints what it installs; needs
 # root (CI runs as root).  Does nothing when all is present.
-# Usage: install_deps.sh [test|bench|boards]
+# Usage: install_deps.sh [test|bench|instructions|boards]
 set -eu
 
 list=${1:-test}
@@ -14,10 +15,15 @@ need() { # package, test command
     if ! eval "$2" >/dev/null 2>&1; then missing+=("$1"); fi
 }
 case $list in
-bench) # scripts/bench.py, GNU time for the peak memory, and POV-Ray to compare with
+bench) # scripts/bench.py, GNU time for the peak memory, POV-Ray to compare with,
+    # and valgrind for scripts/bench_instructions.sh, which make bench runs last
     need python3 'command -v python3'
     need time    'env time --version 2>&1 | grep -q GNU'
     need povray  'command -v povray'
+    need valgrind 'command -v valgrind'
+    ;;
+instructions) # make bench-instructions: scripts/bench_instructions.sh's callgrind
+    need valgrind 'command -v valgrind'
     ;;
 boards) # make bench-boards: the Mega 2560's cycles under simavr
     need gcc-avr  'command -v avr-gcc'
@@ -55,7 +61,7 @@ test)
     need arduino-core-avr   'test -f /usr/share/arduino/hardware/arduino/avr/platform.txt'
     ;;
 *)
-    echo "usage: install_deps.sh [test|bench|boards]" >&2
+    echo "usage: install_deps.sh [test|bench|instructions|boards]" >&2
     exit 2
     ;;
 esac
