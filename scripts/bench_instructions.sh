@@ -115,9 +115,10 @@ echo "|---|---:|---:|---:|"
 printf '%s\n' "${rows[@]}"
 echo
 count=$(wc -w <<<"$scenes")
+goal="- fixed executes no more instructions than float (fixed Ir <= float Ir, fixed / float at most 1.00) on all $count scenes"
 if [ ${#missed[@]} -eq 0 ]; then
-    echo "- the fixed build executes no more instructions than the float build on all $count scenes (fixed Ir at most float Ir, fixed / float at most 1.00): met"
+    echo "$goal: **met**"
 else
-    echo "- the fixed build executes no more instructions than the float build on all $count scenes (fixed Ir at most float Ir, fixed / float at most 1.00): missed on ${missed[*]}"
+    echo "$goal: **missed** on $(IFS=,; sed 's/,/, /g' <<<"${missed[*]}")"
 fi
 exit 0
