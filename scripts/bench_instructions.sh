@@ -119,6 +119,7 @@ goal="- fixed executes no more instructions than float (fixed Ir <= float Ir, fi
 if [ ${#missed[@]} -eq 0 ]; then
     echo "$goal: **met**"
 else
-    echo "$goal: **missed** on $(IFS=,; sed 's/,/, /g' <<<"${missed[*]}")"
+    joined=$(IFS=,; echo "${missed[*]}")
+    echo "$goal: **missed** on ${joined//,/, }"
 fi
 exit 0
