@@ -244,6 +244,15 @@
 #if !defined(FXRT_FORCE_INLINE)
 #define FXRT_FORCE_INLINE (!FXRT_MUL_SPLIT)
 #endif
+/* The sphere test's pretest in 16-bit values and 32-bit products
+ * (src/intersect_sphere_plane.c), before its exact test's 64-bit products: on
+ * by default where those are split (FXRT_MUL_SPLIT, Cortex-M0), where it takes
+ * 3% to 4% of a render's instructions away for 192 bytes; elsewhere a 64-bit
+ * product is one instruction and the pretest costs more than it saves.  The
+ * tiny profile leaves it out.  The images are the same either way. */
+#if !defined(FXRT_SPHERE_PRETEST)
+#define FXRT_SPHERE_PRETEST FXRT_MUL_SPLIT
+#endif
 /* ---- validation: the one place that refuses impossible configurations ---- */
 
 #if FXRT_NUMBER != FXRT_NUMBER_FIXED && FXRT_NUMBER != FXRT_NUMBER_FLOAT && \
@@ -327,6 +336,9 @@
 #endif
 #if FXRT_SCENE_IN_FLASH != 0 && FXRT_SCENE_IN_FLASH != 1
 #error "FXRT_SCENE_IN_FLASH must be 0 or 1"
+#endif
+#if FXRT_SPHERE_PRETEST != 0 && FXRT_SPHERE_PRETEST != 1
+#error "FXRT_SPHERE_PRETEST must be 0 or 1"
 #endif
 #if FXRT_NFF_CHUNK < 1 || FXRT_NFF_CHUNK > 65536
 #error "FXRT_NFF_CHUNK must be between 1 and 65536"

@@ -43,6 +43,7 @@ refuse "FXRT_SCHLICK_FRESNEL must be 0 or 1" -DFXRT_SCHLICK_FRESNEL=2
 refuse "FXRT_NFF_DIRECTIVES must be 0 or 1" -DFXRT_NFF_DIRECTIVES=2
 refuse "FXRT_TEXT must be 0 or 1" -DFXRT_TEXT=2
 refuse "FXRT_SCENE_IN_FLASH must be 0 or 1" -DFXRT_SCENE_IN_FLASH=2
+refuse "FXRT_SPHERE_PRETEST must be 0 or 1" -DFXRT_SPHERE_PRETEST=2
 # fxrt_flash.h's qualifier and accessors come all together or not at all
 refuse "are defined together or not at all" -DFXRT_FLASH= '-DFXRT_FLASH_U8(p)=(*(p))'
 refuse "are defined together or not at all" '-DFXRT_FLASH_COPY(d,s,n)=0'

@@ -201,6 +201,8 @@ target_lane() {
     check "check: nff2c tables of the SPD scenes compile; errors refused" scripts/check_nff2c.sh
     check "check: FXRT_SCENE_IN_FLASH reads scene and library tables only through the accessors (scrambled tables)" \
         scripts/check_flash.sh
+    check "check: the sphere test's pretest (FXRT_SPHERE_PRETEST) changes no answer: 1,000,000 random spheres and rays" \
+        scripts/check_sphere_pretest.sh
     check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
     check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
     check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh

@@ -11,6 +11,50 @@
 
 #if FXRT_SPHERES
 
+#if FXRT_NUMBER == FXRT_NUMBER_FIXED && FXRT_SPHERE_PRETEST
+/* Whether the centre lies so far from the ray's line that the exact test below
+ * must miss, from 16-bit values and 32-bit products (one instruction each on
+ * Cortex-M0, where the exact test's 64-bit products take about twenty): most
+ * tests of a render end here.  l = C - O is taken in a coarse unit u = 2^s ulps
+ * that brings every |l_i| / u below 2^14, the direction in Q1.14.  For a unit
+ * direction (|e| <= 2^-14, checked), the floors of l, d and the products leave b
+ * within 7.5 of L.D / |d|^2 and v = l - b d within 14 of the centre's offset
+ * from the line, in units of u; the exact test's own roundings move that offset
+ * by 11 ulps at most.  So |v| > r / u + 16 + 32 / u means a miss there too: the
+ * answers are the same with and without this test, only sooner.  Beyond those
+ * bounds (a direction far from unit length) it decides nothing. */
+#ifndef FXRT__PRETEST_SLACK
+/* 16 + 32 / u of the bound above, and the 2 that the floors of r / u and 32 / u
+ * take away (scripts/check_sphere_pretest.sh builds it smaller to see that its
+ * test catches a slack too small) */
+#define FXRT__PRETEST_SLACK 18u
+#endif
+static int far_from_line(fx_vec3 l, fx_vec3 d, fx_real radius, int32_t e)
+{
+    uint32_t m = fx__magnitude(l.x) | fx__magnitude(l.y) | fx__magnitude(l.z), q, reach;
+    int32_t x, y, z, dx = d.x >> 2, dy = d.y >> 2, dz = d.z >> 2, b;
+    unsigned s = 0;
+    if (fx__magnitude(e) > ((uint32_t)1 << 18))
+        return 0;
+    while (m >> s >= ((uint32_t)1 << 14))
+        s += 2;
+    x = l.x >> s;
+    y = l.y >> s;
+    z = l.z >> s;
+    b = (x * dx + y * dy + z * dz) >> 14; /* |products| < 2^29 */
+    if (fx__magnitude(b) >= ((uint32_t)1 << 15))
+        return 0;
+    x -= (b * dx) >> 14;
+    y -= (b * dy) >> 14;
+    z -= (b * dz) >> 14;
+    if ((fx__magnitude(x) | fx__magnitude(y) | fx__magnitude(z)) >= ((uint32_t)1 << 15))
+        return 0;
+    q = (uint32_t)(x * x) + (uint32_t)(y * y) + (uint32_t)(z * z);
+    reach = (fx__magnitude(radius) >> s) + FXRT__PRETEST_SLACK + ((uint32_t)32 >> s);
+    return reach < ((uint32_t)1 << 15) && q > reach * reach;
+}
+#endif
+
 int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ray, fx_real *t)
 {
     fx_real t_min = ray->t_min, t_max = *t;
@@ -36,6 +80,10 @@ int fxrt_hit_sphere(const fxrt_sphere *sphere, int two_sided, const fxrt_ray *ra
         !fxrt__difference(sphere->center.y, ray->origin.y, &l.y) ||
         !fxrt__difference(sphere->center.z, ray->origin.z, &l.z))
         return 0;
+#if FXRT_SPHERE_PRETEST
+    if (far_from_line(l, d, sphere->radius, e))
+        return 0;
+#endif
     /* L.D in Q32, rounded once; beyond the range of t, the sphere is out of reach */
     exact_b = (FXRT__WIDE_MUL(l.x, d.x) + FXRT__WIDE_MUL(l.y, d.y) + FXRT__WIDE_MUL(l.z, d.z) + 0x8000) >> 16;
     if (exact_b > INT32_MAX || exact_b < -INT32_MAX)
