@@ -249,7 +249,7 @@
  * by default where those are split (FXRT_MUL_SPLIT, Cortex-M0), where it takes
  * 3% to 4% of a render's instructions away for 192 bytes; elsewhere a 64-bit
  * product is one instruction and the pretest costs more than it saves.  The
- * tiny profile leaves it out.  The images are the same either way. */
+ * images are the same either way. */
 #if !defined(FXRT_SPHERE_PRETEST)
 #define FXRT_SPHERE_PRETEST FXRT_MUL_SPLIT
 #endif

@@ -83,12 +83,6 @@
 #define FXRT_STACK_BUDGET 2048
 #endif
 
-/* size before speed: the sphere test without its pretest (fxrt_options.h),
- * the same images for 192 bytes less on Cortex-M0 */
-#ifndef FXRT_SPHERE_PRETEST
-#define FXRT_SPHERE_PRETEST 0
-#endif
-
 /* what a program may ask for at run time */
 #ifndef FXRT_RAY_TREE
 #define FXRT_RAY_TREE 0
