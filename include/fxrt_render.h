@@ -46,6 +46,23 @@ enum fxrt_sampling {
 };
 #define FXRT_SAMPLINGS 4 /* the modes above: 0 to FXRT_SAMPLINGS - 1 */
 
+/* The order in which fxrt_render hands the rows over.  The bytes of every row
+ * are the same in either order. */
+enum fxrt_row_order {
+    FXRT_ORDER_TOP_DOWN = 0,   /* row_begin, row_begin + 1, ... */
+    FXRT_ORDER_PROGRESSIVE = 1 /* interlaced in four passes, counted from row_begin
+                                * (r = row - row_begin): r = 0, 8, 16, ...; then
+                                * 4, 12, ...; then 2, 6, 10, ...; then the odd r:
+                                * the whole picture coarse at once, then sharper */
+};
+#define FXRT_ORDERS 2 /* the orders above: 0 to FXRT_ORDERS - 1 */
+/* "top-down", "progressive": the name of an enum fxrt_row_order; "unknown" for
+ * a value beyond it. */
+const char *fxrt_row_order_name(uint8_t order);
+/* The order of that name in *order: FXRT_OK; FXRT_ERR_SYNTAX for a name of none
+ * (*order untouched), FXRT_ERR_ARGUMENT for a null pointer. */
+fxrt_status fxrt_row_order_from_name(const char *name, uint8_t *order);
+
 /* "center", "corners", "grid", "adaptive": the name of an enum fxrt_sampling
  * (the grid's size is not part of it); "unknown" for a value beyond it. */
 const char *fxrt_sampling_name(uint8_t sampling);
@@ -65,6 +82,7 @@ typedef struct fxrt_render_options {
     fx_real adaptive_threshold; /* corner difference that triggers subdivision */
     fx_real sample_offset;   /* where the centre ray crosses its pixel, 0 to 1 from its
                               * top-left corner along both sides; 0.5: centre */
+    uint8_t order;           /* enum fxrt_row_order */
 } fxrt_render_options;
 
 /* The deepest adaptive subdivision: the sampler's stack holds 3 x levels + 1
@@ -72,11 +90,14 @@ typedef struct fxrt_render_options {
 #define FXRT_ADAPTIVE_MAX_LEVELS 4
 
 /* Defaults: 160x120, all rows, depth 5, cut-off below what 8-bit output shows
- * (not the SPD's tree), centre sampling, linear output. */
+ * (not the SPD's tree), centre sampling, linear output, top to bottom. */
 void fxrt_render_defaults(fxrt_render_options *options);
 
 /* Receives row `row` of the image: width RGB triples.  Returns 0 to go on,
- * anything else to stop the render (fxrt_render then returns FXRT_ERR_OUTPUT). */
+ * anything else to stop the render (fxrt_render then returns FXRT_ERR_OUTPUT).
+ * In progressive order the rows come out of order; fxrt_render_row_span says
+ * how many display rows, from this one down, the row may stand for until the
+ * rows between arrive. */
 typedef int (*fxrt_row_sink)(void *context, uint32_t row, const uint8_t *rgb, uint32_t width);
 
 /* Where finished rows go. */
@@ -90,10 +111,18 @@ typedef struct fxrt_row_output {
  * width whose workspace it cannot count). */
 size_t fxrt_render_workspace_size(const fxrt_render_options *options);
 
-/* Renders the rows asked for, top to bottom.  FXRT_ERR_ARGUMENT for bad options
- * (image sides 1..FXRT_MAX_IMAGE_SIZE, depth 1..FXRT_MAX_DEPTH, a sampling mode
- * of enum fxrt_sampling, grid 1..16, adaptive_levels 0..FXRT_ADAPTIVE_MAX_LEVELS,
- * sample_offset 0..1, rows within the image);
+/* The rows of the image a row handed over in the options' order may fill on a
+ * display, from `row` down, before the next pass brings the rows below it: 1 in
+ * top-down order; in progressive order 8 in the first pass, then 4, 2 and 1,
+ * cut at the end of the rows asked for.  0 for a row outside them or bad
+ * options (as fxrt_render refuses them). */
+uint32_t fxrt_render_row_span(const fxrt_render_options *options, uint32_t row);
+
+/* Renders the rows asked for, in the options' order.  FXRT_ERR_ARGUMENT for bad
+ * options (image sides 1..FXRT_MAX_IMAGE_SIZE, depth 1..FXRT_MAX_DEPTH, a sampling
+ * mode of enum fxrt_sampling, grid 1..16, adaptive_levels
+ * 0..FXRT_ADAPTIVE_MAX_LEVELS, sample_offset 0..1, an order of enum
+ * fxrt_row_order, rows within the image);
  * FXRT_ERR_FEATURE for a sampling mode the build leaves out (FXRT_SAMPLING_MASK in
  * fxrt_options.h; fxrt_render_workspace_size sizes it all the same);
  * FXRT_ERR_CAPACITY when workspace_size is below fxrt_render_workspace_size

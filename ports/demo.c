@@ -5,10 +5,13 @@
  *
  * Arguments come from qemu's -append:
  *     [--builtin whitted|card|gallery|soft|prism|tiny|NFF] [--size WxH]
- *     [--sampling center|corners|grid:N] [--depth N] [--ray-tree X,Y] [-o FILE]
+ *     [--sampling center|corners|grid:N] [--depth N] [--order top-down|progressive]
+ *     [--ray-tree X,Y] [-o FILE]
  * (defaults: whitted; the scene's own size, sampling (grid N included) and
- * depth; fxrt-board.ppm).  grid:N is N x N stratified rays per pixel, N 1..16,
- * as fxrt --sampling grid:N.
+ * depth; top-down; fxrt-board.ppm).  grid:N is N x N stratified rays per
+ * pixel, N 1..16, as fxrt --sampling grid:N.  In progressive order each row is
+ * written in its place in the file (a semihosting seek), as a display would
+ * show it: the file is the same.
  * It prints, on the semihosting console, `name: value` lines: the scene and
  * options (the sampling, and the eye rays it traces per pixel: 1, N x N, or
  * (W+1)(H+1) / WH for the shared corners), the instructions the render executed
@@ -44,13 +47,27 @@ static uint8_t workspace[FXRT_RENDER_WORKSPACE(DEMO_MAX_WIDTH)];
 typedef struct output {
     int fd;
     fxrt_ppm ppm;
+    uintptr_t header; /* bytes of the PPM header: where row 0 starts */
+    const fxrt_render_options *options;
     uint32_t mark;   /* counter reading when the render last resumed */
     uint64_t ticks;  /* counter ticks spent rendering, not writing */
 } output;
 
 static int semihost_sink(void *context, const uint8_t *bytes, size_t count)
 {
-    return sys_semihost_write(*(const int *)context, bytes, count) == 0 ? 0 : 1;
+    output *o = (output *)context;
+    o->header += count; /* only the header goes through here */
+    return sys_semihost_write(o->fd, bytes, count) == 0 ? 0 : 1;
+}
+
+/* A row in progressive order, written in its place in the file: the rows of
+ * binary PPM are the RGB bytes as they are, one after the other. */
+static int row_in_place(output *o, uint32_t row, const uint8_t *rgb, uint32_t width)
+{
+    uintptr_t at = o->header + (uintptr_t)row * 3u * width;
+    if (sys_semihost_seek(o->fd, at) != 0)
+        return 1;
+    return sys_semihost_write(o->fd, rgb, 3u * (size_t)width) == 0 ? 0 : 1;
 }
 
 /* Counts what the render spent since it last resumed, writes the row, resumes. */
@@ -59,7 +76,8 @@ static int row_sink(void *context, uint32_t row, const uint8_t *rgb, uint32_t wi
     output *o = (output *)context;
     int failed;
     o->ticks += board_counter_elapsed(o->mark, board_counter());
-    failed = fxrt_ppm_row(&o->ppm, row, rgb, width);
+    failed = o->options->order == FXRT_ORDER_TOP_DOWN ? fxrt_ppm_row(&o->ppm, row, rgb, width)
+                                                      : row_in_place(o, row, rgb, width);
     o->mark = board_counter();
     return failed;
 }
@@ -240,7 +258,7 @@ int main(int argc, char **argv)
     const char *path = "fxrt-board.ppm";
     char temp[96];
     uint32_t width = 0, height = 0, depth = 0;
-    int sampling = -1, i;
+    int sampling = -1, progressive = 0, i;
     unsigned grid = 0;
     fxrt_scene scene;
     fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
@@ -277,6 +295,13 @@ int main(int argc, char **argv)
                 sampling = FXRT_SAMPLING_GRID;
             else
                 return fail("--sampling is center, corners or grid:N (N 1..16)");
+            i++;
+        } else if (strcmp(a, "--order") == 0 && v) {
+            /* by the names, which every build has (FXRT_TEXT 0 reads none back) */
+            if (strcmp(v, fxrt_row_order_name(FXRT_ORDER_PROGRESSIVE)) == 0)
+                progressive = 1;
+            else if (strcmp(v, fxrt_row_order_name(FXRT_ORDER_TOP_DOWN)) != 0)
+                return fail("--order is top-down or progressive");
             i++;
         } else if (strcmp(a, "--depth") == 0 && v) {
             depth = (uint32_t)(v[0] - '0');
@@ -317,6 +342,8 @@ int main(int argc, char **argv)
         options.grid = (uint8_t)grid;
     if (depth)
         options.trace.depth = depth;
+    if (progressive)
+        options.order = FXRT_ORDER_PROGRESSIVE;
     if (strlen(path) + 5 > sizeof temp)
         return fail("output path too long");
     strcpy(temp, path);
@@ -325,7 +352,9 @@ int main(int argc, char **argv)
     out.fd = sys_semihost_open(temp, SH_OPEN_W_B);
     if (out.fd < 0)
         return fail("cannot create the output file");
-    if (fxrt_ppm_begin(&out.ppm, semihost_sink, &out.fd, options.width, options.height, 0) != FXRT_OK)
+    out.header = 0;
+    out.options = &options;
+    if (fxrt_ppm_begin(&out.ppm, semihost_sink, &out, options.width, options.height, 0) != FXRT_OK)
         return fail("cannot write the output file");
     rows.sink = row_sink;
     rows.context = &out;

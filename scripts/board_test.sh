@@ -8,7 +8,9 @@
 # both as --sampling (center, corners, grid:N), or `default` for none, the scene's
 # own (grid 4 for soft); `tiny` renders with the programs of the tiny profile
 # (include/fxrt/profiles/tiny.h: demo-tiny on the board, build/fxrt-tiny on the
-# desktop), whose file must also equal the full desktop build's.
+# desktop), whose file must also equal the full desktop build's; `progressive`
+# renders on the board in progressive order (--order progressive), whose file
+# must equal the desktop's top-down one.
 # Usage: board_test.sh [--one BOARD CASE | --cases] BOARD...
 # The SPD scene's cases, without the SPD files: --one exits 77 (skipped, as
 # run_tests.sh counts it), the run of every case says so and goes on.
@@ -26,6 +28,10 @@ cases+=("soft 40x30 grid:2" "prism 48x36 grid:2" "soft 20x15 default")
 # The scene `tiny` with the full programs and with the tiny profile's: the same
 # bytes from both builds on every board.
 cases+=("tiny 64x48 center" "tiny 64x48 center tiny")
+# Progressive order (every 8th row first, each row written in its place): the
+# bytes of the desktop's top-down file; with corners, which it takes anew for
+# rows out of turn.
+cases+=("gallery 64x45 center progressive" "card 32x30 corners progressive")
 # An SPD scene from flash (the demo-nff program: nff2c's tables), when the SPD
 # files are there; the desktop renders the NFF file itself.
 spd_dir=${SPD_DIR:-${FXRT_SPD_DIR:-../shared/spd}}
@@ -72,12 +78,13 @@ run_tree_case() { # board scene size sampling pixel: 0 when the board prints the
 }
 
 run_case() { # board scene size sampling [pixel|tiny]: 0 when the board's file equals the desktop's
-    [ $# -ge 5 ] && [ -n "$5" ] && [ "$5" != tiny ] && { run_tree_case "$@"; return; }
+    [ $# -ge 5 ] && [ -n "$5" ] && [ "$5" != tiny ] && [ "$5" != progressive ] && { run_tree_case "$@"; return; }
     local board=$1 scene=$2 size=$3 sampling=$4 profile=${5:-}
     local name="$scene-$size-$sampling${profile:+-$profile}" desk="$out/desktop-$2-$3-$4${profile:+-$profile}.ppm"
     local mine="$out/$board-$2-$3-$4${profile:+-$profile}.ppm" desktop=build/fxrt
-    local program=demo-fixed source=(--builtin "$scene") sampling_args=(--sampling "$sampling")
+    local program=demo-fixed source=(--builtin "$scene") sampling_args=(--sampling "$sampling") board_args=()
     [ "$sampling" = default ] && sampling_args=()
+    [ "$profile" = progressive ] && board_args=(--order progressive)
     if [ "$profile" = tiny ]; then
         program=demo-tiny desktop=build/fxrt-tiny
         build/fxrt "${source[@]}" --size "$size" "${sampling_args[@]}" -o "$desk.full" || return 1
@@ -95,7 +102,7 @@ run_case() { # board scene size sampling [pixel|tiny]: 0 when the board's file e
     fi
     rm -f "$mine"
     if ! make --no-print-directory -s board-run-"$board" PROGRAM=$program \
-            ARGS="--builtin $scene --size $size ${sampling_args[*]} -o $mine" >"$out/$board-$name.log" 2>&1; then
+            ARGS="--builtin $scene --size $size ${sampling_args[*]} ${board_args[*]} -o $mine" >"$out/$board-$name.log" 2>&1; then
         echo "$board: $name: the demo failed:"; cat "$out/$board-$name.log"; return 1
     fi
     if ! cmp -s "$desk" "$mine"; then

@@ -83,6 +83,19 @@ const char *fxrt_scene_part_name(uint8_t part)
     return name_at(scene_parts, part);
 }
 
+/* In the order of enum fxrt_row_order. */
+static const char row_orders[] = "top-down\0progressive\0";
+
+const char *fxrt_row_order_name(uint8_t order)
+{
+    return name_at(row_orders, order);
+}
+
+fxrt_status fxrt_row_order_from_name(const char *name, uint8_t *order)
+{
+    return index_of(row_orders, name, order);
+}
+
 /* In the order of enum fxrt_sampling. */
 static const char samplings[] = "center\0corners\0grid\0adaptive\0";
 

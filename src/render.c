@@ -21,6 +21,7 @@ void fxrt_render_defaults(fxrt_render_options *o)
     o->srgb = 0;
     o->adaptive_threshold = FX_CONST(0.1);
     o->sample_offset = FX_HALF;
+    o->order = FXRT_ORDER_TOP_DOWN;
 }
 
 static fx_real encode_channel(fx_real v, int srgb)
@@ -246,6 +247,7 @@ static int options_valid(const fxrt_render_options *o)
     return o && o->width > 0 && o->height > 0 && o->width <= FXRT_MAX_IMAGE_SIZE &&
            o->height <= FXRT_MAX_IMAGE_SIZE && o->trace.depth >= 1 && o->trace.depth <= FXRT_MAX_DEPTH &&
            o->sampling <= FXRT_SAMPLING_ADAPTIVE && o->sample_offset >= 0 && o->sample_offset <= FX_ONE &&
+           o->order < FXRT_ORDERS &&
            !(o->sampling == FXRT_SAMPLING_GRID && (o->grid < 1 || o->grid > 16)) &&
            !(o->sampling == FXRT_SAMPLING_ADAPTIVE && o->adaptive_levels > FXRT_ADAPTIVE_MAX_LEVELS);
 }
@@ -263,6 +265,66 @@ static fxrt_status state_setup(render_state *s, const fxrt_scene *scene, const f
     return fxrt_view_setup(&scene->camera, options->width, options->height, &s->view);
 }
 
+/* The end of the rows asked for; 0 when they are not within the image. */
+static uint32_t rows_end(const fxrt_render_options *o)
+{
+    uint32_t end = o->row_end ? o->row_end : o->height;
+    return o->row_begin < end && end <= o->height ? end : 0;
+}
+
+/* Progressive order's passes, in rows r counted from row_begin: pass 0 takes r =
+ * 0, 8, 16, ...; pass p > 0 every (16 >> p)-th row from (8 >> p): 4, 12, ...;
+ * 2, 6, ...; 1, 3, ... (PNG's Adam7 has the same rows). */
+#define PASSES 4u
+#define PASS_FIRST(p) ((p) == 0 ? 0u : 8u >> (p))
+#define PASS_STEP(p) ((p) == 0 ? 8u : 16u >> (p))
+
+uint32_t fxrt_render_row_span(const fxrt_render_options *options, uint32_t row)
+{
+    uint32_t end, r, span;
+    if (!options_valid(options) || (end = rows_end(options)) == 0 || row < options->row_begin || row >= end)
+        return 0;
+    r = row - options->row_begin;
+    span = options->order == FXRT_ORDER_TOP_DOWN ? 1u : r % 8u == 0 ? 8u : r % 4u == 0 ? 4u : r % 2u == 0 ? 2u : 1u;
+    return span < end - row ? span : end - row;
+}
+
+/* Row y into rgb.  Corner sampling shares a row of corners with the row above:
+ * *above holds the corners of row y already when `shared` (the row before was
+ * y - 1), and holds those of row y + 1 on return. */
+static void render_row(render_state *s, uint32_t y, uint8_t *rgb, fx_vec3 **above, fx_vec3 **below,
+                       int shared)
+{
+    const fxrt_render_options *options = s->options;
+    uint32_t x;
+    if (*above) {
+        fx_vec3 *swap;
+        if (!shared)
+            corner_row(s, y, *above);
+        corner_row(s, y + 1, *below);
+        for (x = 0; x < options->width; x++) {
+            fx_vec3 c, *a = *above, *b = *below;
+            if (CORNERS_ONLY(options)) {
+                c = AVERAGE4(a[x], a[x + 1], b[x], b[x + 1]);
+            } else {
+                fx_vec3 corners[4];
+                corners[0] = a[x];
+                corners[1] = a[x + 1];
+                corners[2] = b[x];
+                corners[3] = b[x + 1];
+                c = adaptive_pixel(s, fx_from_int((int32_t)x), fx_from_int((int32_t)y), corners);
+            }
+            fxrt_encode_rgb(c, options->srgb, rgb + 3 * x);
+        }
+        swap = *above;
+        *above = *below;
+        *below = swap;
+    } else {
+        for (x = 0; x < options->width; x++)
+            fxrt_encode_rgb(own_rays_pixel(s, x, y), options->srgb, rgb + 3 * x);
+    }
+}
+
 fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *options,
                         void *workspace, size_t workspace_size, const fxrt_row_output *output,
                         fxrt_stats *stats)
@@ -270,7 +332,7 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     render_state s;
     uint8_t *rgb = (uint8_t *)workspace, *aligned;
     fx_vec3 *above = 0, *below = 0;
-    uint32_t x, y, end;
+    uint32_t x, y, end, pass, passes, first, step;
     size_t needed;
     fxrt_status status;
 
@@ -278,8 +340,8 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
         return FXRT_ERR_ARGUMENT;
     if (!FXRT_HAS_SAMPLING(options->sampling))
         return FXRT_ERR_FEATURE;
-    end = options->row_end ? options->row_end : options->height;
-    if (options->row_begin >= end || end > options->height)
+    end = rows_end(options);
+    if (end == 0)
         return FXRT_ERR_ARGUMENT;
     /* the one array of the caller's: its size, checked before anything is
      * written, bounds every write below (the row, the cache, the corners) */
@@ -298,36 +360,18 @@ fxrt_status fxrt_render(const fxrt_scene *scene, const fxrt_render_options *opti
     if (USES_CORNERS(options)) {
         above = (fx_vec3 *)(void *)(aligned + sizeof(fxrt_shadow_cache));
         below = above + options->width + 1;
-        corner_row(&s, options->row_begin, above);
     }
-
-    for (y = options->row_begin; y < end; y++) {
-        if (above) {
-            fx_vec3 *swap;
-            corner_row(&s, y + 1, below);
-            for (x = 0; x < options->width; x++) {
-                fx_vec3 c;
-                if (CORNERS_ONLY(options)) {
-                    c = AVERAGE4(above[x], above[x + 1], below[x], below[x + 1]);
-                } else {
-                    fx_vec3 corners[4];
-                    corners[0] = above[x];
-                    corners[1] = above[x + 1];
-                    corners[2] = below[x];
-                    corners[3] = below[x + 1];
-                    c = adaptive_pixel(&s, fx_from_int((int32_t)x), fx_from_int((int32_t)y), corners);
-                }
-                fxrt_encode_rgb(c, options->srgb, rgb + 3 * x);
-            }
-            swap = above;
-            above = below;
-            below = swap;
-        } else {
-            for (x = 0; x < options->width; x++)
-                fxrt_encode_rgb(own_rays_pixel(&s, x, y), options->srgb, rgb + 3 * x);
+    /* top-down order is one pass of every row; progressive order four */
+    passes = options->order == FXRT_ORDER_TOP_DOWN ? 1u : PASSES;
+    for (pass = 0; pass < passes; pass++) {
+        first = passes == 1 ? 0u : PASS_FIRST(pass);
+        step = passes == 1 ? 1u : PASS_STEP(pass);
+        /* end <= FXRT_MAX_IMAGE_SIZE: y + step cannot wrap */
+        for (y = options->row_begin + first; y < end; y += step) {
+            render_row(&s, y, rgb, &above, &below, step == 1 && y > options->row_begin);
+            if (output->sink(output->context, y, rgb, options->width) != 0)
+                return FXRT_ERR_OUTPUT;
         }
-        if (output->sink(output->context, y, rgb, options->width) != 0)
-            return FXRT_ERR_OUTPUT;
     }
     return FXRT_OK;
 }

@@ -186,6 +186,7 @@ static void help_names(const char *(*name_of)(uint8_t), uint8_t count)
 static void help_samplings(void) { help_names(sampling_choice, FXRT_SAMPLINGS); }
 static void help_cameras(void) { help_names(fxrt_camera_kind_name, FXRT_CAMERA_KINDS); }
 static void help_lightings(void) { help_names(fxrt_nff_lighting_name, FXRT_NFF_LIGHTINGS); }
+static void help_orders(void) { help_names(fxrt_row_order_name, FXRT_ORDERS); }
 
 enum option_kind {
     TAKE, /* take() checks the value and keeps it in the arguments */
@@ -254,6 +255,11 @@ static const option option_table[] = {
      "same bytes for any N)",
      NULL},
     {"--rows", NULL, "A:B", BY(take_rows), "render only rows A to B-1 (an image B-A rows high)", NULL},
+    {"--order", NULL, "ORDER", TEXT_IN(order),
+     "the order the rows are rendered in: %s (default:\n"
+     "top-down; progressive: every 8th row first, then the rows\n"
+     "between, in four passes; the same bytes either way)",
+     help_orders},
     {"--no-bvh", NULL, NULL, SET_TO(use_bvh, 0),
      "test every primitive for every ray (default: a BVH, built\n"
      "in the setup time)",
@@ -500,6 +506,11 @@ void fxrt_args_apply(const fxrt_args *a, fxrt_scene *scene, fxrt_render_options 
         apply_sampling(a->sampling, options);
     if (a->camera)
         apply_camera(a, &scene->camera);
+    if (a->order && fxrt_row_order_from_name(a->order, &options->order) != FXRT_OK) {
+        char names[80];
+        cli_names(names, sizeof names, fxrt_row_order_name, FXRT_ORDERS);
+        fxrt_usage_error("--order is %s, not '%s'", names, a->order);
+    }
     if (a->have_fov) { /* for the camera of --camera, or the scene's own */
         check_fov(scene->camera.kind, a->fov, a->fov_text);
         scene->camera.fov = a->fov;

@@ -89,6 +89,14 @@ TEST(Names, SamplingModes)
     EXPECT_EQ(fxrt_sampling_from_name("grid:4", &back), FXRT_ERR_SYNTAX) << "the grid's size is the caller's";
 }
 
+TEST(Names, RowOrders)
+{
+    check_names(fxrt_row_order_name, fxrt_row_order_from_name, FXRT_ORDERS, "row order");
+    EXPECT_STREQ(fxrt_row_order_name(FXRT_ORDER_TOP_DOWN), "top-down");
+    EXPECT_STREQ(fxrt_row_order_name(FXRT_ORDER_PROGRESSIVE), "progressive");
+    EXPECT_EQ(FXRT_ORDERS, FXRT_ORDER_PROGRESSIVE + 1);
+}
+
 TEST(Names, RayKinds)
 {
     check_names(fxrt_ray_kind_name, fxrt_ray_kind_from_name, FXRT_RAY_KINDS, "ray kind");

@@ -3,7 +3,7 @@
 // test_render.cpp - fxrt_render and its helpers on the built-in scenes: row
 // bands equal the rows of the whole image, a sink's failure stops the render, the
 // workspace may start at any address, the shadow cache changes no colour, and
-// fxrt_stats_add sums every count.
+// fxrt_stats_add sums every count, and progressive order gives the same rows.
 #include "test_support.h"
 
 #include <cstddef>
@@ -99,7 +99,7 @@ TEST(Render, ShadowCacheChangesNothing)
     }
 }
 
-// fxrt_stats_add sums every count and keeps the deeper stack: each count of
+// fxrt_stats_add sums every count, and progressive order gives the same rows.and keeps the deeper stack: each count of
 // the part and the total starts at a value of its own, so a count left out, or
 // added to another, shows.  The structured binding stops the build when the
 // struct gains a member, so that this test, and fxrt_stats_add, take it in.
@@ -133,4 +133,71 @@ TEST(Render, StatsAddSumsEveryCount)
         for (size_t i = 0; i < counts; i++) EXPECT_EQ(sum[i], t[i] + p[i]) << "count " << i;
         EXPECT_EQ(total.deepest_stack, deeper ? 9u : 5u);
     }
+}
+
+// Progressive order: every row exactly once, in the four passes of rows counted
+// from row_begin (0 mod 8, 4 mod 8, 2 mod 4, odd), with the bytes of top-down
+// order, in every sampling mode (corner sampling then takes no corners from the
+// row above), for the whole image and for a band that starts off a multiple of
+// 8; the spans tell how far each row may stand in on a display.
+namespace {
+struct Ordered {
+    uint32_t width = 0;
+    std::vector<uint32_t> order;
+    std::vector<std::vector<uint8_t>> rows;
+};
+int keep_ordered(void *context, uint32_t row, const uint8_t *rgb, uint32_t width)
+{
+    Ordered *o = static_cast<Ordered *>(context);
+    o->order.push_back(row);
+    o->rows[row].assign(rgb, rgb + 3 * width);
+    return 0;
+}
+} // namespace
+
+TEST(Render, ProgressiveOrderGivesTheSameRows)
+{
+    BuiltinScene l(&fxrt_builtin_gallery);
+    l.options.width = 24;
+    l.options.height = 19;
+    for (uint8_t sampling = FXRT_SAMPLING_CENTER; sampling <= FXRT_SAMPLING_ADAPTIVE; sampling++)
+        for (uint32_t begin : {0u, 3u}) {
+            fxrt_render_options o = l.options;
+            o.sampling = sampling;
+            o.row_begin = begin;
+            o.row_end = 19;
+            std::vector<uint8_t> top_down = render_rgb(l.scene, o);
+            o.order = FXRT_ORDER_PROGRESSIVE;
+            Ordered got;
+            got.rows.resize(19);
+            std::vector<uint8_t> workspace(fxrt_render_workspace_size(&o));
+            fxrt_row_output out = {keep_ordered, &got};
+            ASSERT_EQ(fxrt_render(&l.scene, &o, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
+            std::vector<uint32_t> expected;
+            for (uint32_t r = 0; r < 19 - begin; r += 8) expected.push_back(begin + r);
+            for (uint32_t r = 4; r < 19 - begin; r += 8) expected.push_back(begin + r);
+            for (uint32_t r = 2; r < 19 - begin; r += 4) expected.push_back(begin + r);
+            for (uint32_t r = 1; r < 19 - begin; r += 2) expected.push_back(begin + r);
+            EXPECT_EQ(got.order, expected) << int(sampling) << " from row " << begin;
+            std::vector<uint8_t> joined;
+            for (uint32_t y = begin; y < 19; y++) joined.insert(joined.end(), got.rows[y].begin(), got.rows[y].end());
+            EXPECT_EQ(joined, top_down) << int(sampling) << " from row " << begin;
+        }
+    fxrt_render_options o = l.options;
+    o.row_begin = 3;
+    o.row_end = 19;
+    EXPECT_EQ(fxrt_render_row_span(&o, 3), 1u) << "top-down: each row stands for itself";
+    o.order = FXRT_ORDER_PROGRESSIVE;
+    const uint32_t spans[] = {8, 1, 2, 1, 4, 1, 2, 1, 8, 1, 2, 1, 4, 1, 2, 1};
+    for (uint32_t y = 3; y < 19; y++) EXPECT_EQ(fxrt_render_row_span(&o, y), spans[y - 3]) << y;
+    o.row_end = 17;
+    EXPECT_EQ(fxrt_render_row_span(&o, 11), 6u) << "cut at the end of the rows asked for";
+    EXPECT_EQ(fxrt_render_row_span(&o, 2), 0u);
+    EXPECT_EQ(fxrt_render_row_span(&o, 17), 0u);
+    o.order = FXRT_ORDERS;
+    EXPECT_EQ(fxrt_render_row_span(&o, 3), 0u);
+    Image none;
+    EXPECT_EQ(render(l.scene, o, &none), FXRT_ERR_ARGUMENT) << "an order of none is refused";
+    EXPECT_STREQ(fxrt_row_order_name(FXRT_ORDER_PROGRESSIVE), "progressive");
+    EXPECT_STREQ(fxrt_row_order_name(FXRT_ORDERS), "unknown");
 }
