@@ -39,6 +39,7 @@
 #include "fxrt_intersect.h"
 #include "fxrt_bvh.h"
 #include "fxrt_camera.h"
+#include "fxrt_path.h"
 #include "fxrt_ray_tree.h"
 #include "fxrt_trace.h"
 #include "fxrt_render.h"

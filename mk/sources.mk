@@ -26,6 +26,7 @@ LIB_SRCS := \
 	src/trace.c \
 	src/ray_tree.c \
 	src/camera.c \
+	src/path.c \
 	src/render.c \
 	src/ppm.c \
 	src/nff.c \
@@ -79,6 +80,7 @@ TEST_SRCS := \
 	host_tests/trace/test_trace_limits.cpp \
 	host_tests/camera/test_camera.cpp \
 	host_tests/camera/test_distribution.cpp \
+	host_tests/camera/test_path.cpp \
 	host_tests/ray_tree/test_ray_tree.cpp \
 	host_tests/nff/test_nff.cpp \
 	host_tests/nff/test_nff_limits.cpp \
