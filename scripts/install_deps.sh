@@ -59,6 +59,8 @@ test)
     # the Arduino library's sketch for the Mega 2560 (scripts/check_arduino.sh)
     need arduino-builder    'command -v arduino-builder'
     need arduino-core-avr   'test -f /usr/share/arduino/hardware/arduino/avr/platform.txt'
+    # GNU parallel (not moreutils' parallel) for scripts/farm.sh (scripts/check_farm.sh)
+    need parallel           'parallel --version | grep -q "GNU parallel"'
     ;;
 *)
     echo "usage: install_deps.sh [test|bench|instructions|boards]" >&2

@@ -281,6 +281,10 @@ target_lane() {
     check "check: ESP8266 (lx106, -mlongcalls, -Werror): library and scenes, full and tiny, no float/heap; an ELF links" \
         scripts/check_esp8266.sh
 
+    echo "== rendering across machines: fxrt --bands, scripts/farm.sh"
+    check "check: farm.sh with parallel -j2: 1, 3, 7 bands of whitted and card (corners) join to fxrt's bytes; a failing band leaves no file" \
+        scripts/check_farm.sh
+
     echo "== promises"
     if [ -x ../shared/tools/audit ]; then
         check "check: ../shared/tools/audit prints no FAIL" ../shared/tools/audit

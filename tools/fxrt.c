@@ -21,6 +21,7 @@
 
 #include "fxrt.h"
 #include "fxrt_builtin.h"
+#include "band_cuts.h"
 #include "bands.h"
 #include "fxrt_args.h"
 #include "heap_bvh.h"
@@ -45,6 +46,7 @@ typedef struct run {
     fxrt_nff_info nff_info;     /* of an NFF file */
     nff_file_arrays nff_arrays; /* of an NFF file */
     heap_bvh tree;
+    uint32_t *cuts; /* of --bands: cuts[0..N], band K rows cuts[K-1] to cuts[K]-1 */
     bands bands;
     fxrt_ray_record *records; /* of --ray-tree */
     fxrt_ray_tree ray_tree;
@@ -181,23 +183,70 @@ static int show_ray_tree(const fxrt_ray_tree *tree, fx_vec3 color, const char *s
 
 /* ---- rendering ---- */
 
-/* Everything the render needs, checked and allocated (the BVH built, the ray
- * tree of --ray-tree traced), then the image rendered: 0, or 1 with a
- * message. */
+/* The BVH, unless --no-bvh or it is built: 0, or 1 with a message. */
+static int build_bvh(const fxrt_args *a, run *r)
+{
+    double start = bands_clock();
+    if (!a->use_bvh || r->scene.bvh)
+        return 0;
+    if (heap_bvh_build(&r->tree, program, &r->scene))
+        return 1;
+    r->scene.bvh = &r->tree.bvh;
+    r->setup_seconds += bands_clock() - start;
+    return 0;
+}
+
+/* --bands N: the BVH built (the pre-pass traces with it, as the render does)
+ * and the bands' rows into r->cuts.  0, or 1 with a message. */
+static int cut_bands(const fxrt_args *a, run *r, size_t workspace_size)
+{
+    double start;
+    if (check_memory(a, r, 0, 1, workspace_size) || build_bvh(a, r))
+        return 1;
+    r->cuts = malloc(((size_t)a->bands + 1u) * sizeof *r->cuts);
+    if (!r->cuts) {
+        fprintf(stderr, "%s: out of memory for %ld bands\n", program, a->bands);
+        return 1;
+    }
+    start = bands_clock();
+    if (band_cuts(program, &r->scene, &r->options, (uint32_t)a->bands, r->cuts))
+        return 1;
+    r->setup_seconds += bands_clock() - start;
+    return 0;
+}
+
+/* --print-bands: "K A B" a band.  0, or 1 with a message. */
+static int print_bands(const fxrt_args *a, run *r)
+{
+    uint32_t k;
+    if (cut_bands(a, r, fxrt_render_workspace_size(&r->options)))
+        return 1;
+    for (k = 1; k <= (uint32_t)a->bands; k++)
+        printf("%u %u %u\n", k, r->cuts[k - 1], r->cuts[k]);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "%s: cannot write standard output: %s\n", program, strerror(errno));
+        return 1;
+    }
+    return 0;
+}
+
+/* Everything the render needs, checked and allocated (the BVH built, the rows
+ * of --band chosen, the ray tree of --ray-tree traced), then the image
+ * rendered: 0, or 1 with a message. */
 static int render(const fxrt_args *a, run *r)
 {
-    uint32_t rows = r->options.row_end - r->options.row_begin;
-    uint32_t threads = (uint32_t)a->threads > rows ? rows : (uint32_t)a->threads;
     size_t workspace_size = fxrt_render_workspace_size(&r->options);
-    if (check_memory(a, r, rows, threads, workspace_size))
-        return 1;
-    if (a->use_bvh) {
-        double bvh_start = bands_clock();
-        if (heap_bvh_build(&r->tree, program, &r->scene))
+    uint32_t rows, threads;
+    if (a->bands) {
+        if (cut_bands(a, r, workspace_size))
             return 1;
-        r->scene.bvh = &r->tree.bvh;
-        r->setup_seconds += bands_clock() - bvh_start;
+        r->options.row_begin = r->cuts[a->band - 1];
+        r->options.row_end = r->cuts[a->band];
     }
+    rows = r->options.row_end - r->options.row_begin;
+    threads = (uint32_t)a->threads > rows ? rows : (uint32_t)a->threads;
+    if (check_memory(a, r, rows, threads, workspace_size) || build_bvh(a, r))
+        return 1;
     if (a->tree_x >= 0 && trace_ray_tree(&r->scene, &r->options, (uint32_t)a->tree_x, (uint32_t)a->tree_y,
                                          &r->records, &r->ray_tree, &r->tree_color))
         return 1;
@@ -296,6 +345,7 @@ static void run_free(const fxrt_args *a, run *r)
 {
     bands_free(&r->bands);
     heap_bvh_free(&r->tree);
+    free(r->cuts);
     free(r->records);
     if (a->scene_path)
         nff_file_free(&r->nff_arrays);
@@ -311,7 +361,10 @@ int main(int argc, char **argv)
     if (load_scene(&args, &r))
         return 1;
     fxrt_args_apply(&args, &r.scene, &r.options, &r.view);
-    result = render(&args, &r) || report(&args, &r);
+    if (args.print_bands)
+        result = print_bands(&args, &r);
+    else
+        result = render(&args, &r) || report(&args, &r);
     run_free(&args, &r);
     return result;
 }

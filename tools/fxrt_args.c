@@ -156,6 +156,16 @@ static void take_rows(fxrt_args *a, const char *value, const char *name)
                &a->row_b);
 }
 
+static void take_bands(fxrt_args *a, const char *value, const char *name)
+{
+    a->bands = parse_whole(value, name, 1, MAX_SIZE);
+}
+
+static void take_band(fxrt_args *a, const char *value, const char *name)
+{
+    a->band = parse_whole(value, name, 1, MAX_SIZE);
+}
+
 static void take_ray_tree(fxrt_args *a, const char *value, const char *name)
 {
     parse_pair(value, ',', name, "X,Y, e.g. 160,120", "X", 0, MAX_SIZE - 1, "Y", 0, MAX_SIZE - 1, &a->tree_x,
@@ -254,6 +264,17 @@ static const option option_table[] = {
      "same bytes for any N)",
      NULL},
     {"--rows", NULL, "A:B", BY(take_rows), "render only rows A to B-1 (an image B-A rows high)", NULL},
+    {"--bands", NULL, "N", BY(take_bands),
+     "cut the image into N bands of rows of about equal cost (a\n"
+     "pre-pass at a small size estimates each row's) and render\n"
+     "band --band K of them as --rows would, for GNU parallel or an\n"
+     "array job; scripts/farm.sh joins the bands",
+     NULL},
+    {"--band", NULL, "K", BY(take_band), "the band of --bands N to render, 1 to N", NULL},
+    {"--print-bands", NULL, NULL, SET_TO(print_bands, 1),
+     "print the bands of --bands N as lines \"K A B\" (band K is\n"
+     "rows A to B-1) on standard output; no image",
+     NULL},
     {"--no-bvh", NULL, NULL, SET_TO(use_bvh, 0),
      "test every primitive for every ray (default: a BVH, built\n"
      "in the setup time)",
@@ -355,6 +376,15 @@ static void check_args(fxrt_args *a)
         fxrt_usage_error("a scene file or --builtin, not both");
     if ((a->tree_svg || a->tree_obj) && a->tree_x < 0)
         fxrt_usage_error("--ray-tree-svg and --ray-tree-obj draw the tree of --ray-tree X,Y");
+    if (a->bands && a->row_a >= 0)
+        fxrt_usage_error("--bands and --rows both choose the rows: give one of them");
+    if ((a->band || a->print_bands) && !a->bands)
+        fxrt_usage_error("--band and --print-bands are for --bands N");
+    if (a->bands && !a->band == !a->print_bands)
+        fxrt_usage_error("--bands N needs --band K (the band to render) or --print-bands, one of them");
+    if (a->band > a->bands)
+        fxrt_usage_error("--band %ld is not one of the %ld bands of --bands (1 to %ld)", a->band, a->bands,
+                         a->bands);
     if (!a->scene_path && nff_file_flags_given(&a->nff))
         fxrt_usage_error("--spd, --two-sided, --strict, --scale and --lighting are for NFF scene files");
     if (!a->output) {
@@ -511,6 +541,8 @@ void fxrt_args_apply(const fxrt_args *a, fxrt_scene *scene, fxrt_render_options 
         options->row_begin = (uint32_t)a->row_a;
         options->row_end = (uint32_t)a->row_b;
     } else {
+        if (a->bands > (long)options->height)
+            fxrt_usage_error("--bands %ld: more bands than the image's %u rows", a->bands, options->height);
         options->row_begin = 0;
         options->row_end = options->height;
     }

@@ -25,10 +25,12 @@ typedef struct fxrt_args {
     long width, height, depth; /* 0: the scene's */
     long threads;
     long row_a, row_b;   /* -1: every row */
+    long bands, band;    /* --bands N --band K; 0: not given */
     long tree_x, tree_y; /* -1: no --ray-tree */
     fx_real fov;
     int have_builtin, have_fov;
     int text, srgb, stats, use_bvh;
+    int print_bands; /* --print-bands: the bands' rows on standard output, no image */
     int show_progress; /* -1: when standard error is a terminal */
     char default_output[64];
 } fxrt_args;
@@ -43,7 +45,9 @@ void fxrt_args_parse(fxrt_args *args, int argc, char **argv);
 
 /* Puts the options into the loaded scene's camera and render options and sets
  * up *view; a usage error when they do not fit the scene (e.g. --rows beyond
- * its image, a field of view its camera cannot take). */
+ * its image, more --bands than it has rows, a field of view its camera cannot
+ * take).  The rows are the whole image's with --bands: band_cuts.h chooses a
+ * band's. */
 void fxrt_args_apply(const fxrt_args *args, fxrt_scene *scene, fxrt_render_options *options, fxrt_view *view);
 
 /* "center", "corners", "grid:4", "adaptive": the sampling of the options, as
