@@ -6,7 +6,8 @@
 # and card (corner sampling, whose bands trace the row of corners above them
 # again) in 1, 3 and 7 bands; fxrt --print-bands gives N bands, each at least a
 # row, that cover the image in order; a failing band makes farm.sh fail, name
-# the band and leave no output; fxrt refuses bad --bands, --band and
+# the band and leave no output; farm.sh --join joins bands rendered one by one
+# (as an array job's tasks do), and fails when one is missing; fxrt refuses bad --bands, --band and
 # --print-bands (exit 2).  Uses build/fxrt (built with make when missing).
 # Exit status: 0 pass, 1 fail.
 set -u
@@ -55,6 +56,23 @@ for scene in "whitted --size 96x72" "card --sampling corners --size 40x40"; do
             fail "fxrt $* --bands $n --print-bands: not $n bands in order over $rows rows: $(tr '\n' ' ' <"$tmp/cuts")"
     done
 done
+
+# ---- --join: bands that another job runner rendered, as a Slurm array's tasks ----
+mkdir "$tmp/array"
+for k in 1 2 3; do
+    "$fxrt" --builtin card --sampling corners --size 40x40 --bands 3 --band $k -o "$tmp/array/band_$k.ppm" ||
+        fail "fxrt --bands 3 --band $k"
+done
+"$fxrt" --builtin card --sampling corners --size 40x40 -o "$tmp/whole.ppm"
+if scripts/farm.sh --join "$tmp/array" --bands 3 -o "$tmp/joined.ppm" && cmp -s "$tmp/joined.ppm" "$tmp/whole.ppm"; then
+    echo "ok: --join of 3 bands rendered one by one: the bytes of one fxrt process"
+else
+    fail "farm.sh --join: not the bytes of one fxrt process"
+fi
+rm "$tmp/array/band_2.ppm"
+if scripts/farm.sh --join "$tmp/array" --bands 3 -o "$tmp/failed.ppm" 2>/dev/null; then
+    fail "farm.sh --join with a band missing exited 0"
+fi
 
 # ---- a failing band ----
 cat >"$tmp/fxrt_fails" <<EOF

@@ -18,9 +18,12 @@ usage() {
     cat <<'EOF'
 usage: farm.sh [--jobs J] [--sshlogin LOGIN]... [--slf FILE] [--fxrt PATH]
                [--basefile FILE]... --bands N -o OUT -- [FXRT_ARGS...]
+       farm.sh --join DIR --bands N -o OUT
 Renders the image of `fxrt FXRT_ARGS` as N bands of rows of about equal cost
 (fxrt --bands N --band K, K = 1..N) with GNU parallel, and joins them into OUT
 ('-' for standard output), byte for byte the image one fxrt process writes.
+With --join, renders nothing: joins DIR/band_1.ppm ... DIR/band_N.ppm, the
+bands another job runner rendered (e.g. a Slurm job array).
 
   --bands N          the number of bands (jobs), 1 to the image's rows
   -o OUT             the joined image
@@ -32,6 +35,7 @@ Renders the image of `fxrt FXRT_ARGS` as N bands of rows of about equal cost
   --basefile FILE    copy FILE (e.g. an NFF scene) to each host first, to
                      the same path relative to the remote home folder
   --fxrt PATH        the fxrt program on every host (default: fxrt on PATH)
+  --join DIR         join the bands in DIR (band_K.ppm) instead of rendering
   --help, -h         this text
 FXRT_ARGS are fxrt's options without -o, --rows, --bands, --band and
 --print-bands, which farm.sh gives.
@@ -49,6 +53,7 @@ fxrt=fxrt
 out=""
 mode=""
 count=""
+join_dir=""
 parallel_args=()
 while [ $# -gt 0 ]; do
     case $1 in
@@ -57,7 +62,7 @@ while [ $# -gt 0 ]; do
         exit 0
         ;;
     --) shift; break ;;
-    --jobs | --sshlogin | --slf | --basefile | --fxrt | --bands | -o)
+    --jobs | --sshlogin | --slf | --basefile | --fxrt | --join | --bands | -o)
         [ $# -ge 2 ] || fail_usage "$1 needs a value"
         case $1 in
         --jobs) jobs=$2 ;;
@@ -65,6 +70,7 @@ while [ $# -gt 0 ]; do
         --slf) parallel_args+=(--slf "$2") ;;
         --basefile) parallel_args+=(--basefile "$2") ;;
         --fxrt) fxrt=$2 ;;
+        --join) join_dir=$2 ;;
         --bands) mode=bands count=$2 ;;
         -o) out=$2 ;;
         esac
@@ -93,13 +99,14 @@ for a in "${fxrt_args[@]}"; do
         fail_usage "farm.sh gives fxrt $a itself: leave it out of FXRT_ARGS" ;;
     esac
 done
-if ! parallel --version 2>/dev/null | grep -q 'GNU parallel'; then
+if [ -z "$join_dir" ] && ! parallel --version 2>/dev/null | grep -q 'GNU parallel'; then
     echo "$program: needs GNU parallel (Debian's package parallel)" >&2
     exit 1
 fi
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/farm.XXXXXX") || exit 1
 partial=""
+band_dir=${join_dir:-$tmp} # where band K's image is, as band_K.ppm
 trap 'rm -rf "$tmp"; [ -z "$partial" ] || rm -f "$partial"' EXIT
 trap 'exit 1' HUP INT TERM
 
@@ -168,14 +175,18 @@ write_joined() {
     printf '%s\n%s %s\n' "$1" "$2" "$3" || return 1
     [ -z "$4" ] || printf '%s\n' "$4" || return 1
     for k in $(seq 1 "$count"); do
-        read_header "$tmp/band_$k.ppm" && tail -c +$((band_header_bytes + 1)) "$tmp/band_$k.ppm" || return 1
+        read_header "$band_dir/band_$k.ppm" && tail -c +$((band_header_bytes + 1)) "$band_dir/band_$k.ppm" || return 1
     done
 }
 
 join_bands() {
     local k file magic="" width="" maxval="" height=0 target
     for k in $(seq 1 "$count"); do
-        file="$tmp/band_$k.ppm"
+        file="$band_dir/band_$k.ppm"
+        if [ ! -f "$file" ]; then
+            echo "$program: band $k's image $file is missing: $out not written" >&2
+            return 1
+        fi
         if ! read_header "$file"; then
             echo "$program: band $k's output is not a PPM/PGM/PBM image: $out not written" >&2
             return 1
@@ -210,7 +221,7 @@ join_bands() {
 
 case $mode in
 bands)
-    render_bands || exit 1
+    [ -n "$join_dir" ] || render_bands || exit 1
     join_bands || exit 1
     ;;
 esac
