@@ -8,7 +8,9 @@
 # parallel brings back to this machine into a file of the band's, so the hosts
 # need fxrt and the scene, nothing else, and no shared folder.  The image is
 # written to a temporary file next to OUT and renamed into place only when every
-# band was rendered and joined: a failed band leaves no OUT.  See docs/FARM.md.
+# band was rendered and joined: a failed band leaves no OUT.  With --frames N
+# it renders a film's frames instead (fxrt --frames N --frame K), a job a frame,
+# each into its numbered file on the host that renders it.  See docs/FARM.md.
 # Exit status: 0 done, 1 a band or the join failed, 2 usage error.
 set -u
 
@@ -19,14 +21,21 @@ usage() {
 usage: farm.sh [--jobs J] [--sshlogin LOGIN]... [--slf FILE] [--fxrt PATH]
                [--basefile FILE]... --bands N -o OUT -- [FXRT_ARGS...]
        farm.sh --join DIR --bands N -o OUT
+       farm.sh [--jobs J] [--sshlogin LOGIN]... [--slf FILE] [--fxrt PATH]
+               [--basefile FILE]... --frames N -o PATTERN -- [FXRT_ARGS...]
 Renders the image of `fxrt FXRT_ARGS` as N bands of rows of about equal cost
 (fxrt --bands N --band K, K = 1..N) with GNU parallel, and joins them into OUT
 ('-' for standard output), byte for byte the image one fxrt process writes.
 With --join, renders nothing: joins DIR/band_1.ppm ... DIR/band_N.ppm, the
 bands another job runner rendered (e.g. a Slurm job array).
+With --frames, renders the N frames of the film of `fxrt FXRT_ARGS --frames N`
+(fxrt --frame K, K = 1..N), each into PATTERN's file (one %d, the frame's
+number), the bytes one fxrt process writes; on other hosts PATTERN must be in
+a folder they share with this machine.
 
   --bands N          the number of bands (jobs), 1 to the image's rows
-  -o OUT             the joined image
+  --frames N         the number of frames of a film (jobs)
+  -o OUT             the joined image (with --frames: the files' pattern)
   --jobs J           jobs at once on each host (parallel's --jobs; default:
                      one a CPU core)
   --sshlogin LOGIN   a host for parallel's jobs, e.g. 8/user@host (8 jobs
@@ -37,8 +46,8 @@ bands another job runner rendered (e.g. a Slurm job array).
   --fxrt PATH        the fxrt program on every host (default: fxrt on PATH)
   --join DIR         join the bands in DIR (band_K.ppm) instead of rendering
   --help, -h         this text
-FXRT_ARGS are fxrt's options without -o, --rows, --bands, --band and
---print-bands, which farm.sh gives.
+FXRT_ARGS are fxrt's options without -o, --rows, --bands, --band,
+--print-bands, --frames and --frame, which farm.sh gives.
 EOF
 }
 
@@ -77,25 +86,28 @@ while [ $# -gt 0 ]; do
         shift 2
         ;;
     --frames)
-        # the place of a film's frames (fxrt --frames N --frame K)
-        fail_usage "--frames: this fxrt renders no animation; farm.sh renders the --bands of one image"
+        [ $# -ge 2 ] || fail_usage "$1 needs a value"
+        mode=frames count=$2
+        shift 2
         ;;
     *) fail_usage "unknown option '$1' (fxrt's options follow --)" ;;
     esac
 done
 fxrt_args=("$@")
 
-[ "$mode" = bands ] || fail_usage "give --bands N"
+[ -n "$mode" ] || fail_usage "give --bands N or --frames N"
 [ -n "$out" ] || fail_usage "give the joined image's file: -o OUT"
 case $count in
-'' | *[!0-9]* | 0*) fail_usage "--bands needs a whole number from 1, not '$count'" ;;
+'' | *[!0-9]* | 0*) fail_usage "--$mode needs a whole number from 1, not '$count'" ;;
 esac
+[ "$mode" = bands ] || [ -z "$join_dir" ] || fail_usage "--join is for --bands"
 case $jobs in
 *[!0-9]* | 0*) fail_usage "--jobs needs a whole number from 1, not '$jobs'" ;;
 esac
 for a in "${fxrt_args[@]}"; do
     case $a in
-    -o | -o=* | --rows | --rows=* | --bands | --bands=* | --band | --band=* | --print-bands)
+    -o | -o=* | --rows | --rows=* | --bands | --bands=* | --band | --band=* | --print-bands | \
+        --frames | --frames=* | --frame | --frame=*)
         fail_usage "farm.sh gives fxrt $a itself: leave it out of FXRT_ARGS" ;;
     esac
 done
@@ -121,9 +133,9 @@ report_failures() {
         [ "$host" != : ] || host="this machine"
         if [ "$exitval" != 0 ] || [ "$signal" != 0 ]; then
             if [ "$signal" != 0 ]; then
-                echo "$program: band $seq of $count stopped by signal $signal on $host" >&2
+                echo "$program: ${mode%s} $seq of $count stopped by signal $signal on $host" >&2
             else
-                echo "$program: band $seq of $count failed (exit status $exitval) on $host" >&2
+                echo "$program: ${mode%s} $seq of $count failed (exit status $exitval) on $host" >&2
             fi
             if [ -s "$tmp/band_$seq.ppm.err" ]; then
                 sed 's/^/    /' "$tmp/band_$seq.ppm.err" >&2
@@ -142,6 +154,20 @@ render_bands() {
         --bands "$count" --band '{}' -o - ::: "${bands[@]}"; then
         [ -f "$tmp/jobs" ] && report_failures
         echo "$program: not every band was rendered: $out not written" >&2
+        return 1
+    fi
+}
+
+# A job a frame, each writing its own file.
+render_frames() {
+    local -a frames
+    mapfile -t frames < <(seq 1 "$count")
+    [ -z "$jobs" ] || parallel_args+=(--jobs "$jobs")
+    if ! parallel --will-cite --halt now,fail=1 "${parallel_args[@]}" --joblog "$tmp/jobs" \
+        --results "$tmp/band_{}.ppm" -q "$fxrt" "${fxrt_args[@]}" --no-progress \
+        --frames "$count" --frame '{}' -o "$out" ::: "${frames[@]}"; then
+        [ -f "$tmp/jobs" ] && report_failures
+        echo "$program: not every frame was rendered" >&2
         return 1
     fi
 }
@@ -223,6 +249,9 @@ case $mode in
 bands)
     [ -n "$join_dir" ] || render_bands || exit 1
     join_bands || exit 1
+    ;;
+frames)
+    render_frames || exit 1
     ;;
 esac
 exit 0

@@ -61,6 +61,8 @@ test)
     need arduino-core-avr   'test -f /usr/share/arduino/hardware/arduino/avr/platform.txt'
     # GNU parallel (not moreutils' parallel) for scripts/farm.sh (scripts/check_farm.sh)
     need parallel           'parallel --version | grep -q "GNU parallel"'
+    # ffprobe reads fxrt's YUV4MPEG2 films (scripts/check_film.sh)
+    need ffmpeg             'command -v ffprobe'
     ;;
 *)
     echo "usage: install_deps.sh [test|bench|instructions|boards]" >&2

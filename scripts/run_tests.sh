@@ -284,6 +284,8 @@ target_lane() {
     echo "== rendering across machines: fxrt --bands, scripts/farm.sh"
     check "check: farm.sh with parallel -j2: 1, 3, 7 bands of whitted and card (corners) join to fxrt's bytes; a failing band leaves no file" \
         scripts/check_farm.sh
+    check "check: films: numbered frames, --frame K alone, .y4m 4:2:0 and 4:4:4 read by ffprobe, farm.sh --frames with parallel -j2" \
+        scripts/check_film.sh
 
     echo "== promises"
     if [ -x ../shared/tools/audit ]; then

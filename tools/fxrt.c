@@ -23,6 +23,7 @@
 #include "fxrt_builtin.h"
 #include "band_cuts.h"
 #include "bands.h"
+#include "film.h"
 #include "fxrt_args.h"
 #include "heap_bvh.h"
 #include "fxrt_nff.h"
@@ -341,6 +342,50 @@ static int report(const fxrt_args *a, const run *r)
                          &picture, a->tree_svg, a->tree_obj);
 }
 
+/* ---- films ---- */
+
+static int save_frame(const char *path, const uint8_t *rgb, uint32_t width, uint32_t height, void *context)
+{
+    return save(path, rgb, width, height, *(const int *)context);
+}
+
+/* --frames N: frame after frame (or frame K alone) with its camera from the
+ * orbit, rendered as an image is and written to its file or the stream.  0, or
+ * 1 with a message. */
+static int render_film(const fxrt_args *a, run *r)
+{
+    fxrt_camera base = r->scene.camera;
+    uint32_t k, first = a->frame ? (uint32_t)a->frame : 1u, last = a->frame ? (uint32_t)a->frame : (uint32_t)a->frames;
+    fxrt_stats total;
+    double seconds = 0;
+    film f;
+    int failed = 0, text = a->text;
+    memset(&total, 0, sizeof total);
+    if (film_open(&f, program, a->output, r->options.width, r->options.height, (int)a->chroma))
+        return 1;
+    for (k = first; k <= last && !failed; k++) {
+        if (film_camera(&base, a->orbit, k - 1, (uint32_t)a->frames, &r->scene.camera) ||
+            fxrt_view_setup(&r->scene.camera, r->options.width, r->options.height, &r->view) != FXRT_OK) {
+            fprintf(stderr, "%s: frame %u: the camera of the orbit cannot be set up\n", program, k);
+            failed = 1;
+            break;
+        }
+        failed = (k == first ? render(a, r)
+                             : bands_render(&r->bands, program, &r->scene, &r->options,
+                                            a->show_progress >= 0 ? a->show_progress : isatty(2), &r->stats,
+                                            &r->trace_seconds)) ||
+                 film_frame(&f, k, r->bands.pixels, save_frame, &text);
+        fxrt_stats_add(&total, &r->stats);
+        seconds += r->trace_seconds;
+    }
+    r->stats = total;
+    r->trace_seconds = seconds;
+    failed = film_close(&f, failed);
+    if (!failed && a->stats)
+        print_stats(a, r);
+    return failed;
+}
+
 static void run_free(const fxrt_args *a, run *r)
 {
     bands_free(&r->bands);
@@ -363,6 +408,8 @@ int main(int argc, char **argv)
     fxrt_args_apply(&args, &r.scene, &r.options, &r.view);
     if (args.print_bands)
         result = print_bands(&args, &r);
+    else if (args.frames)
+        result = render_film(&args, &r);
     else
         result = render(&args, &r) || report(&args, &r);
     run_free(&args, &r);

@@ -12,6 +12,7 @@
 
 #include "fxrt.h"
 #include "cli.h"
+#include "film.h"
 #include "output_file.h"
 
 #if FXRT_NUMBER == FXRT_NUMBER_FIXED
@@ -166,6 +167,29 @@ static void take_band(fxrt_args *a, const char *value, const char *name)
     a->band = parse_whole(value, name, 1, MAX_SIZE);
 }
 
+static void take_frames(fxrt_args *a, const char *value, const char *name)
+{
+    a->frames = parse_whole(value, name, 1, 1000000);
+}
+
+static void take_frame(fxrt_args *a, const char *value, const char *name)
+{
+    a->frame = parse_whole(value, name, 1, 1000000);
+}
+
+static void take_orbit(fxrt_args *a, const char *value, const char *name)
+{
+    a->orbit = parse_real(value, name);
+    a->have_orbit = 1;
+}
+
+static void take_chroma(fxrt_args *a, const char *value, const char *name)
+{
+    a->chroma = parse_whole(value, name, 420, 444);
+    if (a->chroma != 420 && a->chroma != 444)
+        fxrt_usage_error("%s is 420 or 444, not '%s'", name, value);
+}
+
 static void take_ray_tree(fxrt_args *a, const char *value, const char *name)
 {
     parse_pair(value, ',', name, "X,Y, e.g. 160,120", "X", 0, MAX_SIZE - 1, "Y", 0, MAX_SIZE - 1, &a->tree_x,
@@ -277,6 +301,17 @@ static const option option_table[] = {
      "array job; scripts/farm.sh joins the bands",
      NULL},
     {"--band", NULL, "K", BY(take_band), "the band of --bands N to render, 1 to N", NULL},
+    {"--frames", NULL, "N", BY(take_frames),
+     "render a film of N frames (1..1000000) along --orbit; -o is a\n"
+     "pattern with one %d (the frame's number, 1 to N; default\n"
+     "NAME_%04d.ppm) or a .y4m file (YUV4MPEG2, one stream)",
+     NULL},
+    {"--frame", NULL, "K", BY(take_frame), "of --frames N, render frame K only (1..N), e.g. in a job runner", NULL},
+    {"--orbit", NULL, "DEG", BY(take_orbit),
+     "the film's camera turns about the view's centre, around its up\n"
+     "vector, by DEG degrees over the N frames (default 360)",
+     NULL},
+    {"--chroma", NULL, "420|444", BY(take_chroma), "the .y4m film's chroma subsampling (default 420)", NULL},
     {"--print-bands", NULL, NULL, SET_TO(print_bands, 1),
      "print the bands of --bands N as lines \"K A B\" (band K is\n"
      "rows A to B-1) on standard output; no image",
@@ -397,9 +432,11 @@ static void check_args(fxrt_args *a)
         char name[51];
         if (a->scene_path)
             nff_file_name(a->scene_path, name, sizeof name);
-        snprintf(a->default_output, sizeof a->default_output, "%s.ppm", a->scene_path ? name : a->builtin->name);
+        snprintf(a->default_output, sizeof a->default_output, a->frames ? "%s_%%04d.ppm" : "%s.ppm",
+                 a->scene_path ? name : a->builtin->name);
         a->output = a->default_output;
     }
+    film_check_args(a);
     if (a->tree_x >= 0 && strcmp(a->output, "-") == 0)
         fxrt_usage_error("--ray-tree prints the tree on standard output: give the image a file (-o FILE)");
     if (a->scene_path) { /* before the file is read: no output may replace it */

@@ -26,6 +26,10 @@ typedef struct fxrt_args {
     long threads;
     long row_a, row_b;   /* -1: every row */
     long bands, band;    /* --bands N --band K; 0: not given */
+    long frames, frame;  /* --frames N [--frame K]; 0: not given */
+    long chroma;         /* --chroma 420 or 444 of a .y4m film; 0: not given */
+    fx_real orbit;       /* --orbit DEG: the film's turn in all */
+    int have_orbit;
     long tree_x, tree_y; /* -1: no --ray-tree */
     fx_real fov;
     int have_builtin, have_fov;
