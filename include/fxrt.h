@@ -18,6 +18,7 @@
  *   fxrt_trace.h      the colour seen along one eye ray (the ray tree)
  *   fxrt_render.h     an image, a row at a time, to a callback
  *   fxrt_ppm.h        a PPM writer through a byte sink
+ *   fxrt_pixels.h     rows in display formats (RGB565, grey, 1-bit), strips to flush
  *   fxrt_nff.h        reading NFF scenes into the caller's arrays
  *
  * Not included: fxrt_builtin.h, the built-in scenes (scenes/), which are built
@@ -43,6 +44,7 @@
 #include "fxrt_trace.h"
 #include "fxrt_render.h"
 #include "fxrt_ppm.h"
+#include "fxrt_pixels.h"
 #include "fxrt_nff.h"
 
 #endif /* FXRT_H */

@@ -28,6 +28,8 @@ LIB_SRCS := \
 	src/camera.c \
 	src/render.c \
 	src/ppm.c \
+	src/pixels.c \
+	src/flush.c \
 	src/nff.c \
 	src/nff_lexer.c \
 	src/nff_number.c \
@@ -58,7 +60,8 @@ NFF2C_SRCS := tools/nff2c.c tools/cli.c tools/nff_file.c tools/output_file.c too
 # A folder of host_tests/ a part of the library: numbers/ the kernels and
 # vectors, library/ the options, version, statuses and names, intersect/ the
 # ray-primitive routines, bvh/, trace/ the scene, tracer and renderer, camera/
-# the cameras and sampling, ray_tree/, nff/ the reader, ppm/ the writer.
+# the cameras and sampling, ray_tree/, nff/ the reader, ppm/ the writer, pixels/ the
+# display formats and the flush adapter.
 TEST_SRCS := \
 	host_tests/main.cpp \
 	host_tests/numbers/test_arith.cpp \
@@ -82,7 +85,8 @@ TEST_SRCS := \
 	host_tests/ray_tree/test_ray_tree.cpp \
 	host_tests/nff/test_nff.cpp \
 	host_tests/nff/test_nff_limits.cpp \
-	host_tests/ppm/test_ppm.cpp
+	host_tests/ppm/test_ppm.cpp \
+	host_tests/pixels/test_pixels.cpp
 
 # Test helpers in plain C99 (board programs can use them too).
 TEST_C_SRCS := \

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "fxrt_nff.h"
+#include "fxrt_pixels.h"
 #include "fxrt_render.h"
 
 /* Each table is one string: the names in the order of their enum's values,
@@ -60,6 +61,19 @@ const char *fxrt_camera_kind_name(uint8_t kind)
 fxrt_status fxrt_camera_kind_from_name(const char *name, uint8_t *kind)
 {
     return index_of(camera_kinds, name, kind);
+}
+
+/* In the order of enum fxrt_pixel_format. */
+static const char pixel_formats[] = "rgb888\0rgb565le\0rgb565be\0bgr565\0grey\0mono-bayer\0mono-fs\0";
+
+const char *fxrt_pixel_format_name(uint8_t format)
+{
+    return name_at(pixel_formats, format);
+}
+
+fxrt_status fxrt_pixel_format_from_name(const char *name, uint8_t *format)
+{
+    return index_of(pixel_formats, name, format);
 }
 
 /* In the order of enum fxrt_kind. */
