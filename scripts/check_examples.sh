@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 the fxrt authors
-# examples/minimal.c, static_scene.c and test_intersection.c, each under 80
-# lines, build with the strict warnings (gcc and clang) against build/libfxrt.a
+# examples/minimal.c, static_scene.c, test_intersection.c and display_flush.c,
+# each under 80 lines, build with the strict warnings (gcc and clang) against build/libfxrt.a
 # and the built-in scenes' build/libfxrt_scenes.a, and run: minimal renders a built-in scene through a byte sink, static_scene exits 0 (every row of its RGB565 render came, in order, and the
-# picture is not all one colour), test_intersection's asserts hold.  And
+# picture is not all one colour), display_flush exits 0 (its RGB565 strips
+# covered the image top to bottom, 48 rows in strips of 10: 4 full and one of 8,
+# as it prints), test_intersection's asserts hold.  And
 # test_intersection tests something: built against sphere and polygon routines
 # that are each wrong in one way (a hit 1/100 farther, the sides or the far
 # limit ignored), it fails every time.  And the scenes are in their own archive:
@@ -15,13 +17,14 @@ cd "$(dirname "$0")/.."
 warnings=$(make --no-print-directory -s print-warnings)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for example in minimal static_scene test_intersection; do
+for example in minimal static_scene test_intersection display_flush; do
     lines=$(wc -l <"examples/$example.c")
     [ "$lines" -lt 80 ] || { echo "examples/$example.c has $lines lines, not under 80" >&2; exit 1; }
     for cc in gcc clang; do
         # shellcheck disable=SC2086
         $cc $warnings -Iinclude "examples/$example.c" build/libfxrt_scenes.a build/libfxrt.a -o "$tmp/$example-$cc"
-        "$tmp/$example-$cc" || { echo "examples/$example.c built with $cc exits $?" >&2; exit 1; }
+        "$tmp/$example-$cc" >"$tmp/$example-$cc.out" ||
+            { echo "examples/$example.c built with $cc exits $?" >&2; cat "$tmp/$example-$cc.out" >&2; exit 1; }
     done
 done
 if nm -g --defined-only build/libfxrt.a | grep -q ' fxrt_builtin_'; then
@@ -73,5 +76,11 @@ for routine in sphere polygon; do
         fi
     done
 done
-echo "examples/minimal.c, static_scene.c and test_intersection.c build and run;" \
+grep -c '^flush x 0 y [0-9]* w 64 h ' "$tmp/display_flush-gcc.out" | grep -qx 5 &&
+    grep -q '^flush x 0 y 40 w 64 h 8$' "$tmp/display_flush-gcc.out" ||
+    { echo "examples/display_flush.c flushed other rectangles than 4 of 10 rows and 1 of 8:" >&2
+      cat "$tmp/display_flush-gcc.out" >&2; exit 1; }
+cmp -s "$tmp/display_flush-gcc.out" "$tmp/display_flush-clang.out" ||
+    { echo "examples/display_flush.c prints other bytes built with gcc and clang" >&2; exit 1; }
+echo "examples/minimal.c, static_scene.c, test_intersection.c and display_flush.c build and run;" \
     "test_intersection.c fails with each of 6 wrong routines"

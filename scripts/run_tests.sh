@@ -190,7 +190,8 @@ host_lane() {
     echo "== documentation and promises"
     check "check: docs/ACCURACY.md's accuracy table is the measured one" scripts/readme_table.sh check $B/accuracy.md
     check "check: README's example is the file it names, builds, runs" scripts/check_readme_example.sh
-    check "check: examples minimal.c, static_scene.c, test_intersection.c build, run, test" scripts/check_examples.sh
+    check "check: examples minimal.c, static_scene.c, test_intersection.c, display_flush.c build, run, test" \
+        scripts/check_examples.sh
     check "check: docs/RAY_TREE.md's --ray-tree example is what fxrt prints" scripts/check_readme_ray_tree.sh
     check "check: README and docs: length, links, no commit hashes, options, CLI" scripts/check_docs.sh
     check "check: every file carries the MIT licence (SPDX lines or REUSE.toml)" scripts/check_licence.sh
@@ -206,6 +207,8 @@ target_lane() {
     check "check: output files: signals while writing, -o through links, memory limits" scripts/check_outputs.py
     check "check: --spd ray counts of six SPD scenes match the SPD Readme's" scripts/spd_counts.py check
     check "check: BVH over 500,000 copies of a sphere: work per ray, --no-bvh image" scripts/check_bvh_copies.sh
+    check "check: fxrt --format: each display format is the library's conversion of the P6; Bayer bands stack" \
+        scripts/check_pixel_formats.sh
     check "make run renders out/whitted.ppm" bash -c 'rm -f out/whitted.ppm && make --no-print-directory run && test -s out/whitted.ppm'
 
     echo "== the headers and options with gcc and clang, the cross builds"

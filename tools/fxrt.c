@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt.c - the desktop program: renders a built-in scene or an NFF file to a
- * PPM file.  The command line is read by fxrt_args.c, the image rendered on
+ * PPM file (or another of --format's, image_out.c).  The command line is read by fxrt_args.c, the image rendered on
  * worker threads by bands.c; here the scene is loaded, what the render needs
  * checked against the memory there is and allocated before the first ray, and
  * the results reported.
@@ -24,8 +24,8 @@
 #include "bands.h"
 #include "fxrt_args.h"
 #include "heap_bvh.h"
+#include "image_out.h"
 #include "fxrt_nff.h"
-#include "fxrt_ppm.h"
 #include "fxrt_render.h"
 #include "nff_file.h"
 #include "output_file.h"
@@ -209,30 +209,14 @@ static int render(const fxrt_args *a, run *r)
 
 /* ---- writing ---- */
 
-static int file_sink(void *context, const uint8_t *bytes, size_t count)
-{
-    return fwrite(bytes, 1, count, (FILE *)context) == count ? 0 : 1;
-}
-
-static int write_image(FILE *f, const uint8_t *pixels, uint32_t width, uint32_t height, int text)
-{
-    fxrt_ppm ppm;
-    uint32_t y;
-    if (fxrt_ppm_begin(&ppm, file_sink, f, width, height, text) != FXRT_OK)
-        return 1;
-    for (y = 0; y < height; y++)
-        if (fxrt_ppm_row(&ppm, y, pixels + (size_t)y * 3u * width, width) != 0)
-            return 1;
-    return fflush(f) != 0 || ferror(f);
-}
-
 /* Writes through a temporary file renamed into place; nothing is left on failure. */
-static int save(const char *path, const uint8_t *pixels, uint32_t width, uint32_t height, int text)
+static int save(const char *path, const image_out_format *format, const uint8_t *pixels, uint32_t width,
+                uint32_t height, uint32_t first)
 {
     output_file out;
     if (output_file_open(&out, program, path))
         return 1;
-    return output_file_close(&out, program, write_image(out.stream, pixels, width, height, text));
+    return output_file_close(&out, program, image_out_write(out.stream, format, pixels, width, height, first));
 }
 
 /* ---- reporting ---- */
@@ -277,7 +261,7 @@ static int report(const fxrt_args *a, const run *r)
     int failed;
     if (a->stats)
         print_stats(a, r);
-    failed = save(a->output, r->bands.pixels, r->options.width, rows, a->text);
+    failed = save(a->output, &a->format, r->bands.pixels, r->options.width, rows, r->options.row_begin);
     if (failed || a->tree_x < 0)
         return failed;
     picture.view = &r->view;

@@ -136,13 +136,8 @@ static void take_fov(fxrt_args *a, const char *value, const char *name)
 
 static void take_format(fxrt_args *a, const char *value, const char *name)
 {
-    (void)name;
-    if (strcmp(value, "p6") == 0 || strcmp(value, "P6") == 0)
-        a->text = 0;
-    else if (strcmp(value, "p3") == 0 || strcmp(value, "P3") == 0)
-        a->text = 1;
-    else
-        fxrt_usage_error("--format is p6 or p3, not '%s'", value);
+    if (image_out_from_name(value, &a->format))
+        fxrt_usage_error("%s is %s, not '%s'", name, image_out_names, value);
 }
 
 static void take_threads(fxrt_args *a, const char *value, const char *name)
@@ -218,8 +213,9 @@ static const option option_table[] = {
     {"--builtin", NULL, "NAME", BY(take_builtin), "a built-in scene (default: whitted); one of:%s", help_builtins},
     {"-o", NULL, "FILE", TEXT_IN(output),
      "output file, '-' for standard output (default: NAME.ppm, NAME the\n"
-     "scene's or the NFF file's name); a symbolic link stays a link,\n"
-     "the file it leads to is written; never the scene file",
+     "scene's or the NFF file's name, .pgm, .pbm or .raw by --format);\n"
+     "a symbolic link stays a link, the file it leads to is written;\n"
+     "never the scene file",
      NULL},
     {"--size", NULL, "WxH", BY(take_size),
      "image size, 1 to %s pixels a side, as for an NFF file's\n"
@@ -237,7 +233,13 @@ static const option option_table[] = {
      "ortho the view's width in scene units (above 0); dome and\n"
      "panorama have none (an error)",
      NULL},
-    {"--format", NULL, "p6|p3", BY(take_format), "binary or text PPM (default: p6)", NULL},
+    {"--format", NULL, "F", BY(take_format),
+     "the output: p6 or p3, binary or text PPM (default: p6); pgm,\n"
+     "grey PGM; pbm-bayer or pbm-fs, 1-bit PBM dithered by Bayer's\n"
+     "matrix or by Floyd-Steinberg; or the raw rows of a display\n"
+     "format, no header: rgb565le, rgb565be, bgr565, grey, mono-bayer\n"
+     "or mono-fs (docs/DISPLAYS.md); the -fs ones need every row",
+     NULL},
     {"--gamma", NULL, NULL, SET_TO(srgb, 1), "encode the output with the sRGB curve (default: linear)", NULL},
     {"--stats", NULL, NULL, SET_TO(stats, 1),
      "ray counts, intersection tests per kind, setup and trace\n"
@@ -347,7 +349,7 @@ static const option *find_option(const char *name)
 }
 
 /* The checks of options that depend on each other, and the default output
- * file: NAME.ppm, NAME the scene file's name without its folder and .nff, or
+ * file: NAME.ppm (.pgm, .pbm, .raw by --format), NAME the scene file's name without its folder and .nff, or
  * the built-in scene's. */
 static void check_args(fxrt_args *a)
 {
@@ -361,7 +363,8 @@ static void check_args(fxrt_args *a)
         char name[51];
         if (a->scene_path)
             nff_file_name(a->scene_path, name, sizeof name);
-        snprintf(a->default_output, sizeof a->default_output, "%s.ppm", a->scene_path ? name : a->builtin->name);
+        snprintf(a->default_output, sizeof a->default_output, "%s%s", a->scene_path ? name : a->builtin->name,
+                 image_out_extension(&a->format));
         a->output = a->default_output;
     }
     if (a->tree_x >= 0 && strcmp(a->output, "-") == 0)
@@ -514,6 +517,9 @@ void fxrt_args_apply(const fxrt_args *a, fxrt_scene *scene, fxrt_render_options 
         options->row_begin = 0;
         options->row_end = options->height;
     }
+    if (a->format.pixels == FXRT_PIXEL_MONO_FS && (options->row_begin != 0 || options->row_end != options->height))
+        fxrt_usage_error("--format mono-fs and pbm-fs diffuse each row's error into the next: they need every "
+                         "row, not a band");
     if (fxrt_view_setup(&scene->camera, options->width, options->height, view) != FXRT_OK)
         fxrt_usage_error("the camera cannot be set up with these options (field of view?)");
     if (a->tree_x >= (long)options->width || a->tree_y >= (long)options->height)

@@ -10,6 +10,7 @@
 
 #include "fxrt_builtin.h"
 #include "fxrt_render.h"
+#include "image_out.h"
 #include "nff_file.h"
 
 #define FXRT_PROGRAM "fxrt"
@@ -28,7 +29,8 @@ typedef struct fxrt_args {
     long tree_x, tree_y; /* -1: no --ray-tree */
     fx_real fov;
     int have_builtin, have_fov;
-    int text, srgb, stats, use_bvh;
+    image_out_format format; /* --format */
+    int srgb, stats, use_bvh;
     int show_progress; /* -1: when standard error is a terminal */
     char default_output[64];
 } fxrt_args;
