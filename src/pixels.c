@@ -57,7 +57,7 @@ static unsigned bayer(uint32_t x, uint32_t y)
 static void put_bit(uint8_t *out, uint32_t x, int black)
 {
     if (black)
-        out[x >> 3] |= (uint8_t)(0x80u >> (x & 7u));
+        out[x >> 3] = (uint8_t)(out[x >> 3] | (0x80u >> (x & 7u)));
 }
 
 static void to_565(const uint8_t *rgb, uint32_t width, uint8_t format, uint8_t *out)
