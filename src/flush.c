@@ -9,12 +9,7 @@ fxrt_status fxrt_pixel_sink_init(fxrt_pixel_sink *sink, const fxrt_pixels *pixel
 {
     if (!sink || !pixels || !row || !next)
         return FXRT_ERR_ARGUMENT;
-    sink->pixels = *pixels;
-    sink->row = row;
-    sink->row_size = row_size;
-    sink->next = next;
-    sink->context = context;
-    sink->status = FXRT_OK;
+    *sink = (fxrt_pixel_sink){*pixels, row, row_size, next, context, FXRT_OK};
     return FXRT_OK;
 }
 
@@ -33,15 +28,8 @@ fxrt_status fxrt_flush_init(fxrt_flush *flush, const fxrt_pixels *pixels, uint8_
 {
     if (!flush || !pixels || !strip || strip_rows == 0 || !fn)
         return FXRT_ERR_ARGUMENT;
-    flush->pixels = *pixels;
-    flush->strip = strip;
-    flush->strip_size = strip_size;
-    flush->strip_rows = strip_rows;
-    flush->end_row = end_row;
-    flush->flush = fn;
-    flush->user = user;
-    flush->first = flush->rows = flush->width = 0;
-    flush->status = FXRT_OK;
+    /* no rows gathered yet: first, rows and width 0 */
+    *flush = (fxrt_flush){*pixels, strip, strip_size, strip_rows, end_row, fn, user, 0, 0, 0, FXRT_OK};
     return FXRT_OK;
 }
 

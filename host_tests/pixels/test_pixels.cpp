@@ -6,7 +6,7 @@
 // rectangles of the flush adapter in order and out of order.
 #include "test_support.h"
 
-#include <cstring>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -245,6 +245,18 @@ std::vector<uint8_t> image_row(uint32_t y)
     return rgb;
 }
 
+// A flush adapter of grey rows into the strip, its rectangles into r, fed
+// rows (image_row) in the order given.
+void flush_rows(uint8_t *strip, size_t size, uint32_t strip_rows, uint32_t end_row,
+                std::initializer_list<uint32_t> rows, rectangles *r, fxrt_flush *f)
+{
+    fxrt_pixels p;
+    ASSERT_EQ(fxrt_pixels_init(&p, FXRT_PIXEL_GREY, nullptr, 0), FXRT_OK);
+    ASSERT_EQ(fxrt_flush_init(f, &p, strip, size, strip_rows, end_row, record, r), FXRT_OK);
+    for (uint32_t y : rows)
+        ASSERT_EQ(fxrt_flush_row(f, y, image_row(y).data(), 3), 0);
+}
+
 } // namespace
 
 // 10 rows in strips of 4: two full strips and one of 2, flushed with row 9
@@ -253,13 +265,8 @@ TEST(Flush, StripsInOrder)
 {
     rectangles r;
     uint8_t strip[4 * 3];
-    fxrt_pixels p;
     fxrt_flush f;
-    ASSERT_EQ(fxrt_pixels_init(&p, FXRT_PIXEL_GREY, nullptr, 0), FXRT_OK);
-    EXPECT_EQ(fxrt_flush_init(&f, &p, strip, sizeof strip, 0, 10, record, &r), FXRT_ERR_ARGUMENT);
-    ASSERT_EQ(fxrt_flush_init(&f, &p, strip, sizeof strip, 4, 10, record, &r), FXRT_OK);
-    for (uint32_t y = 0; y < 10; y++)
-        ASSERT_EQ(fxrt_flush_row(&f, y, image_row(y).data(), 3), 0);
+    flush_rows(strip, sizeof strip, 4, 10, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, &r, &f);
     EXPECT_EQ(r.log, "0,0,3,4;0,4,3,4;0,8,3,2;");
     EXPECT_EQ(fxrt_flush_finish(&f), FXRT_OK);
     EXPECT_EQ(r.log, "0,0,3,4;0,4,3,4;0,8,3,2;");
@@ -277,12 +284,8 @@ TEST(Flush, RowsOutOfOrder)
 {
     rectangles r;
     uint8_t strip[3 * 3];
-    fxrt_pixels p;
     fxrt_flush f;
-    ASSERT_EQ(fxrt_pixels_init(&p, FXRT_PIXEL_GREY, nullptr, 0), FXRT_OK);
-    ASSERT_EQ(fxrt_flush_init(&f, &p, strip, sizeof strip, 3, 0, record, &r), FXRT_OK);
-    for (uint32_t y : {0u, 1u, 5u, 6u, 7u, 8u, 2u})
-        ASSERT_EQ(fxrt_flush_row(&f, y, image_row(y).data(), 3), 0);
+    flush_rows(strip, sizeof strip, 3, 0, {0, 1, 5, 6, 7, 8, 2}, &r, &f);
     EXPECT_EQ(r.log, "0,0,3,2;0,5,3,3;0,8,3,1;");
     EXPECT_EQ(fxrt_flush_finish(&f), FXRT_OK);
     EXPECT_EQ(r.log, "0,0,3,2;0,5,3,3;0,8,3,1;0,2,3,1;");
@@ -299,6 +302,7 @@ TEST(Flush, Refusals)
     fxrt_pixels p;
     fxrt_flush f;
     ASSERT_EQ(fxrt_pixels_init(&p, FXRT_PIXEL_RGB565LE, nullptr, 0), FXRT_OK);
+    EXPECT_EQ(fxrt_flush_init(&f, &p, strip, sizeof strip, 0, 0, record, &r), FXRT_ERR_ARGUMENT); // 0 rows
     ASSERT_EQ(fxrt_flush_init(&f, &p, strip, sizeof strip, 2, 0, record, &r), FXRT_OK);
     EXPECT_NE(fxrt_flush_row(&f, 0, image_row(0).data(), 3), 0); // 2 rows of 6 bytes in 8
     EXPECT_EQ(f.status, FXRT_ERR_CAPACITY);
