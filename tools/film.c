@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "fxrt_path.h"
+#include "image_out.h"
 
 int film_is_y4m(const char *path)
 {
@@ -78,6 +79,29 @@ static int frame_path(const char *pattern, uint32_t number, char *path, size_t s
     return 0;
 }
 
+void film_take_frames(fxrt_args *a, const char *value, const char *name)
+{
+    a->frames = fxrt_args_whole(value, name, 1, 1000000);
+}
+
+void film_take_frame(fxrt_args *a, const char *value, const char *name)
+{
+    a->frame = fxrt_args_whole(value, name, 1, 1000000);
+}
+
+void film_take_orbit(fxrt_args *a, const char *value, const char *name)
+{
+    a->orbit = fxrt_args_real(value, name);
+    a->have_orbit = 1;
+}
+
+void film_take_chroma(fxrt_args *a, const char *value, const char *name)
+{
+    a->chroma = fxrt_args_whole(value, name, 420, 444);
+    if (a->chroma != 420 && a->chroma != 444)
+        fxrt_usage_error("%s is 420 or 444, not '%s'", name, value);
+}
+
 void film_check_args(fxrt_args *a)
 {
     if (!a->frames) {
@@ -95,8 +119,8 @@ void film_check_args(fxrt_args *a)
     if (a->orbit > fx_from_int(32767) || a->orbit < fx_from_int(-32767))
         fxrt_usage_error("--orbit is at most 32767 degrees either way");
     if (film_is_y4m(a->output)) {
-        if (a->text)
-            fxrt_usage_error("--format p3 is for PPM files, not a .y4m film");
+        if (a->format.container != IMAGE_OUT_PPM || a->format.text)
+            fxrt_usage_error("--format is for a film's files, not a .y4m film");
         if (!a->chroma)
             a->chroma = 420;
     } else if (a->chroma) {

@@ -23,6 +23,12 @@ typedef struct film {
     uint8_t *planes;    /* a frame's Y, Cb and Cr */
 } film;
 
+/* --frames, --frame, --orbit and --chroma into the arguments (usage errors
+ * for values out of range). */
+void film_take_frames(fxrt_args *a, const char *value, const char *name);
+void film_take_frame(fxrt_args *a, const char *value, const char *name);
+void film_take_orbit(fxrt_args *a, const char *value, const char *name);
+void film_take_chroma(fxrt_args *a, const char *value, const char *name);
 /* The film options' checks against each other and the output (a usage error
  * when they do not fit); the orbit's default, 360 degrees. */
 void film_check_args(fxrt_args *a);

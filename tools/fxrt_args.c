@@ -35,8 +35,7 @@ void fxrt_usage_error(const char *format, ...)
 
 /* ---- values ---- */
 
-/* A whole number in [lo, hi] from text, or a usage error naming the option. */
-static long parse_whole(const char *text, const char *option, long lo, long hi)
+long fxrt_args_whole(const char *text, const char *option, long lo, long hi)
 {
     char *end;
     long v;
@@ -47,7 +46,7 @@ static long parse_whole(const char *text, const char *option, long lo, long hi)
     return v;
 }
 
-static fx_real parse_real(const char *text, const char *option)
+fx_real fxrt_args_real(const char *text, const char *option)
 {
     fx_real v;
     size_t used;
@@ -70,9 +69,9 @@ static void parse_pair(const char *text, char sep, const char *option, const cha
     memcpy(part, text, n);
     part[n] = '\0';
     snprintf(name, sizeof name, "%s %s", option, name_a);
-    *a = parse_whole(part, name, lo_a, hi_a);
+    *a = fxrt_args_whole(part, name, lo_a, hi_a);
     snprintf(name, sizeof name, "%s %s", option, name_b);
-    *b = parse_whole(at + 1, name, lo_b, hi_b);
+    *b = fxrt_args_whole(at + 1, name, lo_b, hi_b);
 }
 
 /* --sampling's choices: the library's modes, grid with its size */
@@ -125,30 +124,25 @@ static void take_size(fxrt_args *a, const char *value, const char *name)
 
 static void take_depth(fxrt_args *a, const char *value, const char *name)
 {
-    a->depth = parse_whole(value, name, 1, FXRT_MAX_DEPTH);
+    a->depth = fxrt_args_whole(value, name, 1, FXRT_MAX_DEPTH);
 }
 
 static void take_fov(fxrt_args *a, const char *value, const char *name)
 {
-    a->fov = parse_real(value, name);
+    a->fov = fxrt_args_real(value, name);
     a->fov_text = value;
     a->have_fov = 1;
 }
 
 static void take_format(fxrt_args *a, const char *value, const char *name)
 {
-    (void)name;
-    if (strcmp(value, "p6") == 0 || strcmp(value, "P6") == 0)
-        a->text = 0;
-    else if (strcmp(value, "p3") == 0 || strcmp(value, "P3") == 0)
-        a->text = 1;
-    else
-        fxrt_usage_error("--format is p6 or p3, not '%s'", value);
+    if (image_out_from_name(value, &a->format))
+        fxrt_usage_error("%s is %s, not '%s'", name, image_out_names, value);
 }
 
 static void take_threads(fxrt_args *a, const char *value, const char *name)
 {
-    a->threads = parse_whole(value, name, 1, 256);
+    a->threads = fxrt_args_whole(value, name, 1, 256);
 }
 
 static void take_rows(fxrt_args *a, const char *value, const char *name)
@@ -159,35 +153,12 @@ static void take_rows(fxrt_args *a, const char *value, const char *name)
 
 static void take_bands(fxrt_args *a, const char *value, const char *name)
 {
-    a->bands = parse_whole(value, name, 1, MAX_SIZE);
+    a->bands = fxrt_args_whole(value, name, 1, MAX_SIZE);
 }
 
 static void take_band(fxrt_args *a, const char *value, const char *name)
 {
-    a->band = parse_whole(value, name, 1, MAX_SIZE);
-}
-
-static void take_frames(fxrt_args *a, const char *value, const char *name)
-{
-    a->frames = parse_whole(value, name, 1, 1000000);
-}
-
-static void take_frame(fxrt_args *a, const char *value, const char *name)
-{
-    a->frame = parse_whole(value, name, 1, 1000000);
-}
-
-static void take_orbit(fxrt_args *a, const char *value, const char *name)
-{
-    a->orbit = parse_real(value, name);
-    a->have_orbit = 1;
-}
-
-static void take_chroma(fxrt_args *a, const char *value, const char *name)
-{
-    a->chroma = parse_whole(value, name, 420, 444);
-    if (a->chroma != 420 && a->chroma != 444)
-        fxrt_usage_error("%s is 420 or 444, not '%s'", name, value);
+    a->band = fxrt_args_whole(value, name, 1, MAX_SIZE);
 }
 
 static void take_ray_tree(fxrt_args *a, const char *value, const char *name)
@@ -253,8 +224,9 @@ static const option option_table[] = {
     {"--builtin", NULL, "NAME", BY(take_builtin), "a built-in scene (default: whitted); one of:%s", help_builtins},
     {"-o", NULL, "FILE", TEXT_IN(output),
      "output file, '-' for standard output (default: NAME.ppm, NAME the\n"
-     "scene's or the NFF file's name); a symbolic link stays a link,\n"
-     "the file it leads to is written; never the scene file",
+     "scene's or the NFF file's name, .pgm, .pbm or .raw by --format);\n"
+     "a symbolic link stays a link, the file it leads to is written;\n"
+     "never the scene file",
      NULL},
     {"--size", NULL, "WxH", BY(take_size),
      "image size, 1 to %s pixels a side, as for an NFF file's\n"
@@ -272,7 +244,13 @@ static const option option_table[] = {
      "ortho the view's width in scene units (above 0); dome and\n"
      "panorama have none (an error)",
      NULL},
-    {"--format", NULL, "p6|p3", BY(take_format), "binary or text PPM (default: p6)", NULL},
+    {"--format", NULL, "F", BY(take_format),
+     "the output: p6 or p3, binary or text PPM (default: p6); pgm,\n"
+     "grey PGM; pbm-bayer or pbm-fs, 1-bit PBM dithered by Bayer's\n"
+     "matrix or by Floyd-Steinberg; or the raw rows of a display\n"
+     "format, no header: rgb565le, rgb565be, bgr565, grey, mono-bayer\n"
+     "or mono-fs (docs/DISPLAYS.md); the -fs ones need every row",
+     NULL},
     {"--gamma", NULL, NULL, SET_TO(srgb, 1), "encode the output with the sRGB curve (default: linear)", NULL},
     {"--stats", NULL, NULL, SET_TO(stats, 1),
      "ray counts, intersection tests per kind, setup and trace\n"
@@ -301,17 +279,17 @@ static const option option_table[] = {
      "array job; scripts/farm.sh joins the bands",
      NULL},
     {"--band", NULL, "K", BY(take_band), "the band of --bands N to render, 1 to N", NULL},
-    {"--frames", NULL, "N", BY(take_frames),
+    {"--frames", NULL, "N", BY(film_take_frames),
      "render a film of N frames (1..1000000) along --orbit; -o is a\n"
      "pattern with one %d (the frame's number, 1 to N; default\n"
      "NAME_%04d.ppm) or a .y4m file (YUV4MPEG2, one stream)",
      NULL},
-    {"--frame", NULL, "K", BY(take_frame), "of --frames N, render frame K only (1..N), e.g. in a job runner", NULL},
-    {"--orbit", NULL, "DEG", BY(take_orbit),
+    {"--frame", NULL, "K", BY(film_take_frame), "of --frames N, render frame K only (1..N), e.g. in a job runner", NULL},
+    {"--orbit", NULL, "DEG", BY(film_take_orbit),
      "the film's camera turns about the view's centre, around its up\n"
      "vector, by DEG degrees over the N frames (default 360)",
      NULL},
-    {"--chroma", NULL, "420|444", BY(take_chroma), "the .y4m film's chroma subsampling (default 420)", NULL},
+    {"--chroma", NULL, "420|444", BY(film_take_chroma), "the .y4m film's chroma subsampling (default 420)", NULL},
     {"--print-bands", NULL, NULL, SET_TO(print_bands, 1),
      "print the bands of --bands N as lines \"K A B\" (band K is\n"
      "rows A to B-1) on standard output; no image",
@@ -409,7 +387,7 @@ static const option *find_option(const char *name)
 }
 
 /* The checks of options that depend on each other, and the default output
- * file: NAME.ppm, NAME the scene file's name without its folder and .nff, or
+ * file: NAME.ppm (.pgm, .pbm, .raw by --format), NAME the scene file's name without its folder and .nff, or
  * the built-in scene's. */
 static void check_args(fxrt_args *a)
 {
@@ -432,8 +410,8 @@ static void check_args(fxrt_args *a)
         char name[51];
         if (a->scene_path)
             nff_file_name(a->scene_path, name, sizeof name);
-        snprintf(a->default_output, sizeof a->default_output, a->frames ? "%s_%%04d.ppm" : "%s.ppm",
-                 a->scene_path ? name : a->builtin->name);
+        snprintf(a->default_output, sizeof a->default_output, a->frames ? "%s_%%04d%s" : "%s%s",
+                 a->scene_path ? name : a->builtin->name, image_out_extension(&a->format));
         a->output = a->default_output;
     }
     film_check_args(a);
@@ -532,7 +510,7 @@ static void apply_sampling(const char *sampling, fxrt_render_options *options)
     uint8_t mode;
     if (strncmp(sampling, "grid:", 5) == 0) {
         options->sampling = FXRT_SAMPLING_GRID;
-        options->grid = (uint8_t)parse_whole(sampling + 5, "--sampling grid:N", 1, 16);
+        options->grid = (uint8_t)fxrt_args_whole(sampling + 5, "--sampling grid:N", 1, 16);
     } else if (fxrt_sampling_from_name(sampling, &mode) == FXRT_OK && mode != FXRT_SAMPLING_GRID) {
         options->sampling = mode;
     } else {
@@ -594,6 +572,9 @@ void fxrt_args_apply(const fxrt_args *a, fxrt_scene *scene, fxrt_render_options 
         options->row_begin = 0;
         options->row_end = options->height;
     }
+    if (a->format.pixels == FXRT_PIXEL_MONO_FS && (options->row_begin != 0 || options->row_end != options->height))
+        fxrt_usage_error("--format mono-fs and pbm-fs diffuse each row's error into the next: they need every "
+                         "row, not a band");
     if (fxrt_view_setup(&scene->camera, options->width, options->height, view) != FXRT_OK)
         fxrt_usage_error("the camera cannot be set up with these options (field of view?)");
     if (a->tree_x >= (long)options->width || a->tree_y >= (long)options->height)

@@ -10,6 +10,7 @@
 
 #include "fxrt_builtin.h"
 #include "fxrt_render.h"
+#include "image_out.h"
 #include "nff_file.h"
 
 #define FXRT_PROGRAM "fxrt"
@@ -33,7 +34,8 @@ typedef struct fxrt_args {
     long tree_x, tree_y; /* -1: no --ray-tree */
     fx_real fov;
     int have_builtin, have_fov;
-    int text, srgb, stats, use_bvh;
+    image_out_format format; /* --format */
+    int srgb, stats, use_bvh;
     int print_bands; /* --print-bands: the bands' rows on standard output, no image */
     int show_progress; /* -1: when standard error is a terminal */
     char default_output[64];
@@ -42,6 +44,10 @@ typedef struct fxrt_args {
 /* Prints "fxrt: " and the message to standard error with a hint at --help,
  * and exits with status 2. */
 void fxrt_usage_error(const char *format, ...);
+/* A whole number in [lo, hi] from text, or a usage error naming the option. */
+long fxrt_args_whole(const char *text, const char *option, long lo, long hi);
+/* A number in the build's number type from text, or a usage error. */
+fx_real fxrt_args_real(const char *text, const char *option);
 
 /* Reads the command line into *args and checks the options against each
  * other; --help and --version print and exit with status 0. */
