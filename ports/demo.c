@@ -6,12 +6,14 @@
  * Arguments come from qemu's -append:
  *     [--builtin whitted|card|gallery|soft|prism|tiny|NFF] [--size WxH]
  *     [--sampling center|corners|grid:N] [--depth N] [--order top-down|progressive]
- *     [--ray-tree X,Y] [-o FILE]
+ *     [--frames N --frame K --orbit DEG] [--ray-tree X,Y] [-o FILE]
  * (defaults: whitted; the scene's own size, sampling (grid N included) and
  * depth; top-down; fxrt-board.ppm).  grid:N is N x N stratified rays per
  * pixel, N 1..16, as fxrt --sampling grid:N.  In progressive order each row is
  * written in its place in the file (a semihosting seek), as a display would
- * show it: the file is the same.
+ * show it: the file is the same.  --frames N --frame K --orbit DEG renders
+ * frame K (1..N) of an orbit of DEG whole degrees (fxrt_camera_orbit), the
+ * frame fxrt --frames N --frame K --orbit DEG writes.
  * It prints, on the semihosting console, `name: value` lines: the scene and
  * options (the sampling, and the eye rays it traces per pixel: 1, N x N, or
  * (W+1)(H+1) / WH for the shared corners), the instructions the render executed
@@ -125,6 +127,16 @@ static int fail(const char *message)
 {
     printf("fxrt-board: %s\n", message);
     return 1;
+}
+
+/* A whole number of 1 to 7 digits (at most 10^6 + 99999): 1, or 0 for none. */
+static int parse_whole(const char *s, uint32_t *n)
+{
+    const char *start = s;
+    *n = 0;
+    for (; *s >= '0' && *s <= '9' && s - start < 7; s++)
+        *n = *n * 10u + (uint32_t)(*s - '0');
+    return s != start && *s == '\0';
 }
 
 /* Digits stop counting past 10^6, so a long number cannot wrap into range. */
@@ -259,6 +271,8 @@ int main(int argc, char **argv)
     char temp[96];
     uint32_t width = 0, height = 0, depth = 0;
     int sampling = -1, progressive = 0, i;
+    uint32_t frames = 0, frame = 0;
+    int32_t orbit = 0;
     unsigned grid = 0;
     fxrt_scene scene;
     fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];
@@ -303,6 +317,20 @@ int main(int argc, char **argv)
             else if (strcmp(v, fxrt_row_order_name(FXRT_ORDER_TOP_DOWN)) != 0)
                 return fail("--order is top-down or progressive");
             i++;
+        } else if (strcmp(a, "--frames") == 0 && v) {
+            if (!parse_whole(v, &frames))
+                return fail("--frames needs a whole number");
+            i++;
+        } else if (strcmp(a, "--frame") == 0 && v) {
+            if (!parse_whole(v, &frame))
+                return fail("--frame needs a whole number");
+            i++;
+        } else if (strcmp(a, "--orbit") == 0 && v) {
+            uint32_t degrees;
+            if (!parse_whole(v + (v[0] == '-'), &degrees) || degrees > 32767)
+                return fail("--orbit needs whole degrees, -32767 to 32767");
+            orbit = v[0] == '-' ? -(int32_t)degrees : (int32_t)degrees;
+            i++;
         } else if (strcmp(a, "--depth") == 0 && v) {
             depth = (uint32_t)(v[0] - '0');
             if (v[0] < '1' || v[0] > '0' + FXRT_MAX_DEPTH || v[1])
@@ -344,6 +372,12 @@ int main(int argc, char **argv)
         options.trace.depth = depth;
     if (progressive)
         options.order = FXRT_ORDER_PROGRESSIVE;
+    if (frames || frame) {
+        fxrt_camera base = scene.camera;
+        if (frame < 1 || frame > frames ||
+            fxrt_camera_orbit(&base, fx_from_int(orbit), frame - 1, frames, &scene.camera) != FXRT_OK)
+            return fail("--frames N --frame K (K 1..N) --orbit DEG: no such frame");
+    }
     if (strlen(path) + 5 > sizeof temp)
         return fail("output path too long");
     strcpy(temp, path);

@@ -10,7 +10,8 @@
 # (include/fxrt/profiles/tiny.h: demo-tiny on the board, build/fxrt-tiny on the
 # desktop), whose file must also equal the full desktop build's; `progressive`
 # renders on the board in progressive order (--order progressive), whose file
-# must equal the desktop's top-down one.
+# must equal the desktop's top-down one; `orbit` renders frame 3 of an 8-frame
+# orbit of 90 degrees (--frames 8 --frame 3 --orbit 90) on both.
 # Usage: board_test.sh [--one BOARD CASE | --cases] BOARD...
 # The SPD scene's cases, without the SPD files: --one exits 77 (skipped, as
 # run_tests.sh counts it), the run of every case says so and goes on.
@@ -32,6 +33,8 @@ cases+=("tiny 64x48 center" "tiny 64x48 center tiny")
 # bytes of the desktop's top-down file; with corners, which it takes anew for
 # rows out of turn.
 cases+=("gallery 64x45 center progressive" "card 32x30 corners progressive")
+# A frame of a film: the camera of frame 3 of an orbit, as fxrt --frames renders it.
+cases+=("gallery 48x36 center orbit")
 # An SPD scene from flash (the demo-nff program: nff2c's tables), when the SPD
 # files are there; the desktop renders the NFF file itself.
 spd_dir=${SPD_DIR:-${FXRT_SPD_DIR:-../shared/spd}}
@@ -78,13 +81,14 @@ run_tree_case() { # board scene size sampling pixel: 0 when the board prints the
 }
 
 run_case() { # board scene size sampling [pixel|tiny]: 0 when the board's file equals the desktop's
-    [ $# -ge 5 ] && [ -n "$5" ] && [ "$5" != tiny ] && [ "$5" != progressive ] && { run_tree_case "$@"; return; }
+    [ $# -ge 5 ] && [ -n "$5" ] && [ "$5" != tiny ] && [ "$5" != progressive ] && [ "$5" != orbit ] && { run_tree_case "$@"; return; }
     local board=$1 scene=$2 size=$3 sampling=$4 profile=${5:-}
     local name="$scene-$size-$sampling${profile:+-$profile}" desk="$out/desktop-$2-$3-$4${profile:+-$profile}.ppm"
     local mine="$out/$board-$2-$3-$4${profile:+-$profile}.ppm" desktop=build/fxrt
     local program=demo-fixed source=(--builtin "$scene") sampling_args=(--sampling "$sampling") board_args=()
     [ "$sampling" = default ] && sampling_args=()
     [ "$profile" = progressive ] && board_args=(--order progressive)
+    [ "$profile" = orbit ] && board_args=(--frames 8 --frame 3 --orbit 90)
     if [ "$profile" = tiny ]; then
         program=demo-tiny desktop=build/fxrt-tiny
         build/fxrt "${source[@]}" --size "$size" "${sampling_args[@]}" -o "$desk.full" || return 1
@@ -96,7 +100,12 @@ run_case() { # board scene size sampling [pixel|tiny]: 0 when the board's file e
         fi
     fi
     # rendered each time: a reference kept from an earlier build would test that one
-    "$desktop" "${source[@]}" --size "$size" "${sampling_args[@]}" -o "$desk" || return 1
+    if [ "$profile" = orbit ]; then # a film's frame: its file is the pattern's for frame 3
+        "$desktop" "${source[@]}" --size "$size" "${sampling_args[@]}" "${board_args[@]}" -o "$desk.%d" &&
+            mv -f "$desk.3" "$desk" || return 1
+    else
+        "$desktop" "${source[@]}" --size "$size" "${sampling_args[@]}" -o "$desk" || return 1
+    fi
     if [ "$profile" = tiny ] && ! cmp -s "$desk.full" "$desk"; then
         echo "$board: $name: build/fxrt-tiny differs from build/fxrt at $(first_difference "$desk.full" "$desk")"; return 1
     fi
