@@ -53,7 +53,7 @@ SCENE_SRCS := \
 	scenes/tiny.c
 
 # The desktop programs (pthreads and stdio are fine here, not in the library).
-TOOL_SRCS := tools/fxrt.c tools/fxrt_args.c tools/image_out.c tools/band_cuts.c tools/bands.c tools/film.c tools/cli.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c tools/ray_tree_out.c
+TOOL_SRCS := tools/fxrt.c tools/fxrt_args.c tools/image_out.c tools/band_cuts.c tools/bands.c tools/film.c tools/keyframes.c tools/cli.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c tools/ray_tree_out.c
 # NFF to C tables (fixed build only).
 NFF2C_SRCS := tools/nff2c.c tools/cli.c tools/nff_file.c tools/output_file.c tools/heap_bvh.c
 

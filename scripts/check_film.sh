@@ -6,8 +6,9 @@
 # the first frame is the scene's own image; YUV4MPEG2 streams in 4:2:0 and
 # 4:4:4 that ffprobe (Debian's ffmpeg) reads with the size, pixel format and
 # number of frames asked for, and whose frames are the PPM files' converted;
-# scripts/farm.sh --frames renders the frames with GNU parallel (-j2), the
-# same files; and the usage errors.  Needs build/fxrt.
+# keyframes from a file (and a bad line's file:line:column); scripts/farm.sh
+# --frames renders the frames with GNU parallel (-j2), the same files; and the
+# usage errors.  Needs build/fxrt.
 set -u
 cd "$(dirname "$0")/.." || exit 1
 fxrt=$PWD/build/fxrt
@@ -48,6 +49,21 @@ worst = max(abs(a - b) for a, b in zip(rgb, pixels))
 print("largest difference:", worst, "levels")
 sys.exit(0 if len(rgb) == 40 * 30 * 3 and worst <= 6 else 1)
 PY
+# keyframes from a file: frame K alone is the film's frame K; a bad line is
+# named by file, line and column, and nothing is written
+printf '%s\n' '# eye, target, field of view' '1 0 2 -12 0 1 0 40' '3 6 3 -8 0 1 0 55  # wider' '5 6 8 -4 0 0 0 30' \
+    >"$tmp/keys.txt"
+"$fxrt" "${scene[@]}" --frames 5 --keyframes "$tmp/keys.txt" -o "$tmp/k_%d.ppm" &&
+    "$fxrt" "${scene[@]}" --frames 5 --keyframes "$tmp/keys.txt" --frame 4 -o "$tmp/k1_%d.ppm" &&
+    cmp -s "$tmp/k_4.ppm" "$tmp/k1_4.ppm" && ! cmp -s "$tmp/k_2.ppm" "$tmp/k_3.ppm" &&
+    ok "keyframes: frame 4 alone is the film's frame 4; the camera moves" || bad "the keyframes film"
+printf '1 0 2 -12 0 1 0 40\n1 6 3 -8 0 1 0\n' >"$tmp/keys_bad.txt"
+out=$("$fxrt" "${scene[@]}" --frames 5 --keyframes "$tmp/keys_bad.txt" -o "$tmp/bad_%d.ppm" 2>&1)
+if [ $? = 1 ] && grep -q "keys_bad.txt:2:15: expected the field of view" <<<"$out" && ! ls "$tmp"/bad_* >/dev/null 2>&1; then
+    ok "a bad keyframe line: $out"
+else
+    bad "a bad keyframe line gave: $out"
+fi
 # frames across processes with GNU parallel
 if scripts/farm.sh --fxrt "$fxrt" --jobs 2 --frames 5 -o "$tmp/p_%03d.ppm" -- "${scene[@]}" --orbit 72 >"$tmp/farm.log" 2>&1; then
     same=1
@@ -65,6 +81,7 @@ expect_usage "is not one of the 5 frames" "${scene[@]}" --frames 5 --frame 6 -o 
 expect_usage "are for a film" "${scene[@]}" --orbit 90
 expect_usage "a pattern with one %d" "${scene[@]}" --frames 3 -o "$tmp/x.ppm"
 expect_usage "is for a .y4m film" "${scene[@]}" --frames 3 --chroma 444 -o "$tmp/x_%d.ppm"
+expect_usage "give one of them" "${scene[@]}" --frames 3 --orbit 90 --keyframes "$tmp/keys.txt" -o "$tmp/x_%d.ppm"
 expect_usage "not with --bands, --rows" "${scene[@]}" --frames 3 --rows 0:10 -o "$tmp/x_%d.ppm"
 [ $fail = 0 ] && echo "check_film: all passed"
 exit $fail

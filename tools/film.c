@@ -105,10 +105,12 @@ void film_take_chroma(fxrt_args *a, const char *value, const char *name)
 void film_check_args(fxrt_args *a)
 {
     if (!a->frames) {
-        if (a->frame || a->have_orbit || a->chroma)
-            fxrt_usage_error("--frame, --orbit and --chroma are for a film: --frames N");
+        if (a->frame || a->have_orbit || a->chroma || a->keyframes)
+            fxrt_usage_error("--frame, --orbit, --keyframes and --chroma are for a film: --frames N");
         return;
     }
+    if (a->keyframes && a->have_orbit)
+        fxrt_usage_error("--orbit and --keyframes both move the camera: give one of them");
     if (a->frame > a->frames)
         fxrt_usage_error("--frame %ld is not one of the %ld frames of --frames (1 to %ld)", a->frame, a->frames,
                          a->frames);
@@ -129,11 +131,6 @@ void film_check_args(fxrt_args *a)
         fxrt_usage_error("-o %s: a film's files need a pattern with one %%d for the frame's number "
                          "(e.g. out_%%04d.ppm), or a .y4m file", a->output);
     }
-}
-
-int film_camera(const fxrt_camera *base, fx_real degrees, uint32_t index, uint32_t frames, fxrt_camera *camera)
-{
-    return fxrt_camera_orbit(base, degrees, index, frames, camera) != FXRT_OK;
 }
 
 int film_open(film *f, const char *program, const char *pattern, uint32_t width, uint32_t height, int chroma)

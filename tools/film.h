@@ -37,8 +37,6 @@ int film_is_y4m(const char *path);
 /* Whether `pattern` holds exactly one conversion %d (with an optional 0 and
  * width, e.g. %04d) and otherwise only %% . */
 int film_pattern_ok(const char *pattern);
-/* The camera of frame `index` (0 .. frames - 1) of an orbit of `degrees`. */
-int film_camera(const fxrt_camera *base, fx_real degrees, uint32_t index, uint32_t frames, fxrt_camera *camera);
 
 /* 0 and the film ready, or 1 with a message. */
 int film_open(film *f, const char *program, const char *pattern, uint32_t width, uint32_t height, int chroma);

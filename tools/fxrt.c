@@ -24,6 +24,7 @@
 #include "band_cuts.h"
 #include "bands.h"
 #include "film.h"
+#include "keyframes.h"
 #include "fxrt_args.h"
 #include "heap_bvh.h"
 #include "image_out.h"
@@ -344,14 +345,23 @@ static int render_film(const fxrt_args *a, run *r)
     double seconds = 0;
     film f;
     image_out_format format = a->format;
+    fxrt_keyframe *keys = NULL;
+    uint32_t key_count = 0;
     int failed = 0;
     memset(&total, 0, sizeof total);
-    if (film_open(&f, program, a->output, r->options.width, r->options.height, (int)a->chroma))
+    if (a->keyframes && keyframes_read(program, a->keyframes, &keys, &key_count))
         return 1;
+    if (film_open(&f, program, a->output, r->options.width, r->options.height, (int)a->chroma)) {
+        free(keys);
+        return 1;
+    }
     for (k = first; k <= last && !failed; k++) {
-        if (film_camera(&base, a->orbit, k - 1, (uint32_t)a->frames, &r->scene.camera) ||
+        fxrt_status path = keys ? fxrt_camera_keyframes(&base, keys, key_count, k, &r->scene.camera)
+                                : fxrt_camera_orbit(&base, a->orbit, k - 1, (uint32_t)a->frames, &r->scene.camera);
+        if (path != FXRT_OK ||
             fxrt_view_setup(&r->scene.camera, r->options.width, r->options.height, &r->view) != FXRT_OK) {
-            fprintf(stderr, "%s: frame %u: the camera of the orbit cannot be set up\n", program, k);
+            fprintf(stderr, "%s: frame %u: the camera of the %s cannot be set up (from = at, or a field of view "
+                    "the camera cannot take)\n", program, k, keys ? "keyframes" : "orbit");
             failed = 1;
             break;
         }
@@ -363,6 +373,7 @@ static int render_film(const fxrt_args *a, run *r)
         fxrt_stats_add(&total, &r->stats);
         seconds += r->trace_seconds;
     }
+    free(keys);
     r->stats = total;
     r->trace_seconds = seconds;
     failed = film_close(&f, failed);

@@ -289,6 +289,10 @@ static const option option_table[] = {
      "the film's camera turns about the view's centre, around its up\n"
      "vector, by DEG degrees over the N frames (default 360)",
      NULL},
+    {"--keyframes", NULL, "FILE", TEXT_IN(keyframes),
+     "the film's camera from keyframes instead: lines \"FRAME FROM_X\n"
+     "FROM_Y FROM_Z AT_X AT_Y AT_Z FOV\", linear between them",
+     NULL},
     {"--chroma", NULL, "420|444", BY(film_take_chroma), "the .y4m film's chroma subsampling (default 420)", NULL},
     {"--print-bands", NULL, NULL, SET_TO(print_bands, 1),
      "print the bands of --bands N as lines \"K A B\" (band K is\n"

@@ -20,6 +20,7 @@ typedef struct fxrt_args {
     const char *scene_path;      /* NULL: the built-in scene */
     const char *output;          /* "-" for standard output; never NULL after fxrt_args_parse */
     const char *sampling, *camera, *order; /* as given, or NULL */
+    const char *keyframes;                 /* --keyframes FILE, or NULL */
     const char *fov_text;
     const char *tree_svg, *tree_obj; /* NULL: not drawn */
     nff_file_flags nff;
