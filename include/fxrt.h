@@ -14,6 +14,7 @@
  *   fxrt_intersect.h  a ray against one primitive or a prepared scene
  *   fxrt_bvh.h        a bounding volume hierarchy over a scene
  *   fxrt_camera.h     views: eye rays through the points of an image
+ *   fxrt_path.h       camera paths for films: an orbit, keyframes
  *   fxrt_ray_tree.h   the rays of one pixel, recorded, and as text
  *   fxrt_trace.h      the colour seen along one eye ray (the ray tree)
  *   fxrt_render.h     an image, a row at a time, to a callback

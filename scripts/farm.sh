@@ -144,33 +144,27 @@ report_failures() {
     done <"$tmp/jobs"
 }
 
-render_bands() {
-    local -a bands
-    mapfile -t bands < <(seq 1 "$count")
+# A job for each of 1..count: fxrt FXRT_ARGS with the job's own options (the
+# arguments, {} standing for the job's number); what a job writes on standard
+# output goes to $tmp/band_K.ppm.  The message if one fails, then 1.
+run_jobs() {
+    local failure=$1
+    local -a numbers
+    shift
+    mapfile -t numbers < <(seq 1 "$count")
     [ -z "$jobs" ] || parallel_args+=(--jobs "$jobs")
     # -q: FXRT_ARGS reach fxrt as given, spaces and all, on remote hosts too
     if ! parallel --will-cite --halt now,fail=1 "${parallel_args[@]}" --joblog "$tmp/jobs" \
-        --results "$tmp/band_{}.ppm" -q "$fxrt" "${fxrt_args[@]}" --no-progress \
-        --bands "$count" --band '{}' -o - ::: "${bands[@]}"; then
+        --results "$tmp/band_{}.ppm" -q "$fxrt" "${fxrt_args[@]}" --no-progress "$@" ::: "${numbers[@]}"; then
         [ -f "$tmp/jobs" ] && report_failures
-        echo "$program: not every band was rendered: $out not written" >&2
+        echo "$program: $failure" >&2
         return 1
     fi
 }
 
-# A job a frame, each writing its own file.
-render_frames() {
-    local -a frames
-    mapfile -t frames < <(seq 1 "$count")
-    [ -z "$jobs" ] || parallel_args+=(--jobs "$jobs")
-    if ! parallel --will-cite --halt now,fail=1 "${parallel_args[@]}" --joblog "$tmp/jobs" \
-        --results "$tmp/band_{}.ppm" -q "$fxrt" "${fxrt_args[@]}" --no-progress \
-        --frames "$count" --frame '{}' -o "$out" ::: "${frames[@]}"; then
-        [ -f "$tmp/jobs" ] && report_failures
-        echo "$program: not every frame was rendered" >&2
-        return 1
-    fi
-}
+# A band a job, each to standard output; a frame a job, each into its own file.
+render_bands() { run_jobs "not every band was rendered: $out not written" --bands "$count" --band '{}' -o -; }
+render_frames() { run_jobs "not every frame was rendered" --frames "$count" --frame '{}' -o "$out"; }
 
 # ---- joining ----
 
