@@ -3,14 +3,18 @@
 // test_pixels.cpp - the display formats of fxrt_pixels.h byte for byte on rows
 // of known colours; the Bayer pattern on flat grey rows; Floyd-Steinberg on a
 // 2 x 3 image worked out by hand, and its refusal of rows out of order; the
-// rectangles of the flush adapter in order and out of order.
+// rectangles of the flush adapter in order and out of order; a progressive
+// render into Bayer and RGB565 rows (the top-down bytes) and into Floyd-Steinberg
+// (refused).
 #include "test_support.h"
 
 #include <initializer_list>
 #include <string>
 #include <vector>
 
+#include "fxrt_builtin.h"
 #include "fxrt_pixels.h"
+#include "fxrt_render.h"
 
 namespace {
 
@@ -318,4 +322,58 @@ TEST(Flush, Refusals)
     EXPECT_EQ(fxrt_flush_row(&f, 0, image_row(0).data(), 3), 0);
     EXPECT_NE(fxrt_flush_row(&f, 2, image_row(2).data(), 3), 0);
     EXPECT_EQ(f.status, FXRT_ERR_ARGUMENT);
+}
+
+// fxrt_render in progressive order straight into display formats: Bayer's
+// rows, which depend on the row number only, equal top-down order's byte for
+// byte; Floyd-Steinberg, which needs the rows in order, stops the render with a
+// clear status on the first row out of turn.
+TEST(Pixels, ProgressiveRenderIntoDisplayFormats)
+{
+    BuiltinScene l(&fxrt_builtin_whitted);
+    l.options.width = 24;
+    l.options.height = 17;
+    std::vector<uint8_t> workspace(fxrt_render_workspace_size(&l.options));
+    for (uint8_t format : {FXRT_PIXEL_MONO_BAYER, FXRT_PIXEL_RGB565LE}) {
+        std::vector<std::vector<uint8_t>> rows[2];
+        for (uint8_t order : {FXRT_ORDER_TOP_DOWN, FXRT_ORDER_PROGRESSIVE}) {
+            fxrt_render_options o = l.options;
+            o.order = order;
+            fxrt_pixels p;
+            fxrt_pixel_sink sink;
+            uint8_t row[64];
+            std::vector<std::vector<uint8_t>> &got = rows[order];
+            got.resize(17);
+            ASSERT_EQ(fxrt_pixels_init(&p, format, nullptr, 0), FXRT_OK);
+            ASSERT_EQ(fxrt_pixel_sink_init(&sink, &p, row, sizeof row,
+                                           [](void *c, uint32_t r, const uint8_t *b, size_t n, uint32_t) {
+                                               (*static_cast<std::vector<std::vector<uint8_t>> *>(c))[r].assign(b, b + n);
+                                               return 0;
+                                           },
+                                           &got),
+                      FXRT_OK);
+            fxrt_row_output out = {fxrt_pixel_sink_row, &sink};
+            ASSERT_EQ(fxrt_render(&l.scene, &o, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
+        }
+        EXPECT_EQ(rows[0], rows[1]) << "format " << int(format);
+    }
+    fxrt_render_options o = l.options;
+    o.order = FXRT_ORDER_PROGRESSIVE;
+    std::vector<int16_t> error(FXRT_PIXEL_ERROR_COUNT(24));
+    fxrt_pixels p;
+    fxrt_pixel_sink sink;
+    uint8_t row[64];
+    uint32_t delivered = 0;
+    ASSERT_EQ(fxrt_pixels_init(&p, FXRT_PIXEL_MONO_FS, error.data(), error.size()), FXRT_OK);
+    ASSERT_EQ(fxrt_pixel_sink_init(&sink, &p, row, sizeof row,
+                                   [](void *c, uint32_t, const uint8_t *, size_t, uint32_t) {
+                                       ++*static_cast<uint32_t *>(c);
+                                       return 0;
+                                   },
+                                   &delivered),
+              FXRT_OK);
+    fxrt_row_output out = {fxrt_pixel_sink_row, &sink};
+    EXPECT_EQ(fxrt_render(&l.scene, &o, workspace.data(), workspace.size(), &out, nullptr), FXRT_ERR_OUTPUT);
+    EXPECT_EQ(sink.status, FXRT_ERR_ARGUMENT) << "the row out of turn is named as the reason";
+    EXPECT_EQ(delivered, 1u) << "row 0 goes out, row 8 (the second of the first pass) is refused";
 }
