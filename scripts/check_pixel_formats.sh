@@ -6,7 +6,8 @@
 # equals the P6 render converted row by row with fxrt_pixels_convert by a small
 # program built here against build/libfxrt.a, with PGM's P5 and PBM's P4
 # headers; the Bayer rows of two bands (--rows) stack into the whole image's;
-# mono-fs with --rows is a usage error (exit 2).  Needs make libs and build/fxrt.
+# mono-fs with --rows or --bands is a usage error (exit 2), and with --order
+# progressive gives the top-down bytes.  Needs make libs and build/fxrt.
 set -u
 cd "$(dirname "$0")/.."
 fxrt=build/fxrt
@@ -67,5 +68,14 @@ done
 status=$?
 [ "$status" = 2 ] || { echo "fxrt --format mono-fs --rows 0:9 exits $status, not 2 (a usage error)"; fail=1; }
 [ ! -e "$tmp/fs.raw" ] || { echo "fxrt --format mono-fs --rows 0:9 wrote a file"; fail=1; }
+"$fxrt" "${args[@]}" --format pbm-fs --bands 3 --band 2 -o "$tmp/fs.pbm" 2>/dev/null
+status=$?
+[ "$status" = 2 ] && [ ! -e "$tmp/fs.pbm" ] ||
+    { echo "fxrt --format pbm-fs --bands 3 --band 2 exits $status, not 2 (a usage error), or wrote a file"; fail=1; }
+# on the desktop the finished image is converted in row order, so progressive
+# order leaves Floyd-Steinberg's bytes as they are
+"$fxrt" "${args[@]}" --format mono-fs --order progressive -o "$tmp/fs-progressive.raw" &&
+    cmp -s "$tmp/fs-progressive.raw" "$tmp/mono-fs.out" ||
+    { echo "fxrt --format mono-fs --order progressive differs from top-down"; fail=1; }
 [ "$fail" = 0 ] && echo "fxrt --format: 9 formats equal the library's conversion of the P6; Bayer bands stack"
 exit "$fail"

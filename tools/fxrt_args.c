@@ -576,7 +576,8 @@ void fxrt_args_apply(const fxrt_args *a, fxrt_scene *scene, fxrt_render_options 
         options->row_begin = 0;
         options->row_end = options->height;
     }
-    if (a->format.pixels == FXRT_PIXEL_MONO_FS && (options->row_begin != 0 || options->row_end != options->height))
+    if (a->format.pixels == FXRT_PIXEL_MONO_FS &&
+        (options->row_begin != 0 || options->row_end != options->height || (a->bands > 1 && a->band)))
         fxrt_usage_error("--format mono-fs and pbm-fs diffuse each row's error into the next: they need every "
                          "row, not a band");
     if (fxrt_view_setup(&scene->camera, options->width, options->height, view) != FXRT_OK)
