@@ -53,7 +53,8 @@ int main(void)
     options.height = HEIGHT;
     fxrt_pixels_init(&rgb565, FXRT_PIXEL_RGB565LE, NULL, 0);
     fxrt_flush_init(&flush, &rgb565, strip, sizeof strip, STRIP_ROWS, HEIGHT, lcd_flush, &display);
-    if (fxrt_render(&scene, &options, workspace, sizeof workspace, &output, NULL) != FXRT_OK)
+    if (fxrt_render(&scene, &options, workspace, sizeof workspace, &output, NULL) != FXRT_OK ||
+        fxrt_flush_finish(&flush) != FXRT_OK)
         return 1;
     printf("rgb565le checksum %08lx\n", (unsigned long)display.checksum);
     return display.next_y == HEIGHT ? 0 : 1;

@@ -141,9 +141,11 @@ typedef int (*fxrt_flush_fn)(uint32_t x, uint32_t y, uint32_t w, uint32_t h, con
  * full, when the next row is not the one after the strip's last (so rows may
  * come in any order, in smaller rectangles), after row end_row - 1 (the last
  * row rendered: end_row is options.row_end, or the height when that is 0),
- * and from fxrt_flush_finish.  With end_row so, the last rectangle is flushed with the last row and
- * fxrt_flush_finish has nothing left to do; it is needed after a render that
- * stopped early, or with end_row 0 (not known).  `status` as fxrt_pixel_sink's. */
+ * and from fxrt_flush_finish.  Call fxrt_flush_finish after the render: in
+ * top-down order the last rectangle went with row end_row - 1 and it has
+ * nothing left to do, but in progressive order the last row handed over is
+ * not end_row - 1 (it waits in the strip), nor is it after a render that
+ * stopped early or with end_row 0 (not known).  `status` as fxrt_pixel_sink's. */
 typedef struct fxrt_flush {
     fxrt_pixels pixels;
     uint8_t *strip;

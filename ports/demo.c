@@ -129,7 +129,7 @@ static int fail(const char *message)
     return 1;
 }
 
-/* A whole number of 1 to 7 digits (at most 10^6 + 99999): 1, or 0 for none. */
+/* A whole number of 1 to 7 digits (at most 9,999,999): 1, or 0 for none. */
 static int parse_whole(const char *s, uint32_t *n)
 {
     const char *start = s;
@@ -272,7 +272,7 @@ int main(int argc, char **argv)
     uint32_t width = 0, height = 0, depth = 0;
     int sampling = -1, progressive = 0, i;
     uint32_t frames = 0, frame = 0;
-    int32_t orbit = 0;
+    int32_t orbit = 360; /* fxrt's default: a whole turn over the frames */
     unsigned grid = 0;
     fxrt_scene scene;
     fxrt_plane_fit polygon_fits[FXRT_BUILTIN_MAX_FITS], patch_fits[FXRT_BUILTIN_MAX_FITS];

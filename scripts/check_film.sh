@@ -64,6 +64,20 @@ if [ $? = 1 ] && grep -q "keys_bad.txt:2:15: expected the field of view" <<<"$ou
 else
     bad "a bad keyframe line gave: $out"
 fi
+# the 4:2:0 stream's frame 3: its chroma is the mean of 2x2 pixels, so only
+# close on average to the file's frame 3
+ffmpeg -v error -i "$tmp/film420.y4m" -vf "select=eq(n\,2)" -frames:v 1 -pix_fmt rgb24 -f rawvideo "$tmp/f3_420.rgb" &&
+    python3 - "$tmp/f3_420.rgb" "$tmp/g_003.ppm" <<'PY' && ok "the 4:2:0 stream's frame 3 is close to the file's" || bad "the 4:2:0 stream's frame 3 is not the file's"
+import sys
+rgb = open(sys.argv[1], "rb").read()
+pixels = open(sys.argv[2], "rb").read()[-len(rgb):]
+mean = sum(abs(a - b) for a, b in zip(rgb, pixels)) / len(rgb)
+print("mean difference: %.2f levels" % mean)
+sys.exit(0 if len(rgb) == 40 * 30 * 3 and mean <= 6 else 1)
+PY
+out=$(scripts/farm.sh --fxrt "$fxrt" --frames 5 -o "$tmp/x.y4m" -- "${scene[@]}" 2>&1)
+[ $? = 2 ] && grep -q "one .y4m stream is one process's" <<<"$out" && ok "farm.sh --frames refuses a .y4m" ||
+    bad "farm.sh --frames -o x.y4m: $out"
 # frames across processes with GNU parallel
 if scripts/farm.sh --fxrt "$fxrt" --jobs 2 --frames 5 -o "$tmp/p_%03d.ppm" -- "${scene[@]}" --orbit 72 >"$tmp/farm.log" 2>&1; then
     same=1

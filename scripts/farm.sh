@@ -101,6 +101,9 @@ case $count in
 '' | *[!0-9]* | 0*) fail_usage "--$mode needs a whole number from 1, not '$count'" ;;
 esac
 [ "$mode" = bands ] || [ -z "$join_dir" ] || fail_usage "--join is for --bands"
+case $mode:$out in
+frames:*.y4m) fail_usage "--frames writes a file a frame (-o with one %d); one .y4m stream is one process's: fxrt --frames N -o $out" ;;
+esac
 case $jobs in
 *[!0-9]* | 0*) fail_usage "--jobs needs a whole number from 1, not '$jobs'" ;;
 esac

@@ -68,9 +68,9 @@ fxrt_status fxrt_camera_keyframes(const fxrt_camera *base, const fxrt_keyframe *
             ;
         a = &keys[i - 1];
         b = &keys[i];
-        /* (frame - a) / (b - a) of two frame counts: exact below 2^15 frames in
-         * the fixed build's ratio */
-        t = fx_div(fx_from_int((int32_t)(frame - a->frame)), fx_from_int((int32_t)(b->frame - a->frame)));
+        /* (frame - a) / (b - a) of two frame counts, rounded in the number type,
+         * for any gap (the frames are below 2^31) */
+        t = fx_ratio((int32_t)(frame - a->frame), (int32_t)(b->frame - a->frame));
     }
     camera->from = lerp3(a->from, b->from, t);
     camera->at = lerp3(a->at, b->at, t);

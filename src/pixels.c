@@ -85,13 +85,14 @@ static void to_bayer(const uint8_t *rgb, uint32_t row, uint32_t width, uint8_t *
 }
 
 /* error[x + 1] carries the error into pixel x of this row from the row above
- * and, once pixel x is done, into pixel x of the row below; error[0] and
- * error[width + 1] take what falls off the edges.  |error| stays below 1024:
+ * and, once pixel x is done, into pixel x of the row below; error[0] (cleared
+ * for each row) and error[width + 1] take what falls off the edges.  |error| stays below 1024:
  * the products fit an int of 16 bits. */
 static void to_fs(const uint8_t *rgb, uint32_t width, int16_t *error, uint8_t *out)
 {
     uint32_t x;
     int right = 0, below_right = 0;
+    error[0] = 0; /* what falls off the left edge is dropped, row by row */
     for (x = 0; x < width; x++, rgb += 3) {
         int v = (int)grey(rgb) + error[x + 1] + right;
         int e = v >= 128 ? v - 255 : v;

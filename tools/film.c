@@ -157,8 +157,10 @@ int film_open(film *f, const char *program, const char *pattern, uint32_t width,
     /* progressive frames, square pixels, 25 a second; C420jpeg: the chroma
      * samples centred between the luma samples, as averaged below */
     if (fprintf(f->stream.stream, "YUV4MPEG2 W%u H%u F25:1 Ip A1:1 %s\n", width, height,
-                chroma == 444 ? "C444" : "C420jpeg") < 0)
-        return 1;
+                chroma == 444 ? "C444" : "C420jpeg") < 0) {
+        fprintf(stderr, "%s: cannot write %s: %s\n", program, pattern, strerror(errno));
+        return film_close(f, 1);
+    }
     return 0;
 }
 

@@ -94,6 +94,12 @@ TEST(CameraPath, KeyframesAreLinearAndHeld)
         EXPECT_EQ(c.up.y, base.up.y) << "up and the rest are the base camera's";
         EXPECT_EQ(c.kind, base.kind);
     }
+    // keyframes far apart: halfway between frames 0 and 100000 is halfway
+    fxrt_keyframe far[2] = {keys[0], keys[1]};
+    far[0].frame = 0;
+    far[1].frame = 100000;
+    ASSERT_EQ(fxrt_camera_keyframes(&base, far, 2, 50000, &c), FXRT_OK);
+    EXPECT_NEAR(to_ld(c.from.x), 5, 1e-3L) << "a gap beyond 32767 frames";
     ASSERT_EQ(fxrt_camera_keyframes(&base, keys, 1, 99, &c), FXRT_OK);
     EXPECT_EQ(c.fov, keys[0].fov) << "one keyframe holds for every frame";
     keys[2].frame = 20;

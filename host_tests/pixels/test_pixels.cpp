@@ -8,6 +8,7 @@
 // (refused).
 #include "test_support.h"
 
+#include <algorithm>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -135,7 +136,8 @@ TEST(Pixels, BayerOnFlatGrey)
 // 0, -1, -3, right -6); 50 - 6 = 44 black (e 44: 2, 8, 13): bits 101, the
 // error row 18 30 11 13 2.  Row 1: 150 + 30 = 180 white (e -75: -4, -14, -23,
 // right -34); 100 + 11 - 34 = 77 black (e 77: 4, 14, 24, right 35); 0 + 13 +
-// 35 = 48 black (e 48: 3, 9, 15): bits 011, the error row 4 -9 29 19 3.
+// 35 = 48 black (e 48: 3, 9, 15): bits 011, the error row -14 -9 29 19 3
+// (error[0], what falls off the left edge, starts each row at 0).
 TEST(Pixels, FloydSteinbergByHand)
 {
     const uint8_t row0[] = {100, 100, 100, 200, 200, 200, 50, 50, 50};
@@ -146,7 +148,7 @@ TEST(Pixels, FloydSteinbergByHand)
     EXPECT_EQ(convert(FXRT_PIXEL_MONO_FS, 0, row0, 3, &p), bytes{0xA0});
     EXPECT_EQ(std::vector<int16_t>(error, error + 5), (std::vector<int16_t>{18, 30, 11, 13, 2}));
     EXPECT_EQ(convert(FXRT_PIXEL_MONO_FS, 1, row1, 3, &p), bytes{0x60});
-    EXPECT_EQ(std::vector<int16_t>(error, error + 5), (std::vector<int16_t>{4, -9, 29, 19, 3}));
+    EXPECT_EQ(std::vector<int16_t>(error, error + 5), (std::vector<int16_t>{-14, -9, 29, 19, 3}));
     // row 0 again starts a new image: the same bytes
     EXPECT_EQ(convert(FXRT_PIXEL_MONO_FS, 0, row0, 3, &p), bytes{0xA0});
 }
@@ -356,6 +358,24 @@ TEST(Pixels, ProgressiveRenderIntoDisplayFormats)
             ASSERT_EQ(fxrt_render(&l.scene, &o, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
         }
         EXPECT_EQ(rows[0], rows[1]) << "format " << int(format);
+    }
+    // the flush adapter in progressive order: every row reaches the display,
+    // the last one (row 15, not row 16) through fxrt_flush_finish
+    {
+        fxrt_render_options o = l.options;
+        o.order = FXRT_ORDER_PROGRESSIVE;
+        fxrt_pixels p;
+        fxrt_flush f;
+        uint8_t strip[4 * 24 * 2];
+        rectangles r;
+        ASSERT_EQ(fxrt_pixels_init(&p, FXRT_PIXEL_RGB565LE, nullptr, 0), FXRT_OK);
+        ASSERT_EQ(fxrt_flush_init(&f, &p, strip, sizeof strip, 4, 17, record, &r), FXRT_OK);
+        fxrt_row_output out = {fxrt_flush_row, &f};
+        ASSERT_EQ(fxrt_render(&l.scene, &o, workspace.data(), workspace.size(), &out, nullptr), FXRT_OK);
+        EXPECT_EQ(std::count(r.log.begin(), r.log.end(), ';'), 16) << "one row waits in the strip: " << r.log;
+        ASSERT_EQ(fxrt_flush_finish(&f), FXRT_OK);
+        EXPECT_EQ(std::count(r.log.begin(), r.log.end(), ';'), 17) << r.log;
+        EXPECT_NE(r.log.find("0,15,24,1;"), std::string::npos) << r.log;
     }
     fxrt_render_options o = l.options;
     o.order = FXRT_ORDER_PROGRESSIVE;
