@@ -65,34 +65,6 @@ fi
 # every documented non-default value builds the library with the strict warnings
 warnings=$(make --no-print-directory -s print-warnings)
 srcs=$(make --no-print-directory -s print-LIB_SRCS)
-# The sources an option can change: those that name it, or a macro that
-# fxrt_options.h derives from it, in their own text or in a header they
-# include (gcc -MM); the others compile the same with any value of it.
-for f in $srcs; do
-    $cc -MM -Iinclude -Isrc "$f" | tr -d '\\' | tr ' ' '\n' | grep -v '^$' | grep -v ':$' |
-        grep -v '^include/fxrt_options.h$' | tr '\n' ' ' >"$tmp/deps.$(basename "$f")"
-done
-affected() { # option name: the library sources it can change
-    local names f
-    names=$(python3 - "$1" <<'PY'
-import re, sys
-text = re.sub(r'\\\n', ' ', open('include/fxrt_options.h').read())
-defs = dict(re.findall(r'^\s*#\s*define\s+(\w+)(.*)$', text, re.M))
-names, grown = {sys.argv[1]}, True
-while grown:  # every macro defined from one of the names, transitively
-    grown = False
-    for macro, body in defs.items():
-        if macro not in names and names & set(re.findall(r'\w+', body)):
-            names.add(macro)
-            grown = True
-print('\n'.join(sorted(names)))
-PY
-)
-    for f in $srcs; do
-        # shellcheck disable=SC2046 # the dependency list splits on purpose
-        grep -qwF "$names" $(cat "$tmp/deps.$(basename "$f")") && echo "$f"
-    done
-}
 # Every 0/1 option (the ones fxrt_options.h validates as 0 or 1: the feature
 # switches and the CPU's choices) at the value it does not have on this host,
 # read from the header itself so that a new switch is built too; then the masks
@@ -102,33 +74,87 @@ for name in $(grep -oE '^#if FXRT_[A-Z0-9_]+ != 0 && FXRT_[A-Z0-9_]+ != 1' inclu
     value=$(printf '#include "fxrt_options.h"\n%s\n' "$name" | $cc -E -P -Iinclude - | tail -n 1)
     flips+=("$name=$((1 - value))")
 done
-for option in "${flips[@]}" \
-    FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_PINHOLE FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_CYLINDER \
-    FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_CENTER FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_ADAPTIVE \
-    FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_NFF_CHUNK=1; do
-    bad=0 n=0
-    for f in $(affected "${option%%=*}"); do
-        n=$((n + 1))
-        $cc $warnings -Iinclude -Isrc -D$option -fsyntax-only "$f" >"$tmp/out" 2>&1 || { bad=1; break; }
-    done
-    if [ $bad -eq 0 ]; then
+options=("${flips[@]}"
+    FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_PINHOLE FXRT_CAMERA_MASK=FXRT_CAMERA_BIT_CYLINDER
+    FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_CENTER FXRT_SAMPLING_MASK=FXRT_SAMPLING_BIT_ADAPTIVE
+    FXRT_MAX_DEPTH=1 FXRT_MAX_DEPTH=12 FXRT_NFF_CHUNK=1)
+# The sources an option can change: those that name it, or a macro that
+# fxrt_options.h derives from it, in their own text or in a header they
+# include (gcc -MM); the others compile the same with any value of it.  One
+# line "OPTION SOURCE..." an option, in $tmp/jobs.
+for f in $srcs; do
+    printf '%s ' "$f"
+    $cc -MM -Iinclude -Isrc "$f" | tr -d '\\' | tr ' ' '\n' | grep -v '^$' | grep -v ':$' |
+        grep -v '^include/fxrt_options.h$' | tr '\n' ' '
+    echo
+done >"$tmp/deps"
+python3 - "$tmp/deps" "${options[@]}" >"$tmp/jobs" <<'PY'
+import re, sys
+text = re.sub(r'\\\n', ' ', open('include/fxrt_options.h').read())
+defs = dict(re.findall(r'^\s*#\s*define\s+(\w+)(.*)$', text, re.M))
+words = {}  # source -> the words of it and of the headers it includes
+for line in open(sys.argv[1]):
+    source, *files = line.split()
+    words[source] = set()
+    for f in files:
+        words[source] |= set(re.findall(r'\w+', open(f, errors='replace').read()))
+for option in sys.argv[2:]:
+    names, grown = {option.split('=')[0]}, True
+    while grown:  # every macro defined from one of the names, transitively
+        grown = False
+        for macro, body in defs.items():
+            if macro not in names and names & set(re.findall(r'\w+', body)):
+                names.add(macro)
+                grown = True
+    sources = [source for source in words if names & words[source]]
+    if sources:
+        print(option, *sources)
+PY
+# the compilations, an option's sources in one compiler run, two runs at a
+# time; a failure's first line and output kept in $tmp/fail.* (each job: $0
+# the option, then the sources)
+export CHECK_CC="$cc" CHECK_WARNINGS="$warnings" CHECK_TMP="$tmp"
+# shellcheck disable=SC2016 # expanded by the jobs' shell
+xargs -P 2 -L 1 sh -c 'out=$CHECK_TMP/out.$$
+    # shellcheck disable=SC2086 # the warning list is several words
+    $CHECK_CC $CHECK_WARNINGS -Iinclude -Isrc -D"$0" -fsyntax-only "$@" >"$out" 2>&1 ||
+        { echo "$0 $*" >"$CHECK_TMP/fail.$$"; cat "$out" >>"$CHECK_TMP/fail.$$"; }
+    rm -f "$out"' <"$tmp/jobs"
+for option in "${options[@]}"; do
+    n=$(($(grep "^$option " "$tmp/jobs" | wc -w) - 1))
+    failed=$(grep -l "^$option " "$tmp"/fail.* 2>/dev/null | head -1)
+    if [ -z "$failed" ]; then
         echo "the library builds with -D$option ($n sources it can change)"
     else
-        echo "the library does not build with -D$option ($f):"; head -5 "$tmp/out"; fail=1
+        echo "the library does not build with -D$option:"
+        sed -n '2,6p' "$failed"
+        fail=1
     fi
 done
 # each profile (include/fxrt/profiles/) builds the library, the scenes and the
-# desktop programs with the strict warnings
+# desktop programs with the strict warnings, two compilations at a time
+all=$(make --no-print-directory -s print-LIB_SRCS print-SCENE_SRCS print-TOOL_SRCS 2>/dev/null ||
+    echo "$srcs $(make --no-print-directory -s print-SCENE_SRCS) $(make --no-print-directory -s print-TOOL_SRCS)")
+rm -f "$tmp"/fail.*
 for profile in include/fxrt/profiles/*.h; do
-    bad=0
-    for f in $srcs $(make --no-print-directory -s print-SCENE_SRCS) $(make --no-print-directory -s print-TOOL_SRCS); do
-        $cc $warnings -Iinclude -Isrc -DFXRT_CONFIG_FILE="\"${profile#include/}\"" -fsyntax-only "$f" >"$tmp/out" 2>&1 ||
-            { bad=1; break; }
-    done
-    if [ $bad -eq 0 ]; then
+    # xargs reads \" as a quote kept in the argument
+    # shellcheck disable=SC2086 # the list of sources splits on purpose
+    printf 'FXRT_CONFIG_FILE=\\"%s\\" %s\n' "${profile#include/}" "$(echo $all)"
+done >"$tmp/profile_jobs"
+# shellcheck disable=SC2016 # expanded by the jobs' shell
+xargs -P 2 -L 1 sh -c 'out=$CHECK_TMP/out.$$
+    # shellcheck disable=SC2086 # the warning list is several words
+    $CHECK_CC $CHECK_WARNINGS -Iinclude -Isrc -D"$0" -fsyntax-only "$@" >"$out" 2>&1 ||
+        { echo "$0 $*" >"$CHECK_TMP/fail.$$"; cat "$out" >>"$CHECK_TMP/fail.$$"; }
+    rm -f "$out"' <"$tmp/profile_jobs"
+for profile in include/fxrt/profiles/*.h; do
+    failed=$(grep -lF "FXRT_CONFIG_FILE=\"${profile#include/}\" " "$tmp"/fail.* 2>/dev/null | head -1)
+    if [ -z "$failed" ]; then
         echo "the library, scenes and programs build with the profile ${profile#include/}"
     else
-        echo "${profile#include/} does not build ($f):"; head -5 "$tmp/out"; fail=1
+        echo "${profile#include/} does not build:"
+        sed -n '2,6p' "$failed"
+        fail=1
     fi
 done
 exit $fail

@@ -15,7 +15,8 @@ cc=${CC:-gcc}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 warnings=$(make --no-print-directory -s print-warnings)
-srcs=$(make --no-print-directory -s print-LIB_SRCS)
+# the sphere test and what it calls (the kernels, the vectors), not the whole library
+srcs="src/intersect_sphere_plane.c src/fx_mul.c src/fx_sqrt.c src/fx_div.c src/vec.c"
 narrow=(-Ihost_tests -DFXRT_CONFIG_FILE='"configs/fxrt_config_narrow.h"')
 build() { # name, flags...: the test program with the library so built
     local name=$1; shift
