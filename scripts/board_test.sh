@@ -80,8 +80,8 @@ run_tree_case() { # board scene size sampling pixel: 0 when the board prints the
     echo "$board: $name: the same $(($(tree_lines "$desk" | wc -l) - 1)) rays as the desktop's, line for line"
 }
 
-run_case() { # board scene size sampling [pixel|tiny]: 0 when the board's file equals the desktop's
-    [ $# -ge 5 ] && [ -n "$5" ] && [ "$5" != tiny ] && [ "$5" != progressive ] && [ "$5" != orbit ] && { run_tree_case "$@"; return; }
+run_case() { # board scene size sampling [X,Y|tiny|progressive|orbit]: 0 when the board's file equals the desktop's
+    case ${5:-} in *,*) run_tree_case "$@"; return ;; esac # a pixel: its ray tree
     local board=$1 scene=$2 size=$3 sampling=$4 profile=${5:-}
     local name="$scene-$size-$sampling${profile:+-$profile}" desk="$out/desktop-$2-$3-$4${profile:+-$profile}.ppm"
     local mine="$out/$board-$2-$3-$4${profile:+-$profile}.ppm" desktop=build/fxrt

@@ -110,16 +110,19 @@ for option in sys.argv[2:]:
     if sources:
         print(option, *sources)
 PY
-# the compilations, an option's sources in one compiler run, two runs at a
-# time; a failure's first line and output kept in $tmp/fail.* (each job: $0
-# the option, then the sources)
+# The jobs of a file, a line each, "DEFINITION SOURCE...": the sources in one
+# compiler run with -DDEFINITION and the strict warnings, two runs at a time;
+# a failed run's line and output kept in $tmp/fail.*
 export CHECK_CC="$cc" CHECK_WARNINGS="$warnings" CHECK_TMP="$tmp"
-# shellcheck disable=SC2016 # expanded by the jobs' shell
-xargs -P 2 -L 1 sh -c 'out=$CHECK_TMP/out.$$
-    # shellcheck disable=SC2086 # the warning list is several words
-    $CHECK_CC $CHECK_WARNINGS -Iinclude -Isrc -D"$0" -fsyntax-only "$@" >"$out" 2>&1 ||
-        { echo "$0 $*" >"$CHECK_TMP/fail.$$"; cat "$out" >>"$CHECK_TMP/fail.$$"; }
-    rm -f "$out"' <"$tmp/jobs"
+compile_jobs() {
+    # shellcheck disable=SC2016 # expanded by the jobs' shell
+    xargs -P 2 -L 1 sh -c 'out=$CHECK_TMP/out.$$
+        # shellcheck disable=SC2086 # the warning list is several words
+        $CHECK_CC $CHECK_WARNINGS -Iinclude -Isrc -D"$0" -fsyntax-only "$@" >"$out" 2>&1 ||
+            { echo "$0 $*" >"$CHECK_TMP/fail.$$"; cat "$out" >>"$CHECK_TMP/fail.$$"; }
+        rm -f "$out"' <"$1"
+}
+compile_jobs "$tmp/jobs"
 for option in "${options[@]}"; do
     n=$(($(grep "^$option " "$tmp/jobs" | wc -w) - 1))
     failed=$(grep -l "^$option " "$tmp"/fail.* 2>/dev/null | head -1)
@@ -132,21 +135,15 @@ for option in "${options[@]}"; do
     fi
 done
 # each profile (include/fxrt/profiles/) builds the library, the scenes and the
-# desktop programs with the strict warnings, two compilations at a time
-all=$(make --no-print-directory -s print-LIB_SRCS print-SCENE_SRCS print-TOOL_SRCS 2>/dev/null ||
-    echo "$srcs $(make --no-print-directory -s print-SCENE_SRCS) $(make --no-print-directory -s print-TOOL_SRCS)")
+# desktop programs with the strict warnings
+all=$(make --no-print-directory -s print-LIB_SRCS print-SCENE_SRCS print-TOOL_SRCS)
 rm -f "$tmp"/fail.*
 for profile in include/fxrt/profiles/*.h; do
     # xargs reads \" as a quote kept in the argument
     # shellcheck disable=SC2086 # the list of sources splits on purpose
     printf 'FXRT_CONFIG_FILE=\\"%s\\" %s\n' "${profile#include/}" "$(echo $all)"
 done >"$tmp/profile_jobs"
-# shellcheck disable=SC2016 # expanded by the jobs' shell
-xargs -P 2 -L 1 sh -c 'out=$CHECK_TMP/out.$$
-    # shellcheck disable=SC2086 # the warning list is several words
-    $CHECK_CC $CHECK_WARNINGS -Iinclude -Isrc -D"$0" -fsyntax-only "$@" >"$out" 2>&1 ||
-        { echo "$0 $*" >"$CHECK_TMP/fail.$$"; cat "$out" >>"$CHECK_TMP/fail.$$"; }
-    rm -f "$out"' <"$tmp/profile_jobs"
+compile_jobs "$tmp/profile_jobs"
 for profile in include/fxrt/profiles/*.h; do
     failed=$(grep -lF "FXRT_CONFIG_FILE=\"${profile#include/}\" " "$tmp"/fail.* 2>/dev/null | head -1)
     if [ -z "$failed" ]; then

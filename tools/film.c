@@ -17,42 +17,25 @@ int film_is_y4m(const char *path)
     return n >= 4 && strcmp(path + n - 4, ".y4m") == 0;
 }
 
-int film_pattern_ok(const char *pattern)
-{
-    int conversions = 0;
-    const char *p;
-    for (p = pattern; *p; p++) {
-        if (*p != '%')
-            continue;
-        if (p[1] == '%') {
-            p++;
-            continue;
-        }
-        p++;
-        if (*p == '0')
-            p++;
-        while (*p >= '0' && *p <= '9')
-            p++;
-        if (*p != 'd')
-            return 0;
-        conversions++;
-    }
-    return conversions == 1;
-}
-
-/* The pattern with its %d as `number` (and %% as %) into path[size]: 0, or 1
- * when it does not fit. */
+/* The pattern with each %d (a 0 and a width may come between) as `number`,
+ * and %% as %, into path[size] (path NULL: nothing written, only counted): the
+ * number of %d conversions, or -1 for another conversion or a path that does
+ * not fit. */
 static int frame_path(const char *pattern, uint32_t number, char *path, size_t size)
 {
     size_t n = 0;
+    int conversions = 0;
     const char *p;
     for (p = pattern; *p; p++) {
         char digits[16];
         int zero = 0, width = 0, k = 0;
+        uint32_t v = number;
         if (*p != '%' || p[1] == '%') {
-            if (n + 1 >= size)
-                return 1;
-            path[n++] = *p;
+            if (path && n + 1 >= size)
+                return -1;
+            if (path)
+                path[n] = *p;
+            n++;
             p += *p == '%';
             continue;
         }
@@ -61,23 +44,33 @@ static int frame_path(const char *pattern, uint32_t number, char *path, size_t s
             zero = 1, p++;
         for (; *p >= '0' && *p <= '9'; p++)
             width = width * 10 + (*p - '0') > 64 ? 64 : width * 10 + (*p - '0');
+        if (*p != 'd')
+            return -1;
+        conversions++;
         do
-            digits[k++] = (char)('0' + number % 10);
-        while ((number /= 10) != 0);
-        for (; width > k; width--) {
-            if (n + 1 >= size)
-                return 1;
-            path[n++] = zero ? '0' : ' ';
+            digits[k++] = (char)('0' + v % 10);
+        while ((v /= 10) != 0);
+        for (; width > k; width--, n++) {
+            if (path && n + 1 >= size)
+                return -1;
+            if (path)
+                path[n] = zero ? '0' : ' ';
         }
         while (k > 0) {
-            if (n + 1 >= size)
-                return 1;
-            path[n++] = digits[--k];
+            if (path && n + 1 >= size)
+                return -1;
+            k--;
+            if (path)
+                path[n] = digits[k];
+            n++;
         }
     }
-    path[n] = '\0';
-    return 0;
+    if (path)
+        path[n] = '\0';
+    return conversions;
 }
+
+int film_pattern_ok(const char *pattern) { return frame_path(pattern, 1, NULL, 0) == 1; }
 
 void film_take_frames(fxrt_args *a, const char *value, const char *name)
 {
@@ -209,7 +202,7 @@ int film_frame(film *f, uint32_t number, const uint8_t *rgb, film_save save, voi
         return 0;
     } else {
         char path[4096];
-        if (frame_path(f->pattern, number, path, sizeof path)) {
+        if (frame_path(f->pattern, number, path, sizeof path) < 0) {
             fprintf(stderr, "%s: the file name of frame %u is too long\n", f->program, number);
             return 1;
         }

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT
  * SPDX-FileCopyrightText: 2026 the fxrt authors */
 /* fxrt.c - the desktop program: renders a built-in scene or an NFF file to a
- * PPM file (or another of --format's, image_out.c).  The command line is read by fxrt_args.c, the image rendered on
+ * PPM file (or another of --format's, image_out.c), or a film of them
+ * (film.c).  The command line is read by fxrt_args.c, the image rendered on
  * worker threads by bands.c; here the scene is loaded, what the render needs
  * checked against the memory there is and allocated before the first ray, and
  * the results reported.
@@ -232,6 +233,14 @@ static int print_bands(const fxrt_args *a, run *r)
     return 0;
 }
 
+/* The options' rows rendered into r->bands, set up by render: 0, or 1 with a
+ * message. */
+static int render_rows(const fxrt_args *a, run *r)
+{
+    return bands_render(&r->bands, program, &r->scene, &r->options,
+                        a->show_progress >= 0 ? a->show_progress : isatty(2), &r->stats, &r->trace_seconds);
+}
+
 /* Everything the render needs, checked and allocated (the BVH built, the rows
  * of --band chosen, the ray tree of --ray-tree traced), then the image
  * rendered: 0, or 1 with a message. */
@@ -254,8 +263,7 @@ static int render(const fxrt_args *a, run *r)
         return 1;
     if (bands_alloc(&r->bands, program, &r->options, threads, workspace_size))
         return 1;
-    return bands_render(&r->bands, program, &r->scene, &r->options,
-                        a->show_progress >= 0 ? a->show_progress : isatty(2), &r->stats, &r->trace_seconds);
+    return render_rows(a, r);
 }
 
 /* ---- writing ---- */
@@ -365,10 +373,8 @@ static int render_film(const fxrt_args *a, run *r)
             failed = 1;
             break;
         }
-        failed = (k == first ? render(a, r)
-                             : bands_render(&r->bands, program, &r->scene, &r->options,
-                                            a->show_progress >= 0 ? a->show_progress : isatty(2), &r->stats,
-                                            &r->trace_seconds)) ||
+        /* the first frame sets the render up, the others render again */
+        failed = (k == first ? render(a, r) : render_rows(a, r)) ||
                  film_frame(&f, k, r->bands.pixels, save_frame, &format);
         fxrt_stats_add(&total, &r->stats);
         seconds += r->trace_seconds;
